@@ -123,6 +123,7 @@
             <manifest>
               <mainClass>io.github.conaim.cli.ConaimCli</mainClass>
               <addClasspath>true</addClasspath>
+              <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
               <classpathPrefix>lib/</classpathPrefix>
             </manifest>
           </archive>
