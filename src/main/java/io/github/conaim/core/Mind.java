@@ -1,0 +1,347 @@
+package io.github.conaim.core;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.CopyOnWriteArrayList;
+
+/**
+ * CST's mind: a {@link CodeRack} of codelets and a {@link RawMemory} of memories, with codelet
+ * and memory groups, run in one of two ways.
+ *
+ * <ul>
+ *   <li><b>Threaded</b>, as CST: {@link #start()} gives every codelet its own loop;
+ *       {@link #shutDown()} stops them all within a second. For real robots.</li>
+ *   <li><b>Deterministic stepped</b>: {@link #step()} runs one cognitive cycle, every enabled
+ *       codelet once, phase by phase ({@link CyclePhase}), on a {@link SimulatedClock}. No threads.
+ *       Experiments use this mode.</li>
+ * </ul>
+ *
+ * <pre>{@code
+ * Mind mind = Mind.stepped(100);            // 100 ms of simulated time per cycle
+ * MemoryObject seen = mind.createMemoryObject("SEEN", 0);
+ * mind.insertCodelet(new MyPerception(seen), CyclePhase.PERCEPTION);
+ * for (int i = 0; i < 10; i++) mind.step();
+ * }</pre>
+ */
+public class Mind {
+
+    /** SPEC §1: one cognitive cycle is 100 ms of simulated time. */
+    public static final long DEFAULT_CYCLE_PERIOD_MS = 100L;
+
+    private final MindClock clock;
+    private final long cyclePeriodMs;
+    private final CodeRack codeRack = new CodeRack();
+    private final RawMemory rawMemory;
+    private final Map<String, List<Codelet>> codeletGroups = new LinkedHashMap<>();
+    private final Map<String, List<Memory>> memoryGroups = new LinkedHashMap<>();
+    private final List<Codelet> stepOrder = new CopyOnWriteArrayList<>();
+    private final Map<Codelet, CyclePhase> phases = new LinkedHashMap<>();
+    private volatile Codelet[] order = new Codelet[0];
+    private volatile boolean threadedRunning;
+    private long cycles;
+
+    /** A mind on the system clock, as CST's {@code new Mind()}; run it with {@link #start()}. */
+    public Mind() {
+        this(SystemClock.INSTANCE, DEFAULT_CYCLE_PERIOD_MS);
+    }
+
+    /**
+     * @param clock         the mind's clock
+     * @param cyclePeriodMs simulated milliseconds a {@link #step()} advances a {@link SimulatedClock}
+     */
+    public Mind(MindClock clock, long cyclePeriodMs) {
+        this.clock = Objects.requireNonNull(clock, "clock");
+        if (cyclePeriodMs < 0) {
+            throw new IllegalArgumentException("cyclePeriodMs must be non-negative, got " + cyclePeriodMs);
+        }
+        this.cyclePeriodMs = cyclePeriodMs;
+        this.rawMemory = new RawMemory(clock);
+    }
+
+    /**
+     * A deterministic mind on a simulated clock starting at 0.
+     *
+     * @param cyclePeriodMs simulated milliseconds per cognitive cycle
+     * @return the mind
+     */
+    public static Mind stepped(long cyclePeriodMs) {
+        return new Mind(new SimulatedClock(), cyclePeriodMs);
+    }
+
+    // ---------------------------------------------------------------- memories
+
+    /** @return a new memory object named {@code name} holding {@code info}, timestamped now */
+    public MemoryObject createMemoryObject(String name, Object info) {
+        return rawMemory.createMemoryObject(name, info);
+    }
+
+    /** @return a new memory object named {@code name} holding null */
+    public MemoryObject createMemoryObject(String name) {
+        return rawMemory.createMemoryObject(name);
+    }
+
+    /** @return a new memory container named {@code name} */
+    public MemoryContainer createMemoryContainer(String name) {
+        return rawMemory.createMemoryContainer(name);
+    }
+
+    // ---------------------------------------------------------------- codelets
+
+    /**
+     * Inserts a codelet with no declared phase: it runs after the phased ones, in insertion order.
+     *
+     * @return the same codelet
+     */
+    public Codelet insertCodelet(Codelet codelet) {
+        return insertCodelet(codelet, CyclePhase.UNSPECIFIED);
+    }
+
+    /**
+     * Inserts a codelet and declares where it runs in a stepped cycle.
+     *
+     * @return the same codelet
+     */
+    public synchronized Codelet insertCodelet(Codelet codelet, CyclePhase phase) {
+        Objects.requireNonNull(codelet, "codelet");
+        Objects.requireNonNull(phase, "phase");
+        codelet.setMindClock(clock);
+        codeRack.insertCodelet(codelet);
+        if (!phases.containsKey(codelet)) {
+            stepOrder.add(codelet);
+        }
+        phases.put(codelet, phase);
+        rebuildOrder();
+        if (threadedRunning) {
+            codelet.start();
+        }
+        return codelet;
+    }
+
+    /**
+     * Inserts a codelet and registers it in a codelet group (created when absent).
+     *
+     * @return the same codelet
+     */
+    public synchronized Codelet insertCodelet(Codelet codelet, String groupName) {
+        insertCodelet(codelet);
+        registerCodelet(codelet, groupName);
+        return codelet;
+    }
+
+    /** Removes a codelet from the mind, stopping its thread if it has one. */
+    public synchronized void removeCodelet(Codelet codelet) {
+        codeRack.destroyCodelet(codelet);
+        stepOrder.remove(codelet);
+        phases.remove(codelet);
+        for (List<Codelet> g : codeletGroups.values()) {
+            g.remove(codelet);
+        }
+        rebuildOrder();
+    }
+
+    private void rebuildOrder() {
+        List<Codelet> sorted = new ArrayList<>(stepOrder);
+        sorted.sort((a, b) -> phases.get(a).compareTo(phases.get(b))); // List.sort is stable
+        order = sorted.toArray(new Codelet[0]);
+    }
+
+    /** @return the codelets in the order a stepped cycle runs them */
+    public List<Codelet> getSteppedOrder() {
+        return List.of(order);
+    }
+
+    // ---------------------------------------------------------------- groups
+
+    /** Creates an empty codelet group; no effect if it exists. */
+    public synchronized void createCodeletGroup(String groupName) {
+        codeletGroups.computeIfAbsent(groupName, g -> new ArrayList<>());
+    }
+
+    /** Creates an empty memory group; no effect if it exists. */
+    public synchronized void createMemoryGroup(String groupName) {
+        memoryGroups.computeIfAbsent(groupName, g -> new ArrayList<>());
+    }
+
+    /** Adds an inserted codelet to a group, creating the group when absent. */
+    public synchronized void registerCodelet(Codelet codelet, String groupName) {
+        List<Codelet> g = codeletGroups.computeIfAbsent(groupName, n -> new ArrayList<>());
+        if (!g.contains(codelet)) {
+            g.add(codelet);
+        }
+    }
+
+    /** Adds a memory to a group, creating the group when absent. */
+    public synchronized void registerMemory(Memory memory, String groupName) {
+        List<Memory> g = memoryGroups.computeIfAbsent(groupName, n -> new ArrayList<>());
+        if (!g.contains(memory)) {
+            g.add(memory);
+        }
+    }
+
+    /**
+     * Adds the raw memory's memories named {@code memoryName} to a group.
+     *
+     * @throws IllegalArgumentException if the mind has no memory of that name
+     */
+    public synchronized void registerMemory(String memoryName, String groupName) {
+        List<Memory> found = rawMemory.getAllOfType(memoryName);
+        if (found.isEmpty()) {
+            throw new IllegalArgumentException("the mind has no memory named '" + memoryName + "'");
+        }
+        for (Memory m : found) {
+            registerMemory(m, groupName);
+        }
+    }
+
+    /** @return the codelets of a group (empty if there is no such group) */
+    public synchronized List<Codelet> getCodeletGroupList(String groupName) {
+        return List.copyOf(codeletGroups.getOrDefault(groupName, List.of()));
+    }
+
+    /** @return the memories of a group (empty if there is no such group) */
+    public synchronized List<Memory> getMemoryGroupList(String groupName) {
+        return List.copyOf(memoryGroups.getOrDefault(groupName, List.of()));
+    }
+
+    /** @return every codelet group by name */
+    public synchronized Map<String, List<Codelet>> getCodeletGroups() {
+        Map<String, List<Codelet>> copy = new LinkedHashMap<>();
+        codeletGroups.forEach((k, v) -> copy.put(k, List.copyOf(v)));
+        return Collections.unmodifiableMap(copy);
+    }
+
+    /** @return every memory group by name */
+    public synchronized Map<String, List<Memory>> getMemoryGroups() {
+        Map<String, List<Memory>> copy = new LinkedHashMap<>();
+        memoryGroups.forEach((k, v) -> copy.put(k, List.copyOf(v)));
+        return Collections.unmodifiableMap(copy);
+    }
+
+    /** @return the number of codelet groups */
+    public synchronized int getCodeletGroupsNumber() {
+        return codeletGroups.size();
+    }
+
+    /** @return the number of memory groups */
+    public synchronized int getMemoryGroupsNumber() {
+        return memoryGroups.size();
+    }
+
+    // ---------------------------------------------------------------- stepped mode
+
+    /**
+     * Runs one cognitive cycle at the current time, then advances a simulated clock by the cycle
+     * period (a system clock is left alone).
+     *
+     * @throws CodeletFailedException naming the codelet that threw; the clock is not advanced
+     * @throws IllegalStateException  while the threaded mode is running
+     */
+    public void step() {
+        runCycle();
+        if (clock instanceof SimulatedClock) {
+            ((SimulatedClock) clock).advance(cyclePeriodMs);
+        }
+    }
+
+    /**
+     * Sets the simulated clock to {@code timeMs}, then runs one cognitive cycle without advancing
+     * it: for replaying logs that carry their own times.
+     *
+     * @throws IllegalStateException if the mind's clock is not a {@link SimulatedClock}
+     */
+    public void stepAt(long timeMs) {
+        if (!(clock instanceof SimulatedClock)) {
+            throw new IllegalStateException("stepAt needs a mind on a SimulatedClock, this one runs on " + clock);
+        }
+        ((SimulatedClock) clock).set(timeMs);
+        runCycle();
+    }
+
+    private void runCycle() {
+        if (threadedRunning) {
+            throw new IllegalStateException("the mind is running threaded; shut it down before stepping");
+        }
+        long cycle;
+        synchronized (this) {
+            cycle = ++cycles;
+        }
+        for (Codelet c : order) {
+            if (!c.dueInStep()) {
+                continue;
+            }
+            try {
+                c.runStepped();
+            } catch (RuntimeException | Error e) {
+                if (e instanceof VirtualMachineError) {
+                    throw e;
+                }
+                throw new CodeletFailedException(c.getName(), cycle, clock.millis(), e);
+            }
+        }
+    }
+
+    /** @return how many stepped cycles have started */
+    public synchronized long getCycleCount() {
+        return cycles;
+    }
+
+    // ---------------------------------------------------------------- threaded mode
+
+    /** Starts every codelet on its own thread (CST's threaded mode). */
+    public synchronized void start() {
+        threadedRunning = true;
+        codeRack.start();
+    }
+
+    /**
+     * Stops every codelet, waiting at most one second in all for their threads. Unlike CST, the
+     * memories are kept so that results can be read after the run.
+     *
+     * @return true if every codelet thread ended in time
+     */
+    public synchronized boolean shutDown() {
+        boolean ok = codeRack.shutDown();
+        threadedRunning = false;
+        return ok;
+    }
+
+    /** @return whether the threaded mode is running */
+    public boolean isRunning() {
+        return threadedRunning;
+    }
+
+    /** @return the total number of exceptions codelets threw in threaded mode */
+    public long getFailureCount() {
+        long n = 0;
+        for (Codelet c : codeRack.getAllCodelets()) {
+            n += c.getFailureCount();
+        }
+        return n;
+    }
+
+    // ---------------------------------------------------------------- accessors
+
+    /** @return the mind's clock */
+    public MindClock getClock() {
+        return clock;
+    }
+
+    /** @return simulated milliseconds per stepped cycle */
+    public long getCyclePeriodMs() {
+        return cyclePeriodMs;
+    }
+
+    /** @return the code rack */
+    public CodeRack getCodeRack() {
+        return codeRack;
+    }
+
+    /** @return the raw memory */
+    public RawMemory getRawMemory() {
+        return rawMemory;
+    }
+}

@@ -1,0 +1,120 @@
+package io.github.conaim.core;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.atomic.AtomicLong;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/** CST's raw memory: every memory of a mind, with ids given in creation order. */
+public class RawMemory {
+
+    private static final Logger LOG = LoggerFactory.getLogger(RawMemory.class);
+
+    private final CopyOnWriteArrayList<Memory> memories = new CopyOnWriteArrayList<>();
+    private final AtomicLong nextId = new AtomicLong();
+    private final MindClock clock;
+
+    /** A raw memory on the system clock. */
+    public RawMemory() {
+        this(SystemClock.INSTANCE);
+    }
+
+    /** @param clock the clock of the memories it creates */
+    public RawMemory(MindClock clock) {
+        this.clock = Objects.requireNonNull(clock, "clock");
+    }
+
+    /** @return a snapshot of every memory, in insertion order */
+    public List<Memory> getAllMemoryObjects() {
+        return new ArrayList<>(memories);
+    }
+
+    /** @param list replaces every memory */
+    public synchronized void setAllMemoryObjects(List<Memory> list) {
+        memories.clear();
+        for (Memory m : list) {
+            addMemory(m);
+        }
+    }
+
+    /** @return every memory named {@code type} */
+    public List<Memory> getAllOfType(String type) {
+        List<Memory> out = new ArrayList<>();
+        for (Memory m : memories) {
+            if (Objects.equals(type, m.getName())) {
+                out.add(m);
+            }
+        }
+        return out;
+    }
+
+    /** Logs every memory at debug level (CST prints them; a library logs). */
+    public void printContent() {
+        for (Memory m : memories) {
+            LOG.debug("{}", m);
+        }
+    }
+
+    /**
+     * Adds a memory, giving it the next id if it has none.
+     *
+     * @param memory the memory
+     */
+    public synchronized void addMemory(Memory memory) {
+        Objects.requireNonNull(memory, "memory");
+        if (memory.getId() == null) {
+            memory.setId(nextId.getAndIncrement());
+        }
+        memories.add(memory);
+    }
+
+    /**
+     * @param name the container's name
+     * @return a new, registered container on this memory's clock
+     */
+    public MemoryContainer createMemoryContainer(String name) {
+        MemoryContainer mc = new MemoryContainer(name, clock);
+        addMemory(mc);
+        return mc;
+    }
+
+    /**
+     * @param name the memory's name
+     * @param info its initial information, written (and timestamped) at creation
+     * @return a new, registered memory object
+     */
+    public MemoryObject createMemoryObject(String name, Object info) {
+        MemoryObject mo = new MemoryObject(name, clock);
+        mo.setI(info);
+        addMemory(mo);
+        return mo;
+    }
+
+    /**
+     * @param name the memory's name
+     * @return a new, registered memory object holding null
+     */
+    public MemoryObject createMemoryObject(String name) {
+        MemoryObject mo = new MemoryObject(name, clock);
+        addMemory(mo);
+        return mo;
+    }
+
+    /** @param memory removed from this raw memory */
+    public void destroyMemoryObject(Memory memory) {
+        memories.remove(memory);
+    }
+
+    /** @return how many memories there are */
+    public int size() {
+        return memories.size();
+    }
+
+    /** Forgets every memory, as CST's {@code RawMemory.shutDown()}. */
+    public void shutDown() {
+        memories.clear();
+    }
+}
