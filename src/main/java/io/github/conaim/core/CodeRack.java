@@ -2,6 +2,7 @@ package io.github.conaim.core;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -15,6 +16,8 @@ public class CodeRack {
     public static final long SHUTDOWN_WAIT_MS = 1000L;
 
     private final CopyOnWriteArrayList<Codelet> codelets = new CopyOnWriteArrayList<>();
+    // Bumped on every change of membership, so a stepped Mind sees codelets added here directly.
+    private volatile int version;
 
     /** @return a snapshot of every codelet, in insertion order */
     public List<Codelet> getAllCodelets() {
@@ -22,17 +25,25 @@ public class CodeRack {
     }
 
     /** @param list replaces every codelet */
-    public void setAllCodelets(List<Codelet> list) {
+    public synchronized void setAllCodelets(List<Codelet> list) {
         codelets.clear();
-        codelets.addAll(list);
+        codelets.addAllAbsent(list);
+        version++;
+    }
+
+    /** @return a number that changes whenever the set of codelets changes */
+    int version() {
+        return version;
     }
 
     /**
      * @param codelet added to the rack
      * @return the same codelet
      */
-    public Codelet insertCodelet(Codelet codelet) {
-        codelets.addIfAbsent(codelet);
+    public synchronized Codelet insertCodelet(Codelet codelet) {
+        if (codelets.addIfAbsent(Objects.requireNonNull(codelet, "codelet"))) {
+            version++;
+        }
         return codelet;
     }
 
@@ -60,9 +71,11 @@ public class CodeRack {
     }
 
     /** Stops a codelet and removes it. */
-    public void destroyCodelet(Codelet codelet) {
+    public synchronized void destroyCodelet(Codelet codelet) {
         codelet.stop();
-        codelets.remove(codelet);
+        if (codelets.remove(codelet)) {
+            version++;
+        }
     }
 
     /** Starts every codelet's thread. */

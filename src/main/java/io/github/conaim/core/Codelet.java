@@ -1,6 +1,8 @@
 package io.github.conaim.core;
 
+import java.util.AbstractList;
 import java.util.ArrayList;
+import java.util.Iterator;
 import java.util.List;
 import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -31,6 +33,9 @@ public abstract class Codelet implements MemoryObserver {
     private final CopyOnWriteArrayList<Memory> inputs = new CopyOnWriteArrayList<>();
     private final CopyOnWriteArrayList<Memory> outputs = new CopyOnWriteArrayList<>();
     private final CopyOnWriteArrayList<Memory> broadcast = new CopyOnWriteArrayList<>();
+    private final List<Memory> inputsView = new MemoryListView(Kind.INPUT, inputs);
+    private final List<Memory> outputsView = new MemoryListView(Kind.OUTPUT, outputs);
+    private final List<Memory> broadcastView = new MemoryListView(Kind.BROADCAST, broadcast);
 
     private volatile double activation;
     private volatile double threshold;
@@ -38,7 +43,7 @@ public abstract class Codelet implements MemoryObserver {
     private volatile boolean loop = true;
     private volatile boolean enabled = true;
     private volatile boolean memoryObserver;
-    private volatile String name = getClass().getSimpleName();
+    private volatile String name = defaultName(getClass());
     private volatile MindClock mindClock = SystemClock.INSTANCE;
 
     private final AtomicBoolean pending = new AtomicBoolean();
@@ -46,6 +51,11 @@ public abstract class Codelet implements MemoryObserver {
     private volatile Throwable lastFailure;
     private boolean accessed;
     private boolean ranOnce;
+    // CST: a (type, index) lookup that misses inside accessMemoryObjects() makes that run skip
+    // calculateActivation() and proc(); the lookup is retried at the next run.
+    private volatile Thread accessingThread;
+    private int missedLookups;
+    private boolean missWarned;
 
     private final ReentrantLock runnerLock = new ReentrantLock();
     private final Condition wake = runnerLock.newCondition();
@@ -65,11 +75,15 @@ public abstract class Codelet implements MemoryObserver {
 
     /**
      * One run as a stepped mind makes it: {@link #accessMemoryObjects()} on first use, then
-     * {@link #calculateActivation()}, then {@link #proc()} when activation ≥ threshold.
+     * {@link #calculateActivation()}, then {@link #proc()} when activation ≥ threshold. If a
+     * {@link #getInput(String, int)} or {@link #getOutput(String, int)} lookup missed while
+     * accessing, the run stops there and the access is retried at the next run (as CST).
      */
     final void runStepped() {
         if (!accessed) {
-            accessMemoryObjects();
+            if (!access()) {
+                return;
+            }
             accessed = true;
         }
         calculateActivation();
@@ -80,14 +94,45 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     /** One run of the threaded loop: as CST, memories are re-accessed every time. */
-    private void runThreaded() {
-        accessMemoryObjects();
+    private boolean runThreaded() {
+        if (!access()) {
+            return false;
+        }
         accessed = true;
         calculateActivation();
         if (activation >= threshold) {
             proc();
         }
         ranOnce = true;
+        return true;
+    }
+
+    /** @return false when a required memory was not found; the run must not go on */
+    private boolean access() {
+        missedLookups = 0;
+        accessingThread = Thread.currentThread();
+        try {
+            accessMemoryObjects();
+        } finally {
+            accessingThread = null;
+        }
+        if (missedLookups == 0) {
+            return true;
+        }
+        if (!missWarned) {
+            missWarned = true;
+            LOG.warn("codelet '{}' could not find {} memory(ies) it needs; it will not act until they exist",
+                    name, missedLookups);
+        } else {
+            LOG.debug("codelet '{}' still misses {} memory(ies)", name, missedLookups);
+        }
+        return false;
+    }
+
+    private void noteLookup(boolean found) {
+        if (!found && accessingThread == Thread.currentThread()) {
+            missedLookups++;
+        }
     }
 
     /** @return whether a stepped mind should run this codelet in the current cycle */
@@ -143,19 +188,23 @@ public abstract class Codelet implements MemoryObserver {
 
     private void threadLoop() {
         while (running) {
+            boolean missed = false;
             if (enabled && (!memoryObserver || pending.getAndSet(false))) {
+                boolean ran;
                 try {
-                    runThreaded();
+                    ran = runThreaded();
                 } catch (VirtualMachineError e) {
                     throw e;
                 } catch (Throwable e) { // a failing codelet must not kill the mind
                     recordFailure(e);
+                    ran = true;
                 }
-                if (!loop) {
+                missed = !ran;
+                if (ran && !loop) {
                     break;
                 }
             }
-            if (!awaitNext()) {
+            if (!awaitNext(!enabled || missed)) {
                 break;
             }
         }
@@ -164,16 +213,21 @@ public abstract class Codelet implements MemoryObserver {
 
     /**
      * Waits for the next period, or, for a publish-subscribe codelet, for the next notification.
+     * A disabled publish-subscribe codelet, or one still missing a memory, waits a period instead,
+     * so that a pending notification cannot make it spin.
      *
+     * @param periodic wait one period even if this is a publish-subscribe codelet
      * @return false when the codelet was stopped meanwhile
      */
-    private boolean awaitNext() {
+    private boolean awaitNext(boolean periodic) {
         runnerLock.lock();
         try {
-            if (memoryObserver) {
-                while (running && !pending.get()) {
+            if (memoryObserver && !periodic) {
+                while (running && memoryObserver && !pending.get()) {
                     wake.await();
                 }
+            } else if (timeStep == 0) {
+                Thread.yield(); // CST: a time step of 0 runs the codelet continuously
             } else {
                 long nanos = TimeUnit.MILLISECONDS.toNanos(timeStep);
                 while (running && nanos > 0) {
@@ -226,8 +280,12 @@ public abstract class Codelet implements MemoryObserver {
     // ---------------------------------------------------------------- publish-subscribe
 
     /**
-     * Publish-subscribe: when true, the codelet runs only after one of its inputs changed, instead
-     * of every period (threaded) or every cycle (stepped).
+     * Publish-subscribe: when true, the codelet runs only after one of its input or broadcast
+     * memories changed, instead of every period (threaded) or every cycle (stepped). A stepped
+     * mind runs it in the cycle in which the change happened if it comes later in the cycle's
+     * order than the writer, else in the next cycle.
+     *
+     * @param observe true to run on changes only
      */
     public synchronized void setIsMemoryObserver(boolean observe) {
         if (observe == memoryObserver) {
@@ -235,15 +293,22 @@ public abstract class Codelet implements MemoryObserver {
         }
         memoryObserver = observe;
         for (Memory m : inputs) {
-            if (observe) {
-                m.addMemoryObserver(this);
-            } else {
-                m.removeMemoryObserver(this);
-            }
+            observe(m, observe);
         }
+        for (Memory m : broadcast) {
+            observe(m, observe);
+        }
+        if (!observe) {
+            pending.set(false);
+        }
+        signal(); // a running thread re-evaluates how it waits
     }
 
-    /** Same as {@link #setIsMemoryObserver(boolean)} (CST's newer name). */
+    /**
+     * Same as {@link #setIsMemoryObserver(boolean)} (CST's newer name).
+     *
+     * @param observe true to run on changes only
+     */
     public void setPublishSubscribe(boolean observe) {
         setIsMemoryObserver(observe);
     }
@@ -253,14 +318,33 @@ public abstract class Codelet implements MemoryObserver {
         return memoryObserver;
     }
 
-    // ---------------------------------------------------------------- inputs, outputs, broadcast
-
-    /** @return a snapshot of the input memories */
-    public List<Memory> getInputs() {
-        return new ArrayList<>(inputs);
+    /** @return whether the codelet runs on input changes (CST's newer name) */
+    public boolean isPublishSubscribe() {
+        return memoryObserver;
     }
 
-    /** @param memories replaces the inputs */
+    private void observe(Memory m, boolean on) {
+        if (on) {
+            m.addMemoryObserver(this);
+        } else {
+            m.removeMemoryObserver(this);
+        }
+    }
+
+    // ---------------------------------------------------------------- inputs, outputs, broadcast
+
+    /**
+     * The input memories. As in CST the list is live: changes through it (add, remove, set)
+     * change the inputs, with publish-subscribe registration kept in step. Its iterators walk a
+     * snapshot, so iterating while another thread changes the inputs is safe.
+     *
+     * @return the live list of inputs
+     */
+    public List<Memory> getInputs() {
+        return inputsView;
+    }
+
+    /** @param memories replaces the inputs (the list is copied) */
     public synchronized void setInputs(List<Memory> memories) {
         for (Memory m : new ArrayList<>(inputs)) {
             removesInput(m);
@@ -283,154 +367,318 @@ public abstract class Codelet implements MemoryObserver {
         }
     }
 
-    /** @param memory the input to remove */
+    /** @param memory the input to remove (its first occurrence) */
     public synchronized void removesInput(Memory memory) {
-        if (inputs.remove(memory) && memoryObserver) {
+        if (inputs.remove(memory)) {
+            unobserveIfUnused(memory);
+        }
+    }
+
+    /** @param memories the inputs to remove (every occurrence of each) */
+    public synchronized void removeFromInput(List<Memory> memories) {
+        List<Memory> gone = new ArrayList<>(memories);
+        if (inputs.removeAll(gone)) {
+            for (Memory m : gone) {
+                unobserveIfUnused(m);
+            }
+        }
+    }
+
+    private void unobserveIfUnused(Memory memory) {
+        if (memoryObserver && memory != null && !inputs.contains(memory) && !broadcast.contains(memory)) {
             memory.removeMemoryObserver(this);
         }
     }
 
-    /** @param memories the inputs to remove */
-    public synchronized void removeFromInput(List<Memory> memories) {
-        for (Memory m : memories) {
-            removesInput(m);
-        }
-    }
-
-    /** @return a snapshot of the output memories */
+    /** @return the live list of outputs (see {@link #getInputs()}) */
     public List<Memory> getOutputs() {
-        return new ArrayList<>(outputs);
+        return outputsView;
     }
 
-    /** @param memories replaces the outputs */
-    public void setOutputs(List<Memory> memories) {
+    /** @param memories replaces the outputs (the list is copied) */
+    public synchronized void setOutputs(List<Memory> memories) {
         outputs.clear();
-        outputs.addAll(memories);
+        addOutputs(memories);
     }
 
     /** @param memory a new output */
-    public void addOutput(Memory memory) {
+    public synchronized void addOutput(Memory memory) {
         outputs.add(Objects.requireNonNull(memory, "memory"));
     }
 
     /** @param memories new outputs */
-    public void addOutputs(List<Memory> memories) {
-        outputs.addAll(memories);
+    public synchronized void addOutputs(List<Memory> memories) {
+        for (Memory m : memories) {
+            addOutput(m);
+        }
     }
 
-    /** @param memory the output to remove */
-    public void removesOutput(Memory memory) {
+    /** @param memory the output to remove (its first occurrence) */
+    public synchronized void removesOutput(Memory memory) {
         outputs.remove(memory);
     }
 
-    /** @param memories the outputs to remove */
-    public void removeFromOutput(List<Memory> memories) {
-        outputs.removeAll(memories);
+    /** @param memories the outputs to remove (every occurrence of each) */
+    public synchronized void removeFromOutput(List<Memory> memories) {
+        outputs.removeAll(new ArrayList<>(memories));
     }
 
-    /** @return a snapshot of the broadcast memories */
+    /** @return the live list of broadcast memories (see {@link #getInputs()}) */
     public List<Memory> getBroadcast() {
-        return new ArrayList<>(broadcast);
+        return broadcastView;
     }
 
-    /** @param memories replaces the broadcast list */
-    public void setBroadcast(List<Memory> memories) {
-        broadcast.clear();
-        broadcast.addAll(memories);
+    /** @param memories replaces the broadcast list (the list is copied) */
+    public synchronized void setBroadcast(List<Memory> memories) {
+        for (Memory m : new ArrayList<>(broadcast)) {
+            removesBroadcast(m);
+        }
+        addBroadcasts(memories);
     }
 
-    /** @param memory a new broadcast memory */
-    public void addBroadcast(Memory memory) {
+    /** @param memory a new broadcast memory; observed if this is a publish-subscribe codelet */
+    public synchronized void addBroadcast(Memory memory) {
         broadcast.add(Objects.requireNonNull(memory, "memory"));
+        if (memoryObserver) {
+            memory.addMemoryObserver(this);
+        }
     }
 
     /** @param memories new broadcast memories */
-    public void addBroadcasts(List<Memory> memories) {
-        broadcast.addAll(memories);
+    public synchronized void addBroadcasts(List<Memory> memories) {
+        for (Memory m : memories) {
+            addBroadcast(m);
+        }
     }
 
-    /** @param memory the broadcast memory to remove */
-    public void removesBroadcast(Memory memory) {
-        broadcast.remove(memory);
+    /** @param memory the broadcast memory to remove (its first occurrence) */
+    public synchronized void removesBroadcast(Memory memory) {
+        if (broadcast.remove(memory)) {
+            unobserveIfUnused(memory);
+        }
     }
 
-    /** @param memories the broadcast memories to remove */
-    public void removeFromBroadcast(List<Memory> memories) {
-        broadcast.removeAll(memories);
-    }
-
-    /** @return the first input named {@code name}, or null */
-    public Memory getInput(String name) {
-        return byName(inputs, name);
+    /** @param memories the broadcast memories to remove (every occurrence of each) */
+    public synchronized void removeFromBroadcast(List<Memory> memories) {
+        List<Memory> gone = new ArrayList<>(memories);
+        if (broadcast.removeAll(gone)) {
+            for (Memory m : gone) {
+                unobserveIfUnused(m);
+            }
+        }
     }
 
     /**
-     * @param type  the memories' name
+     * @param name a memory name, compared ignoring case (as CST)
+     * @return the first input with that name, or null
+     */
+    public Memory getInput(String name) {
+        return byName(inputs, name, 0);
+    }
+
+    /**
+     * The {@code index}-th input named {@code type}. As in CST, when called from
+     * {@link #accessMemoryObjects()} and no such input exists, the current run does not go on to
+     * {@link #calculateActivation()} and {@link #proc()}; it is retried at the next run.
+     *
+     * @param type  the memories' name, compared ignoring case
      * @param index which of the inputs of that name, 0-based
      * @return that input, or null
      */
     public Memory getInput(String type, int index) {
-        int seen = 0;
-        for (Memory m : inputs) {
-            if (Objects.equals(m.getName(), type) && seen++ == index) {
-                return m;
-            }
-        }
-        return null;
-    }
-
-    /** @return every input named {@code type} */
-    public List<Memory> getInputsOfType(String type) {
-        return ofType(inputs, type);
-    }
-
-    /** @return the first output named {@code name}, or null */
-    public Memory getOutput(String name) {
-        return byName(outputs, name);
+        Memory m = byName(inputs, type, index);
+        noteLookup(m != null);
+        return m;
     }
 
     /**
-     * @param type  the memories' name
+     * @param type a memory name, compared ignoring case
+     * @return every input with that name, in order
+     */
+    public ArrayList<Memory> getInputsOfType(String type) {
+        return ofType(inputs, type);
+    }
+
+    /**
+     * @param name a memory name, compared ignoring case
+     * @return the first output with that name, or null
+     */
+    public Memory getOutput(String name) {
+        return byName(outputs, name, 0);
+    }
+
+    /**
+     * The {@code index}-th output named {@code type}; a miss inside
+     * {@link #accessMemoryObjects()} stops the run as for {@link #getInput(String, int)}.
+     *
+     * @param type  the memories' name, compared ignoring case
      * @param index which of the outputs of that name, 0-based
      * @return that output, or null
      */
     public Memory getOutput(String type, int index) {
-        int seen = 0;
-        for (Memory m : outputs) {
-            if (Objects.equals(m.getName(), type) && seen++ == index) {
-                return m;
-            }
-        }
-        return null;
+        Memory m = byName(outputs, type, index);
+        noteLookup(m != null);
+        return m;
     }
 
-    /** @return every output named {@code type} */
-    public List<Memory> getOutputsOfType(String type) {
+    /**
+     * @param type a memory name, compared ignoring case
+     * @return every output with that name, in order
+     */
+    public ArrayList<Memory> getOutputsOfType(String type) {
         return ofType(outputs, type);
     }
 
-    /** @return the first broadcast memory named {@code name}, or null */
+    /**
+     * @param name a memory name, compared ignoring case
+     * @return the first broadcast memory with that name, or null
+     */
     public Memory getBroadcast(String name) {
-        return byName(broadcast, name);
+        return byName(broadcast, name, 0);
     }
 
-    private static Memory byName(List<Memory> list, String name) {
+    /**
+     * @param type  a memory name, compared ignoring case
+     * @param index which of the broadcast memories of that name, 0-based
+     * @return that broadcast memory, or null
+     */
+    public Memory getBroadcast(String type, int index) {
+        return byName(broadcast, type, index);
+    }
+
+    private static boolean named(Memory m, String name) {
+        String n = m.getName();
+        return n != null && n.equalsIgnoreCase(name);
+    }
+
+    private static Memory byName(List<Memory> list, String name, int index) {
+        if (name == null || index < 0) {
+            return null;
+        }
+        int seen = 0;
         for (Memory m : list) {
-            if (Objects.equals(m.getName(), name)) {
+            if (named(m, name) && seen++ == index) {
                 return m;
             }
         }
         return null;
     }
 
-    private static List<Memory> ofType(List<Memory> list, String type) {
-        List<Memory> out = new ArrayList<>();
+    private static ArrayList<Memory> ofType(List<Memory> list, String type) {
+        ArrayList<Memory> out = new ArrayList<>();
+        if (type == null) {
+            return out;
+        }
         for (Memory m : list) {
-            if (Objects.equals(m.getName(), type)) {
+            if (named(m, type)) {
                 out.add(m);
             }
         }
         return out;
+    }
+
+    /** Which list a {@link MemoryListView} shows. */
+    private enum Kind { INPUT, OUTPUT, BROADCAST }
+
+    /**
+     * CST hands out its lists themselves; this view gives the same freedom (add, remove, set)
+     * while keeping the observer registration right and the storage thread-safe.
+     */
+    private final class MemoryListView extends AbstractList<Memory> {
+
+        private final Kind kind;
+        private final CopyOnWriteArrayList<Memory> list;
+
+        MemoryListView(Kind kind, CopyOnWriteArrayList<Memory> list) {
+            this.kind = kind;
+            this.list = list;
+        }
+
+        @Override
+        public Memory get(int index) {
+            return list.get(index);
+        }
+
+        @Override
+        public int size() {
+            return list.size();
+        }
+
+        @Override
+        public void add(int index, Memory m) {
+            Objects.requireNonNull(m, "memory");
+            synchronized (Codelet.this) {
+                list.add(index, m);
+                if (kind != Kind.OUTPUT && memoryObserver) {
+                    m.addMemoryObserver(Codelet.this);
+                }
+            }
+        }
+
+        @Override
+        public Memory set(int index, Memory m) {
+            Objects.requireNonNull(m, "memory");
+            synchronized (Codelet.this) {
+                Memory old = list.set(index, m);
+                if (kind != Kind.OUTPUT) {
+                    if (memoryObserver) {
+                        m.addMemoryObserver(Codelet.this);
+                    }
+                    unobserveIfUnused(old);
+                }
+                return old;
+            }
+        }
+
+        @Override
+        public boolean remove(Object o) {
+            synchronized (Codelet.this) {
+                boolean removed = list.remove(o);
+                if (removed && kind != Kind.OUTPUT) {
+                    unobserveIfUnused((Memory) o);
+                }
+                return removed;
+            }
+        }
+
+        @Override
+        public Memory remove(int index) {
+            synchronized (Codelet.this) {
+                Memory old = list.remove(index);
+                if (kind != Kind.OUTPUT) {
+                    unobserveIfUnused(old);
+                }
+                return old;
+            }
+        }
+
+        @Override
+        public Iterator<Memory> iterator() {
+            Iterator<Memory> snapshot = list.iterator();
+            return new Iterator<>() {
+                private Memory lastReturned;
+
+                @Override
+                public boolean hasNext() {
+                    return snapshot.hasNext();
+                }
+
+                @Override
+                public Memory next() {
+                    lastReturned = snapshot.next();
+                    return lastReturned;
+                }
+
+                @Override
+                public void remove() {
+                    if (lastReturned == null) {
+                        throw new IllegalStateException("next() has not been called");
+                    }
+                    MemoryListView.this.remove(lastReturned);
+                    lastReturned = null;
+                }
+            };
+        }
     }
 
     // ---------------------------------------------------------------- properties
@@ -441,24 +689,21 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     /**
-     * Sets the activation; a value outside [0, 1] is clamped to the nearest bound, then reported.
+     * Sets the activation; a value outside [0, 1] is clamped to the nearest bound (NaN to 0),
+     * then reported. The message starts as CST's ("Codelet activation set to value &gt; 1.0").
      *
+     * @param value the new activation
      * @throws CodeletActivationBoundsException if {@code value} was outside [0, 1]
      */
     public void setActivation(double value) throws CodeletActivationBoundsException {
-        if (value > 1.0) {
-            activation = 1.0;
-            throw new CodeletActivationBoundsException("codelet '" + name + "': activation " + value + " > 1.0, set to 1.0");
+        if (value >= 0.0 && value <= 1.0) {
+            activation = value;
+            return;
         }
-        if (value < 0.0) {
-            activation = 0.0;
-            throw new CodeletActivationBoundsException("codelet '" + name + "': activation " + value + " < 0.0, set to 0.0");
-        }
-        if (Double.isNaN(value)) {
-            activation = 0.0;
-            throw new CodeletActivationBoundsException("codelet '" + name + "': activation is NaN, set to 0.0");
-        }
-        activation = value;
+        String bound = value > 1.0 ? "> 1.0" : "< 0.0";
+        activation = value > 1.0 ? 1.0 : 0.0;
+        throw new CodeletActivationBoundsException("Codelet activation set to value " + bound + " (codelet '"
+                + name + "' got " + value + ", clamped to " + activation + ")");
     }
 
     /** @return the threshold, in [0, 1]; the codelet acts when activation ≥ threshold */
@@ -467,24 +712,21 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     /**
-     * Sets the threshold; a value outside [0, 1] is clamped to the nearest bound, then reported.
+     * Sets the threshold; a value outside [0, 1] is clamped to the nearest bound (NaN to 0),
+     * then reported. The message starts as CST's ("Codelet threshold set to value &gt; 1.0").
      *
+     * @param value the new threshold
      * @throws CodeletThresholdBoundsException if {@code value} was outside [0, 1]
      */
     public void setThreshold(double value) throws CodeletThresholdBoundsException {
-        if (value > 1.0) {
-            threshold = 1.0;
-            throw new CodeletThresholdBoundsException("codelet '" + name + "': threshold " + value + " > 1.0, set to 1.0");
+        if (value >= 0.0 && value <= 1.0) {
+            threshold = value;
+            return;
         }
-        if (value < 0.0) {
-            threshold = 0.0;
-            throw new CodeletThresholdBoundsException("codelet '" + name + "': threshold " + value + " < 0.0, set to 0.0");
-        }
-        if (Double.isNaN(value)) {
-            threshold = 0.0;
-            throw new CodeletThresholdBoundsException("codelet '" + name + "': threshold is NaN, set to 0.0");
-        }
-        threshold = value;
+        String bound = value > 1.0 ? "> 1.0" : "< 0.0";
+        threshold = value > 1.0 ? 1.0 : 0.0;
+        throw new CodeletThresholdBoundsException("Codelet threshold set to value " + bound + " (codelet '"
+                + name + "' got " + value + ", clamped to " + threshold + ")");
     }
 
     /** @return the period of the threaded loop, ms */
@@ -492,10 +734,13 @@ public abstract class Codelet implements MemoryObserver {
         return timeStep;
     }
 
-    /** @param ms the period of the threaded loop, positive */
+    /**
+     * @param ms the period of the threaded loop; 0 runs it continuously, as CST
+     * @throws IllegalArgumentException if {@code ms} is negative
+     */
     public void setTimeStep(long ms) {
-        if (ms <= 0) {
-            throw new IllegalArgumentException("codelet '" + name + "': timeStep must be positive, got " + ms);
+        if (ms < 0) {
+            throw new IllegalArgumentException("codelet '" + name + "': timeStep must not be negative, got " + ms);
         }
         timeStep = ms;
     }
@@ -530,7 +775,17 @@ public abstract class Codelet implements MemoryObserver {
         this.enabled = enabled;
     }
 
-    /** @return the codelet's name, its class's simple name by default */
+    /** @return the name of the thread calling this method (CST, for debugging) */
+    public String getThreadName() {
+        return Thread.currentThread().getName();
+    }
+
+    private static String defaultName(Class<?> c) {
+        String simple = c.getSimpleName();
+        return simple.isEmpty() ? c.getName() : simple; // anonymous classes have no simple name
+    }
+
+    /** @return the codelet's name: its class's simple name by default (the binary name if anonymous) */
     public String getName() {
         return name;
     }

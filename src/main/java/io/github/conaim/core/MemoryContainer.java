@@ -27,13 +27,16 @@ public class MemoryContainer implements Memory {
         MIN,
         /** Uniformly at random at every call. */
         RANDOM_FLAT,
-        /** Uniformly at random, redrawn only when the memories or their evaluations change. */
+        /**
+         * Uniformly at random; the choice is kept until the set of memories or one of their
+         * evaluations changes (a new information alone keeps it).
+         */
         RANDOM_FLAT_STABLE,
         /** At random with probability proportional to the (non-negative) evaluation. */
         RANDOM_PROPORTIONAL,
-        /** As {@link #RANDOM_PROPORTIONAL}, redrawn only when the memories or evaluations change. */
+        /** As {@link #RANDOM_PROPORTIONAL}, kept as {@link #RANDOM_FLAT_STABLE} keeps its choice. */
         RANDOM_PROPORTIONAL_STABLE,
-        /** Each memory in turn, round robin. */
+        /** Each memory in turn, round robin in index order. */
         ITERATE
     }
 
@@ -49,7 +52,8 @@ public class MemoryContainer implements Memory {
     private RandomGenerator random = new java.util.Random(DEFAULT_SEED);
     private Memory last;
     private int nextIterate;
-    // What the stable policies saw at their last draw: the members and their evaluations.
+    // What the stable policies chose, and the members and evaluations they saw when they drew it.
+    private Memory stableChoice;
     private Memory[] stableMembers;
     private double[] stableEvaluations;
 
@@ -82,14 +86,31 @@ public class MemoryContainer implements Memory {
         this.random = new java.util.Random(seed);
     }
 
-    /** @param clock the clock of the memory objects this container creates from now on */
-    public void setClock(MindClock clock) {
+    /**
+     * Sets the clock of the memory objects this container creates, and of those it holds.
+     *
+     * @param clock the clock that timestamps later writes
+     */
+    public synchronized void setClock(MindClock clock) {
         this.clock = Objects.requireNonNull(clock, "clock");
+        for (Memory m : memories) {
+            if (m instanceof MemoryObject) {
+                ((MemoryObject) m).setClock(clock);
+            } else if (m instanceof MemoryContainer) {
+                ((MemoryContainer) m).setClock(clock);
+            }
+        }
+    }
+
+    /** @return the clock of the memory objects this container creates */
+    public MindClock getClock() {
+        return clock;
     }
 
     /** @param policy the new choice policy */
     public synchronized void setPolicy(Policy policy) {
         this.policy = Objects.requireNonNull(policy, "policy");
+        stableChoice = null;
         stableMembers = null;
     }
 
@@ -130,35 +151,47 @@ public class MemoryContainer implements Memory {
             case RANDOM_FLAT_STABLE:
             case RANDOM_PROPORTIONAL_STABLE:
                 return stable();
-            case ITERATE:
+            case ITERATE: {
                 if (nextIterate >= n) {
                     nextIterate = 0;
                 }
-                return memories.get(nextIterate++);
+                Memory m = memories.get(nextIterate);
+                // as CST, wrap as soon as the end is reached: a member added later starts a new round
+                nextIterate = nextIterate + 1 >= n ? 0 : nextIterate + 1;
+                return m;
+            }
             default:
                 throw new IllegalStateException("unknown policy " + policy);
         }
     }
 
+    /** The greatest (or smallest) evaluation, ties drawn uniformly; NaN evaluations never win. */
     private Memory extreme(boolean max) {
-        double best = max ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
-        int ties = 0;
+        int n = memories.size();
         int first = -1;
-        for (int i = 0; i < memories.size(); i++) {
+        double best = 0;
+        int ties = 0;
+        for (int i = 0; i < n; i++) {
             double e = eval(memories.get(i));
-            if (max ? e > best : e < best) {
+            if (Double.isNaN(e)) {
+                continue;
+            }
+            if (first < 0 || (max ? e > best : e < best)) {
                 best = e;
-                ties = 1;
                 first = i;
+                ties = 1;
             } else if (e == best) {
                 ties++;
             }
         }
-        if (ties <= 1) {
+        if (first < 0) { // every evaluation is NaN: nothing to prefer
+            return memories.get(random.nextInt(n));
+        }
+        if (ties == 1) {
             return memories.get(first);
         }
         int pick = random.nextInt(ties);
-        for (int i = first; i < memories.size(); i++) {
+        for (int i = first; i < n; i++) {
             if (eval(memories.get(i)) == best && pick-- == 0) {
                 return memories.get(i);
             }
@@ -192,12 +225,15 @@ public class MemoryContainer implements Memory {
 
     private Memory stable() {
         int n = memories.size();
-        boolean unchanged = stableMembers != null && stableMembers.length == n && last != null;
+        boolean unchanged = stableChoice != null && stableMembers != null && stableMembers.length == n;
         for (int i = 0; unchanged && i < n; i++) {
-            unchanged = stableMembers[i] == memories.get(i) && stableEvaluations[i] == eval(memories.get(i));
+            Memory m = memories.get(i);
+            // compare bits so that a NaN evaluation counts as unchanged
+            unchanged = stableMembers[i] == m
+                    && Double.doubleToLongBits(stableEvaluations[i]) == Double.doubleToLongBits(eval(m));
         }
-        if (unchanged && memories.contains(last)) {
-            return last;
+        if (unchanged) {
+            return stableChoice;
         }
         Memory pick = policy == Policy.RANDOM_FLAT_STABLE ? memories.get(random.nextInt(n)) : proportional();
         stableMembers = memories.toArray(new Memory[0]);
@@ -205,6 +241,7 @@ public class MemoryContainer implements Memory {
         for (int i = 0; i < n; i++) {
             stableEvaluations[i] = eval(memories.get(i));
         }
+        stableChoice = pick;
         return pick;
     }
 
@@ -281,26 +318,41 @@ public class MemoryContainer implements Memory {
     }
 
     /**
-     * Sets the information of the memory at {@code index}.
+     * Sets the information of the memory at {@code index}. When that memory is itself a
+     * container, the same index is used inside it, as CST does.
      *
+     * @param info  the new information
+     * @param index the memory's index
      * @throws IndexOutOfBoundsException if there is no such index
      */
     public synchronized void setI(Object info, int index) {
         Memory m = at(index);
         last = m;
-        m.setI(info);
+        if (m instanceof MemoryContainer) {
+            ((MemoryContainer) m).setI(info, index);
+        } else {
+            m.setI(info);
+        }
     }
 
     /**
-     * Sets the information and evaluation of the memory at {@code index}.
+     * Sets the information and evaluation of the memory at {@code index}; a nested container is
+     * written at the same index, as CST does.
      *
+     * @param info       the new information
+     * @param evaluation the new evaluation
+     * @param index      the memory's index
      * @throws IndexOutOfBoundsException if there is no such index
      */
     public synchronized void setI(Object info, Double evaluation, int index) {
         Memory m = at(index);
         last = m;
-        m.setEvaluation(evaluation);
-        m.setI(info);
+        if (m instanceof MemoryContainer) {
+            ((MemoryContainer) m).setI(info, evaluation, index);
+        } else {
+            m.setEvaluation(evaluation);
+            m.setI(info);
+        }
     }
 
     /**
@@ -360,10 +412,20 @@ public class MemoryContainer implements Memory {
     }
 
     /**
+     * Sets the evaluation of the memory at {@code index}; a nested container is set at the same
+     * index, as CST does.
+     *
+     * @param evaluation the new evaluation
+     * @param index      the memory's index
      * @throws IndexOutOfBoundsException if there is no such index
      */
     public synchronized void setEvaluation(Double evaluation, int index) {
-        at(index).setEvaluation(evaluation);
+        Memory m = at(index);
+        if (m instanceof MemoryContainer) {
+            ((MemoryContainer) m).setEvaluation(evaluation, index);
+        } else {
+            m.setEvaluation(evaluation);
+        }
     }
 
     /**

@@ -98,6 +98,26 @@ public class MemoryObject implements Memory {
         this.id = id;
     }
 
+    /**
+     * Same as {@link #getId()}: the name older CST code uses.
+     *
+     * @return the id, or null
+     */
+    @Deprecated
+    public Long getIdmemoryobject() {
+        return id;
+    }
+
+    /**
+     * Same as {@link #setId(Long)}: the name older CST code uses.
+     *
+     * @param id the new id
+     */
+    @Deprecated
+    public void setIdmemoryobject(Long id) {
+        this.id = id;
+    }
+
     /** @return the clock that timestamps writes */
     public MindClock getClock() {
         return clock;

@@ -2,11 +2,11 @@ package io.github.conaim.core;
 
 import java.util.ArrayList;
 import java.util.Collections;
+import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import java.util.concurrent.CopyOnWriteArrayList;
 
 /**
  * CST's mind: a {@link CodeRack} of codelets and a {@link RawMemory} of memories, with codelet
@@ -38,9 +38,9 @@ public class Mind {
     private final RawMemory rawMemory;
     private final Map<String, List<Codelet>> codeletGroups = new LinkedHashMap<>();
     private final Map<String, List<Memory>> memoryGroups = new LinkedHashMap<>();
-    private final List<Codelet> stepOrder = new CopyOnWriteArrayList<>();
-    private final Map<Codelet, CyclePhase> phases = new LinkedHashMap<>();
+    private final Map<Codelet, CyclePhase> phases = new HashMap<>();
     private volatile Codelet[] order = new Codelet[0];
+    private volatile int orderVersion = -1;
     private volatile boolean threadedRunning;
     private long cycles;
 
@@ -93,11 +93,13 @@ public class Mind {
 
     /**
      * Inserts a codelet with no declared phase: it runs after the phased ones, in insertion order.
+     * A codelet already in this mind keeps its phase.
      *
+     * @param codelet the codelet
      * @return the same codelet
      */
-    public Codelet insertCodelet(Codelet codelet) {
-        return insertCodelet(codelet, CyclePhase.UNSPECIFIED);
+    public synchronized Codelet insertCodelet(Codelet codelet) {
+        return insertCodelet(codelet, phases.getOrDefault(codelet, CyclePhase.UNSPECIFIED));
     }
 
     /**
@@ -109,11 +111,8 @@ public class Mind {
         Objects.requireNonNull(codelet, "codelet");
         Objects.requireNonNull(phase, "phase");
         codelet.setMindClock(clock);
-        codeRack.insertCodelet(codelet);
-        if (!phases.containsKey(codelet)) {
-            stepOrder.add(codelet);
-        }
         phases.put(codelet, phase);
+        codeRack.insertCodelet(codelet);
         rebuildOrder();
         if (threadedRunning) {
             codelet.start();
@@ -132,10 +131,23 @@ public class Mind {
         return codelet;
     }
 
+    /**
+     * Inserts a codelet, declares its phase and registers it in a codelet group.
+     *
+     * @param codelet   the codelet
+     * @param phase     where it runs in a stepped cycle
+     * @param groupName the group, created when absent
+     * @return the same codelet
+     */
+    public synchronized Codelet insertCodelet(Codelet codelet, CyclePhase phase, String groupName) {
+        insertCodelet(codelet, phase);
+        registerCodelet(codelet, groupName);
+        return codelet;
+    }
+
     /** Removes a codelet from the mind, stopping its thread if it has one. */
     public synchronized void removeCodelet(Codelet codelet) {
         codeRack.destroyCodelet(codelet);
-        stepOrder.remove(codelet);
         phases.remove(codelet);
         for (List<Codelet> g : codeletGroups.values()) {
             g.remove(codelet);
@@ -143,15 +155,43 @@ public class Mind {
         rebuildOrder();
     }
 
-    private void rebuildOrder() {
-        List<Codelet> sorted = new ArrayList<>(stepOrder);
+    /**
+     * The stepped order: the code rack's codelets in insertion order, stably sorted by phase.
+     * Codelets put into the code rack directly (CST style) run in {@link CyclePhase#UNSPECIFIED}
+     * on the mind's clock.
+     */
+    private synchronized void rebuildOrder() {
+        int version = codeRack.version();
+        List<Codelet> sorted = codeRack.getAllCodelets();
+        phases.keySet().retainAll(sorted);
+        for (Codelet c : sorted) {
+            if (!phases.containsKey(c)) {
+                c.setMindClock(clock);
+                phases.put(c, CyclePhase.UNSPECIFIED);
+            }
+        }
         sorted.sort((a, b) -> phases.get(a).compareTo(phases.get(b))); // List.sort is stable
         order = sorted.toArray(new Codelet[0]);
+        orderVersion = version;
     }
 
     /** @return the codelets in the order a stepped cycle runs them */
     public List<Codelet> getSteppedOrder() {
+        if (orderVersion != codeRack.version()) {
+            rebuildOrder();
+        }
         return List.of(order);
+    }
+
+    /**
+     * @param codelet a codelet of this mind
+     * @return the phase it runs in, or null if it is not in this mind
+     */
+    public synchronized CyclePhase getPhase(Codelet codelet) {
+        if (orderVersion != codeRack.version()) {
+            rebuildOrder();
+        }
+        return phases.get(codelet);
     }
 
     // ---------------------------------------------------------------- groups
@@ -197,14 +237,20 @@ public class Mind {
         }
     }
 
-    /** @return the codelets of a group (empty if there is no such group) */
-    public synchronized List<Codelet> getCodeletGroupList(String groupName) {
-        return List.copyOf(codeletGroups.getOrDefault(groupName, List.of()));
+    /**
+     * @param groupName the group
+     * @return a copy of the group's codelets (empty if there is no such group)
+     */
+    public synchronized ArrayList<Codelet> getCodeletGroupList(String groupName) {
+        return new ArrayList<>(codeletGroups.getOrDefault(groupName, List.of()));
     }
 
-    /** @return the memories of a group (empty if there is no such group) */
-    public synchronized List<Memory> getMemoryGroupList(String groupName) {
-        return List.copyOf(memoryGroups.getOrDefault(groupName, List.of()));
+    /**
+     * @param groupName the group
+     * @return a copy of the group's memories (empty if there is no such group)
+     */
+    public synchronized ArrayList<Memory> getMemoryGroupList(String groupName) {
+        return new ArrayList<>(memoryGroups.getOrDefault(groupName, List.of()));
     }
 
     /** @return every codelet group by name */
@@ -265,6 +311,9 @@ public class Mind {
         if (threadedRunning) {
             throw new IllegalStateException("the mind is running threaded; shut it down before stepping");
         }
+        if (orderVersion != codeRack.version()) {
+            rebuildOrder();
+        }
         long cycle;
         synchronized (this) {
             cycle = ++cycles;
@@ -275,10 +324,9 @@ public class Mind {
             }
             try {
                 c.runStepped();
-            } catch (RuntimeException | Error e) {
-                if (e instanceof VirtualMachineError) {
-                    throw e;
-                }
+            } catch (VirtualMachineError e) {
+                throw e;
+            } catch (Throwable e) { // also checked exceptions thrown sneakily
                 throw new CodeletFailedException(c.getName(), cycle, clock.millis(), e);
             }
         }

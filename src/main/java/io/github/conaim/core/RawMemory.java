@@ -40,11 +40,14 @@ public class RawMemory {
         }
     }
 
-    /** @return every memory named {@code type} */
+    /**
+     * @param type a memory name, compared ignoring case (as CST)
+     * @return every memory with that name, in insertion order
+     */
     public List<Memory> getAllOfType(String type) {
         List<Memory> out = new ArrayList<>();
         for (Memory m : memories) {
-            if (Objects.equals(type, m.getName())) {
+            if (m.getName() != null && m.getName().equalsIgnoreCase(type)) {
                 out.add(m);
             }
         }
@@ -59,7 +62,9 @@ public class RawMemory {
     }
 
     /**
-     * Adds a memory, giving it the next id if it has none.
+     * Adds a memory, giving it the next id if it has none. A {@link MemoryObject} or
+     * {@link MemoryContainer} is put on this raw memory's clock, so that a memory built with
+     * {@code new MemoryObject()} and added to a stepped mind is timestamped in simulated time.
      *
      * @param memory the memory
      */
@@ -68,7 +73,27 @@ public class RawMemory {
         if (memory.getId() == null) {
             memory.setId(nextId.getAndIncrement());
         }
+        if (memory instanceof MemoryObject) {
+            ((MemoryObject) memory).setClock(clock);
+        } else if (memory instanceof MemoryContainer) {
+            ((MemoryContainer) memory).setClock(clock);
+        }
         memories.add(memory);
+    }
+
+    /**
+     * Same as {@link #addMemory(Memory)}: the name older CST code uses.
+     *
+     * @param memory the memory
+     */
+    @Deprecated
+    public void addMemoryObject(Memory memory) {
+        addMemory(memory);
+    }
+
+    /** @return the clock of the memories this raw memory creates and holds */
+    public MindClock getClock() {
+        return clock;
     }
 
     /**

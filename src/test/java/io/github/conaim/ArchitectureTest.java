@@ -1,0 +1,168 @@
+package io.github.conaim;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The package dependencies of docs/architecture.md, checked on the sources under src/main/java:
+ * every reference to another {@code io.github.conaim} package (an import, a static import or a
+ * fully qualified name in code; comments and strings do not count) must be allowed below.
+ * Packages not in the map are free, but no mapped package may use them.
+ */
+class ArchitectureTest {
+
+    private static final Path SOURCES = Paths.get("src", "main", "java", "io", "github", "conaim");
+
+    /** Top-level package → the top-level packages it may use (besides itself). */
+    static final Map<String, Set<String>> ALLOWED = Map.ofEntries(
+            Map.entry("core", Set.of()),
+            Map.entry("robot", Set.of("core")),
+            Map.entry("sim", Set.of("core", "robot")),
+            Map.entry("sensory", Set.of("core", "robot")),
+            Map.entry("attention", Set.of("core", "robot", "sensory")),
+            Map.entry("learning", Set.of("core", "robot", "sensory", "attention", "behavior")),
+            Map.entry("behavior", Set.of("core", "robot", "sensory", "attention", "learning")),
+            Map.entry("experiment", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
+                    "piaget")),
+            Map.entry("piaget", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
+                    "experiment")),
+            Map.entry("cli", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
+                    "experiment", "piaget")));
+
+    private static final Pattern REFERENCE = Pattern.compile("\\bio\\.github\\.conaim\\.([a-z][a-z0-9_]*)\\b");
+
+    @Test
+    void everyPackageUsesOnlyThePackagesBelowIt() throws IOException {
+        List<String> violations = new ArrayList<>();
+        int scanned = 0;
+        try (Stream<Path> files = Files.walk(SOURCES)) {
+            for (Path file : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java"))::iterator) {
+                Path relative = SOURCES.relativize(file);
+                if (relative.getNameCount() < 2) {
+                    continue; // a class directly in io.github.conaim
+                }
+                String pkg = relative.getName(0).toString();
+                scanned++;
+                String code = read(file);
+                for (String used : references(code)) {
+                    if (!allowed(pkg, used)) {
+                        violations.add(file + ": " + pkg + " must not use io.github.conaim." + used);
+                    }
+                }
+            }
+        }
+        assertTrue(scanned > 10, "found only " + scanned + " source files under " + SOURCES.toAbsolutePath());
+        assertEquals(List.of(), violations, "package dependencies against docs/architecture.md");
+    }
+
+    static boolean allowed(String pkg, String used) {
+        if (pkg.equals(used)) {
+            return true;
+        }
+        Set<String> ok = ALLOWED.get(pkg);
+        return ok == null || ok.contains(used);
+    }
+
+    private static String read(Path file) {
+        try {
+            return Files.readString(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /** The top-level packages referenced by a source file's code, its own package line excluded. */
+    static Set<String> references(String source) {
+        String code = stripCommentsAndStrings(source).replaceFirst("(?m)^\\s*package\\s+[\\w.]+\\s*;", "");
+        Set<String> used = new TreeSet<>();
+        Matcher m = REFERENCE.matcher(code);
+        while (m.find()) {
+            used.add(m.group(1));
+        }
+        return used;
+    }
+
+    /** Blanks out comments, string, text-block and character literals. */
+    static String stripCommentsAndStrings(String s) {
+        StringBuilder out = new StringBuilder(s.length());
+        int i = 0;
+        int n = s.length();
+        while (i < n) {
+            char c = s.charAt(i);
+            if (s.startsWith("//", i)) {
+                int end = s.indexOf('\n', i);
+                i = end < 0 ? n : end;
+            } else if (s.startsWith("/*", i)) {
+                int end = s.indexOf("*/", i + 2);
+                i = end < 0 ? n : end + 2;
+                out.append(' ');
+            } else if (s.startsWith("\"\"\"", i)) {
+                int end = s.indexOf("\"\"\"", i + 3);
+                i = end < 0 ? n : end + 3;
+                out.append("\"\"");
+            } else if (c == '"' || c == '\'') {
+                int j = i + 1;
+                while (j < n && s.charAt(j) != c) {
+                    j += s.charAt(j) == '\\' ? 2 : 1;
+                }
+                i = Math.min(n, j + 1);
+                out.append(c).append(c);
+            } else {
+                out.append(c);
+                i++;
+            }
+        }
+        return out.toString();
+    }
+
+    // ---------------------------------------------------------------- the checker itself
+
+    @Test
+    void theCheckerSeesImportsStaticImportsAndQualifiedNames() {
+        String src = "package io.github.conaim.core;\n"
+                + "import io.github.conaim.sim.World;\n"
+                + "import static io.github.conaim.experiment.Runner.run;\n"
+                + "import io.github.conaim.core.io.AtomicFiles;\n"
+                + "class X { Object o = new io.github.conaim.cli.ConaimCli(); }\n";
+        assertEquals(Set.of("sim", "experiment", "core", "cli"), references(src));
+        assertTrue(!allowed("core", "sim") && !allowed("core", "cli") && allowed("core", "core"));
+    }
+
+    @Test
+    void theCheckerIgnoresCommentsAndStrings() {
+        String src = "package io.github.conaim.core;\n"
+                + "/** See {@link io.github.conaim.sim.World}. */\n"
+                + "// io.github.conaim.cli\n"
+                + "class X { String s = \"io.github.conaim.experiment\"; char q = '\"'; "
+                + "String t = \"\"\"\n io.github.conaim.learning\n\"\"\"; }\n";
+        assertEquals(Set.of(), references(src));
+    }
+
+    @Test
+    void theRulesFollowTheLayering() {
+        assertTrue(!allowed("sensory", "sim") && !allowed("sensory", "experiment") && !allowed("sensory", "cli"));
+        assertTrue(!allowed("attention", "sim") && !allowed("attention", "experiment") && !allowed("attention", "cli"));
+        assertTrue(!allowed("sensory", "attention"), "sensory is below attention");
+        assertTrue(!allowed("robot", "sim"), "sim implements robot, not the other way");
+        assertTrue(!allowed("learning", "cli") && !allowed("experiment", "cli"), "only cli is the top");
+        assertTrue(allowed("attention", "sensory") && allowed("sim", "robot") && allowed("cli", "sim"));
+        assertTrue(allowed("somenewpackage", "cli"), "unmapped packages are free");
+        assertTrue(!allowed("core", "somenewpackage"), "but mapped ones may not use them");
+    }
+}
