@@ -143,7 +143,10 @@ public abstract class Codelet implements MemoryObserver {
         return !memoryObserver || pending.getAndSet(false);
     }
 
-    /** Starts this codelet's own thread (threaded mode); no effect if it is running. */
+    /**
+     * Starts this codelet's own thread (threaded mode); no effect if it is running. After a
+     * {@link #stop()}, a new thread is started; the old one ends after its current run.
+     */
     public synchronized void start() {
         if (running) {
             return;
@@ -186,8 +189,13 @@ public abstract class Codelet implements MemoryObserver {
         return running && t != null && t.isAlive();
     }
 
+    /** @return whether the calling thread is this codelet's current, running thread */
+    private boolean active() {
+        return running && thread == Thread.currentThread();
+    }
+
     private void threadLoop() {
-        while (running) {
+        while (active()) {
             boolean missed = false;
             if (enabled && (!memoryObserver || pending.getAndSet(false))) {
                 boolean ran;
@@ -208,7 +216,11 @@ public abstract class Codelet implements MemoryObserver {
                 break;
             }
         }
-        running = false;
+        synchronized (this) {
+            if (thread == Thread.currentThread()) { // a restart may already own the flag
+                running = false;
+            }
+        }
     }
 
     /**
@@ -223,18 +235,18 @@ public abstract class Codelet implements MemoryObserver {
         runnerLock.lock();
         try {
             if (memoryObserver && !periodic) {
-                while (running && memoryObserver && !pending.get()) {
+                while (active() && memoryObserver && !pending.get()) {
                     wake.await();
                 }
             } else if (timeStep == 0) {
                 Thread.yield(); // CST: a time step of 0 runs the codelet continuously
             } else {
                 long nanos = TimeUnit.MILLISECONDS.toNanos(timeStep);
-                while (running && nanos > 0) {
+                while (active() && nanos > 0) {
                     nanos = wake.awaitNanos(nanos);
                 }
             }
-            return running;
+            return active();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return false;

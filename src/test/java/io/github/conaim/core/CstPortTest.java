@@ -288,6 +288,7 @@ class CstPortTest {
     // ================================================================ the tests
 
     @Test
+    @SuppressWarnings("deprecation") // CST's older names are kept on purpose
     void theApplicationIsWiredAsCstWouldWireIt() {
         AgentMind mind = new AgentMind(new Environment(() -> 0.5));
         assertEquals(6, mind.getCodeRack().getAllCodelets().size());

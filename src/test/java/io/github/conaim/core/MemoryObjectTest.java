@@ -62,6 +62,7 @@ class MemoryObjectTest {
     }
 
     @Test
+    @SuppressWarnings("deprecation") // CST's older names are kept on purpose
     void evaluationNameTypeAndIdAreSettable() {
         MemoryObject mo = new MemoryObject();
         mo.setEvaluation(0.25);

@@ -65,6 +65,7 @@ class RawMemoryTest {
     }
 
     @Test
+    @SuppressWarnings("deprecation") // CST's older names are kept on purpose
     void addedMemoriesMoveToTheRawMemorysClock() {
         // CST code builds memories with new MemoryObject(); in a stepped mind they must not read the wall clock
         SimulatedClock clock = new SimulatedClock(40);

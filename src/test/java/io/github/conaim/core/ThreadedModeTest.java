@@ -297,4 +297,39 @@ class ThreadedModeTest {
         p.stop();
         assertTrue(p.join(WAIT_S * 1000));
     }
+
+    @Test
+    void aRestartDuringARunLeavesOneLoop() throws Exception {
+        CountDownLatch inFirstRun = new CountDownLatch(1);
+        CountDownLatch releaseFirst = new CountDownLatch(1);
+        AtomicReference<Thread> firstThread = new AtomicReference<>();
+        AtomicReference<CountDownLatch> laterRuns = new AtomicReference<>(new CountDownLatch(0));
+        Probe p = new Probe(unique("restarted"), () -> {
+            if (firstThread.compareAndSet(null, Thread.currentThread())) {
+                inFirstRun.countDown();
+                while (releaseFirst.getCount() > 0) {
+                    try {
+                        releaseFirst.await(); // ignores the interrupt of stop(): still busy at the restart
+                    } catch (InterruptedException e) {
+                        // keep waiting
+                    }
+                }
+            }
+            laterRuns.get().countDown();
+        });
+        p.setTimeStep(1);
+        p.start();
+        await(inFirstRun, "the first run");
+        p.stop();
+        p.start(); // while the first thread is still inside proc
+        CountDownLatch runs = new CountDownLatch(3);
+        laterRuns.set(runs);
+        await(runs, "runs of the new thread");
+        releaseFirst.countDown();
+        firstThread.get().join(WAIT_S * 1000);
+        assertFalse(firstThread.get().isAlive(), "the old loop must end instead of running on beside the new one");
+        assertTrue(p.isRunning(), "the restarted codelet keeps running");
+        p.stop();
+        assertTrue(p.join(WAIT_S * 1000));
+    }
 }
