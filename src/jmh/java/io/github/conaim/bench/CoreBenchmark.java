@@ -76,6 +76,33 @@ public class CoreBenchmark {
         }
     }
 
+    /** The same mind with codelets that do nothing: the scheduling overhead alone. */
+    @State(Scope.Thread)
+    public static class EmptyMind {
+        public Mind mind;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            mind = Mind.stepped(100);
+            CyclePhase[] phases = CyclePhase.values();
+            for (int i = 0; i < SteppedMind.CODELETS; i++) {
+                mind.insertCodelet(new Empty(), phases[i % phases.length]);
+            }
+        }
+    }
+
+    /** Does nothing at all. */
+    static final class Empty extends Codelet {
+        @Override
+        public void accessMemoryObjects() { }
+
+        @Override
+        public void calculateActivation() { }
+
+        @Override
+        public void proc() { }
+    }
+
     /** Reads its input and writes its output: the least a codelet does. */
     static final class Trivial extends Codelet {
         private final MemoryObject in;
@@ -101,6 +128,12 @@ public class CoreBenchmark {
     @Benchmark
     public Object containerGetIMax(Container s) {
         return s.container.getI();
+    }
+
+    @Benchmark
+    public void steppedCycle20EmptyCodelets(EmptyMind s, Blackhole bh) {
+        s.mind.step();
+        bh.consume(s.mind.getCycleCount());
     }
 
     @Benchmark

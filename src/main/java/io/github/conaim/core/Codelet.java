@@ -265,9 +265,13 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     private void recordFailure(Throwable e) {
-        failures.incrementAndGet();
+        long n = failures.incrementAndGet();
         lastFailure = e;
-        LOG.error("codelet '{}' threw and keeps running: {}", name, e.toString(), e);
+        if (n == 1) {
+            LOG.error("codelet '{}' threw and keeps running: {}", name, e.toString(), e);
+        } else { // a codelet that keeps failing is retried every period: one stack trace is enough
+            LOG.error("codelet '{}' threw again ({} failures): {}", name, n, e.toString());
+        }
     }
 
     /** Called by observed inputs: schedules a publish-subscribe run. */
