@@ -1,19 +1,47 @@
 package io.github.conaim.core;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
 
 /**
  * CST's Memory Object: a holder of information I with a timestamp T and an evaluation E (default
  * 0.0). Timestamps come from the mind's clock, so a stepped mind's histories are reproducible.
- * Observers are told after each {@link #setI(Object)}, outside the object's lock.
+ * Observers are told after each {@link #setI(Object)}, in the writing thread.
+ *
+ * <p>Thread-safe without locks: the information and its timestamp are published together as one
+ * immutable pair, so a reader never sees the information of one write with the time of another.
  */
 public class MemoryObject implements Memory {
 
+    /** The information and the time it was written; {@code stamped} false means "no timestamp". */
+    private static final class Written {
+        final Object info;
+        final long time;
+        final boolean stamped;
+
+        Written(Object info, long time, boolean stamped) {
+            this.info = info;
+            this.time = time;
+            this.stamped = stamped;
+        }
+    }
+
+    private static final Written NOTHING = new Written(null, 0L, false);
+    private static final VarHandle STATE;
+
+    static {
+        try {
+            STATE = MethodHandles.lookup().findVarHandle(MemoryObject.class, "state", Written.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
+
     private volatile Long id;
-    private volatile Long timestamp;
+    private volatile Written state = NOTHING;
     private volatile Double evaluation = 0.0;
-    private volatile Object info;
     private volatile String name;
     private volatile MindClock clock;
     private final CopyOnWriteArrayList<MemoryObserver> observers = new CopyOnWriteArrayList<>();
@@ -34,15 +62,12 @@ public class MemoryObject implements Memory {
 
     @Override
     public Object getI() {
-        return info;
+        return state.info;
     }
 
     @Override
     public int setI(Object newInfo) {
-        synchronized (this) {
-            info = newInfo;
-            timestamp = clock.millis();
-        }
+        state = new Written(newInfo, clock.millis(), true); // one publication: no lock, no torn pair
         for (MemoryObserver o : observers) {
             o.notifyCodelet();
         }
@@ -60,12 +85,18 @@ public class MemoryObject implements Memory {
 
     @Override
     public Long getTimestamp() {
-        return timestamp;
+        Written w = state;
+        return w.stamped ? Long.valueOf(w.time) : null;
     }
 
-    /** @param timestamp overrides the timestamp of the last write */
+    /** @param timestamp overrides the timestamp of the last write (null: no timestamp) */
     public void setTimestamp(Long timestamp) {
-        this.timestamp = timestamp;
+        Written seen;
+        Written next;
+        do { // compare-and-set, so that a concurrent setI is never undone
+            seen = state;
+            next = timestamp == null ? new Written(seen.info, 0L, false) : new Written(seen.info, timestamp, true);
+        } while (!STATE.compareAndSet(this, seen, next));
     }
 
     @Override
@@ -148,19 +179,23 @@ public class MemoryObject implements Memory {
             return false;
         }
         MemoryObject m = (MemoryObject) o;
-        return Objects.equals(info, m.info) && Objects.equals(evaluation, m.evaluation)
+        Written a = state;
+        Written b = m.state;
+        return Objects.equals(a.info, b.info) && Objects.equals(evaluation, m.evaluation)
                 && Objects.equals(id, m.id) && Objects.equals(name, m.name)
-                && Objects.equals(timestamp, m.timestamp);
+                && a.stamped == b.stamped && a.time == b.time;
     }
 
     @Override
     public int hashCode() {
-        return Objects.hash(info, evaluation, id, name, timestamp);
+        Written w = state;
+        return Objects.hash(w.info, evaluation, id, name, w.stamped ? w.time : null);
     }
 
     @Override
     public String toString() {
-        return "MemoryObject [id=" + id + ", timestamp=" + timestamp + ", evaluation=" + evaluation
-                + ", I=" + info + ", name=" + name + "]";
+        Written w = state;
+        return "MemoryObject [id=" + id + ", timestamp=" + (w.stamped ? w.time : null) + ", evaluation="
+                + evaluation + ", I=" + w.info + ", name=" + name + "]";
     }
 }
