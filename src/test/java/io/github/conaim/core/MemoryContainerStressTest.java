@@ -16,6 +16,8 @@ import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
@@ -26,6 +28,7 @@ import org.junit.jupiter.api.Timeout;
 class MemoryContainerStressTest {
 
     private static final int THREADS = 8;
+    private static final Pattern PAIR = Pattern.compile("timestamp=(\\d+),.*I=(\\d+),");
     private static final long DURATION_NS = TimeUnit.SECONDS.toNanos(2);
 
     /** What a writer puts in its slot: who wrote it and its write counter. */
@@ -120,6 +123,52 @@ class MemoryContainerStressTest {
         double max = all.stream().mapToDouble(Memory::getEvaluation).max().orElseThrow();
         assertEquals(max, mc.getEvaluation());
         assertSame(mc.getLast(), all.stream().filter(m -> m.getEvaluation() == max).findFirst().orElseThrow());
+    }
+
+    @Test
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
+    void aMemoryObjectNeverShowsTheInformationOfOneWriteWithTheTimeOfAnother() throws Exception {
+        // each writer's clock reads its own slot number times a million: the pair tells who wrote it
+        ThreadLocal<Integer> slotOfThread = ThreadLocal.withInitial(() -> -1);
+        MemoryObject mo = new MemoryObject("SHARED", () -> slotOfThread.get() * 1_000_000L);
+        Queue<Throwable> errors = new ConcurrentLinkedQueue<>();
+        CountDownLatch go = new CountDownLatch(1);
+        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(500);
+        Thread[] threads = new Thread[THREADS];
+        for (int k = 0; k < THREADS; k++) {
+            final int slot = k;
+            threads[k] = new Thread(() -> {
+                slotOfThread.set(slot);
+                try {
+                    go.await();
+                    while (System.nanoTime() < deadline) {
+                        mo.setI(slot);
+                        // toString reads the memory once: its I and timestamp must come from one write
+                        Matcher m = PAIR.matcher(mo.toString());
+                        if (!m.find()) {
+                            throw new AssertionError("unexpected toString: " + mo);
+                        }
+                        long t = Long.parseLong(m.group(1));
+                        int writer = Integer.parseInt(m.group(2));
+                        if (t != writer * 1_000_000L) {
+                            throw new AssertionError("torn pair: I=" + writer + " with timestamp " + t);
+                        }
+                    }
+                } catch (Throwable e) {
+                    errors.add(e);
+                }
+            });
+            threads[k].start();
+        }
+        go.countDown();
+        for (Thread t : threads) {
+            t.join(TimeUnit.SECONDS.toMillis(30));
+        }
+        assertTrue(errors.isEmpty(), () -> "errors: " + errors);
+        MemoryObject copy = new MemoryObject("SHARED", () -> 0L);
+        copy.setI(mo.getI());
+        copy.setTimestamp(((Integer) mo.getI()) * 1_000_000L);
+        assertEquals(copy.getTimestamp(), mo.getTimestamp(), "the final pair is one write's");
     }
 
     /** Per slot, the sequence numbers a reader sees never go backwards. */
