@@ -1,0 +1,135 @@
+package io.github.conaim.attention;
+
+import io.github.conaim.core.Codelet;
+import io.github.conaim.core.Memory;
+import io.github.conaim.core.MemoryObject;
+import io.github.conaim.sensory.TimedMap;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * CONAIM's bottom-up decision maker (thesis §3.2.1, §6.1, §6.6; SPEC §5). At each cycle, at
+ * mind-clock time t, after the {@link SalienceMapCodelet} has written L(t) = C(t) ⊙ M(t−1):
+ * <ol>
+ *   <li>winner-takes-all: ξ = argmax L(t), lowest index on ties ({@link #selectWinner}); ξ = −1
+ *       when max L(t) ≤ 0. ξ is written into the winner memory;</li>
+ *   <li>a winner (ξ, t, EXOGENOUS) is recorded, appended to the active list, when ξ ≥ 0 and ξ
+ *       differs from the index of the most recent winner of the active list as the previous cycle
+ *       left it (with an empty list any ξ ≥ 0 is recorded);</li>
+ *   <li>M(t) is computed at t from the active winners by the {@link InhibitionOfReturn}; winners
+ *       whose course is over leave the list meanwhile. M(t) goes to the attentional memory, for
+ *       the next cycle's salience map, and the active list, as an immutable list, to the winners
+ *       memory.</li>
+ * </ol>
+ * A run with no salience map yet writes nothing.
+ */
+public class DecisionMakingCodelet extends Codelet {
+
+    private final Memory salience;
+    private final MemoryObject attentional;
+    private final MemoryObject winners;
+    private final MemoryObject winner;
+    private final InhibitionOfReturn ior;
+    private final List<Winner> active = new ArrayList<>();
+    private final double[] scratch;
+    private long recorded;
+
+    /**
+     * @param salience    the memory holding L, a {@link TimedMap}
+     * @param attentional the memory that receives M, a {@link TimedMap}
+     * @param winners     the memory that receives the active winners, a {@code List<Winner>}
+     * @param winner      the memory that receives this cycle's ξ, an {@code Integer} (−1 for none)
+     * @param ior         the attentional course of a winner
+     * @param dimension   the maps' dimension
+     */
+    public DecisionMakingCodelet(Memory salience, MemoryObject attentional, MemoryObject winners, MemoryObject winner,
+            InhibitionOfReturn ior, int dimension) {
+        if (dimension <= 0) {
+            throw new IllegalArgumentException("map dimension must be positive, got " + dimension);
+        }
+        this.salience = Objects.requireNonNull(salience, "salience");
+        this.attentional = Objects.requireNonNull(attentional, "attentional");
+        this.winners = Objects.requireNonNull(winners, "winners");
+        this.winner = Objects.requireNonNull(winner, "winner");
+        this.ior = Objects.requireNonNull(ior, "ior");
+        this.scratch = new double[dimension];
+        setName("DecisionMaking");
+        addInput(salience);
+        addOutput(attentional);
+        addOutput(winners);
+        addOutput(winner);
+    }
+
+    @Override
+    public void accessMemoryObjects() {
+        // bound at construction
+    }
+
+    @Override
+    public void calculateActivation() {
+        // always acts
+    }
+
+    @Override
+    public void proc() {
+        Object info = salience.getI();
+        if (info == null) {
+            return;
+        }
+        if (!(info instanceof TimedMap)) {
+            throw new IllegalStateException("salience memory '" + salience.getName() + "' holds a "
+                    + info.getClass().getTypeName() + ", expected a TimedMap");
+        }
+        TimedMap l = (TimedMap) info;
+        if (l.size() != scratch.length) {
+            throw new IllegalStateException("salience map '" + salience.getName() + "' has dimension " + l.size()
+                    + ", the attentional map " + scratch.length);
+        }
+        long now = getMindClock().millis();
+        int xi = selectWinner(l);
+        winner.setI(xi);
+        if (xi >= 0 && (active.isEmpty() || active.get(active.size() - 1).index() != xi)) {
+            active.add(new Winner(xi, now, Winner.Origin.EXOGENOUS));
+            recorded++;
+        }
+        AttentionalMap.compute(active, now, ior, scratch);
+        attentional.setI(new TimedMap(scratch, now));
+        winners.setI(List.copyOf(active));
+    }
+
+    /**
+     * Winner-takes-all; override for another decision function (thesis §6.1: "this procedure may
+     * be extended by the user").
+     *
+     * @param salience L(t)
+     * @return the index of the greatest element, lowest on ties, or −1 when the greatest is ≤ 0
+     *         (or every element is NaN)
+     */
+    protected int selectWinner(TimedMap salience) {
+        int xi = salience.argmax();
+        return xi >= 0 && salience.get(xi) > 0 ? xi : -1;
+    }
+
+    /** @return a copy of the active winners, oldest first */
+    public List<Winner> getActiveWinners() {
+        return List.copyOf(active);
+    }
+
+    /** @return how many winners this codelet has recorded since it was built or reset */
+    public long getRecordedCount() {
+        return recorded;
+    }
+
+    /**
+     * Forgets every winner and puts M back to all ones, as before the first cycle (e.g. when an
+     * episode restarts).
+     */
+    public void reset() {
+        active.clear();
+        recorded = 0;
+        attentional.setI(TimedMap.filled(scratch.length, AttentionalMap.BASELINE, getMindClock().millis()));
+        winners.setI(List.of());
+        winner.setI(-1);
+    }
+}

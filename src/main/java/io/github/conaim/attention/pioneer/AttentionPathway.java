@@ -1,0 +1,284 @@
+package io.github.conaim.attention.pioneer;
+
+import io.github.conaim.attention.DecisionMakingCodelet;
+import io.github.conaim.attention.ExponentialInhibitionOfReturn;
+import io.github.conaim.attention.InhibitionOfReturn;
+import io.github.conaim.attention.SalienceMapCodelet;
+import io.github.conaim.attention.Winner;
+import io.github.conaim.core.CyclePhase;
+import io.github.conaim.core.Memory;
+import io.github.conaim.core.MemoryObject;
+import io.github.conaim.core.Mind;
+import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.sensory.SensorBufferCodelet;
+import io.github.conaim.sensory.SensorReaderCodelet;
+import io.github.conaim.sensory.TimedMap;
+import io.github.conaim.sensory.WeightedCombinedFeatureMapCodelet;
+import io.github.conaim.sensory.pioneer.DirectionFeatureMapCodelet;
+import io.github.conaim.sensory.pioneer.DistanceFeatureMapCodelet;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * Wires the Pioneer's bottom-up attentional pathway (thesis Fig. 6.7, SPEC §4–§5) into a mind,
+ * in one call, with declared phases:
+ * <pre>
+ * SENSING     (only with {@link #install(Mind, OutsideCommunication, AttentionParameters)})
+ *             Get sonar, Get laser               → SONAR, LASER
+ * PERCEPTION  sonar buffer, laser buffer          → SONAR_BUFFER, LASER_BUFFER
+ *             direction F1, distance F2           → DIRECTION_FM, DISTANCE_FM
+ * ATTENTION   combined C = Σ w_k F_k              → COMBINED_FM   (weights in FEATURE_WEIGHTS)
+ *             salience L(t) = C(t) ⊙ M(t−1)       → SALIENCE_MAP
+ *             decision making: WTA, winners, M(t) → WINNER, WINNERS, ATTENTIONAL_MAP
+ * </pre>
+ * Each map memory holds a {@link TimedMap} of 8 values; WINNERS holds an immutable
+ * {@code List<Winner>} (the active list after the cycle), WINNER an {@code Integer} (this cycle's
+ * argmax of L, −1 when max L ≤ 0), FEATURE_WEIGHTS a {@code double[2]} (direction, distance)
+ * that may be rewritten while the mind runs. ATTENTIONAL_MAP starts as all ones.
+ *
+ * <pre>{@code
+ * Mind mind = Mind.stepped(100);
+ * AttentionPathway attention = AttentionPathway.install(mind, body, AttentionParameters.DEFAULTS);
+ * body.step(); mind.step();
+ * int focus = attention.winner();
+ * }</pre>
+ */
+public final class AttentionPathway {
+
+    /** Memory name: sonar readings, {@code double[8]} in metres. */
+    public static final String SONAR = "SONAR";
+    /** Memory name: laser readings, {@code double[180]} in metres. */
+    public static final String LASER = "LASER";
+    /** Memory name: the sonar's sensor buffer. */
+    public static final String SONAR_BUFFER = "SONAR_BUFFER";
+    /** Memory name: the laser's sensor buffer. */
+    public static final String LASER_BUFFER = "LASER_BUFFER";
+    /** Memory name: F1, the direction feature map. */
+    public static final String DIRECTION_FEATURE_MAP = "DIRECTION_FM";
+    /** Memory name: F2, the distance feature map. */
+    public static final String DISTANCE_FEATURE_MAP = "DISTANCE_FM";
+    /** Memory name: the weights of F1 and F2. */
+    public static final String FEATURE_WEIGHTS = "FEATURE_WEIGHTS";
+    /** Memory name: C, the combined feature map. */
+    public static final String COMBINED_FEATURE_MAP = "COMBINED_FM";
+    /** Memory name: L, the salience map. */
+    public static final String SALIENCE_MAP = "SALIENCE_MAP";
+    /** Memory name: M, the attentional map. */
+    public static final String ATTENTIONAL_MAP = "ATTENTIONAL_MAP";
+    /** Memory name: the active winners. */
+    public static final String WINNERS = "WINNERS";
+    /** Memory name: this cycle's winner index. */
+    public static final String WINNER = "WINNER";
+
+    private final Memory sonar;
+    private final Memory laser;
+    private final SensorBufferCodelet<double[]> sonarBuffer;
+    private final SensorBufferCodelet<double[]> laserBuffer;
+    private final MemoryObject direction;
+    private final MemoryObject distance;
+    private final MemoryObject weights;
+    private final MemoryObject combined;
+    private final MemoryObject salience;
+    private final MemoryObject attentional;
+    private final MemoryObject winners;
+    private final MemoryObject winner;
+    private final DecisionMakingCodelet decisionMaking;
+
+    private AttentionPathway(Mind mind, Memory sonar, Memory laser, AttentionParameters p, InhibitionOfReturn ior) {
+        this.sonar = Objects.requireNonNull(sonar, "sonar");
+        this.laser = Objects.requireNonNull(laser, "laser");
+        int n = p.features().sonarCount();
+        long now = mind.getClock().millis();
+        sonarBuffer = SensorBufferCodelet.ofRanges(sonar, mind.createMemoryObject(SONAR_BUFFER), p.bufferSize());
+        laserBuffer = SensorBufferCodelet.ofRanges(laser, mind.createMemoryObject(LASER_BUFFER), p.bufferSize());
+        direction = mind.createMemoryObject(DIRECTION_FEATURE_MAP);
+        distance = mind.createMemoryObject(DISTANCE_FEATURE_MAP);
+        weights = mind.createMemoryObject(FEATURE_WEIGHTS, p.featureWeights());
+        combined = mind.createMemoryObject(COMBINED_FEATURE_MAP);
+        salience = mind.createMemoryObject(SALIENCE_MAP);
+        attentional = mind.createMemoryObject(ATTENTIONAL_MAP, TimedMap.filled(n, 1.0, now));
+        winners = mind.createMemoryObject(WINNERS, List.<Winner>of());
+        winner = mind.createMemoryObject(WINNER, -1);
+
+        mind.insertCodelet(sonarBuffer, CyclePhase.PERCEPTION);
+        mind.insertCodelet(laserBuffer, CyclePhase.PERCEPTION);
+        mind.insertCodelet(new DirectionFeatureMapCodelet(sonarBuffer.getBufferMemory(), laserBuffer.getBufferMemory(),
+                direction, p.features()), CyclePhase.PERCEPTION);
+        mind.insertCodelet(new DistanceFeatureMapCodelet(laserBuffer.getBufferMemory(), distance, p.features()),
+                CyclePhase.PERCEPTION);
+        mind.insertCodelet(new WeightedCombinedFeatureMapCodelet(List.of(direction, distance), weights, combined, n),
+                CyclePhase.ATTENTION);
+        mind.insertCodelet(new SalienceMapCodelet(combined, attentional, salience, n), CyclePhase.ATTENTION);
+        decisionMaking = new DecisionMakingCodelet(salience, attentional, winners, winner, ior, n);
+        mind.insertCodelet(decisionMaking, CyclePhase.ATTENTION);
+    }
+
+    /**
+     * Installs the pathway over sensor memories some other codelet fills.
+     *
+     * @param mind   the mind
+     * @param sonar  the memory holding the sonar readings, {@code double[8]} in metres
+     * @param laser  the memory holding the laser readings, {@code double[180]} in metres
+     * @param params the pathway's parameters
+     * @return handles to the pathway's memories
+     */
+    public static AttentionPathway install(Mind mind, Memory sonar, Memory laser, AttentionParameters params) {
+        return install(mind, sonar, laser, params, new ExponentialInhibitionOfReturn(params.ior()));
+    }
+
+    /**
+     * Installs the pathway with another attentional course than SPEC §5's.
+     *
+     * @param mind   the mind
+     * @param sonar  the memory holding the sonar readings
+     * @param laser  the memory holding the laser readings
+     * @param params the pathway's parameters ({@code params.ior()} is not used)
+     * @param ior    the attentional course
+     * @return handles to the pathway's memories
+     */
+    public static AttentionPathway install(Mind mind, Memory sonar, Memory laser, AttentionParameters params,
+            InhibitionOfReturn ior) {
+        Objects.requireNonNull(mind, "mind");
+        Objects.requireNonNull(params, "params");
+        Objects.requireNonNull(ior, "ior");
+        return new AttentionPathway(mind, sonar, laser, params, ior);
+    }
+
+    /**
+     * Installs the pathway and, in the SENSING phase, the codelets that read the body's sonar and
+     * laser into memories {@value #SONAR} and {@value #LASER}.
+     *
+     * @param mind   the mind
+     * @param body   the body whose sensors are read every cycle
+     * @param params the pathway's parameters
+     * @return handles to the pathway's memories
+     */
+    public static AttentionPathway install(Mind mind, OutsideCommunication body, AttentionParameters params) {
+        Objects.requireNonNull(body, "body");
+        MemoryObject sonar = mind.createMemoryObject(SONAR);
+        MemoryObject laser = mind.createMemoryObject(LASER);
+        mind.insertCodelet(new SensorReaderCodelet<>(body.getSonar(), sonar), CyclePhase.SENSING);
+        mind.insertCodelet(new SensorReaderCodelet<>(body.getLaser(), laser), CyclePhase.SENSING);
+        return install(mind, sonar, laser, params);
+    }
+
+    /**
+     * Forgets the buffered readings and the winners, as before the first cycle (e.g. at the start
+     * of an episode). Call between cycles.
+     */
+    public void reset() {
+        sonarBuffer.getBuffer().clear();
+        laserBuffer.getBuffer().clear();
+        decisionMaking.reset();
+    }
+
+    // ---------------------------------------------------------------- current values
+
+    /** @return F1, or null before the first cycle */
+    public TimedMap direction() {
+        return (TimedMap) direction.getI();
+    }
+
+    /** @return F2, or null before the first cycle */
+    public TimedMap distance() {
+        return (TimedMap) distance.getI();
+    }
+
+    /** @return C, or null before the first cycle */
+    public TimedMap combined() {
+        return (TimedMap) combined.getI();
+    }
+
+    /** @return L(t) of the last cycle, or null before the first cycle */
+    public TimedMap salience() {
+        return (TimedMap) salience.getI();
+    }
+
+    /** @return M(t) of the last cycle (all ones before the first) */
+    public TimedMap attentional() {
+        return (TimedMap) attentional.getI();
+    }
+
+    /** @return the active winners after the last cycle, oldest first */
+    @SuppressWarnings("unchecked")
+    public List<Winner> winners() {
+        return (List<Winner>) winners.getI();
+    }
+
+    /** @return the last cycle's argmax of L, or −1 when max L ≤ 0 or before the first cycle */
+    public int winner() {
+        return (Integer) winner.getI();
+    }
+
+    /** @return how many winners have been recorded since install or reset */
+    public long recordedWinners() {
+        return decisionMaking.getRecordedCount();
+    }
+
+    // ---------------------------------------------------------------- memories and codelets
+
+    /** @return the sonar readings' memory */
+    public Memory getSonarMemory() {
+        return sonar;
+    }
+
+    /** @return the laser readings' memory */
+    public Memory getLaserMemory() {
+        return laser;
+    }
+
+    /** @return the sonar buffer codelet */
+    public SensorBufferCodelet<double[]> getSonarBuffer() {
+        return sonarBuffer;
+    }
+
+    /** @return the laser buffer codelet */
+    public SensorBufferCodelet<double[]> getLaserBuffer() {
+        return laserBuffer;
+    }
+
+    /** @return the memory holding F1 */
+    public MemoryObject getDirectionMemory() {
+        return direction;
+    }
+
+    /** @return the memory holding F2 */
+    public MemoryObject getDistanceMemory() {
+        return distance;
+    }
+
+    /** @return the memory holding the weights of F1 and F2 */
+    public MemoryObject getWeightsMemory() {
+        return weights;
+    }
+
+    /** @return the memory holding C */
+    public MemoryObject getCombinedMemory() {
+        return combined;
+    }
+
+    /** @return the memory holding L */
+    public MemoryObject getSalienceMemory() {
+        return salience;
+    }
+
+    /** @return the memory holding M */
+    public MemoryObject getAttentionalMemory() {
+        return attentional;
+    }
+
+    /** @return the memory holding the active winners */
+    public MemoryObject getWinnersMemory() {
+        return winners;
+    }
+
+    /** @return the memory holding this cycle's winner index */
+    public MemoryObject getWinnerMemory() {
+        return winner;
+    }
+
+    /** @return the decision-making codelet */
+    public DecisionMakingCodelet getDecisionMaking() {
+        return decisionMaking;
+    }
+}
