@@ -2,6 +2,7 @@ package io.github.conaim.cli;
 
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.StreamWriteFeature;
 import io.github.conaim.attention.Winner;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.AttentionPathway;
@@ -99,8 +100,9 @@ final class AttentionCommand implements Callable<Integer> {
             summary = replay(replay, out, params);
         } catch (ReplayFormatException e) {
             long kept = e.getLineNumber() - 1;
-            throw new InputException(e.getMessage() + "; the " + kept + (kept == 1 ? " line" : " lines")
-                    + " before it are kept in " + partial, e);
+            String keptWhat = kept == 0 ? "; no line came before it (" + partial + " is empty)"
+                    : "; the " + kept + (kept == 1 ? " line" : " lines") + " before it are kept in " + partial;
+            throw new InputException(e.getMessage() + keptWhat, e);
         } catch (NoSuchFileException e) {
             throw new InputException("cannot open " + e.getFile() + ": no such file or directory", e);
         }
@@ -122,7 +124,8 @@ final class AttentionCommand implements Callable<Integer> {
     static Summary replay(ReplayOutsideCommunication replay, Writer out, AttentionParameters params) throws IOException {
         Mind mind = Mind.stepped(Mind.DEFAULT_CYCLE_PERIOD_MS);
         AttentionPathway pathway = AttentionPathway.install(mind, replay, params);
-        JsonGenerator g = new JsonFactory().createGenerator(out);
+        JsonGenerator g = JsonFactory.builder().enable(StreamWriteFeature.USE_FAST_DOUBLE_WRITER).build()
+                .createGenerator(out);
         g.disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
         g.setRootValueSeparator(null);
         long lines = 0;
