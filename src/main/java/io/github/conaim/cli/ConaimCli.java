@@ -17,6 +17,7 @@ import picocli.CommandLine.Command;
         subcommands = {
             CommandLine.HelpCommand.class,
             ReproduceCommand.class,
+            CatalogCommand.class,
         })
 public final class ConaimCli implements Runnable {
 
