@@ -1,0 +1,119 @@
+package io.github.conaim.learning;
+
+import java.util.ArrayList;
+import java.util.EnumSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Objects;
+
+/**
+ * An ordered set of actions: the Q table's action index i is {@link #get(int) get(i)}.
+ * The experiments' sets (SPEC §7) are constants.
+ */
+public final class ActionSet {
+
+    /** EXP01 and EXP04 (eq. 7.2): forward, turn left, turn right, do nothing. */
+    public static final ActionSet NON_ATTENTIVE = of(Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT,
+            Action.DO_NOTHING);
+    /** EXP02 and EXP05, go to salience: forward, rotate towards the winner, do nothing. */
+    public static final ActionSet GO_TO_SALIENCE = of(Action.MOVE_FORWARD, Action.ROTATE_TOWARDS_WINNER,
+            Action.DO_NOTHING);
+    /** EXP03 and EXP06, keep away: forward, rotate away from the winner, do nothing. */
+    public static final ActionSet KEEP_AWAY = of(Action.MOVE_FORWARD, Action.ROTATE_AWAY_FROM_WINNER,
+            Action.DO_NOTHING);
+
+    private final Action[] actions;
+    private final int[] indexOf = new int[Action.values().length];
+
+    private ActionSet(Action[] actions) {
+        this.actions = actions;
+        java.util.Arrays.fill(indexOf, -1);
+        for (int i = 0; i < actions.length; i++) {
+            indexOf[actions[i].ordinal()] = i;
+        }
+    }
+
+    /**
+     * @param actions distinct actions, at least one, in Q-table order
+     * @return the set
+     * @throws IllegalArgumentException if empty or with a repeated action
+     */
+    public static ActionSet of(Action... actions) {
+        Objects.requireNonNull(actions, "actions");
+        if (actions.length == 0) {
+            throw new IllegalArgumentException("an action set needs at least one action");
+        }
+        EnumSet<Action> seen = EnumSet.noneOf(Action.class);
+        for (Action a : actions) {
+            if (!seen.add(Objects.requireNonNull(a, "action"))) {
+                throw new IllegalArgumentException("action " + a + " appears twice");
+            }
+        }
+        return new ActionSet(actions.clone());
+    }
+
+    /**
+     * @param experimentId "EXP01" … "EXP06", case-insensitive
+     * @return the experiment's action set (SPEC §7)
+     * @throws IllegalArgumentException naming the id if it is not one of them
+     */
+    public static ActionSet forExperiment(String experimentId) {
+        String id = Objects.requireNonNull(experimentId, "experimentId").trim().toUpperCase(Locale.ROOT);
+        switch (id) {
+            case "EXP01":
+            case "EXP04":
+                return NON_ATTENTIVE;
+            case "EXP02":
+            case "EXP05":
+                return GO_TO_SALIENCE;
+            case "EXP03":
+            case "EXP06":
+                return KEEP_AWAY;
+            default:
+                throw new IllegalArgumentException("unknown experiment '" + experimentId + "': expected EXP01 … EXP06");
+        }
+    }
+
+    /** @return the number of actions */
+    public int size() {
+        return actions.length;
+    }
+
+    /** @return the action at Q-table index {@code index} */
+    public Action get(int index) {
+        if (index < 0 || index >= actions.length) {
+            throw new IndexOutOfBoundsException("action index " + index + " outside [0, " + actions.length + ")");
+        }
+        return actions[index];
+    }
+
+    /** @return the Q-table index of {@code action}, or −1 if it is not in the set */
+    public int indexOf(Action action) {
+        return indexOf[action.ordinal()];
+    }
+
+    /** @return whether the set has {@code action} */
+    public boolean contains(Action action) {
+        return indexOf(action) >= 0;
+    }
+
+    /** @return the actions in Q-table order */
+    public List<Action> asList() {
+        return List.of(actions);
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof ActionSet && java.util.Arrays.equals(actions, ((ActionSet) o).actions);
+    }
+
+    @Override
+    public int hashCode() {
+        return java.util.Arrays.hashCode(actions);
+    }
+
+    @Override
+    public String toString() {
+        return new ArrayList<>(asList()).toString();
+    }
+}

@@ -1,0 +1,332 @@
+package io.github.conaim.learning;
+
+import io.github.conaim.core.Codelet;
+import io.github.conaim.core.Memory;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.CopyOnWriteArrayList;
+
+/**
+ * The Learner Codelet of thesis §7.4 and Fig. 7.2. Every cognitive cycle it reads the current
+ * state s_t from its {@value #STATE_MEMORY} input (an {@link Integer}, e.g. written by a
+ * {@link StateDiscretiserCodelet}), rewards the action a_{t−1} it chose in the previous cycle,
+ * updates Q(s_{t−1}, a_{t−1}) bootstrapping from s_t, selects a_t ε-greedily and writes it, an
+ * {@link Action}, to its {@value #ACTION_MEMORY} output, where the behaviour codelets read it.
+ *
+ * <h2>Protocol with an experiment runner (stepped mind)</h2>
+ * <pre>{@code
+ * learner.beginEpisode(k);          // ε from the schedule, listeners told, no pending transition
+ * for (int t = 0; ; t++) {
+ *     mind.step();                  // learner: update (s_{t-1}, a_{t-1}) from s_t, choose a_t
+ *     body.step();                  // a_t is executed
+ *     if (body.isCollided()) { learner.endEpisodeTerminal(); break; }     // target = r (collision reward)
+ *     if (t + 1 == actionLimit) {
+ *         learner.endEpisodeTruncated();   // arms the final cycle …
+ *         mind.step();                     // … which bootstraps (s_t, a_t) from s_{t+1} and chooses nothing
+ *         break;
+ *     }
+ * }
+ * }</pre>
+ * A truncated step bootstraps because the episode could have gone on; that needs the next state,
+ * which only the next cycle's perception provides, hence the final cycle. In that cycle the
+ * learner writes no new action (the behaviours repeat the last one; the runner resets the body
+ * after it). {@link #beginEpisode(int)} refuses to start while a final cycle is due, so a runner
+ * that forgets it fails loudly rather than losing updates. A cycle run with no open episode (e.g.
+ * in threaded mode, where nobody calls {@code beginEpisode}) opens the next one.
+ *
+ * <p>Each executed action is rewarded once, by the {@link RewardFunction}: with
+ * {@code collided = false} in the next cycle, or with {@code collided = true} by
+ * {@link #endEpisodeTerminal()}. {@link #setLearning(boolean) setLearning(false)} freezes Q for
+ * testing; rewards are still counted. All methods are synchronised, so a threaded mind may run it too.
+ */
+public class LearnerCodelet extends Codelet {
+
+    /** Default name of the state input memory (an Integer state index). */
+    public static final String STATE_MEMORY = "STATE";
+    /** Default name of the action output memory (an {@link Action}); the thesis's ActionListMO. */
+    public static final String ACTION_MEMORY = "ACTION";
+
+    private final QLearning learner;
+    private final ActionSet actions;
+    private final RewardFunction rewards;
+    private final List<EpisodeListener> listeners = new CopyOnWriteArrayList<>();
+    private final int[] actionCounts;
+    private EpsilonSchedule schedule;
+    private boolean learning = true;
+    private Memory stateMemory;
+    private Memory actionMemory;
+
+    private int episode = -1;
+    private boolean open;
+    private boolean finalCycleDue;
+    private int pendingState = -1;
+    private int pendingAction = -1;
+    private int steps;
+    private double episodeReward;
+    private double lastReward = Double.NaN;
+    private int lastState = -1;
+    private Action lastAction;
+
+    /**
+     * @param learner the Q table and its selection; its action count must be the set's size
+     * @param actions the actions, in Q-table order
+     * @param rewards the reward of each executed action
+     */
+    public LearnerCodelet(QLearning learner, ActionSet actions, RewardFunction rewards) {
+        this.learner = Objects.requireNonNull(learner, "learner");
+        this.actions = Objects.requireNonNull(actions, "actions");
+        this.rewards = Objects.requireNonNull(rewards, "rewards");
+        if (learner.getActionsCount() != actions.size()) {
+            throw new IllegalArgumentException("the Q table has " + learner.getActionsCount()
+                    + " actions but the action set " + actions + " has " + actions.size());
+        }
+        this.actionCounts = new int[actions.size()];
+        setName("Learner");
+    }
+
+    // ---------------------------------------------------------------- configuration
+
+    /** @param schedule sets ε at each {@link #beginEpisode(int)}; null leaves ε alone */
+    public synchronized void setEpsilonSchedule(EpsilonSchedule schedule) {
+        this.schedule = schedule;
+    }
+
+    /** @param learning false freezes the table (testing); selection and rewards go on */
+    public synchronized void setLearning(boolean learning) {
+        this.learning = learning;
+    }
+
+    /** @return whether the table is updated */
+    public synchronized boolean isLearning() {
+        return learning;
+    }
+
+    /** @param listener told when episodes begin and end */
+    public void addEpisodeListener(EpisodeListener listener) {
+        listeners.add(Objects.requireNonNull(listener, "listener"));
+    }
+
+    /** @param listener no longer told */
+    public void removeEpisodeListener(EpisodeListener listener) {
+        listeners.remove(listener);
+    }
+
+    // ---------------------------------------------------------------- codelet
+
+    @Override
+    public void accessMemoryObjects() {
+        stateMemory = getInput(STATE_MEMORY);
+        if (stateMemory == null) {
+            throw new IllegalStateException("codelet '" + getName() + "' needs an input memory named '" + STATE_MEMORY + "'");
+        }
+        actionMemory = getOutput(ACTION_MEMORY);
+        if (actionMemory == null) {
+            throw new IllegalStateException("codelet '" + getName() + "' needs an output memory named '" + ACTION_MEMORY + "'");
+        }
+    }
+
+    @Override
+    public void calculateActivation() {
+        // Runs every cycle: the default activation 0 meets the default threshold 0.
+    }
+
+    @Override
+    public synchronized void proc() {
+        if (!open) {
+            beginEpisode(episode + 1);
+        }
+        int s = readState();
+        if (pendingAction >= 0) {
+            double r = rewards.reward(actions.get(pendingAction), false);
+            credit(r);
+            if (learning) {
+                learner.update(pendingState, pendingAction, r, s);
+            }
+            pendingAction = -1;
+        }
+        lastState = s;
+        if (finalCycleDue) {
+            close(false);
+            return;
+        }
+        int a = learner.getAction(s);
+        pendingState = s;
+        pendingAction = a;
+        steps++;
+        actionCounts[a]++;
+        lastAction = actions.get(a);
+        actionMemory.setI(lastAction);
+    }
+
+    private int readState() {
+        Object info = stateMemory.getI();
+        if (!(info instanceof Integer)) {
+            throw new IllegalStateException("codelet '" + getName() + "': memory '" + stateMemory.getName()
+                    + "' must hold an Integer state, holds " + (info == null ? "nothing" : info.getClass().getName()));
+        }
+        int s = (Integer) info;
+        if (s < 0 || s >= learner.getStatesCount()) {
+            throw new IllegalStateException("codelet '" + getName() + "': state " + s + " in memory '"
+                    + stateMemory.getName() + "' is outside [0, " + learner.getStatesCount() + ")");
+        }
+        return s;
+    }
+
+    private void credit(double r) {
+        if (!Double.isFinite(r)) {
+            throw new IllegalStateException("codelet '" + getName() + "': the reward function returned " + r);
+        }
+        lastReward = r;
+        episodeReward += r;
+    }
+
+    // ---------------------------------------------------------------- episodes
+
+    /**
+     * Opens episode {@code episode}: no pending transition, counters at 0, ε from the schedule if
+     * one is set, listeners told.
+     *
+     * @throws IllegalStateException if the previous episode has an action not yet rewarded, or its
+     *                               truncation's final cycle has not run
+     */
+    public synchronized void beginEpisode(int episode) {
+        if (finalCycleDue) {
+            throw new IllegalStateException("episode " + this.episode + " was truncated but its final cycle has"
+                    + " not run: step the mind once more before beginning episode " + episode);
+        }
+        if (open && pendingAction >= 0) {
+            throw new IllegalStateException("episode " + this.episode + " is still open: end it with"
+                    + " endEpisodeTerminal() or endEpisodeTruncated() before beginning episode " + episode);
+        }
+        if (episode < 0) {
+            throw new IllegalArgumentException("episode must be non-negative, got " + episode);
+        }
+        this.episode = episode;
+        open = true;
+        pendingAction = -1;
+        pendingState = -1;
+        steps = 0;
+        episodeReward = 0.0;
+        lastReward = Double.NaN;
+        lastAction = null;
+        lastState = -1;
+        java.util.Arrays.fill(actionCounts, 0);
+        if (schedule != null) {
+            learner.setEpsilon(schedule.epsilon(episode));
+        }
+        for (EpisodeListener l : listeners) {
+            l.episodeStarted(episode);
+        }
+    }
+
+    /**
+     * Ends the episode with a collision after the last chosen action: that action earns
+     * {@code rewards.reward(action, true)} and its update's target is that reward alone.
+     *
+     * @throws IllegalStateException if no episode is open or a truncation's final cycle is due
+     */
+    public synchronized void endEpisodeTerminal() {
+        requireOpen("endEpisodeTerminal");
+        if (pendingAction >= 0) {
+            double r = rewards.reward(actions.get(pendingAction), true);
+            credit(r);
+            if (learning) {
+                learner.updateTerminal(pendingState, pendingAction, r);
+            }
+            pendingAction = -1;
+        }
+        close(true);
+    }
+
+    /**
+     * Ends the episode at the action limit. The last action's update bootstraps from the next
+     * state, so the runner must run one more cycle, in which the learner rewards and updates it and
+     * chooses nothing; the episode closes then. With no action taken it closes at once.
+     *
+     * @throws IllegalStateException if no episode is open or a final cycle is already due
+     */
+    public synchronized void endEpisodeTruncated() {
+        requireOpen("endEpisodeTruncated");
+        if (pendingAction < 0) {
+            close(false);
+        } else {
+            finalCycleDue = true;
+        }
+    }
+
+    private void requireOpen(String what) {
+        if (!open) {
+            throw new IllegalStateException(what + ": no episode is open");
+        }
+        if (finalCycleDue) {
+            throw new IllegalStateException(what + ": episode " + episode
+                    + " was already truncated; its final cycle is due");
+        }
+    }
+
+    private void close(boolean terminal) {
+        open = false;
+        finalCycleDue = false;
+        pendingAction = -1;
+        for (EpisodeListener l : listeners) {
+            l.episodeEnded(episode, terminal);
+        }
+    }
+
+    // ---------------------------------------------------------------- observation
+
+    /** @return the current or last episode, −1 before the first */
+    public synchronized int getEpisode() {
+        return episode;
+    }
+
+    /** @return whether an episode is open (a truncated one stays open until its final cycle) */
+    public synchronized boolean isEpisodeOpen() {
+        return open;
+    }
+
+    /** @return whether a truncated episode still waits for its final cycle */
+    public synchronized boolean isFinalCycleDue() {
+        return finalCycleDue;
+    }
+
+    /** @return the actions chosen in this episode */
+    public synchronized int getEpisodeSteps() {
+        return steps;
+    }
+
+    /** @return the sum of the rewards credited in this episode */
+    public synchronized double getEpisodeReward() {
+        return episodeReward;
+    }
+
+    /** @return the last reward credited, NaN if none in this episode */
+    public synchronized double getLastReward() {
+        return lastReward;
+    }
+
+    /** @return how many times each action (Q-table order) was chosen in this episode */
+    public synchronized int[] getActionCounts() {
+        return actionCounts.clone();
+    }
+
+    /** @return the last action chosen in this episode, or null */
+    public synchronized Action getLastAction() {
+        return lastAction;
+    }
+
+    /** @return the last state read in this episode, −1 if none */
+    public synchronized int getLastState() {
+        return lastState;
+    }
+
+    /** @return the Q-learner */
+    public QLearning getQLearning() {
+        return learner;
+    }
+
+    /** @return the action set */
+    public ActionSet getActionSet() {
+        return actions;
+    }
+}

@@ -1,0 +1,139 @@
+package io.github.conaim.learning;
+
+import io.github.conaim.core.Codelet;
+import io.github.conaim.core.Memory;
+import java.util.Objects;
+import java.util.function.Function;
+
+/**
+ * Perception of the learner's state: reads the salience map and/or the sonar memory, discretises
+ * them with a {@link StateDiscretiser} (eq. 7.1) and writes the state index, an {@link Integer},
+ * to the {@value LearnerCodelet#STATE_MEMORY} memory. Run it in the LEARNING phase before the
+ * {@link LearnerCodelet}, after attention.
+ *
+ * <p>Inputs, by name: {@value #SALIENCE_MAP_MEMORY} (a {@code double[]} of 8 values, needed by
+ * SALIENCE and SALIENCE_SONAR) and {@value #SONAR_MEMORY} (a {@code double[]} of 8 readings in
+ * metres, divided here by the sonar range; needed by SONAR and SALIENCE_SONAR). Memories holding
+ * another type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
+ */
+public class StateDiscretiserCodelet extends Codelet {
+
+    /** Default name of the salience map memory. */
+    public static final String SALIENCE_MAP_MEMORY = "SALIENCE_MAP";
+    /** Default name of the sonar memory (readings in metres). */
+    public static final String SONAR_MEMORY = "SONAR";
+
+    private final StateDiscretiser discretiser;
+    private final double sonarRange;
+    private String salienceName = SALIENCE_MAP_MEMORY;
+    private String sonarName = SONAR_MEMORY;
+    private Function<Object, double[]> salienceReader = StateDiscretiserCodelet::asDoubles;
+    private Function<Object, double[]> sonarReader = StateDiscretiserCodelet::asDoubles;
+    private Memory salience;
+    private Memory sonar;
+    private Memory state;
+    private double[] sonarScratch;
+
+    /**
+     * @param discretiser the state function
+     * @param sonarRange  the sonar's maximum range in metres (SPEC §3: 1 m), positive
+     */
+    public StateDiscretiserCodelet(StateDiscretiser discretiser, double sonarRange) {
+        this.discretiser = Objects.requireNonNull(discretiser, "discretiser");
+        if (!(sonarRange > 0.0) || !Double.isFinite(sonarRange)) {
+            throw new IllegalArgumentException("sonarRange must be positive and finite, got " + sonarRange);
+        }
+        this.sonarRange = sonarRange;
+        setName("StateDiscretiser");
+    }
+
+    /** @param name the name of the input memory holding the salience map */
+    public void setSalienceMemoryName(String name) {
+        this.salienceName = Objects.requireNonNull(name, "name");
+    }
+
+    /** @param name the name of the input memory holding the sonar readings */
+    public void setSonarMemoryName(String name) {
+        this.sonarName = Objects.requireNonNull(name, "name");
+    }
+
+    /** @param reader turns the salience memory's information into the 8 salience values */
+    public void setSalienceReader(Function<Object, double[]> reader) {
+        this.salienceReader = Objects.requireNonNull(reader, "reader");
+    }
+
+    /** @param reader turns the sonar memory's information into the 8 readings in metres */
+    public void setSonarReader(Function<Object, double[]> reader) {
+        this.sonarReader = Objects.requireNonNull(reader, "reader");
+    }
+
+    /** @return the discretiser */
+    public StateDiscretiser getDiscretiser() {
+        return discretiser;
+    }
+
+    @Override
+    public void accessMemoryObjects() {
+        StateMode mode = discretiser.mode();
+        if (mode != StateMode.SONAR) {
+            salience = require(getInput(salienceName), "input", salienceName);
+        }
+        if (mode != StateMode.SALIENCE) {
+            sonar = require(getInput(sonarName), "input", sonarName);
+        }
+        state = require(getOutput(LearnerCodelet.STATE_MEMORY), "output", LearnerCodelet.STATE_MEMORY);
+    }
+
+    private Memory require(Memory m, String kind, String name) {
+        if (m == null) {
+            throw new IllegalStateException("codelet '" + getName() + "' needs an " + kind + " memory named '"
+                    + name + "' (mode " + discretiser.mode() + ")");
+        }
+        return m;
+    }
+
+    @Override
+    public void calculateActivation() {
+        // Runs every cycle: the default activation 0 meets the default threshold 0.
+    }
+
+    @Override
+    public void proc() {
+        double[] s = salience == null ? null : read(salience, salienceReader);
+        double[] n = null;
+        if (sonar != null) {
+            double[] metres = read(sonar, sonarReader);
+            if (sonarScratch == null || sonarScratch.length != metres.length) {
+                sonarScratch = new double[metres.length];
+            }
+            for (int i = 0; i < metres.length; i++) {
+                sonarScratch[i] = metres[i] / sonarRange;
+            }
+            n = sonarScratch;
+        }
+        int e;
+        try {
+            e = discretiser.encode(s, n);
+        } catch (IllegalArgumentException ex) {
+            throw new IllegalArgumentException("codelet '" + getName() + "': " + ex.getMessage(), ex);
+        }
+        state.setI(e);
+    }
+
+    private double[] read(Memory m, Function<Object, double[]> reader) {
+        Object info = m.getI();
+        if (info == null) {
+            throw new IllegalStateException("codelet '" + getName() + "': memory '" + m.getName() + "' holds no value yet");
+        }
+        double[] v = reader.apply(info);
+        if (v == null) {
+            throw new IllegalStateException("codelet '" + getName() + "': memory '" + m.getName()
+                    + "' holds a " + info.getClass().getName() + " its reader cannot turn into values");
+        }
+        return v;
+    }
+
+    private static double[] asDoubles(Object info) {
+        return info instanceof double[] ? (double[]) info : null;
+    }
+}
