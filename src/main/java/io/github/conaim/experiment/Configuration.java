@@ -1,0 +1,60 @@
+package io.github.conaim.experiment;
+
+import io.github.conaim.learning.StateMode;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * One of the 14 configurations of SPEC §7: an experiment and a state mode.
+ *
+ * @param experiment the experiment
+ * @param mode       one of its state modes
+ */
+public record Configuration(ExperimentId experiment, StateMode mode) {
+
+    /** @throws IllegalArgumentException if the experiment is not run with that mode */
+    public Configuration {
+        if (!experiment.modes().contains(mode)) {
+            throw new IllegalArgumentException(experiment + " is not run with mode " + mode
+                    + "; its modes are " + experiment.modes());
+        }
+    }
+
+    /** @return every configuration, EXP01 to EXP06, modes in SPEC order */
+    public static List<Configuration> all() {
+        List<Configuration> out = new ArrayList<>();
+        for (ExperimentId e : ExperimentId.values()) {
+            for (StateMode m : e.modes()) {
+                out.add(new Configuration(e, m));
+            }
+        }
+        return out;
+    }
+
+    /** @return e.g. {@code EXP02-salience} */
+    public String slug() {
+        return experiment.name() + "-" + mode.name().toLowerCase(Locale.ROOT).replace('_', '-');
+    }
+
+    /**
+     * Parses a mode as given on the command line: {@code salience}, {@code SALIENCE_SONAR},
+     * {@code salience-sonar}.
+     *
+     * @throws IllegalArgumentException naming the known modes
+     */
+    public static StateMode parseMode(String text) {
+        String t = text.trim().toUpperCase(Locale.ROOT).replace('-', '_').replace('+', '_');
+        for (StateMode m : StateMode.values()) {
+            if (m.name().equals(t)) {
+                return m;
+            }
+        }
+        throw new IllegalArgumentException("unknown mode '" + text + "'; known: salience, sonar, salience-sonar");
+    }
+
+    @Override
+    public String toString() {
+        return slug();
+    }
+}

@@ -1,0 +1,115 @@
+package io.github.conaim.experiment;
+
+import io.github.conaim.core.io.AtomicFiles;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Per-episode metrics as CSV: one header line, one line per episode. Doubles are written with
+ * {@link Double#toString(double)}, which reads back bit for bit, so a resumed run can be compared
+ * with a straight one byte for byte.
+ */
+public final class MetricsCsv {
+
+    private static final String[] FIXED = {"phase", "episode", "reward", "steps", "collided", "distance",
+        "areaCells", "visitedStates"};
+
+    private MetricsCsv() {
+    }
+
+    /** @return the CSV text of {@code rows}, with one count column per action name */
+    public static String format(List<String> actionNames, List<EpisodeMetrics> rows) {
+        StringBuilder sb = new StringBuilder();
+        sb.append(String.join(",", FIXED));
+        for (String a : actionNames) {
+            sb.append(',').append(a);
+        }
+        sb.append('\n');
+        for (EpisodeMetrics m : rows) {
+            sb.append(m.phase()).append(',').append(m.episode()).append(',').append(m.totalReward()).append(',')
+                    .append(m.steps()).append(',').append(m.collided()).append(',').append(m.distance()).append(',')
+                    .append(m.areaCells()).append(',').append(m.visitedStates());
+            for (int c : m.actionCounts()) {
+                sb.append(',').append(c);
+            }
+            sb.append('\n');
+        }
+        return sb.toString();
+    }
+
+    /** Writes the CSV atomically. */
+    public static void write(Path file, List<String> actionNames, List<EpisodeMetrics> rows) {
+        AtomicFiles.writeString(file, format(actionNames, rows));
+    }
+
+    /** The content of a metrics file. */
+    public record Table(List<String> actionNames, List<EpisodeMetrics> rows) {
+    }
+
+    /**
+     * Reads a metrics CSV.
+     *
+     * @throws IllegalArgumentException naming the file, line and column of what is wrong
+     */
+    public static Table read(Path file) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file);
+        } catch (IOException e) {
+            throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
+        }
+        if (lines.isEmpty()) {
+            throw new IllegalArgumentException(file + ": empty metrics file");
+        }
+        String[] header = lines.get(0).split(",", -1);
+        if (header.length < FIXED.length) {
+            throw new IllegalArgumentException(file + ": line 1: expected the columns " + String.join(",", FIXED));
+        }
+        for (int i = 0; i < FIXED.length; i++) {
+            if (!header[i].equals(FIXED[i])) {
+                throw new IllegalArgumentException(file + ": line 1: column " + (i + 1) + " is '" + header[i]
+                        + "', expected '" + FIXED[i] + "'");
+            }
+        }
+        List<String> actions = List.of(header).subList(FIXED.length, header.length);
+        List<EpisodeMetrics> rows = new ArrayList<>();
+        for (int ln = 1; ln < lines.size(); ln++) {
+            String line = lines.get(ln);
+            if (line.isBlank()) {
+                continue;
+            }
+            String[] f = line.split(",", -1);
+            if (f.length != header.length) {
+                throw new IllegalArgumentException(file + ": line " + (ln + 1) + ": " + f.length
+                        + " columns, the header has " + header.length);
+            }
+            int col = 0;
+            try {
+                String phase = f[col++];
+                int episode = Integer.parseInt(f[col++]);
+                double reward = Double.parseDouble(f[col++]);
+                int steps = Integer.parseInt(f[col++]);
+                String collided = f[col++];
+                if (!collided.equals("true") && !collided.equals("false")) {
+                    throw new NumberFormatException("not true or false: " + collided);
+                }
+                double distance = Double.parseDouble(f[col++]);
+                int area = Integer.parseInt(f[col++]);
+                int states = Integer.parseInt(f[col++]);
+                int[] counts = new int[actions.size()];
+                for (int a = 0; a < counts.length; a++) {
+                    counts[a] = Integer.parseInt(f[col++]);
+                }
+                rows.add(new EpisodeMetrics(phase, episode, reward, steps, Boolean.parseBoolean(collided), distance,
+                        area, states, counts));
+            } catch (NumberFormatException e) {
+                throw new IllegalArgumentException(file + ": line " + (ln + 1) + ", column '" + header[col - 1]
+                        + "': " + e.getMessage());
+            }
+        }
+        return new Table(List.copyOf(actions), rows);
+    }
+}
