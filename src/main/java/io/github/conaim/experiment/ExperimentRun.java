@@ -1,0 +1,214 @@
+package io.github.conaim.experiment;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import io.github.conaim.core.SimulatedClock;
+import io.github.conaim.learning.EpsilonSchedule;
+import io.github.conaim.learning.LearnerCodelet;
+import io.github.conaim.learning.LinearEpsilonSchedule;
+import io.github.conaim.robot.Pose;
+import io.github.conaim.sensory.TimedMap;
+import io.github.conaim.sim.SimOutsideCommunication;
+import io.github.conaim.sim.scene.Scene;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * One run of one configuration with one seed (SPEC §6): training episodes from random
+ * collision-free start poses with a linearly decaying ε, then greedy test runs on a frozen table.
+ * Deterministic: the same configuration, parameters, scene and seed give bit-identical metrics,
+ * whether the run goes straight through or resumes from a checkpoint.
+ */
+public final class ExperimentRun {
+
+    private static final Logger LOG = LoggerFactory.getLogger(ExperimentRun.class);
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private final Configuration configuration;
+    private final ExperimentConfig params;
+    private final Scene scene;
+    private final long seed;
+    private final Path checkpointDir;
+    private RunProgress progress = RunProgress.NONE;
+
+    /**
+     * @param configuration the experiment and state mode
+     * @param params        the parameters
+     * @param scene         the scene, usually {@code configuration.experiment().scene()} loaded
+     * @param seed          the run's seed
+     * @param checkpointDir where checkpoints go (and are resumed from); null for none
+     */
+    public ExperimentRun(Configuration configuration, ExperimentConfig params, Scene scene, long seed,
+            Path checkpointDir) {
+        this.configuration = configuration;
+        this.params = params.copy().validate("parameters");
+        this.scene = scene;
+        this.seed = seed;
+        this.checkpointDir = checkpointDir;
+    }
+
+    /** @param progress told after each episode and test run */
+    public ExperimentRun withProgress(RunProgress progress) {
+        this.progress = progress;
+        return this;
+    }
+
+    /** What a run produced. */
+    public record Output(Configuration configuration, long seed, ExperimentConfig params, List<String> actionNames,
+            List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
+            List<AttentionSample> attentionTrace, long totalCycles, int resumedFromEpisode) {
+    }
+
+    /** The robot's pose at a time of a test run. */
+    public record TimedPose(long tMs, Pose pose) {
+    }
+
+    /** The salience map and winner after one cycle of a test run. */
+    public record AttentionSample(long tMs, double[] salience, int winner) {
+    }
+
+    /**
+     * Trains and tests, resuming from the checkpoint in the checkpoint folder when there is one.
+     *
+     * @throws IllegalArgumentException when the checkpoint was made with other parameters
+     */
+    public Output run() {
+        SimOutsideCommunication body = SimOutsideCommunication.of(scene);
+        LearningAgent agent = new LearningAgent(configuration, params, body, Seeds.derive(seed, "learner", 0));
+        LearnerCodelet learner = agent.learner();
+        SimulatedClock clock = (SimulatedClock) agent.mind().getClock();
+        List<String> actionNames = new ArrayList<>();
+        for (int a = 0; a < configuration.experiment().actions().size(); a++) {
+            actionNames.add(configuration.experiment().actions().get(a).name());
+        }
+        List<EpisodeMetrics> train = new ArrayList<>();
+        long[] cycles = {0};
+        int first = 0;
+        if (checkpointDir != null) {
+            first = resume(agent, clock, train, cycles);
+        }
+        int resumedFrom = first;
+
+        learner.setLearning(true);
+        learner.setEpsilonSchedule(new LinearEpsilonSchedule(params.epsilonStart, params.epsilonEnd, params.episodes));
+        for (int k = first; k < params.episodes; k++) {
+            Pose start = body.resetRandom(Seeds.derive(seed, "train", k));
+            train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.maxActions, cycles, null, null));
+            progress.episodeDone(EpisodeMetrics.TRAIN, k + 1, params.episodes, recentMean(train));
+            if (checkpointDir != null && ((k + 1) % params.checkpointEvery == 0 || k + 1 == params.episodes)) {
+                checkpoint(agent, clock, k + 1, cycles[0], actionNames, train);
+            }
+        }
+
+        learner.setLearning(false);
+        learner.setEpsilonSchedule(EpsilonSchedule.constant(0.0));
+        List<EpisodeMetrics> test = new ArrayList<>();
+        List<List<TimedPose>> trajectories = new ArrayList<>();
+        List<AttentionSample> trace = new ArrayList<>();
+        for (int k = 0; k < params.testRuns; k++) {
+            Pose start = body.resetRandom(Seeds.derive(seed, "test", k));
+            List<TimedPose> path = new ArrayList<>();
+            test.add(episode(agent, body, EpisodeMetrics.TEST, k, start, params.testMaxActions, cycles, path,
+                    k == 0 && agent.attention() != null ? trace : null));
+            trajectories.add(path);
+            progress.episodeDone(EpisodeMetrics.TEST, k + 1, params.testRuns, recentMean(test));
+        }
+        return new Output(configuration, seed, params, List.copyOf(actionNames), List.copyOf(train),
+                List.copyOf(test), trajectories, trace, cycles[0], resumedFrom);
+    }
+
+    private double recentMean(List<EpisodeMetrics> rows) {
+        int from = Math.max(0, rows.size() - params.windowSize);
+        double s = 0;
+        for (int i = from; i < rows.size(); i++) {
+            s += rows.get(i).totalReward();
+        }
+        return rows.isEmpty() ? 0 : s / (rows.size() - from);
+    }
+
+    /** One episode by the learner's protocol (docs/learning.md). */
+    private EpisodeMetrics episode(LearningAgent agent, SimOutsideCommunication body, String phase, int k, Pose start,
+            int maxActions, long[] cycles, List<TimedPose> path, List<AttentionSample> trace) {
+        LearnerCodelet learner = agent.learner();
+        agent.resetPerception();
+        learner.beginEpisode(k);
+        EpisodeTracker tracker = new EpisodeTracker(false);
+        tracker.pose(start);
+        long t0 = agent.mind().getClock().millis();
+        if (path != null) {
+            path.add(new TimedPose(0, start));
+        }
+        boolean collided = false;
+        for (int t = 0; ; t++) {
+            agent.mind().step();
+            cycles[0]++;
+            tracker.state(learner.getLastState());
+            if (trace != null) {
+                TimedMap s = agent.attention().salience();
+                trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.cyclePeriodMs,
+                        s == null ? new double[8] : s.toArray(), agent.attention().winner()));
+            }
+            body.step();
+            Pose p = body.getGroundTruth().getData();
+            tracker.pose(p);
+            if (path != null) {
+                path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs, p));
+            }
+            if (body.isCollided()) {
+                learner.endEpisodeTerminal();
+                collided = true;
+                break;
+            }
+            if (t + 1 == maxActions) {
+                learner.endEpisodeTruncated();
+                agent.mind().step();
+                cycles[0]++;
+                break;
+            }
+        }
+        return new EpisodeMetrics(phase, k, learner.getEpisodeReward(), learner.getEpisodeSteps(), collided,
+                tracker.distance(), tracker.areaCells(), tracker.visitedStates(), learner.getActionCounts());
+    }
+
+    private void checkpoint(LearningAgent agent, SimulatedClock clock, int next, long cycles, List<String> names,
+            List<EpisodeMetrics> train) {
+        try {
+            Checkpoint.write(checkpointDir, next, agent.q().getRandomState(), clock.millis(), cycles,
+                    params.toJson(), f -> agent.q().storeQ(f), MetricsCsv.format(names, train));
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot write a checkpoint in " + checkpointDir + ": " + e.getMessage(), e);
+        }
+    }
+
+    private int resume(LearningAgent agent, SimulatedClock clock, List<EpisodeMetrics> train, long[] cycles) {
+        Checkpoint c = Checkpoint.read(checkpointDir);
+        if (c == null) {
+            return 0;
+        }
+        try {
+            if (!JSON.readTree(c.configJson()).equals(JSON.readTree(params.toJson()))) {
+                throw new IllegalArgumentException(checkpointDir.resolve(Checkpoint.MARKER)
+                        + ": the checkpoint was made with other parameters; resume with the same ones or use a fresh"
+                        + " output folder");
+            }
+            agent.q().recoverQ(checkpointDir.resolve(c.qFile()));
+        } catch (IOException e) {
+            throw new IllegalArgumentException(checkpointDir + ": cannot resume: " + e.getMessage(), e);
+        }
+        agent.q().setRandomState(c.learnerState());
+        clock.reset(c.clockMs());
+        cycles[0] = c.totalCycles();
+        MetricsCsv.Table t = MetricsCsv.read(checkpointDir.resolve(c.metricsFile()));
+        if (t.rows().size() != c.nextEpisode()) {
+            throw new IllegalArgumentException(checkpointDir.resolve(c.metricsFile()) + ": holds " + t.rows().size()
+                    + " episodes, the checkpoint says " + c.nextEpisode());
+        }
+        train.addAll(t.rows());
+        LOG.info("{} seed {}: resuming at episode {}", configuration.slug(), seed, c.nextEpisode());
+        return c.nextEpisode();
+    }
+}
