@@ -90,6 +90,19 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <!-- The standard scenes ship in the jar as scenes/*.json, loadable by name (SceneLoader.loadStandard). -->
+      <resource>
+        <directory>scenes</directory>
+        <targetPath>scenes</targetPath>
+        <includes>
+          <include>*.json</include>
+        </includes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -1,0 +1,539 @@
+package io.github.conaim.sim;
+
+import java.util.List;
+import org.dyn4j.collision.narrowphase.Raycast;
+import org.dyn4j.collision.narrowphase.RaycastDetector;
+import org.dyn4j.dynamics.Body;
+import org.dyn4j.dynamics.BodyFixture;
+import org.dyn4j.geometry.Circle;
+import org.dyn4j.geometry.Convex;
+import org.dyn4j.geometry.Polygon;
+import org.dyn4j.geometry.Ray;
+import org.dyn4j.geometry.Segment;
+import org.dyn4j.geometry.Transform;
+import org.dyn4j.geometry.Vector2;
+import org.dyn4j.world.World;
+
+/**
+ * The dedicated sensing path. It reads what {@link Dyn4jRaycastSensing} (dyn4j's
+ * {@code World.raycastClosest}) reads, within 1e-9 m, several times faster:
+ *
+ * <ol>
+ *   <li><b>A geometry cache.</b> Every fixture of the world is copied into flat arrays in world
+ *       coordinates: segments (walls) and circles exactly, polygons as half-planes grown by
+ *       {@link #MARGIN}. The static part is built once; the robots' rectangles are refreshed from
+ *       their transforms at every call, so moving robots are seen where they are.</li>
+ *   <li><b>Culling.</b> For the laser, each shape's angular extent seen from the laser origin
+ *       selects the few rays that can touch it; for the sonars, only shapes within reach of the
+ *       robot are tried.</li>
+ *   <li><b>Segments and circles</b> are intersected in closed form, as dyn4j's
+ *       {@code SegmentDetector} and {@code CircleDetector} do (same equations, so results agree to
+ *       rounding, ~1e-15 m). Near-degenerate cases (a ray nearly parallel to a wall, grazing an end
+ *       or a circle's edge, starting on the shape) go to dyn4j's own detector instead.</li>
+ *   <li><b>Polygons</b> (boxes, polygon obstacles, robots) are ray-cast by dyn4j itself: dyn4j
+ *       casts polygons with an iterative GJK that stops within about 1.2e-4 m of the surface
+ *       ({@code Gjk}'s ray-cast epsilon is sqrt(machine epsilon) on a squared distance), so no
+ *       exact intersection can match it to 1e-9 m. Instead, the entry distance into the grown
+ *       half-planes is a lower bound of anything GJK can report; per ray, polygons are visited by
+ *       increasing bound and the world's {@link RaycastDetector} runs on each until the next bound
+ *       lies beyond the nearest hit found. Skipped polygons provably cannot be nearer, so polygon
+ *       readings are dyn4j's own, bit for bit.</li>
+ * </ol>
+ *
+ * <p>Not thread-safe; one instance per world.
+ */
+public final class CachedRaycastSensing implements RangeSensing {
+
+    /** Growth of each polygon outline, m: well above dyn4j's GJK ray-cast tolerance (~1.22e-4 m). */
+    static final double MARGIN = 1e-3;
+    /** Closed-form results closer than this (relative) to a degenerate case go to dyn4j instead. */
+    private static final double DEGENERATE = 1e-9;
+
+    private static final byte POLYGON = 0;
+    private static final byte CIRCLE = 1;
+    private static final byte SEGMENT = 2;
+    private static final double TWO_PI = 2 * Math.PI;
+    private static final double MISS = Double.POSITIVE_INFINITY;
+
+    private final RaycastDetector detector;
+    private final Raycast hit = new Raycast();
+
+    private final int count;
+    private final Body[] body;
+    private final Convex[] convex;
+    private final Pioneer[] owner;
+    private final byte[] kind;
+    /** A circle around the shape (grown by the margin for polygons); exact for circles. */
+    private final double[] cx;
+    private final double[] cy;
+    private final double[] cr;
+    /** Grown half-planes n·p <= off of polygons. */
+    private final int[] planeStart;
+    private final int[] planeCount;
+    private final double[] pnx;
+    private final double[] pny;
+    private final double[] poff;
+    /** Segment ends (world). */
+    private final double[] sx1;
+    private final double[] sy1;
+    private final double[] sx2;
+    private final double[] sy2;
+    /** Polygon vertices in the body frame, for the per-call refresh of moving robots. */
+    private final double[][] localVx;
+    private final double[][] localVy;
+    private final double[][] worldVx;
+    private final double[][] worldVy;
+
+    /** Per ray: nearest closed-form hit so far, and the polygon candidates sorted by lower bound. */
+    private final double[] exact;
+    private final int[] candCount;
+    private final int[] candShape;
+    private final double[] candLb;
+    private final int[] near;
+
+    /**
+     * Builds the cache from every fixture of {@code world}.
+     *
+     * @param world  the world; its bodies and their fixtures must not change afterwards (robots move)
+     * @param robots the robots whose bodies move; all other bodies are treated as static
+     */
+    public CachedRaycastSensing(World<Body> world, List<Pioneer> robots) {
+        this.detector = world.getRaycastDetector();
+        int n = 0;
+        int planes = 0;
+        for (Body b : world.getBodies()) {
+            for (BodyFixture f : b.getFixtures()) {
+                n++;
+                planes += f.getShape() instanceof Polygon poly ? poly.getVertices().length : 0;
+            }
+        }
+        count = n;
+        body = new Body[n];
+        convex = new Convex[n];
+        owner = new Pioneer[n];
+        kind = new byte[n];
+        cx = new double[n];
+        cy = new double[n];
+        cr = new double[n];
+        planeStart = new int[n];
+        planeCount = new int[n];
+        pnx = new double[planes];
+        pny = new double[planes];
+        poff = new double[planes];
+        sx1 = new double[n];
+        sy1 = new double[n];
+        sx2 = new double[n];
+        sy2 = new double[n];
+        localVx = new double[n][];
+        localVy = new double[n][];
+        worldVx = new double[n][];
+        worldVy = new double[n][];
+        int s = 0;
+        int p = 0;
+        for (Body b : world.getBodies()) {
+            Pioneer o = b.getUserData() instanceof Pioneer r ? r : null;
+            for (BodyFixture f : b.getFixtures()) {
+                Convex c = f.getShape();
+                body[s] = b;
+                convex[s] = c;
+                owner[s] = o;
+                planeStart[s] = p;
+                if (c instanceof Circle) {
+                    kind[s] = CIRCLE;
+                } else if (c instanceof Segment) {
+                    kind[s] = SEGMENT;
+                } else if (c instanceof Polygon poly) {
+                    kind[s] = POLYGON;
+                    Vector2[] v = poly.getVertices();
+                    planeCount[s] = v.length;
+                    p += v.length;
+                    localVx[s] = new double[v.length];
+                    localVy[s] = new double[v.length];
+                    worldVx[s] = new double[v.length];
+                    worldVy[s] = new double[v.length];
+                    for (int k = 0; k < v.length; k++) {
+                        localVx[s][k] = v[k].x;
+                        localVy[s][k] = v[k].y;
+                    }
+                } else {
+                    throw new IllegalArgumentException("unsupported shape " + c.getClass().getSimpleName());
+                }
+                refresh(s);
+                s++;
+            }
+        }
+        int rays = 1;
+        for (Pioneer r : robots) {
+            rays = Math.max(rays, Math.max(r.laserFan.size(), r.sonarFan.size()));
+        }
+        exact = new double[rays];
+        candCount = new int[rays];
+        candShape = new int[rays * Math.max(1, n)];
+        candLb = new double[rays * Math.max(1, n)];
+        near = new int[Math.max(1, n)];
+    }
+
+    /** Recomputes shape {@code s} in world coordinates from its body's transform. */
+    private void refresh(int s) {
+        Transform t = body[s].getTransform();
+        double c = t.getCost();
+        double sn = t.getSint();
+        double tx = t.getTranslationX();
+        double ty = t.getTranslationY();
+        Convex shape = convex[s];
+        if (kind[s] == CIRCLE) {
+            Vector2 centre = shape.getCenter();
+            cx[s] = tx + c * centre.x - sn * centre.y;
+            cy[s] = ty + sn * centre.x + c * centre.y;
+            cr[s] = ((Circle) shape).getRadius();
+        } else if (kind[s] == SEGMENT) {
+            Segment seg = (Segment) shape;
+            Vector2 a = seg.getPoint1();
+            Vector2 b = seg.getPoint2();
+            sx1[s] = tx + c * a.x - sn * a.y;
+            sy1[s] = ty + sn * a.x + c * a.y;
+            sx2[s] = tx + c * b.x - sn * b.y;
+            sy2[s] = ty + sn * b.x + c * b.y;
+            cx[s] = (sx1[s] + sx2[s]) / 2;
+            cy[s] = (sy1[s] + sy2[s]) / 2;
+            cr[s] = Math.hypot(sx2[s] - sx1[s], sy2[s] - sy1[s]) / 2 + MARGIN;
+        } else {
+            double[] lx = localVx[s];
+            double[] ly = localVy[s];
+            double[] wx = worldVx[s];
+            double[] wy = worldVy[s];
+            int m = lx.length;
+            int p = planeStart[s];
+            double mx = 0;
+            double my = 0;
+            for (int k = 0; k < m; k++) {
+                wx[k] = tx + c * lx[k] - sn * ly[k];
+                wy[k] = ty + sn * lx[k] + c * ly[k];
+                mx += wx[k];
+                my += wy[k];
+            }
+            mx /= m;
+            my /= m;
+            for (int k = 0; k < m; k++) {
+                int k2 = (k + 1) % m;
+                double ex = wx[k2] - wx[k];
+                double ey = wy[k2] - wy[k];
+                double len = Math.hypot(ex, ey);
+                // dyn4j polygons are counter-clockwise: the outward normal is (ey, -ex).
+                double nx = ey / len;
+                double ny = -ex / len;
+                pnx[p + k] = nx;
+                pny[p + k] = ny;
+                poff[p + k] = nx * wx[k] + ny * wy[k] + MARGIN;
+            }
+            // Circle around the grown (mitred) outline: its corners lie where adjacent grown edges meet.
+            double r = 0;
+            for (int k = 0; k < m; k++) {
+                int prev = p + (k + m - 1) % m;
+                int cur = p + k;
+                double dot = pnx[prev] * pnx[cur] + pny[prev] * pny[cur];
+                double scale = MARGIN / (1 + dot);
+                double vx = wx[k] + scale * (pnx[prev] + pnx[cur]);
+                double vy = wy[k] + scale * (pny[prev] + pny[cur]);
+                r = Math.max(r, Math.hypot(vx - mx, vy - my));
+            }
+            cx[s] = mx;
+            cy[s] = my;
+            cr[s] = r * (1 + 1e-12) + 1e-12;
+        }
+    }
+
+    @Override
+    public void sense(Pioneer robot, double[] sonarOut, double[] laserOut) {
+        robot.placeFans();
+        for (int s = 0; s < count; s++) {
+            if (owner[s] != null) {
+                refresh(s);
+            }
+        }
+        if (sonarOut != null) {
+            sonar(robot, sonarOut);
+        }
+        if (laserOut != null) {
+            laser(robot, laserOut);
+        }
+    }
+
+    private void sonar(Pioneer robot, double[] out) {
+        RayFan fan = robot.sonarFan;
+        double range = fan.range();
+        Transform t = robot.body.getTransform();
+        double rx = t.getTranslationX();
+        double ry = t.getTranslationY();
+        double reach = 0;
+        for (int i = 0; i < fan.size(); i++) {
+            reach = Math.max(reach, Math.hypot(fan.ox[i] - rx, fan.oy[i] - ry));
+        }
+        reach += range + MARGIN;
+        int nn = 0;
+        for (int s = 0; s < count; s++) {
+            if (owner[s] != robot && Math.hypot(cx[s] - rx, cy[s] - ry) <= cr[s] + reach) {
+                near[nn++] = s;
+            }
+        }
+        java.util.Arrays.fill(out, range);
+        for (int i = 0; i < fan.size(); i++) {
+            exact[i] = range;
+            candCount[i] = 0;
+            for (int k = 0; k < nn; k++) {
+                consider(fan, i, near[k], range);
+            }
+            int sensor = fan.sensorOf(i);
+            out[sensor] = Math.min(out[sensor], resolve(fan, i));
+        }
+    }
+
+    private void laser(Pioneer robot, double[] out) {
+        RayFan fan = robot.laserFan;
+        int n = fan.size();
+        double range = fan.range();
+        double ox = fan.ox[0];
+        double oy = fan.oy[0];
+        double yaw = fan.yaw();
+        java.util.Arrays.fill(exact, 0, n, range);
+        java.util.Arrays.fill(candCount, 0, n, 0);
+        double step = Math.PI / n;
+        for (int s = 0; s < count; s++) {
+            if (owner[s] == robot) {
+                continue;
+            }
+            double lo;
+            double hi;
+            if (kind[s] == SEGMENT) {
+                double d = segmentDistance(s, ox, oy);
+                if (d <= 2 * MARGIN) {
+                    addRange(fan, s, 0, n - 1, range);
+                    continue;
+                }
+                double a1 = wrap(Math.atan2(sy1[s] - oy, sx1[s] - ox) - yaw);
+                double a2 = wrap(Math.atan2(sy2[s] - oy, sx2[s] - ox) - yaw);
+                double span = wrap(a2 - a1);
+                double m = Math.asin(Math.min(1.0, 2 * MARGIN / d));
+                lo = a1 + Math.min(0, span) - m;
+                hi = a1 + Math.max(0, span) + m;
+            } else {
+                double ddx = cx[s] - ox;
+                double ddy = cy[s] - oy;
+                double d = Math.hypot(ddx, ddy);
+                double r = kind[s] == CIRCLE ? cr[s] + MARGIN : cr[s];
+                if (d <= r) {
+                    addRange(fan, s, 0, n - 1, range);
+                    continue;
+                }
+                double centre = wrap(Math.atan2(ddy, ddx) - yaw);
+                double half = Math.asin(r / d);
+                lo = centre - half;
+                hi = centre + half;
+            }
+            // An interval reaching past ±π also covers the other end of the circle.
+            addInterval(fan, s, lo, hi, step, n, range);
+            if (hi > Math.PI) {
+                addInterval(fan, s, lo - TWO_PI, hi - TWO_PI, step, n, range);
+            }
+            if (lo < -Math.PI) {
+                addInterval(fan, s, lo + TWO_PI, hi + TWO_PI, step, n, range);
+            }
+        }
+        for (int i = 0; i < n; i++) {
+            out[i] = resolve(fan, i);
+        }
+    }
+
+    /** Ray i points at π/2 − (i + 0.5)·step; one extra ray on each side absorbs rounding. */
+    private void addInterval(RayFan fan, int s, double lo, double hi, double step, int n, double range) {
+        int first = (int) Math.floor((Math.PI / 2 - hi) / step - 0.5) - 1;
+        int last = (int) Math.ceil((Math.PI / 2 - lo) / step - 0.5) + 1;
+        addRange(fan, s, Math.max(0, first), Math.min(n - 1, last), range);
+    }
+
+    private void addRange(RayFan fan, int s, int first, int last, double range) {
+        for (int i = first; i <= last; i++) {
+            consider(fan, i, s, range);
+        }
+    }
+
+    /** Intersects ray i with shape s: closed form for segments and circles, a candidate for polygons. */
+    private void consider(RayFan fan, int i, int s, double range) {
+        double ox = fan.ox[i];
+        double oy = fan.oy[i];
+        double dx = fan.dx[i];
+        double dy = fan.dy[i];
+        double t;
+        if (kind[s] == POLYGON) {
+            double lb = polygonLowerBound(s, ox, oy, dx, dy, range);
+            if (lb < range) {
+                insert(i, s, lb);
+            }
+            return;
+        } else if (kind[s] == SEGMENT) {
+            t = segment(s, ox, oy, dx, dy);
+        } else {
+            t = circle(s, ox, oy, dx, dy);
+        }
+        if (Double.isNaN(t)) {
+            t = dyn4j(fan, i, s, range);
+        }
+        if (t <= range && t < exact[i]) {
+            exact[i] = t;
+        }
+    }
+
+    /** @return dyn4j's own narrow-phase answer for ray i on shape s, or MISS */
+    private double dyn4j(RayFan fan, int i, int s, double maxLength) {
+        Ray ray = Dyn4jRaycastSensing.ray(fan.ox[i], fan.oy[i], fan.dx[i], fan.dy[i]);
+        return detector.raycast(ray, maxLength, convex[s], body[s].getTransform(), hit) ? hit.getDistance() : MISS;
+    }
+
+    /**
+     * Ray o + t·d against segment a–b, solved like dyn4j's {@code SegmentDetector}.
+     *
+     * @return the hit distance, MISS, or NaN for a near-degenerate case dyn4j must decide
+     */
+    private double segment(int s, double ox, double oy, double dx, double dy) {
+        double ax = sx1[s];
+        double ay = sy1[s];
+        double ex = sx2[s] - ax;
+        double ey = sy2[s] - ay;
+        double den = ex * dy - ey * dx;
+        double len = Math.abs(ex) + Math.abs(ey);
+        if (Math.abs(den) <= DEGENERATE * len) {
+            return Double.NaN;
+        }
+        double wx = ax - ox;
+        double wy = ay - oy;
+        double t = (ex * wy - ey * wx) / den;
+        double u = (dx * wy - dy * wx) / den;
+        if (t < -DEGENERATE || u < -DEGENERATE || u > 1 + DEGENERATE) {
+            return MISS;
+        }
+        if (t <= DEGENERATE || u <= DEGENERATE || u >= 1 - DEGENERATE) {
+            return Double.NaN;
+        }
+        return t;
+    }
+
+    /**
+     * Ray o + t·d against a circle, solved like dyn4j's {@code CircleDetector} (no hit from inside).
+     *
+     * @return the hit distance, MISS, or NaN for a near-degenerate case dyn4j must decide
+     */
+    private double circle(int s, double ox, double oy, double dx, double dy) {
+        double fx = ox - cx[s];
+        double fy = oy - cy[s];
+        double r = cr[s];
+        double c = fx * fx + fy * fy - r * r;
+        if (Math.abs(c) <= DEGENERATE * r * r) {
+            return Double.NaN;
+        }
+        if (c < 0) {
+            return MISS;
+        }
+        double a = dx * dx + dy * dy;
+        double b = 2 * (dx * fx + dy * fy);
+        if (b >= 0) {
+            return MISS;
+        }
+        double disc = b * b - 4 * a * c;
+        if (Math.abs(disc) <= DEGENERATE * b * b) {
+            return Double.NaN;
+        }
+        if (disc < 0) {
+            return MISS;
+        }
+        return (-b - Math.sqrt(disc)) / (2 * a);
+    }
+
+    /** Inserts a polygon candidate into ray i's list, kept sorted by lower bound (lists are short). */
+    private void insert(int i, int s, double lb) {
+        int base = i * count;
+        int k = candCount[i]++;
+        while (k > 0 && candLb[base + k - 1] > lb) {
+            candLb[base + k] = candLb[base + k - 1];
+            candShape[base + k] = candShape[base + k - 1];
+            k--;
+        }
+        candLb[base + k] = lb;
+        candShape[base + k] = s;
+    }
+
+    /** Runs dyn4j's narrow phase on ray i's polygons, nearest bound first; returns the reading. */
+    private double resolve(RayFan fan, int i) {
+        double best = exact[i];
+        int n = candCount[i];
+        if (n == 0 || candLb[i * count] >= best) {
+            return best;
+        }
+        int base = i * count;
+        Ray ray = Dyn4jRaycastSensing.ray(fan.ox[i], fan.oy[i], fan.dx[i], fan.dy[i]);
+        for (int k = 0; k < n; k++) {
+            if (candLb[base + k] >= best) {
+                break;
+            }
+            int s = candShape[base + k];
+            if (detector.raycast(ray, best, convex[s], body[s].getTransform(), hit)) {
+                best = Math.min(best, hit.getDistance());
+            }
+        }
+        return best;
+    }
+
+    /**
+     * @return the distance along the ray at which it enters polygon s's grown half-planes (0 if the
+     *         origin is inside), or MISS if it misses them within {@code maxLength}; no hit GJK can
+     *         report on the polygon lies nearer
+     */
+    private double polygonLowerBound(int s, double ox, double oy, double dx, double dy, double maxLength) {
+        double tin = 0;
+        double tout = maxLength;
+        int p0 = planeStart[s];
+        int p1 = p0 + planeCount[s];
+        for (int p = p0; p < p1; p++) {
+            double den = pnx[p] * dx + pny[p] * dy;
+            double num = poff[p] - (pnx[p] * ox + pny[p] * oy);
+            if (den == 0) {
+                if (num < 0) {
+                    return MISS;
+                }
+            } else {
+                double t = num / den;
+                if (den < 0) {
+                    if (t > tin) {
+                        tin = t;
+                    }
+                } else if (t < tout) {
+                    tout = t;
+                }
+                if (tin > tout) {
+                    return MISS;
+                }
+            }
+        }
+        // Rounding can only move the bound by ~1e-16 m; shave a little to stay conservative.
+        return Math.max(0, tin - 1e-9);
+    }
+
+    private double segmentDistance(int s, double px, double py) {
+        double ax = sx1[s];
+        double ay = sy1[s];
+        double ex = sx2[s] - ax;
+        double ey = sy2[s] - ay;
+        double u = ((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey);
+        u = Math.max(0, Math.min(1, u));
+        return Math.hypot(px - (ax + u * ex), py - (ay + u * ey));
+    }
+
+    private static double wrap(double a) {
+        double r = a % TWO_PI;
+        if (r > Math.PI) {
+            r -= TWO_PI;
+        } else if (r <= -Math.PI) {
+            r += TWO_PI;
+        }
+        return r;
+    }
+}

@@ -1,0 +1,127 @@
+package io.github.conaim.sim;
+
+/**
+ * A fixed set of rays mounted on a robot (the sonar cones or the laser), precomputed in the robot
+ * frame and placed in the world frame by {@link #place}. Both sensing paths read the same world
+ * rays, so they cast exactly the same origins and directions.
+ */
+public final class RayFan {
+
+    private final int size;
+    private final double range;
+    private final int[] sensor;
+    private final double[] localX;
+    private final double[] localY;
+    private final double[] localCos;
+    private final double[] localSin;
+    private final double[] localAngle;
+
+    final double[] ox;
+    final double[] oy;
+    final double[] dx;
+    final double[] dy;
+    private double yaw;
+
+    private RayFan(int size, double range) {
+        this.size = size;
+        this.range = range;
+        this.sensor = new int[size];
+        this.localX = new double[size];
+        this.localY = new double[size];
+        this.localCos = new double[size];
+        this.localSin = new double[size];
+        this.localAngle = new double[size];
+        this.ox = new double[size];
+        this.oy = new double[size];
+        this.dx = new double[size];
+        this.dy = new double[size];
+    }
+
+    /** @return the sonar fan of {@code model}: {@code sonarRaysPerCone} rays per sonar, sonar by sonar */
+    public static RayFan sonar(PioneerModel model) {
+        int per = model.sonarRaysPerCone();
+        RayFan fan = new RayFan(model.sonarCount() * per, model.sonarRange());
+        double[] sx = model.sonarX();
+        double[] sy = model.sonarY();
+        for (int s = 0; s < model.sonarCount(); s++) {
+            for (int k = 0; k < per; k++) {
+                fan.set(s * per + k, s, sx[s], sy[s], model.sonarHeading(s) + model.sonarRayOffset(k));
+            }
+        }
+        return fan;
+    }
+
+    /** @return the laser fan of {@code model}: all rays from the robot origin, index 0 leftmost */
+    public static RayFan laser(PioneerModel model) {
+        RayFan fan = new RayFan(model.laserRays(), model.laserRange());
+        for (int i = 0; i < model.laserRays(); i++) {
+            fan.set(i, i, 0.0, 0.0, model.laserHeading(i));
+        }
+        return fan;
+    }
+
+    private void set(int i, int sensorIndex, double x, double y, double angle) {
+        sensor[i] = sensorIndex;
+        localX[i] = x;
+        localY[i] = y;
+        localAngle[i] = angle;
+        localCos[i] = Math.cos(angle);
+        localSin[i] = Math.sin(angle);
+    }
+
+    /** Places the fan for a robot at (x, y) with heading {@code yaw} (c = cos yaw, s = sin yaw). */
+    void place(double x, double y, double yaw, double c, double s) {
+        this.yaw = yaw;
+        for (int i = 0; i < size; i++) {
+            ox[i] = x + c * localX[i] - s * localY[i];
+            oy[i] = y + s * localX[i] + c * localY[i];
+            dx[i] = c * localCos[i] - s * localSin[i];
+            dy[i] = s * localCos[i] + c * localSin[i];
+        }
+    }
+
+    /** @return the number of rays */
+    public int size() {
+        return size;
+    }
+
+    /** @return the range of every ray, m */
+    public double range() {
+        return range;
+    }
+
+    /** @return which sensor ray {@code i} belongs to (the sonar index, or the ray index for the laser) */
+    public int sensorOf(int i) {
+        return sensor[i];
+    }
+
+    /** @return ray {@code i}'s heading in the robot frame, radians */
+    public double localAngle(int i) {
+        return localAngle[i];
+    }
+
+    /** @return the heading the fan was last placed with, radians */
+    double yaw() {
+        return yaw;
+    }
+
+    /** @return world x of ray {@code i}'s origin after the last {@link #place} */
+    public double originX(int i) {
+        return ox[i];
+    }
+
+    /** @return world y of ray {@code i}'s origin after the last {@link #place} */
+    public double originY(int i) {
+        return oy[i];
+    }
+
+    /** @return world x of ray {@code i}'s direction after the last {@link #place} */
+    public double directionX(int i) {
+        return dx[i];
+    }
+
+    /** @return world y of ray {@code i}'s direction after the last {@link #place} */
+    public double directionY(int i) {
+        return dy[i];
+    }
+}

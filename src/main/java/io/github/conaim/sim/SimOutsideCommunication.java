@@ -1,0 +1,167 @@
+package io.github.conaim.sim;
+
+import io.github.conaim.robot.Motor;
+import io.github.conaim.robot.Pose;
+import io.github.conaim.robot.Sensor;
+import io.github.conaim.robot.SimulatedBody;
+import io.github.conaim.sim.scene.Scene;
+
+/**
+ * The dyn4j world as the mind's {@code OutsideCommunication} (thesis §6.5): the attentive Pioneer's
+ * 8 sonars, 180-ray laser, ground truth and wheels, plus the simulation side (reset, step,
+ * collision). Readings are the ones sensed at the end of the last {@link #step()} or reset, so
+ * reading a sensor twice within a cycle gives the same values (and never draws new noise).
+ */
+public final class SimOutsideCommunication implements SimulatedBody {
+
+    private final PioneerWorld world;
+    private final Sensor<double[]> sonar;
+    private final Sensor<double[]> laser;
+    private final Sensor<Pose> groundTruth;
+    private final Motor left;
+    private final Motor right;
+
+    /** @param world the world whose attentive robot this door opens onto */
+    public SimOutsideCommunication(PioneerWorld world) {
+        this.world = world;
+        this.sonar = new Reading<>("sonar") {
+            @Override
+            public double[] getData() {
+                return world.sonarReadings();
+            }
+        };
+        this.laser = new Reading<>("laser") {
+            @Override
+            public double[] getData() {
+                return world.laserReadings();
+            }
+        };
+        this.groundTruth = new Reading<>("groundTruth") {
+            @Override
+            public Pose getData() {
+                return world.attentive().pose();
+            }
+        };
+        this.left = new Wheel("leftWheel", true);
+        this.right = new Wheel("rightWheel", false);
+    }
+
+    /** @return a door onto a new world of {@code scene} (SPEC robot, cached sensing, seed 0) */
+    public static SimOutsideCommunication of(Scene scene) {
+        return new SimOutsideCommunication(new PioneerWorld(scene));
+    }
+
+    /** @return the world behind this door */
+    public PioneerWorld world() {
+        return world;
+    }
+
+    @Override
+    public Sensor<double[]> getSonar() {
+        return sonar;
+    }
+
+    @Override
+    public Sensor<double[]> getLaser() {
+        return laser;
+    }
+
+    @Override
+    public Sensor<Pose> getGroundTruth() {
+        return groundTruth;
+    }
+
+    @Override
+    public Motor getLeftWheel() {
+        return left;
+    }
+
+    @Override
+    public Motor getRightWheel() {
+        return right;
+    }
+
+    @Override
+    public double getSonarRange() {
+        return world.model().sonarRange();
+    }
+
+    @Override
+    public double getLaserRange() {
+        return world.model().laserRange();
+    }
+
+    @Override
+    public void reset(Pose start, long seed) {
+        world.reset(start, seed);
+    }
+
+    /**
+     * Resets to a random collision-free start pose drawn with {@code seed} (SPEC §6 episodes).
+     *
+     * @return the start pose
+     */
+    public Pose resetRandom(long seed) {
+        return world.resetRandom(seed);
+    }
+
+    @Override
+    public boolean isCollided() {
+        return world.isCollided();
+    }
+
+    @Override
+    public boolean step() {
+        world.step();
+        return true;
+    }
+
+    @Override
+    public long getTimeMs() {
+        return world.timeMs();
+    }
+
+    private abstract static class Reading<T> implements Sensor<T> {
+        private final String name;
+
+        Reading(String name) {
+            this.name = name;
+        }
+
+        @Override
+        public String getName() {
+            return name;
+        }
+    }
+
+    private final class Wheel implements Motor {
+        private final String name;
+        private final boolean isLeft;
+
+        Wheel(String name, boolean isLeft) {
+            this.name = name;
+            this.isLeft = isLeft;
+        }
+
+        @Override
+        public void setSpeed(double speed) {
+            Pioneer p = world.attentive();
+            if (isLeft) {
+                p.setWheels(speed, p.rightWheel());
+            } else {
+                p.setWheels(p.leftWheel(), speed);
+            }
+        }
+
+        @Override
+        public double getSpeed() {
+            Pioneer p = world.attentive();
+            return isLeft ? p.leftWheel() : p.rightWheel();
+        }
+
+        @Override
+        public String getName() {
+            return name;
+        }
+    }
+}

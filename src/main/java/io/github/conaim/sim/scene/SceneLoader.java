@@ -1,0 +1,535 @@
+package io.github.conaim.sim.scene;
+
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.json.JsonReadFeature;
+import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.json.JsonMapper;
+import io.github.conaim.robot.Pose;
+import io.github.conaim.sim.PioneerModel;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Iterator;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.Set;
+import org.dyn4j.geometry.Convex;
+import org.dyn4j.geometry.Geometry;
+import org.dyn4j.geometry.Transform;
+
+/**
+ * Reads and validates scene files (format: {@code docs/scenes.md}). Every problem is reported as a
+ * {@link SceneException} naming the file, the JSON path and the problem: malformed JSON, an unknown
+ * or missing field, a wrong type, NaN or infinity, a non-positive size, a start region crossing a
+ * wall, a robot overlapping an obstacle, a wall or another robot.
+ *
+ * <p>The three standard scenes ({@value #STANDARD_NAMES}) ship inside the jar under
+ * {@code scenes/} and load by name with {@link #loadStandard(String)}.
+ */
+public final class SceneLoader {
+
+    /** The scenes shipped on the classpath under {@code scenes/}. */
+    public static final String STANDARD_NAMES = "static, dynamic, validation";
+
+    private static final List<String> STANDARD = List.of("static", "dynamic", "validation");
+
+    private static final ObjectMapper MAPPER = JsonMapper.builder()
+            // NaN and Infinity are parsed so the validator can name them instead of a parse error.
+            .enable(JsonReadFeature.ALLOW_NON_NUMERIC_NUMBERS)
+            .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
+            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+            .build();
+
+    private static final int DEFAULT_WALL_RGB = 0x606060;
+    private static final int DEFAULT_OBSTACLE_RGB = 0x9e9e9e;
+    private static final int DEFAULT_ATTENTIVE_RGB = 0x1f4e9c;
+    private static final int DEFAULT_BRAITENBERG_RGB = 0xc0392b;
+
+    private final PioneerModel model;
+
+    /** A loader whose robot-overlap checks use the SPEC Pioneer P3-DX footprint. */
+    public SceneLoader() {
+        this(PioneerModel.P3DX);
+    }
+
+    /** @param model the robot whose footprint the overlap checks use */
+    public SceneLoader(PioneerModel model) {
+        this.model = model;
+    }
+
+    /** @return the names of the standard scenes shipped on the classpath */
+    public static List<String> standardNames() {
+        return STANDARD;
+    }
+
+    /**
+     * Loads a scene file.
+     *
+     * @throws SceneException if the file is missing, unreadable or invalid
+     */
+    public Scene load(Path file) {
+        String source = file.toString();
+        String text;
+        try {
+            text = Files.readString(file, StandardCharsets.UTF_8);
+        } catch (NoSuchFileException e) {
+            throw new SceneException(source, "$", "file not found");
+        } catch (IOException e) {
+            throw new SceneException(source, "$", "cannot read file: " + e.getMessage());
+        }
+        return parse(text, source);
+    }
+
+    /**
+     * Loads one of the standard scenes from the classpath ({@code scenes/NAME.json}).
+     *
+     * @param name {@code static}, {@code dynamic} or {@code validation} (a {@code .json} suffix is accepted)
+     * @throws SceneException if there is no such scene
+     */
+    public Scene loadStandard(String name) {
+        String base = name.endsWith(".json") ? name.substring(0, name.length() - 5) : name;
+        String resource = "scenes/" + base + ".json";
+        String source = "classpath:" + resource;
+        if (!STANDARD.contains(base)) {
+            throw new SceneException(name, "$", "no such file and not a standard scene (standard: "
+                    + STANDARD_NAMES + ")");
+        }
+        try (InputStream in = SceneLoader.class.getClassLoader().getResourceAsStream(resource)) {
+            if (in == null) {
+                throw new SceneException(source, "$", "resource missing from the classpath");
+            }
+            return parse(new String(in.readAllBytes(), StandardCharsets.UTF_8), source);
+        } catch (IOException e) {
+            throw new SceneException(source, "$", "cannot read resource: " + e.getMessage());
+        }
+    }
+
+    /**
+     * Loads {@code nameOrPath}: an existing file, else a standard scene by name (so
+     * {@code scenes/static.json} works from the repository and from a jar alike).
+     *
+     * @throws SceneException if neither exists or the scene is invalid
+     */
+    public Scene resolve(String nameOrPath) {
+        Path p = Path.of(nameOrPath);
+        if (Files.exists(p)) {
+            return load(p);
+        }
+        String file = p.getFileName() == null ? nameOrPath : p.getFileName().toString();
+        String base = file.endsWith(".json") ? file.substring(0, file.length() - 5) : file;
+        boolean plainName = nameOrPath.equals(base) || nameOrPath.equals(file)
+                || nameOrPath.equals("scenes/" + file);
+        if (plainName && STANDARD.contains(base)) {
+            return loadStandard(base);
+        }
+        throw new SceneException(nameOrPath, "$", "file not found (standard scenes by name: "
+                + STANDARD_NAMES + ")");
+    }
+
+    /**
+     * Parses and validates scene JSON.
+     *
+     * @param json   the document
+     * @param source where it came from, used in error messages
+     * @throws SceneException on any problem
+     */
+    public Scene parse(String json, String source) {
+        JsonNode root;
+        try {
+            root = MAPPER.readTree(json);
+        } catch (JsonProcessingException e) {
+            String where = e.getLocation() == null ? ""
+                    : " at line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr();
+            throw new SceneException(source, "$", "malformed JSON" + where + ": " + e.getOriginalMessage());
+        }
+        return new Reader(source).scene(root);
+    }
+
+    /** Walks the JSON tree, keeping the path of every value for the error messages. */
+    private final class Reader {
+        private final String source;
+
+        Reader(String source) {
+            this.source = source;
+        }
+
+        private SceneException error(String path, String problem) {
+            return new SceneException(source, path, problem);
+        }
+
+        Scene scene(JsonNode root) {
+            if (root == null || root.isMissingNode()) {
+                throw error("$", "empty document");
+            }
+            object(root, "$", List.of("name", "walls", "robots"),
+                    List.of("description", "world", "obstacles", "startRegions"));
+            String name = string(root.get("name"), "$.name");
+            String description = root.has("description") ? string(root.get("description"), "$.description") : "";
+            WorldSettings world = root.has("world") ? world(root.get("world"), "$.world") : WorldSettings.DEFAULT;
+
+            List<Wall> walls = new ArrayList<>();
+            JsonNode wallsNode = array(root.get("walls"), "$.walls");
+            for (int i = 0; i < wallsNode.size(); i++) {
+                walls.add(wall(wallsNode.get(i), "$.walls[" + i + "]"));
+            }
+            List<Obstacle> obstacles = new ArrayList<>();
+            if (root.has("obstacles")) {
+                JsonNode obs = array(root.get("obstacles"), "$.obstacles");
+                for (int i = 0; i < obs.size(); i++) {
+                    obstacles.add(obstacle(obs.get(i), "$.obstacles[" + i + "]"));
+                }
+            }
+            List<StartRegion> regions = new ArrayList<>();
+            if (root.has("startRegions")) {
+                JsonNode rs = array(root.get("startRegions"), "$.startRegions");
+                for (int i = 0; i < rs.size(); i++) {
+                    regions.add(region(rs.get(i), "$.startRegions[" + i + "]"));
+                }
+            }
+            List<RobotSpec> robots = new ArrayList<>();
+            JsonNode rob = array(root.get("robots"), "$.robots");
+            Set<String> names = new LinkedHashSet<>();
+            int attentive = 0;
+            for (int i = 0; i < rob.size(); i++) {
+                String path = "$.robots[" + i + "]";
+                RobotSpec r = robot(rob.get(i), path);
+                if (!names.add(r.name())) {
+                    throw error(path + ".name", "duplicate robot name \"" + r.name() + "\"");
+                }
+                if (r.role() == RobotRole.ATTENTIVE) {
+                    attentive++;
+                }
+                if (r.pose().isEmpty() && regions.isEmpty()) {
+                    throw error(path + ".pose", "robot \"" + r.name()
+                            + "\" has no pose, so the scene needs at least one entry in $.startRegions");
+                }
+                robots.add(r);
+            }
+            if (attentive != 1) {
+                throw error("$.robots", "need exactly one robot with \"controller\": \"attentive\", found " + attentive);
+            }
+            checkRegionsClearOfWalls(walls, regions);
+            checkRobotsClear(walls, obstacles, robots);
+            return new Scene(name, description, source, world, walls, obstacles, robots, regions);
+        }
+
+        private void checkRegionsClearOfWalls(List<Wall> walls, List<StartRegion> regions) {
+            Transform identity = new Transform();
+            for (int r = 0; r < regions.size(); r++) {
+                StartRegion s = regions.get(r);
+                Convex rect = Geometry.createRectangle(s.maxX() - s.minX(), s.maxY() - s.minY());
+                Transform t = SceneShapes.transform((s.minX() + s.maxX()) / 2, (s.minY() + s.maxY()) / 2, 0);
+                for (int w = 0; w < walls.size(); w++) {
+                    if (SceneShapes.overlap(rect, t, SceneShapes.wall(walls.get(w)), identity)) {
+                        throw error("$.startRegions[" + r + "]", "start region crosses wall $.walls[" + w
+                                + "]; start regions must lie in free space");
+                    }
+                }
+            }
+        }
+
+        private void checkRobotsClear(List<Wall> walls, List<Obstacle> obstacles, List<RobotSpec> robots) {
+            Transform identity = new Transform();
+            Convex body = Geometry.createRectangle(model.bodyLength(), model.bodyWidth());
+            for (int i = 0; i < robots.size(); i++) {
+                RobotSpec r = robots.get(i);
+                if (r.pose().isEmpty()) {
+                    continue;
+                }
+                String path = "$.robots[" + i + "].pose";
+                Transform t = SceneShapes.transform(r.pose().get());
+                for (int w = 0; w < walls.size(); w++) {
+                    if (SceneShapes.overlap(body, t, SceneShapes.wall(walls.get(w)), identity)) {
+                        throw error(path, "robot \"" + r.name() + "\" overlaps wall $.walls[" + w + "]");
+                    }
+                }
+                for (int o = 0; o < obstacles.size(); o++) {
+                    Obstacle ob = obstacles.get(o);
+                    if (SceneShapes.overlap(body, t, SceneShapes.obstacle(ob), SceneShapes.transform(ob))) {
+                        throw error(path, "robot \"" + r.name() + "\" overlaps obstacle $.obstacles[" + o + "]"
+                                + (ob.name().isEmpty() ? "" : " (\"" + ob.name() + "\")"));
+                    }
+                }
+                for (int j = 0; j < i; j++) {
+                    RobotSpec other = robots.get(j);
+                    if (other.pose().isPresent()
+                            && SceneShapes.overlap(body, t, body, SceneShapes.transform(other.pose().get()))) {
+                        throw error(path, "robot \"" + r.name() + "\" overlaps robot \"" + other.name() + "\"");
+                    }
+                }
+            }
+        }
+
+        private WorldSettings world(JsonNode n, String path) {
+            object(n, path, List.of(), List.of("cyclePeriodMs", "subSteps", "sonarNoise", "laserNoise"));
+            WorldSettings d = WorldSettings.DEFAULT;
+            int cycle = n.has("cyclePeriodMs") ? positiveInt(n.get("cyclePeriodMs"), path + ".cyclePeriodMs")
+                    : d.cyclePeriodMs();
+            int sub = n.has("subSteps") ? positiveInt(n.get("subSteps"), path + ".subSteps") : d.subSteps();
+            double sn = n.has("sonarNoise") ? nonNegative(n.get("sonarNoise"), path + ".sonarNoise") : 0.0;
+            double ln = n.has("laserNoise") ? nonNegative(n.get("laserNoise"), path + ".laserNoise") : 0.0;
+            return new WorldSettings(cycle, sub, sn, ln);
+        }
+
+        private Wall wall(JsonNode n, String path) {
+            object(n, path, List.of("from", "to"), List.of("colour"));
+            double[] a = vector(n.get("from"), path + ".from", 2, 2);
+            double[] b = vector(n.get("to"), path + ".to", 2, 2);
+            if (a[0] == b[0] && a[1] == b[1]) {
+                throw error(path, "wall has zero length (from equals to)");
+            }
+            return new Wall(a[0], a[1], b[0], b[1], colour(n, path, DEFAULT_WALL_RGB));
+        }
+
+        private Obstacle obstacle(JsonNode n, String path) {
+            if (n == null || !n.isObject()) {
+                throw error(path, "expected an object, got " + describe(n));
+            }
+            if (!n.has("type")) {
+                throw error(path + ".type", "missing required field \"type\" (box, cylinder or polygon)");
+            }
+            String type = string(n.get("type"), path + ".type");
+            switch (type) {
+                case "box": {
+                    object(n, path, List.of("type", "pose", "size"), List.of("name", "colour"));
+                    double[] pose = vector(n.get("pose"), path + ".pose", 2, 3);
+                    double[] size = vector(n.get("size"), path + ".size", 2, 2);
+                    positive(size[0], path + ".size[0]");
+                    positive(size[1], path + ".size[1]");
+                    return new Obstacle.Box(name(n, path), pose[0], pose[1], pose.length > 2 ? pose[2] : 0.0,
+                            size[0], size[1], colour(n, path, DEFAULT_OBSTACLE_RGB));
+                }
+                case "cylinder": {
+                    object(n, path, List.of("type", "pose", "radius"), List.of("name", "colour"));
+                    double[] pose = vector(n.get("pose"), path + ".pose", 2, 2);
+                    double r = number(n.get("radius"), path + ".radius");
+                    positive(r, path + ".radius");
+                    return new Obstacle.Cylinder(name(n, path), pose[0], pose[1], r, colour(n, path, DEFAULT_OBSTACLE_RGB));
+                }
+                case "polygon": {
+                    object(n, path, List.of("type", "pose", "vertices"), List.of("name", "colour"));
+                    double[] pose = vector(n.get("pose"), path + ".pose", 2, 3);
+                    JsonNode vs = array(n.get("vertices"), path + ".vertices");
+                    if (vs.size() < 3) {
+                        throw error(path + ".vertices", "a polygon needs at least 3 vertices, got " + vs.size());
+                    }
+                    double[][] v = new double[vs.size()][];
+                    for (int i = 0; i < vs.size(); i++) {
+                        v[i] = vector(vs.get(i), path + ".vertices[" + i + "]", 2, 2);
+                    }
+                    v = convexCounterClockwise(v, path + ".vertices");
+                    return new Obstacle.Polygon(name(n, path), pose[0], pose[1], pose.length > 2 ? pose[2] : 0.0, v,
+                            colour(n, path, DEFAULT_OBSTACLE_RGB));
+                }
+                default:
+                    throw error(path + ".type", "unknown obstacle type \"" + type + "\" (box, cylinder or polygon)");
+            }
+        }
+
+        /** Checks strict convexity and non-zero area; reverses clockwise input. */
+        private double[][] convexCounterClockwise(double[][] v, String path) {
+            int n = v.length;
+            int sign = 0;
+            double area2 = 0;
+            for (int i = 0; i < n; i++) {
+                double[] a = v[i];
+                double[] b = v[(i + 1) % n];
+                double[] c = v[(i + 2) % n];
+                double cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+                area2 += a[0] * b[1] - b[0] * a[1];
+                int s = cross > 0 ? 1 : cross < 0 ? -1 : 0;
+                if (s == 0) {
+                    throw error(path + "[" + ((i + 1) % n) + "]", "vertex is collinear with its neighbours or repeated;"
+                            + " polygons must be strictly convex");
+                }
+                if (sign != 0 && s != sign) {
+                    throw error(path, "polygon is not convex");
+                }
+                sign = s;
+            }
+            if (Math.abs(area2) < 1e-12) {
+                throw error(path, "polygon has zero area");
+            }
+            if (sign < 0) {
+                double[][] r = new double[n][];
+                for (int i = 0; i < n; i++) {
+                    r[i] = v[n - 1 - i];
+                }
+                return r;
+            }
+            return v;
+        }
+
+        private StartRegion region(JsonNode n, String path) {
+            object(n, path, List.of("min", "max"), List.of());
+            double[] lo = vector(n.get("min"), path + ".min", 2, 2);
+            double[] hi = vector(n.get("max"), path + ".max", 2, 2);
+            if (!(hi[0] > lo[0])) {
+                throw error(path, "non-positive size: max x " + hi[0] + " must exceed min x " + lo[0]);
+            }
+            if (!(hi[1] > lo[1])) {
+                throw error(path, "non-positive size: max y " + hi[1] + " must exceed min y " + lo[1]);
+            }
+            return new StartRegion(lo[0], lo[1], hi[0], hi[1]);
+        }
+
+        private RobotSpec robot(JsonNode n, String path) {
+            object(n, path, List.of("name", "controller"), List.of("pose", "fixed", "colour"));
+            String name = string(n.get("name"), path + ".name");
+            if (name.isBlank()) {
+                throw error(path + ".name", "robot name must not be empty");
+            }
+            String c = string(n.get("controller"), path + ".controller");
+            RobotRole role;
+            try {
+                role = RobotRole.valueOf(c.toUpperCase(Locale.ROOT));
+            } catch (IllegalArgumentException e) {
+                throw error(path + ".controller", "unknown controller \"" + c + "\" (attentive or braitenberg)");
+            }
+            Optional<Pose> pose = Optional.empty();
+            if (n.has("pose")) {
+                double[] p = vector(n.get("pose"), path + ".pose", 3, 3);
+                pose = Optional.of(new Pose(p[0], p[1], p[2]));
+            }
+            boolean fixed = false;
+            if (n.has("fixed")) {
+                JsonNode f = n.get("fixed");
+                if (!f.isBoolean()) {
+                    throw error(path + ".fixed", "expected true or false, got " + describe(f));
+                }
+                fixed = f.booleanValue();
+            }
+            if (fixed && pose.isEmpty()) {
+                throw error(path + ".pose", "a fixed robot needs a pose");
+            }
+            int rgb = colour(n, path, role == RobotRole.ATTENTIVE ? DEFAULT_ATTENTIVE_RGB : DEFAULT_BRAITENBERG_RGB);
+            return new RobotSpec(name, role, pose, fixed, rgb);
+        }
+
+        // ---- primitive readers -------------------------------------------------------------
+
+        private void object(JsonNode n, String path, List<String> required, List<String> optional) {
+            if (n == null || !n.isObject()) {
+                throw error(path, "expected an object, got " + describe(n));
+            }
+            for (Iterator<String> it = n.fieldNames(); it.hasNext();) {
+                String f = it.next();
+                if (!required.contains(f) && !optional.contains(f)) {
+                    List<String> all = new ArrayList<>(required);
+                    all.addAll(optional);
+                    throw error(path + "." + f, "unknown field \"" + f + "\" (allowed: " + String.join(", ", all) + ")");
+                }
+            }
+            for (String f : required) {
+                if (!n.has(f)) {
+                    throw error(path + "." + f, "missing required field \"" + f + "\"");
+                }
+            }
+        }
+
+        private JsonNode array(JsonNode n, String path) {
+            if (n == null || !n.isArray()) {
+                throw error(path, "expected an array, got " + describe(n));
+            }
+            return n;
+        }
+
+        private String string(JsonNode n, String path) {
+            if (n == null || !n.isTextual()) {
+                throw error(path, "expected a string, got " + describe(n));
+            }
+            return n.textValue();
+        }
+
+        private String name(JsonNode n, String path) {
+            return n.has("name") ? string(n.get("name"), path + ".name") : "";
+        }
+
+        private double number(JsonNode n, String path) {
+            if (n == null || !n.isNumber()) {
+                throw error(path, "expected a number, got " + describe(n));
+            }
+            double v = n.doubleValue();
+            if (!Double.isFinite(v)) {
+                throw error(path, "must be a finite number, got " + v);
+            }
+            return v;
+        }
+
+        private void positive(double v, String path) {
+            if (!(v > 0)) {
+                throw error(path, "non-positive size: must be > 0, got " + v);
+            }
+        }
+
+        private double nonNegative(JsonNode n, String path) {
+            double v = number(n, path);
+            if (v < 0) {
+                throw error(path, "must be >= 0, got " + v);
+            }
+            return v;
+        }
+
+        private int positiveInt(JsonNode n, String path) {
+            double v = number(n, path);
+            if (!n.isIntegralNumber() || !n.canConvertToInt()) {
+                throw error(path, "expected an integer, got " + n);
+            }
+            if (v <= 0) {
+                throw error(path, "must be > 0, got " + n.intValue());
+            }
+            return n.intValue();
+        }
+
+        private double[] vector(JsonNode n, String path, int min, int max) {
+            if (n == null || !n.isArray()) {
+                throw error(path, "expected an array of " + sizes(min, max) + " numbers, got " + describe(n));
+            }
+            if (n.size() < min || n.size() > max) {
+                throw error(path, "expected " + sizes(min, max) + " numbers, got " + n.size());
+            }
+            double[] v = new double[n.size()];
+            for (int i = 0; i < v.length; i++) {
+                v[i] = number(n.get(i), path + "[" + i + "]");
+            }
+            return v;
+        }
+
+        private String sizes(int min, int max) {
+            return min == max ? Integer.toString(min) : min + " or " + max;
+        }
+
+        private int colour(JsonNode n, String path, int dflt) {
+            if (!n.has("colour")) {
+                return dflt;
+            }
+            String s = string(n.get("colour"), path + ".colour");
+            if (!s.matches("#[0-9a-fA-F]{6}")) {
+                throw error(path + ".colour", "expected a colour \"#rrggbb\", got \"" + s + "\"");
+            }
+            return Integer.parseInt(s.substring(1), 16);
+        }
+
+        private String describe(JsonNode n) {
+            if (n == null || n.isMissingNode()) {
+                return "nothing";
+            }
+            if (n.isNull()) {
+                return "null";
+            }
+            String kind = n.isObject() ? "an object" : n.isArray() ? "an array" : n.isTextual() ? "a string"
+                    : n.isNumber() ? "a number" : n.isBoolean() ? "a boolean" : n.getNodeType().toString();
+            String text = n.toString();
+            return kind + " " + (text.length() > 40 ? text.substring(0, 40) + "..." : text);
+        }
+    }
+}
