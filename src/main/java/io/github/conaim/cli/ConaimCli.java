@@ -18,6 +18,9 @@ import picocli.CommandLine.Command;
             CommandLine.HelpCommand.class,
             ReproduceCommand.class,
             CatalogCommand.class,
+            SenseCommand.class,
+            BenchCommand.class,
+            ViewCommand.class,
         })
 public final class ConaimCli implements Runnable {
 

@@ -182,8 +182,8 @@ public final class PioneerWorld {
         beginReset();
         place(attentive, start);
         if (overlapsAnything(attentive)) {
-            throw new IllegalArgumentException("start pose " + start + " overlaps " + overlapping(attentive)
-                    + " in " + scene.source());
+            throw new IllegalArgumentException("the attentive robot at (" + start.x() + ", " + start.y() + ", "
+                    + start.yaw() + ") overlaps " + overlapping(attentive) + " of " + scene.source());
         }
         placeOthers(rng);
         endReset(rng);

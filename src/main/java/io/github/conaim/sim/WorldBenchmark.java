@@ -14,17 +14,32 @@ public final class WorldBenchmark {
     /**
      * One measurement.
      *
-     * @param mode            the sensing path
-     * @param cycles          cycles run in the timed part
-     * @param seconds         timed wall-clock seconds
-     * @param cyclesPerSecond cycles / seconds
-     * @param checksum        sum of all readings, to compare paths and keep the work alive
+     * @param mode        the sensing path
+     * @param cycles      cycles run in the timed part
+     * @param wallSeconds elapsed wall-clock seconds
+     * @param cpuSeconds  CPU seconds of the measuring thread (less disturbed by other processes on
+     *                    a shared machine), or NaN if the JVM cannot measure thread CPU time
      */
-    public record Result(SensingMode mode, long cycles, double seconds, double cyclesPerSecond, double checksum) {
+    public record Result(SensingMode mode, long cycles, double wallSeconds, double cpuSeconds) {
+
+        /** @return cycles per wall-clock second */
+        public double cyclesPerSecond() {
+            return cycles / wallSeconds;
+        }
+
+        /** @return cycles per CPU second of the measuring thread */
+        public double cyclesPerCpuSecond() {
+            return cycles / cpuSeconds;
+        }
 
         /** @return mean wall-clock nanoseconds per cycle */
         public double nsPerCycle() {
-            return seconds * 1e9 / cycles;
+            return wallSeconds * 1e9 / cycles;
+        }
+
+        /** @return the sum of two measurements of the same mode */
+        public Result plus(Result o) {
+            return new Result(mode, cycles + o.cycles, wallSeconds + o.wallSeconds, cpuSeconds + o.cpuSeconds);
         }
     }
 
@@ -76,18 +91,21 @@ public final class WorldBenchmark {
      * @return the measurement
      */
     public Result measure(double seconds) {
+        java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
+        boolean cpu = threads.isCurrentThreadCpuTimeSupported();
         long budget = (long) (seconds * 1e9);
+        long cpu0 = cpu ? threads.getCurrentThreadCpuTime() : 0;
         long start = System.nanoTime();
         long now = start;
         long cycles = 0;
         while (now - start < budget) {
-            for (int i = 0; i < 256; i++) {
+            for (int i = 0; i < 64; i++) {
                 cycle();
             }
-            cycles += 256;
+            cycles += 64;
             now = System.nanoTime();
         }
-        double s = (now - start) / 1e9;
-        return new Result(world.mode(), cycles, s, cycles / s, checksum);
+        double cpuSeconds = cpu ? (threads.getCurrentThreadCpuTime() - cpu0) / 1e9 : Double.NaN;
+        return new Result(world.mode(), cycles, (now - start) / 1e9, cpuSeconds);
     }
 }
