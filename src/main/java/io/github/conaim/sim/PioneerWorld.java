@@ -193,7 +193,7 @@ public final class PioneerWorld {
      * Starts an episode from a random collision-free start pose (uniform over the start regions by
      * area, uniform yaw, nearest laser hit at least {@link #START_CLEARANCE}).
      *
-     * @return the attentive robot's start pose
+     * @return the attentive robot's start pose, as its ground truth reports it
      * @throws IllegalStateException if no such pose is found
      */
     public Pose resetRandom(long seed) {
@@ -268,7 +268,8 @@ public final class PioneerWorld {
             place(p, pose);
             if (!overlapsAnything(p) && nearestLaserHit(p) >= START_CLEARANCE) {
                 LOG.debug("start pose for {} after {} draws: {}", p.name(), attempt + 1, pose);
-                return pose;
+                // The body stores its heading as cos/sin: report the pose it actually has.
+                return p.pose();
             }
         }
         throw new IllegalStateException(scene.source() + ": no collision-free start pose for robot \"" + p.name()

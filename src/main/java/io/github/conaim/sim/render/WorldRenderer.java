@@ -166,6 +166,11 @@ public final class WorldRenderer {
         });
     }
 
+    /** @return the pixel {x, y} where world point (x, y) is drawn */
+    public double[] toPixel(double x, double y) {
+        return new double[] {px(x), py(y)};
+    }
+
     // ---- drawing -----------------------------------------------------------------------------
 
     private double px(double x) {
