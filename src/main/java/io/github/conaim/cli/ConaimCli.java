@@ -19,6 +19,9 @@ import picocli.CommandLine.Command;
             ReproduceCommand.class,
             CatalogCommand.class,
             AttentionCommand.class,
+            SenseCommand.class,
+            BenchCommand.class,
+            ViewCommand.class,
         })
 public final class ConaimCli implements Runnable {
 
