@@ -18,6 +18,7 @@ import picocli.CommandLine.Command;
             CommandLine.HelpCommand.class,
             ReproduceCommand.class,
             CatalogCommand.class,
+            DesignCommand.class,
         })
 public final class ConaimCli implements Runnable {
 
