@@ -1,0 +1,139 @@
+package io.github.conaim.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import io.github.conaim.piaget.design.MethodologyDoc;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+class DesignCommandTest {
+
+    private record Run(int exit, String out, String err) {
+    }
+
+    private static Run run(String... args) {
+        CommandLine cl = ConaimCli.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cl.setOut(new PrintWriter(out, true));
+        cl.setErr(new PrintWriter(err, true));
+        int exit = cl.execute(args);
+        return new Run(exit, out.toString(), err.toString());
+    }
+
+    private static final String KNOWN = "known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06";
+
+    @Test
+    void listsTheSevenDesigns() {
+        Run r = run("design", "--list");
+        assertEquals(0, r.exit(), r.err());
+        List<String> ids = r.out().lines().map(l -> l.split("\\s+")[0]).toList();
+        assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06"), ids);
+        assertTrue(r.out().lines().allMatch(l -> l.endsWith("[declared structure]")), r.out());
+    }
+
+    @Test
+    void textShowsTheSixStepsInOrderAndTheCheck() {
+        Run r = run("design", "exp02");
+        assertEquals(0, r.exit(), r.err());
+        String[] headings = {"1. Purpose", "2. Robotics equivalent", "3. CONAIM modules",
+            "4. Temporal course", "5. Deployment", "6. Evaluation criteria", "Check: ok"};
+        int at = -1;
+        for (String h : headings) {
+            int i = r.out().indexOf("\n" + h);
+            assertTrue(i > at, "'" + h + "' missing or out of order");
+            at = i;
+        }
+        assertTrue(r.out().startsWith("EXP02: Attentive agent, go to salience"), r.out());
+        assertTrue(r.out().contains("Tact (pressure sensors) -> Sonar"), r.out());
+        assertTrue(r.out().contains("11. Learner Codelet reads SalienceMapMO, SonarMO, WinnersMO, GroundTMO, writes ActionListMO"),
+                r.out());
+        assertTrue(r.out().contains("Built mind matches the temporal course"), r.out());
+    }
+
+    @Test
+    void dotFormatPrintsTheGraph() {
+        Run r = run("design", "VALIDATION", "--format", "dot");
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().startsWith("digraph \"VALIDATION: "), r.out());
+        assertTrue(r.out().trim().endsWith("}"));
+        assertTrue(r.out().contains("\"Get Laser Codelet\" -> \"LaserMO\";"), r.out());
+    }
+
+    @Test
+    void jsonFormatHasTheSixStepsAndTheGraph() throws IOException {
+        Run r = run("design", "EXP01", "--format", "json");
+        assertEquals(0, r.exit(), r.err());
+        JsonNode n = new ObjectMapper().readTree(r.out());
+        List<String> keys = new ArrayList<>();
+        n.fieldNames().forEachRemaining(keys::add);
+        assertEquals(List.of("id", "title", "sources", "purpose", "robotics", "modules", "course", "deployment",
+                "criteria", "check"), keys);
+        assertEquals("EXP01", n.get("id").asText());
+        assertEquals(2, n.get("purpose").get("activities").size());
+        assertTrue(n.get("robotics").get("substitutions").get(1).get("device").isNull(), "hearing is left out in EXP01");
+        JsonNode g = n.get("deployment").get("graph");
+        assertEquals(8, g.get("codelets").size());
+        assertEquals(4, g.get("memories").size());
+        assertEquals("LEARNING", g.get("codelets").get(2).get("phase").asText());
+        assertTrue(n.get("deployment").get("matchesCourse").asBoolean());
+        assertTrue(n.get("check").get("ok").asBoolean());
+    }
+
+    @Test
+    void pngIsWrittenAndDecodes(@TempDir Path dir) throws IOException {
+        Path png = dir.resolve("exp05.png");
+        Run r = run("design", "EXP05", "--format", "dot", "--png", png.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().startsWith("digraph"), "stdout stays the DOT text");
+        assertTrue(r.err().startsWith("wrote " + png + " ("), r.err());
+        BufferedImage img = ImageIO.read(png.toFile());
+        assertNotNull(img);
+        assertTrue(r.err().contains(img.getWidth() + "x" + img.getHeight() + " px"), r.err());
+    }
+
+    @Test
+    void badArgumentsExitWith2AndSayWhy() {
+        Run unknown = run("design", "EXP07");
+        assertEquals(2, unknown.exit());
+        assertEquals("conaim: unknown design 'EXP07'; " + KNOWN, unknown.err().trim());
+        Run none = run("design");
+        assertEquals(2, none.exit());
+        assertEquals("conaim: give a design ID or --list; " + KNOWN, none.err().trim());
+        Run format = run("design", "EXP02", "--format", "svg");
+        assertEquals(2, format.exit());
+        assertEquals("conaim: --format: must be text, dot or json, got 'svg'", format.err().trim());
+        assertEquals(2, run("design", "--list", "EXP02").exit());
+        assertEquals(2, run("design", "EXP02", "--write-doc", "x.md").exit());
+    }
+
+    @Test
+    void writeDocRegeneratesTheSectionOfACopy(@TempDir Path dir) throws IOException {
+        Path copy = dir.resolve("methodology.md");
+        String original = Files.readString(Path.of(MethodologyDoc.DOC_PATH));
+        String stale = original.replace("\n### EXP02\n", "\n### STALE\n");
+        assertTrue(!stale.equals(original));
+        Files.writeString(copy, stale);
+        Run r = run("design", "--write-doc", copy.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertEquals("wrote the designs section of " + copy + " (7 designs)", r.out().trim());
+        assertEquals(original, Files.readString(copy));
+        Run missing = run("design", "--write-doc", dir.resolve("none.md").toString());
+        assertEquals(2, missing.exit());
+        assertTrue(missing.err().contains("does not exist"), missing.err());
+    }
+}
