@@ -18,6 +18,10 @@ import picocli.CommandLine.Command;
             CommandLine.HelpCommand.class,
             ReproduceCommand.class,
             CatalogCommand.class,
+            AttentionCommand.class,
+            SenseCommand.class,
+            BenchCommand.class,
+            ViewCommand.class,
             DesignCommand.class,
         })
 public final class ConaimCli implements Runnable {
