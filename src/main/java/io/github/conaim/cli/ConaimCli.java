@@ -22,6 +22,7 @@ import picocli.CommandLine.Command;
             SenseCommand.class,
             BenchCommand.class,
             ViewCommand.class,
+            DesignCommand.class,
         })
 public final class ConaimCli implements Runnable {
 
