@@ -17,6 +17,12 @@ import picocli.CommandLine.Command;
         subcommands = {
             CommandLine.HelpCommand.class,
             ReproduceCommand.class,
+            CatalogCommand.class,
+            AttentionCommand.class,
+            SenseCommand.class,
+            BenchCommand.class,
+            ViewCommand.class,
+            DesignCommand.class,
         })
 public final class ConaimCli implements Runnable {
 
