@@ -1,0 +1,138 @@
+package io.github.conaim.experiment;
+
+import io.github.conaim.experiment.report.ResultsStore;
+import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Runs the jobs of a sweep, in parallel across worker threads, each job independent and
+ * deterministic, and stores each finished run under {@code <out>/<slug>/seed-<n>/}. Runs that
+ * are already complete are skipped; interrupted ones resume from their checkpoint when asked to.
+ */
+public final class Reproduction {
+
+    private static final Logger LOG = LoggerFactory.getLogger(Reproduction.class);
+    /** Name of the checkpoint folder inside a run's folder. */
+    public static final String CHECKPOINT_DIR = "checkpoint";
+
+    /** Told as jobs advance, from the worker threads. */
+    public interface Listener {
+        /** A job's episode or test run finished. */
+        void progress(Job job, String phase, int done, int total, double recentMeanReward);
+
+        /** A job finished and its results are stored. */
+        default void finished(Job job, RunResult result) {
+        }
+
+        /** A job was skipped because its results were already complete. */
+        default void skipped(Job job) {
+        }
+    }
+
+    private final ExperimentConfig params;
+    private final Path out;
+    private final boolean resume;
+    private final Map<String, Scene> scenes = new HashMap<>();
+
+    /**
+     * @param params the parameters of every job
+     * @param out    the results root
+     * @param resume whether an interrupted run may continue from its checkpoint
+     */
+    public Reproduction(ExperimentConfig params, Path out, boolean resume) {
+        this.params = params.copy().validate("parameters");
+        this.out = out;
+        this.resume = resume;
+    }
+
+    /**
+     * Runs one job in the calling thread and stores its results.
+     *
+     * @return its results, or null when they were already complete
+     * @throws IllegalArgumentException if the job has a checkpoint and resuming was not asked for
+     */
+    public RunResult runJob(Job job, Listener listener) {
+        Path dir = job.dir(out);
+        if (ResultsStore.isComplete(dir)) {
+            listener.skipped(job);
+            return null;
+        }
+        Path checkpoints = dir.resolve(CHECKPOINT_DIR);
+        if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
+            throw new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume to continue it,"
+                    + " or remove the folder to start again");
+        }
+        long t0 = System.nanoTime();
+        ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
+                .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
+                .run();
+        double wall = (System.nanoTime() - t0) / 1e9;
+        RunResult r = new RunResult(o.configuration(), o.seed(), o.params(), o.actionNames(), o.train(), o.test(),
+                o.testTrajectories(), o.attentionTrace(), wall, o.totalCycles());
+        ResultsStore.write(out, r);
+        listener.finished(job, r);
+        LOG.info("{}: {} cycles in {} s", job, o.totalCycles(), String.format("%.1f", wall));
+        return r;
+    }
+
+    /**
+     * Runs the jobs on {@code threads} workers; the first failure stops the others.
+     *
+     * @return the results of the jobs that ran (skipped ones are absent)
+     */
+    public List<RunResult> runAll(List<Job> jobs, int threads, Listener listener) throws InterruptedException {
+        if (threads <= 0) {
+            throw new IllegalArgumentException("--jobs must be positive, got " + threads);
+        }
+        for (Job j : jobs) {
+            scene(j); // load (and validate) every scene before any work starts
+        }
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
+            Thread t = new Thread(r, "conaim-job");
+            t.setDaemon(true);
+            return t;
+        });
+        try {
+            List<Future<RunResult>> futures = new ArrayList<>();
+            for (Job j : jobs) {
+                futures.add(pool.submit(() -> runJob(j, listener)));
+            }
+            List<RunResult> results = new ArrayList<>();
+            for (Future<RunResult> f : futures) {
+                try {
+                    RunResult r = f.get();
+                    if (r != null) {
+                        results.add(r);
+                    }
+                } catch (ExecutionException e) {
+                    pool.shutdownNow();
+                    Throwable c = e.getCause();
+                    if (c instanceof RuntimeException re) {
+                        throw re;
+                    }
+                    throw new IllegalStateException(c);
+                }
+            }
+            return results;
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    private synchronized Scene scene(Job job) {
+        return scenes.computeIfAbsent(job.configuration().experiment().scene(),
+                name -> new SceneLoader().loadStandard(name));
+    }
+}
