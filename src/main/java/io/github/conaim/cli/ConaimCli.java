@@ -19,6 +19,7 @@ import picocli.CommandLine.Command;
             ReproduceCommand.class,
             CatalogCommand.class,
             AttentionCommand.class,
+            ReportCommand.class,
         })
 public final class ConaimCli implements Runnable {
 

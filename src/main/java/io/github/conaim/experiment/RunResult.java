@@ -1,0 +1,157 @@
+package io.github.conaim.experiment;
+
+import io.github.conaim.learning.Action;
+import io.github.conaim.learning.ActionSet;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * Everything a finished learning run leaves behind (SPEC §6): its configuration and parameters,
+ * the per-episode metrics of training and testing, the test trajectories, the attentional trace
+ * of the first test run, and what it cost. {@code io.github.conaim.experiment.report.ResultsStore}
+ * writes it to, and reads it from, a folder {@code <out>/<slug>/seed-<n>/}.
+ *
+ * @param configuration    the experiment and state mode
+ * @param seed             the run's seed, non-negative
+ * @param config           every parameter of the run (copied)
+ * @param actionNames      the names of the experiment's actions in Q-table order ({@link #actionNames(ActionSet)})
+ * @param train            one row per training episode, phase {@link EpisodeMetrics#TRAIN}
+ * @param test             one row per greedy test run, phase {@link EpisodeMetrics#TEST}
+ * @param testTrajectories the poses of each test run, one list per row of {@code test}
+ * @param attention        the salience map and winner of every cycle of test run 0 for an attentive
+ *                         agent; empty for a non-attentive one (or when not recorded)
+ * @param wallSeconds      wall-clock seconds the run took (training and testing)
+ * @param totalCycles      cognitive cycles run (training and testing)
+ */
+public record RunResult(Configuration configuration, long seed, ExperimentConfig config, List<String> actionNames,
+        List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
+        List<AttentionSample> attention, double wallSeconds, long totalCycles) {
+
+    /**
+     * Checks the parts agree and copies them.
+     *
+     * @throws IllegalArgumentException naming the part that is wrong
+     */
+    public RunResult {
+        Objects.requireNonNull(configuration, "configuration");
+        Objects.requireNonNull(config, "config");
+        if (seed < 0) {
+            throw new IllegalArgumentException("seed must not be negative, got " + seed);
+        }
+        List<String> expected = actionNames(configuration.experiment().actions());
+        if (!expected.equals(actionNames)) {
+            throw new IllegalArgumentException(configuration + ": action names must be " + expected
+                    + " (the experiment's action set), got " + actionNames);
+        }
+        actionNames = List.copyOf(actionNames);
+        train = checkPhase(train, EpisodeMetrics.TRAIN, actionNames.size());
+        test = checkPhase(test, EpisodeMetrics.TEST, actionNames.size());
+        Objects.requireNonNull(testTrajectories, "testTrajectories");
+        if (testTrajectories.size() != test.size()) {
+            throw new IllegalArgumentException("one trajectory per test run: " + test.size() + " test runs, "
+                    + testTrajectories.size() + " trajectories");
+        }
+        List<List<TimedPose>> trajectories = new ArrayList<>();
+        for (List<TimedPose> t : testTrajectories) {
+            trajectories.add(List.copyOf(t));
+        }
+        testTrajectories = List.copyOf(trajectories);
+        attention = List.copyOf(attention);
+        if (!attention.isEmpty() && !configuration.experiment().attentive()) {
+            throw new IllegalArgumentException(configuration + " is non-attentive: it has no attention trace, got "
+                    + attention.size() + " samples");
+        }
+        if (!(wallSeconds >= 0) || !Double.isFinite(wallSeconds)) {
+            throw new IllegalArgumentException("wallSeconds must be a non-negative number, got " + wallSeconds);
+        }
+        if (totalCycles < 0) {
+            throw new IllegalArgumentException("totalCycles must not be negative, got " + totalCycles);
+        }
+        config = config.copy();
+    }
+
+    private static List<EpisodeMetrics> checkPhase(List<EpisodeMetrics> rows, String phase, int actions) {
+        Objects.requireNonNull(rows, phase);
+        for (EpisodeMetrics m : rows) {
+            if (!phase.equals(m.phase())) {
+                throw new IllegalArgumentException("the " + phase + " rows must have phase '" + phase + "', episode "
+                        + m.episode() + " has '" + m.phase() + "'");
+            }
+            if (m.actionCounts().length != actions) {
+                throw new IllegalArgumentException(phase + " episode " + m.episode() + ": " + m.actionCounts().length
+                        + " action counts, the action set has " + actions);
+            }
+        }
+        return List.copyOf(rows);
+    }
+
+    /** @return the names of {@code actions} in Q-table order, e.g. {@code [MOVE_FORWARD, TURN_LEFT, ...]} */
+    public static List<String> actionNames(ActionSet actions) {
+        List<String> names = new ArrayList<>();
+        for (Action a : actions.asList()) {
+            names.add(a.name());
+        }
+        return List.copyOf(names);
+    }
+
+    /** @return the parameters (a copy: {@link ExperimentConfig} is mutable) */
+    @Override
+    public ExperimentConfig config() {
+        return config.copy();
+    }
+
+    /** @return e.g. {@code EXP02-salience} */
+    public String slug() {
+        return configuration.slug();
+    }
+
+    /** @return the means of the training episodes */
+    public PhaseStats trainStats() {
+        return PhaseStats.of(train, actionNames.size());
+    }
+
+    /** @return the means of the test runs */
+    public PhaseStats testStats() {
+        return PhaseStats.of(test, actionNames.size());
+    }
+
+    /**
+     * @param action an action of the set
+     * @return its mean count over the test runs (NaN without test runs)
+     * @throws IllegalArgumentException if the set has no such action
+     */
+    public double meanTestActionCount(Action action) {
+        int i = configuration.experiment().actions().indexOf(action);
+        if (i < 0) {
+            throw new IllegalArgumentException(configuration + " has no action " + action);
+        }
+        return testStats().meanActionCount(i);
+    }
+
+    /** @return cycles per wall-clock second (NaN when the wall time is 0) */
+    public double cyclesPerSecond() {
+        return wallSeconds > 0 ? totalCycles / wallSeconds : Double.NaN;
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof RunResult r && configuration.equals(r.configuration) && seed == r.seed
+                && config.toJson().equals(r.config.toJson()) && actionNames.equals(r.actionNames)
+                && train.equals(r.train) && test.equals(r.test) && testTrajectories.equals(r.testTrajectories)
+                && attention.equals(r.attention) && Double.compare(wallSeconds, r.wallSeconds) == 0
+                && totalCycles == r.totalCycles;
+    }
+
+    @Override
+    public int hashCode() {
+        return Objects.hash(configuration, seed, config.toJson(), actionNames, train, test, testTrajectories,
+                attention, wallSeconds, totalCycles);
+    }
+
+    @Override
+    public String toString() {
+        return slug() + "/seed-" + seed + "[train=" + train.size() + ", test=" + test.size() + ", attention="
+                + attention.size() + ", wall=" + wallSeconds + " s, cycles=" + totalCycles + "]";
+    }
+}

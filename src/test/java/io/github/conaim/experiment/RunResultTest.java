@@ -1,0 +1,81 @@
+package io.github.conaim.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.StateMode;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class RunResultTest {
+
+    private static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+
+    private static EpisodeMetrics row(String phase, int episode, int... counts) {
+        int steps = 0;
+        for (int c : counts) {
+            steps += c;
+        }
+        return new EpisodeMetrics(phase, episode, steps, steps, false, 0, 1, 1, counts);
+    }
+
+    private static List<TimedPose> path() {
+        return List.of(TimedPose.of(0, 0, 0, 0), TimedPose.of(100, 0.1, 0, 0));
+    }
+
+    private static RunResult run(Configuration c, List<String> names, List<EpisodeMetrics> train,
+            List<EpisodeMetrics> test, List<List<TimedPose>> paths, List<AttentionSample> attention) {
+        return new RunResult(c, 1, ExperimentConfig.defaults(), names, train, test, paths, attention, 2.0, 40);
+    }
+
+    @Test
+    void meansAreOverTheTestRuns() {
+        RunResult r = run(EXP02, RunResult.actionNames(ActionSet.GO_TO_SALIENCE),
+                List.of(row("train", 0, 1, 2, 3)), List.of(row("test", 0, 4, 6, 0), row("test", 1, 2, 10, 2)),
+                List.of(path(), path()), List.of());
+        assertEquals(8.0, r.meanTestActionCount(io.github.conaim.learning.Action.ROTATE_TOWARDS_WINNER));
+        assertEquals(12.0, r.testStats().meanSteps());
+        assertEquals(20.0, r.cyclesPerSecond());
+        assertEquals("EXP02-salience", r.slug());
+    }
+
+    @Test
+    void partsThatDisagreeAreRejected() {
+        List<String> names = RunResult.actionNames(ActionSet.GO_TO_SALIENCE);
+        List<EpisodeMetrics> test = List.of(row("test", 0, 1, 1, 1));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> run(EXP02,
+                RunResult.actionNames(ActionSet.NON_ATTENTIVE), List.of(), List.of(), List.of(), List.of()));
+        assertTrue(e.getMessage().contains("action names must be [MOVE_FORWARD, ROTATE_TOWARDS_WINNER, DO_NOTHING]"),
+                e.getMessage());
+        e = assertThrows(IllegalArgumentException.class, () -> run(EXP02, names, List.of(), test, List.of(),
+                List.of()));
+        assertEquals("one trajectory per test run: 1 test runs, 0 trajectories", e.getMessage());
+        e = assertThrows(IllegalArgumentException.class, () -> run(EXP02, names, test, List.of(), List.of(),
+                List.of()));
+        assertTrue(e.getMessage().contains("the train rows must have phase 'train'"), e.getMessage());
+        e = assertThrows(IllegalArgumentException.class, () -> run(EXP02, names, List.of(row("train", 0, 1, 2)),
+                List.of(), List.of(), List.of()));
+        assertTrue(e.getMessage().contains("2 action counts, the action set has 3"), e.getMessage());
+        List<AttentionSample> trace = List.of(new AttentionSample(0, new double[8], -1));
+        e = assertThrows(IllegalArgumentException.class, () -> run(EXP01,
+                RunResult.actionNames(ActionSet.NON_ATTENTIVE), List.of(), List.of(), List.of(), trace));
+        assertTrue(e.getMessage().contains("non-attentive"), e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> new AttentionSample(0, new double[7], 0));
+        assertThrows(IllegalArgumentException.class, () -> new AttentionSample(0, new double[8], 8));
+    }
+
+    @Test
+    void theParametersAreCopied() {
+        ExperimentConfig config = ExperimentConfig.defaults();
+        RunResult r = new RunResult(EXP01, 0, config, RunResult.actionNames(ActionSet.NON_ATTENTIVE), List.of(),
+                List.of(), List.of(), List.of(), 0, 0);
+        config.episodes = 3;
+        assertEquals(1000, r.config().episodes);
+        r.config().episodes = 4;
+        assertEquals(1000, r.config().episodes);
+        assertTrue(Double.isNaN(r.cyclesPerSecond()));
+    }
+}
