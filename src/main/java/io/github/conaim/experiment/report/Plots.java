@@ -128,6 +128,7 @@ public final class Plots {
                 .yAxisTitle(yTitle).build();
         style(chart.getStyler());
         chart.getStyler().setLegendPosition(Styler.LegendPosition.OutsideE);
+        chart.getStyler().setXAxisMin(0.0); // round tick labels: episodes done, from none
         return chart;
     }
 
@@ -180,7 +181,8 @@ public final class Plots {
         line.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
         line.setLineColor(color);
         line.setLineStyle(new BasicStroke(2f));
-        line.setMarker(SeriesMarkers.CIRCLE);
+        // markers help read a few windows and clutter many
+        line.setMarker(n <= 30 ? SeriesMarkers.CIRCLE : SeriesMarkers.NONE);
         line.setMarkerColor(color);
     }
 
