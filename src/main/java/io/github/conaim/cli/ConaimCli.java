@@ -19,6 +19,10 @@ import picocli.CommandLine.Command;
             ReproduceCommand.class,
             CatalogCommand.class,
             AttentionCommand.class,
+            SenseCommand.class,
+            BenchCommand.class,
+            ViewCommand.class,
+            DesignCommand.class,
             ReportCommand.class,
         })
 public final class ConaimCli implements Runnable {
