@@ -22,11 +22,13 @@ import java.util.Objects;
  * @param attention        the salience map and winner of every cycle of test run 0 for an attentive
  *                         agent; empty for a non-attentive one (or when not recorded)
  * @param wallSeconds      wall-clock seconds the run took (training and testing)
- * @param totalCycles      cognitive cycles run (training and testing)
+ * @param totalCycles      cognitive cycles run (training and testing, including those before a resume)
+ * @param resumedFromEpisode the training episode the run resumed at from a checkpoint, 0 for a
+ *                         straight run; {@code wallSeconds} then covers only the part after it
  */
 public record RunResult(Configuration configuration, long seed, ExperimentConfig config, List<String> actionNames,
         List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
-        List<AttentionSample> attention, double wallSeconds, long totalCycles) {
+        List<AttentionSample> attention, double wallSeconds, long totalCycles, int resumedFromEpisode) {
 
     /**
      * Checks the parts agree and copies them.
@@ -68,7 +70,43 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
         if (totalCycles < 0) {
             throw new IllegalArgumentException("totalCycles must not be negative, got " + totalCycles);
         }
+        if (resumedFromEpisode < 0 || resumedFromEpisode > train.size()) {
+            throw new IllegalArgumentException("resumedFromEpisode must be in [0, " + train.size() + "], got "
+                    + resumedFromEpisode);
+        }
         config = config.copy();
+    }
+
+    /** A run that went straight through (not resumed from a checkpoint). */
+    public RunResult(Configuration configuration, long seed, ExperimentConfig config, List<String> actionNames,
+            List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
+            List<AttentionSample> attention, double wallSeconds, long totalCycles) {
+        this(configuration, seed, config, actionNames, train, test, testTrajectories, attention, wallSeconds,
+                totalCycles, 0);
+    }
+
+    /**
+     * The result of an {@link ExperimentRun}.
+     *
+     * @param out         what the run produced
+     * @param wallSeconds wall-clock seconds {@link ExperimentRun#run()} took
+     * @return the result to store
+     */
+    public static RunResult of(ExperimentRun.Output out, double wallSeconds) {
+        List<List<TimedPose>> paths = new ArrayList<>();
+        for (List<ExperimentRun.TimedPose> run : out.testTrajectories()) {
+            List<TimedPose> path = new ArrayList<>(run.size());
+            for (ExperimentRun.TimedPose p : run) {
+                path.add(new TimedPose(p.tMs(), p.pose()));
+            }
+            paths.add(path);
+        }
+        List<AttentionSample> trace = new ArrayList<>(out.attentionTrace().size());
+        for (ExperimentRun.AttentionSample a : out.attentionTrace()) {
+            trace.add(new AttentionSample(a.tMs(), a.salience(), a.winner()));
+        }
+        return new RunResult(out.configuration(), out.seed(), out.params(), out.actionNames(), out.train(), out.test(),
+                paths, trace, wallSeconds, out.totalCycles(), out.resumedFromEpisode());
     }
 
     private static List<EpisodeMetrics> checkPhase(List<EpisodeMetrics> rows, String phase, int actions) {
@@ -140,18 +178,19 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
                 && config.toJson().equals(r.config.toJson()) && actionNames.equals(r.actionNames)
                 && train.equals(r.train) && test.equals(r.test) && testTrajectories.equals(r.testTrajectories)
                 && attention.equals(r.attention) && Double.compare(wallSeconds, r.wallSeconds) == 0
-                && totalCycles == r.totalCycles;
+                && totalCycles == r.totalCycles && resumedFromEpisode == r.resumedFromEpisode;
     }
 
     @Override
     public int hashCode() {
         return Objects.hash(configuration, seed, config.toJson(), actionNames, train, test, testTrajectories,
-                attention, wallSeconds, totalCycles);
+                attention, wallSeconds, totalCycles, resumedFromEpisode);
     }
 
     @Override
     public String toString() {
         return slug() + "/seed-" + seed + "[train=" + train.size() + ", test=" + test.size() + ", attention="
-                + attention.size() + ", wall=" + wallSeconds + " s, cycles=" + totalCycles + "]";
+                + attention.size() + ", wall=" + wallSeconds + " s, cycles=" + totalCycles
+                + (resumedFromEpisode > 0 ? ", resumed at " + resumedFromEpisode : "") + "]";
     }
 }

@@ -570,21 +570,34 @@ final class ReportMarkdown {
         }
         double wall = 0;
         long cycles = 0;
-        line("| configuration | seed | episodes | test runs | wall time, s | cycles | cycles/s | folder |");
-        line("|---|---|---|---|---|---|---|---|");
+        double straightWall = 0;
+        long straightCycles = 0;
+        int resumed = 0;
+        line("| configuration | seed | episodes | test runs | resumed at | wall time, s | cycles | cycles/s | folder |");
+        line("|---|---|---|---|---|---|---|---|---|");
         for (StoredRun r : scan.runs()) {
             RunResult x = r.result();
             wall += x.wallSeconds();
             cycles += x.totalCycles();
+            if (x.resumedFromEpisode() > 0) {
+                resumed++;
+            } else {
+                straightWall += x.wallSeconds();
+                straightCycles += x.totalCycles();
+            }
             line("| " + x.slug() + " | " + x.seed() + " | " + x.train().size() + " | " + x.test().size() + " | "
-                    + f1(x.wallSeconds()) + " | " + x.totalCycles() + " | " + f0(x.cyclesPerSecond()) + " | `"
-                    + r.dir() + "` |");
+                    + (x.resumedFromEpisode() > 0 ? "episode " + x.resumedFromEpisode() : "—") + " | "
+                    + f1(x.wallSeconds()) + " | " + x.totalCycles() + " | " + f0(x.cyclesPerSecond())
+                    + (x.resumedFromEpisode() > 0 ? " (resumed)" : "") + " | `" + r.dir() + "` |");
         }
-        line("| **total** | | | | " + f1(wall) + " | " + cycles + " | " + f0(wall > 0 ? cycles / wall : Double.NaN)
-                + " | |");
+        line("| **total** | | | | | " + f1(wall) + " | " + cycles + " | "
+                + f0(straightWall > 0 ? straightCycles / straightWall : Double.NaN) + (resumed > 0
+                        ? " (runs not resumed)" : "") + " | |");
         line();
         line("Wall times are as each run measured them; runs in parallel overlap, so the total is the sum of the "
-                + "runs' times, not the elapsed time of the batch.");
+                + "runs' times, not the elapsed time of the batch."
+                + (resumed > 0 ? " A resumed run's wall time covers only the part after its resume while its cycles "
+                        + "count all of them, so its cycles/s is overstated and left out of the total's." : ""));
         line();
     }
 

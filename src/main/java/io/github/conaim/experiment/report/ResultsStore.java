@@ -186,7 +186,8 @@ public final class ResultsStore {
 
     /**
      * The summary of a run: {@code formatVersion, slug, experiment, mode, seed, episodes, testRuns,
-     * attentionSamples, wallSeconds, totalCycles, cyclesPerSecond, actions, testActionCountsMean}
+     * attentionSamples, wallSeconds, totalCycles, cyclesPerSecond, resumedFromEpisode, actions,
+     * testActionCountsMean}
      * (action name → mean count over the test runs), {@code train} and {@code test} ({@code episodes,
      * meanReward, meanSteps, collisions, collisionRate}) and, when the thesis table has the
      * configuration, {@code thesis} ({@code column, measure, thesisValue, measured}; see
@@ -207,6 +208,7 @@ public final class ResultsStore {
         number(root, "wallSeconds", run.wallSeconds());
         root.put("totalCycles", run.totalCycles());
         number(root, "cyclesPerSecond", run.cyclesPerSecond());
+        root.put("resumedFromEpisode", run.resumedFromEpisode());
         ArrayNode actions = root.putArray("actions");
         run.actionNames().forEach(actions::add);
         PhaseStats test = run.testStats();
@@ -289,7 +291,7 @@ public final class ResultsStore {
         }
         try {
             return new RunResult(s.configuration, s.seed, config, s.actions, train, test, trajectories, attention,
-                    s.wallSeconds, s.totalCycles);
+                    s.wallSeconds, s.totalCycles, s.resumedFromEpisode);
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(dir, "inconsistent run: " + e.getMessage(), e);
         }
@@ -302,7 +304,7 @@ public final class ResultsStore {
 
     /** The identity and counts {@code summary.json} states. */
     private record Summary(Configuration configuration, long seed, List<String> actions, int episodes,
-            int testRuns, int attentionSamples, double wallSeconds, long totalCycles) {
+            int testRuns, int attentionSamples, double wallSeconds, long totalCycles, int resumedFromEpisode) {
     }
 
     private static Summary parseSummary(Path file) {
@@ -359,6 +361,8 @@ public final class ResultsStore {
             throw new ResultsFormatException(file, "field 'wallSeconds' must be a non-negative number, got " + wall);
         }
         long totalCycles = integer(file, root, "totalCycles", 0, Long.MAX_VALUE);
+        int resumed = root.has("resumedFromEpisode")
+                ? (int) integer(file, root, "resumedFromEpisode", 0, episodes) : 0;
         JsonNode actionsNode = root.get("actions");
         if (actionsNode == null || !actionsNode.isArray()) {
             throw new ResultsFormatException(file, "field 'actions' must be an array of action names, got "
@@ -377,7 +381,7 @@ public final class ResultsStore {
                     + "'s actions are " + expected);
         }
         return new Summary(configuration, seed, List.copyOf(actions), episodes, testRuns, attentionSamples,
-                wall.asDouble(), totalCycles);
+                wall.asDouble(), totalCycles, resumed);
     }
 
     private static String text(Path file, JsonNode root, String field) {

@@ -211,9 +211,23 @@ class ReproductionReportTest {
             assertTrue(s.noneMatch(p -> p.getFileName().toString().endsWith(".tmp")));
         }
 
+        assertTrue(text.contains("| EXP01-sonar | 1 | 20 | 1 | — | 13.5 | 20007 | 1482 | `"), text);
+
         // the same runs give the same report
         ReproductionReport.write(List.of(results), md, new XChartTrajectoryRenderer());
         assertEquals(text, Files.readString(md));
+    }
+
+    @Test
+    void aResumedRunsCyclesPerSecondIsLeftOutOfTheTotal() {
+        RunResult straight = run(EXP01, 1, 20); // SyntheticRuns: 20 episodes → 20 007 cycles in 13.5 s
+        RunResult r = run(EXP01, 2, 20);
+        RunResult resumed = new RunResult(r.configuration(), 2, r.config(), r.actionNames(), r.train(), r.test(),
+                r.testTrajectories(), r.attention(), 2.0, 20_007, 15);
+        String md = markdown(straight, resumed);
+        assertTrue(md.contains("| EXP01-sonar | 2 | 20 | 1 | episode 15 | 2.0 | 20007 | 10004 (resumed) |"), md);
+        // 20 007 / 13.5 = 1482.0, from the straight run only
+        assertTrue(md.contains("| **total** | | | | | 15.5 | 40014 | 1482 (runs not resumed) | |"), md);
     }
 
     @Test

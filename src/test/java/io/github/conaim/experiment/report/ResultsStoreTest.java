@@ -56,6 +56,10 @@ class ResultsStoreTest {
         assertEquals(attentive.hashCode(), readA.hashCode());
         assertEquals(40, readA.attention().size());
         assertTrue(readB.attention().isEmpty());
+
+        RunResult resumed = new RunResult(plain.configuration(), 5, plain.config(), plain.actionNames(), plain.train(),
+                plain.test(), plain.testTrajectories(), plain.attention(), 1.5, 99, 8);
+        assertEquals(resumed, ResultsStore.read(ResultsStore.write(out, resumed)));
     }
 
     @Test
