@@ -23,6 +23,7 @@ import picocli.CommandLine.Command;
             BenchCommand.class,
             ViewCommand.class,
             DesignCommand.class,
+            ReportCommand.class,
         })
 public final class ConaimCli implements Runnable {
 
