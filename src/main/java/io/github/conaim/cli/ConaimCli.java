@@ -16,6 +16,7 @@ import picocli.CommandLine.Command;
         description = "CONAIM bottom-up attention and learning over the attentional space, on CST.",
         subcommands = {
             CommandLine.HelpCommand.class,
+            RunCommand.class,
             ReproduceCommand.class,
             CatalogCommand.class,
             AttentionCommand.class,
@@ -55,6 +56,10 @@ public final class ConaimCli implements Runnable {
      * @param args the arguments
      */
     public static void main(String[] args) {
+        // The CLI chooses the binding (slf4j-simple) and keeps it quiet unless asked otherwise.
+        if (System.getProperty("org.slf4j.simpleLogger.defaultLogLevel") == null) {
+            System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
+        }
         System.exit(commandLine().execute(args));
     }
 }

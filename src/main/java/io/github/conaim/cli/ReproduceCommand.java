@@ -7,6 +7,7 @@ import io.github.conaim.experiment.Job;
 import io.github.conaim.experiment.Reproduction;
 import io.github.conaim.experiment.RunResult;
 import io.github.conaim.experiment.report.ReproductionReport;
+import io.github.conaim.experiment.report.TrajectoryRenderer;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -110,7 +111,7 @@ final class ReproduceCommand implements Callable<Integer> {
         if (!noReport) {
             Path md = report != null ? report : quick ? root.resolve("reproduction.md") : Path.of("docs",
                     "reproduction.md");
-            ReproductionReport.write(List.of(root), md, Renderers.trajectories());
+            ReproductionReport.write(List.of(root), md, TrajectoryRenderer.discover());
             stdout.println("report: " + md);
         }
         stdout.flush();

@@ -63,14 +63,6 @@ public final class ExperimentRun {
             List<AttentionSample> attentionTrace, long totalCycles, int resumedFromEpisode) {
     }
 
-    /** The robot's pose at a time of a test run. */
-    public record TimedPose(long tMs, Pose pose) {
-    }
-
-    /** The salience map and winner after one cycle of a test run. */
-    public record AttentionSample(long tMs, double[] salience, int winner) {
-    }
-
     /**
      * Trains and tests, resuming from the checkpoint in the checkpoint folder when there is one.
      *

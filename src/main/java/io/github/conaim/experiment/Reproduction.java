@@ -79,8 +79,7 @@ public final class Reproduction {
                 .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
                 .run();
         double wall = (System.nanoTime() - t0) / 1e9;
-        RunResult r = new RunResult(o.configuration(), o.seed(), o.params(), o.actionNames(), o.train(), o.test(),
-                o.testTrajectories(), o.attentionTrace(), wall, o.totalCycles());
+        RunResult r = RunResult.of(o, wall);
         ResultsStore.write(out, r);
         listener.finished(job, r);
         LOG.info("{}: {} cycles in {} s", job, o.totalCycles(), String.format("%.1f", wall));

@@ -93,20 +93,8 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
      * @return the result to store
      */
     public static RunResult of(ExperimentRun.Output out, double wallSeconds) {
-        List<List<TimedPose>> paths = new ArrayList<>();
-        for (List<ExperimentRun.TimedPose> run : out.testTrajectories()) {
-            List<TimedPose> path = new ArrayList<>(run.size());
-            for (ExperimentRun.TimedPose p : run) {
-                path.add(new TimedPose(p.tMs(), p.pose()));
-            }
-            paths.add(path);
-        }
-        List<AttentionSample> trace = new ArrayList<>(out.attentionTrace().size());
-        for (ExperimentRun.AttentionSample a : out.attentionTrace()) {
-            trace.add(new AttentionSample(a.tMs(), a.salience(), a.winner()));
-        }
         return new RunResult(out.configuration(), out.seed(), out.params(), out.actionNames(), out.train(), out.test(),
-                paths, trace, wallSeconds, out.totalCycles(), out.resumedFromEpisode());
+                out.testTrajectories(), out.attentionTrace(), wallSeconds, out.totalCycles(), out.resumedFromEpisode());
     }
 
     private static List<EpisodeMetrics> checkPhase(List<EpisodeMetrics> rows, String phase, int actions) {

@@ -68,16 +68,16 @@ class RunResultTest {
     }
 
     @Test
-    void theRunnersOutputConvertsPartForPart() {
+    void theRunnersOutputCarriesOverPartForPart() {
         List<String> names = RunResult.actionNames(ActionSet.GO_TO_SALIENCE);
         io.github.conaim.robot.Pose p0 = new io.github.conaim.robot.Pose(1, 2, 0.5);
         io.github.conaim.robot.Pose p1 = new io.github.conaim.robot.Pose(1.1, 2, 0.5);
         double[] salience = {0, 0.1, 0.2, 0.9, 0.3, 0, 0, 0};
         ExperimentRun.Output out = new ExperimentRun.Output(EXP02, 7, ExperimentConfig.defaults(), names,
                 List.of(row("train", 0, 1, 2, 3), row("train", 1, 3, 2, 1)), List.of(row("test", 0, 4, 6, 0)),
-                List.of(List.of(new ExperimentRun.TimedPose(0, p0), new ExperimentRun.TimedPose(100, p1))),
-                List.of(new ExperimentRun.AttentionSample(0, salience, 3),
-                        new ExperimentRun.AttentionSample(100, new double[8], -1)), 123, 1);
+                List.of(List.of(new TimedPose(0, p0), new TimedPose(100, p1))),
+                List.of(new AttentionSample(0, salience, 3),
+                        new AttentionSample(100, new double[8], -1)), 123, 1);
         RunResult r = RunResult.of(out, 4.5);
         assertEquals(7, r.seed());
         assertEquals(List.of(List.of(new TimedPose(0, p0), new TimedPose(100, p1))), r.testTrajectories());
