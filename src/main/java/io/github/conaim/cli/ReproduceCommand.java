@@ -24,8 +24,8 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** Reproduces the thesis: the 14 configurations of EXP01–EXP06 over several seeds, and the report. */
 @Command(name = "reproduce", mixinStandardHelpOptions = true,
-        description = {"Run EXP01-EXP06 (14 configurations) over several seeds in parallel, then write the",
-            "reproduction report comparing them with the thesis (docs/reproduction.md by default).",
+        description = {"Run EXP01-EXP06 (14 configurations) over several seeds and write the reproduction report.",
+            "Runs go in parallel; the report (docs/reproduction.md by default) compares them with the thesis.",
             "--quick is a reduced run: one seed, 100 episodes per configuration."})
 final class ReproduceCommand implements Callable<Integer> {
 
