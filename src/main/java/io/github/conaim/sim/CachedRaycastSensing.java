@@ -30,14 +30,15 @@ import org.dyn4j.world.World;
  *       {@code SegmentDetector} and {@code CircleDetector} do (same equations, so results agree to
  *       rounding, ~1e-15 m). Near-degenerate cases (a ray nearly parallel to a wall, grazing an end
  *       or a circle's edge, starting on the shape) go to dyn4j's own detector instead.</li>
- *   <li><b>Polygons</b> (boxes, polygon obstacles, robots) are ray-cast by dyn4j itself: dyn4j
- *       casts polygons with an iterative GJK that stops within about 1.2e-4 m of the surface
- *       ({@code Gjk}'s ray-cast epsilon is sqrt(machine epsilon) on a squared distance), so no
- *       exact intersection can match it to 1e-9 m. Instead, the entry distance into the grown
- *       half-planes is a lower bound of anything GJK can report; per ray, polygons are visited by
- *       increasing bound and the world's {@link RaycastDetector} runs on each until the next bound
- *       lies beyond the nearest hit found. Skipped polygons provably cannot be nearer, so polygon
- *       readings are dyn4j's own, bit for bit.</li>
+ *   <li><b>Polygons</b> (the robots; {@link PioneerWorld} builds boxes and polygon obstacles from
+ *       segments) are ray-cast by dyn4j itself: dyn4j casts polygons with an iterative GJK that
+ *       stops within about 1.2e-4 m of the surface ({@code Gjk}'s ray-cast epsilon is
+ *       sqrt(machine epsilon) on a squared distance), so no exact intersection can match it to
+ *       1e-9 m. Instead, the entry distance into the grown half-planes is a lower bound of anything
+ *       GJK can report; per ray, polygons are visited by increasing bound and the world's
+ *       {@link RaycastDetector} runs on each until the next bound lies beyond the nearest hit
+ *       found. Skipped polygons provably cannot be nearer, so polygon readings are dyn4j's own,
+ *       bit for bit.</li>
  * </ol>
  *
  * <p>Not thread-safe; one instance per world.
@@ -46,6 +47,8 @@ public final class CachedRaycastSensing implements RangeSensing {
 
     /** Growth of each polygon outline, m: well above dyn4j's GJK ray-cast tolerance (~1.22e-4 m). */
     static final double MARGIN = 1e-3;
+    /** Extra width of every angular interval, rad: far above the polynomial atan2's ~1e-5 rad error. */
+    static final double ANGLE_SLACK = 1e-3;
     /** Closed-form results closer than this (relative) to a degenerate case go to dyn4j instead. */
     private static final double DEGENERATE = 1e-9;
 
@@ -196,7 +199,9 @@ public final class CachedRaycastSensing implements RangeSensing {
             sy2[s] = ty + sn * b.x + c * b.y;
             cx[s] = (sx1[s] + sx2[s]) / 2;
             cy[s] = (sy1[s] + sy2[s]) / 2;
-            cr[s] = Math.hypot(sx2[s] - sx1[s], sy2[s] - sy1[s]) / 2 + MARGIN;
+            double ex = sx2[s] - sx1[s];
+            double ey = sy2[s] - sy1[s];
+            cr[s] = Math.sqrt(ex * ex + ey * ey) / 2 + MARGIN;
         } else {
             double[] lx = localVx[s];
             double[] ly = localVy[s];
@@ -218,7 +223,7 @@ public final class CachedRaycastSensing implements RangeSensing {
                 int k2 = (k + 1) % m;
                 double ex = wx[k2] - wx[k];
                 double ey = wy[k2] - wy[k];
-                double len = Math.hypot(ex, ey);
+                double len = Math.sqrt(ex * ex + ey * ey);
                 // dyn4j polygons are counter-clockwise: the outward normal is (ey, -ex).
                 double nx = ey / len;
                 double ny = -ex / len;
@@ -235,7 +240,7 @@ public final class CachedRaycastSensing implements RangeSensing {
                 double scale = MARGIN / (1 + dot);
                 double vx = wx[k] + scale * (pnx[prev] + pnx[cur]);
                 double vy = wy[k] + scale * (pny[prev] + pny[cur]);
-                r = Math.max(r, Math.hypot(vx - mx, vy - my));
+                r = Math.max(r, Math.sqrt((vx - mx) * (vx - mx) + (vy - my) * (vy - my)));
             }
             cx[s] = mx;
             cy[s] = my;
@@ -267,12 +272,17 @@ public final class CachedRaycastSensing implements RangeSensing {
         double ry = t.getTranslationY();
         double reach = 0;
         for (int i = 0; i < fan.size(); i++) {
-            reach = Math.max(reach, Math.hypot(fan.ox[i] - rx, fan.oy[i] - ry));
+            double ex = fan.ox[i] - rx;
+            double ey = fan.oy[i] - ry;
+            reach = Math.max(reach, Math.sqrt(ex * ex + ey * ey));
         }
         reach += range + MARGIN;
         int nn = 0;
         for (int s = 0; s < count; s++) {
-            if (owner[s] != robot && Math.hypot(cx[s] - rx, cy[s] - ry) <= cr[s] + reach) {
+            double ex = cx[s] - rx;
+            double ey = cy[s] - ry;
+            double lim = cr[s] + MARGIN + reach;
+            if (owner[s] != robot && ex * ex + ey * ey <= lim * lim) {
                 near[nn++] = s;
             }
         }
@@ -281,7 +291,16 @@ public final class CachedRaycastSensing implements RangeSensing {
             exact[i] = range;
             candCount[i] = 0;
             for (int k = 0; k < nn; k++) {
-                consider(fan, i, near[k], range);
+                int s = near[k];
+                if (kind[s] != POLYGON) {
+                    closedForm(fan, i, s, range);
+                }
+            }
+            for (int k = 0; k < nn; k++) {
+                int s = near[k];
+                if (kind[s] == POLYGON) {
+                    polygonCandidate(fan, i, s);
+                }
             }
             int sensor = fan.sensorOf(i);
             out[sensor] = Math.min(out[sensor], resolve(fan, i));
@@ -292,51 +311,19 @@ public final class CachedRaycastSensing implements RangeSensing {
         RayFan fan = robot.laserFan;
         int n = fan.size();
         double range = fan.range();
-        double ox = fan.ox[0];
-        double oy = fan.oy[0];
-        double yaw = fan.yaw();
         java.util.Arrays.fill(exact, 0, n, range);
         java.util.Arrays.fill(candCount, 0, n, 0);
-        double step = Math.PI / n;
+        double hx = Math.cos(fan.yaw());
+        double hy = Math.sin(fan.yaw());
+        // Closed-form shapes first, so each polygon is only tried on rays it could still win.
         for (int s = 0; s < count; s++) {
-            if (owner[s] == robot) {
-                continue;
+            if (owner[s] != robot && kind[s] != POLYGON) {
+                laserShape(fan, s, range, hx, hy);
             }
-            double lo;
-            double hi;
-            if (kind[s] == SEGMENT) {
-                double d = segmentDistance(s, ox, oy);
-                if (d <= 2 * MARGIN) {
-                    addRange(fan, s, 0, n - 1, range);
-                    continue;
-                }
-                double a1 = wrap(Math.atan2(sy1[s] - oy, sx1[s] - ox) - yaw);
-                double a2 = wrap(Math.atan2(sy2[s] - oy, sx2[s] - ox) - yaw);
-                double span = wrap(a2 - a1);
-                double m = Math.asin(Math.min(1.0, 2 * MARGIN / d));
-                lo = a1 + Math.min(0, span) - m;
-                hi = a1 + Math.max(0, span) + m;
-            } else {
-                double ddx = cx[s] - ox;
-                double ddy = cy[s] - oy;
-                double d = Math.hypot(ddx, ddy);
-                double r = kind[s] == CIRCLE ? cr[s] + MARGIN : cr[s];
-                if (d <= r) {
-                    addRange(fan, s, 0, n - 1, range);
-                    continue;
-                }
-                double centre = wrap(Math.atan2(ddy, ddx) - yaw);
-                double half = Math.asin(r / d);
-                lo = centre - half;
-                hi = centre + half;
-            }
-            // An interval reaching past ±π also covers the other end of the circle.
-            addInterval(fan, s, lo, hi, step, n, range);
-            if (hi > Math.PI) {
-                addInterval(fan, s, lo - TWO_PI, hi - TWO_PI, step, n, range);
-            }
-            if (lo < -Math.PI) {
-                addInterval(fan, s, lo + TWO_PI, hi + TWO_PI, step, n, range);
+        }
+        for (int s = 0; s < count; s++) {
+            if (owner[s] != robot && kind[s] == POLYGON) {
+                laserShape(fan, s, range, hx, hy);
             }
         }
         for (int i = 0; i < n; i++) {
@@ -344,42 +331,94 @@ public final class CachedRaycastSensing implements RangeSensing {
         }
     }
 
-    /** Ray i points at π/2 − (i + 0.5)·step; one extra ray on each side absorbs rounding. */
-    private void addInterval(RayFan fan, int s, double lo, double hi, double step, int n, double range) {
-        int first = (int) Math.floor((Math.PI / 2 - hi) / step - 0.5) - 1;
-        int last = (int) Math.ceil((Math.PI / 2 - lo) / step - 0.5) + 1;
-        addRange(fan, s, Math.max(0, first), Math.min(n - 1, last), range);
-    }
-
-    private void addRange(RayFan fan, int s, int first, int last, double range) {
-        for (int i = first; i <= last; i++) {
-            consider(fan, i, s, range);
+    /** Tries shape s on the laser rays that can touch it, chosen by its angular extent. */
+    private void laserShape(RayFan fan, int s, double range, double hx, double hy) {
+        int n = fan.size();
+        double ox = fan.ox[0];
+        double oy = fan.oy[0];
+        if (kind[s] == SEGMENT) {
+            double d = segmentDistance(s, ox, oy);
+            if (d <= 2 * MARGIN) {
+                addRange(fan, s, 0, n - 1, range, 0);
+                return;
+            }
+            double a1 = relativeAngle(sx1[s] - ox, sy1[s] - oy, hx, hy);
+            double a2 = relativeAngle(sx2[s] - ox, sy2[s] - oy, hx, hy);
+            double span = wrap(a2 - a1);
+            double m = asinUpperBound(2 * MARGIN / d) + ANGLE_SLACK;
+            addIntervals(fan, s, a1 + Math.min(0, span) - m, a1 + Math.max(0, span) + m, range, 0);
+        } else {
+            double ddx = cx[s] - ox;
+            double ddy = cy[s] - oy;
+            double d = Math.sqrt(ddx * ddx + ddy * ddy);
+            double r = kind[s] == CIRCLE ? cr[s] + MARGIN : cr[s];
+            if (d <= r) {
+                addRange(fan, s, 0, n - 1, range, 0);
+                return;
+            }
+            // No point of the (grown) shape is nearer than d − r: rays that already hit something
+            // nearer need not try it.
+            double nearest = d - r;
+            double centre = relativeAngle(ddx, ddy, hx, hy);
+            double half = asinUpperBound(r / d) + ANGLE_SLACK;
+            addIntervals(fan, s, centre - half, centre + half, range, nearest);
         }
     }
 
-    /** Intersects ray i with shape s: closed form for segments and circles, a candidate for polygons. */
-    private void consider(RayFan fan, int i, int s, double range) {
+    /** Adds the rays in [lo, hi] (radians from the heading), and the parts wrapped past ±π. */
+    private void addIntervals(RayFan fan, int s, double lo, double hi, double range, double nearest) {
+        addInterval(fan, s, lo, hi, range, nearest);
+        if (hi > Math.PI) {
+            addInterval(fan, s, lo - TWO_PI, hi - TWO_PI, range, nearest);
+        }
+        if (lo < -Math.PI) {
+            addInterval(fan, s, lo + TWO_PI, hi + TWO_PI, range, nearest);
+        }
+    }
+
+    /** Ray i points at π/2 − (i + 0.5)·π/n; one extra ray on each side absorbs rounding. */
+    private void addInterval(RayFan fan, int s, double lo, double hi, double range, double nearest) {
+        int n = fan.size();
+        double step = Math.PI / n;
+        int first = (int) Math.floor((Math.PI / 2 - hi) / step - 0.5) - 1;
+        int last = (int) Math.ceil((Math.PI / 2 - lo) / step - 0.5) + 1;
+        addRange(fan, s, Math.max(0, first), Math.min(n - 1, last), range, nearest);
+    }
+
+    private void addRange(RayFan fan, int s, int first, int last, double range, double nearest) {
+        if (kind[s] == POLYGON) {
+            for (int i = first; i <= last; i++) {
+                if (exact[i] > nearest) {
+                    polygonCandidate(fan, i, s);
+                }
+            }
+        } else {
+            for (int i = first; i <= last; i++) {
+                closedForm(fan, i, s, range);
+            }
+        }
+    }
+
+    /** Ray i against a segment or circle, in closed form (dyn4j decides near-degenerate cases). */
+    private void closedForm(RayFan fan, int i, int s, double range) {
         double ox = fan.ox[i];
         double oy = fan.oy[i];
         double dx = fan.dx[i];
         double dy = fan.dy[i];
-        double t;
-        if (kind[s] == POLYGON) {
-            double lb = polygonLowerBound(s, ox, oy, dx, dy, range);
-            if (lb < range) {
-                insert(i, s, lb);
-            }
-            return;
-        } else if (kind[s] == SEGMENT) {
-            t = segment(s, ox, oy, dx, dy);
-        } else {
-            t = circle(s, ox, oy, dx, dy);
-        }
+        double t = kind[s] == SEGMENT ? segment(s, ox, oy, dx, dy) : circle(s, ox, oy, dx, dy);
         if (Double.isNaN(t)) {
             t = dyn4j(fan, i, s, range);
         }
         if (t <= range && t < exact[i]) {
             exact[i] = t;
+        }
+    }
+
+    /** Keeps polygon s as a candidate of ray i if its lower bound beats the nearest closed-form hit. */
+    private void polygonCandidate(RayFan fan, int i, int s) {
+        double lb = polygonLowerBound(s, fan.ox[i], fan.oy[i], fan.dx[i], fan.dy[i], exact[i]);
+        if (lb < exact[i]) {
+            insert(i, s, lb);
         }
     }
 
@@ -524,16 +563,56 @@ public final class CachedRaycastSensing implements RangeSensing {
         double ey = sy2[s] - ay;
         double u = ((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey);
         u = Math.max(0, Math.min(1, u));
-        return Math.hypot(px - (ax + u * ex), py - (ay + u * ey));
+        double qx = px - (ax + u * ex);
+        double qy = py - (ay + u * ey);
+        return Math.sqrt(qx * qx + qy * qy);
     }
 
+    /** Wraps an angle in (−3π, 3π) into (−π, π]. */
     private static double wrap(double a) {
-        double r = a % TWO_PI;
-        if (r > Math.PI) {
-            r -= TWO_PI;
-        } else if (r <= -Math.PI) {
-            r += TWO_PI;
+        for (int k = 0; k < 2; k++) {
+            if (a > Math.PI) {
+                a -= TWO_PI;
+            } else if (a <= -Math.PI) {
+                a += TWO_PI;
+            }
         }
-        return r;
+        return a;
+    }
+
+    /**
+     * @return the angle of (x, y) relative to the unit heading (hx, hy), within about 1e-5 rad (a
+     *         polynomial atan2; the culling widens every interval by {@link #ANGLE_SLACK}, far more)
+     */
+    static double relativeAngle(double x, double y, double hx, double hy) {
+        return fastAtan2(hx * y - hy * x, hx * x + hy * y);
+    }
+
+    /** @return atan2(y, x) within about 1e-5 rad, from a degree-9 minimax polynomial for atan on [0, 1] */
+    static double fastAtan2(double y, double x) {
+        double ax = Math.abs(x);
+        double ay = Math.abs(y);
+        double big = Math.max(ax, ay);
+        if (big == 0) {
+            return 0;
+        }
+        double a = Math.min(ax, ay) / big;
+        double q = a * a;
+        double r = a * (0.9998660 + q * (-0.3302995 + q * (0.1801410 + q * (-0.0851330 + q * 0.0208351))));
+        if (ay > ax) {
+            r = Math.PI / 2 - r;
+        }
+        if (x < 0) {
+            r = Math.PI - r;
+        }
+        return y < 0 ? -r : r;
+    }
+
+    /** @return an upper bound of asin(x) for 0 ≤ x: tan(asin x) = x/√(1 − x²), capped at π/2 */
+    private static double asinUpperBound(double x) {
+        if (x >= 0.99) {
+            return Math.PI / 2;
+        }
+        return Math.min(Math.PI / 2, x / Math.sqrt(1 - x * x));
     }
 }

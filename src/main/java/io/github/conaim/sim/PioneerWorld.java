@@ -23,7 +23,10 @@ import org.dyn4j.dynamics.Settings;
 import org.dyn4j.dynamics.contact.ContactConstraint;
 import org.dyn4j.geometry.Convex;
 import org.dyn4j.geometry.MassType;
+import org.dyn4j.geometry.Polygon;
+import org.dyn4j.geometry.Segment;
 import org.dyn4j.geometry.Transform;
+import org.dyn4j.geometry.Vector2;
 import org.dyn4j.world.World;
 
 /**
@@ -33,8 +36,13 @@ import org.dyn4j.world.World;
  * <p><b>Time.</b> {@link #step()} advances one cognitive cycle ({@code cyclePeriodMs}, default 100 ms)
  * as {@code subSteps} fixed physics steps (default 4 × 25 ms), then senses. No wall clock is read.
  *
- * <p><b>Determinism.</b> Continuous collision detection and at-rest detection are off, bodies are
- * added in scene order (walls, obstacles, robots), and every {@link #reset} rebuilds the dyn4j
+ * <p><b>Bodies.</b> All walls and obstacles are fixtures of one static body, in scene order: walls
+ * and the edges of boxes and polygons as dyn4j segments, cylinders as circles; each robot is one
+ * dynamic rectangle. (dyn4j's step costs about 0.1 µs per body even for static ones, so one scenery
+ * body makes a 25 ms step ~35% cheaper. Boxes as outlines: see {@link #addScenery}.)
+ *
+ * <p><b>Determinism.</b> Continuous collision detection and at-rest detection are off, fixtures and
+ * bodies are added in scene order (walls, obstacles, robots), and every {@link #reset} rebuilds the dyn4j
  * world from the same bodies, so no broad-phase tree or warm-start state survives from an earlier
  * episode: the same start pose and seed give bit-identical trajectories, whatever ran before.
  *
@@ -62,8 +70,12 @@ public final class PioneerWorld {
     private final BraitenbergController braitenberg = BraitenbergController.V_REP;
     private final Gjk raycastDetector = new Gjk();
 
-    private final List<Body> staticBodies = new ArrayList<>();
-    private final Map<Body, String> labels = new IdentityHashMap<>();
+    /** One static body holds every wall and obstacle: dyn4j's per-body cost per step is large. */
+    private final Body scenery = new Body();
+    private final Map<BodyFixture, String> labels = new IdentityHashMap<>();
+    /** Walls and obstacles as solid shapes in world coordinates, for the overlap checks. */
+    private final List<Convex> solids = new ArrayList<>();
+    private final List<String> solidLabels = new ArrayList<>();
     private final List<Pioneer> robots = new ArrayList<>();
     private final Pioneer attentive;
     private final Map<Pioneer, Boolean> touched = new IdentityHashMap<>();
@@ -102,20 +114,19 @@ public final class PioneerWorld {
         this.mode = mode;
         List<Wall> walls = scene.walls();
         for (int i = 0; i < walls.size(); i++) {
-            Body b = staticBody(SceneShapes.wall(walls.get(i)), new Transform());
-            labels.put(b, "wall $.walls[" + i + "]");
+            addScenery(SceneShapes.wall(walls.get(i)), new Transform(), "wall $.walls[" + i + "]");
         }
         List<Obstacle> obstacles = scene.obstacles();
         for (int i = 0; i < obstacles.size(); i++) {
             Obstacle o = obstacles.get(i);
-            Body b = staticBody(SceneShapes.obstacle(o), SceneShapes.transform(o));
-            labels.put(b, "obstacle $.obstacles[" + i + "]" + (o.name().isEmpty() ? "" : " \"" + o.name() + "\""));
+            addScenery(SceneShapes.obstacle(o), SceneShapes.transform(o),
+                    "obstacle $.obstacles[" + i + "]" + (o.name().isEmpty() ? "" : " \"" + o.name() + "\""));
         }
         Pioneer a = null;
         for (RobotSpec r : scene.robots()) {
             Pioneer p = new Pioneer(r.name(), r.role(), r.fixed(), r.rgb(), model);
             robots.add(p);
-            labels.put(p.body, "robot \"" + r.name() + "\"");
+            labels.put(p.body.getFixture(0), "robot \"" + r.name() + "\"");
             if (r.role() == RobotRole.ATTENTIVE) {
                 a = p;
             }
@@ -135,14 +146,33 @@ public final class PioneerWorld {
         }
     }
 
-    private Body staticBody(Convex shape, Transform t) {
-        Body b = new Body();
-        BodyFixture f = b.addFixture(shape);
+    /**
+     * Adds {@code shape}, placed by {@code t}, to the scenery body (whose transform stays the
+     * identity). A polygon goes in as one segment per edge: its outline is all a robot outside it
+     * can touch or see, and dyn4j ray-casts segments exactly where it ray-casts polygons with an
+     * iterative GJK that stops up to ~1.2e-4 m short (and reports hits within that distance of
+     * corners the ray misses).
+     */
+    private void addScenery(Convex shape, Transform t, String label) {
+        shape.rotate(t.getRotationAngle());
+        shape.translate(t.getTranslationX(), t.getTranslationY());
+        solids.add(shape);
+        solidLabels.add(label);
+        if (shape instanceof Polygon poly) {
+            Vector2[] v = poly.getVertices();
+            for (int k = 0; k < v.length; k++) {
+                addFixture(new Segment(v[k].copy(), v[(k + 1) % v.length].copy()), label);
+            }
+        } else {
+            addFixture(shape, label);
+        }
+    }
+
+    private void addFixture(Convex shape, String label) {
+        BodyFixture f = scenery.addFixture(shape);
         f.setRestitution(0.0);
-        b.setMass(MassType.INFINITE);
-        b.setTransform(t);
-        staticBodies.add(b);
-        return b;
+        scenery.setMass(MassType.INFINITE);
+        labels.put(f, label);
     }
 
     /** Creates a fresh dyn4j world holding the same bodies, in the same order. */
@@ -159,8 +189,8 @@ public final class PioneerWorld {
         s.setContinuousDetectionMode(ContinuousDetectionMode.NONE);
         s.setAtRestDetectionEnabled(false);
         w.setRaycastDetector(raycastDetector);
-        for (Body b : staticBodies) {
-            w.addBody(b);
+        if (scenery.getFixtureCount() > 0) {
+            w.addBody(scenery);
         }
         for (Pioneer p : robots) {
             w.addBody(p.body);
@@ -307,17 +337,20 @@ public final class PioneerWorld {
         return overlapping(p) != null;
     }
 
+    /** Checks the solid shapes, so a robot inside a box (whose fixtures are its outline) counts too. */
     private String overlapping(Pioneer p) {
         Convex shape = p.body.getFixture(0).getShape();
         Transform t = p.body.getTransform();
-        for (Body b : world.getBodies()) {
-            if (b == p.body) {
-                continue;
+        Transform identity = new Transform();
+        for (int i = 0; i < solids.size(); i++) {
+            if (SceneShapes.overlap(shape, t, solids.get(i), identity)) {
+                return solidLabels.get(i);
             }
-            for (BodyFixture f : b.getFixtures()) {
-                if (SceneShapes.overlap(shape, t, f.getShape(), b.getTransform())) {
-                    return labels.get(b);
-                }
+        }
+        for (Pioneer other : robots) {
+            if (other != p && SceneShapes.overlap(shape, t, other.body.getFixture(0).getShape(),
+                    other.body.getTransform())) {
+                return labels.get(other.body.getFixture(0));
             }
         }
         return null;
@@ -361,8 +394,7 @@ public final class PioneerWorld {
     private String touching(Pioneer p) {
         for (ContactConstraint<Body> c : world.getContacts(p.body)) {
             if (c.isEnabled() && !c.isSensor() && !c.getContacts().isEmpty()) {
-                Body other = c.getOtherBody(p.body);
-                return labels.getOrDefault(other, "a body");
+                return labels.getOrDefault(c.getOtherFixture(p.body), "a body");
             }
         }
         return null;
@@ -477,8 +509,8 @@ public final class PioneerWorld {
         return world;
     }
 
-    /** @return the label of a body ("wall $.walls[0]", "obstacle $.obstacles[2] \"red box\"", "robot \"x\"") */
-    public String label(Body b) {
-        return labels.getOrDefault(b, "unknown body");
+    /** @return the label of a fixture ("wall $.walls[0]", "obstacle $.obstacles[2] \"red box\"", "robot \"x\"") */
+    public String label(BodyFixture f) {
+        return labels.getOrDefault(f, "unknown fixture");
     }
 }

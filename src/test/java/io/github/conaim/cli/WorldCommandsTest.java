@@ -47,8 +47,8 @@ class WorldCommandsTest {
         assertFalse(n.get("collision").asBoolean());
         // Ray 0 (89.5°) from the centre meets the top wall y = 3 first: 3/cos(0.5°).
         assertEquals(3 / Math.cos(Math.toRadians(0.5)), n.get("laser").get(0).asDouble(), 1e-9);
-        // Ray 179 (−89.5°) meets the top face y = −2.275 of the purple box (a polygon: GJK tolerance).
-        assertEquals(2.275 / Math.cos(Math.toRadians(0.5)), n.get("laser").get(179).asDouble(), 2e-4);
+        // Ray 179 (−89.5°) meets the top face y = −2.275 of the purple box.
+        assertEquals(2.275 / Math.cos(Math.toRadians(0.5)), n.get("laser").get(179).asDouble(), 1e-9);
         assertTrue(Files.size(png) > 1000);
     }
 

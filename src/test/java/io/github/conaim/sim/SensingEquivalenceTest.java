@@ -66,4 +66,18 @@ class SensingEquivalenceTest {
         assertTrue(hits > compared / 2, "most rays should hit something: " + hits + " of " + compared);
         assertTrue(worst <= 1e-12, "closed-form segments and circles should agree to rounding, worst " + worst);
     }
+
+    @org.junit.jupiter.api.Test
+    void theCullingsFastAtan2IsWithinItsSlack() {
+        double worst = 0;
+        for (int i = 0; i < 100_000; i++) {
+            double a = -Math.PI + 2 * Math.PI * i / 100_000.0;
+            for (double r : new double[] {1e-3, 1, 7}) {
+                double x = r * Math.cos(a);
+                double y = r * Math.sin(a);
+                worst = Math.max(worst, Math.abs(CachedRaycastSensing.fastAtan2(y, x) - Math.atan2(y, x)));
+            }
+        }
+        assertTrue(worst < CachedRaycastSensing.ANGLE_SLACK / 10, "fastAtan2 error " + worst);
+    }
 }

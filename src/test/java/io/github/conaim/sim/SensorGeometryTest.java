@@ -9,15 +9,17 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 
 /**
- * Sonar and laser readings against geometry worked by hand (SPEC §3 sensor table). Walls are dyn4j
- * segments and cylinders circles, which dyn4j intersects in closed form, so those readings must be
- * exact to 1e-9 m; boxes are polygons, which dyn4j ray-casts with GJK to ~1.2e-4 m.
+ * Sonar and laser readings against geometry worked by hand (SPEC §3 sensor table). Walls and the
+ * edges of boxes are dyn4j segments and cylinders circles, which dyn4j intersects in closed form,
+ * so readings must be exact to 1e-9 m. Robots are polygons, which dyn4j ray-casts with an iterative
+ * GJK that stops within ~1.2e-4 m of the surface.
  */
 class SensorGeometryTest {
 
     private static final PioneerModel M = PioneerModel.P3DX;
     /** dyn4j's GJK ray cast stops within sqrt(sqrt(machine epsilon)) ~ 1.22e-4 m of a polygon. */
     private static final double GJK = 2e-4;
+    private static final double EXACT = 1e-9;
 
     @ParameterizedTest
     @EnumSource(SensingMode.class)
@@ -81,13 +83,13 @@ class SensorGeometryTest {
     }
 
     @Test
-    void aBoxOnOneSonarsAxisIsSeenWithinDyn4jsGjkTolerance() {
+    void aBoxOnOneSonarsAxisIsSeenByThatSonarOnly() {
         // Sonar 7 at (0.1067, −0.1382) looking along −y; a 10 cm box whose near face is 0.3 m away.
         double cy = -0.1382 - 0.3 - 0.05;
         PioneerWorld w = TestScenes.world(TestScenes.with("[]",
                 "[{\"type\": \"box\", \"pose\": [0.1067, " + cy + "], \"size\": [0.1, 0.1]}]", new Pose(0, 0, 0)));
         double[] sonar = w.sonarReadings();
-        assertEquals(0.3, sonar[7], GJK);
+        assertEquals(0.3, sonar[7], EXACT);
         for (int s = 0; s < 7; s++) {
             assertEquals(1.0, sonar[s], "sonar " + s + " must not see it");
         }
@@ -106,6 +108,19 @@ class SensorGeometryTest {
         for (double v : w.laserReadings()) {
             assertEquals(10.0, v);
         }
+    }
+
+    @Test
+    void anotherRobotIsSeenWithinDyn4jsGjkTolerance() {
+        // A second robot 1.5 m ahead, broadside: its near face is at x = 1.5 − 0.381/2.
+        PioneerWorld w = TestScenes.world(TestScenes.parse("""
+                {"name": "t", "walls": [],
+                 "robots": [{"name": "a", "controller": "attentive", "pose": [0, 0, 0]},
+                            {"name": "b", "controller": "braitenberg", "pose": [1.5, 0, 1.5707963267948966]}]}
+                """));
+        double face = 1.5 - 0.381 / 2;
+        assertEquals(face / Math.cos(Math.toRadians(0.5)), w.laserReadings()[90], GJK);
+        assertEquals(10.0, w.laserReadings()[0]);
     }
 
     @Test

@@ -57,4 +57,23 @@ class StartPoseTest {
                 () -> w.reset(new Pose(-1.7, -1.2, 0), 0));
         assertTrue(e.getMessage().contains("obstacle $.obstacles[1] \"blue box\""), e.getMessage());
     }
+
+    @org.junit.jupiter.api.Test
+    void noStartPoseLiesInsideABigBox() {
+        // Boxes are simulated as their outline; the overlap checks must still treat them as solid.
+        Scene scene = TestScenes.parse("""
+                {"name": "t", "walls": [{"from": [-3, -3], "to": [3, -3]}, {"from": [3, -3], "to": [3, 3]},
+                                        {"from": [3, 3], "to": [-3, 3]}, {"from": [-3, 3], "to": [-3, -3]}],
+                 "obstacles": [{"type": "box", "pose": [0, 0], "size": [3, 3]}],
+                 "robots": [{"name": "a", "controller": "attentive"}],
+                 "startRegions": [{"min": [-2.8, -2.8], "max": [2.8, 2.8]}]}
+                """);
+        PioneerWorld w = new PioneerWorld(scene, PioneerModel.P3DX, SensingMode.CACHED, 0);
+        for (long seed = 0; seed < 100; seed++) {
+            Pose p = w.resetRandom(seed);
+            assertTrue(Math.abs(p.x()) > 1.5 || Math.abs(p.y()) > 1.5, "inside the box: " + p);
+        }
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> w.reset(new Pose(0, 0, 0), 0));
+        assertTrue(e.getMessage().contains("obstacle $.obstacles[0]"), e.getMessage());
+    }
 }
