@@ -15,6 +15,11 @@ import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
+import org.dyn4j.collision.broadphase.CollisionItemAABBProducer;
+import org.dyn4j.collision.broadphase.CollisionItemBroadphaseDetectorAdapter;
+import org.dyn4j.collision.broadphase.CollisionItemBroadphaseFilter;
+import org.dyn4j.collision.broadphase.DynamicAABBTree;
+import org.dyn4j.collision.broadphase.StaticValueAABBExpansionMethod;
 import org.dyn4j.collision.narrowphase.Gjk;
 import org.dyn4j.dynamics.Body;
 import org.dyn4j.dynamics.BodyFixture;
@@ -180,7 +185,13 @@ public final class PioneerWorld {
         if (world != null) {
             world.removeAllBodiesAndJoints();
         }
-        World<Body> w = new World<>();
+        World<Body> w = new World<>(robots.size() + 1, 1);
+        // dyn4j's default broad phase (the same tree, filter, producer and 0.2 m expansion), but only
+        // moving fixtures are refreshed each step.
+        w.setBroadphaseDetector(new CollisionItemBroadphaseDetectorAdapter<>(new MovingItemsBroadphase(
+                new DynamicAABBTree<>(new CollisionItemBroadphaseFilter<>(), new CollisionItemAABBProducer<>(),
+                        new StaticValueAABBExpansionMethod<>(0.2), robots.size() + 64))));
+        w.getBroadphaseDetector().setUpdateTrackingEnabled(true);
         w.setGravity(0.0, 0.0);
         Settings s = w.getSettings();
         // Despite its name, dyn4j's "step frequency" is the step's duration in seconds.
