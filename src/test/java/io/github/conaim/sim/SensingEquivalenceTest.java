@@ -11,19 +11,38 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
 /**
- * The dedicated sensing path must read exactly what dyn4j's {@code World.raycastClosest} reads (the
- * acceptance bound is 1e-9 m; by construction it should be bit-identical). Poses are drawn anywhere
- * in the scene's bounds — also overlapping obstacles, touching walls and outside the arena — so
- * rays start inside shapes, graze corners and run along walls.
+ * The dedicated sensing path must read what dyn4j's {@code World.raycastClosest} reads within 1e-9 m
+ * (segments and circles in closed form agree to rounding; polygons go through dyn4j's own GJK, so
+ * they agree bit for bit). 2000 random placements of every robot per scene, each robot sensing
+ * with both paths: 376 000 readings in the static scene, 2.2 million in the crowded one. Poses are
+ * drawn anywhere in the scene's bounds — also overlapping obstacles, touching walls and outside the
+ * arena — so rays start inside shapes, graze corners and run along walls.
  */
 class SensingEquivalenceTest {
 
-    private static final int POSES = 3000;
+    private static final int POSES = 2000;
+
+    /** The static arena with five more robots: many rays end on robots, which dyn4j casts with GJK. */
+    private static Scene crowded() {
+        String json = """
+                {"name": "crowded", "walls": [{"from": [-3, -3], "to": [3, -3]}, {"from": [3, -3], "to": [3, 3]},
+                   {"from": [3, 3], "to": [-3, 3]}, {"from": [-3, 3], "to": [-3, -3]}],
+                 "obstacles": [{"type": "box", "pose": [1, 1, 0.4], "size": [0.6, 0.3]},
+                   {"type": "cylinder", "pose": [-1, 1], "radius": 0.3},
+                   {"type": "polygon", "pose": [0, -1.5, 0.2], "vertices": [[0, 0], [0.6, 0.1], [0.3, 0.5]]}],
+                 "robots": [{"name": "a", "controller": "attentive"},
+                   {"name": "b1", "controller": "braitenberg"}, {"name": "b2", "controller": "braitenberg"},
+                   {"name": "b3", "controller": "braitenberg"}, {"name": "b4", "controller": "braitenberg"},
+                   {"name": "b5", "controller": "braitenberg"}],
+                 "startRegions": [{"min": [-2.7, -2.7], "max": [2.7, 2.7]}]}
+                """;
+        return new SceneLoader().parse(json, "crowded.json");
+    }
 
     @ParameterizedTest
-    @ValueSource(strings = {"static", "dynamic", "validation"})
+    @ValueSource(strings = {"static", "dynamic", "validation", "crowded"})
     void cachedSensingEqualsDyn4jRaycastClosestAtRandomPoses(String name) {
-        Scene scene = new SceneLoader().loadStandard(name);
+        Scene scene = name.equals("crowded") ? crowded() : new SceneLoader().loadStandard(name);
         PioneerWorld world = new PioneerWorld(scene, PioneerModel.P3DX, SensingMode.CACHED, 1L);
         RangeSensing fast = world.sensing();
         RangeSensing ref = world.referenceSensing();
