@@ -4,8 +4,9 @@ package io.github.conaim.sim;
 public enum SensingMode {
     /**
      * The dedicated path ({@link CachedRaycastSensing}): its own culling over a cached copy of the
-     * static geometry plus the moving robots, then dyn4j's narrow-phase ray cast on the few shapes
-     * that can be nearest. Readings equal {@link #DYN4J}'s (checked by a test). The default.
+     * static geometry plus the moving robots, segments and circles in closed form, and dyn4j's own
+     * narrow-phase ray cast for polygons (the robots). Readings equal {@link #DYN4J}'s within
+     * 1e-9 m (checked by a test over millions of rays). The default.
      */
     CACHED,
     /** The reference: every ray through dyn4j's {@code World.raycastClosest}, one by one. */
