@@ -2,17 +2,25 @@ package io.github.conaim.experiment;
 
 import com.fasterxml.jackson.annotation.JsonAutoDetect;
 import com.fasterxml.jackson.annotation.JsonPropertyOrder;
+import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.exc.InvalidFormatException;
+import com.fasterxml.jackson.databind.cfg.CoercionAction;
+import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
+import com.fasterxml.jackson.databind.type.LogicalType;
+import io.github.conaim.sim.PioneerWorld;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Iterator;
+import java.util.List;
 import java.util.stream.Collectors;
 
 /**
@@ -25,10 +33,25 @@ import java.util.stream.Collectors;
 @JsonPropertyOrder(alphabetic = false)
 public final class ExperimentConfig {
 
-    private static final ObjectMapper JSON = new ObjectMapper()
+    private static final ObjectMapper JSON = strict(new ObjectMapper()
+            .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
             .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-            .enable(SerializationFeature.INDENT_OUTPUT);
+            .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
+            .enable(SerializationFeature.INDENT_OUTPUT));
+
+    /** Numbers must be JSON numbers: Jackson would otherwise read "0.9" as 0.9 and 2.5 episodes as 2. */
+    private static ObjectMapper strict(ObjectMapper m) {
+        for (LogicalType t : new LogicalType[] {LogicalType.Integer, LogicalType.Float}) {
+            m.coercionConfigFor(t).setCoercion(CoercionInputShape.String, CoercionAction.Fail)
+                    .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail)
+                    .setCoercion(CoercionInputShape.EmptyString, CoercionAction.Fail);
+        }
+        m.coercionConfigFor(LogicalType.Textual).setCoercion(CoercionInputShape.Integer, CoercionAction.Fail)
+                .setCoercion(CoercionInputShape.Float, CoercionAction.Fail)
+                .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail);
+        return m;
+    }
 
     /** Training episodes (§7.5: 1000). */
     public int episodes = 1000;
@@ -66,8 +89,11 @@ public final class ExperimentConfig {
     public int windowSize = 50;
     /** Direction feature scoring: AGREEMENT (eq. 6.2 as printed) or RARITY. */
     public String directionScore = "AGREEMENT";
-    /** Smallest distance from a random start pose to the nearest laser hit, m. */
-    public double minStartClearance = 0.5;
+    /**
+     * Smallest distance from a random start pose to the nearest laser hit, m. The world applies
+     * {@link PioneerWorld#START_CLEARANCE} and takes no other value yet, so only that one is valid.
+     */
+    public double minStartClearance = PioneerWorld.START_CLEARANCE;
 
     /** @return a configuration with every default */
     public static ExperimentConfig defaults() {
@@ -98,26 +124,49 @@ public final class ExperimentConfig {
      * @throws IllegalArgumentException naming the source, the field and the value
      */
     public static ExperimentConfig parse(String text, String source) {
+        JsonNode tree;
+        try {
+            tree = JSON.readTree(text);
+        } catch (JsonProcessingException e) {
+            String m = e.getOriginalMessage();
+            int cut = m.indexOf(" (start marker");
+            throw new IllegalArgumentException(source + ": not valid JSON at line " + e.getLocation().getLineNr()
+                    + ", column " + e.getLocation().getColumnNr() + ": " + (cut > 0 ? m.substring(0, cut) : m));
+        }
+        if (tree == null || tree.isMissingNode() || tree.isNull()) {
+            throw new IllegalArgumentException(source + ": empty configuration");
+        }
+        if (!tree.isObject()) {
+            throw new IllegalArgumentException(source + ": expected a JSON object of parameters, e.g. "
+                    + "{\"episodes\": 100}, got " + tree.getNodeType().name().toLowerCase(java.util.Locale.ROOT));
+        }
         ExperimentConfig c;
         try {
-            c = JSON.readValue(text, ExperimentConfig.class);
+            c = JSON.treeToValue(tree, ExperimentConfig.class);
         } catch (UnrecognizedPropertyException e) {
             throw new IllegalArgumentException(source + ": unknown field '" + e.getPropertyName()
                     + "'; known fields: " + e.getKnownPropertyIds().stream().map(Object::toString)
                     .sorted().collect(Collectors.joining(", ")));
-        } catch (InvalidFormatException e) {
-            throw new IllegalArgumentException(source + ": field '" + path(e) + "': value " + e.getValue()
-                    + " is not a " + e.getTargetType().getSimpleName());
-        } catch (MismatchedInputException e) {
-            throw new IllegalArgumentException(source + ": field '" + path(e) + "': " + e.getOriginalMessage());
-        } catch (JsonProcessingException e) {
-            throw new IllegalArgumentException(source + ": not valid JSON at line "
-                    + e.getLocation().getLineNr() + ": " + e.getOriginalMessage());
-        }
-        if (c == null) {
-            throw new IllegalArgumentException(source + ": empty configuration");
+        } catch (MismatchedInputException e) { // also InvalidFormatException: 2.5 episodes, "0.9" for a number
+            String field = path(e);
+            throw new IllegalArgumentException(source + ": field '" + field + "': expected " + expected(e.getTargetType())
+                    + ", got " + tree.path(field));
+        } catch (JsonProcessingException e) { // e.g. a number out of the int range
+            String field = e.getProcessor() instanceof JsonParser p ? p.getParsingContext().getCurrentName() : null;
+            throw new IllegalArgumentException(source + ": field '" + field + "': expected an integer, got "
+                    + (field == null ? "a value out of range" : tree.path(field)) + " (" + e.getOriginalMessage() + ")");
         }
         return c.validate(source);
+    }
+
+    private static String expected(Class<?> type) {
+        if (type == int.class || type == Integer.class || type == long.class || type == Long.class) {
+            return "an integer";
+        }
+        if (type == double.class || type == Double.class || type == float.class || type == Float.class) {
+            return "a number";
+        }
+        return type == String.class ? "a string" : type == null ? "another value" : type.getSimpleName();
     }
 
     private static String path(MismatchedInputException e) {
@@ -157,10 +206,31 @@ public final class ExperimentConfig {
         if (!directionScore.equals("AGREEMENT") && !directionScore.equals("RARITY")) {
             throw bad(source, "directionScore", "\"" + directionScore + "\"", "must be AGREEMENT or RARITY");
         }
-        if (!(minStartClearance >= 0) || !Double.isFinite(minStartClearance)) {
-            throw bad(source, "minStartClearance", minStartClearance, "must be a non-negative number");
+        if (Double.compare(minStartClearance, PioneerWorld.START_CLEARANCE) != 0) {
+            // the field is kept so that stored configurations say what was used
+            throw bad(source, "minStartClearance", minStartClearance, "must be " + PioneerWorld.START_CLEARANCE
+                    + " (the world's fixed start clearance; other values are not supported yet)");
         }
         return this;
+    }
+
+    /**
+     * The parameters in which this configuration and {@code other} differ.
+     *
+     * @return one entry per field, {@code "episodes: 3 vs 5"} (this value, then the other's), in field
+     *         order; empty when they are equal
+     */
+    public List<String> differences(ExperimentConfig other) {
+        JsonNode a = JSON.valueToTree(this);
+        JsonNode b = JSON.valueToTree(other);
+        List<String> out = new ArrayList<>();
+        for (Iterator<String> names = a.fieldNames(); names.hasNext();) {
+            String f = names.next();
+            if (!a.get(f).equals(b.get(f))) {
+                out.add(f + ": " + a.get(f) + " vs " + b.get(f));
+            }
+        }
+        return out;
     }
 
     private static void positive(String source, String field, long v) {
@@ -191,9 +261,9 @@ public final class ExperimentConfig {
         return new IllegalArgumentException(source + ": field '" + field + "' " + rule + ", got " + value);
     }
 
-    /** @return a copy */
+    /** @return a copy (not validated: {@link #validate} names the source of a bad value) */
     public ExperimentConfig copy() {
-        return parse(toJson(), "copy");
+        return JSON.convertValue(this, ExperimentConfig.class);
     }
 
     /** @return this configuration as indented JSON, every field present */

@@ -1,0 +1,177 @@
+package io.github.conaim.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class ExperimentConfigTest {
+
+    @TempDir
+    Path dir;
+
+    private static String error(String json) {
+        return assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.parse(json, "p.json")).getMessage();
+    }
+
+    @Test
+    void defaultsAreTheSpecValues() {
+        ExperimentConfig c = ExperimentConfig.defaults();
+        // SPEC §6: 1000 episodes of at most 700 actions; 3 test runs of at most 3000 actions
+        assertEquals(1000, c.episodes);
+        assertEquals(700, c.maxActions);
+        assertEquals(3, c.testRuns);
+        assertEquals(3000, c.testMaxActions);
+        // SPEC §6: α = 0.5, γ = 0.9, ε 0.95 -> 0
+        assertEquals(0.5, c.alpha);
+        assertEquals(0.9, c.gamma);
+        assertEquals(0.95, c.epsilonStart);
+        assertEquals(0.0, c.epsilonEnd);
+        // eq. 7.1: τ = 5, λ = 0.2
+        assertEquals(5, c.tau);
+        assertEquals(0.2, c.lambda);
+        // eq. 7.3: forward 1, turns 0.5, nothing 0, collision 0
+        assertEquals(1.0, c.rewardForward);
+        assertEquals(0.5, c.rewardTurn);
+        assertEquals(0.0, c.rewardDoNothing);
+        assertEquals(0.0, c.rewardCollision);
+        // SPEC §1: 100 ms cycles; issue 5: checkpoints every 50 episodes; windows of 50
+        assertEquals(100, c.cyclePeriodMs);
+        assertEquals(50, c.checkpointEvery);
+        assertEquals(50, c.windowSize);
+        // SPEC §4: eq. 6.2 as printed; SPEC §6: nearest laser hit >= 0.5 m
+        assertEquals("AGREEMENT", c.directionScore);
+        assertEquals(0.5, c.minStartClearance);
+    }
+
+    @Test
+    void missingFieldsKeepTheirDefaults() {
+        ExperimentConfig c = ExperimentConfig.parse("{\"episodes\": 7, \"gamma\": 0.5, \"directionScore\": \"RARITY\"}",
+                "p.json");
+        assertEquals(7, c.episodes);
+        assertEquals(0.5, c.gamma);
+        assertEquals("RARITY", c.directionScore);
+        ExperimentConfig d = ExperimentConfig.defaults();
+        d.episodes = 7;
+        d.gamma = 0.5;
+        d.directionScore = "RARITY";
+        assertEquals(d.toJson(), c.toJson());
+        assertEquals(ExperimentConfig.defaults().toJson(), ExperimentConfig.parse("{}", "p.json").toJson());
+    }
+
+    @Test
+    void anUnknownFieldIsNamedWithTheKnownOnes() {
+        String m = error("{\"episdes\": 7}");
+        assertTrue(m.startsWith("p.json: unknown field 'episdes'; known fields: alpha, checkpointEvery, cyclePeriodMs,"
+                + " directionScore, episodes,"), m);
+    }
+
+    @Test
+    void outOfRangeValuesNameTheSourceFieldAndValue() {
+        assertEquals("p.json: field 'episodes' must be positive, got -3", error("{\"episodes\": -3}"));
+        assertEquals("p.json: field 'maxActions' must be positive, got 0", error("{\"maxActions\": 0}"));
+        assertEquals("p.json: field 'testRuns' must not be negative, got -1", error("{\"testRuns\": -1}"));
+        assertEquals("p.json: field 'alpha' must be in (0, 1], got 0.0", error("{\"alpha\": 0}"));
+        assertEquals("p.json: field 'gamma' must be in [0, 1], got 1.5", error("{\"gamma\": 1.5}"));
+        assertEquals("p.json: field 'epsilonStart' must be in [0, 1], got -0.1", error("{\"epsilonStart\": -0.1}"));
+        assertEquals("p.json: field 'tau' must be at least 2, got 1", error("{\"tau\": 1}"));
+        assertEquals("p.json: field 'lambda' must be a positive number, got 0.0", error("{\"lambda\": 0.0}"));
+        assertEquals("p.json: field 'checkpointEvery' must be positive, got 0", error("{\"checkpointEvery\": 0}"));
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got \"AGREMENT\"",
+                error("{\"directionScore\": \"AGREMENT\"}"));
+        assertTrue(error("{\"minStartClearance\": 0.3}").startsWith("p.json: field 'minStartClearance' must be 0.5"));
+    }
+
+    @Test
+    void valuesOfTheWrongTypeAreRefusedNotCoerced() {
+        assertEquals("p.json: field 'gamma': expected a number, got \"high\"", error("{\"gamma\": \"high\"}"));
+        // Jackson would read these as 0.9 and 2 episodes
+        assertEquals("p.json: field 'gamma': expected a number, got \"0.9\"", error("{\"gamma\": \"0.9\"}"));
+        assertEquals("p.json: field 'episodes': expected an integer, got 2.5", error("{\"episodes\": 2.5}"));
+        assertEquals("p.json: field 'episodes': expected an integer, got null", error("{\"episodes\": null}"));
+        assertEquals("p.json: field 'episodes': expected an integer, got true", error("{\"episodes\": true}"));
+        assertEquals("p.json: field 'directionScore': expected a string, got 3", error("{\"directionScore\": 3}"));
+        assertTrue(error("{\"episodes\": 10000000000}").startsWith("p.json: field 'episodes': expected an integer,"
+                + " got 10000000000"));
+    }
+
+    @Test
+    void textThatIsNotAnObjectOfParametersIsNamed() {
+        assertEquals("p.json: empty configuration", error(""));
+        assertEquals("p.json: empty configuration", error("null"));
+        assertTrue(error("[1]").startsWith("p.json: expected a JSON object of parameters"));
+        // NaN is not JSON
+        assertTrue(error("{\"alpha\": NaN}").startsWith("p.json: not valid JSON at line 1"), error("{\"alpha\": NaN}"));
+        assertEquals("p.json: not valid JSON at line 2, column 1: Unexpected end-of-input: expected close marker"
+                + " for Object", error("{\"episodes\": 1\n"));
+        assertTrue(error("{\"episodes\": 1, \"episodes\": 2}").contains("Duplicate field 'episodes'"));
+    }
+
+    @Test
+    void everyFieldSurvivesARoundTrip() {
+        ExperimentConfig c = new ExperimentConfig();
+        c.episodes = 11;
+        c.maxActions = 12;
+        c.testRuns = 0;
+        c.testMaxActions = 14;
+        c.alpha = 0.25;
+        c.gamma = 0.125;
+        c.epsilonStart = 0.75;
+        c.epsilonEnd = 0.0625;
+        c.tau = 3;
+        c.lambda = 0.3;
+        c.rewardForward = 2.5;
+        c.rewardTurn = -0.5;
+        c.rewardDoNothing = 0.1;
+        c.rewardCollision = -10;
+        c.cyclePeriodMs = 50;
+        c.checkpointEvery = 5;
+        c.windowSize = 4;
+        c.directionScore = "RARITY";
+        ExperimentConfig back = ExperimentConfig.parse(c.toJson(), "round trip");
+        assertEquals(c.toJson(), back.toJson());
+        assertEquals(List.of(), back.differences(c));
+        assertEquals(0.1, back.rewardDoNothing);
+        assertEquals(-10.0, back.rewardCollision);
+        // every default differs from these values but minStartClearance, which has one valid value
+        assertEquals(18, ExperimentConfig.defaults().differences(c).size());
+    }
+
+    @Test
+    void differencesNameEachFieldWithBothValues() {
+        ExperimentConfig a = ExperimentConfig.defaults();
+        ExperimentConfig b = ExperimentConfig.defaults();
+        b.episodes = 5;
+        b.directionScore = "RARITY";
+        assertEquals(List.of("episodes: 1000 vs 5", "directionScore: \"AGREEMENT\" vs \"RARITY\""), a.differences(b));
+    }
+
+    @Test
+    void aCopyIsIndependent() {
+        ExperimentConfig a = ExperimentConfig.defaults();
+        ExperimentConfig b = a.copy();
+        assertNotSame(a, b);
+        b.episodes = 3;
+        assertEquals(1000, a.episodes);
+    }
+
+    @Test
+    void loadNamesTheFile() throws IOException {
+        Path f = dir.resolve("params.json");
+        Files.writeString(f, "{\"testRuns\": 2}");
+        assertEquals(2, ExperimentConfig.load(f).testRuns);
+        Files.writeString(f, "{\"alpha\": 2}");
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.load(f));
+        assertEquals(f + ": field 'alpha' must be in (0, 1], got 2.0", e.getMessage());
+        Path missing = dir.resolve("nope.json");
+        e = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.load(missing));
+        assertEquals(missing + ": no such file", e.getMessage());
+    }
+}
