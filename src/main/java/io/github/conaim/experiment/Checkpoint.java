@@ -101,6 +101,28 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
                     throw new IllegalArgumentException(marker + ": missing field '" + f + "'");
                 }
             }
+            for (String f : List.of("nextEpisode", "learnerState", "clockMs", "totalCycles")) {
+                boolean ok = n.get(f).isIntegralNumber() && n.get(f).canConvertToLong()
+                        && (f.equals("learnerState") || n.get(f).asLong() >= 0)
+                        && (!f.equals("nextEpisode") || n.get(f).canConvertToInt());
+                if (!ok) {
+                    throw new IllegalArgumentException(marker + ": field '" + f + "' must be a non-negative integer, got "
+                            + n.get(f));
+                }
+            }
+            for (String f : List.of("qFile", "metricsFile")) {
+                String name = n.get(f).asText();
+                // a bare file name inside the folder, never a path elsewhere
+                if (!n.get(f).isTextual() || name.isEmpty() || name.contains("/") || name.contains("\\")
+                        || name.startsWith(".")) {
+                    throw new IllegalArgumentException(marker + ": field '" + f + "' must name a file in "
+                            + dir + ", got " + n.get(f));
+                }
+            }
+            if (!n.get("config").isObject()) {
+                throw new IllegalArgumentException(marker + ": field 'config' must be a JSON object, got "
+                        + n.get("config").getNodeType().name().toLowerCase(java.util.Locale.ROOT));
+            }
             Checkpoint c = new Checkpoint(n.get("nextEpisode").asInt(), n.get("learnerState").asLong(),
                     n.get("clockMs").asLong(), n.get("totalCycles").asLong(), n.get("config").toString(),
                     n.get("qFile").asText(), n.get("metricsFile").asText());

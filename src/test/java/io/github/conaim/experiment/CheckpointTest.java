@@ -1,0 +1,106 @@
+package io.github.conaim.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class CheckpointTest {
+
+    @TempDir
+    Path dir;
+
+    private static final String CONFIG = ExperimentConfig.defaults().toJson();
+
+    private Checkpoint write(int next, String q) throws IOException {
+        return Checkpoint.write(dir, next, -42L, 1234L, 5678L, CONFIG, f -> Files.writeString(f, q),
+                "metrics of " + next + "\n");
+    }
+
+    private String readError() {
+        return assertThrows(IllegalArgumentException.class, () -> Checkpoint.read(dir)).getMessage();
+    }
+
+    private void editMarker(String from, String to) throws IOException {
+        Path m = dir.resolve(Checkpoint.MARKER);
+        String text = Files.readString(m);
+        assertTrue(text.contains(from), text);
+        Files.writeString(m, text.replace(from, to));
+    }
+
+    @Test
+    void whatIsWrittenIsReadBack() throws IOException {
+        Checkpoint w = write(50, "table");
+        Checkpoint r = Checkpoint.read(dir);
+        assertEquals(w.qFile(), r.qFile());
+        assertEquals(50, r.nextEpisode());
+        assertEquals(-42L, r.learnerState());
+        assertEquals(1234L, r.clockMs());
+        assertEquals(5678L, r.totalCycles());
+        assertEquals("qtable-000050.bin", r.qFile());
+        assertEquals("train-000050.csv", r.metricsFile());
+        assertEquals("table", Files.readString(dir.resolve(r.qFile())));
+        assertEquals("metrics of 50\n", Files.readString(dir.resolve(r.metricsFile())));
+        assertEquals(ExperimentConfig.defaults().toJson(), ExperimentConfig.parse(r.configJson(), "c").toJson());
+    }
+
+    @Test
+    void aFolderWithoutACheckpointHasNone() {
+        assertNull(Checkpoint.read(dir));
+        assertNull(Checkpoint.read(dir.resolve("not-there")));
+    }
+
+    @Test
+    void aNewCheckpointRemovesTheFilesOfOlderOnesOnly() throws IOException {
+        write(50, "old");
+        Files.writeString(dir.resolve("notes.txt"), "mine");
+        write(100, "new");
+        assertFalse(Files.exists(dir.resolve("qtable-000050.bin")));
+        assertFalse(Files.exists(dir.resolve("train-000050.csv")));
+        assertEquals("new", Files.readString(dir.resolve("qtable-000100.bin")));
+        assertTrue(Files.exists(dir.resolve("train-000100.csv")));
+        assertEquals("mine", Files.readString(dir.resolve("notes.txt")));
+        assertEquals(100, Checkpoint.read(dir).nextEpisode());
+    }
+
+    @Test
+    void aCheckpointNamingAMissingFileIsAClearError() throws IOException {
+        write(50, "t");
+        Files.delete(dir.resolve("qtable-000050.bin"));
+        assertEquals(dir.resolve(Checkpoint.MARKER) + ": names qtable-000050.bin, which is missing", readError());
+    }
+
+    @Test
+    void anotherFormatVersionIsRefused() throws IOException {
+        write(50, "t");
+        editMarker("\"version\" : 1", "\"version\" : 2");
+        assertEquals(dir.resolve(Checkpoint.MARKER) + ": checkpoint format version 2, this build reads 1", readError());
+    }
+
+    @Test
+    void missingOrMistypedFieldsAreNamed() throws IOException {
+        write(50, "t");
+        editMarker("\"clockMs\"", "\"clock\"");
+        assertEquals(dir.resolve(Checkpoint.MARKER) + ": missing field 'clockMs'", readError());
+        write(50, "t");
+        editMarker("\"nextEpisode\" : 50", "\"nextEpisode\" : \"fifty\"");
+        assertEquals(dir.resolve(Checkpoint.MARKER) + ": field 'nextEpisode' must be a non-negative integer, got"
+                + " \"fifty\"", readError());
+        write(50, "t");
+        editMarker("\"qtable-000050.bin\"", "\"../elsewhere.bin\"");
+        assertTrue(readError().startsWith(dir.resolve(Checkpoint.MARKER) + ": field 'qFile' must name a file in"));
+    }
+
+    @Test
+    void anUnreadableMarkerIsNamed() throws IOException {
+        Files.writeString(dir.resolve(Checkpoint.MARKER), "{ not json");
+        assertTrue(readError().startsWith(dir.resolve(Checkpoint.MARKER) + ": unreadable checkpoint:"));
+    }
+}
