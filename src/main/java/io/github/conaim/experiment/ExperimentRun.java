@@ -1,6 +1,5 @@
 package io.github.conaim.experiment;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
 import io.github.conaim.core.SimulatedClock;
 import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
@@ -9,6 +8,7 @@ import io.github.conaim.robot.Pose;
 import io.github.conaim.sensory.TimedMap;
 import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.WorldSettings;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
@@ -26,7 +26,6 @@ import org.slf4j.LoggerFactory;
 public final class ExperimentRun {
 
     private static final Logger LOG = LoggerFactory.getLogger(ExperimentRun.class);
-    private static final ObjectMapper JSON = new ObjectMapper();
 
     private final Configuration configuration;
     private final ExperimentConfig params;
@@ -38,7 +37,8 @@ public final class ExperimentRun {
     /**
      * @param configuration the experiment and state mode
      * @param params        the parameters
-     * @param scene         the scene, usually {@code configuration.experiment().scene()} loaded
+     * @param scene         the scene, usually {@code configuration.experiment().scene()} loaded; its
+     *                      world steps {@code params.cyclePeriodMs} per cycle (see {@link #withCyclePeriod})
      * @param seed          the run's seed
      * @param checkpointDir where checkpoints go (and are resumed from); null for none
      */
@@ -46,9 +46,27 @@ public final class ExperimentRun {
             Path checkpointDir) {
         this.configuration = configuration;
         this.params = params.copy().validate("parameters");
-        this.scene = scene;
+        this.scene = withCyclePeriod(scene, this.params);
         this.seed = seed;
         this.checkpointDir = checkpointDir;
+    }
+
+    /**
+     * The scene as a run with {@code params} simulates it: one cycle of the world is the mind's
+     * cycle, {@code params.cyclePeriodMs} (the scene's sub-step count and noise are kept). Without
+     * this the mind's clock, which times the attentional course, and the physics would disagree.
+     *
+     * @return {@code scene}, or a copy with that cycle period
+     */
+    public static Scene withCyclePeriod(Scene scene, ExperimentConfig params) {
+        WorldSettings w = scene.world();
+        if (w.cyclePeriodMs() == params.cyclePeriodMs) {
+            return scene;
+        }
+        LOG.info("{}: a cycle of the world is {} ms, as in the parameters (the scene says {} ms)", scene.name(),
+                params.cyclePeriodMs, w.cyclePeriodMs());
+        return scene.withWorld(new WorldSettings(params.cyclePeriodMs, w.subSteps(), w.sonarNoiseStd(),
+                w.laserNoiseStd()));
     }
 
     /** @param progress told after each episode and test run */
@@ -181,12 +199,13 @@ public final class ExperimentRun {
         if (c == null) {
             return 0;
         }
+        Path marker = checkpointDir.resolve(Checkpoint.MARKER);
+        List<String> diff = ExperimentConfig.parse(c.configJson(), marker + " (config)").differences(params);
+        if (!diff.isEmpty()) {
+            throw new IllegalArgumentException(marker + ": the checkpoint was made with other parameters (checkpoint vs"
+                    + " now: " + String.join("; ", diff) + "); resume with the same ones or use a fresh output folder");
+        }
         try {
-            if (!JSON.readTree(c.configJson()).equals(JSON.readTree(params.toJson()))) {
-                throw new IllegalArgumentException(checkpointDir.resolve(Checkpoint.MARKER)
-                        + ": the checkpoint was made with other parameters; resume with the same ones or use a fresh"
-                        + " output folder");
-            }
             agent.q().recoverQ(checkpointDir.resolve(c.qFile()));
         } catch (IOException e) {
             throw new IllegalArgumentException(checkpointDir + ": cannot resume: " + e.getMessage(), e);
