@@ -61,11 +61,13 @@ public final class Reproduction {
      * Runs one job in the calling thread and stores its results.
      *
      * @return its results, or null when they were already complete
-     * @throws IllegalArgumentException if the job has a checkpoint and resuming was not asked for
+     * @throws IllegalArgumentException if the job has a checkpoint and resuming was not asked for, or
+     *                                  its folder holds a complete run made with other parameters
      */
     public RunResult runJob(Job job, Listener listener) {
         Path dir = job.dir(out);
         if (ResultsStore.isComplete(dir)) {
+            requireSameParameters(dir);
             listener.skipped(job);
             return null;
         }
@@ -127,6 +129,17 @@ public final class Reproduction {
             return results;
         } finally {
             pool.shutdownNow();
+        }
+    }
+
+    /** A complete run counts as this job's only if it was made with these parameters. */
+    private void requireSameParameters(Path dir) {
+        Path stored = dir.resolve(ResultsStore.CONFIG);
+        ExperimentConfig there = ExperimentConfig.load(stored);
+        List<String> diff = there.differences(params);
+        if (!diff.isEmpty()) {
+            throw new IllegalArgumentException(dir + ": holds a complete run made with other parameters (stored vs now: "
+                    + String.join("; ", diff) + "); use another output folder, or remove this one to run again");
         }
     }
 
