@@ -1,0 +1,162 @@
+package io.github.conaim.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.conaim.learning.Action;
+import io.github.conaim.learning.StateMode;
+import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.ToDoubleFunction;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Disabled;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Issue 5's reduced-scale reproduction: 60 training episodes of EXP01 (sonar) and EXP02 (salience)
+ * in the static scene, seeds 1..5 (the default seed count), every other parameter at its SPEC
+ * default (3 greedy test runs of at most 3000 actions). The trained agent is compared with the
+ * untrained one, the same agent with a fresh table (every choice a tie broken at random), tested
+ * from the same start poses. Means are over the 15 test runs of the five seeds.
+ *
+ * <p>Two of the issue's three claims do not hold at this scale (nor, for the first, at 1000
+ * episodes); their tests are disabled with the reason, see the report of branch exptests. Run them
+ * with {@code -Djunit.jupiter.conditions.deactivate=org.junit.*DisabledCondition}.
+ */
+class ReducedScaleReproductionTest {
+
+    static final int EPISODES = 60;
+    static final long[] SEEDS = {1, 2, 3, 4, 5};
+    static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+    static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+
+    /** The runs of one configuration and seed. */
+    record Runs(ExperimentRun.Output trained, List<EpisodeMetrics> replayed, List<EpisodeMetrics> untrained) {
+    }
+
+    static final Map<String, Runs> RUNS = new LinkedHashMap<>();
+    static Path tmp;
+
+    @BeforeAll
+    static void run() throws IOException {
+        tmp = Files.createTempDirectory("conaim-reduced");
+        Scene scene = new SceneLoader().loadStandard("static");
+        ExperimentConfig p = ExperimentConfig.defaults();
+        p.episodes = EPISODES;
+        for (Configuration c : List.of(EXP01, EXP02)) {
+            for (long seed : SEEDS) {
+                Path cp = tmp.resolve(c.slug() + "-" + seed);
+                ExperimentRun.Output o = new ExperimentRun(c, p, scene, seed, cp).run();
+                RUNS.put(c.slug() + "/" + seed, new Runs(o, GreedyTestRuns.run(c, p, scene, seed, cp),
+                        GreedyTestRuns.run(c, p, scene, seed, null)));
+            }
+        }
+    }
+
+    @AfterAll
+    static void clean() throws IOException {
+        try (var files = Files.walk(tmp)) {
+            for (Path f : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(f);
+            }
+        }
+    }
+
+    private static List<EpisodeMetrics> trained(Configuration c) {
+        List<EpisodeMetrics> rows = new ArrayList<>();
+        for (long s : SEEDS) {
+            rows.addAll(RUNS.get(c.slug() + "/" + s).trained().test());
+        }
+        return rows;
+    }
+
+    private static List<EpisodeMetrics> untrained(Configuration c) {
+        List<EpisodeMetrics> rows = new ArrayList<>();
+        for (long s : SEEDS) {
+            rows.addAll(RUNS.get(c.slug() + "/" + s).untrained());
+        }
+        return rows;
+    }
+
+    private static double mean(List<EpisodeMetrics> rows, ToDoubleFunction<EpisodeMetrics> f) {
+        return rows.stream().mapToDouble(f).average().orElseThrow();
+    }
+
+    private static double count(List<EpisodeMetrics> rows, Configuration c, Action... actions) {
+        double s = 0;
+        for (Action a : actions) {
+            int i = c.experiment().actions().indexOf(a);
+            s += mean(rows, m -> m.actionCount(i));
+        }
+        return s;
+    }
+
+    private static String summary(String what, List<EpisodeMetrics> t, List<EpisodeMetrics> u) {
+        return String.format("%s: trained steps %.1f reward %.1f, untrained steps %.1f reward %.1f", what,
+                mean(t, EpisodeMetrics::steps), mean(t, EpisodeMetrics::totalReward), mean(u, EpisodeMetrics::steps),
+                mean(u, EpisodeMetrics::totalReward));
+    }
+
+    @Test
+    void theBaselineIsMeasuredExactlyAsTheRunnerTests() {
+        // on the final checkpoint's table the tester gives the runner's own test rows, bit for bit
+        for (Map.Entry<String, Runs> e : RUNS.entrySet()) {
+            assertEquals(e.getValue().trained().test(), e.getValue().replayed(), e.getKey());
+            assertEquals(3, e.getValue().untrained().size());
+        }
+    }
+
+    @Test
+    void learningOverTheSonarsSurvivesLongerAndEarnsMoreThanAnUntrainedAgent() {
+        List<EpisodeMetrics> t = trained(EXP01);
+        List<EpisodeMetrics> u = untrained(EXP01);
+        String s = summary("EXP01-sonar", t, u);
+        assertTrue(mean(t, EpisodeMetrics::steps) > mean(u, EpisodeMetrics::steps), s);
+        assertTrue(mean(t, EpisodeMetrics::totalReward) > mean(u, EpisodeMetrics::totalReward), s);
+    }
+
+    @Test
+    void learningOverSalienceFavoursTheMostRewardedAction() {
+        // eq. 7.3: forward earns 1, a rotation 0.5, nothing 0. An untrained agent picks each of the
+        // 3 actions a third of the time; one that learned anything picks forward more, and earns
+        // more per action.
+        List<EpisodeMetrics> t = trained(EXP02);
+        List<EpisodeMetrics> u = untrained(EXP02);
+        double tForward = count(t, EXP02, Action.MOVE_FORWARD) / mean(t, EpisodeMetrics::steps);
+        double uForward = count(u, EXP02, Action.MOVE_FORWARD) / mean(u, EpisodeMetrics::steps);
+        double tRate = mean(t, EpisodeMetrics::totalReward) / mean(t, EpisodeMetrics::steps);
+        double uRate = mean(u, EpisodeMetrics::totalReward) / mean(u, EpisodeMetrics::steps);
+        String s = String.format("forward share %.3f vs %.3f untrained; reward per action %.3f vs %.3f",
+                tForward, uForward, tRate, uRate);
+        assertTrue(tForward > uForward, s);
+        assertTrue(tRate > uRate, s);
+    }
+
+    @Test
+    @Disabled("Does not hold: at 60 episodes the trained EXP02-salience agent collides sooner and earns less than the"
+            + " untrained one (also at 1000 episodes); see the exptests report")
+    void learningOverSalienceSurvivesLongerAndEarnsMoreThanAnUntrainedAgent() {
+        List<EpisodeMetrics> t = trained(EXP02);
+        List<EpisodeMetrics> u = untrained(EXP02);
+        String s = summary("EXP02-salience", t, u);
+        assertTrue(mean(t, EpisodeMetrics::steps) > mean(u, EpisodeMetrics::steps), s);
+        assertTrue(mean(t, EpisodeMetrics::totalReward) > mean(u, EpisodeMetrics::totalReward), s);
+    }
+
+    @Test
+    @Disabled("Does not hold at 60 episodes: two EXP01 seeds learn to spin in place in the open (about 2000 turns of"
+            + " 3000 actions); see the exptests report")
+    void salienceRotatesTowardsTheWinnerMoreThanTheNonAttentiveAgentTurns() {
+        double rotations = count(trained(EXP02), EXP02, Action.ROTATE_TOWARDS_WINNER);
+        double turns = count(trained(EXP01), EXP01, Action.TURN_LEFT, Action.TURN_RIGHT);
+        assertTrue(rotations > turns, "EXP02-salience rotations " + rotations + ", EXP01 turns " + turns);
+    }
+}
