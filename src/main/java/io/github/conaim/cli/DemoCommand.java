@@ -50,13 +50,14 @@ import picocli.CommandLine.Model.CommandSpec;
  * training in process. {@code --frames N --png FILE} renders N cycles offscreen instead.
  */
 @Command(name = "demo", mixinStandardHelpOptions = true,
-        description = {"Train an agent (or load a stored run's table) and watch it drive greedily in real time,",
-            "with the salience strip and the winner's arrow. Keys: P pauses, R starts the next episode, Esc closes.",
-            "Headless: --frames N --png FILE renders N cycles to a PNG instead of opening a window.",
+        description = {"Train an agent (or load a stored run's table) and watch it drive greedily",
+            "in real time, with the salience strip and the winner's arrow.",
+            "Keys: P pauses, R starts the next episode, Esc closes.",
+            "Headless: --frames N --png FILE renders N cycles to a PNG instead.",
             "Example: conaim demo EXP02 --mode salience --episodes 300"})
 final class DemoCommand implements Callable<Integer> {
 
-    @Parameters(index = "0", paramLabel = "EXPERIMENT", defaultValue = "EXP02",
+    @Parameters(index = "0", arity = "0..1", paramLabel = "EXPERIMENT", defaultValue = "EXP02",
             description = "EXP01 .. EXP06 (default ${DEFAULT-VALUE}).")
     String experiment;
 
