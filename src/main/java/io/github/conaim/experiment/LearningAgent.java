@@ -24,8 +24,9 @@ import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateDiscretiserCodelet;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
+import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.sensory.pioneer.DirectionScore;
-import io.github.conaim.sensory.SensorReaderCodelet;
 import io.github.conaim.sensory.TimedMap;
 
 /**
@@ -61,7 +62,9 @@ public final class LearningAgent {
         ExperimentId exp = configuration.experiment();
 
         MemoryObject groundTruth = mind.createMemoryObject(GROUND_TRUTH);
-        mind.insertCodelet(new SensorReaderCodelet<>(body.getGroundTruth(), groundTruth), CyclePhase.SENSING);
+        GroundTruthCodelet readPose = new GroundTruthCodelet(body, GROUND_TRUTH);
+        readPose.addOutput(groundTruth);
+        mind.insertCodelet(readPose, CyclePhase.SENSING);
         Memory sonar;
         if (exp.attentive()) {
             AttentionParameters ap = AttentionParameters.DEFAULTS
@@ -71,7 +74,9 @@ public final class LearningAgent {
         } else {
             attention = null;
             MemoryObject sonarMemory = mind.createMemoryObject(AttentionPathway.SONAR);
-            mind.insertCodelet(new SensorReaderCodelet<>(body.getSonar(), sonarMemory), CyclePhase.SENSING);
+            GetSonarCodelet getSonar = new GetSonarCodelet(body, AttentionPathway.SONAR);
+            getSonar.addOutput(sonarMemory);
+            mind.insertCodelet(getSonar, CyclePhase.SENSING);
             sonar = sonarMemory;
         }
 

@@ -10,8 +10,9 @@ import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
 import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.codelets.GetLaserCodelet;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.sensory.SensorBufferCodelet;
-import io.github.conaim.sensory.SensorReaderCodelet;
 import io.github.conaim.sensory.TimedMap;
 import io.github.conaim.sensory.WeightedCombinedFeatureMapCodelet;
 import io.github.conaim.sensory.pioneer.DirectionFeatureMapCodelet;
@@ -157,8 +158,12 @@ public final class AttentionPathway {
         Objects.requireNonNull(body, "body");
         MemoryObject sonar = mind.createMemoryObject(SONAR);
         MemoryObject laser = mind.createMemoryObject(LASER);
-        mind.insertCodelet(new SensorReaderCodelet<>(body.getSonar(), sonar), CyclePhase.SENSING);
-        mind.insertCodelet(new SensorReaderCodelet<>(body.getLaser(), laser), CyclePhase.SENSING);
+        GetSonarCodelet getSonar = new GetSonarCodelet(body, SONAR);
+        getSonar.addOutput(sonar);
+        mind.insertCodelet(getSonar, CyclePhase.SENSING);
+        GetLaserCodelet getLaser = new GetLaserCodelet(body, LASER);
+        getLaser.addOutput(laser);
+        mind.insertCodelet(getLaser, CyclePhase.SENSING);
         return install(mind, sonar, laser, params);
     }
 

@@ -78,7 +78,7 @@ class AttentionPathwayTest {
         Mind mind = Mind.stepped(100);
         AttentionPathway.install(mind, sliceFiveAtTwoMetres(), AttentionParameters.DEFAULTS);
         List<String> names = mind.getSteppedOrder().stream().map(Codelet::getName).toList();
-        assertEquals(List.of("Get[sonar]", "Get[laser]", "SensorBuffer[SONAR]", "SensorBuffer[LASER]",
+        assertEquals(List.of("GetSonarCodelet", "GetLaserCodelet", "SensorBuffer[SONAR]", "SensorBuffer[LASER]",
                 "DirectionFeatureMap", "DistanceFeatureMap", "CombinedFeatureMap", "SalienceMap", "DecisionMaking"), names);
     }
 
