@@ -1,5 +1,6 @@
 package io.github.conaim.behavior;
 
+import io.github.conaim.robot.SonarHeadings;
 import io.github.conaim.core.Memory;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.EpisodeListener;

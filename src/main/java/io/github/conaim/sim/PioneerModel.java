@@ -1,5 +1,7 @@
 package io.github.conaim.sim;
 
+import io.github.conaim.robot.SonarHeadings;
+
 /**
  * Geometry and limits of a simulated Pioneer P3-DX (SPEC §3): body, wheels, the 8 front sonars and
  * the 180-ray laser. Every value is a parameter; {@link #P3DX} holds the SPEC defaults.
@@ -43,7 +45,7 @@ public record PioneerModel(
             0.455, 0.381, 0.0975, 0.331, 12.0,
             new double[] {0.1067, 0.1557, 0.1909, 0.2095, 0.2095, 0.1909, 0.1558, 0.1067},
             new double[] {0.1382, 0.1250, 0.0831, 0.0273, -0.0273, -0.0785, -0.1203, -0.1382},
-            new double[] {90, 50, 30, 10, -10, -30, -50, -90},
+            SonarHeadings.degrees(),
             1.0, 30.0, 5, 180, 10.0, 0.07);
 
     /** Validates the parameters and keeps private copies of the arrays. */

@@ -1,5 +1,6 @@
 package io.github.conaim.behavior;
 
+import io.github.conaim.robot.SonarHeadings;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;

@@ -1,4 +1,4 @@
-package io.github.conaim.behavior;
+package io.github.conaim.robot;
 
 /**
  * The headings of the Pioneer P3-DX's 8 front sonars in the robot frame (SPEC §3), index 0
