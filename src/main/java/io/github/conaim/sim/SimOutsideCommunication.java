@@ -3,6 +3,7 @@ package io.github.conaim.sim;
 import io.github.conaim.robot.Motor;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
+import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.sim.scene.Scene;
 
@@ -24,24 +25,9 @@ public final class SimOutsideCommunication implements SimulatedBody {
     /** @param world the world whose attentive robot this door opens onto */
     public SimOutsideCommunication(PioneerWorld world) {
         this.world = world;
-        this.sonar = new Reading<>("sonar") {
-            @Override
-            public double[] getData() {
-                return world.sonarReadings();
-            }
-        };
-        this.laser = new Reading<>("laser") {
-            @Override
-            public double[] getData() {
-                return world.laserReadings();
-            }
-        };
-        this.groundTruth = new Reading<>("groundTruth") {
-            @Override
-            public Pose getData() {
-                return world.attentive().pose();
-            }
-        };
+        this.sonar = Sensors.of("sonar", world::sonarReadings);
+        this.laser = Sensors.of("laser", world::laserReadings);
+        this.groundTruth = Sensors.of("groundTruth", () -> world.attentive().pose());
         this.left = new Wheel("leftWheel", true);
         this.right = new Wheel("rightWheel", false);
     }
@@ -119,19 +105,6 @@ public final class SimOutsideCommunication implements SimulatedBody {
     @Override
     public long getTimeMs() {
         return world.timeMs();
-    }
-
-    private abstract static class Reading<T> implements Sensor<T> {
-        private final String name;
-
-        Reading(String name) {
-            this.name = name;
-        }
-
-        @Override
-        public String getName() {
-            return name;
-        }
     }
 
     private final class Wheel implements Motor {

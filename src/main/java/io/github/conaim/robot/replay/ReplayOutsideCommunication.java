@@ -11,6 +11,7 @@ import io.github.conaim.robot.Motor;
 import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
+import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.Steppable;
 import java.io.BufferedReader;
 import java.io.Closeable;
@@ -64,9 +65,9 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
     private ReplayRecord current;
     private boolean ended;
 
-    private final Sensor<double[]> sonar = new ReplaySensor<>("sonar", () -> current == null ? null : current.sonar().clone());
-    private final Sensor<double[]> laser = new ReplaySensor<>("laser", () -> current == null ? null : current.laser().clone());
-    private final Sensor<Pose> groundTruth = new ReplaySensor<>("groundTruth", () -> current == null ? null : current.pose());
+    private final Sensor<double[]> sonar = Sensors.of("sonar", () -> current == null ? null : current.sonar().clone());
+    private final Sensor<double[]> laser = Sensors.of("laser", () -> current == null ? null : current.laser().clone());
+    private final Sensor<Pose> groundTruth = Sensors.of("groundTruth", () -> current == null ? null : current.pose());
     private final RecordingMotor leftWheel = new RecordingMotor("leftWheel");
     private final RecordingMotor rightWheel = new RecordingMotor("rightWheel");
 
@@ -277,27 +278,6 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
     @Override
     public void close() throws IOException {
         reader.close();
-    }
-
-    /** A sensor reading the current line; null before the first step. */
-    private static final class ReplaySensor<T> implements Sensor<T> {
-        private final String name;
-        private final java.util.function.Supplier<T> data;
-
-        ReplaySensor(String name, java.util.function.Supplier<T> data) {
-            this.name = name;
-            this.data = data;
-        }
-
-        @Override
-        public T getData() {
-            return data.get();
-        }
-
-        @Override
-        public String getName() {
-            return name;
-        }
     }
 
     /** A wheel that moves nothing and remembers the last commanded speed. */
