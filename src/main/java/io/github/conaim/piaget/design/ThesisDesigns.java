@@ -35,88 +35,100 @@ import java.util.List;
  * (Table 7.1, which reprints Table 5.2 and highlights its substage-2 rows).
  *
  * <p>Their temporal courses follow Figs. 6.7 and 7.2 as the text of §6.5, §6.6 and §7.4 describes
- * them (the figures are images; names such as "Sonar Buffer Generator Codelet", GroundTMO,
- * ActionListMO and WheelsContainer are the text's). Their deployment is the
- * {@link DeclaredDeployment declared structure} until the experiment package registers the real
- * wiring; the names of codelets and memories are the constants below, so a real wiring either
- * uses them or edits them here in one place.
+ * them, with the names, order and edges of the real minds the experiment package builds
+ * ({@code ValidationAgent}, {@code LearningAgent}), so that {@link CourseComparison} passes on
+ * them: the constants below are those names, and each step's note gives the thesis's name for it
+ * ("Fig. 6.7: Get Sonar Codelet", "SonarMO", ...). Where the real wiring refines the text it says
+ * so: the state discretiser is a codelet of its own between the maps and the Learner; decision
+ * making writes WINNER (this cycle's index, which the rotate behaviours read) besides WINNERS;
+ * the ground-truth reader runs first. One course per design: an attentive design's course is its
+ * SALIENCE_SONAR mind, whose state discretiser reads both the salience map and the sonars (the
+ * SALIENCE and SONAR minds each drop one of the two edges). Without the experiment package on the
+ * class path a design deploys its {@link DeclaredDeployment declared structure}.
  */
 public final class ThesisDesigns {
 
     /** Id of the §6.6 attentional modules validation. */
     public static final String VALIDATION = "VALIDATION";
 
-    // Codelets (Figs. 6.7 and 7.2).
-    /** Reads the sonars. */
-    public static final String GET_SONAR = "Get Sonar Codelet";
-    /** Reads the laser. */
-    public static final String GET_LASER = "Get Laser Codelet";
-    /** Reads the attentive robot's pose (§7.4: "GroundThruth"). */
-    public static final String GROUND_TRUTH = "Ground Truth Codelet";
-    /** Sensory memory of the sonar. */
-    public static final String SONAR_BUFFER = "Sonar Buffer Generator Codelet";
-    /** Sensory memory of the laser. */
-    public static final String LASER_BUFFER = "Laser Buffer Generator Codelet";
-    /** F1, eqs. 6.1-6.4. */
-    public static final String DIRECTION_FM = "Direction FM Generator Codelet";
-    /** F2, eq. 6.5. */
-    public static final String DISTANCE_FM = "Distance FM Generator Codelet";
-    /** The weighted sum of the feature maps. */
-    public static final String COMBINED_FM = "Combined FM Codelet";
-    /** Combined map times attentional map. */
-    public static final String SALIENCE = "Salience Map Codelet";
-    /** Winner-takes-all, winners and the attentional map. */
-    public static final String DECISION = "Decision Making Codelet";
-    /** Q-learning over the attentional space (§7.4). */
-    public static final String LEARNER_CODELET = "Learner Codelet";
-    /** Applies the wheel speeds. */
-    public static final String MOTOR_CODELET = "Motor Codelet";
-    /** Behaviour: move forward. */
-    public static final String MOVE_FORWARD = "Move Forward Codelet";
+    // Codelets: the names the real minds give them (AttentionPathway, LearningAgent,
+    // ValidationAgent); each course step's note says which codelet of Figs. 6.7 / 7.2 it is.
+    /** Reads the sonars (thesis "Get Sonar Codelet"). */
+    public static final String GET_SONAR = "Get[sonar]";
+    /** Reads the laser (thesis "Get Laser Codelet"). */
+    public static final String GET_LASER = "Get[laser]";
+    /** Reads the attentive robot's pose (thesis "Ground Truth Codelet", §7.4 "GroundThruth"). */
+    public static final String GROUND_TRUTH = "Get[groundTruth]";
+    /** Sensory memory of the sonar (thesis "Sonar Buffer Generator Codelet"). */
+    public static final String SONAR_BUFFER = "SensorBuffer[SONAR]";
+    /** Sensory memory of the laser (thesis "Laser Buffer Generator Codelet"). */
+    public static final String LASER_BUFFER = "SensorBuffer[LASER]";
+    /** F1, eqs. 6.1-6.4 (thesis "Direction FM Generator Codelet"). */
+    public static final String DIRECTION_FM = "DirectionFeatureMap";
+    /** F2, eq. 6.5 (thesis "Distance FM Generator Codelet"). */
+    public static final String DISTANCE_FM = "DistanceFeatureMap";
+    /** The weighted sum of the feature maps (thesis "Combined FM Codelet"). */
+    public static final String COMBINED_FM = "CombinedFeatureMap";
+    /** Combined map times attentional map (thesis "Salience Map Codelet"). */
+    public static final String SALIENCE = "SalienceMap";
+    /** Winner-takes-all, winners and the attentional map (thesis "Decision Making Codelet"). */
+    public static final String DECISION = "DecisionMaking";
+    /** Turns the salience map and/or the sonars into the learner's state (eq. 7.1; part of the thesis's Learner). */
+    public static final String STATE_DISCRETISER = "StateDiscretiser";
+    /** Q-learning over the attentional space, §7.4 (thesis "Learner Codelet"). */
+    public static final String LEARNER_CODELET = "Learner";
+    /** Learning: applies the WheelsContainer's choice (thesis "Motor Codelet", §7.4). */
+    public static final String MOTOR_CODELET = "WheelsCommand";
+    /** Validation: applies the fixed wheel speeds (thesis "Motor Codelet", Fig. 6.7). */
+    public static final String VALIDATION_MOTOR = "MotorCodelet";
+    /** Behaviour: move forward (thesis "Move Forward Codelet"). */
+    public static final String MOVE_FORWARD = "MOVE_FORWARD";
     /** Behaviour: turn left. */
-    public static final String TURN_LEFT = "Turn Left Codelet";
+    public static final String TURN_LEFT = "TURN_LEFT";
     /** Behaviour: turn right. */
-    public static final String TURN_RIGHT = "Turn Right Codelet";
+    public static final String TURN_RIGHT = "TURN_RIGHT";
     /** Behaviour: do nothing. */
-    public static final String DO_NOTHING = "Do Nothing Codelet";
+    public static final String DO_NOTHING = "DO_NOTHING";
     /** Behaviour: rotate towards the winner (App. A). */
-    public static final String ROTATE_TOWARDS = "Rotate Towards Winner Codelet";
+    public static final String ROTATE_TOWARDS = "ROTATE_TOWARDS_WINNER";
     /** Behaviour: rotate away from the winner (App. A). */
-    public static final String ROTATE_AWAY = "Rotate Away From Winner Codelet";
+    public static final String ROTATE_AWAY = "ROTATE_AWAY_FROM_WINNER";
 
-    // Memories.
-    /** Sonar readings. */
-    public static final String SONAR_MO = "SonarMO";
-    /** Laser readings. */
-    public static final String LASER_MO = "LaserMO";
-    /** The attentive robot's pose (§7.4). */
-    public static final String GROUND_T_MO = "GroundTMO";
-    /** Recent sonar readings. */
-    public static final String SONAR_BUFFER_MO = "SonarBufferMO";
-    /** Recent laser readings. */
-    public static final String LASER_BUFFER_MO = "LaserBufferMO";
-    /** F1. */
-    public static final String DIRECTION_FM_MO = "DirectionFMMO";
-    /** F2. */
-    public static final String DISTANCE_FM_MO = "DistanceFMMO";
-    /** Feature-map weights (§6.1 "WeigthMO"). */
-    public static final String WEIGHTS_MO = "WeightsMO";
-    /** The combined feature map. */
-    public static final String COMBINED_FM_MO = "CombinedFMMO";
-    /** The salience map. */
-    public static final String SALIENCE_MAP_MO = "SalienceMapMO";
-    /** The attentional map. */
-    public static final String ATTENTIONAL_MAP_MO = "AttentionalMapMO";
-    /** The active winners. */
-    public static final String WINNERS_MO = "WinnersMO";
-    /** The learner's action (§7.4 "ActionListMO"). */
-    public static final String ACTION_LIST_MO = "ActionListMO";
-    /** The behaviours' wheel commands, a memory container (§7.4). */
+    // Memories, as the real minds name them (thesis names in brackets).
+    /** Sonar readings [SonarMO]. */
+    public static final String SONAR_MO = "SONAR";
+    /** Laser readings [LaserMO]. */
+    public static final String LASER_MO = "LASER";
+    /** The attentive robot's pose [GroundTMO, §7.4]. */
+    public static final String GROUND_T_MO = "GROUND_TRUTH";
+    /** Recent sonar readings [SonarBufferMO]. */
+    public static final String SONAR_BUFFER_MO = "SONAR_BUFFER";
+    /** Recent laser readings [LaserBufferMO]. */
+    public static final String LASER_BUFFER_MO = "LASER_BUFFER";
+    /** F1 [DirectionFMMO]. */
+    public static final String DIRECTION_FM_MO = "DIRECTION_FM";
+    /** F2 [DistanceFMMO]. */
+    public static final String DISTANCE_FM_MO = "DISTANCE_FM";
+    /** Feature-map weights [§6.1 "WeigthMO"]. */
+    public static final String WEIGHTS_MO = "FEATURE_WEIGHTS";
+    /** The combined feature map [CombinedFMMO]. */
+    public static final String COMBINED_FM_MO = "COMBINED_FM";
+    /** The salience map [SalienceMapMO]. */
+    public static final String SALIENCE_MAP_MO = "SALIENCE_MAP";
+    /** The attentional map [AttentionalMapMO]. */
+    public static final String ATTENTIONAL_MAP_MO = "ATTENTIONAL_MAP";
+    /** The active winners [WinnersMO]. */
+    public static final String WINNERS_MO = "WINNERS";
+    /** This cycle's winner index, what the rotate behaviours aim at (part of the thesis's WinnersMO). */
+    public static final String WINNER_MO = "WINNER";
+    /** The learner's discretised state (eq. 7.1; inside the thesis's Learner). */
+    public static final String STATE_MO = "STATE";
+    /** The learner's action [§7.4 "ActionListMO"]. */
+    public static final String ACTION_LIST_MO = "ACTION";
+    /** The behaviours' wheel commands, a memory container [§7.4 WheelsContainer]. */
     public static final String WHEELS_CONTAINER = "WheelsContainer";
-    /** Validation: the fixed left wheel speed (Fig. 6.7). */
-    public static final String LEFT_WHEEL_MO = "LeftWheelSpeedMO";
-    /** Validation: the fixed right wheel speed (Fig. 6.7). */
-    public static final String RIGHT_WHEEL_MO = "RightWheelSpeedMO";
+    /** Validation: the fixed wheel speeds {left, right} [Fig. 6.7: LeftWheelSpeedMO, RightWheelSpeedMO]. */
+    public static final String WHEELS_MO = "WHEELS";
 
     // Devices.
     /** The eight front sonars. */
@@ -172,11 +184,12 @@ public final class ThesisDesigns {
     public static ExperimentDesign validation() {
         TemporalCourse.Builder c = TemporalCourse.builder();
         attentionMemories(c);
-        c.given(LEFT_WHEEL_MO, ACTUATORS).given(RIGHT_WHEEL_MO, ACTUATORS);
+        c.given(WHEELS_MO, ACTUATORS);
         sensing(c, false);
         attentionPathway(c);
-        c.step(CourseStep.of(MOTOR, MOTOR_CODELET, ACTUATORS).reads(LEFT_WHEEL_MO, RIGHT_WHEEL_MO)
-                .devices(LEFT_WHEEL, RIGHT_WHEEL).note("applies the fixed wheel speeds: 0, the robot stands still"));
+        c.step(CourseStep.of(MOTOR, VALIDATION_MOTOR, ACTUATORS).reads(WHEELS_MO).devices(LEFT_WHEEL, RIGHT_WHEEL)
+                .note("Fig. 6.7: Motor Codelet, reading LeftWheelSpeedMO and RightWheelSpeedMO (here one WHEELS"
+                        + " memory); applies the fixed wheel speeds, 0: the robot stands still"));
         TemporalCourse course = c.build();
         return ExperimentDesign.builder(VALIDATION)
                 .title("Attentional modules validation (§6.6)")
@@ -191,15 +204,17 @@ public final class ThesisDesigns {
                         + " Braitenberg controller (§6.6, Fig. 6.9)",
                         List.of(sonar(), laser(), leftWheel(), rightWheel()),
                         List.of(tactBySonar(), hearingByLaser())))
-                .module(SENSORS, "Get Sonar and Get Laser Codelets read the body into SonarMO and LaserMO")
+                .module(SENSORS, "Get[sonar] and Get[laser] (the thesis's Get Sonar and Get Laser Codelets) read the"
+                        + " body into SONAR and LASER (SonarMO, LaserMO)")
                 .module(SENSORY_MEMORY, "the buffer generators keep the last readings of each sensor")
                 .module(FEATURE_MAPS, "direction F1 (eqs. 6.1-6.4) and distance F2 (eq. 6.5), 8 values each")
-                .module(FEATURE_WEIGHTS, "WeightsMO, all 1.0 (§7.3: all have the same importance)")
+                .module(FEATURE_WEIGHTS, "FEATURE_WEIGHTS (WeightsMO), all 1.0 (§7.3: all have the same importance)")
                 .module(COMBINED_FEATURE_MAP, "the weighted sum of F1 and F2")
                 .module(SALIENCE_MAP, "combined map times the attentional map, point to point")
                 .module(ATTENTIONAL_MAP, "initialised to ones; excitation then inhibition of return around each winner")
-                .module(DECISION_MAKING, "winner-takes-all over the salience map; the list of active winners")
-                .module(ACTUATORS, "the Motor Codelet keeps both wheels at 0")
+                .module(DECISION_MAKING, "winner-takes-all over the salience map; WINNER, this cycle's index, and"
+                        + " WINNERS, the list of active winners")
+                .module(ACTUATORS, "the motor codelet keeps both wheels at 0 (WHEELS)")
                 .course(course)
                 .deployment(new DeclaredDeployment(course, "thesis Fig. 6.7"))
                 .criterion(EvaluationCriterion.threshold("maps every cycle", "validation.cyclesWithAllMaps.fraction", EQ, 1,
@@ -253,13 +268,16 @@ public final class ThesisDesigns {
 
     private static ExperimentDesign nonAttentive(String id, String scene, String environment, String section) {
         TemporalCourse.Builder c = TemporalCourse.builder()
-                .memory(SONAR_MO, SENSORS).memory(GROUND_T_MO, SENSORS)
+                .memory(GROUND_T_MO, SENSORS).memory(SONAR_MO, SENSORS).memory(STATE_MO, LEARNER)
                 .memory(ACTION_LIST_MO, WORKING_MEMORY).container(WHEELS_CONTAINER, MOTOR_MEMORY);
+        c.step(groundTruthStep().note("Fig. 7.2: Ground Truth Codelet -> GroundTMO; the attentive robot's pose"
+                + " (x, y, yaw); the run reads it for its metrics, no codelet of this mind does"));
         c.step(CourseStep.of(SENSING, GET_SONAR, SENSORS).devices(SONAR_DEVICE).writes(SONAR_MO)
-                .note("the 8 front sonar readings"));
-        c.step(groundTruthStep());
-        c.step(CourseStep.of(LEARNING, LEARNER_CODELET, LEARNER).reads(SONAR_MO, GROUND_T_MO).writes(ACTION_LIST_MO)
-                .note("Q-learning; state from the 8 sonar readings (SONAR mode), actions of eq. 7.2, rewards of eq. 7.3"));
+                .note("Fig. 7.2: Get Sonar Codelet -> SonarMO; the 8 front sonar readings"));
+        c.step(CourseStep.of(LEARNING, STATE_DISCRETISER, LEARNER).reads(SONAR_MO).writes(STATE_MO)
+                .note("part of the thesis's Learner Codelet: the state from the 8 sonar readings (SONAR mode, eq. 7.1)"));
+        c.step(CourseStep.of(LEARNING, LEARNER_CODELET, LEARNER).reads(STATE_MO).writes(ACTION_LIST_MO)
+                .note("Fig. 7.2: Learner Codelet -> ActionListMO; Q-learning, actions of eq. 7.2, rewards of eq. 7.3"));
         List<String> behaviours = List.of(MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, DO_NOTHING);
         for (String b : behaviours) {
             c.step(CourseStep.of(BEHAVIOR, b, BEHAVIOURS).reads(ACTION_LIST_MO).writes(WHEELS_CONTAINER)
@@ -278,13 +296,14 @@ public final class ThesisDesigns {
                         List.of(tactBySonar(), SensorSubstitution.omitted(HEARING, "the non-attentive control uses the"
                                 + " sonar readings only (§7.5.1); the laser, which stands in for hearing in the attentive"
                                 + " experiments, is not part of its state"))))
-                .module(SENSORS, "Get Sonar and Ground Truth Codelets")
-                .module(WORKING_MEMORY, "ActionListMO, the action chosen in this cycle")
-                .module(PROCEDURAL_MEMORY, "the Q table inside the Learner Codelet: how to act in each state")
-                .module(LEARNER, "Q-learning over the sonar space (ε 0.95 decaying to 0, α 0.5, γ 0.9)")
+                .module(SENSORS, "Get[groundTruth] and Get[sonar] (the thesis's Ground Truth and Get Sonar Codelets)")
+                .module(WORKING_MEMORY, "ACTION (ActionListMO), the action chosen in this cycle")
+                .module(PROCEDURAL_MEMORY, "the Q table inside the Learner codelet: how to act in each state")
+                .module(LEARNER, "StateDiscretiser (sonars to STATE, eq. 7.1) and Learner: Q-learning over the sonar"
+                        + " space (ε 0.95 decaying to 0, α 0.5, γ 0.9)")
                 .module(BEHAVIOURS, "move forward, turn left, turn right, do nothing (eq. 7.2)")
                 .module(MOTOR_MEMORY, "WheelsContainer: the behaviour with evaluation 1 wins (subsumption)")
-                .module(ACTUATORS, "the Motor Codelet sets both wheel speeds")
+                .module(ACTUATORS, "WheelsCommand (the thesis's Motor Codelet) sets both wheel speeds")
                 .course(course)
                 .deployment(new DeclaredDeployment(course, "thesis Fig. 7.2 without the attentional pathway"));
         learningCriterion(b, MODE_NON_ATTENTIVE);
@@ -300,17 +319,20 @@ public final class ThesisDesigns {
         String action = towards ? "ROTATE_TOWARDS_WINNER" : "ROTATE_AWAY_FROM_WINNER";
         TemporalCourse.Builder c = TemporalCourse.builder();
         attentionMemories(c);
-        c.memory(GROUND_T_MO, SENSORS).memory(ACTION_LIST_MO, WORKING_MEMORY).container(WHEELS_CONTAINER, MOTOR_MEMORY);
+        c.memory(GROUND_T_MO, SENSORS).memory(STATE_MO, LEARNER).memory(ACTION_LIST_MO, WORKING_MEMORY)
+                .container(WHEELS_CONTAINER, MOTOR_MEMORY);
         sensing(c, true);
         attentionPathway(c);
-        c.step(CourseStep.of(LEARNING, LEARNER_CODELET, LEARNER)
-                .reads(SALIENCE_MAP_MO, SONAR_MO, WINNERS_MO, GROUND_T_MO).writes(ACTION_LIST_MO)
-                .note("Q-learning; state from the salience map (eq. 7.1), the sonars, or both, by state mode"));
+        c.step(CourseStep.of(LEARNING, STATE_DISCRETISER, LEARNER).reads(SALIENCE_MAP_MO, SONAR_MO).writes(STATE_MO)
+                .note("part of the thesis's Learner Codelet: the state (eq. 7.1) from the salience map and the sonars"
+                        + " (SALIENCE_SONAR mode; the SALIENCE mode reads only the salience map, SONAR only the sonars)"));
+        c.step(CourseStep.of(LEARNING, LEARNER_CODELET, LEARNER).reads(STATE_MO).writes(ACTION_LIST_MO)
+                .note("Fig. 7.2: Learner Codelet -> ActionListMO; Q-learning over the state"));
         c.step(CourseStep.of(BEHAVIOR, MOVE_FORWARD, BEHAVIOURS).reads(ACTION_LIST_MO).writes(WHEELS_CONTAINER)
                 .note("both wheels forward"));
-        c.step(CourseStep.of(BEHAVIOR, rotate, BEHAVIOURS).reads(ACTION_LIST_MO, WINNERS_MO, GROUND_T_MO)
+        c.step(CourseStep.of(BEHAVIOR, rotate, BEHAVIOURS).reads(ACTION_LIST_MO, WINNER_MO, GROUND_T_MO)
                 .writes(WHEELS_CONTAINER).note("P controller (Kp 8) to yaw + sonarAngle(winner)" + (towards ? "" : " + π")
-                        + " (Fig. 7.4, App. A)"));
+                        + " (Fig. 7.4, App. A); the winner is this cycle's index, WINNER"));
         c.step(CourseStep.of(BEHAVIOR, DO_NOTHING, BEHAVIOURS).reads(ACTION_LIST_MO).writes(WHEELS_CONTAINER)
                 .note("both wheels at 0"));
         c.step(motorStep());
@@ -327,13 +349,14 @@ public final class ThesisDesigns {
                         List.of(sonar(), laser(), groundTruth(), leftWheel(), rightWheel()),
                         List.of(tactBySonar(), hearingByLaser())));
         attentionModules(b);
-        b.module(ConaimModule.WORKING_MEMORY, "ActionListMO; the learner reads the salience map and the winners")
-                .module(PROCEDURAL_MEMORY, "the Q table inside the Learner Codelet: how to act in each state")
-                .module(LEARNER, "Q-learning over the attentional space (ε 0.95 decaying to 0, α 0.5, γ 0.9)")
+        b.module(ConaimModule.WORKING_MEMORY, "ACTION (ActionListMO), the action chosen in this cycle")
+                .module(PROCEDURAL_MEMORY, "the Q table inside the Learner codelet: how to act in each state")
+                .module(LEARNER, "StateDiscretiser (salience map and/or sonars to STATE, eq. 7.1) and Learner:"
+                        + " Q-learning over the attentional space (ε 0.95 decaying to 0, α 0.5, γ 0.9)")
                 .module(BEHAVIOURS, "move forward, " + (towards ? "rotate towards" : "rotate away from")
                         + " the winner, do nothing")
                 .module(MOTOR_MEMORY, "WheelsContainer: the behaviour with evaluation 1 wins (subsumption)")
-                .module(ACTUATORS, "the Motor Codelet sets both wheel speeds")
+                .module(ACTUATORS, "WheelsCommand (the thesis's Motor Codelet) sets both wheel speeds")
                 .course(course)
                 .deployment(new DeclaredDeployment(course, "thesis Fig. 7.2"));
         for (String mode : List.of(MODE_SALIENCE, MODE_SONAR, MODE_SALIENCE_SONAR)) {
@@ -375,55 +398,64 @@ public final class ThesisDesigns {
                 .memory(DIRECTION_FM_MO, FEATURE_MAPS).memory(DISTANCE_FM_MO, FEATURE_MAPS)
                 .given(WEIGHTS_MO, FEATURE_WEIGHTS)
                 .memory(COMBINED_FM_MO, COMBINED_FEATURE_MAP).memory(SALIENCE_MAP_MO, SALIENCE_MAP)
-                .memory(ATTENTIONAL_MAP_MO, ATTENTIONAL_MAP).memory(WINNERS_MO, DECISION_MAKING);
+                .memory(ATTENTIONAL_MAP_MO, ATTENTIONAL_MAP).memory(WINNERS_MO, DECISION_MAKING)
+                .memory(WINNER_MO, DECISION_MAKING);
     }
 
+    /** The sensor readers, in the real minds' order: the ground truth (learning only) first. */
     private static void sensing(TemporalCourse.Builder c, boolean groundTruth) {
-        c.step(CourseStep.of(SENSING, GET_SONAR, SENSORS).devices(SONAR_DEVICE).writes(SONAR_MO)
-                .note("the 8 front sonar readings"));
-        c.step(CourseStep.of(SENSING, GET_LASER, SENSORS).devices(LASER_DEVICE).writes(LASER_MO)
-                .note("the 180 laser readings"));
         if (groundTruth) {
             c.step(groundTruthStep());
         }
+        c.step(CourseStep.of(SENSING, GET_SONAR, SENSORS).devices(SONAR_DEVICE).writes(SONAR_MO)
+                .note("Fig. 6.7: Get Sonar Codelet -> SonarMO; the 8 front sonar readings"));
+        c.step(CourseStep.of(SENSING, GET_LASER, SENSORS).devices(LASER_DEVICE).writes(LASER_MO)
+                .note("Fig. 6.7: Get Laser Codelet -> LaserMO; the 180 laser readings"));
     }
 
     private static CourseStep groundTruthStep() {
         return CourseStep.of(SENSING, GROUND_TRUTH, SENSORS).devices(GROUND_TRUTH_DEVICE).writes(GROUND_T_MO)
-                .note("the attentive robot's pose (x, y, yaw)");
+                .note("Fig. 7.2: Ground Truth Codelet -> GroundTMO; the attentive robot's pose (x, y, yaw)");
     }
 
     private static void attentionPathway(TemporalCourse.Builder c) {
         c.step(CourseStep.of(PERCEPTION, SONAR_BUFFER, SENSORY_MEMORY).reads(SONAR_MO).writes(SONAR_BUFFER_MO)
-                .note("keeps the last sonar snapshots"));
+                .note("Fig. 6.7: Sonar Buffer Generator Codelet -> SonarBufferMO; keeps the last sonar snapshots"));
         c.step(CourseStep.of(PERCEPTION, LASER_BUFFER, SENSORY_MEMORY).reads(LASER_MO).writes(LASER_BUFFER_MO)
-                .note("keeps the last laser snapshots"));
+                .note("Fig. 6.7: Laser Buffer Generator Codelet -> LaserBufferMO; keeps the last laser snapshots"));
         c.step(CourseStep.of(PERCEPTION, DIRECTION_FM, FEATURE_MAPS).reads(SONAR_BUFFER_MO, LASER_BUFFER_MO)
-                .writes(DIRECTION_FM_MO).note("F1, approaching / receding / unchanged (eqs. 6.1-6.4)"));
+                .writes(DIRECTION_FM_MO).note("Fig. 6.7: Direction FM Generator Codelet -> DirectionFMMO; F1,"
+                        + " approaching / receding / unchanged (eqs. 6.1-6.4)"));
         c.step(CourseStep.of(PERCEPTION, DISTANCE_FM, FEATURE_MAPS).reads(LASER_BUFFER_MO).writes(DISTANCE_FM_MO)
-                .note("F2, deviation from the mean laser distance (eq. 6.5)"));
+                .note("Fig. 6.7: Distance FM Generator Codelet -> DistanceFMMO; F2, deviation from the mean laser"
+                        + " distance (eq. 6.5)"));
         c.step(CourseStep.of(ATTENTION, COMBINED_FM, COMBINED_FEATURE_MAP).reads(DIRECTION_FM_MO, DISTANCE_FM_MO, WEIGHTS_MO)
-                .writes(COMBINED_FM_MO).note("C = sum of w_k F_k"));
+                .writes(COMBINED_FM_MO).note("Fig. 6.7: Combined FM Codelet (WeigthMO) -> CombinedFMMO; C = sum of w_k F_k"));
         c.step(CourseStep.of(ATTENTION, SALIENCE, SALIENCE_MAP).reads(COMBINED_FM_MO, ATTENTIONAL_MAP_MO)
-                .writes(SALIENCE_MAP_MO).note("L = C times the previous cycle's attentional map"));
+                .writes(SALIENCE_MAP_MO).note("Fig. 6.7: Salience Map Codelet -> SalienceMapMO; L = C times the"
+                        + " previous cycle's attentional map"));
         c.step(CourseStep.of(ATTENTION, DECISION, DECISION_MAKING).reads(SALIENCE_MAP_MO)
-                .writes(WINNERS_MO, ATTENTIONAL_MAP_MO).note("winner-takes-all; excitation and IOR for the next cycle"));
+                .writes(ATTENTIONAL_MAP_MO, WINNERS_MO, WINNER_MO).note("Fig. 6.7: Decision Making Codelet -> WinnersMO,"
+                        + " AttentionalMapMO; winner-takes-all (WINNER: this cycle's index), the active winners, and"
+                        + " excitation and IOR for the next cycle"));
     }
 
     private static void attentionModules(ExperimentDesign.Builder b) {
-        b.module(SENSORS, "Get Sonar, Get Laser and Ground Truth Codelets")
+        b.module(SENSORS, "Get[groundTruth], Get[sonar] and Get[laser] (the thesis's Ground Truth, Get Sonar and Get"
+                + " Laser Codelets)")
                 .module(SENSORY_MEMORY, "the buffer generators keep the last readings of each sensor")
                 .module(FEATURE_MAPS, "direction F1 (eqs. 6.1-6.4) and distance F2 (eq. 6.5)")
-                .module(FEATURE_WEIGHTS, "WeightsMO, all 1.0 (§7.3: all have the same importance)")
+                .module(FEATURE_WEIGHTS, "FEATURE_WEIGHTS (WeightsMO), all 1.0 (§7.3: all have the same importance)")
                 .module(COMBINED_FEATURE_MAP, "the weighted sum of F1 and F2")
-                .module(SALIENCE_MAP, "combined map times attentional map; the learner's state (mode SALIENCE)")
+                .module(SALIENCE_MAP, "combined map times attentional map; the learner's state (modes SALIENCE, SALIENCE_SONAR)")
                 .module(ATTENTIONAL_MAP, "excitation then inhibition of return around each winner")
-                .module(DECISION_MAKING, "winner-takes-all; the winner gives the rotation target");
+                .module(DECISION_MAKING, "winner-takes-all; WINNER, this cycle's index, gives the rotation target;"
+                        + " WINNERS, the active winners");
     }
 
     private static CourseStep motorStep() {
         return CourseStep.of(MOTOR, MOTOR_CODELET, ACTUATORS).reads(WHEELS_CONTAINER).devices(LEFT_WHEEL, RIGHT_WHEEL)
-                .note("applies the container's chosen wheel speeds");
+                .note("Fig. 7.2: Motor Codelet; applies the container's chosen wheel speeds");
     }
 
     private static Device sonar() {
