@@ -43,7 +43,8 @@ class DesignCommandTest {
         assertEquals(0, r.exit(), r.err());
         List<String> ids = r.out().lines().map(l -> l.split("\\s+")[0]).toList();
         assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06"), ids);
-        assertTrue(r.out().lines().allMatch(l -> l.endsWith("[declared structure]")), r.out());
+        // the experiment package's ThesisDeployments supplies the real minds through META-INF/services
+        assertTrue(r.out().lines().allMatch(l -> l.endsWith("[real wiring]")), r.out());
     }
 
     @Test
@@ -60,8 +61,8 @@ class DesignCommandTest {
         }
         assertTrue(r.out().startsWith("EXP02: Attentive agent, go to salience"), r.out());
         assertTrue(r.out().contains("Tact (pressure sensors) -> Sonar"), r.out());
-        assertTrue(r.out().contains("11. Learner Codelet reads SalienceMapMO, SonarMO, WinnersMO, GroundTMO, writes ActionListMO"),
-                r.out());
+        assertTrue(r.out().contains("11. StateDiscretiser reads SALIENCE_MAP, SONAR, writes STATE"), r.out());
+        assertTrue(r.out().contains("12. Learner reads STATE, writes ACTION"), r.out());
         assertTrue(r.out().contains("Built mind matches the temporal course"), r.out());
     }
 
@@ -71,7 +72,7 @@ class DesignCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("digraph \"VALIDATION: "), r.out());
         assertTrue(r.out().trim().endsWith("}"));
-        assertTrue(r.out().contains("\"Get Laser Codelet\" -> \"LaserMO\";"), r.out());
+        assertTrue(r.out().contains("\"Get[laser]\" -> \"LASER\";"), r.out());
     }
 
     @Test
@@ -87,8 +88,9 @@ class DesignCommandTest {
         assertEquals(2, n.get("purpose").get("activities").size());
         assertTrue(n.get("robotics").get("substitutions").get(1).get("device").isNull(), "hearing is left out in EXP01");
         JsonNode g = n.get("deployment").get("graph");
-        assertEquals(8, g.get("codelets").size());
-        assertEquals(4, g.get("memories").size());
+        // ground truth, sonar, state discretiser, learner, 4 behaviours, motor; GROUND_TRUTH SONAR STATE ACTION WheelsContainer
+        assertEquals(9, g.get("codelets").size());
+        assertEquals(5, g.get("memories").size());
         assertEquals("LEARNING", g.get("codelets").get(2).get("phase").asText());
         assertTrue(n.get("deployment").get("matchesCourse").asBoolean());
         assertTrue(n.get("check").get("ok").asBoolean());

@@ -41,9 +41,9 @@ class DesignRegistryTest {
         // a wiring of the wrong shape is caught by the course check
         DesignRegistry wrong = DesignRegistry.declared().withDeployment("EXP02", ThesisDesigns.exp03().deployment());
         List<String> problems = wrong.get("EXP02").check(PiagetCatalog.loadDefault()).problems();
-        assertTrue(problems.contains("step 5 (deployment): codelet 'Rotate Towards Winner Codelet' is in the course but"
+        assertTrue(problems.contains("step 5 (deployment): codelet 'ROTATE_TOWARDS_WINNER' is in the course but"
                 + " not in the mind"), problems.toString());
-        assertTrue(problems.contains("step 5 (deployment): codelet 'Rotate Away From Winner Codelet' is in the mind but"
+        assertTrue(problems.contains("step 5 (deployment): codelet 'ROTATE_AWAY_FROM_WINNER' is in the mind but"
                 + " not in the course"), problems.toString());
     }
 

@@ -32,7 +32,8 @@ class MethodologyDocTest {
             assertTrue(s.contains("\n| [" + id + "](#" + id.toLowerCase() + ") | "), id);
             assertTrue(s.contains("\n### " + id + "\n"), id);
         }
-        assertTrue(s.contains("| 11 | LEARNING | Learner Codelet | SalienceMapMO, SonarMO, WinnersMO, GroundTMO | ActionListMO | - |"), s);
+        assertTrue(s.contains("| 11 | LEARNING | StateDiscretiser | SALIENCE_MAP, SONAR | STATE | - |"), s);
+        assertTrue(s.contains("| 12 | LEARNING | Learner | STATE | ACTION | - |"), s);
         assertTrue(s.startsWith(MethodologyDoc.BEGIN) && s.endsWith(MethodologyDoc.END + "\n"));
     }
 

@@ -124,7 +124,7 @@ class MindGraphDotTest {
         assertEquals(List.of("SENSING", "PERCEPTION", "ATTENTION", "LEARNING", "BEHAVIOR", "MOTOR"), order);
         // the feature weights, written by nobody, sit with their reader
         int attention = dot.indexOf("cluster_2_ATTENTION");
-        int weights = dot.indexOf("\"WeightsMO\" [");
+        int weights = dot.indexOf("\"" + ThesisDesigns.WEIGHTS_MO + "\" [");
         int learning = dot.indexOf("cluster_3_LEARNING");
         assertTrue(attention < weights && weights < learning, dot);
     }

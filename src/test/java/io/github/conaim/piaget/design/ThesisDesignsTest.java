@@ -62,20 +62,23 @@ class ThesisDesignsTest {
     @Test
     void learningGraphHasTheCodeletsAndMemoriesOfFigure72() {
         MindGraph g = exp02().graph();
-        assertEquals(List.of(SALIENCE_MAP_MO, SONAR_MO, WINNERS_MO, GROUND_T_MO), g.inputsOf(LEARNER_CODELET));
+        // the thesis's Learner Codelet is two codelets: the state (eq. 7.1) from both inputs, then Q-learning
+        assertEquals(List.of(SALIENCE_MAP_MO, SONAR_MO), g.inputsOf(STATE_DISCRETISER));
+        assertEquals(List.of(STATE_MO), g.outputsOf(STATE_DISCRETISER));
+        assertEquals(List.of(STATE_MO), g.inputsOf(LEARNER_CODELET));
         assertEquals(List.of(ACTION_LIST_MO), g.outputsOf(LEARNER_CODELET));
         assertEquals(List.of(WHEELS_CONTAINER), g.inputsOf(MOTOR_CODELET));
         assertEquals(MindGraph.NodeKind.MEMORY_CONTAINER, g.node(WHEELS_CONTAINER).orElseThrow().kind());
-        // three behaviours write the container; the rotate one needs the winner and the pose (Fig. 7.4)
+        // three behaviours write the container; the rotate one needs this cycle's winner and the pose (Fig. 7.4)
         long writers = g.edges().stream().filter(e -> e.to().equals(WHEELS_CONTAINER)).count();
         assertEquals(3, writers);
-        assertEquals(List.of(ACTION_LIST_MO, WINNERS_MO, GROUND_T_MO), g.inputsOf(ROTATE_TOWARDS));
-        // Fig. 7.2 = Fig. 6.7 + Ground Truth codelet + learner and behaviours; the motor reads the container
-        assertEquals(List.of(GET_SONAR, GET_LASER, GROUND_TRUTH, SONAR_BUFFER, LASER_BUFFER, DIRECTION_FM, DISTANCE_FM,
-                COMBINED_FM, SALIENCE, DECISION, LEARNER_CODELET, MOVE_FORWARD, ROTATE_TOWARDS, DO_NOTHING, MOTOR_CODELET),
-                g.codelets().stream().map(MindGraph.Node::name).toList());
+        assertEquals(List.of(ACTION_LIST_MO, WINNER_MO, GROUND_T_MO), g.inputsOf(ROTATE_TOWARDS));
+        // Fig. 7.2 = Fig. 6.7 + ground truth (read first) + state, learner and behaviours; the motor reads the container
+        assertEquals(List.of(GROUND_TRUTH, GET_SONAR, GET_LASER, SONAR_BUFFER, LASER_BUFFER, DIRECTION_FM, DISTANCE_FM,
+                COMBINED_FM, SALIENCE, DECISION, STATE_DISCRETISER, LEARNER_CODELET, MOVE_FORWARD, ROTATE_TOWARDS,
+                DO_NOTHING, MOTOR_CODELET), g.codelets().stream().map(MindGraph.Node::name).toList());
         assertEquals(List.of(SALIENCE_MAP_MO), g.inputsOf(DECISION));
-        assertEquals(List.of(WINNERS_MO, ATTENTIONAL_MAP_MO), g.outputsOf(DECISION));
+        assertEquals(List.of(ATTENTIONAL_MAP_MO, WINNERS_MO, WINNER_MO), g.outputsOf(DECISION));
         assertEquals(List.of(COMBINED_FM_MO, ATTENTIONAL_MAP_MO), g.inputsOf(SALIENCE));
     }
 
@@ -84,10 +87,12 @@ class ThesisDesignsTest {
         MindGraph g = validation().graph();
         Set<String> names = g.codelets().stream().map(MindGraph.Node::name).collect(Collectors.toSet());
         assertFalse(names.contains(LEARNER_CODELET));
+        assertFalse(names.contains(STATE_DISCRETISER));
         assertFalse(names.contains(GROUND_TRUTH));
         // 2 sensor readers, 2 buffers, 2 feature maps, combined, salience, decision making, motor
         assertEquals(10, g.codelets().size());
-        assertEquals(List.of(LEFT_WHEEL_MO, RIGHT_WHEEL_MO), g.inputsOf(MOTOR_CODELET));
+        assertEquals(List.of(WHEELS_MO), g.inputsOf(VALIDATION_MOTOR));
+        assertTrue(validation().course().memory(WHEELS_MO).orElseThrow().given());
         assertTrue(g.node(WHEELS_CONTAINER).isEmpty());
     }
 
@@ -99,7 +104,19 @@ class ThesisDesignsTest {
         List<String> behaviours = exp01().course().steps().stream().filter(s -> s.phase() == CyclePhase.BEHAVIOR)
                 .map(CourseStep::codelet).toList();
         assertEquals(List.of(MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, DO_NOTHING), behaviours);
-        assertEquals(List.of(SONAR_MO, GROUND_T_MO), exp01().graph().inputsOf(LEARNER_CODELET));
+        assertEquals(List.of(SONAR_MO), exp01().graph().inputsOf(STATE_DISCRETISER));
+        assertEquals(List.of(STATE_MO), exp01().graph().inputsOf(LEARNER_CODELET));
+    }
+
+    @Test
+    void everyStepNamesItsThesisCounterpartOrSaysWhatItRefines() {
+        for (ExperimentDesign d : ThesisDesigns.all()) {
+            for (CourseStep s : d.course().steps()) {
+                boolean behaviour = s.phase() == CyclePhase.BEHAVIOR;
+                assertTrue(behaviour || s.note().startsWith("Fig. 6.7: ") || s.note().startsWith("Fig. 7.2: ")
+                        || s.note().startsWith("part of the thesis's "), d.id() + " " + s.codelet() + ": " + s.note());
+            }
+        }
     }
 
     @Test
