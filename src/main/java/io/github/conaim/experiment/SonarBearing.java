@@ -1,6 +1,6 @@
 package io.github.conaim.experiment;
 
-import io.github.conaim.behavior.SonarHeadings;
+import io.github.conaim.robot.SonarHeadings;
 import io.github.conaim.robot.Pose;
 
 /**

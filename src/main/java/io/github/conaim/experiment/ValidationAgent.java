@@ -7,13 +7,14 @@ import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
 import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.codelets.GetLaserCodelet;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.robot.codelets.MotorCodelet;
-import io.github.conaim.sensory.SensorReaderCodelet;
 import java.util.Objects;
 
 /**
  * The mind of the attentional modules validation (thesis §6.6, Fig. 6.7), in a stepped
- * {@link Mind}: Get[sonar] and Get[laser] in SENSING, the whole bottom-up pathway of
+ * {@link Mind}: the Get Sonar and Get Laser codelets in SENSING, the whole bottom-up pathway of
  * {@link AttentionPathway} (buffers, F1, F2, combined, salience, decision making with IOR), and a
  * {@link MotorCodelet} that applies the fixed wheel speeds held by {@value #WHEELS}: {0, 0}, the
  * robot stands still. No learner, no behaviours, no ground truth: the thesis's validation robot
@@ -40,8 +41,12 @@ public final class ValidationAgent {
         mind = Mind.stepped(cyclePeriodMs);
         MemoryObject sonar = mind.createMemoryObject(AttentionPathway.SONAR);
         MemoryObject laser = mind.createMemoryObject(AttentionPathway.LASER);
-        mind.insertCodelet(new SensorReaderCodelet<>(body.getSonar(), sonar), CyclePhase.SENSING);
-        mind.insertCodelet(new SensorReaderCodelet<>(body.getLaser(), laser), CyclePhase.SENSING);
+        GetSonarCodelet getSonar = new GetSonarCodelet(body, AttentionPathway.SONAR);
+        getSonar.addOutput(sonar);
+        mind.insertCodelet(getSonar, CyclePhase.SENSING);
+        GetLaserCodelet getLaser = new GetLaserCodelet(body, AttentionPathway.LASER);
+        getLaser.addOutput(laser);
+        mind.insertCodelet(getLaser, CyclePhase.SENSING);
         attention = AttentionPathway.install(mind, sonar, laser, params, ior);
         wheels = mind.createMemoryObject(WHEELS, new double[] {0.0, 0.0});
         MotorCodelet motor = new MotorCodelet(body, WHEELS);

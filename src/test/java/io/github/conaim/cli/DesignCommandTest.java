@@ -72,7 +72,7 @@ class DesignCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("digraph \"VALIDATION: "), r.out());
         assertTrue(r.out().trim().endsWith("}"));
-        assertTrue(r.out().contains("\"Get[laser]\" -> \"LASER\";"), r.out());
+        assertTrue(r.out().contains("\"GetLaserCodelet\" -> \"LASER\";"), r.out());
     }
 
     @Test

@@ -54,11 +54,11 @@ public final class ThesisDesigns {
     // Codelets: the names the real minds give them (AttentionPathway, LearningAgent,
     // ValidationAgent); each course step's note says which codelet of Figs. 6.7 / 7.2 it is.
     /** Reads the sonars (thesis "Get Sonar Codelet"). */
-    public static final String GET_SONAR = "Get[sonar]";
+    public static final String GET_SONAR = "GetSonarCodelet";
     /** Reads the laser (thesis "Get Laser Codelet"). */
-    public static final String GET_LASER = "Get[laser]";
+    public static final String GET_LASER = "GetLaserCodelet";
     /** Reads the attentive robot's pose (thesis "Ground Truth Codelet", §7.4 "GroundThruth"). */
-    public static final String GROUND_TRUTH = "Get[groundTruth]";
+    public static final String GROUND_TRUTH = "GroundTruthCodelet";
     /** Sensory memory of the sonar (thesis "Sonar Buffer Generator Codelet"). */
     public static final String SONAR_BUFFER = "SensorBuffer[SONAR]";
     /** Sensory memory of the laser (thesis "Laser Buffer Generator Codelet"). */
@@ -204,8 +204,8 @@ public final class ThesisDesigns {
                         + " Braitenberg controller (§6.6, Fig. 6.9)",
                         List.of(sonar(), laser(), leftWheel(), rightWheel()),
                         List.of(tactBySonar(), hearingByLaser())))
-                .module(SENSORS, "Get[sonar] and Get[laser] (the thesis's Get Sonar and Get Laser Codelets) read the"
-                        + " body into SONAR and LASER (SonarMO, LaserMO)")
+                .module(SENSORS, "GetSonarCodelet and GetLaserCodelet read the body into SONAR and LASER (SonarMO,"
+                        + " LaserMO)")
                 .module(SENSORY_MEMORY, "the buffer generators keep the last readings of each sensor")
                 .module(FEATURE_MAPS, "direction F1 (eqs. 6.1-6.4) and distance F2 (eq. 6.5), 8 values each")
                 .module(FEATURE_WEIGHTS, "FEATURE_WEIGHTS (WeightsMO), all 1.0 (§7.3: all have the same importance)")
@@ -296,7 +296,7 @@ public final class ThesisDesigns {
                         List.of(tactBySonar(), SensorSubstitution.omitted(HEARING, "the non-attentive control uses the"
                                 + " sonar readings only (§7.5.1); the laser, which stands in for hearing in the attentive"
                                 + " experiments, is not part of its state"))))
-                .module(SENSORS, "Get[groundTruth] and Get[sonar] (the thesis's Ground Truth and Get Sonar Codelets)")
+                .module(SENSORS, "GroundTruthCodelet and GetSonarCodelet")
                 .module(WORKING_MEMORY, "ACTION (ActionListMO), the action chosen in this cycle")
                 .module(PROCEDURAL_MEMORY, "the Q table inside the Learner codelet: how to act in each state")
                 .module(LEARNER, "StateDiscretiser (sonars to STATE, eq. 7.1) and Learner: Q-learning over the sonar"
@@ -441,8 +441,7 @@ public final class ThesisDesigns {
     }
 
     private static void attentionModules(ExperimentDesign.Builder b) {
-        b.module(SENSORS, "Get[groundTruth], Get[sonar] and Get[laser] (the thesis's Ground Truth, Get Sonar and Get"
-                + " Laser Codelets)")
+        b.module(SENSORS, "GroundTruthCodelet, GetSonarCodelet and GetLaserCodelet")
                 .module(SENSORY_MEMORY, "the buffer generators keep the last readings of each sensor")
                 .module(FEATURE_MAPS, "direction F1 (eqs. 6.1-6.4) and distance F2 (eq. 6.5)")
                 .module(FEATURE_WEIGHTS, "FEATURE_WEIGHTS (WeightsMO), all 1.0 (§7.3: all have the same importance)")
