@@ -57,7 +57,7 @@ public final class ValidationExperiment {
             attention = attention.withDirectionScore(score);
         }
 
-        /** @return SPEC defaults: {@value #DEFAULT_SECONDS} s... with this score and IOR on, seed 0 */
+        /** @return SPEC defaults for the pathway, this duration and score, IOR on, seed 0 */
         public static Settings of(double seconds, DirectionScore score) {
             return new Settings(seconds, score, true, 0L, AttentionParameters.DEFAULTS);
         }

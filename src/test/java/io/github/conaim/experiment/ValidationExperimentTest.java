@@ -122,4 +122,18 @@ class ValidationExperimentTest {
         assertFalse(Settings.of(1, DirectionScore.RARITY).withIor(false).ior());
         assertEquals("rarity-no-ior", Settings.of(1, DirectionScore.RARITY).withIor(false).slug());
     }
+
+    @Test
+    void withoutABraitenbergRobotNoWinnerPointsAtOne() {
+        io.github.conaim.sim.scene.Scene alone = new SceneLoader().loadStandard("static");
+        // the static scene's attentive robot has no pose: a start is drawn with the seed; nothing else moves
+        Result r = new ValidationExperiment(alone, Settings.of(5, DirectionScore.AGREEMENT)).run();
+        assertEquals(50, r.trace().size());
+        assertEquals(0, r.metrics().robotInViewCycles());
+        assertEquals(0, r.metrics().winnerAtRobotCycles());
+        assertTrue(r.trace().stream().allMatch(x -> x.robot() == null && x.robotIndex() == -1));
+        String csv = io.github.conaim.experiment.report.ValidationReport.csv(r);
+        long header = csv.lines().findFirst().orElseThrow().chars().filter(c -> c == ',').count();
+        assertTrue(csv.lines().allMatch(l -> l.chars().filter(c -> c == ',').count() == header));
+    }
 }

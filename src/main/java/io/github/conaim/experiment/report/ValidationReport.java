@@ -143,7 +143,7 @@ public final class ValidationReport {
 
     // ---------------------------------------------------------------- files
 
-    /** @return the file names of a run's plots: salience, attentional, frame (IOR runs only) */
+    /** File names of a run's plots (IOR runs only): salience, attentional, frame; and the shared course plot. */
     static String salienceFile(Settings s) {
         return "salience-" + s.slug() + ".png";
     }
@@ -204,6 +204,7 @@ public final class ValidationReport {
      *
      * @param report  the markdown file
      * @param pngs    the plots {@link #write} made
+     * @param outDir  the folder {@link #write} wrote (its summary is copied too)
      * @param command the command line that made them, quoted in the report
      */
     public void writeReport(Path report, List<Path> pngs, Path outDir, String command) {
@@ -233,7 +234,7 @@ public final class ValidationReport {
     }
 
     /** @return one row per cycle: time, winner, robot, then the five maps */
-    static String csv(Result r) {
+    public static String csv(Result r) {
         StringBuilder sb = new StringBuilder("t_ms,winner,recorded,robot_x,robot_y,robot_yaw,robot_bearing_rad,"
                 + "robot_distance_m,robot_index");
         for (MapKind k : MapKind.values()) {
@@ -245,7 +246,7 @@ public final class ValidationReport {
         for (ValidationSample s : r.trace()) {
             sb.append(s.tMs()).append(',').append(s.winner()).append(',').append(s.recorded() ? 1 : 0);
             if (s.robot() == null) {
-                sb.append(",,,,,,");
+                sb.append(",,,,,"); // five empty robot fields
             } else {
                 sb.append(',').append(s.robot().x()).append(',').append(s.robot().y()).append(',')
                         .append(s.robot().yaw()).append(',').append(s.robotBearing()).append(',')
