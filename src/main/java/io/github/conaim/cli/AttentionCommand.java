@@ -52,7 +52,8 @@ import picocli.CommandLine.Spec;
  * message naming its number and what is wrong; the partial file is kept with every line computed
  * before it, and an earlier {@code OUT.jsonl} is left untouched.
  */
-@Command(name = "attention", mixinStandardHelpOptions = true, sortOptions = false,
+@Command(name = "attention",
+        header = "Run the bottom-up attention pathway over a sensor log (JSON Lines).", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Run the bottom-up attentional pathway over a sensor log (JSON Lines) and write its maps and"
                 + " winners, one line per input line.",
             "Input lines: {\"t\": <ms>, \"sonar\": [8 numbers, m], \"laser\": [180 numbers, m]}.",

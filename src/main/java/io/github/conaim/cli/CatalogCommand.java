@@ -25,7 +25,8 @@ import picocli.CommandLine.Spec;
  * by ability, substage and sensor, as a text table, JSON or Markdown; or regenerates
  * {@code docs/piaget-catalog.md}.
  */
-@Command(name = "catalog", mixinStandardHelpOptions = true,
+@Command(name = "catalog",
+        header = "List the Piagetian sensorimotor experiments (thesis Tables 5.1-5.11).", mixinStandardHelpOptions = true,
         description = {
             "List the Piagetian sensorimotor experiments (thesis Tables 5.1-5.11).",
             "Filters combine. Ability and sensor names match ignoring case, spaces and punctuation, "

@@ -49,7 +49,8 @@ import picocli.CommandLine.Model.CommandSpec;
  * and attention winner drawn. The table comes from a stored run ({@code --results}) or from a short
  * training in process. {@code --frames N --png FILE} renders N cycles offscreen instead.
  */
-@Command(name = "demo", mixinStandardHelpOptions = true,
+@Command(name = "demo",
+        header = "Watch a trained agent drive greedily in a live window (or render frames to PNG).", mixinStandardHelpOptions = true,
         description = {"Train an agent (or load a stored run's table) and watch it drive greedily",
             "in real time, with the salience strip and the winner's arrow.",
             "Keys: P pauses, R starts the next episode, Esc closes.",

@@ -27,7 +27,8 @@ import picocli.CommandLine.Spec;
  * evaluation), as text, Graphviz DOT of its codelet/memory graph, or JSON, and draws the graph as
  * a PNG. Exits 1 when the design's own check fails (its output is still printed).
  */
-@Command(name = "design", mixinStandardHelpOptions = true,
+@Command(name = "design",
+        header = "Show an experiment design (Fig. 5.1) with its codelet/memory graph.", mixinStandardHelpOptions = true,
         description = {
             "Show an experiment design (thesis Fig. 5.1: purpose, robotics equivalent, CONAIM modules,",
             "temporal course, deployment, evaluation criteria) and its codelet/memory graph.",

@@ -23,7 +23,8 @@ import picocli.CommandLine.Spec;
  * {@code docs/reproduction/}). Folders without {@code summary.json} are listed in the report as
  * incomplete runs; a complete run with a missing or malformed file stops the command (exit 2).
  */
-@Command(name = "report", mixinStandardHelpOptions = true, sortOptions = false,
+@Command(name = "report",
+        header = "Merge result folders and write the reproduction report with its plots.", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Merge the result folders of finished runs and write the reproduction report (markdown) and"
                 + " its PNG plots, in a folder named after the report, beside it.",
             "A run folder is <slug>/seed-<n>/ (e.g. EXP02-salience/seed-1/) anywhere under RESULTS_DIR; it is"

@@ -23,7 +23,8 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /** Reproduces the thesis: the 14 configurations of EXP01–EXP06 over several seeds, and the report. */
-@Command(name = "reproduce", mixinStandardHelpOptions = true,
+@Command(name = "reproduce",
+        header = "Reproduce EXP01-EXP06 over several seeds and write the report.", mixinStandardHelpOptions = true,
         description = {"Run EXP01-EXP06 (14 configurations) over several seeds and write the reproduction report.",
             "Runs go in parallel; the report (docs/reproduction.md by default) compares them with the thesis.",
             "--quick is a reduced run: one seed, 100 episodes per configuration."})

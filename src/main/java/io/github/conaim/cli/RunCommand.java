@@ -19,7 +19,8 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /** Trains and tests one configuration with one seed. */
-@Command(name = "run", mixinStandardHelpOptions = true,
+@Command(name = "run",
+        header = "Train and test one configuration with one seed.", mixinStandardHelpOptions = true,
         description = {"Train and test one configuration with one seed; results go to OUT/<EXP-mode>/seed-<n>/.",
             "Example: conaim run EXP02 --mode salience --seed 1 --out results"})
 final class RunCommand implements Callable<Integer> {

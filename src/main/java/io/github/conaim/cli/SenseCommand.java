@@ -18,7 +18,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code conaim sense SCENE --pose X,Y,YAW}: one reading of the attentive robot's sensors, as JSON. */
-@Command(name = "sense", mixinStandardHelpOptions = true,
+@Command(name = "sense",
+        header = "Print the attentive robot's readings at a pose in a scene as one JSON object.", mixinStandardHelpOptions = true,
         description = {"Place the attentive robot at a pose in a scene and print its readings as one JSON object:",
             "{\"sonar\": [8], \"laser\": [180], \"pose\": [x, y, yaw], \"collision\": bool} (metres, radians)."})
 final class SenseCommand implements Callable<Integer> {

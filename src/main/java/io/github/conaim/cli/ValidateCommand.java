@@ -21,7 +21,8 @@ import picocli.CommandLine.Spec;
  * validation scene, with and without inhibition of return, for one or both direction scores;
  * writes CSV traces, a JSON summary, plots and optionally the markdown report.
  */
-@Command(name = "validate", mixinStandardHelpOptions = true,
+@Command(name = "validate",
+        header = "Run the attention validation of thesis §6.6 and write its report.", mixinStandardHelpOptions = true,
         description = {
             "Run the attentional modules validation (thesis §6.6): the attentive robot stands still among",
             "walls, objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is",

@@ -13,7 +13,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code conaim view SCENE}: the world live in a Swing window, in real time. */
-@Command(name = "view", mixinStandardHelpOptions = true,
+@Command(name = "view",
+        header = "Run a scene live in a window, in real time.", mixinStandardHelpOptions = true,
         description = {"Run a scene live in a window, in real time. Keys: arrows drive, space stops,",
             "B toggles Braitenberg driving, R resets, P pauses, L/S toggle laser/sonar drawing, Esc closes."})
 final class ViewCommand implements Callable<Integer> {

@@ -59,8 +59,9 @@ public final class SceneTrajectoryRenderer implements TrajectoryRenderer {
                 double[] e = r.toPixel(run.get(run.size() - 1).pose().x(), run.get(run.size() - 1).pose().y());
                 g.draw(new Line2D.Double(e[0] - 6, e[1] - 6, e[0] + 6, e[1] + 6));
                 g.draw(new Line2D.Double(e[0] - 6, e[1] + 6, e[0] + 6, e[1] - 6));
-                g.drawString("test run " + k + " (" + (run.size() - 1) + " actions)", 12, img.getHeight() - 12
-                        - 16 * (runs.size() - 1 - k));
+                // legend at the right of the bottom strip, clear of the renderer's own strip label
+                g.drawString("test run " + k + " (" + (run.size() - 1) + " actions)", img.getWidth() - 200,
+                        img.getHeight() - 12 - 16 * (runs.size() - 1 - k));
             }
         } finally {
             g.dispose();
