@@ -251,19 +251,34 @@ public final class Plots {
 
     /** The winner as a step line; each stretch without a winner breaks it into a new segment. */
     private static void addWinner(XYChart chart, List<AttentionSample> trace, double[] t) {
+        int[] winners = new int[trace.size()];
+        for (int k = 0; k < winners.length; k++) {
+            winners[k] = trace.get(k).winner();
+        }
+        addWinnerLine(chart, winners, t, 1.6f);
+    }
+
+    /**
+     * Adds the winner index over time as a black step line, broken where a cycle has no winner
+     * (index −1); the last winner is held until the cycle that lost it.
+     *
+     * @param winners the winner of each cycle, −1 for none
+     * @param t       the time of each cycle
+     * @param width   the line's width
+     */
+    static void addWinnerLine(XYChart chart, int[] winners, double[] t, float width) {
         List<double[]> xs = new ArrayList<>();
         List<double[]> ys = new ArrayList<>();
         List<Double> x = new ArrayList<>();
         List<Double> y = new ArrayList<>();
-        for (int k = 0; k <= trace.size(); k++) {
-            boolean has = k < trace.size() && trace.get(k).hasWinner();
+        for (int k = 0; k <= winners.length; k++) {
+            boolean has = k < winners.length && winners[k] >= 0;
             if (has) {
                 x.add(t[k]);
-                y.add((double) trace.get(k).winner());
+                y.add((double) winners[k]);
             }
             if (!has && !x.isEmpty()) {
-                if (k < trace.size()) {
-                    // hold the last winner until the cycle that lost it
+                if (k < winners.length) {
                     x.add(t[k]);
                     y.add(y.get(y.size() - 1));
                 }
@@ -283,7 +298,7 @@ public final class Plots {
             XYSeries w = chart.addSeries(s == 0 ? "winner" : "winner " + s, sx, sy);
             w.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Step);
             w.setLineColor(Color.BLACK);
-            w.setLineStyle(new BasicStroke(1.6f));
+            w.setLineStyle(new BasicStroke(width));
             w.setMarker(SeriesMarkers.NONE);
             w.setShowInLegend(s == 0);
         }

@@ -123,37 +123,11 @@ public final class ValidationPlots {
 
     /** The winner as a step line, broken where a cycle has none. */
     private static void addWinner(XYChart chart, List<ValidationSample> trace, double[] t) {
-        List<double[]> xs = new ArrayList<>();
-        List<double[]> ys = new ArrayList<>();
-        List<Double> x = new ArrayList<>();
-        List<Double> y = new ArrayList<>();
-        for (int k = 0; k <= trace.size(); k++) {
-            boolean has = k < trace.size() && trace.get(k).hasWinner();
-            if (has) {
-                x.add(t[k]);
-                y.add((double) trace.get(k).winner());
-            }
-            if (!has && !x.isEmpty()) {
-                if (k < trace.size()) {
-                    x.add(t[k]);
-                    y.add(y.get(y.size() - 1));
-                }
-                xs.add(x.stream().mapToDouble(Double::doubleValue).toArray());
-                ys.add(y.stream().mapToDouble(Double::doubleValue).toArray());
-                x.clear();
-                y.clear();
-            }
+        int[] winners = new int[trace.size()];
+        for (int k = 0; k < winners.length; k++) {
+            winners[k] = trace.get(k).hasWinner() ? trace.get(k).winner() : -1;
         }
-        for (int s = 0; s < xs.size(); s++) {
-            double[] sx = xs.get(s).length == 1 ? new double[] {xs.get(s)[0], xs.get(s)[0]} : xs.get(s);
-            double[] sy = ys.get(s).length == 1 ? new double[] {ys.get(s)[0], ys.get(s)[0]} : ys.get(s);
-            XYSeries w = chart.addSeries(s == 0 ? "winner" : "winner " + s, sx, sy);
-            w.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Step);
-            w.setLineColor(Color.BLACK);
-            w.setLineStyle(new BasicStroke(1.4f));
-            w.setMarker(SeriesMarkers.NONE);
-            w.setShowInLegend(s == 0);
-        }
+        Plots.addWinnerLine(chart, winners, t, 1.4f);
     }
 
     /** δ(Δ) of SPEC §5 at a real-valued Δ (the course's own method takes whole milliseconds). */
