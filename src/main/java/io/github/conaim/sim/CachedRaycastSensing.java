@@ -65,6 +65,8 @@ public final class CachedRaycastSensing implements RangeSensing {
     private final Body[] body;
     private final Convex[] convex;
     private final Pioneer[] owner;
+    /** Shapes of bodies that move (robots, stimulus bodies): refreshed at every call. */
+    private final boolean[] moving;
     private final byte[] kind;
     /** A circle around the shape (grown by the margin for polygons); exact for circles. */
     private final double[] cx;
@@ -106,6 +108,9 @@ public final class CachedRaycastSensing implements RangeSensing {
         int planes = 0;
         for (Body b : world.getBodies()) {
             for (BodyFixture f : b.getFixtures()) {
+                if (f.isSensor()) {
+                    continue; // dyn4j's raycastClosest skips sensors too
+                }
                 n++;
                 planes += f.getShape() instanceof Polygon poly ? poly.getVertices().length : 0;
             }
@@ -114,6 +119,7 @@ public final class CachedRaycastSensing implements RangeSensing {
         body = new Body[n];
         convex = new Convex[n];
         owner = new Pioneer[n];
+        moving = new boolean[n];
         kind = new byte[n];
         cx = new double[n];
         cy = new double[n];
@@ -136,10 +142,14 @@ public final class CachedRaycastSensing implements RangeSensing {
         for (Body b : world.getBodies()) {
             Pioneer o = b.getUserData() instanceof Pioneer r ? r : null;
             for (BodyFixture f : b.getFixtures()) {
+                if (f.isSensor()) {
+                    continue;
+                }
                 Convex c = f.getShape();
                 body[s] = b;
                 convex[s] = c;
                 owner[s] = o;
+                moving[s] = b.getUserData() != null;
                 planeStart[s] = p;
                 if (c instanceof Circle) {
                     kind[s] = CIRCLE;
@@ -252,7 +262,7 @@ public final class CachedRaycastSensing implements RangeSensing {
     public void sense(Pioneer robot, double[] sonarOut, double[] laserOut) {
         robot.placeFans();
         for (int s = 0; s < count; s++) {
-            if (owner[s] != null) {
+            if (moving[s]) {
                 refresh(s);
             }
         }

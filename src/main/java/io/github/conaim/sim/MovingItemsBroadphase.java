@@ -26,7 +26,8 @@ final class MovingItemsBroadphase extends BroadphaseDetectorDecoratorAdapter<Col
     @Override
     public void add(CollisionItem<Body, BodyFixture> item) {
         super.add(item);
-        if (!item.getBody().getMass().isInfinite()) {
+        // stimulus bodies are kinematic (infinite mass) but move
+        if (!item.getBody().getMass().isInfinite() || item.getBody().getUserData() instanceof StimulusField.StimulusBody) {
             moving.add(item);
         }
     }

@@ -84,6 +84,10 @@ public final class PioneerWorld {
     private final List<Pioneer> robots = new ArrayList<>();
     private final Pioneer attentive;
     private final Map<Pioneer, Boolean> touched = new IdentityHashMap<>();
+    /** Bumper, microphones, moving objects and touch sources of the attentive robot (issue 6). */
+    private final BumperRing bumperRing = new BumperRing(BumperRing.DEFAULT_SEGMENTS);
+    private final MicrophonePair microphones = MicrophonePair.P3DX;
+    private final StimulusField stimuli;
 
     private World<Body> world;
     private RangeSensing sensing;
@@ -140,6 +144,7 @@ public final class PioneerWorld {
             throw new IllegalArgumentException(scene.source() + ": scene has no attentive robot");
         }
         attentive = a;
+        stimuli = new StimulusField(scene.stimuli(), model, bumperRing, microphones);
         noisySonar = new double[model.sonarCount()];
         noisyLaser = new double[model.laserRays()];
         scratchLaser = new double[model.laserRays()];
@@ -206,6 +211,9 @@ public final class PioneerWorld {
         for (Pioneer p : robots) {
             w.addBody(p.body);
         }
+        for (Body b : stimuli.bodies()) {
+            w.addBody(b);
+        }
         world = w;
         reference = new Dyn4jRaycastSensing(w);
         sensing = mode == SensingMode.DYN4J ? reference : new CachedRaycastSensing(w, robots);
@@ -248,6 +256,7 @@ public final class PioneerWorld {
 
     private void beginReset() {
         rebuild();
+        stimuli.reset(world);
         timeMs = 0;
         collided = false;
         collisionCause = "";
@@ -277,6 +286,11 @@ public final class PioneerWorld {
 
     private void endReset(SplittableRandom rng) {
         noise = rng.split();
+        // split only when used, so scenes without touch sources keep their streams
+        if (stimuli.drawsRandomNumbers()) {
+            stimuli.reseed(rng.split());
+        }
+        stimuli.endCycle(world, 0, attentive);
         senseAll();
         checkSonarCollision();
     }
@@ -379,11 +393,14 @@ public final class PioneerWorld {
                 p.setWheels(wheels[0], wheels[1]);
             }
         }
+        stimuli.beginCycle();
         for (int k = 0; k < settings.subSteps(); k++) {
             for (Pioneer p : robots) {
                 p.applyDrive();
             }
+            stimuli.beforeSubStep(world, timeMs + (double) k * settings.cyclePeriodMs() / settings.subSteps(), attentive);
             world.step(1);
+            stimuli.afterSubStep(world, timeMs + (k + 1) * settings.cyclePeriodMs() / settings.subSteps(), attentive);
             for (Pioneer p : robots) {
                 String other = touching(p);
                 if (other != null) {
@@ -397,6 +414,7 @@ public final class PioneerWorld {
             }
         }
         timeMs += settings.cyclePeriodMs();
+        stimuli.endCycle(world, timeMs, attentive);
         senseAll();
         checkSonarCollision();
     }
@@ -404,8 +422,10 @@ public final class PioneerWorld {
     /** @return a label of a body the robot is in contact with after the last physics step, or null */
     private String touching(Pioneer p) {
         for (ContactConstraint<Body> c : world.getContacts(p.body)) {
-            if (c.isEnabled() && !c.isSensor() && !c.getContacts().isEmpty()) {
-                return labels.getOrDefault(c.getOtherFixture(p.body), "a body");
+            if (c.isEnabled() && !c.isSensor() && !c.getContacts().isEmpty()
+                    && !StimulusField.isToucher(c.getOtherFixture(p.body), c.getOtherBody(p.body))) {
+                String mover = StimulusField.label(c.getOtherBody(p.body));
+                return mover != null ? mover : labels.getOrDefault(c.getOtherFixture(p.body), "a body");
             }
         }
         return null;
@@ -458,6 +478,36 @@ public final class PioneerWorld {
     /** @return the attentive robot's laser readings as its sensors report them (noise included), m */
     public double[] laserReadings() {
         return noisyLaser.clone();
+    }
+
+    /** @return the attentive robot's bumper ring at the end of the last cycle (see {@link BumperRing}) */
+    public io.github.conaim.robot.BumperReading bumperReading() {
+        return stimuli.bumper();
+    }
+
+    /** @return the attentive robot's {left, right} microphone intensities at the end of the last cycle */
+    public double[] microphoneReadings() {
+        return stimuli.hearing();
+    }
+
+    /** @return the bumper ring's geometry */
+    public BumperRing bumperRing() {
+        return bumperRing;
+    }
+
+    /** @return the microphones' geometry and sound model */
+    public MicrophonePair microphones() {
+        return microphones;
+    }
+
+    /** @return the touches and beep onsets the attentive robot met since the last reset, in order */
+    public List<StimulusEvent> stimulusEvents() {
+        return stimuli.events();
+    }
+
+    /** @return the centre {x, y} of every moving object of the scene, in scene order */
+    public List<double[]> moverPositions() {
+        return stimuli.moverPositions();
     }
 
     /** @return true once the attentive robot has collided since the last reset */

@@ -1,9 +1,11 @@
 package io.github.conaim.sim;
 
+import io.github.conaim.robot.BumperReading;
 import io.github.conaim.robot.Motor;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.SimulatedBody;
+import io.github.conaim.robot.TouchAndHearing;
 import io.github.conaim.sim.scene.Scene;
 
 /**
@@ -11,13 +13,16 @@ import io.github.conaim.sim.scene.Scene;
  * 8 sonars, 180-ray laser, ground truth and wheels, plus the simulation side (reset, step,
  * collision). Readings are the ones sensed at the end of the last {@link #step()} or reset, so
  * reading a sensor twice within a cycle gives the same values (and never draws new noise).
+ * It also has the simulated bumper ring and microphone pair ({@link TouchAndHearing}, issue 6).
  */
-public final class SimOutsideCommunication implements SimulatedBody {
+public final class SimOutsideCommunication implements SimulatedBody, TouchAndHearing {
 
     private final PioneerWorld world;
     private final Sensor<double[]> sonar;
     private final Sensor<double[]> laser;
     private final Sensor<Pose> groundTruth;
+    private final Sensor<BumperReading> bumper;
+    private final Sensor<double[]> microphones;
     private final Motor left;
     private final Motor right;
 
@@ -40,6 +45,18 @@ public final class SimOutsideCommunication implements SimulatedBody {
             @Override
             public Pose getData() {
                 return world.attentive().pose();
+            }
+        };
+        this.bumper = new Reading<>("bumper") {
+            @Override
+            public BumperReading getData() {
+                return world.bumperReading();
+            }
+        };
+        this.microphones = new Reading<>("microphones") {
+            @Override
+            public double[] getData() {
+                return world.microphoneReadings();
             }
         };
         this.left = new Wheel("leftWheel", true);
@@ -69,6 +86,26 @@ public final class SimOutsideCommunication implements SimulatedBody {
     @Override
     public Sensor<Pose> getGroundTruth() {
         return groundTruth;
+    }
+
+    @Override
+    public Sensor<BumperReading> getBumper() {
+        return bumper;
+    }
+
+    @Override
+    public Sensor<double[]> getMicrophones() {
+        return microphones;
+    }
+
+    @Override
+    public int getBumperSegments() {
+        return world.bumperRing().segments();
+    }
+
+    @Override
+    public double getBumperSegmentBearing(int k) {
+        return world.bumperRing().centreBearing(k);
     }
 
     @Override

@@ -84,7 +84,8 @@ public final class AttentionPathway {
     private final MemoryObject winner;
     private final DecisionMakingCodelet decisionMaking;
 
-    private AttentionPathway(Mind mind, Memory sonar, Memory laser, AttentionParameters p, InhibitionOfReturn ior) {
+    private AttentionPathway(Mind mind, Memory sonar, Memory laser, AttentionParameters p, InhibitionOfReturn ior,
+            List<? extends Memory> extraMaps, double[] extraWeights) {
         this.sonar = Objects.requireNonNull(sonar, "sonar");
         this.laser = Objects.requireNonNull(laser, "laser");
         int n = p.features().sonarCount();
@@ -93,7 +94,12 @@ public final class AttentionPathway {
         laserBuffer = SensorBufferCodelet.ofRanges(laser, mind.createMemoryObject(LASER_BUFFER), p.bufferSize());
         direction = mind.createMemoryObject(DIRECTION_FEATURE_MAP);
         distance = mind.createMemoryObject(DISTANCE_FEATURE_MAP);
-        weights = mind.createMemoryObject(FEATURE_WEIGHTS, p.featureWeights());
+        double[] w = p.featureWeights();
+        if (extraWeights.length > 0) {
+            w = java.util.Arrays.copyOf(w, w.length + extraWeights.length);
+            System.arraycopy(extraWeights, 0, w, p.featureWeights().length, extraWeights.length);
+        }
+        weights = mind.createMemoryObject(FEATURE_WEIGHTS, w);
         combined = mind.createMemoryObject(COMBINED_FEATURE_MAP);
         salience = mind.createMemoryObject(SALIENCE_MAP);
         attentional = mind.createMemoryObject(ATTENTIONAL_MAP, TimedMap.filled(n, 1.0, now));
@@ -106,8 +112,9 @@ public final class AttentionPathway {
                 direction, p.features()), CyclePhase.PERCEPTION);
         mind.insertCodelet(new DistanceFeatureMapCodelet(laserBuffer.getBufferMemory(), distance, p.features()),
                 CyclePhase.PERCEPTION);
-        mind.insertCodelet(new WeightedCombinedFeatureMapCodelet(List.of(direction, distance), weights, combined, n),
-                CyclePhase.ATTENTION);
+        List<Memory> maps = new java.util.ArrayList<>(List.of(direction, distance));
+        maps.addAll(extraMaps);
+        mind.insertCodelet(new WeightedCombinedFeatureMapCodelet(maps, weights, combined, n), CyclePhase.ATTENTION);
         mind.insertCodelet(new SalienceMapCodelet(combined, attentional, salience, n), CyclePhase.ATTENTION);
         decisionMaking = new DecisionMakingCodelet(salience, attentional, winners, winner, ior, n);
         mind.insertCodelet(decisionMaking, CyclePhase.ATTENTION);
@@ -141,7 +148,39 @@ public final class AttentionPathway {
         Objects.requireNonNull(mind, "mind");
         Objects.requireNonNull(params, "params");
         Objects.requireNonNull(ior, "ior");
-        return new AttentionPathway(mind, sonar, laser, params, ior);
+        return new AttentionPathway(mind, sonar, laser, params, ior, List.of(), new double[0]);
+    }
+
+    /**
+     * Installs the pathway with further feature maps in the combined map, after F1 and F2 (e.g.
+     * the touch and hearing maps of {@link TouchHearingAttention}). The weights memory then holds
+     * {@code params.featureWeights()} followed by {@code extraWeights}. The codelets that fill the
+     * extra maps are the caller's (PERCEPTION phase, so they run before the combined map).
+     *
+     * @param mind         the mind
+     * @param sonar        the memory holding the sonar readings
+     * @param laser        the memory holding the laser readings
+     * @param params       the pathway's parameters
+     * @param ior          the attentional course
+     * @param extraMaps    memories holding further {@link TimedMap}s of the same dimension
+     * @param extraWeights their initial weights, one per map
+     * @return handles to the pathway's memories
+     */
+    public static AttentionPathway install(Mind mind, Memory sonar, Memory laser, AttentionParameters params,
+            InhibitionOfReturn ior, List<? extends Memory> extraMaps, double[] extraWeights) {
+        Objects.requireNonNull(mind, "mind");
+        Objects.requireNonNull(params, "params");
+        Objects.requireNonNull(ior, "ior");
+        if (extraMaps.size() != extraWeights.length) {
+            throw new IllegalArgumentException(extraMaps.size() + " extra feature maps but " + extraWeights.length
+                    + " weights");
+        }
+        for (double x : extraWeights) {
+            if (!Double.isFinite(x)) {
+                throw new IllegalArgumentException("feature weights must be finite, got " + x);
+            }
+        }
+        return new AttentionPathway(mind, sonar, laser, params, ior, List.copyOf(extraMaps), extraWeights.clone());
     }
 
     /**

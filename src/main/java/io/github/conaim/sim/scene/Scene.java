@@ -14,9 +14,10 @@ import java.util.List;
  * @param obstacles    obstacles, in file order
  * @param robots       robots, in file order; exactly one is {@link RobotRole#ATTENTIVE}
  * @param startRegions where random start positions are drawn
+ * @param stimuli      moving objects, touch and sound sources (issue 6); {@link Stimuli#NONE} if none
  */
 public record Scene(String name, String description, String source, WorldSettings world, List<Wall> walls,
-        List<Obstacle> obstacles, List<RobotSpec> robots, List<StartRegion> startRegions) {
+        List<Obstacle> obstacles, List<RobotSpec> robots, List<StartRegion> startRegions, Stimuli stimuli) {
 
     /** Keeps unmodifiable copies of the lists. */
     public Scene {
@@ -24,6 +25,13 @@ public record Scene(String name, String description, String source, WorldSetting
         obstacles = List.copyOf(obstacles);
         robots = List.copyOf(robots);
         startRegions = List.copyOf(startRegions);
+        stimuli = stimuli == null ? Stimuli.NONE : stimuli;
+    }
+
+    /** A scene without stimuli (the thesis scenes). */
+    public Scene(String name, String description, String source, WorldSettings world, List<Wall> walls,
+            List<Obstacle> obstacles, List<RobotSpec> robots, List<StartRegion> startRegions) {
+        this(name, description, source, world, walls, obstacles, robots, startRegions, Stimuli.NONE);
     }
 
     /** @return the attentive robot */
@@ -34,7 +42,7 @@ public record Scene(String name, String description, String source, WorldSetting
 
     /** @return a copy of this scene with other world settings */
     public Scene withWorld(WorldSettings settings) {
-        return new Scene(name, description, source, settings, walls, obstacles, robots, startRegions);
+        return new Scene(name, description, source, settings, walls, obstacles, robots, startRegions, stimuli);
     }
 
     /** @return the axis-aligned bounds of walls, obstacles and start regions: {minX, minY, maxX, maxY} */

@@ -171,7 +171,7 @@ public final class SceneLoader {
                 throw error("$", "empty document");
             }
             object(root, "$", List.of("name", "walls", "robots"),
-                    List.of("description", "world", "obstacles", "startRegions"));
+                    List.of("description", "world", "obstacles", "startRegions", "movers", "touches", "sounds"));
             String name = string(root.get("name"), "$.name");
             String description = root.has("description") ? string(root.get("description"), "$.description") : "";
             WorldSettings world = root.has("world") ? world(root.get("world"), "$.world") : WorldSettings.DEFAULT;
@@ -219,7 +219,158 @@ public final class SceneLoader {
             }
             checkRegionsClearOfWalls(walls, regions);
             checkRobotsClear(walls, obstacles, robots);
-            return new Scene(name, description, source, world, walls, obstacles, robots, regions);
+            Stimuli stimuli = stimuli(root);
+            return new Scene(name, description, source, world, walls, obstacles, robots, regions, stimuli);
+        }
+
+        // ---- stimuli (issue 6; docs/scenes.md "Stimuli") -------------------------------------
+
+        private Stimuli stimuli(JsonNode root) {
+            List<MovingObject> movers = new ArrayList<>();
+            List<TouchSource> touches = new ArrayList<>();
+            List<SoundSource> sounds = new ArrayList<>();
+            if (root.has("movers")) {
+                JsonNode a = array(root.get("movers"), "$.movers");
+                for (int i = 0; i < a.size(); i++) {
+                    movers.add(mover(a.get(i), "$.movers[" + i + "]"));
+                }
+            }
+            if (root.has("touches")) {
+                JsonNode a = array(root.get("touches"), "$.touches");
+                for (int i = 0; i < a.size(); i++) {
+                    touches.add(touch(a.get(i), "$.touches[" + i + "]"));
+                }
+            }
+            if (root.has("sounds")) {
+                JsonNode a = array(root.get("sounds"), "$.sounds");
+                for (int i = 0; i < a.size(); i++) {
+                    sounds.add(sound(a.get(i), "$.sounds[" + i + "]"));
+                }
+            }
+            return movers.isEmpty() && touches.isEmpty() && sounds.isEmpty() ? Stimuli.NONE
+                    : new Stimuli(movers, touches, sounds);
+        }
+
+        private MovingObject mover(JsonNode n, String path) {
+            object(n, path, List.of("radius", "path"), List.of("name", "colour"));
+            double r = number(n.get("radius"), path + ".radius");
+            positive(r, path + ".radius");
+            JsonNode p = n.get("path");
+            String pp = path + ".path";
+            if (p == null || !p.isObject()) {
+                throw error(pp, "expected an object, got " + describe(p));
+            }
+            String type = p.has("type") ? string(p.get("type"), pp + ".type") : "";
+            MovingObject.Path trajectory;
+            switch (type) {
+                case "orbit": {
+                    object(p, pp, List.of("type", "centre", "radius", "angularSpeed"), List.of("startAngle"));
+                    double[] c = vector(p.get("centre"), pp + ".centre", 2, 2);
+                    double rr = number(p.get("radius"), pp + ".radius");
+                    positive(rr, pp + ".radius");
+                    double a0 = p.has("startAngle") ? number(p.get("startAngle"), pp + ".startAngle") : 0.0;
+                    double w = number(p.get("angularSpeed"), pp + ".angularSpeed");
+                    trajectory = new MovingObject.Orbit(c[0], c[1], rr, a0, w);
+                    break;
+                }
+                case "line": {
+                    object(p, pp, List.of("type", "from", "to", "speed"), List.of());
+                    double[] a = vector(p.get("from"), pp + ".from", 2, 2);
+                    double[] b = vector(p.get("to"), pp + ".to", 2, 2);
+                    if (a[0] == b[0] && a[1] == b[1]) {
+                        throw error(pp + ".to", "a line path needs distinct ends, both are (" + a[0] + ", " + a[1] + ")");
+                    }
+                    double v = nonNegative(p.get("speed"), pp + ".speed");
+                    trajectory = new MovingObject.Line(a[0], a[1], b[0], b[1], v);
+                    break;
+                }
+                default:
+                    if (!p.has("type")) {
+                        throw error(pp + ".type", "missing required field \"type\"");
+                    }
+                    throw error(pp + ".type", "unknown path type \"" + type + "\" (orbit or line)");
+            }
+            return new MovingObject(name(n, path), r, trajectory, colour(n, path, DEFAULT_OBSTACLE_RGB));
+        }
+
+        private TouchSource touch(JsonNode n, String path) {
+            object(n, path, List.of("bearingsDeg", "schedule"), List.of("name", "radius", "speed", "startGap", "order",
+                    "colour"));
+            double radius = 0.02;
+            if (n.has("radius")) {
+                radius = number(n.get("radius"), path + ".radius");
+                positive(radius, path + ".radius");
+            }
+            double speed = 0.25;
+            if (n.has("speed")) {
+                speed = number(n.get("speed"), path + ".speed");
+                if (!(speed > 0)) {
+                    throw error(path + ".speed", "must be > 0, got " + speed);
+                }
+            }
+            double gap = 0.05;
+            if (n.has("startGap")) {
+                gap = number(n.get("startGap"), path + ".startGap");
+                if (!(gap > 0)) {
+                    throw error(path + ".startGap", "must be > 0, got " + gap);
+                }
+            }
+            JsonNode bs = array(n.get("bearingsDeg"), path + ".bearingsDeg");
+            if (bs.size() == 0) {
+                throw error(path + ".bearingsDeg", "needs at least one bearing");
+            }
+            List<Double> bearings = new ArrayList<>();
+            for (int i = 0; i < bs.size(); i++) {
+                bearings.add(number(bs.get(i), path + ".bearingsDeg[" + i + "]"));
+            }
+            boolean random = true;
+            if (n.has("order")) {
+                String o = string(n.get("order"), path + ".order");
+                if (!o.equals("random") && !o.equals("cycle")) {
+                    throw error(path + ".order", "expected \"random\" or \"cycle\", got \"" + o + "\"");
+                }
+                random = o.equals("random");
+            }
+            Schedule schedule = schedule(n.get("schedule"), path + ".schedule");
+            return new TouchSource(name(n, path), radius, speed, gap, bearings, random, schedule,
+                    colour(n, path, DEFAULT_OBSTACLE_RGB));
+        }
+
+        private SoundSource sound(JsonNode n, String path) {
+            object(n, path, List.of("position", "schedule"), List.of("name", "level"));
+            double[] pos = vector(n.get("position"), path + ".position", 2, 2);
+            double level = 1.0;
+            if (n.has("level")) {
+                level = number(n.get("level"), path + ".level");
+                if (!(level > 0)) {
+                    throw error(path + ".level", "must be > 0, got " + level);
+                }
+            }
+            return new SoundSource(name(n, path), pos[0], pos[1], level, schedule(n.get("schedule"), path + ".schedule"));
+        }
+
+        private Schedule schedule(JsonNode n, String path) {
+            object(n, path, List.of("startMs", "durationMs"), List.of("periodMs", "count"));
+            long start = wholeMs(n.get("startMs"), path + ".startMs", false);
+            long duration = wholeMs(n.get("durationMs"), path + ".durationMs", true);
+            long period = n.has("periodMs") ? wholeMs(n.get("periodMs"), path + ".periodMs", false) : 0;
+            if (period > 0 && period < duration) {
+                throw error(path + ".periodMs", "must be 0 (once) or at least durationMs " + duration + ", got " + period);
+            }
+            int count = n.has("count") ? (int) wholeMs(n.get("count"), path + ".count", false) : 0;
+            return new Schedule(start, duration, period, count);
+        }
+
+        private long wholeMs(JsonNode n, String path, boolean strictlyPositive) {
+            number(n, path);
+            if (!n.isIntegralNumber() || !n.canConvertToInt()) {
+                throw error(path, "expected an integer, got " + n);
+            }
+            long v = n.longValue();
+            if (strictlyPositive ? v <= 0 : v < 0) {
+                throw error(path, "must be " + (strictlyPositive ? "> 0" : ">= 0") + ", got " + v);
+            }
+            return v;
         }
 
         private void checkRegionsClearOfWalls(List<Wall> walls, List<StartRegion> regions) {

@@ -1,0 +1,162 @@
+package io.github.conaim.attention.pioneer;
+
+import io.github.conaim.attention.ExponentialInhibitionOfReturn;
+import io.github.conaim.core.CyclePhase;
+import io.github.conaim.core.Memory;
+import io.github.conaim.core.MemoryObject;
+import io.github.conaim.core.Mind;
+import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.TouchAndHearing;
+import io.github.conaim.sensory.SensorReaderCodelet;
+import io.github.conaim.sensory.TimedMap;
+import io.github.conaim.sensory.pioneer.HearingFeatureMapCodelet;
+import io.github.conaim.sensory.pioneer.TouchFeatureMapCodelet;
+import io.github.conaim.sensory.pioneer.TouchHearingFeatureParameters;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * The Pioneer's attentional pathway with touch and hearing (issue 6): {@link AttentionPathway}
+ * plus, when enabled, the bumper and microphone readers (SENSING, memories {@value #BUMPER} and
+ * {@value #MICROPHONES}), the touch and hearing feature maps (PERCEPTION, {@value #TOUCH_FEATURE_MAP},
+ * {@value #HEARING_FEATURE_MAP}) and their weights in the combined map:
+ *
+ * <pre>  C[n] = w1·F1[n] + w2·F2[n] + w_touch·T[n] + w_hearing·H[n]</pre>
+ *
+ * The weights memory {@code FEATURE_WEIGHTS} holds them in that order (the disabled maps left
+ * out). {@link Options#OFF} installs exactly {@code AttentionPathway.install(mind, body, params)},
+ * which is what EXP01-EXP06 use.
+ */
+public final class TouchHearingAttention {
+
+    /** Memory name: the bumper reading. */
+    public static final String BUMPER = "BUMPER";
+    /** Memory name: the microphone intensities {left, right}. */
+    public static final String MICROPHONES = "MICROPHONES";
+    /** Memory name: the touch feature map. */
+    public static final String TOUCH_FEATURE_MAP = "TOUCH_FM";
+    /** Memory name: the hearing feature map. */
+    public static final String HEARING_FEATURE_MAP = "HEARING_FM";
+
+    /**
+     * Which senses join the combined map, and how much they weigh.
+     *
+     * @param touch         install the touch map
+     * @param hearing       install the hearing map
+     * @param touchWeight   its initial weight in the combined map
+     * @param hearingWeight its initial weight
+     * @param features      the maps' parameters
+     */
+    public record Options(boolean touch, boolean hearing, double touchWeight, double hearingWeight,
+            TouchHearingFeatureParameters features) {
+
+        /** Neither map: the thesis pathway. */
+        public static final Options OFF = new Options(false, false, 1.0, 1.0, TouchHearingFeatureParameters.DEFAULTS);
+        /** Both maps, weight 1 each (as F1 and F2, §7.3). */
+        public static final Options BOTH = new Options(true, true, 1.0, 1.0, TouchHearingFeatureParameters.DEFAULTS);
+
+        /** @throws IllegalArgumentException on a non-finite weight */
+        public Options {
+            Objects.requireNonNull(features, "features");
+            if (!Double.isFinite(touchWeight) || !Double.isFinite(hearingWeight)) {
+                throw new IllegalArgumentException("weights must be finite, got " + touchWeight + ", " + hearingWeight);
+            }
+        }
+
+        /** @return these options with other weights */
+        public Options withWeights(double touchW, double hearingW) {
+            return new Options(touch, hearing, touchW, hearingW, features);
+        }
+    }
+
+    private final AttentionPathway pathway;
+    private final MemoryObject touch;
+    private final MemoryObject hearing;
+
+    private TouchHearingAttention(AttentionPathway pathway, MemoryObject touch, MemoryObject hearing) {
+        this.pathway = pathway;
+        this.touch = touch;
+        this.hearing = hearing;
+    }
+
+    /**
+     * Installs the pathway with the chosen senses.
+     *
+     * @param mind    the mind
+     * @param body    the body; must implement {@link TouchAndHearing} when a map is enabled
+     * @param params  the pathway's parameters (F1, F2, IOR)
+     * @param options which maps, and their weights
+     * @return the pathway and the new memories
+     * @throws IllegalArgumentException if a map is enabled and the body has no touch or hearing
+     */
+    public static TouchHearingAttention install(Mind mind, OutsideCommunication body, AttentionParameters params,
+            Options options) {
+        Objects.requireNonNull(options, "options");
+        if (!options.touch() && !options.hearing()) {
+            return new TouchHearingAttention(AttentionPathway.install(mind, body, params), null, null);
+        }
+        if (!(body instanceof TouchAndHearing th)) {
+            throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no touch or hearing"
+                    + " (it does not implement TouchAndHearing)");
+        }
+        MemoryObject sonar = mind.createMemoryObject(AttentionPathway.SONAR);
+        MemoryObject laser = mind.createMemoryObject(AttentionPathway.LASER);
+        mind.insertCodelet(new SensorReaderCodelet<>(body.getSonar(), sonar), CyclePhase.SENSING);
+        mind.insertCodelet(new SensorReaderCodelet<>(body.getLaser(), laser), CyclePhase.SENSING);
+        List<Memory> maps = new ArrayList<>();
+        List<Double> weights = new ArrayList<>();
+        MemoryObject touchMap = null;
+        MemoryObject hearingMap = null;
+        TouchHearingFeatureParameters f = options.features();
+        if (options.touch()) {
+            MemoryObject bumper = mind.createMemoryObject(BUMPER);
+            mind.insertCodelet(new SensorReaderCodelet<>(th.getBumper(), bumper), CyclePhase.SENSING);
+            touchMap = mind.createMemoryObject(TOUCH_FEATURE_MAP);
+            double[] bearings = new double[th.getBumperSegments()];
+            for (int k = 0; k < bearings.length; k++) {
+                bearings[k] = th.getBumperSegmentBearing(k);
+            }
+            mind.insertCodelet(new TouchFeatureMapCodelet(bumper, touchMap, bearings, f), CyclePhase.PERCEPTION);
+            maps.add(touchMap);
+            weights.add(options.touchWeight());
+        }
+        if (options.hearing()) {
+            MemoryObject mics = mind.createMemoryObject(MICROPHONES);
+            mind.insertCodelet(new SensorReaderCodelet<>(th.getMicrophones(), mics), CyclePhase.SENSING);
+            hearingMap = mind.createMemoryObject(HEARING_FEATURE_MAP);
+            mind.insertCodelet(new HearingFeatureMapCodelet(mics, hearingMap, f), CyclePhase.PERCEPTION);
+            maps.add(hearingMap);
+            weights.add(options.hearingWeight());
+        }
+        double[] w = weights.stream().mapToDouble(Double::doubleValue).toArray();
+        AttentionPathway p = AttentionPathway.install(mind, sonar, laser, params,
+                new ExponentialInhibitionOfReturn(params.ior()), maps, w);
+        return new TouchHearingAttention(p, touchMap, hearingMap);
+    }
+
+    /** @return the attentional pathway (maps, winners) */
+    public AttentionPathway pathway() {
+        return pathway;
+    }
+
+    /** @return the touch map's memory, or null when not installed */
+    public MemoryObject getTouchMemory() {
+        return touch;
+    }
+
+    /** @return the hearing map's memory, or null when not installed */
+    public MemoryObject getHearingMemory() {
+        return hearing;
+    }
+
+    /** @return the last touch map, or null */
+    public TimedMap touch() {
+        return touch == null ? null : (TimedMap) touch.getI();
+    }
+
+    /** @return the last hearing map, or null */
+    public TimedMap hearing() {
+        return hearing == null ? null : (TimedMap) hearing.getI();
+    }
+}
