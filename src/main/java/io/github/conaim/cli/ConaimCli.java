@@ -25,6 +25,7 @@ import picocli.CommandLine.Command;
             ViewCommand.class,
             DesignCommand.class,
             ReportCommand.class,
+            PiagetCommand.class,
         })
 public final class ConaimCli implements Runnable {
 

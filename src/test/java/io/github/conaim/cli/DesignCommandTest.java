@@ -35,14 +35,15 @@ class DesignCommandTest {
         return new Run(exit, out.toString(), err.toString());
     }
 
-    private static final String KNOWN = "known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06";
+    private static final String KNOWN = "known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06, TOUCH, SOUND, TRACK";
 
     @Test
-    void listsTheSevenDesigns() {
+    void listsTheTenDesigns() {
         Run r = run("design", "--list");
         assertEquals(0, r.exit(), r.err());
         List<String> ids = r.out().lines().map(l -> l.split("\\s+")[0]).toList();
-        assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06"), ids);
+        assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06", "TOUCH", "SOUND",
+                "TRACK"), ids);
         assertTrue(r.out().lines().allMatch(l -> l.endsWith("[declared structure]")), r.out());
     }
 
@@ -130,7 +131,7 @@ class DesignCommandTest {
         Files.writeString(copy, stale);
         Run r = run("design", "--write-doc", copy.toString());
         assertEquals(0, r.exit(), r.err());
-        assertEquals("wrote the designs section of " + copy + " (7 designs)", r.out().trim());
+        assertEquals("wrote the designs section of " + copy + " (10 designs)", r.out().trim());
         assertEquals(original, Files.readString(copy));
         Run missing = run("design", "--write-doc", dir.resolve("none.md").toString());
         assertEquals(2, missing.exit());

@@ -14,7 +14,8 @@ import java.util.ServiceLoader;
  * The experiment designs by id, and which deployment each uses. Immutable: {@link #withDeployment}
  * and {@link #withDesign} return new registries.
  *
- * <p>{@link #declared()} holds {@link ThesisDesigns#all()} with their declared structures.
+ * <p>{@link #declared()} holds {@link ThesisDesigns#all()} and then {@link PiagetDesigns#all()} (issue 6)
+ * with their declared structures.
  * {@link #standard()} is that plus every {@link DeploymentProvider} on the class path, applied in
  * the order of their class names; two providers giving the same design a deployment is an error.
  * Ids are looked up ignoring case ("exp02" finds EXP02).
@@ -33,6 +34,7 @@ public final class DesignRegistry {
     public static DesignRegistry declared() {
         Map<String, ExperimentDesign> m = new LinkedHashMap<>();
         ThesisDesigns.all().forEach(d -> m.put(d.id(), d));
+        PiagetDesigns.all().forEach(d -> m.put(d.id(), d));
         return new DesignRegistry(m);
     }
 

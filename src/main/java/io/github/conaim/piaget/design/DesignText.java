@@ -110,7 +110,10 @@ public final class DesignText {
 
     private static CatalogEntry find(DesignCheck check, CatalogLink link) {
         return check.activities().stream().filter(e -> e.table().equals(link.table()) && e.substage() == link.substage()
-                && e.activity().trim().equalsIgnoreCase(link.activity().trim())).findFirst().orElse(null);
+                && e.activity().trim().equalsIgnoreCase(link.activity().trim())
+                && (link.expectedResult() == null
+                        || e.expectedResult().trim().equalsIgnoreCase(link.expectedResult().trim())))
+                .findFirst().orElse(null);
     }
 
     /** Appends text wrapped at {@link #WIDTH}, the first line after {@code lead}, the rest indented to match. */

@@ -19,7 +19,7 @@ class DesignRegistryTest {
         assertEquals("EXP02", r.get("exp02").id());
         assertEquals("VALIDATION", r.get(" Validation ").id());
         DesignException e = assertThrows(DesignException.class, () -> r.get("EXP07"));
-        assertEquals("unknown design 'EXP07'; known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06",
+        assertEquals("unknown design 'EXP07'; known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06, TOUCH, SOUND, TRACK",
                 e.getMessage());
     }
 

@@ -1,0 +1,202 @@
+package io.github.conaim.experiment.piaget;
+
+import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.attention.pioneer.TouchHearingAttention;
+import io.github.conaim.behavior.BehaviorCodelet;
+import io.github.conaim.behavior.DoNothingCodelet;
+import io.github.conaim.behavior.HeadingController;
+import io.github.conaim.behavior.RotateBehaviorCodelet;
+import io.github.conaim.behavior.RotateTowardsWinnerCodelet;
+import io.github.conaim.behavior.TargetLatch;
+import io.github.conaim.behavior.TurnLeftCodelet;
+import io.github.conaim.behavior.TurnRightCodelet;
+import io.github.conaim.behavior.WheelsCommandCodelet;
+import io.github.conaim.behavior.WheelsContainer;
+import io.github.conaim.core.CyclePhase;
+import io.github.conaim.core.MemoryObject;
+import io.github.conaim.core.Mind;
+import io.github.conaim.learning.Action;
+import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.EpsilonSchedule;
+import io.github.conaim.learning.LearnerCodelet;
+import io.github.conaim.learning.LinearEpsilonSchedule;
+import io.github.conaim.learning.QLearning;
+import io.github.conaim.learning.RewardFunction;
+import io.github.conaim.learning.StateDiscretiser;
+import io.github.conaim.learning.StateDiscretiserCodelet;
+import io.github.conaim.learning.StateMode;
+import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.sensory.SensorReaderCodelet;
+import io.github.conaim.sensory.TimedMap;
+
+/**
+ * The mind of the Piagetian experiments (issue 6): the attentional pathway with touch and/or
+ * hearing ({@link TouchHearingAttention}), Q-learning over the salience map (state mode SALIENCE,
+ * eq. 7.1), and four behaviours: rotate towards the winner, turn left, turn right, do nothing.
+ * The robot never drives forward: these are "look at" experiments, it turns on the spot.
+ *
+ * <p><b>Reward</b> (not the thesis's action rewards, which reward any turn): an external
+ * {@link EnvironmentReward} that the experiment sets after every physics cycle from the world's
+ * ground truth, as a caregiver who answers the infant's looking would: 1 when the robot looks at
+ * the stimulus (within the experiment's tolerance), else 0. The learner's state is still only the
+ * salience map; the reward is never an input.
+ *
+ * <p><b>Substages.</b> {@link Kind#RANDOM} is substage 1 ("random moves"): the same mind with
+ * ε = 1 and a frozen table, so every cycle picks one of the four actions uniformly.
+ * {@link Kind#LEARNED} is substage 2: ε decays linearly from {@code epsilonStart} to 0 over the
+ * training episodes, then tests greedily on the frozen table.
+ */
+public final class PiagetAgent {
+
+    /** Substage 1 (random moves) or substage 2 (learned). */
+    public enum Kind {
+        /** Uniformly random actions: substage 1. */
+        RANDOM,
+        /** Q-learning over the salience map: substage 2. */
+        LEARNED,
+        /** Always rotate towards the winner: the attentional reflex alone, a reference for what the pathway allows. */
+        REFLEX
+    }
+
+    /**
+     * F1's score in these experiments [resolution]: RARITY (1 − count/N), not eq. 6.2's AGREEMENT.
+     * On an open floor nothing changes in most directions; AGREEMENT scores every unchanged
+     * direction 1, so the salience map is flat but positive, a winner is elected at index 0 by the
+     * tie rule and inhibition of return then walks attention over nothing, and the min-max state
+     * of eq. 7.1 cannot tell such a bump from a touch. RARITY scores unchanged directions 0: only
+     * what changes (a moving object) and what touches or sounds is salient.
+     */
+    public static final io.github.conaim.sensory.pioneer.DirectionScore DIRECTION_SCORE =
+            io.github.conaim.sensory.pioneer.DirectionScore.RARITY;
+
+    /** The actions, in Q-table order. */
+    public static final ActionSet ACTIONS = ActionSet.of(Action.ROTATE_TOWARDS_WINNER, Action.TURN_LEFT,
+            Action.TURN_RIGHT, Action.DO_NOTHING);
+
+    /** A reward the experiment sets before each cycle; collisions give 0. */
+    public static final class EnvironmentReward implements RewardFunction {
+        private double value;
+
+        /** @param v the reward of the action just executed */
+        public void set(double v) {
+            value = v;
+        }
+
+        @Override
+        public double reward(Action action, boolean collided) {
+            return collided ? 0.0 : value;
+        }
+    }
+
+    private final Mind mind;
+    private final TouchHearingAttention attention;
+    private final LearnerCodelet learner;
+    private final QLearning q;
+    private final EnvironmentReward reward = new EnvironmentReward();
+    private final RotateBehaviorCodelet rotate;
+
+    /**
+     * @param body     the body
+     * @param options  which of touch and hearing join the salience map
+     * @param latch    when the rotation's target is fixed
+     * @param p        the learning parameters
+     * @param seed     the learner's seed
+     */
+    public PiagetAgent(OutsideCommunication body, TouchHearingAttention.Options options, TargetLatch latch,
+            PiagetParameters p, long seed) {
+        mind = Mind.stepped(p.cyclePeriodMs());
+        MemoryObject groundTruth = mind.createMemoryObject(RotateBehaviorCodelet.GROUND_TRUTH_MEMORY);
+        mind.insertCodelet(new SensorReaderCodelet<>(body.getGroundTruth(), groundTruth), CyclePhase.SENSING);
+        attention = TouchHearingAttention.install(mind, body,
+                AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE), options);
+
+        StateDiscretiser discretiser = new StateDiscretiser(StateMode.SALIENCE, p.tau(), p.lambda());
+        StateDiscretiserCodelet state = new StateDiscretiserCodelet(discretiser, body.getSonarRange());
+        MemoryObject stateMemory = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
+        state.addInput(attention.pathway().getSalienceMemory());
+        state.setSalienceReader(info -> ((TimedMap) info).toArray());
+        state.addOutput(stateMemory);
+        mind.insertCodelet(state, CyclePhase.LEARNING);
+
+        q = new QLearning(discretiser.stateCount(), ACTIONS.size(), seed);
+        q.setAlpha(p.alpha());
+        q.setGamma(p.gamma());
+        learner = new LearnerCodelet(q, ACTIONS, reward);
+        MemoryObject action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
+        learner.addInput(stateMemory);
+        learner.addOutput(action);
+        mind.insertCodelet(learner, CyclePhase.LEARNING);
+
+        WheelsContainer wheels = WheelsContainer.create(mind);
+        rotate = new RotateTowardsWinnerCodelet(new HeadingController(), latch);
+        BehaviorCodelet[] behaviours = {rotate, new TurnLeftCodelet(), new TurnRightCodelet(), new DoNothingCodelet()};
+        for (BehaviorCodelet b : behaviours) {
+            b.addInput(action);
+            b.addOutput(wheels);
+            mind.insertCodelet(b, CyclePhase.BEHAVIOR);
+        }
+        rotate.addInput(attention.pathway().getWinnerMemory());
+        rotate.addInput(groundTruth);
+        learner.addEpisodeListener(rotate);
+        WheelsCommandCodelet motor = new WheelsCommandCodelet(body.getLeftWheel(), body.getRightWheel());
+        motor.addInput(wheels);
+        mind.insertCodelet(motor, CyclePhase.MOTOR);
+    }
+
+    /** Sets up training: learning on, ε decaying linearly over {@code episodes}. */
+    public void train(int episodes, double epsilonStart) {
+        learner.setLearning(true);
+        learner.setEpsilonSchedule(new LinearEpsilonSchedule(epsilonStart, 0.0, episodes));
+    }
+
+    /** Sets up testing: frozen table, greedy. */
+    public void test() {
+        learner.setLearning(false);
+        learner.setEpsilonSchedule(EpsilonSchedule.constant(0.0));
+    }
+
+    /** Sets up the random agent: frozen table, ε = 1. */
+    public void random() {
+        learner.setLearning(false);
+        learner.setEpsilonSchedule(EpsilonSchedule.constant(1.0));
+    }
+
+    /** Sets up the reflex agent: frozen table where rotating towards the winner is best in every state. */
+    public void reflex() {
+        int a = ACTIONS.indexOf(Action.ROTATE_TOWARDS_WINNER);
+        for (int s = 0; s < q.getStatesCount(); s++) {
+            q.setQ(1.0, s, a);
+        }
+        test();
+    }
+
+    /** Forgets buffers and winners: call before each episode. */
+    public void resetPerception() {
+        attention.pathway().reset();
+    }
+
+    /** @return the mind */
+    public Mind mind() {
+        return mind;
+    }
+
+    /** @return the learner */
+    public LearnerCodelet learner() {
+        return learner;
+    }
+
+    /** @return the Q table */
+    public QLearning q() {
+        return q;
+    }
+
+    /** @return the reward the experiment sets */
+    public EnvironmentReward reward() {
+        return reward;
+    }
+
+    /** @return the attention pathway */
+    public TouchHearingAttention attention() {
+        return attention;
+    }
+}

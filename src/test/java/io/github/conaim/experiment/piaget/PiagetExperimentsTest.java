@@ -1,0 +1,64 @@
+package io.github.conaim.experiment.piaget;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.HashMap;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Reduced-scale runs of the Piagetian experiments showing the substages' difference (issue 6):
+ * substage 2 (learned) looks at a touch or a sound better than substage 1 (random), and an object
+ * is kept in view at slow and medium speeds but not when it is fast.
+ */
+class PiagetExperimentsTest {
+
+    private static PiagetRun.Output run(PiagetExperiment e, String condition, int train, int test) {
+        PiagetExperiment.Condition c = e.conditions().stream().filter(x -> x.id().equals(condition)).findFirst()
+                .orElseThrow();
+        return new PiagetRun(e, c, e.defaults(true).withEpisodes(train, test), 1).run();
+    }
+
+    @Test
+    void aTouchedRobotLearnsToLookAtTheTouchBetterThanARandomOne() {
+        PiagetRun.Output o = run(PiagetExperiment.TOUCH, "touch", 200, 10);
+        // a random heading is 90° off on average; the reflex turns towards the touched side
+        assertTrue(o.random() > 60, "random agent: " + o.random());
+        assertTrue(o.reflex() < o.random(), "reflex " + o.reflex() + " vs random " + o.random());
+        assertTrue(o.learned() < o.random(), "learned " + o.learned() + " vs random " + o.random());
+        assertEquals(200, o.train().size());
+        assertEquals(10, o.learnedTest().size());
+    }
+
+    @Test
+    void aRobotLearnsToLookAtABeepBetterThanARandomOne() {
+        PiagetRun.Output o = run(PiagetExperiment.SOUND, "sound", 200, 10);
+        assertTrue(o.random() > 60, "random agent: " + o.random());
+        assertTrue(o.learned() < o.random(), "learned " + o.learned() + " vs random " + o.random());
+    }
+
+    @Test
+    void slowAndMediumObjectsAreTrackedAndTheFastOneIsNot() {
+        Map<String, PiagetRun.Output> r = new HashMap<>();
+        for (String c : new String[] {"s1-slow", "s1-fast", "s2-medium"}) {
+            r.put(c, run(PiagetExperiment.TRACK, c, 150, 5));
+        }
+        double slow = r.get("s1-slow").learned();
+        double fast = r.get("s1-fast").learned();
+        double medium = r.get("s2-medium").learned();
+        assertTrue(slow > fast, "slow " + slow + " vs fast " + fast);
+        assertTrue(medium > fast, "medium " + medium + " vs fast " + fast);
+        // the mechanism: at 3 rad/s the object outruns the 2 rad/s turning limit, at 0.6 rad/s it does not
+        assertTrue(r.get("s1-fast").reflex() < 0.2, "reflex, fast: " + r.get("s1-fast").reflex());
+        assertTrue(r.get("s2-medium").reflex() > 0.8, "reflex, medium: " + r.get("s2-medium").reflex());
+        assertTrue(fast < 0.2, "learned, fast: " + fast);
+    }
+
+    @Test
+    void theSameSeedGivesTheSameRun() {
+        PiagetRun.Output a = run(PiagetExperiment.TOUCH, "touch", 5, 2);
+        PiagetRun.Output b = run(PiagetExperiment.TOUCH, "touch", 5, 2);
+        assertEquals(a, b);
+    }
+}
