@@ -27,6 +27,7 @@ import picocli.CommandLine.Command;
             DesignCommand.class,
             ReportCommand.class,
             ValidateCommand.class,
+            PiagetCommand.class,
         })
 public final class ConaimCli implements Runnable {
 

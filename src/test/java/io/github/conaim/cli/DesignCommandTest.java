@@ -35,16 +35,21 @@ class DesignCommandTest {
         return new Run(exit, out.toString(), err.toString());
     }
 
-    private static final String KNOWN = "known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06";
+    private static final String KNOWN = "known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06, TOUCH, SOUND, TRACK";
 
     @Test
-    void listsTheSevenDesigns() {
+    void listsTheTenDesigns() {
         Run r = run("design", "--list");
         assertEquals(0, r.exit(), r.err());
         List<String> ids = r.out().lines().map(l -> l.split("\\s+")[0]).toList();
-        assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06"), ids);
-        // the experiment package's ThesisDeployments supplies the real minds through META-INF/services
-        assertTrue(r.out().lines().allMatch(l -> l.endsWith("[real wiring]")), r.out());
+        assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06", "TOUCH", "SOUND",
+                "TRACK"), ids);
+        // the experiment package's ThesisDeployments supplies the real minds of the thesis's designs through
+        // META-INF/services; the Piagetian designs deploy their declared structure
+        for (String line : r.out().lines().toList()) {
+            boolean thesis = !(line.startsWith("TOUCH") || line.startsWith("SOUND") || line.startsWith("TRACK"));
+            assertTrue(line.endsWith(thesis ? "[real wiring]" : "[declared structure]"), line);
+        }
     }
 
     @Test
@@ -132,7 +137,7 @@ class DesignCommandTest {
         Files.writeString(copy, stale);
         Run r = run("design", "--write-doc", copy.toString());
         assertEquals(0, r.exit(), r.err());
-        assertEquals("wrote the designs section of " + copy + " (7 designs)", r.out().trim());
+        assertEquals("wrote the designs section of " + copy + " (10 designs)", r.out().trim());
         assertEquals(original, Files.readString(copy));
         Run missing = run("design", "--write-doc", dir.resolve("none.md").toString());
         assertEquals(2, missing.exit());
