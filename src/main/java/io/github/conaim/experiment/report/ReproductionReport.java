@@ -170,7 +170,7 @@ public final class ReproductionReport {
             }
         }
         removeStalePlots(plotDir, written.keySet());
-        String md = text.render();
+        String md = text.render() + beyondTheThesis(markdown);
         AtomicFiles.writeString(markdown, md);
         LOG.debug("wrote {} with {} plots in {}", markdown, written.size(), plotDir);
         return new Written(markdown, plotDir, List.copyOf(written.values()),
@@ -206,5 +206,23 @@ public final class ReproductionReport {
         } catch (IOException e) {
             throw new UncheckedIOException("cannot clean " + dir + ": " + e.getMessage(), e);
         }
+    }
+
+    /** Name of the Piagetian experiments' report, written beside this one by {@code conaim piaget report}. */
+    static final String PIAGET_REPORT = "reproduction-piaget.md";
+
+    /**
+     * The section pointing to the Piagetian experiments (Tables 5.1, 5.2), whose runs have their own
+     * generated report beside this one; empty when there is none.
+     */
+    private static String beyondTheThesis(Path markdown) {
+        Path sibling = markdown.toAbsolutePath().resolveSibling(PIAGET_REPORT);
+        if (!java.nio.file.Files.exists(sibling)) {
+            return "";
+        }
+        return "## Beyond the thesis: Piagetian experiments\n\n"
+                + "The touch, sound and object-tracking experiments of Tables 5.2 (substages 1-2) and 5.1 (substages 1-3),"
+                + " designed with the methodology of Fig. 5.1, have their own runs and generated report: [" + PIAGET_REPORT
+                + "](" + PIAGET_REPORT + ") (`scripts/conaim piaget run ALL`, then `scripts/conaim piaget report`).\n";
     }
 }

@@ -216,6 +216,15 @@ class ReproductionReportTest {
         // the same runs give the same report
         ReproductionReport.write(List.of(results), md, new XChartTrajectoryRenderer());
         assertEquals(text, Files.readString(md));
+
+        // a Piagetian report beside it gets a section that links it; without one there is none
+        assertFalse(text.contains("## Beyond the thesis"), "no Piagetian report yet");
+        Files.writeString(md.resolveSibling("reproduction-piaget.md"), "# Piagetian\n");
+        ReproductionReport.write(List.of(results), md, new XChartTrajectoryRenderer());
+        String withPiaget = Files.readString(md);
+        assertTrue(withPiaget.startsWith(text), "the section is appended");
+        assertTrue(withPiaget.contains("## Beyond the thesis: Piagetian experiments"), withPiaget);
+        assertTrue(withPiaget.contains("[reproduction-piaget.md](reproduction-piaget.md)"), withPiaget);
     }
 
     @Test
