@@ -8,8 +8,6 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import io.github.conaim.piaget.CatalogMarkdown;
 import io.github.conaim.piaget.PiagetCatalog;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -17,25 +15,14 @@ import java.util.Iterator;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 class CatalogCommandTest {
 
-    /** Output of one run. */
-    private record Run(int exit, String out, String err) {
+    private static CliRun run(String... args) {
+        return CliRun.of(args);
     }
 
-    private static Run run(String... args) {
-        CommandLine cl = ConaimCli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int exit = cl.execute(args);
-        return new Run(exit, out.toString(), err.toString());
-    }
-
-    private static JsonNode json(Run r) throws IOException {
+    private static JsonNode json(CliRun r) throws IOException {
         assertEquals(0, r.exit(), r.err());
         JsonNode n = new ObjectMapper().readTree(r.out());
         assertTrue(n.isArray(), r.out());
@@ -86,7 +73,7 @@ class CatalogCommandTest {
 
     @Test
     void tableFormatPrintsReadableRowsAndACount() {
-        Run r = run("catalog", "--ability", "fears");
+        CliRun r = run("catalog", "--ability", "fears");
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("Table | Ability"), r.out());
         assertTrue(r.out().contains("Continue exploring"), r.out());
@@ -101,7 +88,7 @@ class CatalogCommandTest {
 
     @Test
     void substageNineExitsTwoWithAClearMessage() {
-        Run r = run("catalog", "--substage", "9");
+        CliRun r = run("catalog", "--substage", "9");
         assertEquals(2, r.exit());
         assertEquals("conaim: --substage: must be a sensorimotor substage in 1..6, got 9", r.err().trim());
         assertEquals("", r.out());
@@ -109,17 +96,17 @@ class CatalogCommandTest {
 
     @Test
     void unknownAbilitySensorOrFormatExitsTwo() {
-        Run a = run("catalog", "--ability", "flying");
+        CliRun a = run("catalog", "--ability", "flying");
         assertEquals(2, a.exit());
         assertTrue(a.err().startsWith("conaim: --ability: unknown ability 'flying'; known abilities: TRACK_OBJECTS"),
                 a.err());
-        Run s = run("catalog", "--sensor", "smell");
+        CliRun s = run("catalog", "--sensor", "smell");
         assertEquals(2, s.exit());
         assertTrue(s.err().contains("--sensor: unknown sensor 'smell'") && s.err().contains("Vision"), s.err());
-        Run f = run("catalog", "--format", "xml");
+        CliRun f = run("catalog", "--format", "xml");
         assertEquals(2, f.exit());
         assertTrue(f.err().contains("--format") && f.err().contains("'xml'"), f.err());
-        Run n = run("catalog", "--substage", "two");
+        CliRun n = run("catalog", "--substage", "two");
         assertEquals(2, n.exit());
         assertTrue(n.err().contains("'two'"), n.err());
     }
@@ -131,11 +118,11 @@ class CatalogCommandTest {
         // the first row of Table 5.1 is the first "substage": 1 in the file
         Path bad = dir.resolve("bad-catalog.json");
         Files.writeString(bad, text.replaceFirst("\"substage\": 1", "\"substage\": 9"));
-        Run r = run("catalog", "--catalog", bad.toString());
+        CliRun r = run("catalog", "--catalog", bad.toString());
         assertEquals(2, r.exit());
         assertEquals("conaim: " + bad + ": $.rows[0].substage: field 'substage' must be an integer in 1..6, got 9",
                 r.err().trim());
-        Run missing = run("catalog", "--catalog", dir.resolve("none.json").toString());
+        CliRun missing = run("catalog", "--catalog", dir.resolve("none.json").toString());
         assertEquals(2, missing.exit());
         assertTrue(missing.err().contains("none.json: does not exist"), missing.err());
     }
@@ -143,19 +130,19 @@ class CatalogCommandTest {
     @Test
     void writeDocWritesTheGeneratedMarkdown(@TempDir Path dir) throws IOException {
         Path target = dir.resolve("piaget-catalog.md");
-        Run r = run("catalog", "--write-doc", target.toString());
+        CliRun r = run("catalog", "--write-doc", target.toString());
         assertEquals(0, r.exit(), r.err());
         assertEquals(CatalogMarkdown.render(PiagetCatalog.loadDefault()), Files.readString(target));
         assertTrue(r.out().contains("67 rows"), r.out());
 
-        Run withFilter = run("catalog", "--write-doc", target.toString(), "--substage", "2");
+        CliRun withFilter = run("catalog", "--write-doc", target.toString(), "--substage", "2");
         assertEquals(2, withFilter.exit());
         assertTrue(withFilter.err().contains("--write-doc"), withFilter.err());
     }
 
     @Test
     void markdownFormatWithoutFiltersIsTheDocument() {
-        Run r = run("catalog", "--format", "markdown");
+        CliRun r = run("catalog", "--format", "markdown");
         assertEquals(0, r.exit(), r.err());
         assertEquals(CatalogMarkdown.render(PiagetCatalog.loadDefault()), r.out());
     }

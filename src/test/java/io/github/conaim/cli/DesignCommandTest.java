@@ -9,8 +9,6 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import io.github.conaim.piaget.design.MethodologyDoc;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -18,28 +16,18 @@ import java.util.List;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 class DesignCommandTest {
 
-    private record Run(int exit, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        CommandLine cl = ConaimCli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int exit = cl.execute(args);
-        return new Run(exit, out.toString(), err.toString());
+    private static CliRun run(String... args) {
+        return CliRun.of(args);
     }
 
     private static final String KNOWN = "known designs: VALIDATION, EXP01, EXP02, EXP03, EXP04, EXP05, EXP06, TOUCH, SOUND, TRACK";
 
     @Test
     void listsTheTenDesigns() {
-        Run r = run("design", "--list");
+        CliRun r = run("design", "--list");
         assertEquals(0, r.exit(), r.err());
         List<String> ids = r.out().lines().map(l -> l.split("\\s+")[0]).toList();
         assertEquals(List.of("VALIDATION", "EXP01", "EXP02", "EXP03", "EXP04", "EXP05", "EXP06", "TOUCH", "SOUND",
@@ -54,7 +42,7 @@ class DesignCommandTest {
 
     @Test
     void textShowsTheSixStepsInOrderAndTheCheck() {
-        Run r = run("design", "exp02");
+        CliRun r = run("design", "exp02");
         assertEquals(0, r.exit(), r.err());
         String[] headings = {"1. Purpose", "2. Robotics equivalent", "3. CONAIM modules",
             "4. Temporal course", "5. Deployment", "6. Evaluation criteria", "Check: ok"};
@@ -73,7 +61,7 @@ class DesignCommandTest {
 
     @Test
     void dotFormatPrintsTheGraph() {
-        Run r = run("design", "VALIDATION", "--format", "dot");
+        CliRun r = run("design", "VALIDATION", "--format", "dot");
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("digraph \"VALIDATION: "), r.out());
         assertTrue(r.out().trim().endsWith("}"));
@@ -82,7 +70,7 @@ class DesignCommandTest {
 
     @Test
     void jsonFormatHasTheSixStepsAndTheGraph() throws IOException {
-        Run r = run("design", "EXP01", "--format", "json");
+        CliRun r = run("design", "EXP01", "--format", "json");
         assertEquals(0, r.exit(), r.err());
         JsonNode n = new ObjectMapper().readTree(r.out());
         List<String> keys = new ArrayList<>();
@@ -104,7 +92,7 @@ class DesignCommandTest {
     @Test
     void pngIsWrittenAndDecodes(@TempDir Path dir) throws IOException {
         Path png = dir.resolve("exp05.png");
-        Run r = run("design", "EXP05", "--format", "dot", "--png", png.toString());
+        CliRun r = run("design", "EXP05", "--format", "dot", "--png", png.toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("digraph"), "stdout stays the DOT text");
         assertTrue(r.err().startsWith("wrote " + png + " ("), r.err());
@@ -115,13 +103,13 @@ class DesignCommandTest {
 
     @Test
     void badArgumentsExitWith2AndSayWhy() {
-        Run unknown = run("design", "EXP07");
+        CliRun unknown = run("design", "EXP07");
         assertEquals(2, unknown.exit());
         assertEquals("conaim: unknown design 'EXP07'; " + KNOWN, unknown.err().trim());
-        Run none = run("design");
+        CliRun none = run("design");
         assertEquals(2, none.exit());
         assertEquals("conaim: give a design ID or --list; " + KNOWN, none.err().trim());
-        Run format = run("design", "EXP02", "--format", "svg");
+        CliRun format = run("design", "EXP02", "--format", "svg");
         assertEquals(2, format.exit());
         assertEquals("conaim: --format: must be text, dot or json, got 'svg'", format.err().trim());
         assertEquals(2, run("design", "--list", "EXP02").exit());
@@ -135,11 +123,11 @@ class DesignCommandTest {
         String stale = original.replace("\n### EXP02\n", "\n### STALE\n");
         assertTrue(!stale.equals(original));
         Files.writeString(copy, stale);
-        Run r = run("design", "--write-doc", copy.toString());
+        CliRun r = run("design", "--write-doc", copy.toString());
         assertEquals(0, r.exit(), r.err());
         assertEquals("wrote the designs section of " + copy + " (10 designs)", r.out().trim());
         assertEquals(original, Files.readString(copy));
-        Run missing = run("design", "--write-doc", dir.resolve("none.md").toString());
+        CliRun missing = run("design", "--write-doc", dir.resolve("none.md").toString());
         assertEquals(2, missing.exit());
         assertTrue(missing.err().contains("does not exist"), missing.err());
     }

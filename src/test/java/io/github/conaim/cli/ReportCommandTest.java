@@ -12,15 +12,12 @@ import io.github.conaim.experiment.TimedPose;
 import io.github.conaim.experiment.report.ResultsStore;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 class ReportCommandTest {
 
@@ -29,17 +26,8 @@ class ReportCommandTest {
     @TempDir
     Path dir;
 
-    private record Run(int exit, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        CommandLine cl = ConaimCli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int exit = cl.execute(args);
-        return new Run(exit, out.toString(), err.toString());
+    private static CliRun run(String... args) {
+        return CliRun.of(args);
     }
 
     /** A small EXP01 run: 12 training episodes, one test run that turned 7 times. */
@@ -61,7 +49,7 @@ class ReportCommandTest {
         ResultsStore.write(dir.resolve("a"), exp01(1));
         ResultsStore.write(dir.resolve("b"), exp01(2));
         Path md = dir.resolve("docs").resolve("reproduction.md");
-        Run r = run("report", "--out", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
+        CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("conaim report: 2 complete runs of 1 configurations, 0 incomplete; wrote " + md),
                 r.out());
@@ -74,7 +62,7 @@ class ReportCommandTest {
 
     @Test
     void aMissingFolderExitsWith2() {
-        Run r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("nowhere").toString());
+        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("nowhere").toString());
         assertEquals(2, r.exit());
         assertEquals("conaim: results folder " + dir.resolve("nowhere") + ": no such directory", r.err().trim());
     }
@@ -82,7 +70,7 @@ class ReportCommandTest {
     @Test
     void aFolderWithoutRunsExitsWith2() throws IOException {
         Files.createDirectories(dir.resolve("empty"));
-        Run r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("empty").toString());
+        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("empty").toString());
         assertEquals(2, r.exit());
         assertTrue(r.err().contains("no run folders (<slug>/seed-<n>"), r.err());
         assertTrue(!Files.exists(dir.resolve("r.md")));
@@ -92,7 +80,7 @@ class ReportCommandTest {
     void aCorruptSummaryExitsWith2NamingTheFile() throws IOException {
         Path run = ResultsStore.write(dir.resolve("a"), exp01(1));
         Files.writeString(run.resolve("summary.json"), "{\"formatVersion\": 1, ");
-        Run r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("a").toString());
+        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("a").toString());
         assertEquals(2, r.exit());
         assertTrue(r.err().startsWith("conaim: " + run.resolve("summary.json") + ": not valid JSON"), r.err());
         assertTrue(!r.err().contains("\tat "), "no stack trace");
@@ -100,7 +88,7 @@ class ReportCommandTest {
 
     @Test
     void noFolderIsAUsageError() {
-        Run r = run("report");
+        CliRun r = run("report");
         assertEquals(2, r.exit());
         assertTrue(r.err().contains("RESULTS_DIR"), r.err());
     }

@@ -7,35 +7,23 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /** {@code conaim validate}: files, determinism and exit codes. */
 class ValidateCommandTest {
 
-    private record Run(int exit, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        CommandLine cl = ConaimCli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int exit = cl.execute(args);
-        return new Run(exit, out.toString(), err.toString());
+    private static CliRun run(String... args) {
+        return CliRun.of(args);
     }
 
     @Test
     void writesTracesSummaryPlotsAndAReportThatIsTheSameEveryTime(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("out");
         Path report = dir.resolve("docs").resolve("validation.md");
-        Run r = run("validate", "--seconds", "12", "--direction-score", "RARITY", "--out", out.toString(),
+        CliRun r = run("validate", "--seconds", "12", "--direction-score", "RARITY", "--out", out.toString(),
                 "--report", report.toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().contains("rarity-ior"), r.out());
@@ -71,21 +59,21 @@ class ValidateCommandTest {
 
     @Test
     void badArgumentsExitWithTwoAndOneMessage(@TempDir Path dir) {
-        Run seconds = run("validate", "--seconds", "-3", "--out", dir.toString());
+        CliRun seconds = run("validate", "--seconds", "-3", "--out", dir.toString());
         assertEquals(2, seconds.exit());
         assertTrue(seconds.err().contains("--seconds: must be a positive number, got -3.0"), seconds.err());
-        Run score = run("validate", "--direction-score", "SOMETIMES", "--out", dir.toString());
+        CliRun score = run("validate", "--direction-score", "SOMETIMES", "--out", dir.toString());
         assertEquals(2, score.exit());
         assertTrue(score.err().contains("--direction-score: must be AGREEMENT, RARITY or BOTH, got 'SOMETIMES'"),
                 score.err());
-        Run report = run("validate", "--seconds", "1", "--out", dir.toString(), "--report", dir.resolve("r.txt").toString());
+        CliRun report = run("validate", "--seconds", "1", "--out", dir.toString(), "--report", dir.resolve("r.txt").toString());
         assertEquals(2, report.exit());
         assertTrue(report.err().contains("--report: must name a markdown file"), report.err());
-        Run scene = run("validate", "--seconds", "1", "--out", dir.toString(), "--scene", "no-such-scene");
+        CliRun scene = run("validate", "--seconds", "1", "--out", dir.toString(), "--scene", "no-such-scene");
         assertEquals(2, scene.exit());
         assertTrue(scene.err().contains("no-such-scene"), scene.err());
         assertFalse(scene.err().contains("\tat "), "no stack trace");
-        Run notANumber = run("validate", "--seconds", "soon");
+        CliRun notANumber = run("validate", "--seconds", "soon");
         assertEquals(2, notANumber.exit());
     }
 }

@@ -6,36 +6,24 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /** {@code conaim sense}, {@code conaim bench world} and {@code conaim view} from the command line. */
 class WorldCommandsTest {
 
-    private record Run(int exit, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        CommandLine cl = ConaimCli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int exit = cl.execute(args);
-        return new Run(exit, out.toString(), err.toString());
+    private static CliRun run(String... args) {
+        return CliRun.of(args);
     }
 
     @Test
     void senseprintsOneJsonObjectWithTheReadings(@TempDir Path dir) throws Exception {
         Path png = dir.resolve("frame.png");
-        Run r = run("sense", "static", "--pose", "0,0,0", "--png", png.toString());
+        CliRun r = run("sense", "static", "--pose", "0,0,0", "--png", png.toString());
         assertEquals(0, r.exit(), r.err());
         JsonNode n = new ObjectMapper().readTree(r.out());
         List<String> keys = new ArrayList<>();
@@ -55,8 +43,8 @@ class WorldCommandsTest {
     @Test
     void senseReportsACollisionAndAgreesWithTheReference() throws Exception {
         // 0.29 m from the right wall (x = 3) facing it: the front sonars read ~0.05 m < 0.07 m.
-        Run fast = run("sense", "scenes/static.json", "--pose", "2.74,-0.5,0");
-        Run ref = run("sense", "scenes/static.json", "--pose", "2.74,-0.5,0", "--reference");
+        CliRun fast = run("sense", "scenes/static.json", "--pose", "2.74,-0.5,0");
+        CliRun ref = run("sense", "scenes/static.json", "--pose", "2.74,-0.5,0", "--reference");
         assertEquals(0, fast.exit(), fast.err());
         JsonNode a = new ObjectMapper().readTree(fast.out());
         JsonNode b = new ObjectMapper().readTree(ref.out());
@@ -68,26 +56,26 @@ class WorldCommandsTest {
 
     @Test
     void badPosesAndScenesExitWithCodeTwoAndOneClearMessage(@TempDir Path dir) throws Exception {
-        Run notNumber = run("sense", "static", "--pose", "1,abc,0");
+        CliRun notNumber = run("sense", "static", "--pose", "1,abc,0");
         assertEquals(2, notNumber.exit());
         assertEquals("conaim: --pose: Y is not a number: \"abc\"", notNumber.err().trim());
 
-        Run tooFew = run("sense", "static", "--pose", "1,2");
+        CliRun tooFew = run("sense", "static", "--pose", "1,2");
         assertEquals(2, tooFew.exit());
         assertTrue(tooFew.err().contains("expected X,Y,YAW"), tooFew.err());
 
-        Run inWall = run("sense", "static", "--pose", "2.95,0,0");
+        CliRun inWall = run("sense", "static", "--pose", "2.95,0,0");
         assertEquals(2, inWall.exit());
         assertTrue(inWall.err().contains("overlaps wall $.walls[1]"), inWall.err());
 
         Path bad = dir.resolve("bad.json");
         Files.writeString(bad, Files.readString(Path.of("scenes/static.json")).replace("\"radius\": 0.25", "\"radius\": NaN"));
-        Run badScene = run("sense", bad.toString(), "--pose", "0,0,0");
+        CliRun badScene = run("sense", bad.toString(), "--pose", "0,0,0");
         assertEquals(2, badScene.exit());
         assertEquals("conaim: " + bad + ": $.obstacles[2].radius: must be a finite number, got NaN", badScene.err().trim());
         assertEquals(1, badScene.err().trim().lines().count(), "one message, no stack trace");
 
-        Run missing = run("sense", dir.resolve("none.json").toString(), "--pose", "0,0,0");
+        CliRun missing = run("sense", dir.resolve("none.json").toString(), "--pose", "0,0,0");
         assertEquals(2, missing.exit());
         assertTrue(missing.err().contains("file not found"), missing.err());
     }
@@ -95,7 +83,7 @@ class WorldCommandsTest {
     @Test
     void benchWorldPrintsBothPathsAndTheirRatio() throws Exception {
         // Only the output's shape and the readings' agreement are checked here; speed is not tested.
-        Run r = run("bench", "world", "--seconds", "0.2", "--rounds", "1");
+        CliRun r = run("bench", "world", "--seconds", "0.2", "--rounds", "1");
         assertEquals(0, r.exit(), r.err());
         JsonNode n = new ObjectMapper().readTree(r.out());
         assertTrue(n.get("cached").get("cycles").asLong() > 0);
@@ -108,7 +96,7 @@ class WorldCommandsTest {
     @Test
     void viewRefusesToRunWithoutADisplay() {
         // Tests run headless (surefire sets java.awt.headless=true): the viewer reports failure.
-        Run r = run("view", "static");
+        CliRun r = run("view", "static");
         assertEquals(1, r.exit());
         assertTrue(r.err().contains("no display"), r.err());
         assertEquals(2, run("view", "no-such-scene").exit());
