@@ -14,14 +14,9 @@ import io.github.conaim.sim.render.Overlay;
 import io.github.conaim.sim.render.WorldRenderer;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
-import java.awt.Dimension;
-import java.awt.Graphics;
-import java.awt.Graphics2D;
+import io.github.conaim.sim.view.SimulationWindow;
 import java.awt.GraphicsEnvironment;
-import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
-import java.awt.event.WindowAdapter;
-import java.awt.event.WindowEvent;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
@@ -31,13 +26,7 @@ import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CountDownLatch;
 import java.util.stream.Stream;
-import javax.swing.JFrame;
-import javax.swing.JPanel;
-import javax.swing.SwingUtilities;
-import javax.swing.Timer;
-import javax.swing.WindowConstants;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -266,55 +255,17 @@ final class DemoCommand implements Callable<Integer> {
         }
 
         void showAndWait() throws InterruptedException {
-            CountDownLatch closed = new CountDownLatch(1);
-            SwingUtilities.invokeLater(() -> open(closed));
-            closed.await();
-        }
-
-        private void open(CountDownLatch closed) {
-            JFrame frame = new JFrame("conaim demo: " + drive.configuration().slug());
-            JPanel panel = new JPanel() {
-                private static final long serialVersionUID = 1L;
-
-                @Override
-                protected void paintComponent(Graphics g) {
-                    super.paintComponent(g);
-                    Overlay o = overlay(drive);
-                    renderer.paint((Graphics2D) g, drive.world(), paused ? o.withCaption(o.caption() + "  PAUSED") : o);
-                }
-            };
-            panel.setPreferredSize(new Dimension(renderer.width(), renderer.height()));
-            frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-            frame.add(panel);
-            frame.pack();
-            frame.setResizable(false);
-            Timer timer = new Timer(periodMs, e -> {
-                tick();
-                panel.repaint();
-            });
-            frame.addKeyListener(new KeyAdapter() {
-                @Override
-                public void keyPressed(KeyEvent e) {
-                    switch (e.getKeyCode()) {
-                        case KeyEvent.VK_P -> paused = !paused;
-                        case KeyEvent.VK_R -> drive.skipEpisode();
-                        case KeyEvent.VK_ESCAPE -> frame.dispose();
-                        default -> {
-                            // other keys do nothing
+            SimulationWindow.showAndWait("conaim demo: " + drive.configuration().slug(), renderer.width(),
+                    renderer.height(), periodMs, this::tick, g -> {
+                        Overlay o = overlay(drive);
+                        renderer.paint(g, drive.world(), paused ? o.withCaption(o.caption() + "  PAUSED") : o);
+                    }, code -> {
+                        if (code == KeyEvent.VK_P) {
+                            paused = !paused;
+                        } else if (code == KeyEvent.VK_R) {
+                            drive.skipEpisode();
                         }
-                    }
-                }
-            });
-            frame.addWindowListener(new WindowAdapter() {
-                @Override
-                public void windowClosed(WindowEvent e) {
-                    timer.stop();
-                    closed.countDown();
-                }
-            });
-            frame.setLocationByPlatform(true);
-            frame.setVisible(true);
-            timer.start();
+                    });
         }
     }
 }

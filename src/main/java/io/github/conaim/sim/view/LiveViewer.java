@@ -5,19 +5,7 @@ import io.github.conaim.sim.Pioneer;
 import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.render.Overlay;
 import io.github.conaim.sim.render.WorldRenderer;
-import java.awt.Dimension;
-import java.awt.Graphics;
-import java.awt.Graphics2D;
-import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
-import java.awt.event.WindowAdapter;
-import java.awt.event.WindowEvent;
-import java.util.concurrent.CountDownLatch;
-import javax.swing.JFrame;
-import javax.swing.JPanel;
-import javax.swing.SwingUtilities;
-import javax.swing.Timer;
-import javax.swing.WindowConstants;
 
 /**
  * A Swing window that runs a {@link PioneerWorld} in real time (one cognitive cycle per
@@ -79,51 +67,15 @@ public final class LiveViewer {
      * @throws java.awt.HeadlessException if there is no display
      */
     public void showAndWait() throws InterruptedException {
-        CountDownLatch closed = new CountDownLatch(1);
-        SwingUtilities.invokeLater(() -> open(closed));
-        closed.await();
-    }
-
-    private void open(CountDownLatch closed) {
-        JFrame frame = new JFrame("conaim view: " + world.scene().name());
-        JPanel panel = new JPanel() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            protected void paintComponent(Graphics g) {
-                super.paintComponent(g);
-                renderer.paint((Graphics2D) g, world, new Overlay(laser, sonar, -1, null, java.util.List.of(),
+        SimulationWindow.showAndWait("conaim view: " + world.scene().name(), renderer.width(), renderer.height(),
+                periodMs, () -> {
+                    if (!paused) {
+                        tick();
+                    }
+                }, g -> renderer.paint(g, world, new Overlay(laser, sonar, -1, null, java.util.List.of(),
                         world.scene().name() + "  t = " + world.timeMs() / 1000.0 + " s  drive: " + drive
-                                + (paused ? "  PAUSED" : "") + (world.isCollided() ? "  COLLIDED (R resets)" : "")));
-            }
-        };
-        panel.setPreferredSize(new Dimension(renderer.width(), renderer.height()));
-        frame.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-        frame.add(panel);
-        frame.pack();
-        frame.setResizable(false);
-        Timer timer = new Timer(periodMs, e -> {
-            if (!paused) {
-                tick();
-            }
-            panel.repaint();
-        });
-        frame.addKeyListener(new KeyAdapter() {
-            @Override
-            public void keyPressed(KeyEvent e) {
-                key(e.getKeyCode(), frame);
-            }
-        });
-        frame.addWindowListener(new WindowAdapter() {
-            @Override
-            public void windowClosed(WindowEvent e) {
-                timer.stop();
-                closed.countDown();
-            }
-        });
-        frame.setLocationByPlatform(true);
-        frame.setVisible(true);
-        timer.start();
+                                + (paused ? "  PAUSED" : "") + (world.isCollided() ? "  COLLIDED (R resets)" : ""))),
+                this::key);
     }
 
     private void tick() {
@@ -137,7 +89,7 @@ public final class LiveViewer {
         world.step();
     }
 
-    private void key(int code, JFrame frame) {
+    private void key(int code) {
         Pioneer a = world.attentive();
         switch (code) {
             case KeyEvent.VK_UP -> a.setWheels(a.leftWheel() + KEY_STEP, a.rightWheel() + KEY_STEP);
@@ -157,7 +109,6 @@ public final class LiveViewer {
                     world.resetRandom(seed + resets);
                 }
             }
-            case KeyEvent.VK_ESCAPE -> frame.dispose();
             default -> {
                 // other keys do nothing
             }
