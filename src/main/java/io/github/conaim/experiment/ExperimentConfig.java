@@ -94,6 +94,17 @@ public final class ExperimentConfig {
      * {@link PioneerWorld#START_CLEARANCE} and takes no other value yet, so only that one is valid.
      */
     public double minStartClearance = PioneerWorld.START_CLEARANCE;
+    /** Wheel speeds {left, right} of Move forward, rad/s (SPEC §6 resolution: 4, 4). */
+    public double[] forwardWheels = {4.0, 4.0};
+    /** Wheel speeds {left, right} of Turn left, rad/s (SPEC §6 resolution: 0, 2). */
+    public double[] turnLeftWheels = {0.0, 2.0};
+    /** Wheel speeds {left, right} of Turn right, rad/s (SPEC §6 resolution: 2, 0). */
+    public double[] turnRightWheels = {2.0, 0.0};
+    /**
+     * When the rotate behaviours fix their target heading: ON_SELECTION (default),
+     * ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE (see docs/learning.md).
+     */
+    public String rotateLatch = "ON_SELECTION";
 
     /** @return a configuration with every default */
     public static ExperimentConfig defaults() {
@@ -206,6 +217,13 @@ public final class ExperimentConfig {
         if (!directionScore.equals("AGREEMENT") && !directionScore.equals("RARITY")) {
             throw bad(source, "directionScore", "\"" + directionScore + "\"", "must be AGREEMENT or RARITY");
         }
+        wheels(source, "forwardWheels", forwardWheels);
+        wheels(source, "turnLeftWheels", turnLeftWheels);
+        wheels(source, "turnRightWheels", turnRightWheels);
+        if (!java.util.Set.of("ON_SELECTION", "ON_SELECTION_OR_NEW_WINNER", "EVERY_CYCLE").contains(rotateLatch)) {
+            throw bad(source, "rotateLatch", "\"" + rotateLatch + "\"",
+                    "must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE");
+        }
         if (Double.compare(minStartClearance, PioneerWorld.START_CLEARANCE) != 0) {
             // the field is kept so that stored configurations say what was used
             throw bad(source, "minStartClearance", minStartClearance, "must be " + PioneerWorld.START_CLEARANCE
@@ -231,6 +249,13 @@ public final class ExperimentConfig {
             }
         }
         return out;
+    }
+
+    private static void wheels(String source, String field, double[] v) {
+        if (v == null || v.length != 2 || !Double.isFinite(v[0]) || !Double.isFinite(v[1])) {
+            throw bad(source, field, v == null ? "null" : java.util.Arrays.toString(v),
+                    "must be two finite wheel speeds [left, right] in rad/s");
+        }
     }
 
     private static void positive(String source, String field, long v) {

@@ -4,12 +4,15 @@ import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.behavior.BehaviorCodelet;
 import io.github.conaim.behavior.DoNothingCodelet;
+import io.github.conaim.behavior.HeadingController;
 import io.github.conaim.behavior.MoveForwardCodelet;
 import io.github.conaim.behavior.RotateAwayFromWinnerCodelet;
 import io.github.conaim.behavior.RotateBehaviorCodelet;
 import io.github.conaim.behavior.RotateTowardsWinnerCodelet;
+import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.TurnLeftCodelet;
 import io.github.conaim.behavior.TurnRightCodelet;
+import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.behavior.WheelsCommandCodelet;
 import io.github.conaim.behavior.WheelsContainer;
 import io.github.conaim.core.CyclePhase;
@@ -106,7 +109,7 @@ public final class LearningAgent {
 
         WheelsContainer wheels = WheelsContainer.create(mind);
         for (Action a : exp.actions().asList()) {
-            BehaviorCodelet b = behaviour(a);
+            BehaviorCodelet b = behaviour(a, params);
             b.addInput(action);
             b.addOutput(wheels);
             if (b instanceof RotateBehaviorCodelet rotate) {
@@ -121,20 +124,21 @@ public final class LearningAgent {
         mind.insertCodelet(motor, CyclePhase.MOTOR);
     }
 
-    private static BehaviorCodelet behaviour(Action a) {
+    private static BehaviorCodelet behaviour(Action a, ExperimentConfig p) {
+        TargetLatch latch = TargetLatch.valueOf(p.rotateLatch);
         switch (a) {
             case MOVE_FORWARD:
-                return new MoveForwardCodelet();
+                return new MoveForwardCodelet(new WheelCommand(p.forwardWheels[0], p.forwardWheels[1]));
             case TURN_LEFT:
-                return new TurnLeftCodelet();
+                return new TurnLeftCodelet(new WheelCommand(p.turnLeftWheels[0], p.turnLeftWheels[1]));
             case TURN_RIGHT:
-                return new TurnRightCodelet();
+                return new TurnRightCodelet(new WheelCommand(p.turnRightWheels[0], p.turnRightWheels[1]));
             case DO_NOTHING:
                 return new DoNothingCodelet();
             case ROTATE_TOWARDS_WINNER:
-                return new RotateTowardsWinnerCodelet();
+                return new RotateTowardsWinnerCodelet(new HeadingController(), latch);
             case ROTATE_AWAY_FROM_WINNER:
-                return new RotateAwayFromWinnerCodelet();
+                return new RotateAwayFromWinnerCodelet(new HeadingController(), latch);
             default:
                 throw new IllegalArgumentException("no behaviour for " + a);
         }

@@ -1,5 +1,6 @@
 package io.github.conaim.experiment;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -49,6 +50,24 @@ class ExperimentConfigTest {
         // SPEC §4: eq. 6.2 as printed; SPEC §6: nearest laser hit >= 0.5 m
         assertEquals("AGREEMENT", c.directionScore);
         assertEquals(0.5, c.minStartClearance);
+        // SPEC §6 action resolutions: forward (4, 4), turn left (0, 2), turn right (2, 0); the rotate
+        // target is fixed when the rotation is chosen (docs/learning.md)
+        assertArrayEquals(new double[] {4, 4}, c.forwardWheels);
+        assertArrayEquals(new double[] {0, 2}, c.turnLeftWheels);
+        assertArrayEquals(new double[] {2, 0}, c.turnRightWheels);
+        assertEquals("ON_SELECTION", c.rotateLatch);
+    }
+
+    @Test
+    void wheelSpeedsAndTheLatchAreParametersWithNamedErrors() {
+        ExperimentConfig c = ExperimentConfig.parse("{\"turnLeftWheels\": [-2, 2], \"rotateLatch\": \"EVERY_CYCLE\"}",
+                "p.json");
+        assertArrayEquals(new double[] {-2, 2}, c.turnLeftWheels);
+        assertEquals("EVERY_CYCLE", c.rotateLatch);
+        assertEquals("p.json: field 'turnRightWheels' must be two finite wheel speeds [left, right] in rad/s, got [1.0]",
+                error("{\"turnRightWheels\": [1]}"));
+        assertEquals("p.json: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
+                + " got \"SOMETIMES\"", error("{\"rotateLatch\": \"SOMETIMES\"}"));
     }
 
     @Test
