@@ -134,7 +134,7 @@
         <configuration>
           <archive>
             <manifest>
-              <mainClass>io.github.conaim.cli.ConaimCli</mainClass>
+              <mainClass>io.github.conaim.app.cli.ConaimCli</mainClass>
               <addClasspath>true</addClasspath>
               <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
               <classpathPrefix>lib/</classpathPrefix>

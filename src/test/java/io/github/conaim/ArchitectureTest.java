@@ -36,14 +36,14 @@ class ArchitectureTest {
             Map.entry("sim", Set.of("core", "robot")),
             Map.entry("sensory", Set.of("core", "robot")),
             Map.entry("attention", Set.of("core", "robot", "sensory")),
-            Map.entry("learning", Set.of("core", "robot", "sensory", "attention", "behavior")),
+            Map.entry("learning", Set.of("core", "robot", "sensory", "attention")),
             Map.entry("behavior", Set.of("core", "robot", "sensory", "attention", "learning")),
+            Map.entry("piaget", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior")),
+            Map.entry("agent", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior")),
             Map.entry("experiment", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
-                    "piaget")),
-            Map.entry("piaget", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
-                    "experiment")),
-            Map.entry("cli", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
-                    "experiment", "piaget")));
+                    "agent", "piaget")),
+            Map.entry("app", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
+                    "agent", "piaget", "experiment")));
 
     private static final Pattern REFERENCE = Pattern.compile("\\bio\\.github\\.conaim\\.([a-z][a-z0-9_]*)\\b");
 
@@ -139,16 +139,16 @@ class ArchitectureTest {
                 + "import io.github.conaim.sim.World;\n"
                 + "import static io.github.conaim.experiment.Runner.run;\n"
                 + "import io.github.conaim.core.io.AtomicFiles;\n"
-                + "class X { Object o = new io.github.conaim.cli.ConaimCli(); }\n";
-        assertEquals(Set.of("sim", "experiment", "core", "cli"), references(src));
-        assertTrue(!allowed("core", "sim") && !allowed("core", "cli") && allowed("core", "core"));
+                + "class X { Object o = new io.github.conaim.app.cli.ConaimCli(); }\n";
+        assertEquals(Set.of("sim", "experiment", "core", "app"), references(src));
+        assertTrue(!allowed("core", "sim") && !allowed("core", "app") && allowed("core", "core"));
     }
 
     @Test
     void theCheckerIgnoresCommentsAndStrings() {
         String src = "package io.github.conaim.core;\n"
                 + "/** See {@link io.github.conaim.sim.World}. */\n"
-                + "// io.github.conaim.cli\n"
+                + "// io.github.conaim.app.cli\n"
                 + "class X { String s = \"io.github.conaim.experiment\"; char q = '\"'; "
                 + "String t = \"\"\"\n io.github.conaim.learning\n\"\"\"; }\n";
         assertEquals(Set.of(), references(src));
@@ -156,13 +156,46 @@ class ArchitectureTest {
 
     @Test
     void theRulesFollowTheLayering() {
-        assertTrue(!allowed("sensory", "sim") && !allowed("sensory", "experiment") && !allowed("sensory", "cli"));
-        assertTrue(!allowed("attention", "sim") && !allowed("attention", "experiment") && !allowed("attention", "cli"));
+        assertTrue(!allowed("sensory", "sim") && !allowed("sensory", "experiment") && !allowed("sensory", "app"));
+        assertTrue(!allowed("attention", "sim") && !allowed("attention", "experiment") && !allowed("attention", "app"));
         assertTrue(!allowed("sensory", "attention"), "sensory is below attention");
         assertTrue(!allowed("robot", "sim"), "sim implements robot, not the other way");
-        assertTrue(!allowed("learning", "cli") && !allowed("experiment", "cli"), "only cli is the top");
-        assertTrue(allowed("attention", "sensory") && allowed("sim", "robot") && allowed("cli", "sim"));
-        assertTrue(allowed("somenewpackage", "cli"), "unmapped packages are free");
+        assertTrue(!allowed("learning", "behavior"), "behaviours read the learner's action, not the other way");
+        assertTrue(!allowed("agent", "experiment") && !allowed("piaget", "experiment"), "experiments use agents");
+        assertTrue(allowed("attention", "sensory") && allowed("sim", "robot") && allowed("app", "sim"));
+        assertTrue(allowed("somenewpackage", "app"), "unmapped packages are free");
         assertTrue(!allowed("core", "somenewpackage"), "but mapped ones may not use them");
+    }
+
+    @Test
+    void theLibraryNeverUsesTheApplication() {
+        for (String pkg : ALLOWED.keySet()) {
+            if (!pkg.equals("app")) {
+                assertTrue(!allowed(pkg, "app"), pkg + " must not use app");
+            }
+        }
+    }
+
+    @Test
+    void noTwoPackagesMayUseEachOther() {
+        List<String> both = new ArrayList<>();
+        for (Map.Entry<String, Set<String>> e : ALLOWED.entrySet()) {
+            for (String used : e.getValue()) {
+                if (ALLOWED.getOrDefault(used, Set.of()).contains(e.getKey())) {
+                    both.add(e.getKey() + " <-> " + used);
+                }
+            }
+        }
+        assertEquals(List.of(), both);
+    }
+
+    @Test
+    void everyPackageOfTheLibraryIsMapped() throws IOException {
+        Set<String> found = new TreeSet<>();
+        try (Stream<Path> dirs = Files.list(SOURCES)) {
+            dirs.filter(Files::isDirectory).forEach(d -> found.add(d.getFileName().toString()));
+        }
+        found.removeAll(ALLOWED.keySet());
+        assertEquals(Set.of(), found, "top-level packages missing from the map");
     }
 }

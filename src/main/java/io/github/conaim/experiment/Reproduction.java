@@ -1,6 +1,6 @@
 package io.github.conaim.experiment;
 
-import io.github.conaim.experiment.report.ResultsStore;
+import io.github.conaim.experiment.ResultsStore;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
 import java.nio.file.Files;

@@ -9,7 +9,7 @@ import java.util.Objects;
 /**
  * Everything a finished learning run leaves behind (SPEC §6): its configuration and parameters,
  * the per-episode metrics of training and testing, the test trajectories, the attentional trace
- * of the first test run, and what it cost. {@code io.github.conaim.experiment.report.ResultsStore}
+ * of the first test run, and what it cost. {@code io.github.conaim.experiment.ResultsStore}
  * writes it to, and reads it from, a folder {@code <out>/<slug>/seed-<n>/}.
  *
  * @param configuration    the experiment and state mode

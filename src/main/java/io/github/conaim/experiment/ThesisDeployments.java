@@ -6,17 +6,18 @@ import io.github.conaim.core.Mind;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.piaget.design.Deployment;
 import io.github.conaim.piaget.design.DeploymentProvider;
+import io.github.conaim.piaget.design.DesignRegistry;
 import io.github.conaim.piaget.design.ThesisDesigns;
 import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.scene.SceneLoader;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.function.Supplier;
 
 /**
- * Step 5 of the methodology for the thesis's designs: the real minds, found by
- * {@link io.github.conaim.piaget.design.DesignRegistry#standard()} through
- * {@code META-INF/services}. {@value ThesisDesigns#VALIDATION} deploys the {@link ValidationAgent}
+ * Step 5 of the methodology for the thesis's designs: the real minds, which {@link #registry()}
+ * puts into the declared designs. {@value ThesisDesigns#VALIDATION} deploys the {@link ValidationAgent}
  * in the {@code validation} scene; EXP01–EXP06 deploy the {@link LearningAgent} of their
  * experiment in their scene, with default parameters and the state mode of {@link #designMode}.
  *
@@ -28,8 +29,16 @@ import java.util.function.Supplier;
  */
 public final class ThesisDeployments implements DeploymentProvider {
 
-    /** Called by the service loader. */
+    /** The provider of the thesis's deployments. */
     public ThesisDeployments() {
+    }
+
+    /**
+     * @return every declared design (the thesis's and the Piagetian ones), the thesis's with their
+     *         real minds
+     */
+    public static DesignRegistry registry() {
+        return DesignRegistry.declared().withProviders(List.of(new ThesisDeployments()));
     }
 
     @Override

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.experiment.report.ResultsStore;
+import io.github.conaim.experiment.ResultsStore;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;

@@ -22,7 +22,7 @@ class ThesisDeploymentsTest {
     @Test
     void theStandardRegistryDeploysTheRealMindsAndEachMatchesItsCourse() {
         PiagetCatalog catalog = PiagetCatalog.loadDefault();
-        DesignRegistry registry = DesignRegistry.standard();
+        DesignRegistry registry = ThesisDeployments.registry();
         assertEquals(ThesisDesigns.ids(), registry.ids().subList(0, ThesisDesigns.ids().size()));
         for (ExperimentDesign d : registry.designs()) {
             if (!ThesisDesigns.ids().contains(d.id())) {

@@ -132,7 +132,7 @@ class ValidationExperimentTest {
         assertEquals(0, r.metrics().robotInViewCycles());
         assertEquals(0, r.metrics().winnerAtRobotCycles());
         assertTrue(r.trace().stream().allMatch(x -> x.robot() == null && x.robotIndex() == -1));
-        String csv = io.github.conaim.experiment.report.ValidationReport.csv(r);
+        String csv = io.github.conaim.app.report.ValidationReport.csv(r);
         long header = csv.lines().findFirst().orElseThrow().chars().filter(c -> c == ',').count();
         assertTrue(csv.lines().allMatch(l -> l.chars().filter(c -> c == ',').count() == header));
     }

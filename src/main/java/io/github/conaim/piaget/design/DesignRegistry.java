@@ -1,14 +1,11 @@
 package io.github.conaim.piaget.design;
 
-import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
-import java.util.ServiceLoader;
 
 /**
  * The experiment designs by id, and which deployment each uses. Immutable: {@link #withDeployment}
@@ -36,17 +33,6 @@ public final class DesignRegistry {
         ThesisDesigns.all().forEach(d -> m.put(d.id(), d));
         PiagetDesigns.all().forEach(d -> m.put(d.id(), d));
         return new DesignRegistry(m);
-    }
-
-    /**
-     * @return the declared designs with the deployments of every {@link DeploymentProvider} found
-     * @throws DesignException if a provider names an unknown design, or two provide the same one
-     */
-    public static DesignRegistry standard() {
-        List<DeploymentProvider> providers = new ArrayList<>();
-        ServiceLoader.load(DeploymentProvider.class).forEach(providers::add);
-        providers.sort(Comparator.comparing(p -> p.getClass().getName()));
-        return declared().withProviders(providers);
     }
 
     /**

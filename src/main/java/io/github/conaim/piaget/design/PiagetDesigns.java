@@ -31,7 +31,7 @@ import java.util.List;
  * The Piagetian experiments beyond the thesis (issue 6), declared with the six-step methodology:
  * {@value #TOUCH} and {@value #SOUND} (Table 5.2 substages 1-2) and {@value #TRACK} (Table 5.1
  * substages 1-3). They run with {@code scripts/conaim piaget run}; the metric keys of their criteria
- * are the ones {@code io.github.conaim.experiment.piaget.PiagetReport} measures. Deployment: the
+ * are the ones {@code io.github.conaim.app.report.PiagetReport} measures. Deployment: the
  * declared structure (the runnable wiring is {@code PiagetAgent}).
  */
 public final class PiagetDesigns {

@@ -12,8 +12,8 @@
  * {@link io.github.conaim.piaget.design.EvaluationCriterion}s. A
  * {@link io.github.conaim.piaget.design.MindGraph} reads any mind's codelet/memory graph;
  * {@link io.github.conaim.piaget.design.CourseComparison} checks it against the course;
- * {@link io.github.conaim.piaget.design.MindGraphDot} and
- * {@link io.github.conaim.piaget.design.MindGraphPng} draw it.
+ * {@link io.github.conaim.app.designdoc.MindGraphDot} and
+ * {@link io.github.conaim.app.designdoc.MindGraphPng} draw it.
  * {@link io.github.conaim.piaget.design.ThesisDesigns} declares the §6.6 validation and
  * EXP01-EXP06; {@link io.github.conaim.piaget.design.DesignRegistry} holds them and lets the
  * experiment package swap the declared structures for real wiring

@@ -1,5 +1,7 @@
 package io.github.conaim.piaget.design;
 
+import io.github.conaim.experiment.ThesisDeployments;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
@@ -25,7 +27,7 @@ class DesignRegistryTest {
 
     @Test
     void standardHasTheDeclaredDesigns() {
-        assertEquals(DesignRegistry.declared().ids(), DesignRegistry.standard().ids());
+        assertEquals(DesignRegistry.declared().ids(), ThesisDeployments.registry().ids());
     }
 
     @Test

@@ -1,5 +1,8 @@
 package io.github.conaim.piaget.design;
 
+import io.github.conaim.app.designdoc.MethodologyDoc;
+
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 

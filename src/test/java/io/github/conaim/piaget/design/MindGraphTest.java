@@ -68,7 +68,7 @@ class MindGraphTest {
         assertEquals(List.of("A"), g.outputsOf("reader"));
         assertEquals(1 + 1 + 2 + 2 + 1, g.edges().size());
         // without Mind.getPhase in the core, the phase of a codelet that is not declared is unknown
-        CyclePhase expected = CodeletPhases.mindReportsPhases() ? CyclePhase.LEARNING : null;
+        CyclePhase expected = CyclePhase.LEARNING;
         assertEquals(expected, g.node("think").orElseThrow().phase());
     }
 

@@ -1,0 +1,196 @@
+package io.github.conaim.app.cli;
+
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.StreamWriteFeature;
+import io.github.conaim.attention.Winner;
+import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.attention.pioneer.AttentionPathway;
+import io.github.conaim.core.Mind;
+import io.github.conaim.robot.replay.ReplayFormatException;
+import io.github.conaim.robot.replay.ReplayOutsideCommunication;
+import io.github.conaim.sensory.TimedMap;
+import io.github.conaim.sensory.pioneer.DirectionScore;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code conaim attention}: runs the bottom-up attentional pathway (SPEC §4–§5) over a recorded
+ * sensor log, without a simulator, on a simulated clock that takes each line's {@code t}, and
+ * writes one line of maps and winners per input line.
+ *
+ * <h2>Input</h2>
+ * JSON Lines, {@code {"t": <ms>, "sonar": [8 numbers, m], "laser": [180 numbers, m]}}; see
+ * {@link ReplayOutsideCommunication} for the rules.
+ *
+ * <h2>Output</h2>
+ * One JSON object per input line, in order:
+ * {@code {"t", "direction": [8], "distance": [8], "combined": [8], "attentional": [8],
+ * "salience": [8], "winner": <index or -1>, "winners": [[index, firingTime], ...]}}, where for the
+ * cycle at t: direction = F1(t), distance = F2(t), combined = C(t), salience = L(t) = C(t) ⊙ M(t−1),
+ * attentional = M(t), winner = argmax L(t) (−1 when max L(t) ≤ 0) and winners = the active list
+ * after the cycle.
+ *
+ * <h2>Atomic, and nothing lost</h2>
+ * Lines go to {@code OUT.jsonl.partial} as they are computed, each flushed to the operating
+ * system when written. At the end of the log the partial file is renamed to {@code OUT.jsonl}
+ * (atomically where the file system can), so {@code OUT.jsonl} is only ever a complete result
+ * (an earlier one is replaced only then). A malformed line stops the run with exit code 2 and a
+ * message naming its number and what is wrong; the partial file is kept with every line computed
+ * before it, and an earlier {@code OUT.jsonl} is left untouched.
+ */
+@Command(name = "attention",
+        header = "Run the bottom-up attention pathway over a sensor log (JSON Lines).", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Run the bottom-up attentional pathway over a sensor log (JSON Lines) and write its maps and"
+                + " winners, one line per input line.",
+            "Input lines: {\"t\": <ms>, \"sonar\": [8 numbers, m], \"laser\": [180 numbers, m]}.",
+            "Output lines: {\"t\", \"direction\", \"distance\", \"combined\", \"attentional\", \"salience\", \"winner\","
+                + " \"winners\"}; see docs/attention.md."},
+        exitCodeListHeading = "Exit codes:%n",
+        exitCodeList = {"0:done", "1:failure", "2:bad arguments or a malformed input line"})
+final class AttentionCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--input", required = true, paramLabel = "LOG.jsonl", description = "the sensor log")
+    Path input;
+
+    @Option(names = "--output", required = true, paramLabel = "OUT.jsonl", description = "the result; written atomically")
+    Path output;
+
+    @Option(names = "--direction-score", defaultValue = "AGREEMENT", paramLabel = "AGREEMENT|RARITY",
+            description = "how F1 scores a direction: count/N (eq. 6.2, default) or 1 - count/N")
+    DirectionScore directionScore;
+
+    /** Counts of one replay run. */
+    record Summary(long lines, long winnersRecorded) {
+    }
+
+    @Override
+    public Integer call() throws IOException {
+        if (!Files.isRegularFile(input)) {
+            throw new InputException("--input " + input + ": no such file");
+        }
+        if (Files.exists(output) && Files.isSameFile(input, output)) {
+            throw new InputException("--output " + output + " is the input file");
+        }
+        Path partial = partialPath(output);
+        Path parent = output.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        AttentionParameters params = AttentionParameters.DEFAULTS.withDirectionScore(directionScore);
+        long start = System.nanoTime(); // throughput report only; the run itself is on simulated time
+        Summary summary;
+        try (ReplayOutsideCommunication replay = ReplayOutsideCommunication.open(input);
+                Writer out = Files.newBufferedWriter(partial, StandardCharsets.UTF_8)) {
+            summary = replay(replay, out, params);
+        } catch (ReplayFormatException e) {
+            long kept = e.getLineNumber() - 1;
+            String keptWhat = kept == 0 ? "; no line came before it (" + partial + " is empty)"
+                    : "; the " + kept + (kept == 1 ? " line" : " lines") + " before it are kept in " + partial;
+            throw new InputException(e.getMessage() + keptWhat, e);
+        } catch (NoSuchFileException e) {
+            throw new InputException("cannot open " + e.getFile() + ": no such file or directory", e);
+        }
+        moveIntoPlace(partial, output);
+        double seconds = (System.nanoTime() - start) / 1e9;
+        spec.commandLine().getErr().println(String.format(Locale.ROOT,
+                "conaim attention: %d lines, %d winners recorded, %.0f lines/s; wrote %s",
+                summary.lines(), summary.winnersRecorded(), summary.lines() / Math.max(seconds, 1e-9), output));
+        spec.commandLine().getErr().flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    /**
+     * Runs the pathway over every line of {@code replay}, writing one JSON line per input line
+     * and flushing each.
+     *
+     * @throws ReplayFormatException at the first malformed line, after flushing the lines before it
+     */
+    static Summary replay(ReplayOutsideCommunication replay, Writer out, AttentionParameters params) throws IOException {
+        Mind mind = Mind.stepped(Mind.DEFAULT_CYCLE_PERIOD_MS);
+        AttentionPathway pathway = AttentionPathway.install(mind, replay, params);
+        JsonGenerator g = JsonFactory.builder().enable(StreamWriteFeature.USE_FAST_DOUBLE_WRITER).build()
+                .createGenerator(out);
+        g.disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+        g.setRootValueSeparator(null);
+        long lines = 0;
+        try {
+            while (replay.step()) {
+                mind.stepAt(replay.getTimeMs());
+                writeLine(g, replay.getTimeMs(), pathway);
+                g.writeRaw('\n');
+                g.flush();
+                lines++;
+            }
+        } finally {
+            g.flush();
+        }
+        return new Summary(lines, pathway.recordedWinners());
+    }
+
+    private static void writeLine(JsonGenerator g, long t, AttentionPathway p) throws IOException {
+        g.writeStartObject();
+        g.writeNumberField("t", t);
+        writeMap(g, "direction", p.direction());
+        writeMap(g, "distance", p.distance());
+        writeMap(g, "combined", p.combined());
+        writeMap(g, "attentional", p.attentional());
+        writeMap(g, "salience", p.salience());
+        g.writeNumberField("winner", p.winner());
+        g.writeArrayFieldStart("winners");
+        for (Winner w : p.winners()) {
+            g.writeStartArray();
+            g.writeNumber(w.index());
+            g.writeNumber(w.firingTime());
+            g.writeEndArray();
+        }
+        g.writeEndArray();
+        g.writeEndObject();
+    }
+
+    private static void writeMap(JsonGenerator g, String field, TimedMap m) throws IOException {
+        g.writeFieldName(field);
+        if (m == null) {
+            g.writeNull();
+            return;
+        }
+        g.writeStartArray();
+        for (int i = 0; i < m.size(); i++) {
+            g.writeNumber(m.get(i));
+        }
+        g.writeEndArray();
+    }
+
+    /** @return {@code OUT.jsonl.partial} next to {@code OUT.jsonl} */
+    static Path partialPath(Path output) {
+        return output.resolveSibling(output.getFileName() + ".partial");
+    }
+
+    private static void moveIntoPlace(Path partial, Path output) {
+        try {
+            try {
+                Files.move(partial, output, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(partial, output, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot rename " + partial + " to " + output + ": " + e.getMessage(), e);
+        }
+    }
+}

@@ -1,0 +1,131 @@
+package io.github.conaim.app.cli;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import io.github.conaim.piaget.Ability;
+import io.github.conaim.piaget.CatalogEntry;
+import io.github.conaim.piaget.CatalogMarkdown;
+import io.github.conaim.piaget.CatalogQuery;
+import io.github.conaim.piaget.CatalogTextTable;
+import io.github.conaim.piaget.PiagetCatalog;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code conaim catalog}: lists the Piagetian sensorimotor experiments of Tables 5.1-5.11, filtered
+ * by ability, substage and sensor, as a text table, JSON or Markdown; or regenerates
+ * {@code docs/piaget-catalog.md}.
+ */
+@Command(name = "catalog",
+        header = "List the Piagetian sensorimotor experiments (thesis Tables 5.1-5.11).", mixinStandardHelpOptions = true,
+        description = {
+            "List the Piagetian sensorimotor experiments (thesis Tables 5.1-5.11).",
+            "Filters combine. Ability and sensor names match ignoring case, spaces and punctuation, "
+                    + "as the thesis name, the short name or the constant (e.g. 'track objects', "
+                    + "TRACK_OBJECTS, fears; Vision, tact, microphone)."})
+final class CatalogCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--ability", paramLabel = "A", description = "Only rows of this ability.")
+    String ability;
+
+    @Option(names = "--substage", paramLabel = "N", description = "Only rows of sensorimotor substage N (1..6).")
+    Integer substage;
+
+    @Option(names = "--sensor", paramLabel = "S", description = "Only rows that use this sensor.")
+    String sensor;
+
+    @Option(names = "--format", paramLabel = "F", defaultValue = "table",
+            description = "Output format: table (default), json or markdown.")
+    String format;
+
+    @Option(names = "--catalog", paramLabel = "FILE",
+            description = "Read this catalog JSON file instead of the bundled one.")
+    Path catalogFile;
+
+    @Option(names = "--write-doc", paramLabel = "FILE",
+            description = "Write the whole catalog as Markdown to FILE (atomically), e.g. "
+                    + CatalogMarkdown.DOC_PATH + "; takes no filters.")
+    Path writeDoc;
+
+    private enum Format { TABLE, JSON, MARKDOWN }
+
+    @Override
+    public Integer call() throws IOException {
+        Format fmt = parseFormat();
+        PiagetCatalog catalog = catalogFile == null ? PiagetCatalog.loadDefault() : PiagetCatalog.load(catalogFile);
+        PrintWriter out = spec.commandLine().getOut();
+
+        if (writeDoc != null) {
+            if (ability != null || substage != null || sensor != null
+                    || spec.commandLine().getParseResult().hasMatchedOption("--format")) {
+                throw new InputException("--write-doc writes the whole catalog as Markdown;"
+                        + " do not combine it with --ability, --substage, --sensor or --format");
+            }
+            CatalogMarkdown.write(catalog, writeDoc);
+            out.println("wrote " + writeDoc + " (" + catalog.entries().size() + " rows, "
+                    + catalog.tables().size() + " tables)");
+            out.flush();
+            return ConaimCli.EXIT_OK;
+        }
+
+        CatalogQuery query = query(catalog);
+        List<CatalogEntry> rows = catalog.find(query);
+        switch (fmt) {
+            case JSON -> out.println(json(rows));
+            case MARKDOWN -> out.print(CatalogMarkdown.render(catalog, rows));
+            default -> {
+                out.print(CatalogTextTable.render(rows));
+                out.println(rows.size() + " of " + catalog.entries().size() + " rows");
+            }
+        }
+        out.flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    private Format parseFormat() {
+        try {
+            return Format.valueOf(format.trim().toUpperCase(Locale.ROOT));
+        } catch (IllegalArgumentException e) {
+            throw new InputException("--format: must be table, json or markdown, got '" + format + "'");
+        }
+    }
+
+    private CatalogQuery query(PiagetCatalog catalog) {
+        CatalogQuery q = CatalogQuery.all();
+        if (ability != null) {
+            Ability a = Ability.lookup(ability).orElseThrow(() -> new InputException(
+                    "--ability: unknown ability '" + ability + "'; known abilities: " + Ability.knownNames()));
+            q = q.ability(a);
+        }
+        if (substage != null) {
+            if (substage < CatalogEntry.MIN_SUBSTAGE || substage > CatalogEntry.MAX_SUBSTAGE) {
+                throw new InputException("--substage: must be a sensorimotor substage in "
+                        + CatalogEntry.MIN_SUBSTAGE + ".." + CatalogEntry.MAX_SUBSTAGE + ", got " + substage);
+            }
+            q = q.substage(substage);
+        }
+        if (sensor != null) {
+            String s = catalog.findSensor(sensor).orElseThrow(() -> new InputException(
+                    "--sensor: unknown sensor '" + sensor + "'; known sensors: "
+                            + String.join(", ", catalog.sensors())));
+            q = q.sensor(s);
+        }
+        return q;
+    }
+
+    private static String json(List<CatalogEntry> rows) throws JsonProcessingException {
+        return new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(rows);
+    }
+}

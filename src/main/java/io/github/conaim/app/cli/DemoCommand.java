@@ -1,0 +1,271 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.experiment.Checkpoint;
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.ExperimentRun;
+import io.github.conaim.experiment.GreedyDrive;
+import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.Reproduction;
+import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.learning.Action;
+import io.github.conaim.sim.render.Overlay;
+import io.github.conaim.sim.render.WorldRenderer;
+import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
+import io.github.conaim.sim.view.SimulationWindow;
+import java.awt.GraphicsEnvironment;
+import java.awt.event.KeyEvent;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.stream.Stream;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/**
+ * {@code conaim demo}: a trained agent driving in a live window, greedily, with its salience map
+ * and attention winner drawn. The table comes from a stored run ({@code --results}) or from a short
+ * training in process. {@code --frames N --png FILE} renders N cycles offscreen instead.
+ */
+@Command(name = "demo",
+        header = "Watch a trained agent drive greedily in a live window (or render frames to PNG).", mixinStandardHelpOptions = true,
+        description = {"Train an agent (or load a stored run's table) and watch it drive greedily",
+            "in real time, with the salience strip and the winner's arrow.",
+            "Keys: P pauses, R starts the next episode, Esc closes.",
+            "Headless: --frames N --png FILE renders N cycles to a PNG instead.",
+            "Example: conaim demo EXP02 --mode salience --episodes 300"})
+final class DemoCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", arity = "0..1", paramLabel = "EXPERIMENT", defaultValue = "EXP02",
+            description = "EXP01 .. EXP06 (default ${DEFAULT-VALUE}).")
+    String experiment;
+
+    @Option(names = "--mode", paramLabel = "MODE",
+            description = "State mode: salience, sonar or salience-sonar (default: the experiment's first, salience"
+                    + " for attentive agents).")
+    String mode;
+
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed (default ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--episodes", paramLabel = "N", defaultValue = "300",
+            description = "Training episodes before driving (default ${DEFAULT-VALUE}); not with --results.")
+    int episodes;
+
+    @Option(names = "--config", paramLabel = "FILE",
+            description = "JSON parameters of the training (see docs/reproduction-howto.md); not with --results.")
+    Path config;
+
+    @Option(names = "--results", paramLabel = "DIR",
+            description = "Drive with the table of the stored run DIR/<EXP-mode>/seed-<n>/ (its final checkpoint)"
+                    + " instead of training.")
+    Path results;
+
+    @Option(names = "--speed", paramLabel = "X", defaultValue = "1",
+            description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
+    double speed;
+
+    @Option(names = "--width", paramLabel = "PX", defaultValue = "900",
+            description = "Window or image width in pixels (default ${DEFAULT-VALUE}).")
+    int width;
+
+    @Option(names = "--frames", paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
+    Integer frames;
+
+    @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles.")
+    Path png;
+
+    @Option(names = "--no-progress", description = "No progress bar on stderr while training.")
+    boolean noProgress;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        ExperimentId id = ExperimentId.parse(experiment);
+        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
+        checkArguments();
+        PrintWriter out = spec.commandLine().getOut();
+        if (frames == null && GraphicsEnvironment.isHeadless()) {
+            spec.commandLine().getErr().println("conaim demo: error: no display (headless); use --frames N --png FILE"
+                    + " to render offscreen");
+            spec.commandLine().getErr().flush();
+            return ConaimCli.EXIT_FAILURE;
+        }
+        Scene scene = new SceneLoader().loadStandard(id.scene());
+        GreedyDrive drive = results != null ? stored(c, scene, out) : trained(c, scene, out);
+        if (frames != null) {
+            for (int f = 0; f < frames; f++) {
+                drive.cycle();
+            }
+            WorldRenderer.writePng(new WorldRenderer(scene, width).render(drive.world(), overlay(drive)), png);
+            out.println(summary(drive) + "; wrote " + png);
+            out.flush();
+            return ConaimCli.EXIT_OK;
+        }
+        int periodMs = (int) Math.max(1, Math.round(drive.world().scene().world().cyclePeriodMs() / speed));
+        new Window(drive, scene, periodMs, width).showAndWait();
+        out.println(summary(drive));
+        out.flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    private void checkArguments() {
+        if (seed < 0) {
+            throw new InputException("--seed must not be negative, got " + seed);
+        }
+        if (episodes <= 0) {
+            throw new InputException("--episodes must be positive, got " + episodes);
+        }
+        if (!(speed > 0) || !Double.isFinite(speed)) {
+            throw new InputException("--speed must be a positive number, got " + speed);
+        }
+        if (width < 200) {
+            throw new InputException("--width must be at least 200 pixels, got " + width);
+        }
+        if ((frames == null) != (png == null)) {
+            throw new InputException("--frames and --png go together: --frames N --png FILE");
+        }
+        if (frames != null && frames <= 0) {
+            throw new InputException("--frames must be positive, got " + frames);
+        }
+        if (results != null && (config != null || spec.commandLine().getParseResult().hasMatchedOption("--episodes"))) {
+            throw new InputException("--results drives with the stored run's table and parameters: drop --episodes and"
+                    + " --config");
+        }
+    }
+
+    /** The final checkpoint of a stored run (or the last one of an interrupted run). */
+    private GreedyDrive stored(Configuration c, Scene scene, PrintWriter out) {
+        if (!Files.isDirectory(results)) {
+            throw new InputException("--results " + results + ": no such directory");
+        }
+        Path run = new Job(c, seed).dir(results);
+        Path cp = run.resolve(Reproduction.CHECKPOINT_DIR);
+        Checkpoint k = Checkpoint.read(cp);
+        if (k == null) {
+            throw new InputException(cp + ": no trained table there; make one with: scripts/conaim run "
+                    + c.experiment() + " --mode " + modeName(c) + " --seed " + seed + " --out " + results);
+        }
+        ExperimentConfig p = ExperimentConfig.parse(k.configJson(), cp.resolve(Checkpoint.MARKER).toString());
+        String state = ResultsStore.isComplete(run) ? "complete" : "interrupted";
+        out.println("demo: the table of " + run + " after episode " + k.nextEpisode() + " of " + p.episodes + " ("
+                + state + " run)");
+        out.flush();
+        return GreedyDrive.fromCheckpoint(c, p, scene, seed, cp);
+    }
+
+    /** Trains in process, into a temporary checkpoint folder, and drives with the final table. */
+    private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out) throws IOException {
+        ExperimentConfig p = config == null ? ExperimentConfig.defaults() : ExperimentConfig.load(config);
+        p.episodes = episodes;
+        p.testRuns = 0;
+        p.checkpointEvery = episodes; // only the final table is needed
+        p.validate(config == null ? "command line" : config.toString());
+        Path tmp = Files.createTempDirectory("conaim-demo-");
+        try {
+            Job job = new Job(c, seed);
+            long t0 = System.nanoTime();
+            try (ProgressReporter bar = new ProgressReporter("training " + job, List.of(job), p.episodes, 0,
+                    !noProgress, System.err)) {
+                new ExperimentRun(c, p, scene, seed, tmp)
+                        .withProgress((phase, done, total, mean) -> bar.progress(job, phase, done, total, mean))
+                        .run();
+            }
+            out.printf(Locale.ROOT, "demo: trained %s seed %d for %d episodes in %.1f s%n", c.slug(), seed, p.episodes,
+                    (System.nanoTime() - t0) / 1e9);
+            out.flush();
+            return GreedyDrive.fromCheckpoint(c, p, scene, seed, tmp);
+        } finally {
+            deleteTree(tmp);
+        }
+    }
+
+    private static void deleteTree(Path dir) {
+        try (Stream<Path> files = Files.walk(dir)) {
+            for (Path f : files.sorted(Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(f);
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot remove " + dir + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static String modeName(Configuration c) {
+        return c.mode().name().toLowerCase(Locale.ROOT).replace('_', '-');
+    }
+
+    static Overlay overlay(GreedyDrive d) {
+        Action a = d.lastAction();
+        String caption = String.format(Locale.ROOT, "%s greedy  episode %d  step %d  %s  reward %.1f%s",
+                d.configuration().slug(), d.episode(), d.steps(), a == null ? "-" : a.name(), d.episodeReward(),
+                d.episodeEnded() ? (d.lastEpisodeCollided() ? "  COLLIDED" : "  ACTION LIMIT") : "");
+        return new Overlay(false, true, d.winner(), d.salience(), d.trajectory(), caption);
+    }
+
+    static String summary(GreedyDrive d) {
+        StringBuilder sb = new StringBuilder();
+        sb.append(d.configuration().slug()).append(": ").append(d.cycles()).append(" cycles, episode ")
+                .append(d.episode()).append(", ").append(d.episodesEnded()).append(" ended (")
+                .append(d.collisions()).append(" collisions); actions");
+        int[] n = d.actionCounts();
+        for (int i = 0; i < n.length; i++) {
+            sb.append(' ').append(d.configuration().experiment().actions().get(i).name()).append('=').append(n[i]);
+        }
+        return sb.toString();
+    }
+
+    /** The live window: one cycle per timer tick; the end of an episode stays on screen for a second. */
+    private static final class Window {
+        private static final int HOLD_TICKS = 10;
+        private final GreedyDrive drive;
+        private final WorldRenderer renderer;
+        private final int periodMs;
+        private boolean paused;
+        private int held;
+
+        Window(GreedyDrive drive, Scene scene, int periodMs, int width) {
+            this.drive = drive;
+            this.renderer = new WorldRenderer(scene, width);
+            this.periodMs = periodMs;
+        }
+
+        private void tick() {
+            if (paused) {
+                return;
+            }
+            if (drive.episodeEnded() && drive.episode() >= 0 && held < HOLD_TICKS) {
+                held++;
+                return;
+            }
+            held = 0;
+            drive.cycle();
+        }
+
+        void showAndWait() throws InterruptedException {
+            SimulationWindow.showAndWait("conaim demo: " + drive.configuration().slug(), renderer.width(),
+                    renderer.height(), periodMs, this::tick, g -> {
+                        Overlay o = overlay(drive);
+                        renderer.paint(g, drive.world(), paused ? o.withCaption(o.caption() + "  PAUSED") : o);
+                    }, code -> {
+                        if (code == KeyEvent.VK_P) {
+                            paused = !paused;
+                        } else if (code == KeyEvent.VK_R) {
+                            drive.skipEpisode();
+                        }
+                    });
+        }
+    }
+}

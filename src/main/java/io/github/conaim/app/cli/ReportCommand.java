@@ -1,0 +1,74 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.app.report.ReproductionReport;
+import io.github.conaim.experiment.ResultsScan;
+import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.app.report.TrajectoryRenderer;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code conaim report}: reads every stored run ({@code <slug>/seed-<n>/}) under one or more result
+ * folders (for example those of a batch sweep's jobs), merges them and writes the reproduction
+ * report with its plots in a folder beside it ({@code docs/reproduction.md} and
+ * {@code docs/reproduction/}). Folders without {@code summary.json} are listed in the report as
+ * incomplete runs; a complete run with a missing or malformed file stops the command (exit 2).
+ */
+@Command(name = "report",
+        header = "Merge result folders and write the reproduction report with its plots.", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Merge the result folders of finished runs and write the reproduction report (markdown) and"
+                + " its PNG plots, in a folder named after the report, beside it.",
+            "A run folder is <slug>/seed-<n>/ (e.g. EXP02-salience/seed-1/) anywhere under RESULTS_DIR; it is"
+                + " complete when it has summary.json."},
+        exitCodeListHeading = "Exit codes:%n",
+        exitCodeList = {"0:done", "1:failure", "2:a missing folder, no runs found, or a malformed result file"})
+final class ReportCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--out", defaultValue = "docs/reproduction.md", paramLabel = "REPORT.md",
+            description = "the report to write (default: ${DEFAULT-VALUE}); plots go to REPORT/ beside it")
+    Path out;
+
+    @Parameters(arity = "1..*", paramLabel = "RESULTS_DIR", description = "result folders to merge")
+    List<Path> resultDirs;
+
+    @Override
+    public Integer call() {
+        System.setProperty("java.awt.headless", "true");
+        for (Path d : resultDirs) {
+            if (!Files.isDirectory(d)) {
+                throw new InputException("results folder " + d + ": no such directory");
+            }
+        }
+        ResultsScan scan = ResultsStore.scan(resultDirs);
+        if (scan.runs().isEmpty() && scan.incomplete().isEmpty()) {
+            throw new InputException("no run folders (<slug>/seed-<n>, e.g. EXP02-salience/seed-1) under "
+                    + String.join(", ", resultDirs.stream().map(Path::toString).toList()));
+        }
+        ReproductionReport.Written w = ReproductionReport.write(scan,
+                resultDirs.stream().map(Path::toString).toList(), out, TrajectoryRenderer.discover());
+        PrintWriter o = spec.commandLine().getOut();
+        o.printf("conaim report: %d complete runs of %d configurations, %d incomplete; wrote %s and %d plots in %s%n",
+                w.runs(), w.configurations(), w.incomplete(), w.markdown(), w.plots().size(), w.plotDir());
+        o.flush();
+        if (!w.failedPlots().isEmpty()) {
+            PrintWriter e = spec.commandLine().getErr();
+            for (Map.Entry<String, String> f : w.failedPlots().entrySet()) {
+                e.println("conaim report: warning: plot " + f.getKey() + " not drawn: " + f.getValue());
+            }
+            e.flush();
+        }
+        return ConaimCli.EXIT_OK;
+    }
+}

@@ -1,0 +1,143 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.Reproduction;
+import io.github.conaim.experiment.RunResult;
+import io.github.conaim.app.report.ReproductionReport;
+import io.github.conaim.app.report.TrajectoryRenderer;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** Reproduces the thesis: the 14 configurations of EXP01–EXP06 over several seeds, and the report. */
+@Command(name = "reproduce",
+        header = "Reproduce EXP01-EXP06 over several seeds and write the report.", mixinStandardHelpOptions = true,
+        description = {"Run EXP01-EXP06 (14 configurations) over several seeds and write the reproduction report.",
+            "Runs go in parallel; the report (docs/reproduction.md by default) compares them with the thesis.",
+            "--quick is a reduced run: one seed, 100 episodes per configuration."})
+final class ReproduceCommand implements Callable<Integer> {
+
+    /** Episodes per configuration of {@code --quick}. */
+    static final int QUICK_EPISODES = 100;
+
+    @Option(names = "--quick", description = "Reduced run: 1 seed, " + QUICK_EPISODES + " episodes, results/quick.")
+    boolean quick;
+
+    @Option(names = "--seeds", paramLabel = "N", description = "Seeds per configuration (default 5; 1 with --quick).")
+    Integer seeds;
+
+    @Option(names = "--first-seed", paramLabel = "N", defaultValue = "1",
+            description = "First seed (default ${DEFAULT-VALUE}); seeds are consecutive.")
+    long firstSeed;
+
+    @Option(names = "--jobs", paramLabel = "N", description = "Runs in parallel (default: the number of cores).")
+    Integer jobs;
+
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Results root (default results, or results/quick with --quick).")
+    Path out;
+
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "The report to write (default docs/reproduction.md, or OUT/reproduction.md with --quick).")
+    Path report;
+
+    @Option(names = "--no-report", description = "Run the jobs only.")
+    boolean noReport;
+
+    @Option(names = "--only", paramLabel = "EXP", split = ",",
+            description = "Only these experiments, e.g. --only EXP01,EXP02.")
+    List<String> only;
+
+    @Option(names = "--list-jobs",
+            description = "Print one 'conaim run' command per job, for a batch scheduler, and exit; merge with 'conaim report'.")
+    boolean listJobs;
+
+    @Mixin
+    RunOptions options;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws InterruptedException {
+        int n = seeds != null ? seeds : quick ? 1 : 5;
+        Path root = out != null ? out : quick ? Path.of("results", "quick") : Path.of("results");
+        ExperimentConfig p = options.parameters(quick ? QUICK_EPISODES : null);
+        List<Job> all = Job.sweep(configurations(), n, firstSeed);
+        PrintWriter stdout = spec.commandLine().getOut();
+        if (firstSeed < 0) {
+            throw new IllegalArgumentException("--first-seed must not be negative, got " + firstSeed);
+        }
+        if (listJobs) {
+            for (Job j : all) {
+                stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
+                        + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
+                        + j.seed() + " --out " + Shell.quote(root.toString()) + passEpisodes(p)
+                        + options.passThrough() + " --no-progress");
+            }
+            stdout.flush();
+            return ConaimCli.EXIT_OK;
+        }
+        int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
+        if (threads <= 0) {
+            throw new IllegalArgumentException("--jobs must be positive, got " + threads);
+        }
+        long t0 = System.nanoTime();
+        List<RunResult> results;
+        try (ProgressReporter bar = new ProgressReporter("reproduce", all, p.episodes, p.testRuns,
+                !options.noProgress, System.err)) {
+            results = new Reproduction(p, root, options.resume).runAll(all, threads, bar);
+        }
+        double wall = (System.nanoTime() - t0) / 1e9;
+        long cycles = 0;
+        for (RunResult r : results) {
+            stdout.println(RunCommand.summary(r));
+            cycles += r.totalCycles();
+        }
+        stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
+                all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));
+        if (!noReport) {
+            Path md = report != null ? report : quick ? root.resolve("reproduction.md") : Path.of("docs",
+                    "reproduction.md");
+            ReproductionReport.write(List.of(root), md, TrajectoryRenderer.discover());
+            stdout.println("report: " + md);
+        }
+        stdout.flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    /** With --quick the episode count is not the default, so the listed commands must carry it. */
+    private String passEpisodes(ExperimentConfig p) {
+        return quick && options.episodes == null && options.config == null ? " --episodes " + p.episodes : "";
+    }
+
+    private List<Configuration> configurations() {
+        if (only == null || only.isEmpty()) {
+            return Configuration.all();
+        }
+        Set<ExperimentId> wanted = new LinkedHashSet<>();
+        for (String s : only) {
+            wanted.add(ExperimentId.parse(s));
+        }
+        List<Configuration> out = new ArrayList<>();
+        for (Configuration c : Configuration.all()) {
+            if (wanted.contains(c.experiment())) {
+                out.add(c);
+            }
+        }
+        return out;
+    }
+}

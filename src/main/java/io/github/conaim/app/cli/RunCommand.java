@@ -1,0 +1,89 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.EpisodeMetrics;
+import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.Reproduction;
+import io.github.conaim.experiment.RunResult;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** Trains and tests one configuration with one seed. */
+@Command(name = "run",
+        header = "Train and test one configuration with one seed.", mixinStandardHelpOptions = true,
+        description = {"Train and test one configuration with one seed; results go to OUT/<EXP-mode>/seed-<n>/.",
+            "Example: conaim run EXP02 --mode salience --seed 1 --out results"})
+final class RunCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "EXPERIMENT", description = "EXP01 .. EXP06")
+    String experiment;
+
+    @Option(names = "--mode", paramLabel = "MODE",
+            description = "State mode: salience, sonar or salience-sonar (EXP01/EXP04: sonar, the default).")
+    String mode;
+
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed (default ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = "results",
+            description = "Results root (default ${DEFAULT-VALUE}).")
+    Path out;
+
+    @Mixin
+    RunOptions options;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        ExperimentId id = ExperimentId.parse(experiment);
+        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
+        if (seed < 0) {
+            throw new IllegalArgumentException("--seed must not be negative, got " + seed);
+        }
+        ExperimentConfig p = options.parameters(null);
+        Job job = new Job(c, seed);
+        PrintWriter stdout = spec.commandLine().getOut();
+        RunResult r;
+        try (ProgressReporter bar = new ProgressReporter(job.toString(), List.of(job), p.episodes, p.testRuns,
+                !options.noProgress, System.err)) {
+            r = new Reproduction(p, out, options.resume).runJob(job, bar);
+        }
+        if (r == null) {
+            stdout.println(job + ": already complete in " + job.dir(out));
+        } else {
+            stdout.println(summary(r));
+        }
+        stdout.flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    /** One line: cycles, time, speed and the mean test count of each action. */
+    static String summary(RunResult r) {
+        StringBuilder sb = new StringBuilder();
+        sb.append(r.configuration().slug()).append(" seed ").append(r.seed()).append(": ").append(r.totalCycles())
+                .append(" cycles in ").append(String.format("%.1f s", r.wallSeconds())).append(" (")
+                .append(String.format("%.0f", r.totalCycles() / Math.max(1e-9, r.wallSeconds())))
+                .append(" cycles/s); test action counts (mean of ").append(r.test().size()).append(" runs):");
+        for (int a = 0; a < r.actionNames().size(); a++) {
+            double s = 0;
+            for (EpisodeMetrics m : r.test()) {
+                s += m.actionCount(a);
+            }
+            sb.append(' ').append(r.actionNames().get(a)).append('=')
+                    .append(String.format("%.2f", r.test().isEmpty() ? 0 : s / r.test().size()));
+        }
+        return sb.toString();
+    }
+}

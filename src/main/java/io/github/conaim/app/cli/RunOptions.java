@@ -1,0 +1,61 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.experiment.ExperimentConfig;
+import java.nio.file.Path;
+import picocli.CommandLine.Option;
+
+/** Options shared by {@code run} and {@code reproduce}: parameters, resuming, progress. */
+final class RunOptions {
+
+    @Option(names = "--config", paramLabel = "FILE",
+            description = "JSON parameters (missing fields keep the SPEC defaults; see docs/reproduction-howto.md).")
+    Path config;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Training episodes (default 1000, or the config's).")
+    Integer episodes;
+
+    @Option(names = "--test-runs", paramLabel = "N", description = "Greedy test runs (default 3).")
+    Integer testRuns;
+
+    @Option(names = "--resume", description = "Continue interrupted runs from their last checkpoint.")
+    boolean resume;
+
+    @Option(names = "--no-progress", description = "No progress bar on stderr.")
+    boolean noProgress;
+
+    /** @return the parameters: the file's (or the defaults), then the command-line overrides */
+    ExperimentConfig parameters(Integer defaultEpisodes) {
+        ExperimentConfig p = config == null ? ExperimentConfig.defaults() : ExperimentConfig.load(config);
+        if (episodes != null) {
+            p.episodes = episodes;
+        } else if (defaultEpisodes != null && config == null) {
+            p.episodes = defaultEpisodes;
+        }
+        if (testRuns != null) {
+            p.testRuns = testRuns;
+        }
+        String source = config == null ? "command line" : config.toString();
+        if (episodes != null && episodes <= 0) {
+            throw new IllegalArgumentException("--episodes must be positive, got " + episodes);
+        }
+        if (testRuns != null && testRuns < 0) {
+            throw new IllegalArgumentException("--test-runs must not be negative, got " + testRuns);
+        }
+        return p.validate(source);
+    }
+
+    /** @return the options as they would be passed again, for {@code --list-jobs} */
+    String passThrough() {
+        StringBuilder sb = new StringBuilder();
+        if (config != null) {
+            sb.append(" --config ").append(Shell.quote(config.toString()));
+        }
+        if (episodes != null) {
+            sb.append(" --episodes ").append(episodes);
+        }
+        if (testRuns != null) {
+            sb.append(" --test-runs ").append(testRuns);
+        }
+        return sb.toString();
+    }
+}

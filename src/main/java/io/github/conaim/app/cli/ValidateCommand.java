@@ -1,0 +1,122 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.experiment.ValidationExperiment;
+import io.github.conaim.experiment.ValidationExperiment.Result;
+import io.github.conaim.app.report.ValidationReport;
+import io.github.conaim.sensory.pioneer.DirectionScore;
+import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code conaim validate}: the attentional modules validation of thesis §6.6, run for real in the
+ * validation scene, with and without inhibition of return, for one or both direction scores;
+ * writes CSV traces, a JSON summary, plots and optionally the markdown report.
+ */
+@Command(name = "validate",
+        header = "Run the attention validation of thesis §6.6 and write its report.", mixinStandardHelpOptions = true,
+        description = {
+            "Run the attentional modules validation (thesis §6.6): the attentive robot stands still among",
+            "walls, objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is",
+            "run with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json",
+            "and PNG plots into --out, and with --report the markdown report (its figures go next to it).",
+            "Example: conaim validate --direction-score BOTH --out results/validation --report docs/validation.md"})
+final class ValidateCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--seconds", paramLabel = "S", defaultValue = "120",
+            description = "Simulated seconds per run (default ${DEFAULT-VALUE}).")
+    double seconds;
+
+    @Option(names = "--direction-score", paramLabel = "SCORE", defaultValue = "BOTH",
+            description = "AGREEMENT, RARITY or BOTH (default ${DEFAULT-VALUE}; SPEC §4 reports both).")
+    String directionScore;
+
+    @Option(names = "--scene", paramLabel = "SCENE", defaultValue = "validation",
+            description = "A scene file or standard name (default ${DEFAULT-VALUE}).")
+    String scene;
+
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "0",
+            description = "The world's seed (only sensor noise uses it; default ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = "results/validation",
+            description = "Output folder (default ${DEFAULT-VALUE}).")
+    Path out;
+
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "Also write the markdown report here (e.g. docs/validation.md); plots are copied next to it.")
+    Path report;
+
+    @Override
+    public Integer call() {
+        if (!(seconds > 0) || !Double.isFinite(seconds)) {
+            throw new InputException("--seconds: must be a positive number, got " + seconds);
+        }
+        if (seconds > 24 * 3600) {
+            throw new InputException("--seconds: at most 86400 (one simulated day), got " + seconds);
+        }
+        List<DirectionScore> scores = parseScores(directionScore);
+        if (report != null && !report.getFileName().toString().endsWith(".md")) {
+            throw new InputException("--report: must name a markdown file ending in .md, got " + report);
+        }
+        Scene s = new SceneLoader().resolve(scene);
+        ValidationReport r = ValidationReport.run(s, seconds, scores, seed);
+        List<Path> pngs = r.write(out);
+        PrintWriter stdout = spec.commandLine().getOut();
+        for (Result res : r.results()) {
+            var m = res.metrics();
+            stdout.println(String.format(Locale.ROOT,
+                    "%-16s %d cycles, %d winners recorded, %d switches (%.1f/min), %d indices, at the robot %.1f%%"
+                            + " (chance %.1f%%), M peak %.3f trough %.3f, design criteria %s",
+                    res.settings().slug(), m.cycles(), m.recordedWinners(), m.switches(), m.switchesPerMinute(),
+                    m.distinctIndices(), 100 * m.atRobotShare(), 100 * m.chanceAtRobot(), m.excitationPeak(),
+                    m.inhibitionTrough(), ValidationReport.evaluate(res).passed() ? "pass" : "not all pass"));
+        }
+        stdout.println("wrote " + out + " (traces, " + ValidationReport.SUMMARY + ", " + pngs.size() + " plots)");
+        if (report != null) {
+            r.writeReport(report, pngs, out, command(scores));
+            stdout.println("wrote " + report);
+        }
+        stdout.flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    /** The command as the report quotes it: only what shapes the numbers, in a fixed form. */
+    private String command(List<DirectionScore> scores) {
+        StringBuilder sb = new StringBuilder("scripts/conaim validate --seconds ");
+        sb.append(seconds == Math.rint(seconds) ? Long.toString((long) seconds) : Double.toString(seconds));
+        sb.append(" --direction-score ").append(scores.size() == 2 ? "BOTH" : scores.get(0).name());
+        if (!scene.equals("validation")) {
+            sb.append(" --scene ").append(scene);
+        }
+        if (seed != 0) {
+            sb.append(" --seed ").append(seed);
+        }
+        sb.append(" --out ").append(out).append(" --report ").append(report);
+        return sb.toString();
+    }
+
+    static List<DirectionScore> parseScores(String text) {
+        String t = text.trim().toUpperCase(Locale.ROOT);
+        if (t.equals("BOTH")) {
+            return List.of(DirectionScore.AGREEMENT, DirectionScore.RARITY);
+        }
+        for (DirectionScore d : DirectionScore.values()) {
+            if (d.name().equals(t)) {
+                return List.of(d);
+            }
+        }
+        throw new InputException("--direction-score: must be AGREEMENT, RARITY or BOTH, got '" + text + "'");
+    }
+}

@@ -1,0 +1,267 @@
+package io.github.conaim.app.designdoc;
+
+import io.github.conaim.piaget.design.*;
+
+import io.github.conaim.core.io.AtomicFiles;
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.Polygon;
+import java.awt.RenderingHints;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Line2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.List;
+import javax.imageio.ImageIO;
+
+/**
+ * Draws a {@link MindGraph} as a PNG with Java2D alone (no Graphviz): the {@link GraphLayout}
+ * columns on shaded cycle-phase bands, codelets as boxes, memory objects as ellipses, memory
+ * containers as double octagons; inputs grey, outputs blue, reads of the previous cycle's value
+ * dashed red running right to left, broadcasts dotted; a title and a legend.
+ */
+public final class MindGraphPng {
+
+    private static final Font LABEL = new Font(Font.SANS_SERIF, Font.PLAIN, 12);
+    private static final Font TITLE = new Font(Font.SANS_SERIF, Font.BOLD, 15);
+    private static final Font PHASE = new Font(Font.SANS_SERIF, Font.BOLD, 11);
+    private static final Color INPUT = new Color(0x59, 0x59, 0x59);
+    private static final Color OUTPUT = new Color(0x2f, 0x55, 0x97);
+    private static final Color FEEDBACK = new Color(0xc0, 0x50, 0x4d);
+    private static final Color CODELET_FILL = new Color(0xdb, 0xe9, 0xf6);
+    private static final Color MEMORY_FILL = new Color(0xff, 0xf2, 0xcc);
+    private static final Color CONTAINER_FILL = new Color(0xfc, 0xe4, 0xd6);
+    private static final Color BORDER = new Color(0x33, 0x33, 0x33);
+    private static final Color[] BANDS = {new Color(0xf3, 0xf6, 0xfa), new Color(0xf7, 0xf7, 0xf2)};
+    private static final double LEGEND_H = 40;
+
+    private MindGraphPng() {
+    }
+
+    /**
+     * @param graph the graph
+     * @param title the title drawn at the top; may be empty
+     * @return the image
+     */
+    public static BufferedImage render(MindGraph graph, String title) {
+        FontMetrics fm = metrics(LABEL);
+        GraphLayout layout = GraphLayout.of(graph, new GraphLayout.TextMeasure() {
+            @Override
+            public double width(String line) {
+                return fm.stringWidth(line);
+            }
+
+            @Override
+            public double lineHeight() {
+                return fm.getHeight();
+            }
+        });
+        int titleW = metrics(TITLE).stringWidth(title) + (int) (2 * GraphLayout.MARGIN);
+        int w = (int) Math.ceil(Math.max(Math.max(layout.width, titleW), 720));
+        int h = (int) Math.ceil(layout.height + LEGEND_H);
+        BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        try {
+            g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
+            g.setColor(Color.WHITE);
+            g.fillRect(0, 0, w, h);
+            drawBands(g, layout, h);
+            g.setFont(TITLE);
+            g.setColor(BORDER);
+            g.drawString(title, (float) GraphLayout.MARGIN, 22f);
+            for (GraphLayout.Route r : layout.routes) {
+                drawRoute(g, r);
+            }
+            for (GraphLayout.Placed p : layout.nodes.values()) {
+                drawNode(g, p);
+            }
+            drawLegend(g, layout.height + 6);
+        } finally {
+            g.dispose();
+        }
+        return img;
+    }
+
+    /**
+     * Renders and writes a PNG atomically (temporary file, then rename).
+     *
+     * @param graph  the graph
+     * @param title  the title
+     * @param target the file
+     * @return the image written
+     */
+    public static BufferedImage write(MindGraph graph, String title, Path target) {
+        BufferedImage img = render(graph, title);
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try {
+            if (!ImageIO.write(img, "png", out)) {
+                throw new IllegalStateException("no PNG writer in this Java runtime");
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot encode the PNG for " + target, e);
+        }
+        AtomicFiles.writeBytes(target, out.toByteArray());
+        return img;
+    }
+
+    private static FontMetrics metrics(Font f) {
+        BufferedImage scratch = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = scratch.createGraphics();
+        try {
+            g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            return g.getFontMetrics(f);
+        } finally {
+            g.dispose();
+        }
+    }
+
+    private static void drawBands(Graphics2D g, GraphLayout layout, int h) {
+        g.setFont(PHASE);
+        FontMetrics fm = g.getFontMetrics();
+        int i = 0;
+        for (GraphLayout.Band b : layout.bands) {
+            g.setColor(BANDS[i++ % BANDS.length]);
+            Shape band = new Rectangle2D.Double(b.x0(), 32, b.x1() - b.x0(), layout.height - 32 - 6);
+            g.fill(band);
+            g.setColor(new Color(0x88, 0x88, 0x88));
+            int tw = fm.stringWidth(b.label());
+            g.drawString(b.label(), (float) ((b.x0() + b.x1()) / 2 - tw / 2.0), 48f);
+        }
+    }
+
+    private static void drawRoute(Graphics2D g, GraphLayout.Route r) {
+        Color c = r.feedback() ? FEEDBACK : r.edge().kind() == MindGraph.EdgeKind.INPUT ? INPUT : OUTPUT;
+        float[] dash = r.feedback() ? new float[] {6f, 4f}
+                : r.edge().kind() == MindGraph.EdgeKind.BROADCAST ? new float[] {2f, 3f} : null;
+        g.setColor(c);
+        g.setStroke(new BasicStroke(1.3f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10f, dash, 0f));
+        Path2D.Double path = new Path2D.Double();
+        List<Point2D.Double> pts = r.points();
+        path.moveTo(pts.get(0).x, pts.get(0).y);
+        boolean same = pts.size() == 2 && Math.abs(pts.get(0).x - pts.get(1).x) < 1e-9;
+        if (same) {
+            // same column: a loop out to the right
+            Point2D.Double a = pts.get(0);
+            Point2D.Double b = pts.get(1);
+            path.curveTo(a.x + 40, a.y, b.x + 40, b.y, b.x, b.y);
+        }
+        for (int i = 0; !same && i + 1 < pts.size(); i++) {
+            Point2D.Double a = pts.get(i);
+            Point2D.Double b = pts.get(i + 1);
+            boolean throughSlot = i % 2 == 1; // points come as: port, (slot in, slot out)*, port
+            if (throughSlot && pts.size() > 2) {
+                path.lineTo(b.x, b.y);
+            } else {
+                double dx = (b.x - a.x) / 2;
+                path.curveTo(a.x + dx, a.y, b.x - dx, b.y, b.x, b.y);
+            }
+        }
+        g.draw(path);
+        Point2D.Double end = pts.get(pts.size() - 1);
+        boolean pointsLeft = r.backward() || same;
+        arrow(g, end, pointsLeft);
+    }
+
+    private static void arrow(Graphics2D g, Point2D.Double tip, boolean pointsLeft) {
+        double d = pointsLeft ? 1 : -1; // arrow body lies on this side of the tip
+        Polygon p = new Polygon();
+        p.addPoint((int) Math.round(tip.x), (int) Math.round(tip.y));
+        p.addPoint((int) Math.round(tip.x + d * 8), (int) Math.round(tip.y - 3.5));
+        p.addPoint((int) Math.round(tip.x + d * 8), (int) Math.round(tip.y + 3.5));
+        g.setStroke(new BasicStroke(1f));
+        g.fill(p);
+    }
+
+    private static void drawNode(Graphics2D g, GraphLayout.Placed p) {
+        g.setStroke(new BasicStroke(1.2f));
+        switch (p.node().kind()) {
+            case CODELET -> {
+                Shape s = new Rectangle2D.Double(p.x(), p.y(), p.w(), p.h());
+                fillAndDraw(g, s, CODELET_FILL);
+            }
+            case MEMORY_OBJECT -> fillAndDraw(g, new Ellipse2D.Double(p.x(), p.y(), p.w(), p.h()), MEMORY_FILL);
+            case MEMORY_CONTAINER -> {
+                fillAndDraw(g, octagon(p.x(), p.y(), p.w(), p.h()), CONTAINER_FILL);
+                g.setColor(BORDER);
+                g.draw(octagon(p.x() + 4, p.y() + 4, p.w() - 8, p.h() - 8));
+            }
+        }
+        g.setFont(LABEL);
+        g.setColor(Color.BLACK);
+        FontMetrics fm = g.getFontMetrics();
+        double lineH = fm.getHeight();
+        double top = p.cy() - p.lines().size() * lineH / 2 + fm.getAscent();
+        for (int i = 0; i < p.lines().size(); i++) {
+            String line = p.lines().get(i);
+            g.drawString(line, (float) (p.cx() - fm.stringWidth(line) / 2.0), (float) (top + i * lineH));
+        }
+    }
+
+    private static void fillAndDraw(Graphics2D g, Shape s, Color fill) {
+        g.setColor(fill);
+        g.fill(s);
+        g.setColor(BORDER);
+        g.draw(s);
+    }
+
+    private static Shape octagon(double x, double y, double w, double h) {
+        double cx = Math.min(12, w / 4);
+        double cy = Math.min(10, h / 3);
+        Path2D.Double o = new Path2D.Double();
+        o.moveTo(x + cx, y);
+        o.lineTo(x + w - cx, y);
+        o.lineTo(x + w, y + cy);
+        o.lineTo(x + w, y + h - cy);
+        o.lineTo(x + w - cx, y + h);
+        o.lineTo(x + cx, y + h);
+        o.lineTo(x, y + h - cy);
+        o.lineTo(x, y + cy);
+        o.closePath();
+        return o;
+    }
+
+    private static void drawLegend(Graphics2D g, double y) {
+        g.setFont(LABEL);
+        FontMetrics fm = g.getFontMetrics();
+        double x = GraphLayout.MARGIN;
+        double cy = y + 14;
+        g.setStroke(new BasicStroke(1.2f));
+        fillAndDraw(g, new Rectangle2D.Double(x, cy - 8, 26, 16), CODELET_FILL);
+        x = legendText(g, fm, "codelet", x + 32, cy);
+        fillAndDraw(g, new Ellipse2D.Double(x, cy - 8, 30, 16), MEMORY_FILL);
+        x = legendText(g, fm, "memory object", x + 36, cy);
+        fillAndDraw(g, octagon(x, cy - 9, 32, 18), CONTAINER_FILL);
+        x = legendText(g, fm, "memory container", x + 38, cy);
+        x = legendLine(g, fm, x, cy, INPUT, null, "reads", false);
+        x = legendLine(g, fm, x, cy, OUTPUT, null, "writes", false);
+        legendLine(g, fm, x, cy, FEEDBACK, new float[] {6f, 4f}, "reads the previous cycle's value", true);
+    }
+
+    private static double legendLine(Graphics2D g, FontMetrics fm, double x, double cy, Color c, float[] dash,
+            String text, boolean left) {
+        g.setColor(c);
+        g.setStroke(new BasicStroke(1.3f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10f, dash, 0f));
+        g.draw(new Line2D.Double(x, cy, x + 34, cy));
+        arrow(g, new Point2D.Double(left ? x : x + 34, cy), left);
+        return legendText(g, fm, text, x + 40, cy);
+    }
+
+    private static double legendText(Graphics2D g, FontMetrics fm, String text, double x, double cy) {
+        g.setColor(Color.BLACK);
+        g.drawString(text, (float) x, (float) (cy + fm.getAscent() / 2.0 - 1));
+        return x + fm.stringWidth(text) + 22;
+    }
+
+}

@@ -1,0 +1,50 @@
+package io.github.conaim.app.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.learning.StateMode;
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class ProgressReporterTest {
+
+    private static final Job A = new Job(new Configuration(ExperimentId.EXP01, StateMode.SONAR), 1);
+    private static final Job B = new Job(new Configuration(ExperimentId.EXP01, StateMode.SONAR), 2);
+    private static final Job C = new Job(new Configuration(ExperimentId.EXP01, StateMode.SONAR), 3);
+
+    @Test
+    void theBarCountsEpisodesAndTestRunsOfEveryJobWithTheMeanRecentTrainingReward() {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        try (ProgressReporter bar = new ProgressReporter("sweep", List.of(A, B, C), 2, 1, true,
+                new PrintStream(bytes, true, StandardCharsets.UTF_8))) {
+            bar.progress(A, "train", 1, 2, 4.0);
+            bar.progress(B, "train", 1, 2, 8.0);
+            bar.progress(A, "train", 2, 2, 5.0);
+            bar.progress(B, "train", 2, 2, 8.0);
+            bar.progress(A, "test", 1, 1, 100.0); // test rewards are not training's recent mean
+            bar.progress(B, "test", 1, 1, 100.0);
+            bar.skipped(C);                       // a skipped job counts whole: 3 steps
+        }
+        String text = bytes.toString(StandardCharsets.UTF_8);
+        // (2 episodes + 1 test run) × 3 jobs = 9 steps, all done; the mean of A's 5.0 and B's 8.0
+        assertTrue(text.contains("9/9"), text);
+        assertTrue(text.contains("reward(last window) 6.5"), text);
+    }
+
+    @Test
+    void aDisabledBarWritesNothing() {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        try (ProgressReporter bar = new ProgressReporter("x", List.of(A), 2, 1, false,
+                new PrintStream(bytes, true, StandardCharsets.UTF_8))) {
+            bar.progress(A, "train", 1, 2, 4.0);
+        }
+        assertEquals(0, bytes.size());
+    }
+}

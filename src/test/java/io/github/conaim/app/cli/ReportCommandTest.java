@@ -1,0 +1,95 @@
+package io.github.conaim.app.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.EpisodeMetrics;
+import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.TimedPose;
+import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.learning.StateMode;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class ReportCommandTest {
+
+    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+
+    @TempDir
+    Path dir;
+
+    private static CliRun run(String... args) {
+        return CliRun.of(args);
+    }
+
+    /** A small EXP01 run: 12 training episodes, one test run that turned 7 times. */
+    private static RunResult exp01(long seed) {
+        List<EpisodeMetrics> train = new ArrayList<>();
+        for (int e = 0; e < 12; e++) {
+            train.add(new EpisodeMetrics("train", e, e, 10 + e, e % 2 == 0, 0.5, 3, 4, new int[] {5 + e, 2, 2, 1}));
+        }
+        List<EpisodeMetrics> test = List.of(new EpisodeMetrics("test", 0, 30, 40, false, 2, 9, 8,
+                new int[] {30, 4, 3, 3}));
+        List<TimedPose> path = List.of(TimedPose.of(0, 1, 1, 0), TimedPose.of(100, 1.2, 1.1, 0.3),
+                TimedPose.of(200, 1.5, 1.4, 0.6));
+        return new RunResult(EXP01, seed, ExperimentConfig.defaults(), RunResult.actionNames(EXP01.experiment()
+                .actions()), train, test, List.of(path), List.of(), 3.0, 4000);
+    }
+
+    @Test
+    void writesTheReportOfMergedFolders() throws IOException {
+        ResultsStore.write(dir.resolve("a"), exp01(1));
+        ResultsStore.write(dir.resolve("b"), exp01(2));
+        Path md = dir.resolve("docs").resolve("reproduction.md");
+        CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().startsWith("conaim report: 2 complete runs of 1 configurations, 0 incomplete; wrote " + md),
+                r.out());
+        String text = Files.readString(md);
+        // both seeds turned 4 + 3 = 7 times in their test run
+        assertTrue(text.contains("| EXP02 | non-attentive | EXP01-sonar | TURN_LEFT+TURN_RIGHT | 2 | 7.00 ± 0.00 "
+                + "| 261.66 | 0.027 |"), text);
+        assertTrue(Files.isRegularFile(dir.resolve("docs").resolve("reproduction").resolve("EXP01-sonar-reward.png")));
+    }
+
+    @Test
+    void aMissingFolderExitsWith2() {
+        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("nowhere").toString());
+        assertEquals(2, r.exit());
+        assertEquals("conaim: results folder " + dir.resolve("nowhere") + ": no such directory", r.err().trim());
+    }
+
+    @Test
+    void aFolderWithoutRunsExitsWith2() throws IOException {
+        Files.createDirectories(dir.resolve("empty"));
+        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("empty").toString());
+        assertEquals(2, r.exit());
+        assertTrue(r.err().contains("no run folders (<slug>/seed-<n>"), r.err());
+        assertTrue(!Files.exists(dir.resolve("r.md")));
+    }
+
+    @Test
+    void aCorruptSummaryExitsWith2NamingTheFile() throws IOException {
+        Path run = ResultsStore.write(dir.resolve("a"), exp01(1));
+        Files.writeString(run.resolve("summary.json"), "{\"formatVersion\": 1, ");
+        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("a").toString());
+        assertEquals(2, r.exit());
+        assertTrue(r.err().startsWith("conaim: " + run.resolve("summary.json") + ": not valid JSON"), r.err());
+        assertTrue(!r.err().contains("\tat "), "no stack trace");
+    }
+
+    @Test
+    void noFolderIsAUsageError() {
+        CliRun r = run("report");
+        assertEquals(2, r.exit());
+        assertTrue(r.err().contains("RESULTS_DIR"), r.err());
+    }
+}
