@@ -13,6 +13,12 @@ import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.type.LogicalType;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.github.conaim.agent.AgentSpec;
+import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.behavior.TargetLatch;
+import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sim.PioneerWorld;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -105,6 +111,29 @@ public final class ExperimentConfig {
      * ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE (see docs/learning.md).
      */
     public String rotateLatch = "ON_SELECTION";
+    /**
+     * Largest |ω| of the rotate behaviours' P controller, rad/s (SPEC §6 resolution: 2; the wheels'
+     * own limit of 12 rad/s allows 7.07).
+     */
+    public double rotateMaxAngularSpeed = 2.0;
+    /** ε during the greedy test runs (SPEC §6 resolution: 0). */
+    public double testEpsilon = 0.0;
+    /** Whether the table keeps learning during the test runs (SPEC §6 resolution: false, frozen). */
+    public boolean testLearning = false;
+
+    /**
+     * Fields added after the first results format. {@link #toJson()} writes each only when it
+     * differs from its default, so configurations that do not use them serialise as before and
+     * stored runs stay byte-identical; a missing field reads as its default.
+     */
+    private static final List<String> LATER_FIELDS = List.of("rotateMaxAngularSpeed", "testEpsilon", "testLearning");
+
+    /**
+     * The largest valid {@link #rotateMaxAngularSpeed}, rad/s: the body's angular speed with the
+     * wheels at ∓12 rad/s is 12 · 0.0975 / 0.1655 ≈ 7.0695, rounded up here (the drive clamps the
+     * wheels at 12 rad/s anyway).
+     */
+    public static final double MAX_ANGULAR_SPEED = 7.07;
 
     /** @return a configuration with every default */
     public static ExperimentConfig defaults() {
@@ -224,6 +253,11 @@ public final class ExperimentConfig {
             throw bad(source, "rotateLatch", "\"" + rotateLatch + "\"",
                     "must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE");
         }
+        if (!(rotateMaxAngularSpeed > 0) || !(rotateMaxAngularSpeed <= MAX_ANGULAR_SPEED)) {
+            throw bad(source, "rotateMaxAngularSpeed", rotateMaxAngularSpeed, "must be in (0, " + MAX_ANGULAR_SPEED
+                    + "] rad/s (the wheels' 12 rad/s limit)");
+        }
+        unit(source, "testEpsilon", testEpsilon, true);
         if (Double.compare(minStartClearance, PioneerWorld.START_CLEARANCE) != 0) {
             // the field is kept so that stored configurations say what was used
             throw bad(source, "minStartClearance", minStartClearance, "must be " + PioneerWorld.START_CLEARANCE
@@ -291,10 +325,39 @@ public final class ExperimentConfig {
         return JSON.convertValue(this, ExperimentConfig.class);
     }
 
-    /** @return this configuration as indented JSON, every field present */
+    /**
+     * The agent these parameters describe for a configuration.
+     *
+     * @return the typed, validated spec
+     * @throws IllegalArgumentException if a value is out of range
+     */
+    public AgentSpec agentSpec(Configuration configuration) {
+        ExperimentId exp = configuration.experiment();
+        return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
+                new AgentSpec.Learner(alpha, gamma, tau, lambda),
+                new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision),
+                new AgentSpec.Wheels(new WheelCommand(forwardWheels[0], forwardWheels[1]),
+                        new WheelCommand(turnLeftWheels[0], turnLeftWheels[1]),
+                        new WheelCommand(turnRightWheels[0], turnRightWheels[1])),
+                new AgentSpec.Rotation(rotateMaxAngularSpeed, TargetLatch.valueOf(rotateLatch)),
+                AttentionParameters.DEFAULTS.withDirectionScore(DirectionScore.valueOf(directionScore)),
+                cyclePeriodMs);
+    }
+
+    /**
+     * @return this configuration as indented JSON: every field of the first format, and the later
+     *         ones where they differ from their defaults
+     */
     public String toJson() {
         try {
-            return JSON.writeValueAsString(this);
+            ObjectNode tree = JSON.valueToTree(this);
+            JsonNode defaults = JSON.valueToTree(new ExperimentConfig());
+            for (String f : LATER_FIELDS) {
+                if (tree.get(f).equals(defaults.get(f))) {
+                    tree.remove(f);
+                }
+            }
+            return JSON.writeValueAsString(tree);
         } catch (JsonProcessingException e) {
             throw new IllegalStateException("cannot serialise the configuration", e);
         }

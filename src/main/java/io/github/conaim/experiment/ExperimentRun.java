@@ -1,10 +1,14 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.agent.Episode;
+import io.github.conaim.agent.EpisodicAgent;
+import io.github.conaim.agent.LearningAgent;
 import io.github.conaim.core.SimulatedClock;
 import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.learning.LinearEpsilonSchedule;
 import io.github.conaim.robot.Pose;
+import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.sensory.TimedMap;
 import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.scene.Scene;
@@ -88,7 +92,7 @@ public final class ExperimentRun {
      */
     public Output run() {
         SimOutsideCommunication body = SimOutsideCommunication.of(scene);
-        LearningAgent agent = new LearningAgent(configuration, params, body, Seeds.derive(seed, "learner", 0));
+        LearningAgent agent = LearningAgent.build(params.agentSpec(configuration), body, Seeds.derive(seed, "learner", 0));
         LearnerCodelet learner = agent.learner();
         SimulatedClock clock = (SimulatedClock) agent.mind().getClock();
         List<String> actionNames = new ArrayList<>();
@@ -140,48 +144,44 @@ public final class ExperimentRun {
         return rows.isEmpty() ? 0 : s / (rows.size() - from);
     }
 
-    /** One episode by the learner's protocol (docs/learning.md). */
+    /** One episode by the {@link Episode} protocol, with the metrics of this run. */
     private EpisodeMetrics episode(LearningAgent agent, SimOutsideCommunication body, String phase, int k, Pose start,
             int maxActions, long[] cycles, List<TimedPose> path, List<AttentionSample> trace) {
         LearnerCodelet learner = agent.learner();
-        agent.resetPerception();
-        learner.beginEpisode(k);
         EpisodeTracker tracker = new EpisodeTracker(false);
         tracker.pose(start);
-        long t0 = agent.mind().getClock().millis();
         if (path != null) {
             path.add(new TimedPose(0, start));
         }
-        boolean collided = false;
-        for (int t = 0; ; t++) {
-            agent.mind().step();
-            cycles[0]++;
-            tracker.state(learner.getLastState());
-            if (trace != null) {
-                TimedMap s = agent.attention().salience();
-                trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.cyclePeriodMs,
-                        s == null ? new double[8] : s.toArray(), agent.attention().winner()));
+        Episode e = Episode.begin(agent, body, k, maxActions, new Episode.Observer() {
+            private final long t0 = agent.mind().getClock().millis();
+
+            @Override
+            public void afterMind(EpisodicAgent a, int t) {
+                tracker.state(learner.getLastState());
+                if (trace != null) {
+                    TimedMap s = agent.attention().salience();
+                    trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.cyclePeriodMs,
+                            s == null ? new double[8] : s.toArray(), agent.attention().winner()));
+                }
             }
-            body.step();
-            Pose p = body.getGroundTruth().getData();
-            tracker.pose(p);
-            if (path != null) {
-                path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs, p));
+
+            @Override
+            public void afterBody(SimulatedBody b, int t) {
+                Pose p = b.getGroundTruth().getData();
+                tracker.pose(p);
+                if (path != null) {
+                    path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs, p));
+                }
             }
-            if (body.isCollided()) {
-                learner.endEpisodeTerminal();
-                collided = true;
-                break;
-            }
-            if (t + 1 == maxActions) {
-                learner.endEpisodeTruncated();
-                agent.mind().step();
-                cycles[0]++;
-                break;
-            }
+        });
+        while (e.cycle()) {
+            // one action per cycle
         }
-        return new EpisodeMetrics(phase, k, learner.getEpisodeReward(), learner.getEpisodeSteps(), collided,
-                tracker.distance(), tracker.areaCells(), tracker.visitedStates(), learner.getActionCounts());
+        Episode.Outcome o = e.outcome();
+        cycles[0] += o.cycles();
+        return new EpisodeMetrics(phase, k, o.reward(), o.steps(), o.collided(), tracker.distance(),
+                tracker.areaCells(), tracker.visitedStates(), o.actionCounts());
     }
 
     private void checkpoint(LearningAgent agent, SimulatedClock clock, int next, long cycles, List<String> names,

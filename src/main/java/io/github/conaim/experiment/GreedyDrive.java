@@ -1,5 +1,10 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.agent.Episode;
+import io.github.conaim.agent.EpisodicAgent;
+import io.github.conaim.agent.LearningAgent;
+import io.github.conaim.robot.SimulatedBody;
+
 import io.github.conaim.core.SimulatedClock;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.EpsilonSchedule;
@@ -35,18 +40,18 @@ public final class GreedyDrive {
     private final List<Pose> trajectory = new ArrayList<>();
     private final int[] actionCounts;
     private int episode = -1;
-    private boolean ended = true;
+    private Episode current;
     private boolean lastCollided;
     private int episodesEnded;
     private int collisions;
-    private long cycles;
+    private long cyclesDone;
 
     private GreedyDrive(Configuration configuration, ExperimentConfig params, Scene scene, long seed) {
         this.configuration = configuration;
         this.params = params.copy().validate("parameters");
         this.seed = seed;
         this.body = SimOutsideCommunication.of(ExperimentRun.withCyclePeriod(scene, this.params));
-        this.agent = new LearningAgent(configuration, this.params, body, Seeds.derive(seed, "learner", 0));
+        this.agent = LearningAgent.build(this.params.agentSpec(configuration), body, Seeds.derive(seed, "learner", 0));
         this.learner = agent.learner();
         this.actionCounts = new int[configuration.experiment().actions().size()];
     }
@@ -78,51 +83,44 @@ public final class GreedyDrive {
 
     /** Runs one cognitive cycle and the world's step after it, beginning an episode first if none is open. */
     public void cycle() {
-        if (ended) {
+        if (current == null || current.isOver()) {
             begin();
         }
-        agent.mind().step();
-        cycles++;
-        Action a = learner.getLastAction();
-        actionCounts[configuration.experiment().actions().indexOf(a)]++;
-        body.step();
-        trajectory.add(body.getGroundTruth().getData());
-        if (body.isCollided()) {
-            learner.endEpisodeTerminal();
-            end(true);
-        } else if (learner.getEpisodeSteps() == params.testMaxActions) {
-            learner.endEpisodeTruncated();
-            agent.mind().step(); // the final cycle: bootstraps nothing here (Q is frozen), chooses nothing
-            cycles++;
-            end(false);
+        current.cycle();
+        if (current.isOver()) {
+            cyclesDone += current.cycles();
+            episodesEnded++;
+            lastCollided = current.outcome().collided();
+            if (lastCollided) {
+                collisions++;
+            }
         }
     }
 
     private void begin() {
         episode++;
         Pose start = body.resetRandom(Seeds.derive(seed, "test", episode));
-        agent.resetPerception();
-        learner.beginEpisode(episode);
         trajectory.clear();
         trajectory.add(start);
-        ended = false;
         lastCollided = false;
-    }
+        current = Episode.begin(agent, body, episode, params.testMaxActions, new Episode.Observer() {
+            @Override
+            public void afterMind(EpisodicAgent a, int t) {
+                actionCounts[configuration.experiment().actions().indexOf(learner.getLastAction())]++;
+            }
 
-    private void end(boolean collided) {
-        ended = true;
-        lastCollided = collided;
-        episodesEnded++;
-        if (collided) {
-            collisions++;
-        }
+            @Override
+            public void afterBody(SimulatedBody b, int t) {
+                trajectory.add(b.getGroundTruth().getData());
+            }
+        });
     }
 
     /** Ends the current episode here: the next cycle starts the next one (a viewer's "reset"). */
     public void skipEpisode() {
-        if (!ended) {
-            learner.endEpisodeTerminal(); // Q is frozen: this only closes the episode
-            ended = true;
+        if (current != null && !current.isOver()) {
+            current.abort();
+            cyclesDone += current.cycles();
         }
     }
 
@@ -143,7 +141,7 @@ public final class GreedyDrive {
 
     /** @return whether the current episode has ended (the next cycle begins another) */
     public boolean episodeEnded() {
-        return ended;
+        return current == null || current.isOver();
     }
 
     /** @return whether the last episode that ended ended in a collision */
@@ -202,6 +200,6 @@ public final class GreedyDrive {
 
     /** @return cognitive cycles run */
     public long cycles() {
-        return cycles;
+        return cyclesDone + (current != null && !current.isOver() ? current.cycles() : 0);
     }
 }

@@ -1,5 +1,7 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.agent.LearningAgent;
+
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.core.Mind;
@@ -48,7 +50,7 @@ public final class ThesisDeployments implements DeploymentProvider {
                 ThesisDeployments::validationMind));
         for (ExperimentId e : ExperimentId.values()) {
             StateMode mode = designMode(e);
-            out.put(e.name(), named("io.github.conaim.experiment.LearningAgent (" + e.name() + ", state mode " + mode
+            out.put(e.name(), named("io.github.conaim.agent.LearningAgent (" + e.name() + ", state mode " + mode
                     + ") in scene '" + e.scene() + "'", () -> learningMind(e, mode)));
         }
         return out;
@@ -74,7 +76,7 @@ public final class ThesisDeployments implements DeploymentProvider {
      */
     public static Mind learningMind(ExperimentId experiment, StateMode mode) {
         SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard(experiment.scene()));
-        return new LearningAgent(new Configuration(experiment, mode), ExperimentConfig.defaults(), body, 0L).mind();
+        return LearningAgent.build(ExperimentConfig.defaults().agentSpec(new Configuration(experiment, mode)), body, 0L).mind();
     }
 
     private static Deployment named(String description, Supplier<Mind> build) {

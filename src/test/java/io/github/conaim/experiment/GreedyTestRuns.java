@@ -1,5 +1,7 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.agent.LearningAgent;
+
 import io.github.conaim.core.SimulatedClock;
 import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
@@ -30,7 +32,7 @@ final class GreedyTestRuns {
      */
     static List<EpisodeMetrics> run(Configuration c, ExperimentConfig p, Scene scene, long seed, Path checkpointDir) {
         SimOutsideCommunication body = SimOutsideCommunication.of(ExperimentRun.withCyclePeriod(scene, p));
-        LearningAgent agent = new LearningAgent(c, p, body, Seeds.derive(seed, "learner", 0));
+        LearningAgent agent = LearningAgent.build(p.agentSpec(c), body, Seeds.derive(seed, "learner", 0));
         if (checkpointDir != null) {
             Checkpoint cp = Checkpoint.read(checkpointDir);
             try {

@@ -1,5 +1,7 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.agent.LearningAgent;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import io.github.conaim.behavior.FixedWheelsBehaviorCodelet;
@@ -20,7 +22,7 @@ class LearningAgentTest {
 
     private static Map<Action, Codelet> behaviours(ExperimentId e, StateMode m, ExperimentConfig p) {
         SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard(e.scene()));
-        LearningAgent agent = new LearningAgent(new Configuration(e, m), p, body, 1);
+        LearningAgent agent = LearningAgent.build(p.agentSpec(new Configuration(e, m)), body, 1);
         Map<Action, Codelet> out = new HashMap<>();
         for (Codelet c : agent.mind().getSteppedOrder()) {
             if (c instanceof FixedWheelsBehaviorCodelet f) {

@@ -29,7 +29,8 @@ class ThesisDeploymentsTest {
                 continue; // the Piagetian designs (TOUCH, SOUND, TRACK) deploy their declared structure
             }
             assertFalse(d.isDeclaredStructure(), d.id());
-            assertTrue(d.deployment().description().startsWith("io.github.conaim.experiment."), d.id());
+            assertTrue(d.deployment().description().startsWith(d.id().equals(ThesisDesigns.VALIDATION)
+                    ? "io.github.conaim.experiment.ValidationAgent" : "io.github.conaim.agent.LearningAgent"), d.id());
             DesignCheck c = d.check(catalog);
             assertTrue(c.ok(), d.id() + ": " + c.problems());
         }

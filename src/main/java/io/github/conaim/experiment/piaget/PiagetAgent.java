@@ -1,5 +1,6 @@
 package io.github.conaim.experiment.piaget;
 
+import io.github.conaim.agent.EpisodicAgent;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TouchHearingAttention;
 import io.github.conaim.behavior.BehaviorCodelet;
@@ -46,7 +47,7 @@ import io.github.conaim.sensory.TimedMap;
  * {@link Kind#LEARNED} is substage 2: ε decays linearly from {@code epsilonStart} to 0 over the
  * training episodes, then tests greedily on the frozen table.
  */
-public final class PiagetAgent {
+public final class PiagetAgent implements EpisodicAgent {
 
     /** Substage 1 (random moves) or substage 2 (learned). */
     public enum Kind {
@@ -171,16 +172,19 @@ public final class PiagetAgent {
     }
 
     /** Forgets buffers and winners: call before each episode. */
+    @Override
     public void resetPerception() {
         attention.pathway().reset();
     }
 
     /** @return the mind */
+    @Override
     public Mind mind() {
         return mind;
     }
 
     /** @return the learner */
+    @Override
     public LearnerCodelet learner() {
         return learner;
     }

@@ -1,6 +1,8 @@
 package io.github.conaim.experiment.piaget;
 
+import io.github.conaim.agent.Episode;
 import io.github.conaim.experiment.Seeds;
+import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.sim.PioneerWorld;
@@ -127,33 +129,25 @@ public final class PiagetRun {
         } else {
             body.resetRandom(episodeSeed);
         }
-        LearnerCodelet learner = agent.learner();
-        agent.resetPerception();
-        learner.beginEpisode(k);
+        double[] sums = {0, 0};
+        Episode e = Episode.begin(agent, body, k, params.episodeCycles(), new Episode.Observer() {
+            @Override
+            public void afterBody(SimulatedBody b, int t) {
+                double[] m = measure(world);
+                if (m != null) {
+                    sums[0] += m[0];
+                    sums[1]++;
+                }
+                agent.reward().set(m != null && m[1] > 0 ? 1.0 : 0.0);
+            }
+        });
         agent.reward().set(0.0);
-        double sum = 0;
-        long n = 0;
-        for (int t = 0; ; t++) {
-            agent.mind().step();
-            body.step();
-            cycles++;
-            double[] m = measure(world);
-            if (m != null) {
-                sum += m[0];
-                n++;
-            }
-            agent.reward().set(m != null && m[1] > 0 ? 1.0 : 0.0);
-            if (body.isCollided()) {
-                learner.endEpisodeTerminal();
-                break;
-            }
-            if (t + 1 == params.episodeCycles()) {
-                learner.endEpisodeTruncated();
-                agent.mind().step();
-                cycles++;
-                break;
-            }
+        while (e.cycle()) {
+            // one action per cycle
         }
+        cycles += e.cycles();
+        double sum = sums[0];
+        long n = (long) sums[1];
         tally.sum += sum;
         tally.count += n;
         tally.perEpisode.add(n == 0 ? Double.NaN : sum / n);

@@ -1,18 +1,14 @@
-package io.github.conaim.experiment;
+package io.github.conaim.agent;
 
-import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.behavior.BehaviorCodelet;
 import io.github.conaim.behavior.DoNothingCodelet;
-import io.github.conaim.behavior.HeadingController;
 import io.github.conaim.behavior.MoveForwardCodelet;
 import io.github.conaim.behavior.RotateAwayFromWinnerCodelet;
 import io.github.conaim.behavior.RotateBehaviorCodelet;
 import io.github.conaim.behavior.RotateTowardsWinnerCodelet;
-import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.TurnLeftCodelet;
 import io.github.conaim.behavior.TurnRightCodelet;
-import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.behavior.WheelsCommandCodelet;
 import io.github.conaim.behavior.WheelsContainer;
 import io.github.conaim.core.CyclePhase;
@@ -20,7 +16,6 @@ import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
 import io.github.conaim.learning.Action;
-import io.github.conaim.learning.ActionRewards;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.learning.QLearning;
 import io.github.conaim.learning.StateDiscretiser;
@@ -29,50 +24,55 @@ import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
-import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sensory.TimedMap;
+import java.util.Objects;
 
 /**
- * The learning agent of thesis Fig. 7.2, wired in a stepped {@link Mind} around one body:
- * sensing (sonar, laser, ground truth), the CONAIM bottom-up pathway for attentive agents, the
- * state discretiser and learner, one behaviour codelet per action writing into the
- * {@link WheelsContainer}, and the motor codelet that applies the container's choice.
+ * The learning agent of thesis Fig. 7.2, wired in a stepped {@link Mind} around one body. This is
+ * the one place the learning cycle is assembled; read it top to bottom:
+ * <ol>
+ *   <li>SENSING: the ground truth (pose) and, for a non-attentive agent, the sonars; an attentive
+ *       agent gets the whole CONAIM bottom-up pathway ({@link AttentionPathway}: sonar and laser
+ *       buffers, feature maps, combined and salience maps, winner-takes-all with inhibition of
+ *       return);</li>
+ *   <li>LEARNING: the state discretiser (eq. 7.1) over the salience map, the sonars or both, then
+ *       the learner codelet, which rewards the last action, updates Q and chooses the next one;</li>
+ *   <li>BEHAVIOR: one behaviour codelet per action, each writing its wheel speeds into the
+ *       {@link WheelsContainer} with evaluation 1 when the learner chose it;</li>
+ *   <li>MOTOR: the motor codelet, which applies the container's choice to the wheels.</li>
+ * </ol>
+ *
+ * <p>An {@link Episode} runs it: {@code Episode.run(agent, body, …)}.
+ *
+ * <pre>{@code
+ * SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
+ * AgentSpec spec = AgentSpec.thesis(true, StateMode.SALIENCE, ActionSet.GO_TO_SALIENCE);
+ * LearningAgent agent = LearningAgent.build(spec, body, 42L);
+ * }</pre>
  */
-public final class LearningAgent {
+public final class LearningAgent implements EpisodicAgent {
 
     /** Memory the ground-truth codelet writes. */
     public static final String GROUND_TRUTH = RotateBehaviorCodelet.GROUND_TRUTH_MEMORY;
 
-    private final Configuration configuration;
+    private final AgentSpec spec;
     private final Mind mind;
     private final QLearning q;
     private final LearnerCodelet learner;
     private final AttentionPathway attention;
-    private final StateDiscretiserCodelet stateCodelet;
 
-    /**
-     * Builds the agent's mind.
-     *
-     * @param configuration the experiment and state mode
-     * @param params        the run's parameters
-     * @param body          the body the mind senses and drives
-     * @param learnerSeed   seed of the learner's generator
-     */
-    public LearningAgent(Configuration configuration, ExperimentConfig params, OutsideCommunication body,
-            long learnerSeed) {
-        this.configuration = configuration;
-        this.mind = Mind.stepped(params.cyclePeriodMs);
-        ExperimentId exp = configuration.experiment();
+    private LearningAgent(AgentSpec spec, OutsideCommunication body, long learnerSeed) {
+        this.spec = Objects.requireNonNull(spec, "spec");
+        Objects.requireNonNull(body, "body");
+        this.mind = Mind.stepped(spec.cyclePeriodMs());
 
         MemoryObject groundTruth = mind.createMemoryObject(GROUND_TRUTH);
         GroundTruthCodelet readPose = new GroundTruthCodelet(body, GROUND_TRUTH);
         readPose.addOutput(groundTruth);
         mind.insertCodelet(readPose, CyclePhase.SENSING);
         Memory sonar;
-        if (exp.attentive()) {
-            AttentionParameters ap = AttentionParameters.DEFAULTS
-                    .withDirectionScore(DirectionScore.valueOf(params.directionScore));
-            attention = AttentionPathway.install(mind, body, ap);
+        if (spec.attentive()) {
+            attention = AttentionPathway.install(mind, body, spec.attention());
             sonar = attention.getSonarMemory();
         } else {
             attention = null;
@@ -83,9 +83,9 @@ public final class LearningAgent {
             sonar = sonarMemory;
         }
 
-        StateMode mode = configuration.mode();
-        StateDiscretiser discretiser = new StateDiscretiser(mode, params.tau, params.lambda);
-        stateCodelet = new StateDiscretiserCodelet(discretiser, body.getSonarRange());
+        StateMode mode = spec.stateMode();
+        StateDiscretiser discretiser = new StateDiscretiser(mode, spec.learner().tau(), spec.learner().lambda());
+        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(discretiser, body.getSonarRange());
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         if (mode != StateMode.SONAR) {
             stateCodelet.addInput(attention.getSalienceMemory());
@@ -97,19 +97,18 @@ public final class LearningAgent {
         stateCodelet.addOutput(state);
         mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
 
-        q = new QLearning(discretiser.stateCount(), exp.actions().size(), learnerSeed);
-        q.setAlpha(params.alpha);
-        q.setGamma(params.gamma);
-        learner = new LearnerCodelet(q, exp.actions(), new ActionRewards(params.rewardForward, params.rewardTurn,
-                params.rewardDoNothing, params.rewardCollision));
+        q = new QLearning(discretiser.stateCount(), spec.actions().size(), learnerSeed);
+        q.setAlpha(spec.learner().alpha());
+        q.setGamma(spec.learner().gamma());
+        learner = new LearnerCodelet(q, spec.actions(), spec.rewards().function());
         MemoryObject action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
         learner.addInput(state);
         learner.addOutput(action);
         mind.insertCodelet(learner, CyclePhase.LEARNING);
 
         WheelsContainer wheels = WheelsContainer.create(mind);
-        for (Action a : exp.actions().asList()) {
-            BehaviorCodelet b = behaviour(a, params);
+        for (Action a : spec.actions().asList()) {
+            BehaviorCodelet b = behaviour(a, spec);
             b.addInput(action);
             b.addOutput(wheels);
             if (b instanceof RotateBehaviorCodelet rotate) {
@@ -124,39 +123,54 @@ public final class LearningAgent {
         mind.insertCodelet(motor, CyclePhase.MOTOR);
     }
 
-    private static BehaviorCodelet behaviour(Action a, ExperimentConfig p) {
-        TargetLatch latch = TargetLatch.valueOf(p.rotateLatch);
+    /**
+     * Builds the agent's mind around a body.
+     *
+     * @param spec        what the agent is
+     * @param body        the body the mind senses and drives
+     * @param learnerSeed seed of the learner's generator
+     * @return the agent, its mind stepped and not yet run
+     */
+    public static LearningAgent build(AgentSpec spec, OutsideCommunication body, long learnerSeed) {
+        return new LearningAgent(spec, body, learnerSeed);
+    }
+
+    private static BehaviorCodelet behaviour(Action a, AgentSpec spec) {
+        AgentSpec.Wheels w = spec.wheels();
+        AgentSpec.Rotation r = spec.rotation();
         switch (a) {
             case MOVE_FORWARD:
-                return new MoveForwardCodelet(new WheelCommand(p.forwardWheels[0], p.forwardWheels[1]));
+                return new MoveForwardCodelet(w.forward());
             case TURN_LEFT:
-                return new TurnLeftCodelet(new WheelCommand(p.turnLeftWheels[0], p.turnLeftWheels[1]));
+                return new TurnLeftCodelet(w.turnLeft());
             case TURN_RIGHT:
-                return new TurnRightCodelet(new WheelCommand(p.turnRightWheels[0], p.turnRightWheels[1]));
+                return new TurnRightCodelet(w.turnRight());
             case DO_NOTHING:
                 return new DoNothingCodelet();
             case ROTATE_TOWARDS_WINNER:
-                return new RotateTowardsWinnerCodelet(new HeadingController(), latch);
+                return new RotateTowardsWinnerCodelet(r.controller(), r.latch());
             case ROTATE_AWAY_FROM_WINNER:
-                return new RotateAwayFromWinnerCodelet(new HeadingController(), latch);
+                return new RotateAwayFromWinnerCodelet(r.controller(), r.latch());
             default:
                 throw new IllegalArgumentException("no behaviour for " + a);
         }
     }
 
-    /** Forgets the attention pathway's buffers and winners: call before an episode. */
+    /** Forgets the attention pathway's buffers and winners: {@link Episode} calls it before an episode. */
+    @Override
     public void resetPerception() {
         if (attention != null) {
             attention.reset();
         }
     }
 
-    /** @return the configuration */
-    public Configuration configuration() {
-        return configuration;
+    /** @return what the agent is */
+    public AgentSpec spec() {
+        return spec;
     }
 
     /** @return the stepped mind */
+    @Override
     public Mind mind() {
         return mind;
     }
@@ -167,6 +181,7 @@ public final class LearningAgent {
     }
 
     /** @return the learner codelet */
+    @Override
     public LearnerCodelet learner() {
         return learner;
     }

@@ -1,0 +1,208 @@
+package io.github.conaim.agent;
+
+import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.behavior.HeadingController;
+import io.github.conaim.behavior.TargetLatch;
+import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.ActionRewards;
+import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.StateMode;
+import java.util.Objects;
+
+/**
+ * Everything that makes one learning agent of thesis Fig. 7.2, as an immutable value: whether it
+ * attends, the state it learns over, its actions and their wheel speeds, the rotate controller,
+ * the rewards, the learner and the cycle period. {@link LearningAgent#build} turns it into a mind.
+ *
+ * <p>{@link #thesis(boolean, StateMode, ActionSet)} gives the SPEC §6 values; the {@code with…}
+ * methods return modified copies. Every component validates itself, so an {@code AgentSpec} that
+ * exists is one that can be built.
+ *
+ * @param attentive     whether the CONAIM bottom-up pathway runs (EXP02/03/05/06) or not (EXP01/04)
+ * @param stateMode     what the learner's state is made of (eq. 7.1)
+ * @param actions       the actions, in Q-table order
+ * @param learner       the Q-learner's parameters
+ * @param rewards       the reward of each executed action
+ * @param wheels        the wheel speeds of the fixed-wheel actions
+ * @param rotation      the rotate behaviours' controller and latch
+ * @param attention     the attention pathway's parameters (used when {@code attentive})
+ * @param cyclePeriodMs simulated milliseconds per cognitive cycle (one action per cycle), positive
+ */
+public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet actions, Learner learner,
+        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs) {
+
+    /** SPEC §1: one cognitive cycle is 100 ms of simulated time. */
+    public static final int DEFAULT_CYCLE_PERIOD_MS = 100;
+
+    public AgentSpec {
+        Objects.requireNonNull(stateMode, "stateMode");
+        Objects.requireNonNull(actions, "actions");
+        Objects.requireNonNull(learner, "learner");
+        Objects.requireNonNull(rewards, "rewards");
+        Objects.requireNonNull(wheels, "wheels");
+        Objects.requireNonNull(rotation, "rotation");
+        Objects.requireNonNull(attention, "attention");
+        if (cyclePeriodMs <= 0) {
+            throw new IllegalArgumentException("cyclePeriodMs must be positive, got " + cyclePeriodMs);
+        }
+        if (!attentive && stateMode != StateMode.SONAR) {
+            throw new IllegalArgumentException("a non-attentive agent has no salience map: state mode " + stateMode
+                    + " needs attentive = true");
+        }
+        if (!attentive && actions.asList().stream().anyMatch(a -> a.needsWinner())) {
+            throw new IllegalArgumentException("a non-attentive agent has no winner for the actions " + actions);
+        }
+    }
+
+    /**
+     * @return the SPEC §6 agent with these senses, state and actions
+     */
+    public static AgentSpec thesis(boolean attentive, StateMode stateMode, ActionSet actions) {
+        return new AgentSpec(attentive, stateMode, actions, Learner.THESIS, Rewards.THESIS, Wheels.THESIS,
+                Rotation.THESIS, AttentionParameters.DEFAULTS, DEFAULT_CYCLE_PERIOD_MS);
+    }
+
+    /** @return a copy with another learner */
+    public AgentSpec withLearner(Learner l) {
+        return new AgentSpec(attentive, stateMode, actions, l, rewards, wheels, rotation, attention, cyclePeriodMs);
+    }
+
+    /** @return a copy with other rewards */
+    public AgentSpec withRewards(Rewards r) {
+        return new AgentSpec(attentive, stateMode, actions, learner, r, wheels, rotation, attention, cyclePeriodMs);
+    }
+
+    /** @return a copy with other wheel speeds */
+    public AgentSpec withWheels(Wheels w) {
+        return new AgentSpec(attentive, stateMode, actions, learner, rewards, w, rotation, attention, cyclePeriodMs);
+    }
+
+    /** @return a copy with another rotate controller or latch */
+    public AgentSpec withRotation(Rotation r) {
+        return new AgentSpec(attentive, stateMode, actions, learner, rewards, wheels, r, attention, cyclePeriodMs);
+    }
+
+    /** @return a copy with other attention parameters */
+    public AgentSpec withAttention(AttentionParameters a) {
+        return new AgentSpec(attentive, stateMode, actions, learner, rewards, wheels, rotation, a, cyclePeriodMs);
+    }
+
+    /** @return a copy with another cycle period */
+    public AgentSpec withCyclePeriodMs(int ms) {
+        return new AgentSpec(attentive, stateMode, actions, learner, rewards, wheels, rotation, attention, ms);
+    }
+
+    /**
+     * The rewards of eq. 7.3 and §7.5 by kind of action; the step that collides earns
+     * {@code collision} instead.
+     */
+    public record Rewards(double forward, double turn, double doNothing, double collision) {
+
+        /** SPEC §6: forward 1, any turn or rotation 0.5, do nothing 0, collision 0. */
+        public static final Rewards THESIS = new Rewards(ActionRewards.DEFAULT_FORWARD, ActionRewards.DEFAULT_TURN,
+                ActionRewards.DEFAULT_DO_NOTHING, ActionRewards.DEFAULT_COLLISION);
+
+        public Rewards {
+            finite(forward, "forward reward");
+            finite(turn, "turn reward");
+            finite(doNothing, "do-nothing reward");
+            finite(collision, "collision reward");
+        }
+
+        /** @return a copy with another collision reward */
+        public Rewards withCollision(double c) {
+            return new Rewards(forward, turn, doNothing, c);
+        }
+
+        /** @return the reward function these values define */
+        public ActionRewards function() {
+            return new ActionRewards(forward, turn, doNothing, collision);
+        }
+    }
+
+    /** Wheel speeds (left, right), rad/s, of the actions that drive fixed wheels. */
+    public record Wheels(WheelCommand forward, WheelCommand turnLeft, WheelCommand turnRight) {
+
+        /** SPEC §6 [resolution]: forward (4, 4), turn left (0, 2), turn right (2, 0). */
+        public static final Wheels THESIS = new Wheels(new WheelCommand(4, 4), new WheelCommand(0, 2),
+                new WheelCommand(2, 0));
+
+        public Wheels {
+            Objects.requireNonNull(forward, "forward");
+            Objects.requireNonNull(turnLeft, "turnLeft");
+            Objects.requireNonNull(turnRight, "turnRight");
+        }
+
+        /**
+         * @param speed wheel speed, rad/s, positive
+         * @return turns in place: left (−speed, +speed), right (+speed, −speed), forward kept
+         */
+        public Wheels withTurnsInPlace(double speed) {
+            return new Wheels(forward, new WheelCommand(-speed, speed), new WheelCommand(speed, -speed));
+        }
+    }
+
+    /**
+     * The rotate behaviours' P controller limit and when they fix their target heading.
+     *
+     * @param maxAngularSpeed largest |ω| of the controller, rad/s (SPEC §6: 2)
+     * @param latch           when the target heading is fixed
+     */
+    public record Rotation(double maxAngularSpeed, TargetLatch latch) {
+
+        /** SPEC §6: |ω| ≤ 2 rad/s, target fixed when the action is selected. */
+        public static final Rotation THESIS = new Rotation(HeadingController.DEFAULT_MAX_ANGULAR_SPEED,
+                TargetLatch.ON_SELECTION);
+
+        public Rotation {
+            if (!(maxAngularSpeed > 0) || !Double.isFinite(maxAngularSpeed)) {
+                throw new IllegalArgumentException("maxAngularSpeed must be positive and finite, got " + maxAngularSpeed);
+            }
+            Objects.requireNonNull(latch, "latch");
+        }
+
+        /** @return the controller: Kp, tolerance and the Pioneer's geometry of SPEC §6, this limit */
+        public HeadingController controller() {
+            return new HeadingController(HeadingController.DEFAULT_KP, maxAngularSpeed,
+                    HeadingController.DEFAULT_TOLERANCE, HeadingController.DEFAULT_TRACK,
+                    HeadingController.DEFAULT_WHEEL_RADIUS);
+        }
+    }
+
+    /**
+     * The Q-learner: learning rate, discount and the discretisation of eq. 7.1.
+     *
+     * @param alpha  learning rate, in [0, 1]
+     * @param gamma  discount, in [0, 1]
+     * @param tau    levels per dimension τ, at least 2
+     * @param lambda level width λ, positive
+     */
+    public record Learner(double alpha, double gamma, int tau, double lambda) {
+
+        /** SPEC §6: α = 0.5, γ = 0.9, τ = 5, λ = 0.2. */
+        public static final Learner THESIS = new Learner(0.5, 0.9, 5, 0.2);
+
+        public Learner {
+            unit(alpha, "alpha");
+            unit(gamma, "gamma");
+            if (tau < 2) {
+                throw new IllegalArgumentException("tau must be at least 2, got " + tau);
+            }
+            if (!(lambda > 0) || !Double.isFinite(lambda)) {
+                throw new IllegalArgumentException("lambda must be positive and finite, got " + lambda);
+            }
+        }
+    }
+
+    private static void finite(double v, String what) {
+        if (!Double.isFinite(v)) {
+            throw new IllegalArgumentException(what + " must be finite, got " + v);
+        }
+    }
+
+    private static void unit(double v, String what) {
+        if (!(v >= 0 && v <= 1)) {
+            throw new IllegalArgumentException(what + " must be in [0, 1], got " + v);
+        }
+    }
+}

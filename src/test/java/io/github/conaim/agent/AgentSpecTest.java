@@ -1,0 +1,48 @@
+package io.github.conaim.agent;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import io.github.conaim.behavior.TargetLatch;
+import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.StateMode;
+import org.junit.jupiter.api.Test;
+
+class AgentSpecTest {
+
+    @Test
+    void theThesisSpecHasTheSpecValues() {
+        AgentSpec s = AgentSpec.thesis(true, StateMode.SALIENCE, ActionSet.GO_TO_SALIENCE);
+        assertEquals(100, s.cyclePeriodMs());
+        assertEquals(new WheelCommand(4, 4), s.wheels().forward());
+        assertEquals(new WheelCommand(0, 2), s.wheels().turnLeft());
+        assertEquals(new WheelCommand(2, 0), s.wheels().turnRight());
+        assertEquals(2.0, s.rotation().maxAngularSpeed());
+        assertEquals(TargetLatch.ON_SELECTION, s.rotation().latch());
+        assertEquals(new AgentSpec.Learner(0.5, 0.9, 5, 0.2), s.learner());
+        assertEquals(new AgentSpec.Rewards(1, 0.5, 0, 0), s.rewards());
+    }
+
+    @Test
+    void turnsInPlaceMirrorTheWheels() {
+        AgentSpec.Wheels w = AgentSpec.Wheels.THESIS.withTurnsInPlace(4);
+        assertEquals(new WheelCommand(-4, 4), w.turnLeft());
+        assertEquals(new WheelCommand(4, -4), w.turnRight());
+        assertEquals(new WheelCommand(4, 4), w.forward());
+    }
+
+    @Test
+    void impossibleAgentsAreRefused() {
+        assertThrows(IllegalArgumentException.class,
+                () -> AgentSpec.thesis(false, StateMode.SALIENCE, ActionSet.NON_ATTENTIVE));
+        assertThrows(IllegalArgumentException.class,
+                () -> AgentSpec.thesis(false, StateMode.SONAR, ActionSet.GO_TO_SALIENCE));
+        AgentSpec ok = AgentSpec.thesis(false, StateMode.SONAR, ActionSet.NON_ATTENTIVE);
+        assertThrows(IllegalArgumentException.class, () -> ok.withCyclePeriodMs(0));
+        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(1.5, 0.9, 5, 0.2));
+        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(0.5, 0.9, 1, 0.2));
+        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Rotation(0, TargetLatch.EVERY_CYCLE));
+        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Rewards(1, Double.NaN, 0, 0));
+    }
+}
