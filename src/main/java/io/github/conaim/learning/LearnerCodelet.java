@@ -13,7 +13,11 @@ import java.util.concurrent.CopyOnWriteArrayList;
  * updates Q(s_{t−1}, a_{t−1}) bootstrapping from s_t, selects a_t ε-greedily and writes it, an
  * {@link Action}, to its {@value #ACTION_MEMORY} output, where the behaviour codelets read it.
  *
- * <h2>Protocol with an experiment runner (stepped mind)</h2>
+ * <p>It runs either learner semantics ({@link LearnerSemantics}), chosen by the learner it is
+ * given: a {@link QLearning} (STANDARD) or a {@link CstQLearning} (CST), e.g.
+ * {@code new LearnerCodelet(TabularLearner.create(LearnerSemantics.CST, CstOptions.DEFAULTS, n, actions, seed), actions, rewards)}.
+ *
+ * <h2>STANDARD: protocol with an experiment runner (stepped mind)</h2>
  * <pre>{@code
  * learner.beginEpisode(k);          // ε from the schedule, listeners told, no pending transition
  * for (int t = 0; ; t++) {
@@ -38,6 +42,40 @@ import java.util.concurrent.CopyOnWriteArrayList;
  * {@code collided = false} in the next cycle, or with {@code collided = true} by
  * {@link #endEpisodeTerminal()}. {@link #setLearning(boolean) setLearning(false)} freezes Q for
  * testing; rewards are still counted. All methods are synchronised, so a threaded mind may run it too.
+ *
+ * <h2>CST: the late update, and a final cycle after a collision too</h2>
+ * Each cycle: read s_t; choose a_t = {@code getAction(s_t)} (sticky relative to a_{t−1}); take
+ * r = reward(a_{t−1}) ({@link CstOptions.RewardAlignment#ALIGNED}) or r = reward(a_t)
+ * ({@link CstOptions.RewardAlignment#SHIFTED}); call the late {@code update(s_t, a_t, r)}, which
+ * updates (s_{t−1}, a_{t−1}) bootstrapping from s_t (floored at 0) and remembers (s_t, a_t). CST has
+ * no terminal update, so both endings arm a final cycle:
+ * <pre>{@code
+ * learner.beginEpisode(k);
+ * for (int t = 0; ; t++) {
+ *     mind.step();
+ *     body.step();
+ *     if (body.isCollided()) { learner.endEpisodeTerminal(); break; }
+ *     if (t + 1 == actionLimit) { learner.endEpisodeTruncated(); break; }
+ * }
+ * if (learner.isFinalCycleDue()) {
+ *     mind.step();   // reads the state after the last action, updates the pending pair, chooses nothing
+ * }
+ * }</pre>
+ * In the final cycle after {@link #endEpisodeTerminal()} the pending pair (s_T, a_T) is credited
+ * with the collision reward {@code rewards.reward(a_T, true)} and updated bootstrapping from the
+ * post-collision state (floored at 0, as CST would). After {@link #endEpisodeTruncated()}: ALIGNED
+ * credits {@code reward(a_T, false)} the same way; SHIFTED has no reward for that pair (it would be
+ * the reward of an action never taken), so the pair is dropped without an update. The pending
+ * pair is cleared at every episode end; the sticky previous action carries over into the next
+ * episode, as in CST. {@link #isFinalCycleDue()} tells the runner whether to step once more (it
+ * is false when no action was taken), which also works for STANDARD runners.
+ *
+ * <p>Counted rewards ({@link #getEpisodeReward()}, {@link #getLastReward()}) are the rewards
+ * actually credited to a pair, once each. ALIGNED: reward(a_0) … reward(a_{T−1}) and the final
+ * cycle's reward of a_T, as in STANDARD. SHIFTED: cycle t ≥ 1 credits reward(a_t) to
+ * (s_{t−1}, a_{t−1}); reward(a_0) is credited to no pair and not counted; a collision adds the
+ * collision reward of a_T, a truncation nothing. {@link #setLearning(boolean) setLearning(false)}
+ * freezes the table here too; the sticky action and the pending pair are still tracked.
  */
 public class LearnerCodelet extends Codelet {
 
@@ -46,7 +84,10 @@ public class LearnerCodelet extends Codelet {
     /** Default name of the action output memory (an {@link Action}); the thesis's ActionListMO. */
     public static final String ACTION_MEMORY = "ACTION";
 
-    private final QLearning learner;
+    private final TabularLearner learner;
+    private final QLearning standard;
+    private final CstQLearning cst;
+    private final CstOptions.RewardAlignment alignment;
     private final ActionSet actions;
     private final RewardFunction rewards;
     private final List<EpisodeListener> listeners = new CopyOnWriteArrayList<>();
@@ -59,6 +100,7 @@ public class LearnerCodelet extends Codelet {
     private int episode = -1;
     private boolean open;
     private boolean finalCycleDue;
+    private boolean finalTerminal;
     private int pendingState = -1;
     private int pendingAction = -1;
     private int steps;
@@ -68,12 +110,17 @@ public class LearnerCodelet extends Codelet {
     private Action lastAction;
 
     /**
-     * @param learner the Q table and its selection; its action count must be the set's size
+     * @param learner the Q table and its selection, which fixes the semantics: a {@link QLearning}
+     *                (STANDARD) or a {@link CstQLearning} (CST, whose options give the reward
+     *                alignment); its action count must be the set's size
      * @param actions the actions, in Q-table order
      * @param rewards the reward of each executed action
      */
-    public LearnerCodelet(QLearning learner, ActionSet actions, RewardFunction rewards) {
+    public LearnerCodelet(TabularLearner learner, ActionSet actions, RewardFunction rewards) {
         this.learner = Objects.requireNonNull(learner, "learner");
+        this.standard = learner instanceof QLearning ? (QLearning) learner : null;
+        this.cst = learner instanceof CstQLearning ? (CstQLearning) learner : null;
+        this.alignment = cst != null ? cst.options().rewardAlignment() : CstOptions.RewardAlignment.ALIGNED;
         this.actions = Objects.requireNonNull(actions, "actions");
         this.rewards = Objects.requireNonNull(rewards, "rewards");
         if (learner.getActionsCount() != actions.size()) {
@@ -136,11 +183,15 @@ public class LearnerCodelet extends Codelet {
             beginEpisode(episode + 1);
         }
         int s = readState();
+        if (cst != null) {
+            procCst(s);
+            return;
+        }
         if (pendingAction >= 0) {
             double r = rewards.reward(actions.get(pendingAction), false);
             credit(r);
             if (learning) {
-                learner.update(pendingState, pendingAction, r, s);
+                standard.update(pendingState, pendingAction, r, s);
             }
             pendingAction = -1;
         }
@@ -150,6 +201,46 @@ public class LearnerCodelet extends Codelet {
             return;
         }
         int a = learner.getAction(s);
+        pendingState = s;
+        pendingAction = a;
+        steps++;
+        actionCounts[a]++;
+        lastAction = actions.get(a);
+        actionMemory.setI(lastAction);
+    }
+
+    private void procCst(int s) {
+        lastState = s;
+        if (finalCycleDue) {
+            if (pendingAction >= 0 && (finalTerminal || alignment == CstOptions.RewardAlignment.ALIGNED)) {
+                double r = rewards.reward(actions.get(pendingAction), finalTerminal);
+                credit(r);
+                if (learning) {
+                    cst.updatePending(s, r);
+                }
+            }
+            close(finalTerminal);
+            return;
+        }
+        boolean pending = pendingAction >= 0;
+        double r = 0.0;
+        if (pending && alignment == CstOptions.RewardAlignment.ALIGNED) {
+            r = rewards.reward(actions.get(pendingAction), false);
+            checkReward(r);
+        }
+        int a = cst.getAction(s);
+        if (alignment == CstOptions.RewardAlignment.SHIFTED) {
+            r = rewards.reward(actions.get(a), false);
+            checkReward(r);
+        }
+        if (pending) {
+            credit(r);
+        }
+        if (learning) {
+            cst.update(s, a, r);
+        } else {
+            cst.remember(s, a);
+        }
         pendingState = s;
         pendingAction = a;
         steps++;
@@ -172,10 +263,14 @@ public class LearnerCodelet extends Codelet {
         return s;
     }
 
-    private void credit(double r) {
+    private void checkReward(double r) {
         if (!Double.isFinite(r)) {
             throw new IllegalStateException("codelet '" + getName() + "': the reward function returned " + r);
         }
+    }
+
+    private void credit(double r) {
+        checkReward(r);
         lastReward = r;
         episodeReward += r;
     }
@@ -191,7 +286,8 @@ public class LearnerCodelet extends Codelet {
      */
     public synchronized void beginEpisode(int episode) {
         if (finalCycleDue) {
-            throw new IllegalStateException("episode " + this.episode + " was truncated but its final cycle has"
+            throw new IllegalStateException("episode " + this.episode + " was "
+                    + (finalTerminal ? "ended by a collision" : "truncated") + " but its final cycle has"
                     + " not run: step the mind once more before beginning episode " + episode);
         }
         if (open && pendingAction >= 0) {
@@ -211,6 +307,9 @@ public class LearnerCodelet extends Codelet {
         lastAction = null;
         lastState = -1;
         java.util.Arrays.fill(actionCounts, 0);
+        if (cst != null) {
+            cst.clearPending();
+        }
         if (schedule != null) {
             learner.setEpsilon(schedule.epsilon(episode));
         }
@@ -221,17 +320,24 @@ public class LearnerCodelet extends Codelet {
 
     /**
      * Ends the episode with a collision after the last chosen action: that action earns
-     * {@code rewards.reward(action, true)} and its update's target is that reward alone.
+     * {@code rewards.reward(action, true)}. STANDARD: its update's target is that reward alone,
+     * and the episode closes now. CST: like a truncation, a final cycle is armed (if an action was
+     * taken), which updates the pending pair with that reward bootstrapping from the
+     * post-collision state; the runner must step the mind once more ({@link #isFinalCycleDue()}).
      *
-     * @throws IllegalStateException if no episode is open or a truncation's final cycle is due
+     * @throws IllegalStateException if no episode is open or a final cycle is already due
      */
     public synchronized void endEpisodeTerminal() {
         requireOpen("endEpisodeTerminal");
+        if (cst != null) {
+            armFinalCycle(true);
+            return;
+        }
         if (pendingAction >= 0) {
             double r = rewards.reward(actions.get(pendingAction), true);
             credit(r);
             if (learning) {
-                learner.updateTerminal(pendingState, pendingAction, r);
+                standard.updateTerminal(pendingState, pendingAction, r);
             }
             pendingAction = -1;
         }
@@ -247,10 +353,15 @@ public class LearnerCodelet extends Codelet {
      */
     public synchronized void endEpisodeTruncated() {
         requireOpen("endEpisodeTruncated");
+        armFinalCycle(false);
+    }
+
+    private void armFinalCycle(boolean terminal) {
         if (pendingAction < 0) {
-            close(false);
+            close(terminal);
         } else {
             finalCycleDue = true;
+            finalTerminal = terminal;
         }
     }
 
@@ -260,14 +371,18 @@ public class LearnerCodelet extends Codelet {
         }
         if (finalCycleDue) {
             throw new IllegalStateException(what + ": episode " + episode
-                    + " was already truncated; its final cycle is due");
+                    + " has already ended; its final cycle is due");
         }
     }
 
     private void close(boolean terminal) {
         open = false;
         finalCycleDue = false;
+        finalTerminal = false;
         pendingAction = -1;
+        if (cst != null) {
+            cst.clearPending();
+        }
         for (EpisodeListener l : listeners) {
             l.episodeEnded(episode, terminal);
         }
@@ -285,7 +400,7 @@ public class LearnerCodelet extends Codelet {
         return open;
     }
 
-    /** @return whether a truncated episode still waits for its final cycle */
+    /** @return whether an ended episode still waits for its final cycle (truncation; in CST also a collision) */
     public synchronized boolean isFinalCycleDue() {
         return finalCycleDue;
     }
@@ -320,9 +435,25 @@ public class LearnerCodelet extends Codelet {
         return lastState;
     }
 
-    /** @return the Q-learner */
+    /**
+     * @return the STANDARD Q-learner
+     * @throws IllegalStateException if this codelet runs a CST learner ({@link #getLearner()})
+     */
     public QLearning getQLearning() {
+        if (standard == null) {
+            throw new IllegalStateException("this learner runs " + learner.semantics() + " semantics: use getLearner()");
+        }
+        return standard;
+    }
+
+    /** @return the learner, of either semantics */
+    public TabularLearner getLearner() {
         return learner;
+    }
+
+    /** @return the learner's semantics */
+    public LearnerSemantics getSemantics() {
+        return learner.semantics();
     }
 
     /** @return the action set */

@@ -30,7 +30,7 @@ import java.util.Arrays;
  *
  * <p>Not thread-safe: one learner belongs to one run.
  */
-public final class QLearning {
+public final class QLearning implements TabularLearner {
 
     /** SPEC §6: learning rate. */
     public static final double DEFAULT_ALPHA = 0.5;
@@ -71,6 +71,12 @@ public final class QLearning {
         this.actionCount = actionCount;
         this.q = new double[(int) cells];
         this.random = new SplitMix64(seed);
+    }
+
+    /** @return {@link LearnerSemantics#STANDARD} */
+    @Override
+    public LearnerSemantics semantics() {
+        return LearnerSemantics.STANDARD;
     }
 
     // ---------------------------------------------------------------- table

@@ -15,10 +15,26 @@ import java.util.Objects;
  *       integer above it, so that the decimal 0.6 (stored as 0.5999…) is level 3, not 2.</li>
  *   <li>{@code E = Σ_i N_i·τ^i}, index 0 the least significant digit.</li>
  * </ol>
+ * Beyond the thesis, {@link SalienceScaling#ABSOLUTE} skips the min–max step for the salience
+ * map and takes the levels of the raw values: {@code N_i = min(τ − 1, ⌊s_i/λ⌋)}, 0 for negative
+ * values ({@link #withSalienceScaling(SalienceScaling)}; the default is the thesis's
+ * {@link SalienceScaling#MIN_MAX}).
  * {@link StateMode#SALIENCE_SONAR} appends a digit of weight τ^8: how many of the central sonars
  * (indices 2..5) read ≤ 0.5 normalised (SPEC §6 [resolution]).
  */
 public final class StateDiscretiser {
+
+    /** How salience values become the n_i of the levels. */
+    public enum SalienceScaling {
+        /** Eq. 7.1: min–max normalisation over the map (the thesis). */
+        MIN_MAX,
+        /**
+         * Beyond the thesis: no normalisation, the level of the raw salience value,
+         * {@code N_i = min(τ − 1, ⌊s_i/λ⌋)}, clamped at 0 below. A flat map is no longer state 0,
+         * and the state tells how salient the map is, not only where.
+         */
+        ABSOLUTE
+    }
 
     /** Thesis §7.4: levels per dimension. */
     public static final int DEFAULT_TAU = 5;
@@ -43,6 +59,7 @@ public final class StateDiscretiser {
     private final int centralTo;
     private final double nearThreshold;
     private final int stateCount;
+    private final SalienceScaling scaling;
 
     /** The thesis discretiser: τ = 5, λ = 0.2, 8 dimensions, central sonars 2..5, threshold 0.5. */
     public StateDiscretiser(StateMode mode) {
@@ -111,6 +128,32 @@ public final class StateDiscretiser {
         this.centralTo = centralTo;
         this.nearThreshold = nearThreshold;
         this.stateCount = (int) count;
+        this.scaling = SalienceScaling.MIN_MAX;
+    }
+
+    private StateDiscretiser(StateDiscretiser d, SalienceScaling scaling) {
+        this.mode = d.mode;
+        this.tau = d.tau;
+        this.lambda = d.lambda;
+        this.dimension = d.dimension;
+        this.centralFrom = d.centralFrom;
+        this.centralTo = d.centralTo;
+        this.nearThreshold = d.nearThreshold;
+        this.stateCount = d.stateCount;
+        this.scaling = Objects.requireNonNull(scaling, "scaling");
+    }
+
+    /**
+     * @param scaling how salience values become levels; {@link SalienceScaling#ABSOLUTE} is beyond the thesis
+     * @return this discretiser with that scaling (the state count is unchanged)
+     */
+    public StateDiscretiser withSalienceScaling(SalienceScaling scaling) {
+        return new StateDiscretiser(this, scaling);
+    }
+
+    /** @return how salience values become levels */
+    public SalienceScaling salienceScaling() {
+        return scaling;
     }
 
     /** @return the number of states: τ^8, or τ^9 for {@link StateMode#SALIENCE_SONAR} */
@@ -158,6 +201,15 @@ public final class StateDiscretiser {
 
     private int encodeSalience(double[] s) {
         check(s, "salience");
+        if (scaling == SalienceScaling.ABSOLUTE) {
+            int e = 0;
+            int weight = 1;
+            for (int i = 0; i < dimension; i++) {
+                e += level(s[i]) * weight; // level() clamps to [0, τ − 1]
+                weight *= tau;
+            }
+            return e;
+        }
         double min = s[0];
         double max = s[0];
         for (double v : s) {
@@ -226,6 +278,7 @@ public final class StateDiscretiser {
 
     @Override
     public String toString() {
-        return "StateDiscretiser[" + mode + ", tau=" + tau + ", lambda=" + lambda + ", states=" + stateCount + "]";
+        return "StateDiscretiser[" + mode + ", tau=" + tau + ", lambda=" + lambda + ", states=" + stateCount
+                + (scaling == SalienceScaling.MIN_MAX ? "" : ", scaling=" + scaling) + "]";
     }
 }
