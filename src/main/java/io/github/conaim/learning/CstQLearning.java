@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import java.util.random.RandomGenerator;
 
 /**
  * The Q-learning of CST 1.6's {@code br.unicamp.cst.learning.QLearning}, which the thesis used
@@ -60,7 +61,8 @@ public final class CstQLearning implements TabularLearner {
     private final long[] recorded;
     private final long fullMask;
     private final int[] order;
-    private final SplitMix64 random;
+    private final RandomGenerator random;
+    private final SplitMix64 splitMix; // null with a scripted generator (tests)
     private final double stickiness;
     private double alpha = QLearning.DEFAULT_ALPHA;
     private double gamma = QLearning.DEFAULT_GAMMA;
@@ -81,6 +83,11 @@ public final class CstQLearning implements TabularLearner {
      * @param actionNames one distinct name per action, in Q-table order (for {@link CstOptions.TieOrder#NAME_HASH})
      */
     public CstQLearning(int stateCount, int actionCount, long seed, CstOptions options, List<String> actionNames) {
+        this(stateCount, actionCount, new SplitMix64(seed), options, actionNames);
+    }
+
+    /** With any generator: tests script the draws; checkpoints need a {@link SplitMix64}. */
+    CstQLearning(int stateCount, int actionCount, RandomGenerator random, CstOptions options, List<String> actionNames) {
         if (stateCount <= 0) {
             throw new IllegalArgumentException("stateCount must be positive, got " + stateCount);
         }
@@ -107,7 +114,8 @@ public final class CstQLearning implements TabularLearner {
         this.fullMask = actionCount == 64 ? -1L : (1L << actionCount) - 1;
         this.order = options.tieOrder() == CstOptions.TieOrder.NAME_HASH
                 ? hashMapOrder(this.actionNames) : identity(actionCount);
-        this.random = new SplitMix64(seed);
+        this.random = Objects.requireNonNull(random, "random");
+        this.splitMix = random instanceof SplitMix64 ? (SplitMix64) random : null;
         this.stickiness = options.stickiness();
         setEpsilon(QLearning.DEFAULT_EPSILON);
         if (options.prefill()) {
@@ -418,12 +426,19 @@ public final class CstQLearning implements TabularLearner {
 
     @Override
     public long getRandomState() {
-        return random.getState();
+        return splitMix().getState();
     }
 
     @Override
     public void setRandomState(long state) {
-        random.setState(state);
+        splitMix().setState(state);
+    }
+
+    private SplitMix64 splitMix() {
+        if (splitMix == null) {
+            throw new UnsupportedOperationException("this learner's generator is not a SplitMix64: no state to save");
+        }
+        return splitMix;
     }
 
     /** Writes values, recorded masks, pending pair and sticky action ({@link CstQTableFile}), atomically. */

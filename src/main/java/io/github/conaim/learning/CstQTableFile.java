@@ -147,16 +147,17 @@ public final class CstQTableFile {
         } catch (NoSuchFileException e) {
             throw new QTableFileException(file, "does not exist", e);
         }
+        if (bytes.length >= MAGIC.length && !Arrays.equals(bytes, 0, MAGIC.length, MAGIC, 0, MAGIC.length)) {
+            throw new QTableFileException(file, "not a conaim CST Q-table file (magic is not \"CONAIMQC\""
+                    + (Arrays.equals(bytes, 0, MAGIC.length, QTableFile.MAGIC, 0, MAGIC.length)
+                    ? "; it is a STANDARD Q-table file)" : ")"));
+        }
         if (bytes.length < HEADER_BYTES) {
             throw new QTableFileException(file, "truncated: " + bytes.length + " bytes, shorter than the "
                     + HEADER_BYTES + "-byte header");
         }
         ByteBuffer buf = ByteBuffer.wrap(bytes).order(ByteOrder.BIG_ENDIAN);
-        byte[] magic = new byte[MAGIC.length];
-        buf.get(magic);
-        if (!Arrays.equals(magic, MAGIC)) {
-            throw new QTableFileException(file, "not a conaim CST Q-table file (magic is not \"CONAIMQC\")");
-        }
+        buf.position(MAGIC.length);
         int version = buf.getInt();
         if (version != FORMAT_VERSION) {
             throw new QTableFileException(file, "format version " + version
