@@ -1,6 +1,11 @@
 package io.github.conaim.bench;
 
+import io.github.conaim.learning.CstOptions;
+import io.github.conaim.learning.CstQLearning;
+import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.QLearning;
+import io.github.conaim.learning.TabularLearner;
+import java.util.List;
 import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -23,6 +28,11 @@ import org.openjdk.jmh.annotations.Warmup;
  * step jumps to a uniformly random state of the 390 625, the cache-miss worst case. Q rows are
  * filled with values on a 0.5 grid, so greedy choices meet ties as after real learning; ε = 0.5.
  *
+ * <p>{@code semantics=STANDARD}: {@link QLearning#getAction(int)} then the transition update.
+ * {@code semantics=CST}: {@link CstQLearning#getAction(int)} (sticky exploration, first-maximum
+ * ties in name-hash order) then CST's late {@link CstQLearning#update(int, int, double)}, with the
+ * default {@link CstOptions} (empty table, so the rows of the trajectory are recorded by setup).
+ *
  * <p>Run: {@code mvn -q -Pbench -DskipTests package && java -jar target/benchmarks.jar QLearning -f 1 -wi 3 -i 5}
  */
 @State(Scope.Thread)
@@ -41,15 +51,22 @@ public class QLearningBenchmark {
     @Param({"visited", "uniform"})
     String states;
 
+    @Param({"STANDARD", "CST"})
+    LearnerSemantics semantics;
+
     private QLearning q;
+    private CstQLearning cst;
     private int[] trajectory;
     private int step;
 
     @Setup
     public void setUp() {
         SplittableRandom r = new SplittableRandom(2020);
-        q = new QLearning(STATES, actions, 1L);
-        q.setEpsilon(0.5);
+        List<String> names = List.of("MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "DO_NOTHING").subList(0, actions);
+        TabularLearner learner = TabularLearner.create(semantics, CstOptions.DEFAULTS, STATES, actions, 1L, names);
+        learner.setEpsilon(0.5);
+        q = learner instanceof QLearning ? (QLearning) learner : null;
+        cst = learner instanceof CstQLearning ? (CstQLearning) learner : null;
         int[] pool;
         if (states.equals("visited")) {
             pool = new int[4096];
@@ -65,7 +82,7 @@ public class QLearningBenchmark {
         }
         for (int s : trajectory) {
             for (int a = 0; a < actions; a++) {
-                q.setQ(0.5 * r.nextInt(4), s, a);
+                learner.setQ(0.5 * r.nextInt(4), s, a);
             }
         }
     }
@@ -76,6 +93,11 @@ public class QLearningBenchmark {
         int s = trajectory[i];
         int next = trajectory[(i + 1) & (TRAJECTORY - 1)];
         step = (i + 1) & (TRAJECTORY - 1);
+        if (cst != null) {
+            int a = cst.getAction(s); // the late update of s's pair happens with the next state's call
+            cst.update(s, a, 0.5);
+            return a;
+        }
         int a = q.getAction(s);
         q.update(s, a, 0.5, next);
         return a;

@@ -28,6 +28,10 @@ import java.util.Arrays;
  * a checkpoint needs. Each {@link #getAction(int)} draws exactly one double, plus one integer when
  * it explores or breaks a tie.
  *
+ * <p>This is the {@link LearnerSemantics#STANDARD} learner. CST's class itself behaves differently
+ * (sticky exploration, first-maximum ties, unrecorded pairs, a late update without terminal case);
+ * that behaviour is {@link CstQLearning}.
+ *
  * <p>Not thread-safe: one learner belongs to one run.
  */
 public final class QLearning implements TabularLearner {
