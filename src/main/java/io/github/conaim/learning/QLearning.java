@@ -28,9 +28,13 @@ import java.util.Arrays;
  * a checkpoint needs. Each {@link #getAction(int)} draws exactly one double, plus one integer when
  * it explores or breaks a tie.
  *
+ * <p>This is the {@link LearnerSemantics#STANDARD} learner. CST's class itself behaves differently
+ * (sticky exploration, first-maximum ties, unrecorded pairs, a late update without terminal case);
+ * that behaviour is {@link CstQLearning}.
+ *
  * <p>Not thread-safe: one learner belongs to one run.
  */
-public final class QLearning {
+public final class QLearning implements TabularLearner {
 
     /** SPEC §6: learning rate. */
     public static final double DEFAULT_ALPHA = 0.5;
@@ -71,6 +75,12 @@ public final class QLearning {
         this.actionCount = actionCount;
         this.q = new double[(int) cells];
         this.random = new SplitMix64(seed);
+    }
+
+    /** @return {@link LearnerSemantics#STANDARD} */
+    @Override
+    public LearnerSemantics semantics() {
+        return LearnerSemantics.STANDARD;
     }
 
     // ---------------------------------------------------------------- table
