@@ -6,6 +6,9 @@ import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.learning.ActionRewards;
 import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.CstOptions;
+import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
 import java.util.Objects;
 
@@ -170,19 +173,29 @@ public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet action
     }
 
     /**
-     * The Q-learner: learning rate, discount and the discretisation of eq. 7.1.
+     * The Q-learner: which semantics, its parameters, and the discretisation of eq. 7.1.
      *
-     * @param alpha  learning rate, in [0, 1]
-     * @param gamma  discount, in [0, 1]
-     * @param tau    levels per dimension τ, at least 2
-     * @param lambda level width λ, positive
+     * @param semantics       the textbook learner (SPEC §6) or CST 1.6's {@code QLearning}, which
+     *                        the thesis used (§7.4)
+     * @param cst             the CST learner's options (ignored by {@code STANDARD})
+     * @param alpha           learning rate, in [0, 1]
+     * @param gamma           discount, in [0, 1]
+     * @param tau             levels per dimension τ, at least 2
+     * @param lambda          level width λ, positive
+     * @param salienceScaling how salience values become levels: eq. 7.1's min–max (the thesis), or
+     *                        absolute levels (beyond the thesis: keeps distance information)
      */
-    public record Learner(double alpha, double gamma, int tau, double lambda) {
+    public record Learner(LearnerSemantics semantics, CstOptions cst, double alpha, double gamma, int tau,
+            double lambda, StateDiscretiser.SalienceScaling salienceScaling) {
 
-        /** SPEC §6: α = 0.5, γ = 0.9, τ = 5, λ = 0.2. */
-        public static final Learner THESIS = new Learner(0.5, 0.9, 5, 0.2);
+        /** SPEC §6: the standard learner, α = 0.5, γ = 0.9, τ = 5, λ = 0.2, min–max salience levels. */
+        public static final Learner THESIS = new Learner(LearnerSemantics.STANDARD, CstOptions.DEFAULTS, 0.5, 0.9, 5,
+                0.2, StateDiscretiser.SalienceScaling.MIN_MAX);
 
         public Learner {
+            Objects.requireNonNull(semantics, "semantics");
+            Objects.requireNonNull(cst, "cst");
+            Objects.requireNonNull(salienceScaling, "salienceScaling");
             unit(alpha, "alpha");
             unit(gamma, "gamma");
             if (tau < 2) {
@@ -191,6 +204,11 @@ public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet action
             if (!(lambda > 0) || !Double.isFinite(lambda)) {
                 throw new IllegalArgumentException("lambda must be positive and finite, got " + lambda);
             }
+        }
+
+        /** @return a copy with other semantics and CST options */
+        public Learner withSemantics(LearnerSemantics s, CstOptions options) {
+            return new Learner(s, options, alpha, gamma, tau, lambda, salienceScaling);
         }
     }
 

@@ -17,10 +17,10 @@ import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.LearnerCodelet;
-import io.github.conaim.learning.QLearning;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateDiscretiserCodelet;
 import io.github.conaim.learning.StateMode;
+import io.github.conaim.learning.TabularLearner;
 import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
@@ -57,7 +57,7 @@ public final class LearningAgent implements EpisodicAgent {
 
     private final AgentSpec spec;
     private final Mind mind;
-    private final QLearning q;
+    private final TabularLearner q;
     private final LearnerCodelet learner;
     private final AttentionPathway attention;
 
@@ -84,7 +84,9 @@ public final class LearningAgent implements EpisodicAgent {
         }
 
         StateMode mode = spec.stateMode();
-        StateDiscretiser discretiser = new StateDiscretiser(mode, spec.learner().tau(), spec.learner().lambda());
+        AgentSpec.Learner ls = spec.learner();
+        StateDiscretiser discretiser = new StateDiscretiser(mode, ls.tau(), ls.lambda())
+                .withSalienceScaling(ls.salienceScaling());
         StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(discretiser, body.getSonarRange());
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         if (mode != StateMode.SONAR) {
@@ -97,9 +99,9 @@ public final class LearningAgent implements EpisodicAgent {
         stateCodelet.addOutput(state);
         mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
 
-        q = new QLearning(discretiser.stateCount(), spec.actions().size(), learnerSeed);
-        q.setAlpha(spec.learner().alpha());
-        q.setGamma(spec.learner().gamma());
+        q = TabularLearner.create(ls.semantics(), ls.cst(), discretiser.stateCount(), spec.actions(), learnerSeed);
+        q.setAlpha(ls.alpha());
+        q.setGamma(ls.gamma());
         learner = new LearnerCodelet(q, spec.actions(), spec.rewards().function());
         MemoryObject action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
         learner.addInput(state);
@@ -175,8 +177,8 @@ public final class LearningAgent implements EpisodicAgent {
         return mind;
     }
 
-    /** @return the Q table */
-    public QLearning q() {
+    /** @return the Q-learner (its table, generator and semantics) */
+    public TabularLearner q() {
         return q;
     }
 

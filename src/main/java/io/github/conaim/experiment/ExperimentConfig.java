@@ -18,6 +18,9 @@ import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.CstOptions;
+import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sim.PioneerWorld;
 import java.io.IOException;
@@ -59,7 +62,7 @@ public final class ExperimentConfig {
         return m;
     }
 
-    /** Training episodes (§7.5: 1000). */
+    /** Training episodes (§7.5: 1000); 0 tests an untrained agent. */
     public int episodes = 1000;
     /** Most actions per training episode (§7.5: 700). */
     public int maxActions = 700;
@@ -116,6 +119,23 @@ public final class ExperimentConfig {
      * own limit of 12 rad/s allows 7.07).
      */
     public double rotateMaxAngularSpeed = 2.0;
+    /** The Q-learner: STANDARD (SPEC §6) or CST (CST 1.6's {@code QLearning}, which the thesis used, §7.4). */
+    public LearnerSemantics learner = LearnerSemantics.STANDARD;
+    /** CST learner: what {@code e} means for the thesis's ε (our resolution: e = 1 − ε, the text's meaning). */
+    public CstOptions.EMeaning cstEMeaning = CstOptions.DEFAULTS.eMeaning();
+    /** CST learner: which action's reward the late update credits (our resolution: ALIGNED, the previous one). */
+    public CstOptions.RewardAlignment cstRewardAlignment = CstOptions.DEFAULTS.rewardAlignment();
+    /** CST learner: every state's actions recorded at 0 from the start (the 2018 application) or none (CST's code). */
+    public boolean cstPrefill = CstOptions.DEFAULTS.prefill();
+    /** CST learner: the order the greedy choice walks a state's actions in (CST's code: NAME_HASH). */
+    public CstOptions.TieOrder cstTieOrder = CstOptions.DEFAULTS.tieOrder();
+    /** CST learner: probability that a random choice repeats the previous action (CST's code: 0.95). */
+    public double cstStickiness = CstOptions.DEFAULTS.stickiness();
+    /**
+     * How salience values become levels: MIN_MAX (eq. 7.1) or ABSOLUTE (beyond the thesis: the raw
+     * values, which keep distance; never part of the cst-thesis profile).
+     */
+    public StateDiscretiser.SalienceScaling salienceScaling = StateDiscretiser.SalienceScaling.MIN_MAX;
     /** ε during the greedy test runs (SPEC §6 resolution: 0). */
     public double testEpsilon = 0.0;
     /** Whether the table keeps learning during the test runs (SPEC §6 resolution: false, frozen). */
@@ -126,7 +146,12 @@ public final class ExperimentConfig {
      * differs from its default, so configurations that do not use them serialise as before and
      * stored runs stay byte-identical; a missing field reads as its default.
      */
-    private static final List<String> LATER_FIELDS = List.of("rotateMaxAngularSpeed", "testEpsilon", "testLearning");
+    private static final List<String> LATER_FIELDS = List.of("rotateMaxAngularSpeed", "learner", "cstEMeaning",
+            "cstRewardAlignment", "cstPrefill", "cstTieOrder", "cstStickiness", "salienceScaling", "testEpsilon",
+            "testLearning");
+
+    /** The fields that only the test runs read: a training checkpoint holds nothing of them. */
+    public static final List<String> TEST_FIELDS = List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning");
 
     /**
      * The largest valid {@link #rotateMaxAngularSpeed}, rad/s: the body's angular speed with the
@@ -206,6 +231,9 @@ public final class ExperimentConfig {
         if (type == double.class || type == Double.class || type == float.class || type == Float.class) {
             return "a number";
         }
+        if (type != null && type.isEnum()) {
+            return "one of " + java.util.Arrays.toString(type.getEnumConstants());
+        }
         return type == String.class ? "a string" : type == null ? "another value" : type.getSimpleName();
     }
 
@@ -222,7 +250,7 @@ public final class ExperimentConfig {
      * @throws IllegalArgumentException naming the source, the field and the value
      */
     public ExperimentConfig validate(String source) {
-        positive(source, "episodes", episodes);
+        nonNegative(source, "episodes", episodes);
         positive(source, "maxActions", maxActions);
         nonNegative(source, "testRuns", testRuns);
         positive(source, "testMaxActions", testMaxActions);
@@ -258,6 +286,12 @@ public final class ExperimentConfig {
                     + "] rad/s (the wheels' 12 rad/s limit)");
         }
         unit(source, "testEpsilon", testEpsilon, true);
+        notNull(source, "learner", learner, LearnerSemantics.values());
+        notNull(source, "cstEMeaning", cstEMeaning, CstOptions.EMeaning.values());
+        notNull(source, "cstRewardAlignment", cstRewardAlignment, CstOptions.RewardAlignment.values());
+        notNull(source, "cstTieOrder", cstTieOrder, CstOptions.TieOrder.values());
+        notNull(source, "salienceScaling", salienceScaling, StateDiscretiser.SalienceScaling.values());
+        unit(source, "cstStickiness", cstStickiness, true);
         if (Double.compare(minStartClearance, PioneerWorld.START_CLEARANCE) != 0) {
             // the field is kept so that stored configurations say what was used
             throw bad(source, "minStartClearance", minStartClearance, "must be " + PioneerWorld.START_CLEARANCE
@@ -285,10 +319,30 @@ public final class ExperimentConfig {
         return out;
     }
 
+    /**
+     * The differences that matter to training: {@link #differences} without the {@link #TEST_FIELDS},
+     * which a training checkpoint does not depend on.
+     */
+    public List<String> trainingDifferences(ExperimentConfig other) {
+        List<String> out = new ArrayList<>();
+        for (String d : differences(other)) {
+            if (!TEST_FIELDS.contains(d.substring(0, d.indexOf(':')))) {
+                out.add(d);
+            }
+        }
+        return out;
+    }
+
     private static void wheels(String source, String field, double[] v) {
         if (v == null || v.length != 2 || !Double.isFinite(v[0]) || !Double.isFinite(v[1])) {
             throw bad(source, field, v == null ? "null" : java.util.Arrays.toString(v),
                     "must be two finite wheel speeds [left, right] in rad/s");
+        }
+    }
+
+    private static void notNull(String source, String field, Object v, Enum<?>[] values) {
+        if (v == null) {
+            throw bad(source, field, "null", "must be one of " + java.util.Arrays.toString(values));
         }
     }
 
@@ -334,7 +388,8 @@ public final class ExperimentConfig {
     public AgentSpec agentSpec(Configuration configuration) {
         ExperimentId exp = configuration.experiment();
         return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
-                new AgentSpec.Learner(alpha, gamma, tau, lambda),
+                new AgentSpec.Learner(learner, new CstOptions(cstEMeaning, cstRewardAlignment, cstPrefill, cstTieOrder,
+                        cstStickiness), alpha, gamma, tau, lambda, salienceScaling),
                 new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision),
                 new AgentSpec.Wheels(new WheelCommand(forwardWheels[0], forwardWheels[1]),
                         new WheelCommand(turnLeftWheels[0], turnLeftWheels[1]),

@@ -108,7 +108,8 @@ public final class ExperimentRun {
         int resumedFrom = first;
 
         learner.setLearning(true);
-        learner.setEpsilonSchedule(new LinearEpsilonSchedule(params.epsilonStart, params.epsilonEnd, params.episodes));
+        learner.setEpsilonSchedule(params.episodes == 0 ? null
+                : new LinearEpsilonSchedule(params.epsilonStart, params.epsilonEnd, params.episodes));
         for (int k = first; k < params.episodes; k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "train", k));
             train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.maxActions, cycles, null, null));
@@ -118,8 +119,8 @@ public final class ExperimentRun {
             }
         }
 
-        learner.setLearning(false);
-        learner.setEpsilonSchedule(EpsilonSchedule.constant(0.0));
+        learner.setLearning(params.testLearning);
+        learner.setEpsilonSchedule(EpsilonSchedule.constant(params.testEpsilon));
         List<EpisodeMetrics> test = new ArrayList<>();
         List<List<TimedPose>> trajectories = new ArrayList<>();
         List<AttentionSample> trace = new ArrayList<>();
@@ -200,7 +201,7 @@ public final class ExperimentRun {
             return 0;
         }
         Path marker = checkpointDir.resolve(Checkpoint.MARKER);
-        List<String> diff = ExperimentConfig.parse(c.configJson(), marker + " (config)").differences(params);
+        List<String> diff = ExperimentConfig.parse(c.configJson(), marker + " (config)").trainingDifferences(params);
         if (!diff.isEmpty()) {
             throw new IllegalArgumentException(marker + ": the checkpoint was made with other parameters (checkpoint vs"
                     + " now: " + String.join("; ", diff) + "); resume with the same ones or use a fresh output folder");

@@ -76,8 +76,8 @@ public final class GreedyDrive {
         }
         d.agent.q().setRandomState(c.learnerState());
         ((SimulatedClock) d.agent.mind().getClock()).reset(c.clockMs());
-        d.learner.setLearning(false);
-        d.learner.setEpsilonSchedule(EpsilonSchedule.constant(0.0));
+        d.learner.setLearning(d.params.testLearning);
+        d.learner.setEpsilonSchedule(EpsilonSchedule.constant(d.params.testEpsilon));
         return d;
     }
 

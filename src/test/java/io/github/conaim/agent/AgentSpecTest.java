@@ -6,6 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.CstOptions;
+import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
 import org.junit.jupiter.api.Test;
 
@@ -20,7 +23,8 @@ class AgentSpecTest {
         assertEquals(new WheelCommand(2, 0), s.wheels().turnRight());
         assertEquals(2.0, s.rotation().maxAngularSpeed());
         assertEquals(TargetLatch.ON_SELECTION, s.rotation().latch());
-        assertEquals(new AgentSpec.Learner(0.5, 0.9, 5, 0.2), s.learner());
+        assertEquals(new AgentSpec.Learner(LearnerSemantics.STANDARD, CstOptions.DEFAULTS, 0.5, 0.9, 5, 0.2,
+                StateDiscretiser.SalienceScaling.MIN_MAX), s.learner());
         assertEquals(new AgentSpec.Rewards(1, 0.5, 0, 0), s.rewards());
     }
 
@@ -40,8 +44,11 @@ class AgentSpecTest {
                 () -> AgentSpec.thesis(false, StateMode.SONAR, ActionSet.GO_TO_SALIENCE));
         AgentSpec ok = AgentSpec.thesis(false, StateMode.SONAR, ActionSet.NON_ATTENTIVE);
         assertThrows(IllegalArgumentException.class, () -> ok.withCyclePeriodMs(0));
-        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(1.5, 0.9, 5, 0.2));
-        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(0.5, 0.9, 1, 0.2));
+        assertThrows(NullPointerException.class, () -> AgentSpec.Learner.THESIS.withSemantics(null, CstOptions.DEFAULTS));
+        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(LearnerSemantics.STANDARD,
+                CstOptions.DEFAULTS, 1.5, 0.9, 5, 0.2, StateDiscretiser.SalienceScaling.MIN_MAX));
+        assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(LearnerSemantics.CST, CstOptions.DEFAULTS, 0.5, 0.9, 1, 0.2,
+                StateDiscretiser.SalienceScaling.MIN_MAX));
         assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Rotation(0, TargetLatch.EVERY_CYCLE));
         assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Rewards(1, Double.NaN, 0, 0));
     }
