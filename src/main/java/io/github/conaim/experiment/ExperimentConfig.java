@@ -18,7 +18,10 @@ import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.Action;
+import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
+import io.github.conaim.learning.StateMode;
 import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.sensory.pioneer.DirectionScore;
@@ -30,6 +33,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.List;
+import java.util.Map;
 import java.util.stream.Collectors;
 
 /**
@@ -180,6 +184,29 @@ public final class ExperimentConfig {
             throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
         }
         return parse(text, file.toString());
+    }
+
+    /**
+     * Reads a configuration file over a base: the file's fields replace the base's.
+     *
+     * @throws IllegalArgumentException naming the file, the field and the value
+     */
+    public static ExperimentConfig load(Path file, ExperimentConfig base) {
+        ExperimentConfig onDefaults = load(file); // checks the file on its own first
+        JsonNode mine = JSON.valueToTree(onDefaults);
+        JsonNode defaults = JSON.valueToTree(new ExperimentConfig());
+        JsonNode tree;
+        try {
+            tree = JSON.readTree(Files.readString(file));
+        } catch (IOException e) {
+            throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
+        }
+        java.util.Map<String, Object> fields = new java.util.LinkedHashMap<>();
+        for (Iterator<String> it = tree.fieldNames(); it.hasNext();) {
+            String f = it.next();
+            fields.put(f, mine.get(f));
+        }
+        return base.with(fields, file.toString());
     }
 
     /**
@@ -372,6 +399,60 @@ public final class ExperimentConfig {
 
     private static IllegalArgumentException bad(String source, String field, Object value, String rule) {
         return new IllegalArgumentException(source + ": field '" + field + "' " + rule + ", got " + value);
+    }
+
+    /**
+     * A copy with some fields replaced, as a JSON object of fields would replace them in a file.
+     *
+     * @param overrides field values; unknown fields and wrong types are errors, as in {@link #parse}
+     * @param source    names the overrides in errors
+     * @return the validated copy
+     * @throws IllegalArgumentException naming the source, the field and the value
+     */
+    public ExperimentConfig with(Map<String, Object> overrides, String source) {
+        ObjectNode tree = JSON.valueToTree(this);
+        for (Map.Entry<String, Object> e : overrides.entrySet()) {
+            tree.set(e.getKey(), JSON.valueToTree(e.getValue()));
+        }
+        return parse(tree.toString(), source);
+    }
+
+    /**
+     * These parameters as {@code configuration} uses them: the fields its agent never reads are put
+     * back to their defaults (a non-attentive agent's rotate controller, an attentive agent's turn
+     * wheels, the salience scaling of the sonar mode, the CST options of the standard learner), so
+     * that two parameter sets that make the same agent compare equal.
+     *
+     * @return a normalised copy
+     */
+    public ExperimentConfig effectiveFor(Configuration configuration) {
+        ExperimentConfig d = new ExperimentConfig();
+        ExperimentConfig c = copy();
+        ActionSet actions = configuration.experiment().actions();
+        if (!actions.contains(Action.ROTATE_TOWARDS_WINNER) && !actions.contains(Action.ROTATE_AWAY_FROM_WINNER)) {
+            c.rotateLatch = d.rotateLatch;
+            c.rotateMaxAngularSpeed = d.rotateMaxAngularSpeed;
+        }
+        if (!actions.contains(Action.TURN_LEFT)) {
+            c.turnLeftWheels = d.turnLeftWheels.clone();
+        }
+        if (!actions.contains(Action.TURN_RIGHT)) {
+            c.turnRightWheels = d.turnRightWheels.clone();
+        }
+        if (!configuration.experiment().attentive()) {
+            c.directionScore = d.directionScore;
+        }
+        if (configuration.mode() == StateMode.SONAR) {
+            c.salienceScaling = d.salienceScaling;
+        }
+        if (learner == LearnerSemantics.STANDARD) {
+            c.cstEMeaning = d.cstEMeaning;
+            c.cstRewardAlignment = d.cstRewardAlignment;
+            c.cstPrefill = d.cstPrefill;
+            c.cstTieOrder = d.cstTieOrder;
+            c.cstStickiness = d.cstStickiness;
+        }
+        return c;
     }
 
     /** @return a copy (not validated: {@link #validate} names the source of a bad value) */

@@ -18,6 +18,7 @@ import picocli.CommandLine.Command;
             CommandLine.HelpCommand.class,
             RunCommand.class,
             ReproduceCommand.class,
+            SweepCommand.class,
             DemoCommand.class,
             CatalogCommand.class,
             AttentionCommand.class,

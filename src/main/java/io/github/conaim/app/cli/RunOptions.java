@@ -1,11 +1,30 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.experiment.Profile;
+import picocli.CommandLine;
 import io.github.conaim.experiment.ExperimentConfig;
 import java.nio.file.Path;
 import picocli.CommandLine.Option;
 
 /** Options shared by {@code run} and {@code reproduce}: parameters, resuming, progress. */
 final class RunOptions {
+
+    /** Reads a profile name as {@link Profile#parse} does. */
+    static final class ProfileConverter implements CommandLine.ITypeConverter<Profile> {
+        @Override
+        public Profile convert(String value) {
+            try {
+                return Profile.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+
+    @Option(names = "--profile", paramLabel = "PROFILE", converter = ProfileConverter.class,
+            description = "Parameter profile: spec (the SPEC's resolutions, default), cst-thesis (CST's learner), "
+                    + "calibrated (picked by the learning study); see docs/resolutions.md.")
+    Profile profile;
 
     @Option(names = "--config", paramLabel = "FILE",
             description = "JSON parameters (missing fields keep the SPEC defaults; see docs/reproduction-howto.md).")
@@ -25,7 +44,8 @@ final class RunOptions {
 
     /** @return the parameters: the file's (or the defaults), then the command-line overrides */
     ExperimentConfig parameters(Integer defaultEpisodes) {
-        ExperimentConfig p = config == null ? ExperimentConfig.defaults() : ExperimentConfig.load(config);
+        ExperimentConfig base = profile == null ? ExperimentConfig.defaults() : profile.config();
+        ExperimentConfig p = config == null ? base : ExperimentConfig.load(config, base);
         if (episodes != null) {
             p.episodes = episodes;
         } else if (defaultEpisodes != null && config == null) {
@@ -47,6 +67,9 @@ final class RunOptions {
     /** @return the options as they would be passed again, for {@code --list-jobs} */
     String passThrough() {
         StringBuilder sb = new StringBuilder();
+        if (profile != null) {
+            sb.append(" --profile ").append(profile.label());
+        }
         if (config != null) {
             sb.append(" --config ").append(Shell.quote(config.toString()));
         }

@@ -1,0 +1,105 @@
+package io.github.conaim.app.cli;
+
+import io.github.conaim.experiment.Sweep;
+import io.github.conaim.experiment.SweepDesign;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.concurrent.atomic.AtomicInteger;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** Runs a design of settings (factors and levels) over configurations and seeds, and its report. */
+@Command(name = "sweep", header = "Run a design of parameter settings over configurations and seeds.",
+        mixinStandardHelpOptions = true,
+        description = {"Run every setting of a design file (factors and their levels: a full factorial, a two-level "
+            + "fractional factorial or a listed design; see docs/study-protocol.md) over its configurations and seeds. "
+            + "Each job trains one configuration and seed once and tests it under every test variant of the settings "
+            + "that share it. Complete runs are skipped and training resumes from its checkpoint, so a sweep can be "
+            + "stopped and started again, and --list-jobs prints one command per job for GNU parallel or Slurm.",
+            "Example: conaim sweep docs/study/design.json --out results/study --list-jobs | parallel -j 2"},
+        exitCodeListHeading = "Exit codes:%n",
+        exitCodeList = {"0:done", "1:failure", "2:bad arguments or input"})
+final class SweepCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "DESIGN", description = "The design file (JSON).")
+    Path designFile;
+
+    @Option(names = "--out", paramLabel = "DIR", required = true, description = "Results folder of the sweep.")
+    Path out;
+
+    @Option(names = "--jobs", paramLabel = "N", description = "Jobs in parallel (default: the number of cores).")
+    Integer jobs;
+
+    @Option(names = "--job", paramLabel = "K", split = ",", description = "Run only these jobs (numbers from --list-jobs).")
+    List<Integer> only;
+
+    @Option(names = "--list-jobs", description = "Print one command per job that is not complete, and exit.")
+    boolean listJobs;
+
+    @Option(names = "--status", description = "Print how many jobs are complete, and exit.")
+    boolean status;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws InterruptedException {
+        SweepDesign design = SweepDesign.load(designFile);
+        Sweep sweep = new Sweep(design, out);
+        PrintWriter stdout = spec.commandLine().getOut();
+        List<Sweep.TrainingJob> all = sweep.jobs();
+        if (listJobs || status) {
+            int complete = 0;
+            for (Sweep.TrainingJob j : all) {
+                if (sweep.isComplete(j)) {
+                    complete++;
+                } else if (listJobs) {
+                    stdout.println("scripts/conaim sweep " + Shell.quote(designFile.toString()) + " --out "
+                            + Shell.quote(out.toString()) + " --job " + j.index() + " --jobs 1");
+                }
+            }
+            if (status) {
+                stdout.printf(Locale.ROOT, "%s: %d of %d jobs complete (%d settings x %d test variants, %d configurations,"
+                        + " %d seeds)%n", out, complete, all.size(), design.settings().size(), design.tests().size(),
+                        design.configurations().size(), design.seeds().size());
+            }
+            stdout.flush();
+            return ConaimCli.EXIT_OK;
+        }
+        List<Sweep.TrainingJob> chosen = new ArrayList<>();
+        if (only == null) {
+            chosen.addAll(all);
+        } else {
+            for (int k : only) {
+                if (k < 0 || k >= all.size()) {
+                    throw new IllegalArgumentException("--job " + k + ": the design has jobs 0 to " + (all.size() - 1));
+                }
+                chosen.add(all.get(k));
+            }
+        }
+        int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
+        if (threads <= 0) {
+            throw new IllegalArgumentException("--jobs must be positive, got " + threads);
+        }
+        sweep.writeDesign();
+        AtomicInteger done = new AtomicInteger();
+        long t0 = System.nanoTime();
+        sweep.runAll(chosen, threads, (j, ran, wall) -> {
+            synchronized (stdout) {
+                stdout.printf(Locale.ROOT, "%d/%d %s: %d runs made in %.1f s%n", done.incrementAndGet(), chosen.size(),
+                        j, ran, wall);
+                stdout.flush();
+            }
+        });
+        stdout.printf(Locale.ROOT, "wrote %s: %d jobs in %.1f s%n", out, chosen.size(), (System.nanoTime() - t0) / 1e9);
+        stdout.flush();
+        return ConaimCli.EXIT_OK;
+    }
+}

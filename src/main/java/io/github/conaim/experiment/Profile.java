@@ -1,0 +1,63 @@
+package io.github.conaim.experiment;
+
+import io.github.conaim.learning.LearnerSemantics;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+
+/**
+ * Named sets of the parameters the thesis leaves open (docs/resolutions.md says which value each
+ * profile takes and why).
+ * <ul>
+ *   <li>{@link #SPEC}: the SPEC's resolutions, kept reproducible: the standard learner, turns at
+ *       (0, 2) rad/s, |ω| ≤ 2 rad/s, collision reward 0;</li>
+ *   <li>{@link #CST_THESIS}: CST 1.6's {@code QLearning}, which the thesis used, with its options at
+ *       CST's code and the thesis text's meaning of ε; every other value as {@code SPEC};</li>
+ *   <li>{@link #CALIBRATED}: the setting the learning study's pre-registered rule picked
+ *       (docs/study-protocol.md, docs/sensitivity.md).</li>
+ * </ul>
+ */
+public enum Profile {
+
+    /** The SPEC's values. */
+    SPEC(Map.of()),
+    /** CST's learner, otherwise the thesis's stated values (and the SPEC's where it states none). */
+    CST_THESIS(Map.of("learner", LearnerSemantics.CST.name())),
+    /** Picked by the learning study; see docs/sensitivity.md. */
+    CALIBRATED(Map.of("learner", LearnerSemantics.CST.name()));
+
+    private final Map<String, Object> overrides;
+
+    Profile(Map<String, Object> overrides) {
+        this.overrides = new LinkedHashMap<>(overrides);
+    }
+
+    /** @return the fields this profile changes from the SPEC's defaults */
+    public Map<String, Object> overrides() {
+        return Map.copyOf(overrides);
+    }
+
+    /** @return the parameters of this profile */
+    public ExperimentConfig config() {
+        return ExperimentConfig.defaults().with(overrides, "profile " + label());
+    }
+
+    /** @return the command-line name: {@code spec}, {@code cst-thesis}, {@code calibrated} */
+    public String label() {
+        return name().toLowerCase(Locale.ROOT).replace('_', '-');
+    }
+
+    /**
+     * @param text a label or constant name, any case
+     * @throws IllegalArgumentException naming the known profiles
+     */
+    public static Profile parse(String text) {
+        String t = text.trim().toUpperCase(Locale.ROOT).replace('-', '_');
+        for (Profile p : values()) {
+            if (p.name().equals(t)) {
+                return p;
+            }
+        }
+        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, cst-thesis, calibrated");
+    }
+}
