@@ -22,6 +22,26 @@
     </license>
   </licenses>
 
+  <developers>
+    <developer>
+      <id>conaim</id>
+      <name>The conaim-cst maintainers</name>
+      <url>https://github.com/conaim</url>
+    </developer>
+  </developers>
+
+  <scm>
+    <connection>scm:git:https://github.com/conaim/conaim-cst.git</connection>
+    <developerConnection>scm:git:ssh://git@github.com/conaim/conaim-cst.git</developerConnection>
+    <url>https://github.com/conaim/conaim-cst</url>
+    <tag>HEAD</tag>
+  </scm>
+
+  <issueManagement>
+    <system>GitHub</system>
+    <url>https://github.com/conaim/conaim-cst/issues</url>
+  </issueManagement>
+
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
@@ -34,6 +54,9 @@
     <progressbar.version>0.10.2</progressbar.version>
     <xchart.version>3.8.8</xchart.version>
     <jmh.version>1.37</jmh.version>
+    <!-- The JPMS name of the library jar (an automatic module: no module-info, because the
+         optional CLI and plotting dependencies are not all modules). -->
+    <module.name>io.github.conaim.cst</module.name>
   </properties>
 
   <dependencies>
@@ -128,17 +151,19 @@
         </configuration>
       </plugin>
       <plugin>
+        <!-- A library jar: no Main-Class and no Class-Path, so it drops into any classpath or
+             module path; scripts/conaim builds the CLI's classpath from target/lib itself. -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>
         <version>3.4.1</version>
         <configuration>
           <archive>
             <manifest>
-              <mainClass>io.github.conaim.app.cli.ConaimCli</mainClass>
-              <addClasspath>true</addClasspath>
               <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
-              <classpathPrefix>lib/</classpathPrefix>
             </manifest>
+            <manifestEntries>
+              <Automatic-Module-Name>${module.name}</Automatic-Module-Name>
+            </manifestEntries>
           </archive>
         </configuration>
       </plugin>
@@ -197,6 +222,46 @@
   </build>
 
   <profiles>
+    <!-- Publishing to Maven Central, for the releaser only; never active by default.
+         1. set a release <version> (no -SNAPSHOT) and commit it;
+         2. have a GPG key and a Central Portal token (server id "central" in ~/.m2/settings.xml);
+         3. mvn -Prelease clean deploy
+         The sources and javadoc jars are built in every `mvn verify`; this profile adds the
+         signatures (gpg) and the upload (central-publishing, waiting for validation but leaving
+         the final "publish" to the releaser on the portal). -->
+    <profile>
+      <id>release</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-gpg-plugin</artifactId>
+            <version>3.2.8</version>
+            <executions>
+              <execution>
+                <id>sign-artifacts</id>
+                <phase>verify</phase>
+                <goals>
+                  <goal>sign</goal>
+                </goals>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.sonatype.central</groupId>
+            <artifactId>central-publishing-maven-plugin</artifactId>
+            <version>0.12.0</version>
+            <extensions>true</extensions>
+            <configuration>
+              <publishingServerId>central</publishingServerId>
+              <autoPublish>false</autoPublish>
+              <waitUntil>validated</waitUntil>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+
     <!-- JMH micro-benchmarks live in src/jmh/java and never run in `mvn test`:
          mvn -Pbench -DskipTests package && java -jar target/benchmarks.jar -->
     <profile>
