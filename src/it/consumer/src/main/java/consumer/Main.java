@@ -1,0 +1,29 @@
+package consumer;
+
+import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.attention.pioneer.AttentionPathway;
+import io.github.conaim.core.Mind;
+import io.github.conaim.sim.SimOutsideCommunication;
+import io.github.conaim.sim.scene.SceneLoader;
+
+/** A library user's first program: the attention pathway on the simulated Pioneer. */
+public final class Main {
+
+    private Main() {
+    }
+
+    public static void main(String[] args) {
+        SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("validation"));
+        Mind mind = Mind.stepped(100);
+        AttentionPathway attention = AttentionPathway.install(mind, body, AttentionParameters.DEFAULTS);
+        for (int i = 0; i < 50; i++) {
+            mind.step();   // the mind senses the last readings, perceives, attends and acts
+            body.step();   // then the world advances one cycle
+        }
+        int winner = attention.winner();
+        System.out.println("consumer: winner " + winner + " after 50 cycles, t = " + mind.getClock().millis() + " ms");
+        if (winner < 0 || winner > 7) {
+            System.exit(1);
+        }
+    }
+}
