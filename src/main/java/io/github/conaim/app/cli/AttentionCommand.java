@@ -25,6 +25,7 @@ import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /**
@@ -55,26 +56,39 @@ import picocli.CommandLine.Spec;
 @Command(name = "attention",
         header = "Run the bottom-up attention pathway over a sensor log (JSON Lines).", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Run the bottom-up attentional pathway over a sensor log (JSON Lines) and write its maps and"
-                + " winners, one line per input line.",
+                + " winners, one line per input line, to DIR/<log name>-attention.jsonl.",
             "Input lines: {\"t\": <ms>, \"sonar\": [8 numbers, m], \"laser\": [180 numbers, m]}.",
             "Output lines: {\"t\", \"direction\", \"distance\", \"combined\", \"attentional\", \"salience\", \"winner\","
-                + " \"winners\"}; see docs/attention.md."},
+                + " \"winners\"}; see docs/attention.md.",
+            "Example: conaim attention log.jsonl --out results/attention"},
         exitCodeListHeading = "Exit codes:%n",
         exitCodeList = {"0:done", "1:failure", "2:bad arguments or a malformed input line"})
 final class AttentionCommand implements Callable<Integer> {
 
+    /** The output's name in {@code --out}: the log's name without {@code .jsonl}, then this. */
+    static final String SUFFIX = "-attention.jsonl";
+
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--input", required = true, paramLabel = "LOG.jsonl", description = "the sensor log")
-    Path input;
+    @Parameters(index = "0", arity = "0..1", paramLabel = "FILE", description = "The sensor log (JSON Lines).")
+    Path log;
 
-    @Option(names = "--output", required = true, paramLabel = "OUT.jsonl", description = "the result; written atomically")
-    Path output;
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = "results/attention",
+            description = "Output folder (default ${DEFAULT-VALUE}); the result is written atomically.")
+    Path out;
 
-    @Option(names = "--direction-score", defaultValue = "AGREEMENT", paramLabel = "AGREEMENT|RARITY",
-            description = "how F1 scores a direction: count/N (eq. 6.2, default) or 1 - count/N")
+    @Option(names = "--direction-score", defaultValue = "AGREEMENT", paramLabel = "SCORE",
+            description = "How F1 scores a direction: ${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}):"
+                    + " AGREEMENT is count/N (eq. 6.2), RARITY is 1 - count/N.")
     DirectionScore directionScore;
+
+    @Option(names = "--input", hidden = true, paramLabel = "FILE", description = "Deprecated: the log, as FILE.")
+    Path legacyInput;
+
+    @Option(names = "--output", hidden = true, paramLabel = "FILE",
+            description = "Deprecated: the exact output file instead of --out DIR.")
+    Path legacyOutput;
 
     /** Counts of one replay run. */
     record Summary(long lines, long winnersRecorded) {
@@ -82,11 +96,22 @@ final class AttentionCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (!Files.isRegularFile(input)) {
-            throw new InputException("--input " + input + ": no such file");
+        if (legacyInput != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "--input FILE", "the positional FILE");
+            if (log != null) {
+                throw new InputException("give the sensor log once: FILE or --input FILE, not both");
+            }
         }
+        Path input = log != null ? log : legacyInput;
+        if (input == null) {
+            throw new InputException("missing the sensor log FILE (see 'conaim attention --help')");
+        }
+        if (!Files.isRegularFile(input)) {
+            throw new InputException("FILE " + input + ": no such file");
+        }
+        Path output = outputFile(input);
         if (Files.exists(output) && Files.isSameFile(input, output)) {
-            throw new InputException("--output " + output + " is the input file");
+            throw new InputException(output + " is the input file");
         }
         Path partial = partialPath(output);
         Path parent = output.toAbsolutePath().getParent();
@@ -110,9 +135,11 @@ final class AttentionCommand implements Callable<Integer> {
         moveIntoPlace(partial, output);
         double seconds = (System.nanoTime() - start) / 1e9;
         spec.commandLine().getErr().println(String.format(Locale.ROOT,
-                "conaim attention: %d lines, %d winners recorded, %.0f lines/s; wrote %s",
-                summary.lines(), summary.winnersRecorded(), summary.lines() / Math.max(seconds, 1e-9), output));
+                "conaim attention: %d lines, %d winners recorded, %.0f lines/s",
+                summary.lines(), summary.winnersRecorded(), summary.lines() / Math.max(seconds, 1e-9)));
         spec.commandLine().getErr().flush();
+        spec.commandLine().getOut().println("wrote " + output);
+        spec.commandLine().getOut().flush();
         return ConaimCli.EXIT_OK;
     }
 
@@ -175,6 +202,22 @@ final class AttentionCommand implements Callable<Integer> {
             g.writeNumber(m.get(i));
         }
         g.writeEndArray();
+    }
+
+    /** @return where the result of {@code input} goes: {@code --output}, or {@code DIR/<name>-attention.jsonl} */
+    private Path outputFile(Path input) {
+        if (legacyOutput != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "--output FILE", "--out DIR");
+            if (spec.commandLine().getParseResult().hasMatchedOption("--out")) {
+                throw new InputException("give --out DIR or the deprecated --output FILE, not both");
+            }
+            return legacyOutput;
+        }
+        String name = input.getFileName().toString();
+        if (name.endsWith(".jsonl")) {
+            name = name.substring(0, name.length() - ".jsonl".length());
+        }
+        return out.resolve(name + SUFFIX);
     }
 
     /** @return {@code OUT.jsonl.partial} next to {@code OUT.jsonl} */

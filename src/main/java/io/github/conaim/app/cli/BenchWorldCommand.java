@@ -21,8 +21,9 @@ import picocli.CommandLine.Option;
  * alternating rounds in the same JVM.
  */
 @Command(name = "world", mixinStandardHelpOptions = true,
-        description = {"Benchmark one cognitive cycle of the world (4 physics sub-steps + 8x5 sonar rays + 180 laser rays)",
-            "with the cached sensing path against dyn4j's World.raycastClosest one ray at a time; prints JSON."})
+        description = "Benchmark one cognitive cycle of the world (4 physics sub-steps + 8x5 sonar rays + 180 laser"
+                + " rays) with the cached sensing path against dyn4j's World.raycastClosest one ray at a time;"
+                + " prints JSON.")
 final class BenchWorldCommand implements Callable<Integer> {
 
     static final double TARGET_CYCLES_PER_SECOND = 50_000;
@@ -35,13 +36,14 @@ final class BenchWorldCommand implements Callable<Integer> {
             description = "Total measuring time, split evenly between the two paths (default ${DEFAULT-VALUE}).")
     double seconds;
 
-    @Option(names = "--scene", defaultValue = "static", description = "Scene (default ${DEFAULT-VALUE}).")
+    @Option(names = "--scene", defaultValue = "static", paramLabel = "SCENE",
+            description = "A scene file, or a standard scene by name: static, dynamic, validation (default ${DEFAULT-VALUE}).")
     String scene;
 
-    @Option(names = "--rounds", defaultValue = "5", description = "Alternating rounds per path (default ${DEFAULT-VALUE}).")
+    @Option(names = "--rounds", defaultValue = "5", paramLabel = "N", description = "Alternating rounds per path (default ${DEFAULT-VALUE}).")
     int rounds;
 
-    @Option(names = "--seed", defaultValue = "7", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", defaultValue = "7", paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Override

@@ -13,9 +13,10 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.ITypeConverter;
+import picocli.CommandLine.TypeConversionException;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -37,18 +38,20 @@ final class CatalogCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--ability", paramLabel = "A", description = "Only rows of this ability.")
-    String ability;
+    @Option(names = "--ability", paramLabel = "ABILITY", converter = AbilityConverter.class,
+            completionCandidates = AbilityNames.class,
+            description = "Only rows of this ability: ${COMPLETION-CANDIDATES} (or the thesis's name).")
+    Ability ability;
 
     @Option(names = "--substage", paramLabel = "N", description = "Only rows of sensorimotor substage N (1..6).")
     Integer substage;
 
-    @Option(names = "--sensor", paramLabel = "S", description = "Only rows that use this sensor.")
+    @Option(names = "--sensor", paramLabel = "SENSOR", description = "Only rows that use this sensor.")
     String sensor;
 
-    @Option(names = "--format", paramLabel = "F", defaultValue = "table",
-            description = "Output format: table (default), json or markdown.")
-    String format;
+    @Option(names = "--format", paramLabel = "FORMAT", defaultValue = "TABLE",
+            description = "Output format: ${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}; any case).")
+    Format format;
 
     @Option(names = "--catalog", paramLabel = "FILE",
             description = "Read this catalog JSON file instead of the bundled one.")
@@ -59,11 +62,29 @@ final class CatalogCommand implements Callable<Integer> {
                     + CatalogMarkdown.DOC_PATH + "; takes no filters.")
     Path writeDoc;
 
-    private enum Format { TABLE, JSON, MARKDOWN }
+    /** Output formats. */
+    enum Format { TABLE, JSON, MARKDOWN }
+
+    /** The abilities' constants, as {@code --help} lists them. */
+    static final class AbilityNames implements Iterable<String> {
+        @Override
+        public java.util.Iterator<String> iterator() {
+            return java.util.Arrays.stream(Ability.values()).map(Ability::name).iterator();
+        }
+    }
+
+    /** An ability by its thesis name, short name or constant, ignoring case, spaces and punctuation. */
+    static final class AbilityConverter implements ITypeConverter<Ability> {
+        @Override
+        public Ability convert(String text) {
+            return Ability.lookup(text).orElseThrow(() -> new TypeConversionException(
+                    "unknown ability '" + text + "'; known abilities: " + Ability.knownNames()));
+        }
+    }
 
     @Override
     public Integer call() throws IOException {
-        Format fmt = parseFormat();
+        Format fmt = format;
         PiagetCatalog catalog = catalogFile == null ? PiagetCatalog.loadDefault() : PiagetCatalog.load(catalogFile);
         PrintWriter out = spec.commandLine().getOut();
 
@@ -94,20 +115,10 @@ final class CatalogCommand implements Callable<Integer> {
         return ConaimCli.EXIT_OK;
     }
 
-    private Format parseFormat() {
-        try {
-            return Format.valueOf(format.trim().toUpperCase(Locale.ROOT));
-        } catch (IllegalArgumentException e) {
-            throw new InputException("--format: must be table, json or markdown, got '" + format + "'");
-        }
-    }
-
     private CatalogQuery query(PiagetCatalog catalog) {
         CatalogQuery q = CatalogQuery.all();
         if (ability != null) {
-            Ability a = Ability.lookup(ability).orElseThrow(() -> new InputException(
-                    "--ability: unknown ability '" + ability + "'; known abilities: " + Ability.knownNames()));
-            q = q.ability(a);
+            q = q.ability(ability);
         }
         if (substage != null) {
             if (substage < CatalogEntry.MIN_SUBSTAGE || substage > CatalogEntry.MAX_SUBSTAGE) {

@@ -1,7 +1,12 @@
 package io.github.conaim.app.cli;
 
+import java.io.PrintWriter;
 import picocli.CommandLine;
 import picocli.CommandLine.IExecutionExceptionHandler;
+import picocli.CommandLine.IParameterExceptionHandler;
+import picocli.CommandLine.Model.OptionSpec;
+import picocli.CommandLine.TypeConversionException;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.ParseResult;
 
 /**
@@ -21,5 +26,38 @@ final class CliExceptionHandler implements IExecutionExceptionHandler {
         cl.getErr().println("conaim: " + (badInput ? "" : "error: ") + message);
         cl.getErr().flush();
         return badInput ? ConaimCli.EXIT_BAD_INPUT : ConaimCli.EXIT_FAILURE;
+    }
+
+    /**
+     * Bad arguments (an unknown option, a missing or unconvertible value): one line naming the
+     * option and the value, and where to find the usage; exit 2.
+     */
+    static final class BadArguments implements IParameterExceptionHandler {
+        @Override
+        public int handleParseException(ParameterException ex, String[] args) {
+            CommandLine cl = ex.getCommandLine();
+            PrintWriter err = cl.getErr();
+            err.println("conaim: " + message(ex, cl));
+            err.flush();
+            return ConaimCli.EXIT_BAD_INPUT;
+        }
+    }
+
+    /**
+     * @return {@code --option: why, got 'value'} for a value that does not convert, as the
+     *         commands' own checks word it; otherwise picocli's message and where the usage is
+     */
+    static String message(ParameterException ex, CommandLine cl) {
+        if (ex.getCause() instanceof TypeConversionException why && ex.getArgSpec() != null) {
+            String name = ex.getArgSpec() instanceof OptionSpec o ? o.longestName() : ex.getArgSpec().paramLabel();
+            return name + ": " + why.getMessage();
+        }
+        return ex.getMessage() + " (see '" + cl.getCommandSpec().qualifiedName() + " --help')";
+    }
+
+    /** A deprecated option name still works, with one line on stderr naming its replacement. */
+    static void deprecated(CommandLine cl, String old, String replacement) {
+        cl.getErr().println("conaim: warning: " + old + " is deprecated; use " + replacement);
+        cl.getErr().flush();
     }
 }

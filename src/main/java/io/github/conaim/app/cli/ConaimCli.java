@@ -1,13 +1,24 @@
 package io.github.conaim.app.cli;
 
+import java.io.PrintWriter;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 
 /**
  * The {@code conaim} command line. Each subcommand is its own class registered below; the
  * launcher {@code scripts/conaim} builds the project when needed and runs this class.
  *
- * <p>Exit codes: 0 done, 1 failure, 2 bad arguments or input.
+ * <p>One grammar for every command: {@code --out DIR} is always a folder, {@code --report FILE}
+ * a report file, {@code --seed N} one seed and {@code --seeds N} a count of them; placeholders are
+ * {@code N}, {@code DIR}, {@code FILE}; enumerated values are listed in {@code --help}. A command
+ * that writes files says where, in one line {@code wrote PATH ...}, on stdout (on stderr when its
+ * stdout carries data, as with {@code sense} and {@code design}). Exit codes, listed in every
+ * {@code --help}: 0 done, 1 failure, 2 bad arguments or input (one line naming the option and the
+ * value). {@code conaim} with no command prints its usage and exits 2.
  */
 @Command(
         name = "conaim",
@@ -29,7 +40,7 @@ import picocli.CommandLine.Command;
             ValidateCommand.class,
             PiagetCommand.class,
         })
-public final class ConaimCli implements Runnable {
+public final class ConaimCli implements Callable<Integer> {
 
     /** Exit code of a run that completed. */
     public static final int EXIT_OK = 0;
@@ -38,19 +49,55 @@ public final class ConaimCli implements Runnable {
     /** Exit code for bad arguments or bad input files. */
     public static final int EXIT_BAD_INPUT = 2;
 
+    /** Width in pixels of every window and rendered frame unless {@code --width} says otherwise. */
+    static final String DEFAULT_WIDTH = "900";
+
+    /** The exit codes every {@code --help} lists unless its command lists its own. */
+    static final Map<String, String> EXIT_CODES = exitCodes("done", "failure", "bad arguments or input");
+
     @CommandLine.Spec
-    CommandLine.Model.CommandSpec spec;
+    CommandSpec spec;
 
     @Override
-    public void run() {
-        spec.commandLine().usage(spec.commandLine().getOut());
+    public Integer call() {
+        return usageError(spec);
+    }
+
+    /** Prints the usage of a command that needs a subcommand to stderr; @return {@link #EXIT_BAD_INPUT} */
+    static int usageError(CommandSpec spec) {
+        PrintWriter err = spec.commandLine().getErr();
+        spec.commandLine().usage(err);
+        err.flush();
+        return EXIT_BAD_INPUT;
+    }
+
+    /** @return the exit-code list of a {@code --help}: 0, 1 and 2 with these meanings */
+    static Map<String, String> exitCodes(String ok, String failure, String badInput) {
+        Map<String, String> m = new LinkedHashMap<>();
+        m.put(Integer.toString(EXIT_OK), ok);
+        m.put(Integer.toString(EXIT_FAILURE), failure);
+        m.put(Integer.toString(EXIT_BAD_INPUT), badInput);
+        return m;
     }
 
     /** Builds the configured command line, shared by {@link #main} and the tests. */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new ConaimCli());
+        cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setExecutionExceptionHandler(new CliExceptionHandler());
+        cl.setParameterExceptionHandler(new CliExceptionHandler.BadArguments());
+        listExitCodes(cl);
         return cl;
+    }
+
+    private static void listExitCodes(CommandLine cl) {
+        CommandSpec s = cl.getCommandSpec();
+        if (s.usageMessage().exitCodeList().isEmpty()) {
+            s.usageMessage().exitCodeListHeading("Exit codes:%n").exitCodeList(EXIT_CODES);
+        }
+        for (CommandLine sub : cl.getSubcommands().values()) {
+            listExitCodes(sub);
+        }
     }
 
     /**

@@ -40,20 +40,21 @@ import picocli.CommandLine.Model.CommandSpec;
  */
 @Command(name = "demo",
         header = "Watch a trained agent drive greedily in a live window (or render frames to PNG).", mixinStandardHelpOptions = true,
-        description = {"Train an agent (or load a stored run's table) and watch it drive greedily",
-            "in real time, with the salience strip and the winner's arrow.",
+        description = {"Train an agent (or load a stored run's table) and watch it drive greedily in real time,"
+                + " with the salience strip and the winner's arrow.",
             "Keys: P pauses, R starts the next episode, Esc closes.",
             "Headless: --frames N --png FILE renders N cycles to a PNG instead.",
             "Example: conaim demo EXP02 --mode salience --episodes 300"})
 final class DemoCommand implements Callable<Integer> {
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "EXPERIMENT", defaultValue = "EXP02",
-            description = "EXP01 .. EXP06 (default ${DEFAULT-VALUE}).")
+            completionCandidates = Candidates.Experiments.class,
+            description = "${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}).")
     String experiment;
 
-    @Option(names = "--mode", paramLabel = "MODE",
-            description = "State mode: salience, sonar or salience-sonar (default: the experiment's first, salience"
-                    + " for attentive agents).")
+    @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
+            description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
+                    + " EXP04, which have no other, salience for the others).")
     String mode;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed (default ${DEFAULT-VALUE}).")
@@ -76,7 +77,7 @@ final class DemoCommand implements Callable<Integer> {
             description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
     double speed;
 
-    @Option(names = "--width", paramLabel = "PX", defaultValue = "900",
+    @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
             description = "Window or image width in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
@@ -86,7 +87,8 @@ final class DemoCommand implements Callable<Integer> {
     @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles.")
     Path png;
 
-    @Option(names = "--no-progress", description = "No progress bar on stderr while training.")
+    @Option(names = "--no-progress",
+            description = "No progress on stderr while training (a bar on a terminal, plain lines otherwise).")
     boolean noProgress;
 
     @Spec
@@ -111,7 +113,8 @@ final class DemoCommand implements Callable<Integer> {
                 drive.cycle();
             }
             WorldRenderer.writePng(new WorldRenderer(scene, width).render(drive.world(), overlay(drive)), png);
-            out.println(summary(drive) + "; wrote " + png);
+            out.println(summary(drive));
+            out.println("wrote " + png);
             out.flush();
             return ConaimCli.EXIT_OK;
         }

@@ -15,7 +15,6 @@ import io.github.conaim.app.designdoc.MindGraphPng;
 import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -32,9 +31,12 @@ import picocli.CommandLine.Spec;
 @Command(name = "design",
         header = "Show an experiment design (Fig. 5.1) with its codelet/memory graph.", mixinStandardHelpOptions = true,
         description = {
-            "Show an experiment design (thesis Fig. 5.1: purpose, robotics equivalent, CONAIM modules,",
-            "temporal course, deployment, evaluation criteria) and its codelet/memory graph.",
-            "Designs: the §6.6 validation and EXP01-EXP06 (§7.5). Ids ignore case."})
+            "Show an experiment design (thesis Fig. 5.1: purpose, robotics equivalent, CONAIM modules, temporal"
+                + " course, deployment, evaluation criteria) and its codelet/memory graph.",
+            "Designs: the §6.6 validation and EXP01-EXP06 (§7.5). Ids ignore case."},
+        exitCodeListHeading = "Exit codes:%n",
+        exitCodeList = {"0:done", "1:failure, or the design fails its own check (its output is still printed)",
+            "2:bad arguments or input"})
 final class DesignCommand implements Callable<Integer> {
 
     @Spec
@@ -46,9 +48,10 @@ final class DesignCommand implements Callable<Integer> {
     @Option(names = "--list", description = "List the designs.")
     boolean list;
 
-    @Option(names = "--format", paramLabel = "F", defaultValue = "text",
-            description = "Output format: text (default, the six steps), dot (the graph as Graphviz DOT) or json.")
-    String format;
+    @Option(names = "--format", paramLabel = "FORMAT", defaultValue = "TEXT",
+            description = "Output format: ${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}, the six steps; DOT is"
+                    + " the graph as Graphviz DOT; any case).")
+    Format format;
 
     @Option(names = "--png", paramLabel = "FILE", description = "Also draw the design's codelet/memory graph into FILE.")
     Path png;
@@ -58,11 +61,12 @@ final class DesignCommand implements Callable<Integer> {
                     + " generated-section markers; takes no other option.")
     Path writeDoc;
 
-    private enum Format { TEXT, DOT, JSON }
+    /** Output formats. */
+    enum Format { TEXT, DOT, JSON }
 
     @Override
     public Integer call() {
-        Format fmt = parseFormat();
+        Format fmt = format;
         PrintWriter out = spec.commandLine().getOut();
         DesignRegistry registry = ThesisDeployments.registry();
         PiagetCatalog catalog = PiagetCatalog.loadDefault();
@@ -73,7 +77,7 @@ final class DesignCommand implements Callable<Integer> {
                         + " an ID, --list, --png or --format");
             }
             MethodologyDoc.update(writeDoc, registry, catalog);
-            out.println("wrote the designs section of " + writeDoc + " (" + registry.ids().size() + " designs)");
+            out.println("wrote " + writeDoc + " (its designs section, " + registry.ids().size() + " designs)");
             out.flush();
             return ConaimCli.EXIT_OK;
         }
@@ -116,11 +120,4 @@ final class DesignCommand implements Callable<Integer> {
         return ConaimCli.EXIT_OK;
     }
 
-    private Format parseFormat() {
-        try {
-            return Format.valueOf(format.trim().toUpperCase(Locale.ROOT));
-        } catch (IllegalArgumentException e) {
-            throw new InputException("--format: must be text, dot or json, got '" + format + "'");
-        }
-    }
 }

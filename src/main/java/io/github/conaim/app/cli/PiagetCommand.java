@@ -20,20 +20,36 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** The Piagetian experiments of issue 6: run them, and write their report. */
+/** The Piagetian experiments beyond the thesis: run them, and write their report. */
 @Command(name = "piaget", mixinStandardHelpOptions = true,
-        description = {"Piagetian experiments beyond the thesis (issue 6): TOUCH and SOUND (Table 5.2 substages 1-2),"
+        description = {"Piagetian experiments beyond the thesis: TOUCH and SOUND (Table 5.2 substages 1-2),"
             + " TRACK (Table 5.1 substages 1-3).",
-            "Example: conaim piaget run TRACK --seeds 3 --out results/piaget && conaim piaget report"},
+            "Example: conaim piaget run TRACK --seeds 3 --out results/piaget && conaim piaget report results/piaget"},
         subcommands = {PiagetCommand.Run.class, PiagetCommand.Report.class})
-final class PiagetCommand implements Runnable {
+final class PiagetCommand implements Callable<Integer> {
+
+    /** The report's name in the results folder unless --report or --update-docs says otherwise. */
+    static final String REPORT_NAME = "reproduction-piaget.md";
 
     @Spec
     CommandSpec spec;
 
     @Override
-    public void run() {
-        spec.commandLine().usage(spec.commandLine().getOut());
+    public Integer call() {
+        return ConaimCli.usageError(spec);
+    }
+
+    /** {@code TOUCH, SOUND, TRACK, ALL}. */
+    static final class Experiments implements Iterable<String> {
+        @Override
+        public java.util.Iterator<String> iterator() {
+            List<String> names = new java.util.ArrayList<>();
+            for (PiagetExperiment e : PiagetExperiment.values()) {
+                names.add(e.name());
+            }
+            names.add("ALL");
+            return names.iterator();
+        }
     }
 
     /** Runs one experiment's conditions for several seeds. */
@@ -43,7 +59,8 @@ final class PiagetCommand implements Runnable {
                 "Example: conaim piaget run TOUCH --quick"})
     static final class Run implements Callable<Integer> {
 
-        @Parameters(index = "0", paramLabel = "EXPERIMENT", description = "TOUCH, SOUND, TRACK or ALL")
+        @Parameters(index = "0", paramLabel = "EXPERIMENT", completionCandidates = Experiments.class,
+                description = "${COMPLETION-CANDIDATES}.")
         String experiment;
 
         @Option(names = "--seeds", paramLabel = "N", defaultValue = "3",
@@ -77,6 +94,7 @@ final class PiagetCommand implements Runnable {
             List<PiagetExperiment> which = experiment.trim().equalsIgnoreCase("ALL")
                     ? List.of(PiagetExperiment.values()) : List.of(PiagetExperiment.parse(experiment));
             PrintWriter stdout = spec.commandLine().getOut();
+            int written = 0;
             for (PiagetExperiment e : which) {
                 PiagetParameters p = e.defaults(quick);
                 p = p.withEpisodes(episodes == null ? p.trainEpisodes() : episodes,
@@ -89,9 +107,12 @@ final class PiagetCommand implements Runnable {
                                 + " (%d cycles) -> %s", e, c.id(), seed, v(e, o.random()), v(e, o.reflex()),
                                 v(e, o.learned()), o.cycles(), f));
                         stdout.flush();
+                        written++;
                     }
                 }
             }
+            stdout.println("wrote " + out + " (" + written + " runs)");
+            stdout.flush();
             return ConaimCli.EXIT_OK;
         }
 
@@ -102,29 +123,55 @@ final class PiagetCommand implements Runnable {
 
     /** Writes the report from the stored runs. */
     @Command(name = "report", mixinStandardHelpOptions = true,
-            description = {"Write docs/reproduction-piaget.md (atomically) from the runs in RESULTS.",
-                "Example: conaim piaget report --results results/piaget --output docs/reproduction-piaget.md"})
+            description = {"Write the Piagetian report (markdown, atomically) from the runs in DIR: by default to"
+                + " DIR/" + REPORT_NAME + "; --update-docs refreshes the committed " + PiagetReport.DOC_PATH + ".",
+                "Example: conaim piaget report results/piaget --update-docs"})
     static final class Report implements Callable<Integer> {
 
-        @Option(names = "--results", paramLabel = "DIR", defaultValue = "results/piaget",
+        @Parameters(index = "0", arity = "0..1", paramLabel = "DIR", defaultValue = "results/piaget",
                 description = "Results folder (default ${DEFAULT-VALUE}).")
         Path results;
 
-        @Option(names = "--output", paramLabel = "FILE", defaultValue = PiagetReport.DOC_PATH,
-                description = "Report file (default ${DEFAULT-VALUE}).")
-        Path output;
+        @Option(names = "--report", paramLabel = "FILE",
+                description = "The report to write (default DIR/" + REPORT_NAME + ").")
+        Path report;
+
+        @Option(names = "--update-docs", description = "Write the committed " + PiagetReport.DOC_PATH + " instead.")
+        boolean updateDocs;
+
+        @Option(names = "--results", hidden = true, paramLabel = "DIR", description = "Deprecated: the positional DIR.")
+        Path legacyResults;
+
+        @Option(names = "--output", hidden = true, paramLabel = "FILE", description = "Deprecated: --report FILE.")
+        Path legacyOutput;
 
         @Spec
         CommandSpec spec;
 
         @Override
         public Integer call() {
+            if (legacyResults != null) {
+                CliExceptionHandler.deprecated(spec.commandLine(), "--results DIR", "the positional DIR");
+                results = legacyResults;
+            }
+            if (legacyOutput != null) {
+                CliExceptionHandler.deprecated(spec.commandLine(), "--output FILE", "--report FILE");
+                if (report != null) {
+                    throw new InputException("give --report FILE or the deprecated --output FILE, not both");
+                }
+                report = legacyOutput;
+            }
+            if (report != null && updateDocs) {
+                throw new InputException("--report " + report + " and --update-docs: give one of them");
+            }
+            Path output = report != null ? report : updateDocs ? Path.of(PiagetReport.DOC_PATH)
+                    : results.resolve(REPORT_NAME);
             List<PiagetRun.Output> runs = PiagetResults.readAll(results);
             if (runs.isEmpty()) {
                 throw new IllegalArgumentException(results + ": no Piagetian runs (run scripts/conaim piaget run first)");
             }
             AtomicFiles.writeString(output, PiagetReport.markdown(runs, results.toString(), ThesisDeployments.registry()));
-            spec.commandLine().getOut().println("wrote " + output + " from " + runs.size() + " runs in " + results);
+            spec.commandLine().getOut().println("wrote " + output + " (from " + runs.size() + " runs in " + results + ")");
             return ConaimCli.EXIT_OK;
         }
     }

@@ -19,26 +19,38 @@ import picocli.CommandLine.Spec;
 /**
  * {@code conaim report}: reads every stored run ({@code <slug>/seed-<n>/}) under one or more result
  * folders (for example those of a batch sweep's jobs), merges them and writes the reproduction
- * report with its plots in a folder beside it ({@code docs/reproduction.md} and
- * {@code docs/reproduction/}). Folders without {@code summary.json} are listed in the report as
+ * report with its plots in a folder beside it ({@code results/reproduction.md} and
+ * {@code results/reproduction/} by default; {@code --update-docs} refreshes the committed
+ * {@code docs/reproduction.md} and {@code docs/reproduction/} instead). Folders without {@code summary.json} are listed in the report as
  * incomplete runs; a complete run with a missing or malformed file stops the command (exit 2).
  */
 @Command(name = "report",
         header = "Merge result folders and write the reproduction report with its plots.", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Merge the result folders of finished runs and write the reproduction report (markdown) and"
                 + " its PNG plots, in a folder named after the report, beside it.",
+            "By default the report goes under results/, never over a tracked file; --update-docs refreshes the"
+                + " committed docs/reproduction.md and its plots.",
             "A run folder is <slug>/seed-<n>/ (e.g. EXP02-salience/seed-1/) anywhere under RESULTS_DIR; it is"
                 + " complete when it has summary.json."},
         exitCodeListHeading = "Exit codes:%n",
-        exitCodeList = {"0:done", "1:failure", "2:a missing folder, no runs found, or a malformed result file"})
+        exitCodeList = {"0:done", "1:failure", "2:bad arguments or input: a missing folder, no runs found, or a malformed"
+                + " result file"})
 final class ReportCommand implements Callable<Integer> {
 
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--out", defaultValue = "docs/reproduction.md", paramLabel = "REPORT.md",
-            description = "the report to write (default: ${DEFAULT-VALUE}); plots go to REPORT/ beside it")
-    Path out;
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "The report to write (default " + ReproduceCommand.RESULTS_REPORT + "); its plots go to a"
+                    + " folder of the same name beside it.")
+    Path report;
+
+    @Option(names = "--update-docs",
+            description = "Write the committed " + ReproduceCommand.DOCS_REPORT + " (and its plots) instead.")
+    boolean updateDocs;
+
+    @Option(names = "--out", hidden = true, paramLabel = "FILE", description = "Deprecated: the report, as --report.")
+    Path legacyOut;
 
     @Parameters(arity = "1..*", paramLabel = "RESULTS_DIR", description = "result folders to merge")
     List<Path> resultDirs;
@@ -46,6 +58,11 @@ final class ReportCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         System.setProperty("java.awt.headless", "true");
+        if (legacyOut != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "report --out FILE", "--report FILE");
+        }
+        Path out = ReproduceCommand.reportPath(report != null ? report : legacyOut, updateDocs,
+                Path.of(ReproduceCommand.RESULTS_REPORT));
         for (Path d : resultDirs) {
             if (!Files.isDirectory(d)) {
                 throw new InputException("results folder " + d + ": no such directory");
@@ -59,8 +76,8 @@ final class ReportCommand implements Callable<Integer> {
         ReproductionReport.Written w = ReproductionReport.write(scan,
                 resultDirs.stream().map(Path::toString).toList(), out, TrajectoryRenderer.discover());
         PrintWriter o = spec.commandLine().getOut();
-        o.printf("conaim report: %d complete runs of %d configurations, %d incomplete; wrote %s and %d plots in %s%n",
-                w.runs(), w.configurations(), w.incomplete(), w.markdown(), w.plots().size(), w.plotDir());
+        o.printf("wrote %s and %d plots in %s (%d complete runs of %d configurations, %d incomplete)%n",
+                w.markdown(), w.plots().size(), w.plotDir(), w.runs(), w.configurations(), w.incomplete());
         o.flush();
         if (!w.failedPlots().isEmpty()) {
             PrintWriter e = spec.commandLine().getErr();

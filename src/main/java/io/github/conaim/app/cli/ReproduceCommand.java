@@ -26,12 +26,20 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "reproduce",
         header = "Reproduce EXP01-EXP06 over several seeds and write the report.", mixinStandardHelpOptions = true,
         description = {"Run EXP01-EXP06 (14 configurations) over several seeds and write the reproduction report.",
-            "Runs go in parallel; the report (docs/reproduction.md by default) compares them with the thesis.",
-            "--quick is a reduced run: one seed, 100 episodes per configuration."})
+            "Runs go in parallel into OUT/<EXP-mode>/seed-<n>/; the report (OUT/reproduction.md, plots in"
+                + " OUT/reproduction/) compares them with the thesis. Tracked files are rewritten only with"
+                + " --update-docs, which writes the report to " + ReproduceCommand.DOCS_REPORT + " instead.",
+            "--quick is a reduced run: one seed, 100 episodes per configuration, into results/quick."})
 final class ReproduceCommand implements Callable<Integer> {
 
     /** Episodes per configuration of {@code --quick}. */
     static final int QUICK_EPISODES = 100;
+    /** The report's name in the results folder when neither --report nor --update-docs is given. */
+    static final String REPORT_NAME = "reproduction.md";
+    /** Where {@code report} writes by default. */
+    static final String RESULTS_REPORT = "results/" + REPORT_NAME;
+    /** The committed report, written only with {@code --update-docs}. */
+    static final String DOCS_REPORT = "docs/" + REPORT_NAME;
 
     @Option(names = "--quick", description = "Reduced run: 1 seed, " + QUICK_EPISODES + " episodes, results/quick.")
     boolean quick;
@@ -51,8 +59,13 @@ final class ReproduceCommand implements Callable<Integer> {
     Path out;
 
     @Option(names = "--report", paramLabel = "FILE",
-            description = "The report to write (default docs/reproduction.md, or OUT/reproduction.md with --quick).")
+            description = "The report to write (default OUT/" + REPORT_NAME + "); its plots go to a folder of the"
+                    + " same name beside it.")
     Path report;
+
+    @Option(names = "--update-docs",
+            description = "Write the report to the committed " + DOCS_REPORT + " (and its plots) instead.")
+    boolean updateDocs;
 
     @Option(names = "--no-report", description = "Run the jobs only.")
     boolean noReport;
@@ -76,6 +89,10 @@ final class ReproduceCommand implements Callable<Integer> {
         int n = seeds != null ? seeds : quick ? 1 : 5;
         Path root = out != null ? out : quick ? Path.of("results", "quick") : Path.of("results");
         ExperimentConfig p = options.parameters(quick ? QUICK_EPISODES : null);
+        Path md = reportPath(report, updateDocs, root.resolve(REPORT_NAME));
+        if (noReport && (report != null || updateDocs)) {
+            throw new InputException("--no-report writes no report: drop --report and --update-docs");
+        }
         List<Job> all = Job.sweep(configurations(), n, firstSeed);
         PrintWriter stdout = spec.commandLine().getOut();
         if (firstSeed < 0) {
@@ -109,14 +126,25 @@ final class ReproduceCommand implements Callable<Integer> {
         }
         stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
                 all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));
+        stdout.println("wrote " + root + " (" + results.size() + " runs)");
         if (!noReport) {
-            Path md = report != null ? report : quick ? root.resolve("reproduction.md") : Path.of("docs",
-                    "reproduction.md");
-            ReproductionReport.write(List.of(root), md, TrajectoryRenderer.discover());
-            stdout.println("report: " + md);
+            ReproductionReport.Written w = ReproductionReport.write(List.of(root), md, TrajectoryRenderer.discover());
+            stdout.println("wrote " + w.markdown() + " and " + w.plots().size() + " plots in " + w.plotDir());
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /**
+     * @return the report file: {@code explicit} if given, the committed docs with
+     *         {@code updateDocs}, else {@code fallback} (under the results folder)
+     * @throws InputException when both {@code explicit} and {@code updateDocs} are given
+     */
+    static Path reportPath(Path explicit, boolean updateDocs, Path fallback) {
+        if (explicit != null && updateDocs) {
+            throw new InputException("--report " + explicit + " and --update-docs: give one of them");
+        }
+        return explicit != null ? explicit : updateDocs ? Path.of(DOCS_REPORT) : fallback;
     }
 
     /** With --quick the episode count is not the default, so the listed commands must carry it. */

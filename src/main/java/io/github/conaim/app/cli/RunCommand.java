@@ -25,11 +25,13 @@ import picocli.CommandLine.Model.CommandSpec;
             "Example: conaim run EXP02 --mode salience --seed 1 --out results"})
 final class RunCommand implements Callable<Integer> {
 
-    @Parameters(index = "0", paramLabel = "EXPERIMENT", description = "EXP01 .. EXP06")
+    @Parameters(index = "0", paramLabel = "EXPERIMENT", completionCandidates = Candidates.Experiments.class,
+            description = "${COMPLETION-CANDIDATES}.")
     String experiment;
 
-    @Option(names = "--mode", paramLabel = "MODE",
-            description = "State mode: salience, sonar or salience-sonar (EXP01/EXP04: sonar, the default).")
+    @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
+            description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
+                    + " EXP04, which have no other, salience for the others).")
     String mode;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed (default ${DEFAULT-VALUE}).")
@@ -64,6 +66,7 @@ final class RunCommand implements Callable<Integer> {
             stdout.println(job + ": already complete in " + job.dir(out));
         } else {
             stdout.println(summary(r));
+            stdout.println("wrote " + job.dir(out));
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;

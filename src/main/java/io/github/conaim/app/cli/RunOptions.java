@@ -20,7 +20,8 @@ final class RunOptions {
     @Option(names = "--resume", description = "Continue interrupted runs from their last checkpoint.")
     boolean resume;
 
-    @Option(names = "--no-progress", description = "No progress bar on stderr.")
+    @Option(names = "--no-progress",
+            description = "No progress on stderr (a bar on a terminal, a plain line every few seconds otherwise).")
     boolean noProgress;
 
     /** @return the parameters: the file's (or the defaults), then the command-line overrides */

@@ -14,14 +14,16 @@ import io.github.conaim.sim.scene.SceneLoader;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.ITypeConverter;
+import picocli.CommandLine.TypeConversionException;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code conaim sense SCENE --pose X,Y,YAW}: one reading of the attentive robot's sensors, as JSON. */
 @Command(name = "sense",
         header = "Print the attentive robot's readings at a pose in a scene as one JSON object.", mixinStandardHelpOptions = true,
-        description = {"Place the attentive robot at a pose in a scene and print its readings as one JSON object:",
-            "{\"sonar\": [8], \"laser\": [180], \"pose\": [x, y, yaw], \"collision\": bool} (metres, radians)."})
+        description = "Place the attentive robot at a pose in a scene and print its readings as one JSON object:"
+                + " {\"sonar\": [8], \"laser\": [180], \"pose\": [x, y, yaw], \"collision\": bool} (metres, radians).")
 final class SenseCommand implements Callable<Integer> {
 
     @picocli.CommandLine.Spec
@@ -31,11 +33,11 @@ final class SenseCommand implements Callable<Integer> {
             description = "A scene file, or a standard scene by name: static, dynamic, validation.")
     String scene;
 
-    @Option(names = "--pose", required = true, paramLabel = "X,Y,YAW",
+    @Option(names = "--pose", required = true, paramLabel = "X,Y,YAW", converter = PoseConverter.class,
             description = "The attentive robot's pose: metres, metres, radians (counter-clockwise from +x).")
-    String pose;
+    Pose pose;
 
-    @Option(names = "--seed", defaultValue = "0", description = "Seed for other robots' random poses and noise (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", defaultValue = "0", paramLabel = "N", description = "Seed for other robots' random poses and noise (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Option(names = "--reference", description = "Cast every ray with dyn4j's World.raycastClosest instead of the cached path.")
@@ -44,15 +46,22 @@ final class SenseCommand implements Callable<Integer> {
     @Option(names = "--png", paramLabel = "FILE", description = "Also draw the scene, robots and rays to this PNG file.")
     Path png;
 
+    @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
+            description = "Width of the --png image in pixels (default ${DEFAULT-VALUE}).")
+    int width;
+
     @Override
     public Integer call() throws Exception {
-        Pose p = parsePose(pose);
+        if (width < 200) {
+            throw new InputException("--width: must be at least 200 pixels, got " + width);
+        }
+        Pose p = pose;
         Scene s = new SceneLoader().resolve(scene);
         PioneerWorld world = new PioneerWorld(s, PioneerModel.P3DX, reference ? SensingMode.DYN4J : SensingMode.CACHED, seed);
         try {
             world.reset(p, seed);
         } catch (IllegalArgumentException e) {
-            throw new InputException("--pose " + pose + ": " + e.getMessage(), e);
+            throw new InputException("--pose " + pose.x() + "," + pose.y() + "," + pose.yaw() + ": " + e.getMessage(), e);
         }
         ObjectMapper mapper = new ObjectMapper();
         ObjectNode out = mapper.createObjectNode();
@@ -70,29 +79,34 @@ final class SenseCommand implements Callable<Integer> {
         spec.commandLine().getOut().println(mapper.writeValueAsString(out));
         spec.commandLine().getOut().flush();
         if (png != null) {
-            WorldRenderer.writePng(new WorldRenderer(s, 900).render(world, Overlay.SENSORS), png);
+            WorldRenderer.writePng(new WorldRenderer(s, width).render(world, Overlay.SENSORS), png);
+            spec.commandLine().getErr().println("wrote " + png);
+            spec.commandLine().getErr().flush();
         }
         return ConaimCli.EXIT_OK;
     }
 
-    /** @throws InputException unless {@code text} is three finite comma-separated numbers */
-    static Pose parsePose(String text) {
-        String[] parts = text.split(",", -1);
-        if (parts.length != 3) {
-            throw new InputException("--pose: expected X,Y,YAW (three comma-separated numbers), got \"" + text + "\"");
-        }
-        double[] v = new double[3];
-        String[] names = {"X", "Y", "YAW"};
-        for (int i = 0; i < 3; i++) {
-            try {
-                v[i] = Double.parseDouble(parts[i].trim());
-            } catch (NumberFormatException e) {
-                throw new InputException("--pose: " + names[i] + " is not a number: \"" + parts[i].trim() + "\"");
+    /** {@code X,Y,YAW}: three finite comma-separated numbers. */
+    static final class PoseConverter implements ITypeConverter<Pose> {
+        @Override
+        public Pose convert(String text) {
+            String[] parts = text.split(",", -1);
+            if (parts.length != 3) {
+                throw new TypeConversionException("expected X,Y,YAW (three comma-separated numbers), got '" + text + "'");
             }
-            if (!Double.isFinite(v[i])) {
-                throw new InputException("--pose: " + names[i] + " must be finite, got " + parts[i].trim());
+            double[] v = new double[3];
+            String[] names = {"X", "Y", "YAW"};
+            for (int i = 0; i < 3; i++) {
+                try {
+                    v[i] = Double.parseDouble(parts[i].trim());
+                } catch (NumberFormatException e) {
+                    throw new TypeConversionException(names[i] + " is not a number: '" + parts[i].trim() + "'");
+                }
+                if (!Double.isFinite(v[i])) {
+                    throw new TypeConversionException(names[i] + " must be finite, got '" + parts[i].trim() + "'");
+                }
             }
+            return new Pose(v[0], v[1], v[2]);
         }
-        return new Pose(v[0], v[1], v[2]);
     }
 }

@@ -24,11 +24,11 @@ import picocli.CommandLine.Spec;
 @Command(name = "validate",
         header = "Run the attention validation of thesis §6.6 and write its report.", mixinStandardHelpOptions = true,
         description = {
-            "Run the attentional modules validation (thesis §6.6): the attentive robot stands still among",
-            "walls, objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is",
-            "run with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json",
-            "and PNG plots into --out, and with --report the markdown report (its figures go next to it).",
-            "Example: conaim validate --direction-score BOTH --out results/validation --report docs/validation.md"})
+            "Run the attentional modules validation (thesis §6.6): the attentive robot stands still among walls,"
+                + " objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is run"
+                + " with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json and"
+                + " PNG plots into --out, and with --report the markdown report (its figures go next to it).",
+            "Example: conaim validate --direction-score AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
 final class ValidateCommand implements Callable<Integer> {
 
     @Spec
@@ -38,9 +38,10 @@ final class ValidateCommand implements Callable<Integer> {
             description = "Simulated seconds per run (default ${DEFAULT-VALUE}).")
     double seconds;
 
-    @Option(names = "--direction-score", paramLabel = "SCORE", defaultValue = "BOTH",
-            description = "AGREEMENT, RARITY or BOTH (default ${DEFAULT-VALUE}; SPEC §4 reports both).")
-    String directionScore;
+    @Option(names = "--direction-score", paramLabel = "SCORE", defaultValue = "AGREEMENT,RARITY", split = ",",
+            description = "How F1 scores a direction: ${COMPLETION-CANDIDATES}, or both comma-separated"
+                    + " (default ${DEFAULT-VALUE}; SPEC §4 reports both).")
+    List<DirectionScore> directionScores;
 
     @Option(names = "--scene", paramLabel = "SCENE", defaultValue = "validation",
             description = "A scene file or standard name (default ${DEFAULT-VALUE}).")
@@ -66,7 +67,7 @@ final class ValidateCommand implements Callable<Integer> {
         if (seconds > 24 * 3600) {
             throw new InputException("--seconds: at most 86400 (one simulated day), got " + seconds);
         }
-        List<DirectionScore> scores = parseScores(directionScore);
+        List<DirectionScore> scores = directionScores.stream().distinct().sorted().toList();
         if (report != null && !report.getFileName().toString().endsWith(".md")) {
             throw new InputException("--report: must name a markdown file ending in .md, got " + report);
         }
@@ -96,7 +97,7 @@ final class ValidateCommand implements Callable<Integer> {
     private String command(List<DirectionScore> scores) {
         StringBuilder sb = new StringBuilder("scripts/conaim validate --seconds ");
         sb.append(seconds == Math.rint(seconds) ? Long.toString((long) seconds) : Double.toString(seconds));
-        sb.append(" --direction-score ").append(scores.size() == 2 ? "BOTH" : scores.get(0).name());
+        sb.append(" --direction-score ").append(String.join(",", scores.stream().map(Enum::name).toList()));
         if (!scene.equals("validation")) {
             sb.append(" --scene ").append(scene);
         }
@@ -107,16 +108,4 @@ final class ValidateCommand implements Callable<Integer> {
         return sb.toString();
     }
 
-    static List<DirectionScore> parseScores(String text) {
-        String t = text.trim().toUpperCase(Locale.ROOT);
-        if (t.equals("BOTH")) {
-            return List.of(DirectionScore.AGREEMENT, DirectionScore.RARITY);
-        }
-        for (DirectionScore d : DirectionScore.values()) {
-            if (d.name().equals(t)) {
-                return List.of(d);
-            }
-        }
-        throw new InputException("--direction-score: must be AGREEMENT, RARITY or BOTH, got '" + text + "'");
-    }
 }

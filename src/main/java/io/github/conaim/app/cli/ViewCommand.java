@@ -15,8 +15,9 @@ import picocli.CommandLine.Parameters;
 /** {@code conaim view SCENE}: the world live in a Swing window, in real time. */
 @Command(name = "view",
         header = "Run a scene live in a window, in real time.", mixinStandardHelpOptions = true,
-        description = {"Run a scene live in a window, in real time. Keys: arrows drive, space stops,",
-            "B toggles Braitenberg driving, R resets, P pauses, L/S toggle laser/sonar drawing, Esc closes."})
+        description = {"Run a scene live in a window, in real time.",
+            "Keys: arrows drive, space stops, B toggles Braitenberg driving, R resets, P pauses, L/S toggle"
+                + " laser/sonar drawing, Esc closes."})
 final class ViewCommand implements Callable<Integer> {
 
     @picocli.CommandLine.Spec
@@ -26,23 +27,26 @@ final class ViewCommand implements Callable<Integer> {
             description = "A scene file, or a standard scene by name: static, dynamic, validation.")
     String scene;
 
-    @Option(names = "--drive", defaultValue = "KEYS",
+    @Option(names = "--drive", defaultValue = "KEYS", paramLabel = "DRIVE",
             description = "How the attentive robot moves: ${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}).")
     LiveViewer.Drive drive;
 
-    @Option(names = "--speed", defaultValue = "1", description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
+    @Option(names = "--speed", defaultValue = "1", paramLabel = "X", description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
     double speed;
 
-    @Option(names = "--width", defaultValue = "800", description = "Window width in pixels (default ${DEFAULT-VALUE}).")
+    @Option(names = "--width", defaultValue = ConaimCli.DEFAULT_WIDTH, paramLabel = "PX", description = "Window width in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
-    @Option(names = "--seed", defaultValue = "0", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", defaultValue = "0", paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Override
     public Integer call() throws Exception {
         if (!(speed > 0) || !Double.isFinite(speed)) {
             throw new InputException("--speed: must be a positive number, got " + speed);
+        }
+        if (width < 200) {
+            throw new InputException("--width: must be at least 200 pixels, got " + width);
         }
         Scene s = new SceneLoader().resolve(scene);
         if (GraphicsEnvironment.isHeadless()) {

@@ -35,14 +35,17 @@ class AttentionCommandTest {
     Path dir;
 
     private String err;
+    private String out;
 
     private int run(String... args) {
         CommandLine cl = ConaimCli.commandLine();
         StringWriter e = new StringWriter();
+        StringWriter o = new StringWriter();
         cl.setErr(new PrintWriter(e, true));
-        cl.setOut(new PrintWriter(new StringWriter(), true));
+        cl.setOut(new PrintWriter(o, true));
         int code = cl.execute(args);
         err = e.toString();
+        out = o.toString();
         return code;
     }
 
@@ -96,11 +99,15 @@ class AttentionCommandTest {
 
     @Test
     void everyLineKeepsTheCycleOrderAndTheDefinitionsOfItsFields() throws Exception {
-        Path out = dir.resolve("out.jsonl");
-        assertEquals(0, run("attention", "--input", resource().toString(), "--output", out.toString()), err);
+        Path outDir = dir.resolve("out");
+        assertEquals(0, run("attention", resource().toString(), "--out", outDir.toString()), err);
+        String name = resource().getFileName().toString().replace(".jsonl", "");
+        Path out = outDir.resolve(name + AttentionCommand.SUFFIX);
+        assertEquals("wrote " + out, this.out.trim());
+        assertEquals("", err.lines().filter(l -> l.contains("deprecated")).findAny().orElse(""));
         List<JsonNode> lines = read(out);
         assertEquals(71, lines.size());
-        assertFalse(Files.exists(dir.resolve("out.jsonl.partial")));
+        assertFalse(Files.exists(outDir.resolve(name + AttentionCommand.SUFFIX + ".partial")));
         assertTrue(err.contains("71 lines"), err);
         assertTrue(err.contains("lines/s"), err);
         double[] previousM = filled(1.0); // M before the first cycle
@@ -252,7 +259,22 @@ class AttentionCommandTest {
         assertTrue(err.contains("no such file"), err);
         assertEquals(2, run("attention", "--input", resource().toString(), "--output", dir.resolve("o.jsonl").toString(),
                 "--direction-score", "BOGUS"));
-        assertEquals(2, run("attention", "--input", resource().toString()));
+        assertEquals(2, run("attention", "--out", dir.toString()));
+        assertTrue(err.contains("missing the sensor log FILE"), err);
+        assertEquals(2, run("attention", resource().toString(), "--input", resource().toString(), "--out",
+                dir.toString()));
+        assertEquals(2, run("attention", resource().toString(), "--out", dir.toString(), "--output",
+                dir.resolve("o.jsonl").toString()));
+    }
+
+    @Test
+    void theDeprecatedInputAndOutputStillWorkWithAWarning() throws Exception {
+        Path o = dir.resolve("o.jsonl");
+        assertEquals(0, run("attention", "--input", resource().toString(), "--output", o.toString()), err);
+        assertEquals(71, Files.readAllLines(o).size());
+        assertTrue(err.contains("conaim: warning: --input FILE is deprecated; use the positional FILE"), err);
+        assertTrue(err.contains("conaim: warning: --output FILE is deprecated; use --out DIR"), err);
+        assertEquals("wrote " + o, out.trim());
     }
 
     @Test

@@ -65,7 +65,8 @@ class DemoCommandTest {
         for (int i = 0; i < 40; i++) {
             d.cycle();
         }
-        assertEquals(DemoCommand.summary(d) + "; wrote " + png, lines[1]);
+        assertEquals(DemoCommand.summary(d), lines[1]);
+        assertEquals("wrote " + png, lines[2]);
         Overlay o = DemoCommand.overlay(d);
         assertArrayEquals(d.salience(), o.salience(), "the salience strip");
         assertEquals(8, o.salience().length);
@@ -106,8 +107,8 @@ class DemoCommandTest {
                 .map(a -> a + "=" + test0.actionCount(stored.actionNames().indexOf(a)))
                 .collect(Collectors.joining(" "));
         assertEquals("EXP02-salience: " + (test0.steps() + (test0.collided() ? 0 : 1)) + " cycles, episode 0, 1 ended ("
-                + (test0.collided() ? 1 : 0) + " collisions); actions " + counts + "; wrote " + dir.resolve("d.png"),
-                lines[1]);
+                + (test0.collided() ? 1 : 0) + " collisions); actions " + counts, lines[1]);
+        assertEquals("wrote " + dir.resolve("d.png"), lines[2]);
     }
 
     @Test

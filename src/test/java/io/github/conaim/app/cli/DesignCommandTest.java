@@ -111,7 +111,8 @@ class DesignCommandTest {
         assertEquals("conaim: give a design ID or --list; " + KNOWN, none.err().trim());
         CliRun format = run("design", "EXP02", "--format", "svg");
         assertEquals(2, format.exit());
-        assertEquals("conaim: --format: must be text, dot or json, got 'svg'", format.err().trim());
+        assertEquals("conaim: --format: expected one of [TEXT, DOT, JSON] (case-insensitive) but was 'svg'",
+                format.err().trim());
         assertEquals(2, run("design", "--list", "EXP02").exit());
         assertEquals(2, run("design", "EXP02", "--write-doc", "x.md").exit());
     }
@@ -125,7 +126,7 @@ class DesignCommandTest {
         Files.writeString(copy, stale);
         CliRun r = run("design", "--write-doc", copy.toString());
         assertEquals(0, r.exit(), r.err());
-        assertEquals("wrote the designs section of " + copy + " (10 designs)", r.out().trim());
+        assertEquals("wrote " + copy + " (its designs section, 10 designs)", r.out().trim());
         assertEquals(original, Files.readString(copy));
         CliRun missing = run("design", "--write-doc", dir.resolve("none.md").toString());
         assertEquals(2, missing.exit());

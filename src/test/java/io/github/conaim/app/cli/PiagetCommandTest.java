@@ -24,11 +24,23 @@ class PiagetCommandTest {
         assertTrue(r.out().startsWith("SOUND sound seed 1: random "), r.out());
         assertTrue(Files.exists(results.resolve("SOUND").resolve("sound-seed-1.json")));
         Path doc = dir.resolve("doc.md");
-        CliRun rep = run("piaget", "report", "--results", results.toString(), "--output", doc.toString());
+        assertTrue(r.out().trim().endsWith("wrote " + results + " (1 runs)"), r.out());
+        CliRun rep = run("piaget", "report", results.toString(), "--report", doc.toString());
         assertEquals(0, rep.exit(), rep.err());
+        assertEquals("wrote " + doc + " (from 1 runs in " + results + ")", rep.out().trim());
         String md = Files.readString(doc);
         assertTrue(md.startsWith("# Reproduction: Piagetian experiments"), md);
         assertTrue(md.contains("## SOUND: Look at the source of a sound"), md);
+
+        // by default the report stays in the results folder; the old option names still work
+        CliRun byDefault = run("piaget", "report", results.toString());
+        assertEquals(0, byDefault.exit(), byDefault.err());
+        assertEquals(md, Files.readString(results.resolve(PiagetCommand.REPORT_NAME)));
+        Path old = dir.resolve("old.md");
+        CliRun deprecated = run("piaget", "report", "--results", results.toString(), "--output", old.toString());
+        assertEquals(0, deprecated.exit(), deprecated.err());
+        assertEquals(md, Files.readString(old));
+        assertTrue(deprecated.err().contains("--output FILE is deprecated; use --report FILE"), deprecated.err());
     }
 
     @Test
@@ -37,9 +49,16 @@ class PiagetCommandTest {
         assertEquals(2, r.exit());
         assertEquals("conaim: unknown Piagetian experiment 'JUGGLE' (TOUCH, SOUND or TRACK)", r.err().trim());
         assertEquals(2, run("piaget", "run", "TOUCH", "--seeds", "0").exit());
-        CliRun rep = run("piaget", "report", "--results", dir.resolve("missing").toString());
+        CliRun rep = run("piaget", "report", dir.resolve("missing").toString());
         assertEquals(2, rep.exit());
         assertTrue(rep.err().contains("no such results folder"), rep.err());
+    }
+
+    @Test
+    void withoutASubcommandItPrintsTheUsageAndExits2() {
+        CliRun r = run("piaget");
+        assertEquals(2, r.exit());
+        assertTrue(r.err().contains("Usage: conaim piaget"), r.err());
     }
 
     @Test

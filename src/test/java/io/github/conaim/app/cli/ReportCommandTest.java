@@ -49,10 +49,10 @@ class ReportCommandTest {
         ResultsStore.write(dir.resolve("a"), exp01(1));
         ResultsStore.write(dir.resolve("b"), exp01(2));
         Path md = dir.resolve("docs").resolve("reproduction.md");
-        CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
+        CliRun r = run("report", "--report", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
         assertEquals(0, r.exit(), r.err());
-        assertTrue(r.out().startsWith("conaim report: 2 complete runs of 1 configurations, 0 incomplete; wrote " + md),
-                r.out());
+        assertTrue(r.out().startsWith("wrote " + md + " and "), r.out());
+        assertTrue(r.out().contains("(2 complete runs of 1 configurations, 0 incomplete)"), r.out());
         String text = Files.readString(md);
         // both seeds turned 4 + 3 = 7 times in their test run
         assertTrue(text.contains("| EXP02 | non-attentive | EXP01-sonar | TURN_LEFT+TURN_RIGHT | 2 | 7.00 ± 0.00 "
@@ -62,7 +62,7 @@ class ReportCommandTest {
 
     @Test
     void aMissingFolderExitsWith2() {
-        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("nowhere").toString());
+        CliRun r = run("report", "--report", dir.resolve("r.md").toString(), dir.resolve("nowhere").toString());
         assertEquals(2, r.exit());
         assertEquals("conaim: results folder " + dir.resolve("nowhere") + ": no such directory", r.err().trim());
     }
@@ -70,7 +70,7 @@ class ReportCommandTest {
     @Test
     void aFolderWithoutRunsExitsWith2() throws IOException {
         Files.createDirectories(dir.resolve("empty"));
-        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("empty").toString());
+        CliRun r = run("report", "--report", dir.resolve("r.md").toString(), dir.resolve("empty").toString());
         assertEquals(2, r.exit());
         assertTrue(r.err().contains("no run folders (<slug>/seed-<n>"), r.err());
         assertTrue(!Files.exists(dir.resolve("r.md")));
@@ -80,10 +80,23 @@ class ReportCommandTest {
     void aCorruptSummaryExitsWith2NamingTheFile() throws IOException {
         Path run = ResultsStore.write(dir.resolve("a"), exp01(1));
         Files.writeString(run.resolve("summary.json"), "{\"formatVersion\": 1, ");
-        CliRun r = run("report", "--out", dir.resolve("r.md").toString(), dir.resolve("a").toString());
+        CliRun r = run("report", "--report", dir.resolve("r.md").toString(), dir.resolve("a").toString());
         assertEquals(2, r.exit());
         assertTrue(r.err().startsWith("conaim: " + run.resolve("summary.json") + ": not valid JSON"), r.err());
         assertTrue(!r.err().contains("\tat "), "no stack trace");
+    }
+
+    @Test
+    void theDeprecatedOutStillNamesTheReportAndUpdateDocsExcludesReport() throws IOException {
+        ResultsStore.write(dir.resolve("a"), exp01(1));
+        Path md = dir.resolve("old.md");
+        CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(Files.isRegularFile(md));
+        assertEquals("conaim: warning: report --out FILE is deprecated; use --report FILE", r.err().trim());
+        CliRun both = run("report", "--report", md.toString(), "--update-docs", dir.resolve("a").toString());
+        assertEquals(2, both.exit());
+        assertEquals("conaim: --report " + md + " and --update-docs: give one of them", both.err().trim());
     }
 
     @Test

@@ -1,5 +1,6 @@
 package io.github.conaim.app.cli;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -90,7 +91,8 @@ class ReproduceCommandTest {
         List<String> lines = lines(r.out());
         assertTrue(lines.get(0).startsWith("EXP01-sonar seed 1: "), r.out());
         assertTrue(lines.get(1).startsWith("1 runs (0 already complete) in "), r.out());
-        assertEquals("report: " + md, lines.get(2));
+        assertEquals("wrote " + out + " (1 runs)", lines.get(2));
+        assertEquals("wrote " + md + " and 3 plots in " + dir.resolve("r"), lines.get(3));
         String report = Files.readString(md);
         assertTrue(report.contains("EXP01-sonar"), report);
         assertTrue(ResultsStore.isComplete(out.resolve("EXP01-sonar").resolve("seed-1")));
@@ -101,6 +103,24 @@ class ReproduceCommandTest {
                 RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
         assertEquals(0, again.exit(), again.err());
         assertTrue(lines(again.out()).get(0).startsWith("1 runs (1 already complete) in "), again.out());
+    }
+
+    @Test
+    void byDefaultTheReportGoesUnderTheResultsFolderAndNeverOverTheCommittedDocs() throws IOException {
+        Path out = dir.resolve("res");
+        byte[] committed = Files.readAllBytes(Path.of(ReproduceCommand.DOCS_REPORT));
+        CliRun r = CliRun.of("reproduce", "--only", "EXP01", "--seeds", "1", "--episodes", "3", "--test-runs", "1",
+                "--out", out.toString(), "--no-progress", "--config", RunCommandTest.smallConfig(dir).toString(),
+                "--jobs", "1");
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(Files.isRegularFile(out.resolve("reproduction.md")));
+        assertTrue(Files.isRegularFile(out.resolve("reproduction").resolve("EXP01-sonar-reward.png")));
+        assertTrue(r.out().contains("wrote " + out.resolve("reproduction.md") + " and "), r.out());
+        assertArrayEquals(committed, Files.readAllBytes(Path.of(ReproduceCommand.DOCS_REPORT)));
+
+        CliRun both = CliRun.of("reproduce", "--out", out.toString(), "--report", "x.md", "--update-docs");
+        assertEquals(2, both.exit());
+        assertEquals("conaim: --report x.md and --update-docs: give one of them", both.err().trim());
     }
 
     @Test

@@ -64,8 +64,8 @@ class ValidateCommandTest {
         assertTrue(seconds.err().contains("--seconds: must be a positive number, got -3.0"), seconds.err());
         CliRun score = run("validate", "--direction-score", "SOMETIMES", "--out", dir.toString());
         assertEquals(2, score.exit());
-        assertTrue(score.err().contains("--direction-score: must be AGREEMENT, RARITY or BOTH, got 'SOMETIMES'"),
-                score.err());
+        assertEquals("conaim: --direction-score: expected one of [AGREEMENT, RARITY] (case-insensitive) but was"
+                + " 'SOMETIMES'", score.err().trim());
         CliRun report = run("validate", "--seconds", "1", "--out", dir.toString(), "--report", dir.resolve("r.txt").toString());
         assertEquals(2, report.exit());
         assertTrue(report.err().contains("--report: must name a markdown file"), report.err());

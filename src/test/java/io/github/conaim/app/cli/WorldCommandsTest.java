@@ -38,6 +38,7 @@ class WorldCommandsTest {
         // Ray 179 (−89.5°) meets the top face y = −2.275 of the purple box.
         assertEquals(2.275 / Math.cos(Math.toRadians(0.5)), n.get("laser").get(179).asDouble(), 1e-9);
         assertTrue(Files.size(png) > 1000);
+        assertEquals("wrote " + png, r.err().trim());
     }
 
     @Test
@@ -58,7 +59,7 @@ class WorldCommandsTest {
     void badPosesAndScenesExitWithCodeTwoAndOneClearMessage(@TempDir Path dir) throws Exception {
         CliRun notNumber = run("sense", "static", "--pose", "1,abc,0");
         assertEquals(2, notNumber.exit());
-        assertEquals("conaim: --pose: Y is not a number: \"abc\"", notNumber.err().trim());
+        assertEquals("conaim: --pose: Y is not a number: 'abc'", notNumber.err().trim());
 
         CliRun tooFew = run("sense", "static", "--pose", "1,2");
         assertEquals(2, tooFew.exit());
