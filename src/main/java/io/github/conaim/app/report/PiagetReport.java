@@ -60,7 +60,7 @@ public final class PiagetReport {
             PiagetParameters p0 = runs.get(0).params();
             sb.append("Reproduce: `scripts/conaim piaget run ALL --seeds ").append(seeds).append(" --test-episodes ")
                     .append(p0.testEpisodes()).append(" --out DIR` (training episodes at their defaults, listed per"
-                            + " experiment below), then `scripts/conaim piaget report --results DIR`. Runs are"
+                            + " experiment below), then `scripts/conaim piaget report DIR --update-docs`. Runs are"
                             + " deterministic: the same seed gives the same numbers.\n\n");
         }
         sb.append("Speeds and the expected failure (Table 5.1 gives words only): the ball's angular speed seen from"

@@ -37,10 +37,18 @@ import java.util.Objects;
  * argmax of L, −1 when max L ≤ 0), FEATURE_WEIGHTS a {@code double[2]} (direction, distance)
  * that may be rewritten while the mind runs. ATTENTIONAL_MAP starts as all ones.
  *
+ * <p>Step order, as every runner in {@code experiment} does it: the mind first, then the body.
+ * {@code mind.step()} senses the readings the body took at its last step (or reset), runs the
+ * pathway and lets behaviours set the wheels; {@code body.step()} then advances the world one
+ * cycle with those wheel speeds and senses again, for the next {@code mind.step()}.
+ *
  * <pre>{@code
  * Mind mind = Mind.stepped(100);
  * AttentionPathway attention = AttentionPathway.install(mind, body, AttentionParameters.DEFAULTS);
- * body.step(); mind.step();
+ * for (int i = 0; i < 50; i++) {
+ *     mind.step();
+ *     body.step();
+ * }
  * int focus = attention.winner();
  * }</pre>
  */

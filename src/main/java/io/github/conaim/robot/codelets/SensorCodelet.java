@@ -7,7 +7,8 @@ import io.github.conaim.robot.Sensor;
 /**
  * Copies one sensor's reading into an output memory every cycle: the common part of the thesis's
  * Get Sonar, Get Laser and Ground Truth codelets (§6.5, Fig. 6.7). Insert it in the
- * {@code SENSING} phase, after the body stepped.
+ * {@code SENSING} phase: it reads what the body sensed at its last step (or reset), since a cycle
+ * steps the mind first and the body after it.
  *
  * @param <T> the reading's type
  */
