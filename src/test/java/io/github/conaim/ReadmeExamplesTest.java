@@ -3,58 +3,116 @@ package io.github.conaim;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.attention.pioneer.AttentionParameters;
-import io.github.conaim.attention.pioneer.AttentionPathway;
-import io.github.conaim.core.Codelet;
-import io.github.conaim.core.CyclePhase;
-import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
-import io.github.conaim.sim.SimOutsideCommunication;
-import io.github.conaim.sim.scene.SceneLoader;
+import java.io.ByteArrayOutputStream;
+import java.io.File;
 import java.io.IOException;
+import java.io.PrintStream;
+import java.lang.reflect.Method;
+import java.net.URISyntaxException;
+import java.net.URL;
+import java.net.URLClassLoader;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import javax.tools.JavaCompiler;
+import javax.tools.ToolProvider;
+import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
-/** The README's code, as written there, does what the README says. */
+/**
+ * The README's Java code, extracted verbatim from its {@code ```java} blocks, compiles against the
+ * library alone and, run, prints what the README says it does.
+ */
 class ReadmeExamplesTest {
 
-    @Test
-    void theTwoCodeletMindCountsAndDoublesOnTheSimulatedClock() {
-        Mind mind = Mind.stepped(100);
-        MemoryObject count = mind.createMemoryObject("COUNT", 0);
-        MemoryObject twice = mind.createMemoryObject("TWICE", 0);
-        mind.insertCodelet(new Codelet() {
-            public void accessMemoryObjects() { }
-            public void calculateActivation() { }
-            public void proc() { count.setI((Integer) count.getI() + 1); }
-        }, CyclePhase.PERCEPTION);
-        mind.insertCodelet(new Codelet() {
-            public void accessMemoryObjects() { }
-            public void calculateActivation() { }
-            public void proc() { twice.setI(2 * (Integer) count.getI()); }
-        }, CyclePhase.BEHAVIOR);
-        for (int i = 0; i < 10; i++) mind.step();
-        assertEquals(20, twice.getI());
-        assertEquals(900L, twice.getTimestamp());
+    private static final Pattern JAVA_BLOCK = Pattern.compile("```java\\n(.*?)```", Pattern.DOTALL);
+    private static final Pattern CLASS_NAME = Pattern.compile("public\\s+(?:final\\s+)?class\\s+(\\w+)");
+
+    @TempDir
+    static Path classes;
+
+    /** The README's Java blocks by class name, in order. */
+    private static final Map<String, String> EXAMPLES = new LinkedHashMap<>();
+
+    @BeforeAll
+    static void compileTheReadmesJavaBlocks() throws IOException, URISyntaxException {
+        String readme = Files.readString(Path.of("README.md"));
+        Matcher m = JAVA_BLOCK.matcher(readme);
+        Path sources = Files.createDirectories(classes.resolve("src"));
+        List<String> args = new ArrayList<>(List.of("-d", classes.toString(), "-classpath", libraryClasspath(),
+                "-Xlint:all", "-Werror", "--release", "17"));
+        while (m.find()) {
+            String code = m.group(1);
+            Matcher c = CLASS_NAME.matcher(code);
+            assertTrue(c.find(), "every java block of the README is a whole class with its imports:\n" + code);
+            EXAMPLES.put(c.group(1), code);
+            Path file = sources.resolve(c.group(1) + ".java");
+            Files.writeString(file, code);
+            args.add(file.toString());
+        }
+        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer"), List.copyOf(EXAMPLES.keySet()));
+        JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int rc = javac.run(null, null, err, args.toArray(new String[0]));
+        assertEquals(0, rc, "the README's java blocks do not compile:\n" + err.toString(StandardCharsets.UTF_8));
+    }
+
+    /** Only the library's classes and its required dependencies: what a user who depends on it has. */
+    private static String libraryClasspath() throws URISyntaxException {
+        List<String> entries = new ArrayList<>();
+        for (Class<?> c : new Class<?>[] {Mind.class, org.dyn4j.world.World.class,
+            com.fasterxml.jackson.databind.ObjectMapper.class, com.fasterxml.jackson.core.JsonFactory.class,
+            com.fasterxml.jackson.annotation.JsonProperty.class, org.slf4j.Logger.class}) {
+            entries.add(Path.of(c.getProtectionDomain().getCodeSource().getLocation().toURI()).toString());
+        }
+        return String.join(File.pathSeparator, entries);
+    }
+
+    private static String run(String className) throws Exception {
+        PrintStream saved = System.out;
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try (URLClassLoader loader = new URLClassLoader(new URL[] {classes.toUri().toURL()},
+                ReadmeExamplesTest.class.getClassLoader())) {
+            Method main = loader.loadClass(className).getMethod("main", String[].class);
+            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
+            main.invoke(null, (Object) new String[0]);
+        } finally {
+            System.setOut(saved);
+        }
+        return out.toString(StandardCharsets.UTF_8).trim();
     }
 
     @Test
-    void theAttentionPathwayFindsAWinnerInTheValidationScene() {
-        SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("validation"));
-        Mind mind = Mind.stepped(100);
-        AttentionPathway attention = AttentionPathway.install(mind, body, AttentionParameters.DEFAULTS);
-        for (int i = 0; i < 50; i++) { mind.step(); body.step(); }
-        int winner = attention.winner();
+    void theTwoCodeletMindCountsAndDoublesOnTheSimulatedClock() throws Exception {
+        assertTrue(EXAMPLES.get("TwoCodelets").contains("// deterministic: TWICE is 20, at t = 900 ms"));
+        assertEquals("TWICE = 20 at t = 900 ms", run("TwoCodelets"));
+    }
+
+    @Test
+    void theAttentionPathwayFindsAWinnerInTheValidationScene() throws Exception {
+        String code = EXAMPLES.get("AttentionOnThePioneer");
+        assertTrue(code.indexOf("mind.step();") < code.indexOf("body.step();"), "the mind steps first, then the body");
+        String out = run("AttentionOnThePioneer");
+        Matcher m = Pattern.compile("winner (-?\\d+), salience .*").matcher(out);
+        assertTrue(m.matches(), out);
+        int winner = Integer.parseInt(m.group(1));
         assertTrue(winner >= 0 && winner < 8, "winner " + winner);
     }
 
     @Test
-    void theReadmeShowsExactlyTheseSnippets() throws IOException {
+    void theReadmeShowsTheTwoCommands() throws IOException {
         String readme = Files.readString(Path.of("README.md"));
-        assertTrue(readme.contains("for (int i = 0; i < 10; i++) mind.step();              // deterministic: TWICE is 20"));
-        assertTrue(readme.contains("AttentionPathway attention = AttentionPathway.install(mind, body, AttentionParameters.DEFAULTS);"));
         assertTrue(readme.contains("mvn test"));
         assertTrue(readme.contains("scripts/conaim reproduce"));
+        assertTrue(readme.contains("mvn -B install -DskipTests"));
+        assertTrue(readme.contains("<artifactId>conaim-cst</artifactId>"));
     }
 }

@@ -1,12 +1,12 @@
 /**
- * The results layer of the learning experiments (SPEC §6–§7): how a finished run is stored
- * ({@link io.github.conaim.experiment.ResultsStore}, one folder per configuration and seed),
- * the plots drawn from stored runs ({@link io.github.conaim.app.report.Plots}, with the
- * {@link io.github.conaim.app.report.TrajectoryRenderer} hook for the world's renderer), and
- * the reproduction report that compares them with the thesis
- * ({@link io.github.conaim.app.report.ReproductionReport}). Uses the optional XChart
- * dependency; nothing outside {@code cli} depends on this package.
+ * Reports and plots drawn from stored runs (application code, using the optional XChart
+ * dependency): the reproduction report that compares the learning runs with the thesis
+ * ({@link io.github.conaim.app.report.ReproductionReport}, start here; its text in
+ * {@link io.github.conaim.app.report.ReportMarkdown}, its tables in
+ * {@link io.github.conaim.app.report.ThesisTable}), the plots ({@link io.github.conaim.app.report.Plots},
+ * with the {@link io.github.conaim.app.report.TrajectoryRenderer} hook for the world's renderer),
+ * the §6.6 validation report ({@link io.github.conaim.app.report.ValidationReport}) and the
+ * Piagetian report ({@link io.github.conaim.app.report.PiagetReport}). The runs themselves are read
+ * with {@code io.github.conaim.experiment.ResultsStore}.
  */
 package io.github.conaim.app.report;
-
-import io.github.conaim.experiment.*;

@@ -11,10 +11,11 @@ import java.util.Optional;
  * The experiment designs by id, and which deployment each uses. Immutable: {@link #withDeployment}
  * and {@link #withDesign} return new registries.
  *
- * <p>{@link #declared()} holds {@link ThesisDesigns#all()} and then {@link PiagetDesigns#all()} (issue 6)
- * with their declared structures.
- * {@link #standard()} is that plus every {@link DeploymentProvider} on the class path, applied in
- * the order of their class names; two providers giving the same design a deployment is an error.
+ * <p>{@link #declared()} holds {@link ThesisDesigns#all()} and then {@link PiagetDesigns#all()}
+ * with their declared structures. {@link #withProviders} puts in the deployments of
+ * {@link DeploymentProvider}s, in the order given; two providers giving the same design a
+ * deployment is an error. The thesis's real minds are put in by
+ * {@code io.github.conaim.experiment.ThesisDeployments.registry()}.
  * Ids are looked up ignoring case ("exp02" finds EXP02).
  */
 public final class DesignRegistry {
