@@ -22,8 +22,9 @@ final class RunOptions {
     }
 
     @Option(names = "--profile", paramLabel = "PROFILE", converter = ProfileConverter.class,
-            description = "Parameter profile: spec (the SPEC's resolutions, default), cst-thesis (CST's learner), "
-                    + "calibrated (picked by the learning study); see docs/resolutions.md.")
+            description = "Parameter profile: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the SPEC's resolutions "
+                    + "(the default), CST's learner with the thesis's values, or the learning study's pick; see "
+                    + "docs/resolutions.md.")
     Profile profile;
 
     @Option(names = "--config", paramLabel = "FILE",

@@ -43,6 +43,11 @@ final class SweepCommand implements Callable<Integer> {
     @Option(names = "--list-jobs", description = "Print one command per job that is not complete, and exit.")
     boolean listJobs;
 
+    @Option(names = "--batch", paramLabel = "N", defaultValue = "1",
+            description = "With --list-jobs: N jobs per printed command (default ${DEFAULT-VALUE}), so that one process runs"
+                    + " several jobs and starts its JVM once.")
+    int batch;
+
     @Option(names = "--status", description = "Print how many jobs are complete, and exit.")
     boolean status;
 
@@ -55,15 +60,26 @@ final class SweepCommand implements Callable<Integer> {
         Sweep sweep = new Sweep(design, out);
         PrintWriter stdout = spec.commandLine().getOut();
         List<Sweep.TrainingJob> all = sweep.jobs();
+        if (batch <= 0) {
+            throw new IllegalArgumentException("--batch must be positive, got " + batch);
+        }
         if (listJobs || status) {
             int complete = 0;
+            List<Integer> pending = new ArrayList<>();
             for (Sweep.TrainingJob j : all) {
                 if (sweep.isComplete(j)) {
                     complete++;
-                } else if (listJobs) {
-                    stdout.println("scripts/conaim sweep " + Shell.quote(designFile.toString()) + " --out "
-                            + Shell.quote(out.toString()) + " --job " + j.index() + " --jobs 1");
+                } else {
+                    pending.add(j.index());
                 }
+            }
+            for (int i = 0; listJobs && i < pending.size(); i += batch) {
+                StringBuilder ks = new StringBuilder();
+                for (int k = i; k < Math.min(pending.size(), i + batch); k++) {
+                    ks.append(k > i ? "," : "").append(pending.get(k));
+                }
+                stdout.println("scripts/conaim sweep " + Shell.quote(designFile.toString()) + " --out "
+                        + Shell.quote(out.toString()) + " --job " + ks + " --jobs 1");
             }
             if (status) {
                 stdout.printf(Locale.ROOT, "%s: %d of %d jobs complete (%d settings x %d test variants, %d configurations,"
