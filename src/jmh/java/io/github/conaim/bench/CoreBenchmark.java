@@ -43,6 +43,7 @@ public class CoreBenchmark {
         public int memories;
 
         public MemoryContainer container;
+        public final double[] payload = {1.0, -1.0};
 
         @Setup(Level.Trial)
         public void setUp() {
@@ -127,6 +128,17 @@ public class CoreBenchmark {
 
     @Benchmark
     public Object containerGetIMax(Container s) {
+        return s.container.getI();
+    }
+
+    /**
+     * A behaviour's write into its own slot followed by the reader's choice: the pair every cycle of a
+     * wheels container makes.
+     */
+    @Benchmark
+    public Object containerSetIIndexThenGetIMax(Container s) {
+        int slot = s.memories / 2;
+        s.container.setI(s.payload, slot);
         return s.container.getI();
     }
 

@@ -8,8 +8,10 @@ import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.Condition;
+import java.util.concurrent.locks.Lock;
 import java.util.concurrent.locks.ReentrantLock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -23,39 +25,58 @@ import org.slf4j.LoggerFactory;
  * runs it every {@link #getTimeStep()} ms (or, for a publish-subscribe codelet, whenever an input
  * changes). Stepped: a {@link Mind} runs it once per cognitive cycle, with no thread at all.
  */
-public abstract class Codelet implements MemoryObserver {
+public abstract class Codelet implements Runnable, MemoryObserver {
 
     private static final Logger LOG = LoggerFactory.getLogger(Codelet.class);
 
     /** CST's default period of the threaded loop, ms. */
     public static final long DEFAULT_TIME_STEP = 300L;
 
-    private final CopyOnWriteArrayList<Memory> inputs = new CopyOnWriteArrayList<>();
-    private final CopyOnWriteArrayList<Memory> outputs = new CopyOnWriteArrayList<>();
-    private final CopyOnWriteArrayList<Memory> broadcast = new CopyOnWriteArrayList<>();
-    private final List<Memory> inputsView = new MemoryListView(Kind.INPUT, inputs);
-    private final List<Memory> outputsView = new MemoryListView(Kind.OUTPUT, outputs);
-    private final List<Memory> broadcastView = new MemoryListView(Kind.BROADCAST, broadcast);
+    // CST's protected fields: CST subclasses read and write them directly. The lists start as
+    // this codelet's own thread-safe live lists; setInputs and its twins store the caller's list
+    // itself, as CST does (see setStrict for the copying alternative).
+    /** The activation, in [0, 1] when set through {@link #setActivation(double)}. */
+    protected volatile double activation;
+    /** The threshold; the codelet acts when activation ≥ threshold. */
+    protected volatile double threshold;
+    /** The input memories (CST's field; may be null after {@code setInputs(null)}). */
+    protected volatile List<Memory> inputs = new MemoryListView(Kind.INPUT);
+    /** The output memories (CST's field; may be null after {@code setOutputs(null)}). */
+    protected volatile List<Memory> outputs = new MemoryListView(Kind.OUTPUT);
+    /** The broadcast memories (CST's field; may be null after {@code setBroadcast(null)}). */
+    protected volatile List<Memory> broadcast = new MemoryListView(Kind.BROADCAST);
+    /** Whether the codelet runs repeatedly (true) or once. */
+    protected volatile boolean loop = true;
+    /** Whether the codelet runs on changes of its inputs only (publish-subscribe). */
+    protected volatile boolean isMemoryObserver;
+    /** The period of the threaded loop, ms. */
+    protected volatile long timeStep = DEFAULT_TIME_STEP;
+    /** The codelet's name. */
+    protected volatile String name = defaultName(getClass());
+    /** CST's lock for {@link #impendingAccess(Codelet)}; not used by the core itself. */
+    public volatile Lock lock = new ReentrantLock();
 
-    private volatile double activation;
-    private volatile double threshold;
-    private volatile long timeStep = DEFAULT_TIME_STEP;
-    private volatile boolean loop = true;
     private volatile boolean enabled = true;
-    private volatile boolean memoryObserver;
-    private volatile String name = defaultName(getClass());
     private volatile MindClock mindClock = SystemClock.INSTANCE;
+    private volatile boolean strict;
+    private volatile boolean profiling;
+    // loop was cleared by stop() (as CST); start() gives it back so that a restart loops again
+    private volatile boolean loopClearedByStop;
 
     private final AtomicBoolean pending = new AtomicBoolean();
     private final AtomicLong failures = new AtomicLong();
     private volatile Throwable lastFailure;
+    private final FailureLog failureLog = new FailureLog();
     private boolean accessed;
     private boolean ranOnce;
-    // CST: a (type, index) lookup that misses inside accessMemoryObjects() makes that run skip
-    // calculateActivation() and proc(); the lookup is retried at the next run.
-    private volatile Thread accessingThread;
-    private int missedLookups;
+    // CST's enable_count: (type, index) lookups that missed since the last run; a run that finds
+    // it non-zero after accessMemoryObjects() does not go on to calculateActivation() and proc().
+    private final AtomicInteger enableCount = new AtomicInteger();
+    // enabled was cleared by a missed lookup (CST), not by setEnabled(false): the codelet keeps
+    // being run so that the lookup is retried, and a later hit enables it again.
+    private volatile boolean missDisabled;
     private boolean missWarned;
+    private boolean nullWarned;
 
     private final ReentrantLock runnerLock = new ReentrantLock();
     private final Condition wake = runnerLock.newCondition();
@@ -81,10 +102,14 @@ public abstract class Codelet implements MemoryObserver {
      */
     final void runStepped() {
         if (!accessed) {
-            if (!access()) {
+            enableCount.set(0);
+            accessMemoryObjects();
+            if (!accessOk()) {
                 return;
             }
             accessed = true;
+        } else {
+            enableCount.set(0); // a miss outside the first access does not skip a stepped run
         }
         calculateActivation();
         if (activation >= threshold) {
@@ -93,9 +118,13 @@ public abstract class Codelet implements MemoryObserver {
         ranOnce = true;
     }
 
-    /** One run of the threaded loop: as CST, memories are re-accessed every time. */
+    /**
+     * One run of the threaded loop: as CST, memories are re-accessed every time, and a lookup
+     * that missed since the last run (in accessMemoryObjects() or elsewhere) skips this one.
+     */
     private boolean runThreaded() {
-        if (!access()) {
+        accessMemoryObjects();
+        if (!accessOk()) {
             return false;
         }
         accessed = true;
@@ -108,39 +137,46 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     /** @return false when a required memory was not found; the run must not go on */
-    private boolean access() {
-        missedLookups = 0;
-        accessingThread = Thread.currentThread();
-        try {
-            accessMemoryObjects();
-        } finally {
-            accessingThread = null;
-        }
-        if (missedLookups == 0) {
+    private boolean accessOk() {
+        int missed = enableCount.getAndSet(0);
+        if (missed == 0) {
             return true;
         }
         if (!missWarned) {
             missWarned = true;
             LOG.warn("codelet '{}' could not find {} memory(ies) it needs; it will not act until they exist",
-                    name, missedLookups);
+                    name, missed);
         } else {
-            LOG.debug("codelet '{}' still misses {} memory(ies)", name, missedLookups);
+            LOG.debug("codelet '{}' still misses {} memory(ies)", name, missed);
         }
         return false;
     }
 
+    /** CST: a (type, index) lookup enables the codelet when it finds, disables it when it misses. */
     private void noteLookup(boolean found) {
-        if (!found && accessingThread == Thread.currentThread()) {
-            missedLookups++;
+        if (found) {
+            if (missDisabled) {
+                missDisabled = false;
+                enabled = true;
+            }
+        } else {
+            enabled = false;
+            missDisabled = true;
+            enableCount.incrementAndGet();
         }
+    }
+
+    /** @return whether the loop would run: enabled, or disabled only by a missed lookup */
+    private boolean runnable() {
+        return enabled || missDisabled;
     }
 
     /** @return whether a stepped mind should run this codelet in the current cycle */
     final boolean dueInStep() {
-        if (!enabled || (!loop && ranOnce)) {
+        if (!runnable() || (!loop && !loopClearedByStop && ranOnce)) {
             return false;
         }
-        return !memoryObserver || pending.getAndSet(false);
+        return !isMemoryObserver || pending.getAndSet(false);
     }
 
     /**
@@ -148,6 +184,10 @@ public abstract class Codelet implements MemoryObserver {
      * {@link #stop()}, a new thread is started; the old one ends after its current run.
      */
     public synchronized void start() {
+        if (loopClearedByStop) {
+            loopClearedByStop = false;
+            loop = true;
+        }
         if (running) {
             return;
         }
@@ -158,8 +198,25 @@ public abstract class Codelet implements MemoryObserver {
         t.start();
     }
 
-    /** Asks this codelet's thread to stop and wakes it; returns at once. */
+    /**
+     * Same as {@link #start()}: CST's codelet is a {@code Runnable} whose {@code run()} starts its
+     * timed loop. A thread made with {@code new Thread(codelet)} thus starts the codelet's own
+     * thread and ends.
+     */
+    @Override
+    public void run() {
+        start();
+    }
+
+    /**
+     * Asks this codelet's thread to stop and wakes it; returns at once. As in CST the loop flag
+     * is cleared ({@link #isLoop()} answers false); a later {@link #start()} sets it again.
+     */
     public synchronized void stop() {
+        if (loop) {
+            loop = false;
+            loopClearedByStop = true;
+        }
         running = false;
         signal();
         Thread t = thread;
@@ -197,7 +254,7 @@ public abstract class Codelet implements MemoryObserver {
     private void threadLoop() {
         while (active()) {
             boolean missed = false;
-            if (enabled && (!memoryObserver || pending.getAndSet(false))) {
+            if (runnable() && (!isMemoryObserver || pending.getAndSet(false))) {
                 boolean ran;
                 try {
                     ran = runThreaded();
@@ -212,10 +269,11 @@ public abstract class Codelet implements MemoryObserver {
                     break;
                 }
             }
-            if (!awaitNext(!enabled || missed)) {
+            if (!awaitNext(!runnable() || missed)) {
                 break;
             }
         }
+        failureLog.flush(name);
         synchronized (this) {
             if (thread == Thread.currentThread()) { // a restart may already own the flag
                 running = false;
@@ -234,8 +292,8 @@ public abstract class Codelet implements MemoryObserver {
     private boolean awaitNext(boolean periodic) {
         runnerLock.lock();
         try {
-            if (memoryObserver && !periodic) {
-                while (active() && memoryObserver && !pending.get()) {
+            if (isMemoryObserver && !periodic) {
+                while (active() && isMemoryObserver && !pending.get()) {
                     wake.await();
                 }
             } else if (timeStep == 0) {
@@ -264,14 +322,16 @@ public abstract class Codelet implements MemoryObserver {
         }
     }
 
-    private void recordFailure(Throwable e) {
+    /** Counts a failure of the threaded loop and reports it, rate-limited (see {@link FailureLog}). */
+    void recordFailure(Throwable e) {
         long n = failures.incrementAndGet();
         lastFailure = e;
-        if (n == 1) {
-            LOG.error("codelet '{}' threw and keeps running: {}", name, e.toString(), e);
-        } else { // a codelet that keeps failing is retried every period: one stack trace is enough
-            LOG.error("codelet '{}' threw again ({} failures): {}", name, n, e.toString());
-        }
+        failureLog.failed(name, n, e);
+    }
+
+    /** @return the reporter of this codelet's failures (package-private, for tests) */
+    FailureLog failureLog() {
+        return failureLog;
     }
 
     /** Called by observed inputs: schedules a publish-subscribe run. */
@@ -304,14 +364,14 @@ public abstract class Codelet implements MemoryObserver {
      * @param observe true to run on changes only
      */
     public synchronized void setIsMemoryObserver(boolean observe) {
-        if (observe == memoryObserver) {
+        if (observe == isMemoryObserver) {
             return;
         }
-        memoryObserver = observe;
-        for (Memory m : inputs) {
+        isMemoryObserver = observe;
+        for (Memory m : each(inputs)) {
             observe(m, observe);
         }
-        for (Memory m : broadcast) {
+        for (Memory m : each(broadcast)) {
             observe(m, observe);
         }
         if (!observe) {
@@ -331,15 +391,18 @@ public abstract class Codelet implements MemoryObserver {
 
     /** @return whether the codelet runs on input changes */
     public boolean getIsMemoryObserver() {
-        return memoryObserver;
+        return isMemoryObserver;
     }
 
     /** @return whether the codelet runs on input changes (CST's newer name) */
     public boolean isPublishSubscribe() {
-        return memoryObserver;
+        return isMemoryObserver;
     }
 
     private void observe(Memory m, boolean on) {
+        if (m == null) {
+            return;
+        }
         if (on) {
             m.addMemoryObserver(this);
         } else {
@@ -350,28 +413,41 @@ public abstract class Codelet implements MemoryObserver {
     // ---------------------------------------------------------------- inputs, outputs, broadcast
 
     /**
-     * The input memories. As in CST the list is live: changes through it (add, remove, set)
-     * change the inputs, with publish-subscribe registration kept in step. Its iterators walk a
-     * snapshot, so iterating while another thread changes the inputs is safe.
+     * The input memories: the {@link #inputs} list itself, live as in CST. The codelet's own list
+     * (used until {@code setInputs} gives another) keeps publish-subscribe registration in step
+     * with changes made through it, and its iterators walk a snapshot, so iterating while another
+     * thread changes the inputs is safe.
      *
-     * @return the live list of inputs
+     * @return the live list of inputs (null after {@code setInputs(null)}, as CST)
      */
     public List<Memory> getInputs() {
-        return inputsView;
+        return inputs;
     }
 
-    /** @param memories replaces the inputs (the list is copied) */
+    /**
+     * Replaces the inputs. As in CST the list itself is stored, so later changes to it are
+     * changes to the inputs, and null is accepted (an empty input list; logged at WARN). When
+     * {@link #setStrict(boolean) strict}, null is rejected and the list is copied into a list of
+     * this codelet's own.
+     *
+     * @param memories the new inputs
+     * @throws NullPointerException if strict and {@code memories} is null
+     */
     public synchronized void setInputs(List<Memory> memories) {
-        for (Memory m : new ArrayList<>(inputs)) {
-            removesInput(m);
-        }
-        addInputs(memories);
+        List<Memory> old = inputs;
+        inputs = adopt(memories, Kind.INPUT);
+        reobserve(old);
     }
 
     /** @param memory a new input; observed if this is a publish-subscribe codelet */
     public synchronized void addInput(Memory memory) {
-        inputs.add(Objects.requireNonNull(memory, "memory"));
-        if (memoryObserver) {
+        Objects.requireNonNull(memory, "memory");
+        List<Memory> l = inputs;
+        if (l == null) {
+            inputs = l = new MemoryListView(Kind.INPUT);
+        }
+        l.add(memory);
+        if (isMemoryObserver) {
             memory.addMemoryObserver(this);
         }
     }
@@ -385,7 +461,8 @@ public abstract class Codelet implements MemoryObserver {
 
     /** @param memory the input to remove (its first occurrence) */
     public synchronized void removesInput(Memory memory) {
-        if (inputs.remove(memory)) {
+        List<Memory> l = inputs;
+        if (l != null && l.remove(memory)) {
             unobserveIfUnused(memory);
         }
     }
@@ -393,7 +470,8 @@ public abstract class Codelet implements MemoryObserver {
     /** @param memories the inputs to remove (every occurrence of each) */
     public synchronized void removeFromInput(List<Memory> memories) {
         List<Memory> gone = new ArrayList<>(memories);
-        if (inputs.removeAll(gone)) {
+        List<Memory> l = inputs;
+        if (l != null && l.removeAll(gone)) {
             for (Memory m : gone) {
                 unobserveIfUnused(m);
             }
@@ -401,25 +479,99 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     private void unobserveIfUnused(Memory memory) {
-        if (memoryObserver && memory != null && !inputs.contains(memory) && !broadcast.contains(memory)) {
+        if (isMemoryObserver && memory != null && !contains(inputs, memory) && !contains(broadcast, memory)) {
             memory.removeMemoryObserver(this);
         }
     }
 
-    /** @return the live list of outputs (see {@link #getInputs()}) */
-    public List<Memory> getOutputs() {
-        return outputsView;
+    /** After the inputs or broadcast list was replaced: observe what is new, forget what is gone. */
+    private void reobserve(List<Memory> old) {
+        if (!isMemoryObserver) {
+            return;
+        }
+        for (Memory m : each(old)) {
+            unobserveIfUnused(m);
+        }
+        for (Memory m : each(inputs)) {
+            observe(m, true);
+        }
+        for (Memory m : each(broadcast)) {
+            observe(m, true);
+        }
     }
 
-    /** @param memories replaces the outputs (the list is copied) */
+    private static boolean contains(List<Memory> list, Memory m) {
+        return list != null && list.contains(m);
+    }
+
+    private static List<Memory> each(List<Memory> list) {
+        return list == null ? List.of() : list;
+    }
+
+    /** The list a setter stores: the caller's (CST) or, strict, a copy of our own. */
+    private List<Memory> adopt(List<Memory> given, Kind kind) {
+        String what = kind.name().toLowerCase(java.util.Locale.ROOT);
+        if (given == null) {
+            if (strict) {
+                throw new NullPointerException("codelet '" + name + "': the " + what + " list must not be null");
+            }
+            if (!nullWarned) {
+                nullWarned = true;
+                LOG.warn("codelet '{}': a null {} list, taken as empty as in CST (setStrict(true) rejects it)",
+                        name, what);
+            }
+            return null;
+        }
+        if (!strict) {
+            return given;
+        }
+        MemoryListView own = new MemoryListView(kind);
+        for (Memory m : given) {
+            own.list.add(Objects.requireNonNull(m, "memory"));
+        }
+        return own;
+    }
+
+    /**
+     * Chooses how the list setters treat their argument. By default, as CST, {@code setInputs},
+     * {@code setOutputs} and {@code setBroadcast} store the given list itself and accept null
+     * (logged at WARN). Strict, they reject null and copy the list into one of the codelet's own
+     * (thread-safe, with publish-subscribe registration kept in step).
+     *
+     * @param strict true for the stricter behaviour
+     */
+    public void setStrict(boolean strict) {
+        this.strict = strict;
+    }
+
+    /** @return whether the list setters are strict (see {@link #setStrict(boolean)}) */
+    public boolean isStrict() {
+        return strict;
+    }
+
+    /** @return the live list of outputs (see {@link #getInputs()}) */
+    public List<Memory> getOutputs() {
+        return outputs;
+    }
+
+    /**
+     * Replaces the outputs, as {@link #setInputs(List)}: the list itself is stored, null accepted.
+     *
+     * @param memories the new outputs
+     * @throws NullPointerException if strict and {@code memories} is null
+     */
     public synchronized void setOutputs(List<Memory> memories) {
-        outputs.clear();
-        addOutputs(memories);
+        outputs = adopt(memories, Kind.OUTPUT);
     }
 
     /** @param memory a new output */
     public synchronized void addOutput(Memory memory) {
-        outputs.add(Objects.requireNonNull(memory, "memory"));
+        Objects.requireNonNull(memory, "memory");
+        List<Memory> l = outputs;
+        if (l == null) {
+            outputs = l = new MemoryListView(Kind.OUTPUT);
+        }
+        l.add(memory);
     }
 
     /** @param memories new outputs */
@@ -431,31 +583,47 @@ public abstract class Codelet implements MemoryObserver {
 
     /** @param memory the output to remove (its first occurrence) */
     public synchronized void removesOutput(Memory memory) {
-        outputs.remove(memory);
+        List<Memory> l = outputs;
+        if (l != null) {
+            l.remove(memory);
+        }
     }
 
     /** @param memories the outputs to remove (every occurrence of each) */
     public synchronized void removeFromOutput(List<Memory> memories) {
-        outputs.removeAll(new ArrayList<>(memories));
+        List<Memory> l = outputs;
+        if (l != null) {
+            l.removeAll(new ArrayList<>(memories));
+        }
     }
 
     /** @return the live list of broadcast memories (see {@link #getInputs()}) */
     public List<Memory> getBroadcast() {
-        return broadcastView;
+        return broadcast;
     }
 
-    /** @param memories replaces the broadcast list (the list is copied) */
+    /**
+     * Replaces the broadcast list, as {@link #setInputs(List)}: the list itself is stored, null
+     * accepted.
+     *
+     * @param memories the new broadcast memories
+     * @throws NullPointerException if strict and {@code memories} is null
+     */
     public synchronized void setBroadcast(List<Memory> memories) {
-        for (Memory m : new ArrayList<>(broadcast)) {
-            removesBroadcast(m);
-        }
-        addBroadcasts(memories);
+        List<Memory> old = broadcast;
+        broadcast = adopt(memories, Kind.BROADCAST);
+        reobserve(old);
     }
 
     /** @param memory a new broadcast memory; observed if this is a publish-subscribe codelet */
     public synchronized void addBroadcast(Memory memory) {
-        broadcast.add(Objects.requireNonNull(memory, "memory"));
-        if (memoryObserver) {
+        Objects.requireNonNull(memory, "memory");
+        List<Memory> l = broadcast;
+        if (l == null) {
+            broadcast = l = new MemoryListView(Kind.BROADCAST);
+        }
+        l.add(memory);
+        if (isMemoryObserver) {
             memory.addMemoryObserver(this);
         }
     }
@@ -469,7 +637,8 @@ public abstract class Codelet implements MemoryObserver {
 
     /** @param memory the broadcast memory to remove (its first occurrence) */
     public synchronized void removesBroadcast(Memory memory) {
-        if (broadcast.remove(memory)) {
+        List<Memory> l = broadcast;
+        if (l != null && l.remove(memory)) {
             unobserveIfUnused(memory);
         }
     }
@@ -477,7 +646,8 @@ public abstract class Codelet implements MemoryObserver {
     /** @param memories the broadcast memories to remove (every occurrence of each) */
     public synchronized void removeFromBroadcast(List<Memory> memories) {
         List<Memory> gone = new ArrayList<>(memories);
-        if (broadcast.removeAll(gone)) {
+        List<Memory> l = broadcast;
+        if (l != null && l.removeAll(gone)) {
             for (Memory m : gone) {
                 unobserveIfUnused(m);
             }
@@ -493,9 +663,10 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     /**
-     * The {@code index}-th input named {@code type}. As in CST, when called from
-     * {@link #accessMemoryObjects()} and no such input exists, the current run does not go on to
-     * {@link #calculateActivation()} and {@link #proc()}; it is retried at the next run.
+     * The {@code index}-th input named {@code type}. As in CST, a miss disables the codelet
+     * ({@link #getEnabled()} answers false) and the next run does not go on from
+     * {@link #accessMemoryObjects()} to {@link #calculateActivation()} and {@link #proc()}; the
+     * codelet is still run so that the lookup is retried, and a later hit enables it again.
      *
      * @param type  the memories' name, compared ignoring case
      * @param index which of the inputs of that name, 0-based
@@ -524,8 +695,8 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     /**
-     * The {@code index}-th output named {@code type}; a miss inside
-     * {@link #accessMemoryObjects()} stops the run as for {@link #getInput(String, int)}.
+     * The {@code index}-th output named {@code type}; a miss disables the codelet and skips its
+     * next run, as for {@link #getInput(String, int)}.
      *
      * @param type  the memories' name, compared ignoring case
      * @param index which of the outputs of that name, 0-based
@@ -563,12 +734,15 @@ public abstract class Codelet implements MemoryObserver {
     }
 
     private static boolean named(Memory m, String name) {
+        if (m == null) {
+            return false;
+        }
         String n = m.getName();
         return n != null && n.equalsIgnoreCase(name);
     }
 
     private static Memory byName(List<Memory> list, String name, int index) {
-        if (name == null || index < 0) {
+        if (list == null || name == null || index < 0) {
             return null;
         }
         int seen = 0;
@@ -582,7 +756,7 @@ public abstract class Codelet implements MemoryObserver {
 
     private static ArrayList<Memory> ofType(List<Memory> list, String type) {
         ArrayList<Memory> out = new ArrayList<>();
-        if (type == null) {
+        if (list == null || type == null) {
             return out;
         }
         for (Memory m : list) {
@@ -603,11 +777,10 @@ public abstract class Codelet implements MemoryObserver {
     private final class MemoryListView extends AbstractList<Memory> {
 
         private final Kind kind;
-        private final CopyOnWriteArrayList<Memory> list;
+        final CopyOnWriteArrayList<Memory> list = new CopyOnWriteArrayList<>();
 
-        MemoryListView(Kind kind, CopyOnWriteArrayList<Memory> list) {
+        MemoryListView(Kind kind) {
             this.kind = kind;
-            this.list = list;
         }
 
         @Override
@@ -625,7 +798,7 @@ public abstract class Codelet implements MemoryObserver {
             Objects.requireNonNull(m, "memory");
             synchronized (Codelet.this) {
                 list.add(index, m);
-                if (kind != Kind.OUTPUT && memoryObserver) {
+                if (kind != Kind.OUTPUT && isMemoryObserver) {
                     m.addMemoryObserver(Codelet.this);
                 }
             }
@@ -637,7 +810,7 @@ public abstract class Codelet implements MemoryObserver {
             synchronized (Codelet.this) {
                 Memory old = list.set(index, m);
                 if (kind != Kind.OUTPUT) {
-                    if (memoryObserver) {
+                    if (isMemoryObserver) {
                         m.addMemoryObserver(Codelet.this);
                     }
                     unobserveIfUnused(old);
@@ -773,6 +946,7 @@ public abstract class Codelet implements MemoryObserver {
 
     /** @param loop false to run once only */
     public void setLoop(boolean loop) {
+        loopClearedByStop = false;
         this.loop = loop;
     }
 
@@ -786,9 +960,71 @@ public abstract class Codelet implements MemoryObserver {
         return enabled;
     }
 
-    /** @param enabled false to skip the codelet until re-enabled */
+    /**
+     * @param enabled false to skip the codelet until re-enabled; true also forgets lookups that
+     *                missed (CST's {@code enable_count})
+     */
     public void setEnabled(boolean enabled) {
+        missDisabled = false;
+        if (enabled) {
+            enableCount.set(0);
+        }
         this.enabled = enabled;
+    }
+
+    /** @return whether profiling was asked for (CST's flag) */
+    public boolean isProfiling() {
+        return profiling;
+    }
+
+    /**
+     * CST's profiling switch. The flag is kept and answered by {@link #isProfiling()}; unlike
+     * CST, no profile files are written (a library does not write where it was not asked to).
+     *
+     * @param profiling the new flag
+     */
+    public void setProfiling(boolean profiling) {
+        this.profiling = profiling;
+    }
+
+    /**
+     * CST: tries to take both this codelet's {@link #lock} and the other's, without waiting.
+     *
+     * @param accessing the other codelet
+     * @return true if both locks are now held by the caller (who must unlock them), false if
+     *         neither is
+     */
+    public synchronized boolean impendingAccess(Codelet accessing) {
+        return bothLocks(lock, accessing.lock);
+    }
+
+    /**
+     * CST: as {@link #impendingAccess(Codelet)}, with a memory buffer's lock.
+     *
+     * @param accessing the buffer
+     * @return true if both locks are now held by the caller
+     */
+    public synchronized boolean impendingAccessBuffer(MemoryBuffer accessing) {
+        return bothLocks(lock, accessing.lock);
+    }
+
+    static boolean bothLocks(Lock mine, Lock yours) {
+        boolean myLock = false;
+        boolean yourLock = false;
+        try {
+            myLock = mine.tryLock();
+            yourLock = yours.tryLock();
+        } finally {
+            if (!(myLock && yourLock)) {
+                if (myLock) {
+                    mine.unlock();
+                }
+                if (yourLock) {
+                    yours.unlock();
+                }
+            }
+        }
+        return myLock && yourLock;
     }
 
     /** @return the name of the thread calling this method (CST, for debugging) */
@@ -821,8 +1057,85 @@ public abstract class Codelet implements MemoryObserver {
         this.mindClock = Objects.requireNonNull(clock, "clock");
     }
 
+    /**
+     * CST's format: {@code Codelet [activation=..., name=..., broadcast=[...], inputs=[...],
+     * outputs=[...]]}, each list cut at its first 10 memories and left out when null.
+     */
     @Override
     public String toString() {
-        return getClass().getSimpleName() + "[" + name + "]";
+        final int maxLen = 10;
+        List<Memory> b = broadcast;
+        List<Memory> in = inputs;
+        List<Memory> out = outputs;
+        return "Codelet [activation=" + activation + ", " + "name=" + name + ", "
+                + (b != null ? "broadcast=" + head(b, maxLen) + ", " : "")
+                + (in != null ? "inputs=" + head(in, maxLen) + ", " : "")
+                + (out != null ? "outputs=" + head(out, maxLen) : "") + "]";
+    }
+
+    private static List<Memory> head(List<Memory> list, int max) {
+        List<Memory> copy = new ArrayList<>(list);
+        return copy.subList(0, Math.min(copy.size(), max));
+    }
+
+    /**
+     * Reports a codelet's failures without flooding the log: the first with its stack trace, then
+     * at most one summary line per second with how many came since the last line. The count
+     * itself ({@link Codelet#getFailureCount()}) is kept exactly elsewhere.
+     */
+    static final class FailureLog {
+        /** The least time between two summary lines, ns. */
+        static final long SUMMARY_INTERVAL_NS = TimeUnit.SECONDS.toNanos(1);
+
+        private java.util.function.LongSupplier nanoTime = System::nanoTime;
+        private java.util.function.Consumer<String> sink; // null: SLF4J at ERROR
+        private long lastLineNs;
+        private long unreported;
+        private Throwable lastUnreported;
+
+        /** Test hooks: the time source and where lines go instead of SLF4J. */
+        synchronized void redirect(java.util.function.LongSupplier time, java.util.function.Consumer<String> lines) {
+            this.nanoTime = time;
+            this.sink = lines;
+        }
+
+        synchronized void failed(String codelet, long total, Throwable e) {
+            long now = nanoTime.getAsLong();
+            if (total == 1) {
+                lastLineNs = now;
+                emit("codelet '" + codelet + "' threw and keeps running: " + e, e);
+                return;
+            }
+            unreported++;
+            lastUnreported = e;
+            if (now - lastLineNs >= SUMMARY_INTERVAL_NS) {
+                summary(codelet, total, now);
+            }
+        }
+
+        /** Reports what the last second kept back, e.g. when the codelet's thread ends. */
+        synchronized void flush(String codelet) {
+            if (unreported > 0) {
+                summary(codelet, -1, nanoTime.getAsLong());
+            }
+        }
+
+        private void summary(String codelet, long total, long now) {
+            emit("codelet '" + codelet + "' threw " + unreported + " more time(s)"
+                    + (total > 0 ? " (" + total + " in all)" : "") + ", last: " + lastUnreported, null);
+            unreported = 0;
+            lastUnreported = null;
+            lastLineNs = now;
+        }
+
+        private void emit(String line, Throwable trace) {
+            if (sink != null) {
+                sink.accept(line);
+            } else if (trace != null) {
+                LOG.error("{}", line, trace);
+            } else {
+                LOG.error("{}", line);
+            }
+        }
     }
 }

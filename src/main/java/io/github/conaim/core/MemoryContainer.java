@@ -8,6 +8,8 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.BinaryOperator;
 import java.util.function.Predicate;
 import java.util.random.RandomGenerator;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * CST's Memory Container, the element of dynamic subsumption (thesis §3.2.2, Fig. 3.5): several
@@ -21,15 +23,18 @@ public class MemoryContainer implements Memory {
 
     /** How {@link MemoryContainer#getI()} chooses among the internal memories. */
     public enum Policy {
-        /** The greatest evaluation; ties drawn uniformly at random. */
+        /**
+         * The greatest evaluation. A tie is drawn uniformly at random once, and that choice is kept
+         * until the next write through the container (as CST).
+         */
         MAX,
-        /** The smallest evaluation; ties drawn uniformly at random. */
+        /** The smallest evaluation; ties drawn and kept as for {@link #MAX}. */
         MIN,
         /** Uniformly at random at every call. */
         RANDOM_FLAT,
         /**
-         * Uniformly at random; the choice is kept until the set of memories or one of their
-         * evaluations changes (a new information alone keeps it).
+         * Uniformly at random; the choice is kept until the next write through the container (any
+         * {@code setI}, {@code setEvaluation} or {@code add}, or a policy change), as CST.
          */
         RANDOM_FLAT_STABLE,
         /** At random with probability proportional to the (non-negative) evaluation. */
@@ -43,19 +48,23 @@ public class MemoryContainer implements Memory {
     /** Seed of the default generator of the random policies. */
     public static final long DEFAULT_SEED = 0L;
 
+    private static final Logger LOG = LoggerFactory.getLogger(MemoryContainer.class);
+
     private final ArrayList<Memory> memories = new ArrayList<>();
     private final CopyOnWriteArrayList<MemoryObserver> observers = new CopyOnWriteArrayList<>();
     private volatile String name;
     private volatile Long id;
     private volatile Policy policy = Policy.MAX;
     private volatile MindClock clock;
+    private volatile boolean strict;
+    private boolean warnedIndex;
     private RandomGenerator random = new java.util.Random(DEFAULT_SEED);
     private Memory last;
     private int nextIterate;
-    // What the stable policies chose, and the members and evaluations they saw when they drew it.
-    private Memory stableChoice;
-    private Memory[] stableMembers;
-    private double[] stableEvaluations;
+    // The choice a tie of MAX/MIN or a stable policy drew; forgotten at every write (CST's randchoice).
+    private Memory kept;
+    // Each member's evaluation, read once per selection (members' setters do not take our lock).
+    private double[] evals = new double[8];
 
     /** An unnamed container on the system clock. */
     public MemoryContainer() {
@@ -74,6 +83,22 @@ public class MemoryContainer implements Memory {
     public MemoryContainer(String name, MindClock clock) {
         this.name = name;
         this.clock = Objects.requireNonNull(clock, "clock");
+    }
+
+    /**
+     * Chooses how an indexed write past the last memory is handled. By default, as CST, it is
+     * ignored (and logged at WARN); strict, it throws {@link IndexOutOfBoundsException}. A negative
+     * index throws in both modes, as in CST.
+     *
+     * @param strict true to fail on an index past the end
+     */
+    public void setStrict(boolean strict) {
+        this.strict = strict;
+    }
+
+    /** @return whether an indexed write past the end throws (see {@link #setStrict(boolean)}) */
+    public boolean isStrict() {
+        return strict;
     }
 
     /** @param random the generator of the random policies; pass a seeded one */
@@ -107,11 +132,10 @@ public class MemoryContainer implements Memory {
         return clock;
     }
 
-    /** @param policy the new choice policy */
+    /** @param policy the new choice policy; a kept random choice is forgotten */
     public synchronized void setPolicy(Policy policy) {
         this.policy = Objects.requireNonNull(policy, "policy");
-        stableChoice = null;
-        stableMembers = null;
+        kept = null;
     }
 
     /** @return the choice policy, {@link Policy#MAX} by default */
@@ -141,16 +165,23 @@ public class MemoryContainer implements Memory {
         }
         switch (policy) {
             case MAX:
-                return extreme(true);
+                return extreme(n, true);
             case MIN:
-                return extreme(false);
+                return extreme(n, false);
             case RANDOM_FLAT:
                 return memories.get(random.nextInt(n));
             case RANDOM_PROPORTIONAL:
-                return proportional();
+                return proportional(n);
             case RANDOM_FLAT_STABLE:
+                if (kept == null) {
+                    kept = memories.get(random.nextInt(n));
+                }
+                return kept;
             case RANDOM_PROPORTIONAL_STABLE:
-                return stable();
+                if (kept == null) {
+                    kept = proportional(n);
+                }
+                return kept;
             case ITERATE: {
                 if (nextIterate >= n) {
                     nextIterate = 0;
@@ -165,89 +196,97 @@ public class MemoryContainer implements Memory {
         }
     }
 
-    /** The greatest (or smallest) evaluation, ties drawn uniformly; NaN evaluations never win. */
-    private Memory extreme(boolean max) {
-        int n = memories.size();
+    /** Reads every member's evaluation once into {@link #evals}; null counts as 0. */
+    private double[] snapshot(int n) {
+        double[] e = evals;
+        if (e.length < n) {
+            e = new double[Math.max(n, e.length * 2)];
+            evals = e;
+        }
+        for (int i = 0; i < n; i++) {
+            Double v = memories.get(i).getEvaluation();
+            e[i] = v == null ? 0.0 : v;
+        }
+        return e;
+    }
+
+    /**
+     * The greatest (or smallest) evaluation; NaN evaluations never win. A tie is drawn uniformly
+     * and the drawn memory kept while it stays among the tied ones and no write comes.
+     */
+    private Memory extreme(int n, boolean max) {
+        double[] e = snapshot(n);
         int first = -1;
         double best = 0;
         int ties = 0;
         for (int i = 0; i < n; i++) {
-            double e = eval(memories.get(i));
-            if (Double.isNaN(e)) {
+            double v = e[i];
+            if (v != v) { // NaN
                 continue;
             }
-            if (first < 0 || (max ? e > best : e < best)) {
-                best = e;
+            if (first < 0 || (max ? v > best : v < best)) {
+                best = v;
                 first = i;
                 ties = 1;
-            } else if (e == best) {
+            } else if (v == best) {
                 ties++;
             }
         }
-        if (first < 0) { // every evaluation is NaN: nothing to prefer
-            return memories.get(random.nextInt(n));
+        if (first < 0) { // every evaluation is NaN: nothing to prefer, draw among all
+            Memory k = kept;
+            if (k == null || !memories.contains(k)) {
+                k = memories.get(random.nextInt(n));
+                kept = k;
+            }
+            return k;
         }
         if (ties == 1) {
             return memories.get(first);
         }
-        int pick = random.nextInt(ties);
-        for (int i = first; i < n; i++) {
-            if (eval(memories.get(i)) == best && pick-- == 0) {
-                return memories.get(i);
-            }
-        }
-        throw new IllegalStateException("tie count out of step");
-    }
-
-    private Memory proportional() {
-        double total = 0;
-        for (Memory m : memories) {
-            total += Math.max(0.0, eval(m));
-        }
-        if (!(total > 0)) {
-            return memories.get(random.nextInt(memories.size()));
-        }
-        double wheel = random.nextDouble() * total;
-        double acc = 0;
-        Memory lastPositive = null;
-        for (Memory m : memories) {
-            double w = Math.max(0.0, eval(m));
-            if (w > 0) {
-                acc += w;
-                lastPositive = m;
-                if (wheel < acc) {
-                    return m;
+        Memory k = kept;
+        if (k != null) {
+            for (int i = first; i < n; i++) {
+                if (e[i] == best && memories.get(i) == k) {
+                    return k;
                 }
             }
         }
-        return lastPositive; // rounding put the wheel on the end of the last interval
+        int pick = random.nextInt(ties);
+        for (int i = first; i < n; i++) {
+            if (e[i] == best && pick-- == 0) {
+                k = memories.get(i);
+                kept = k;
+                return k;
+            }
+        }
+        throw new AssertionError("tie count out of step"); // unreachable: e is a private snapshot
     }
 
-    private Memory stable() {
-        int n = memories.size();
-        boolean unchanged = stableChoice != null && stableMembers != null && stableMembers.length == n;
-        for (int i = 0; unchanged && i < n; i++) {
-            Memory m = memories.get(i);
-            // compare bits so that a NaN evaluation counts as unchanged
-            unchanged = stableMembers[i] == m
-                    && Double.doubleToLongBits(stableEvaluations[i]) == Double.doubleToLongBits(eval(m));
-        }
-        if (unchanged) {
-            return stableChoice;
-        }
-        Memory pick = policy == Policy.RANDOM_FLAT_STABLE ? memories.get(random.nextInt(n)) : proportional();
-        stableMembers = memories.toArray(new Memory[0]);
-        stableEvaluations = new double[n];
+    private Memory proportional(int n) {
+        double[] e = snapshot(n);
+        double total = 0;
         for (int i = 0; i < n; i++) {
-            stableEvaluations[i] = eval(memories.get(i));
+            double w = Math.max(0.0, e[i]); // negative evaluations weigh nothing
+            e[i] = w;
+            total += w;
         }
-        stableChoice = pick;
-        return pick;
-    }
-
-    private static double eval(Memory m) {
-        Double e = m.getEvaluation();
-        return e == null ? 0.0 : e;
+        if (!(total > 0)) {
+            return memories.get(random.nextInt(n));
+        }
+        double wheel = random.nextDouble() * total;
+        double acc = 0;
+        int lastPositive = -1;
+        for (int i = 0; i < n; i++) {
+            double w = e[i];
+            if (w > 0) {
+                acc += w;
+                lastPositive = i;
+                if (wheel < acc) {
+                    return memories.get(i);
+                }
+            }
+        }
+        return memories.get(lastPositive); // rounding put the wheel on the end of the last interval
     }
 
     /** @return the information of the memory last chosen by {@link #getI()} or written, or null */
@@ -310,6 +349,7 @@ public class MemoryContainer implements Memory {
      * @return the new memory's index
      */
     public synchronized int setI(Object info, Double evaluation) {
+        kept = null;
         MemoryObject mo = newMemoryObject("");
         mo.setEvaluation(evaluation);
         int index = add(mo);
@@ -319,14 +359,20 @@ public class MemoryContainer implements Memory {
 
     /**
      * Sets the information of the memory at {@code index}. When that memory is itself a
-     * container, the same index is used inside it, as CST does.
+     * container, the same index is used inside it, as CST does. A kept random choice is forgotten.
+     * An index past the end is ignored as in CST (logged at WARN), or throws when
+     * {@link #setStrict(boolean) strict}.
      *
      * @param info  the new information
      * @param index the memory's index
-     * @throws IndexOutOfBoundsException if there is no such index
+     * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
     public synchronized void setI(Object info, int index) {
+        kept = null;
         Memory m = at(index);
+        if (m == null) {
+            return;
+        }
         last = m;
         if (m instanceof MemoryContainer) {
             ((MemoryContainer) m).setI(info, index);
@@ -337,15 +383,19 @@ public class MemoryContainer implements Memory {
 
     /**
      * Sets the information and evaluation of the memory at {@code index}; a nested container is
-     * written at the same index, as CST does.
+     * written at the same index, as CST does. Out-of-range indices as {@link #setI(Object, int)}.
      *
      * @param info       the new information
      * @param evaluation the new evaluation
      * @param index      the memory's index
-     * @throws IndexOutOfBoundsException if there is no such index
+     * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
     public synchronized void setI(Object info, Double evaluation, int index) {
+        kept = null;
         Memory m = at(index);
+        if (m == null) {
+            return;
+        }
         last = m;
         if (m instanceof MemoryContainer) {
             ((MemoryContainer) m).setI(info, evaluation, index);
@@ -362,6 +412,7 @@ public class MemoryContainer implements Memory {
      * @return the memory's index
      */
     public synchronized int setI(Object info, double evaluation, String type) {
+        kept = null;
         for (int i = 0; i < memories.size(); i++) {
             Memory m = memories.get(i);
             if (m instanceof MemoryObject && type.equalsIgnoreCase(m.getName())) {
@@ -384,12 +435,23 @@ public class MemoryContainer implements Memory {
         return mo;
     }
 
+    /** @return the memory at {@code index}, or null for an index past the end (lenient mode) */
     private Memory at(int index) {
-        if (index < 0 || index >= memories.size()) {
-            throw new IndexOutOfBoundsException("container '" + name + "' has " + memories.size()
-                    + " memories, no index " + index);
+        int n = memories.size();
+        if (index >= 0 && index < n) {
+            return memories.get(index);
         }
-        return memories.get(index);
+        String msg = "container '" + name + "' has " + n + " memories, no index " + index;
+        if (index < 0 || strict) {
+            throw new IndexOutOfBoundsException(msg);
+        }
+        if (!warnedIndex) {
+            warnedIndex = true;
+            LOG.warn("{}: the write is ignored, as in CST (setStrict(true) makes it throw)", msg);
+        } else {
+            LOG.debug("{}: write ignored", msg);
+        }
+        return null;
     }
 
     /** @return the evaluation of the memory last chosen or written, or null */
@@ -406,6 +468,7 @@ public class MemoryContainer implements Memory {
     /** Sets the evaluation of the memory last chosen or written; no effect when there is none. */
     @Override
     public synchronized void setEvaluation(Double evaluation) {
+        kept = null;
         if (last != null) {
             last.setEvaluation(evaluation);
         }
@@ -413,14 +476,18 @@ public class MemoryContainer implements Memory {
 
     /**
      * Sets the evaluation of the memory at {@code index}; a nested container is set at the same
-     * index, as CST does.
+     * index, as CST does. Out-of-range indices as {@link #setI(Object, int)}.
      *
      * @param evaluation the new evaluation
      * @param index      the memory's index
-     * @throws IndexOutOfBoundsException if there is no such index
+     * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
     public synchronized void setEvaluation(Double evaluation, int index) {
+        kept = null;
         Memory m = at(index);
+        if (m == null) {
+            return;
+        }
         if (m instanceof MemoryContainer) {
             ((MemoryContainer) m).setEvaluation(evaluation, index);
         } else {
@@ -429,7 +496,8 @@ public class MemoryContainer implements Memory {
     }
 
     /**
-     * Adds a memory; the container's observers observe it too.
+     * Adds a memory, which becomes {@link #getLast()} as in CST; the container's observers observe
+     * it too.
      *
      * @return its index, or -1 for null
      */
@@ -437,6 +505,8 @@ public class MemoryContainer implements Memory {
         if (memory == null) {
             return -1;
         }
+        kept = null;
+        last = memory;
         memories.add(memory);
         for (MemoryObserver o : observers) {
             memory.addMemoryObserver(o);

@@ -192,10 +192,11 @@ public class MemoryObject implements Memory {
         return Objects.hash(w.info, evaluation, id, name, w.stamped ? w.time : null);
     }
 
+    /** CST's format, {@code MemoryObject [idmemoryobject=..., timestamp=..., evaluation=..., I=..., name=...]}. */
     @Override
     public String toString() {
         Written w = state;
-        return "MemoryObject [id=" + id + ", timestamp=" + (w.stamped ? w.time : null) + ", evaluation="
+        return "MemoryObject [idmemoryobject=" + id + ", timestamp=" + (w.stamped ? w.time : null) + ", evaluation="
                 + evaluation + ", I=" + w.info + ", name=" + name + "]";
     }
 }

@@ -7,6 +7,8 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * CST's mind: a {@link CodeRack} of codelets and a {@link RawMemory} of memories, with codelet
@@ -34,15 +36,20 @@ public class Mind {
 
     private final MindClock clock;
     private final long cyclePeriodMs;
-    private final CodeRack codeRack = new CodeRack();
-    private final RawMemory rawMemory;
+    /** The mind's codelets (CST's protected field). */
+    protected CodeRack codeRack = new CodeRack();
+    /** The mind's memories (CST's protected field), on the mind's clock. */
+    protected RawMemory rawMemory;
     private final Map<String, List<Codelet>> codeletGroups = new LinkedHashMap<>();
     private final Map<String, List<Memory>> memoryGroups = new LinkedHashMap<>();
     private final Map<Codelet, CyclePhase> phases = new HashMap<>();
     private volatile Codelet[] order = new Codelet[0];
     private volatile int orderVersion = -1;
     private volatile boolean threadedRunning;
+    private volatile boolean strict;
     private long cycles;
+
+    private static final Logger LOG = LoggerFactory.getLogger(Mind.class);
 
     /** A mind on the system clock, as CST's {@code new Mind()}; run it with {@link #start()}. */
     public Mind() {
@@ -81,7 +88,7 @@ public class Mind {
 
     /** @return a new memory object named {@code name} holding null */
     public MemoryObject createMemoryObject(String name) {
-        return rawMemory.createMemoryObject(name);
+        return rawMemory.createMemoryObject(name, null);
     }
 
     /** @return a new memory container named {@code name} */
@@ -223,14 +230,20 @@ public class Mind {
     }
 
     /**
-     * Adds the raw memory's memories named {@code memoryName} to a group.
+     * Adds the raw memory's memories named {@code memoryName} to a group. A name no memory has
+     * registers nothing, as in CST (logged at WARN), or throws when {@link #setStrict(boolean) strict}.
      *
-     * @throws IllegalArgumentException if the mind has no memory of that name
+     * @throws IllegalArgumentException if strict and the mind has no memory of that name
      */
     public synchronized void registerMemory(String memoryName, String groupName) {
         List<Memory> found = rawMemory.getAllOfType(memoryName);
         if (found.isEmpty()) {
-            throw new IllegalArgumentException("the mind has no memory named '" + memoryName + "'");
+            String msg = "the mind has no memory named '" + memoryName + "'";
+            if (strict) {
+                throw new IllegalArgumentException(msg);
+            }
+            LOG.warn("{}: group '{}' is left as it is, as in CST (setStrict(true) makes it throw)", msg, groupName);
+            return;
         }
         for (Memory m : found) {
             registerMemory(m, groupName);
@@ -372,6 +385,21 @@ public class Mind {
     }
 
     // ---------------------------------------------------------------- accessors
+
+    /**
+     * Chooses how {@link #registerMemory(String, String)} treats a name no memory has: ignored
+     * and logged at WARN as in CST (the default), or rejected with an exception.
+     *
+     * @param strict true to reject
+     */
+    public void setStrict(boolean strict) {
+        this.strict = strict;
+    }
+
+    /** @return whether {@link #registerMemory(String, String)} rejects unknown names */
+    public boolean isStrict() {
+        return strict;
+    }
 
     /** @return the mind's clock */
     public MindClock getClock() {

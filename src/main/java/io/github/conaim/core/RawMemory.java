@@ -5,13 +5,9 @@ import java.util.List;
 import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicLong;
-import org.slf4j.Logger;
-import org.slf4j.LoggerFactory;
 
 /** CST's raw memory: every memory of a mind, with ids given in creation order. */
 public class RawMemory {
-
-    private static final Logger LOG = LoggerFactory.getLogger(RawMemory.class);
 
     private final CopyOnWriteArrayList<Memory> memories = new CopyOnWriteArrayList<>();
     private final AtomicLong nextId = new AtomicLong();
@@ -32,12 +28,27 @@ public class RawMemory {
         return new ArrayList<>(memories);
     }
 
-    /** @param list replaces every memory */
-    public synchronized void setAllMemoryObjects(List<Memory> list) {
+    /**
+     * Replaces every memory, giving the next id to those that have none (as CST). The list is
+     * copied: later changes to it do not reach this raw memory.
+     *
+     * @param list the new memories
+     */
+    public synchronized void setAllMemories(List<Memory> list) {
         memories.clear();
         for (Memory m : list) {
             addMemory(m);
         }
+    }
+
+    /**
+     * Same as {@link #setAllMemories(List)}: the name older CST code uses.
+     *
+     * @param list the new memories
+     */
+    @Deprecated
+    public void setAllMemoryObjects(List<Memory> list) {
+        setAllMemories(list);
     }
 
     /**
@@ -54,10 +65,13 @@ public class RawMemory {
         return out;
     }
 
-    /** Logs every memory at debug level (CST prints them; a library logs). */
+    /**
+     * Prints every memory's {@code toString()} on {@code System.out}, one a line, as CST's
+     * {@code printContent} is defined to do; the only place this library prints.
+     */
     public void printContent() {
         for (Memory m : memories) {
-            LOG.debug("{}", m);
+            System.out.println(m);
         }
     }
 
@@ -120,17 +134,26 @@ public class RawMemory {
 
     /**
      * @param name the memory's name
-     * @return a new, registered memory object holding null
+     * @return a new, registered memory object holding the empty string, as CST's raw memory
+     *         (a {@link Mind#createMemoryObject(String)} holds null, as CST's mind)
      */
     public MemoryObject createMemoryObject(String name) {
-        MemoryObject mo = new MemoryObject(name, clock);
-        addMemory(mo);
-        return mo;
+        return createMemoryObject(name, "");
     }
 
     /** @param memory removed from this raw memory */
-    public void destroyMemoryObject(Memory memory) {
+    public void destroyMemory(Memory memory) {
         memories.remove(memory);
+    }
+
+    /**
+     * Same as {@link #destroyMemory(Memory)}: the name older CST code uses.
+     *
+     * @param memory removed from this raw memory
+     */
+    @Deprecated
+    public void destroyMemoryObject(Memory memory) {
+        destroyMemory(memory);
     }
 
     /** @return how many memories there are */

@@ -392,10 +392,11 @@ class CodeletTest {
         mind.step();
         mind.step();
         assertEquals(0, c.procs, "without its input the codelet does not act");
-        assertTrue(c.getEnabled(), "unlike CST, the enabled flag is left to the user");
+        assertFalse(c.getEnabled(), "as CST, the miss disables the codelet");
         c.addInput(mind.createMemoryObject("sensor", 1.0));
         mind.step();
         assertEquals(1, c.procs);
+        assertTrue(c.getEnabled(), "as CST, the lookup that finds enables it again");
         mind.step();
         assertEquals(2, c.procs);
     }

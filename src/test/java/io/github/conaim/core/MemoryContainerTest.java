@@ -38,6 +38,20 @@ class MemoryContainerTest {
         return counts;
     }
 
+    /**
+     * As {@link #histogram}, with a write through the container before each draw: MAX/MIN ties
+     * and the stable policies keep their choice until the next write (as CST), so each draw here
+     * is a fresh one. The write leaves every evaluation and information as it was.
+     */
+    private static int[] histogramOfRedraws(MemoryContainer mc, int draws) {
+        int[] counts = new int[mc.size()];
+        for (int k = 0; k < draws; k++) {
+            mc.setI(mc.getI(0), mc.getEvaluation(0), 0);
+            counts[(Integer) mc.getI()]++;
+        }
+        return counts;
+    }
+
     /** |count/n − p| within 5 binomial standard deviations. */
     private static void assertFrequency(double p, int count, int n, String what) {
         double sd = Math.sqrt(p * (1 - p) / n);
@@ -77,7 +91,7 @@ class MemoryContainerTest {
     void maxTiesAreDrawnUniformly() {
         // three memories tie at 0.9; the 0.1 one is never chosen; each tied one 1/3 of the time
         MemoryContainer mc = withEvaluations(Policy.MAX, 7, 0.9, 0.1, 0.9, 0.9);
-        int[] h = histogram(mc, 9000);
+        int[] h = histogramOfRedraws(mc, 9000);
         assertEquals(0, h[1]);
         for (int i : new int[] {0, 2, 3}) {
             assertFrequency(1.0 / 3, h[i], 9000, "MAX tie member " + i);
@@ -87,7 +101,7 @@ class MemoryContainerTest {
     @Test
     void minTiesAreDrawnUniformly() {
         MemoryContainer mc = withEvaluations(Policy.MIN, 7, 0.5, 0.1, 0.1, 0.7);
-        int[] h = histogram(mc, 8000);
+        int[] h = histogramOfRedraws(mc, 8000);
         assertEquals(0, h[0]);
         assertEquals(0, h[3]);
         assertFrequency(0.5, h[1], 8000, "MIN tie member 1");
@@ -97,7 +111,7 @@ class MemoryContainerTest {
     @Test
     void maxAndMinHandleInfiniteAndNanEvaluations() {
         MemoryContainer all = withEvaluations(Policy.MAX, 3, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY);
-        int[] h = histogram(all, 2000);
+        int[] h = histogramOfRedraws(all, 2000);
         assertTrue(h[0] > 0 && h[1] > 0, "all −∞ tie, both must be drawn");
         MemoryContainer nan = withEvaluations(Policy.MAX, 3, Double.NaN, 0.1, Double.NaN);
         assertEquals(1, nan.getI(), "a NaN evaluation never wins");
@@ -226,12 +240,23 @@ class MemoryContainerTest {
 
     @Test
     void stableChoiceIsNotReplacedByTheMemoryLastWritten() {
-        // regression: the stable choice used to be the container's "last" memory, which every write moves
+        // regression: the stable choice used to be the container's "last" memory, which every write moves.
+        // CST semantics: the choice is kept across reads and member-side changes, redrawn at each
+        // write through the container; a redraw is a draw, not the memory just written.
         MemoryContainer mc = withEvaluations(Policy.RANDOM_PROPORTIONAL_STABLE, 4, 1.0, 1.0, 1.0, 1.0);
         int chosen = (Integer) mc.getI();
-        for (int i = 0; i < 4; i++) {
-            mc.setI(i, 1.0, i); // rewrite each memory with its own info and unchanged evaluation
-            assertEquals(chosen, mc.getI());
+        for (int i = 0; i < 10; i++) {
+            assertEquals(chosen, mc.getI(), "kept while nothing is written");
+        }
+        mc.get(chosen).setEvaluation(0.5); // a member's own setter is not a write through the container
+        assertEquals(chosen, mc.getI());
+        int[] h = new int[4];
+        for (int k = 0; k < 400; k++) {
+            mc.setI(3, 1.0, 3); // always the last memory written
+            h[(Integer) mc.getI()]++;
+        }
+        for (int i = 0; i < 3; i++) {
+            assertTrue(h[i] > 0, "a redraw may choose any member, not only the one written: " + java.util.Arrays.toString(h));
         }
         mc.setI(9, 1.0, "slot"); // a new named slot is a membership change
         assertNotNull(mc.getI());
@@ -343,8 +368,24 @@ class MemoryContainerTest {
     }
 
     @Test
+    void indexedWritesPastTheEndAreIgnoredAsCstButNegativeOnesThrow() {
+        MemoryContainer mc = new MemoryContainer("WHEELS", new SimulatedClock());
+        mc.setI("a", 0.25);
+        assertFalse(mc.isStrict(), "lenient (CST) by default");
+        mc.setI("x", 1);
+        mc.setI("x", 0.5, 3);
+        mc.setEvaluation(0.5, 1);
+        assertEquals(1, mc.size());
+        assertEquals("a", mc.getI(0), "an ignored write changes nothing");
+        assertEquals(0.25, mc.getEvaluation(0));
+        assertThrows(IndexOutOfBoundsException.class, () -> mc.setI("x", -1), "CST's list throws for -1 too");
+        assertThrows(IndexOutOfBoundsException.class, () -> mc.setEvaluation(0.5, -1));
+    }
+
+    @Test
     void indexedWritesOutOfRangeThrowNamingTheContainer() {
         MemoryContainer mc = new MemoryContainer("WHEELS", new SimulatedClock());
+        mc.setStrict(true);
         mc.setI("a");
         IndexOutOfBoundsException e = assertThrows(IndexOutOfBoundsException.class, () -> mc.setI("x", 1));
         assertTrue(e.getMessage().contains("WHEELS") && e.getMessage().contains("1"), e.getMessage());

@@ -149,7 +149,7 @@ class MemoryObjectTest {
     @Test
     void toStringNamesEveryField() {
         String s = filled("info", 0.5, 3L, "NAME", 12L).toString();
-        assertTrue(s.contains("id=3"), s);
+        assertTrue(s.startsWith("MemoryObject [idmemoryobject=3, "), s); // CST's label
         assertTrue(s.contains("timestamp=12"), s);
         assertTrue(s.contains("evaluation=0.5"), s);
         assertTrue(s.contains("I=info"), s);

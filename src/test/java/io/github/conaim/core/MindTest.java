@@ -100,6 +100,9 @@ class MindTest {
         mind.registerMemory("sonar", "Sensory"); // by name, ignoring case, every match
         mind.registerMemory(laser, "Sensory"); // once per group
         assertEquals(List.of(laser, sonar, sonar2), mind.getMemoryGroupList("Sensory"));
+        mind.registerMemory("ghost", "Sensory"); // as CST: nothing registered, a warning logged
+        assertEquals(3, mind.getMemoryGroupList("Sensory").size());
+        mind.setStrict(true);
         IllegalArgumentException e =
                 assertThrows(IllegalArgumentException.class, () -> mind.registerMemory("ghost", "Sensory"));
         assertTrue(e.getMessage().contains("ghost"), e.getMessage());

@@ -53,8 +53,8 @@ class RawMemoryTest {
         assertEquals("x", withInfo.getI());
         assertEquals(250L, withInfo.getTimestamp(), "the initial information is timestamped at creation");
         MemoryObject empty = rm.createMemoryObject("B");
-        assertNull(empty.getI());
-        assertNull(empty.getTimestamp());
+        assertEquals("", empty.getI(), "as CST's raw memory, a memory created without information holds \"\"");
+        assertEquals(250L, empty.getTimestamp());
         clock.advance(50);
         empty.setI(1);
         assertEquals(300L, empty.getTimestamp());
