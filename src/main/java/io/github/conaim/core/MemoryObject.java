@@ -3,7 +3,7 @@ package io.github.conaim.core;
 import java.lang.invoke.MethodHandles;
 import java.lang.invoke.VarHandle;
 import java.util.Objects;
-import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.Arrays;
 
 /**
  * CST's Memory Object: a holder of information I with a timestamp T and an evaluation E (default
@@ -44,7 +44,10 @@ public class MemoryObject implements Memory {
     private volatile Double evaluation = 0.0;
     private volatile String name;
     private volatile MindClock clock;
-    private final CopyOnWriteArrayList<MemoryObserver> observers = new CopyOnWriteArrayList<>();
+    private static final MemoryObserver[] NO_OBSERVERS = new MemoryObserver[0];
+    // copy-on-write array: setI walks it without a lock or an iterator
+    private volatile MemoryObserver[] observers = NO_OBSERVERS;
+    private final Object observerLock = new Object();
 
     /** An unnamed memory object on the system clock, as CST's {@code new MemoryObject()}. */
     public MemoryObject() {
@@ -68,7 +71,7 @@ public class MemoryObject implements Memory {
     @Override
     public int setI(Object newInfo) {
         state = new Written(newInfo, clock.millis(), true); // one publication: no lock, no torn pair
-        for (MemoryObserver o : observers) {
+        for (MemoryObserver o : observers) { // an array: no iterator on the hot path
             o.notifyCodelet();
         }
         return -1;
@@ -161,12 +164,34 @@ public class MemoryObject implements Memory {
 
     @Override
     public void addMemoryObserver(MemoryObserver observer) {
-        observers.addIfAbsent(Objects.requireNonNull(observer, "observer"));
+        Objects.requireNonNull(observer, "observer");
+        synchronized (observerLock) {
+            MemoryObserver[] now = observers;
+            for (MemoryObserver o : now) {
+                if (o.equals(observer)) {
+                    return;
+                }
+            }
+            MemoryObserver[] next = Arrays.copyOf(now, now.length + 1);
+            next[now.length] = observer;
+            observers = next;
+        }
     }
 
     @Override
     public void removeMemoryObserver(MemoryObserver observer) {
-        observers.remove(observer);
+        synchronized (observerLock) {
+            MemoryObserver[] now = observers;
+            for (int i = 0; i < now.length; i++) {
+                if (now[i].equals(observer)) {
+                    MemoryObserver[] next = new MemoryObserver[now.length - 1];
+                    System.arraycopy(now, 0, next, 0, i);
+                    System.arraycopy(now, i + 1, next, i, now.length - i - 1);
+                    observers = next;
+                    return;
+                }
+            }
+        }
     }
 
     /** Value equality over I, E, id, name and T, as CST. */

@@ -285,7 +285,198 @@ class CstPortTest {
         }
     }
 
-    // ================================================================ the tests
+
+    // ================================================================ a second "CST" application
+
+    /**
+     * Keeps the last three sonar readings, each as a memory object of the mind, in a
+     * {@link MemoryBuffer}: the buffer destroys the oldest reading in the raw memory to make room.
+     */
+    static final class HistoryCodelet extends Codelet {
+        private final MemoryBuffer buffer;
+        private final RawMemory raw;
+        private Memory sonarMO;
+
+        HistoryCodelet(MemoryBuffer buffer, RawMemory raw) {
+            this.buffer = buffer;
+            this.raw = raw;
+            setName("HistoryCodelet");
+        }
+
+        @Override
+        public void accessMemoryObjects() {
+            sonarMO = getInput("SONAR", 0);
+        }
+
+        @Override
+        public void calculateActivation() { }
+
+        @Override
+        public void proc() {
+            buffer.put(raw.createMemoryObject("READING", sonarMO.getI()));
+        }
+    }
+
+    /** A navigation codelet that sets CST's protected activation field itself. */
+    static final class NavigationCodelet extends Codelet {
+        private final boolean towardsFar;
+        private Memory sonarMO;
+
+        NavigationCodelet(String name, boolean towardsFar) {
+            setName(name);
+            this.towardsFar = towardsFar;
+        }
+
+        @Override
+        public void accessMemoryObjects() {
+            sonarMO = getInput("SONAR", 0);
+        }
+
+        @Override
+        public void calculateActivation() {
+            double d = (Double) sonarMO.getI();
+            activation = towardsFar ? d : 1.0 - d; // CST code writes the field directly
+        }
+
+        @Override
+        public void proc() {
+            Memory heading = getOutput(name + "_HEADING");
+            if (heading != null) {
+                heading.setI(towardsFar ? "AHEAD" : "BACK");
+            }
+        }
+    }
+
+    /** Reads the navigation group as one memory: its information is the most active codelet. */
+    static final class SupervisorCodelet extends Codelet {
+        private final List<String> leaders;
+        private Memory navigation;
+        private Memory leaderMO;
+        private Memory coalitionMO;
+
+        SupervisorCodelet(List<String> leaders) {
+            this.leaders = leaders;
+            setName("SupervisorCodelet");
+        }
+
+        @Override
+        public void accessMemoryObjects() {
+            navigation = getInput("NAVIGATION");
+            leaderMO = getOutput("LEADER");
+            coalitionMO = getOutput("COALITION");
+        }
+
+        @Override
+        public void calculateActivation() { }
+
+        @Override
+        public void proc() {
+            Codelet winner = (Codelet) navigation.getI();
+            leaderMO.setI(winner.getName());
+            leaders.add(winner.getName());
+            Coalition coalition = new Coalition(((CodeletContainer) navigation).getAll());
+            coalitionMO.setI(coalition.calculateActivation());
+        }
+    }
+
+    /** The second mind: CST's protected rawMemory field, a buffer, a codelet container, a coalition. */
+    static final class GroupMind extends Mind {
+        final List<String> leaders = Collections.synchronizedList(new ArrayList<>());
+        final MemoryBuffer history;
+        final CodeletContainer navigation;
+
+        GroupMind(DoubleSupplier distance, MindClock clock) {
+            super(clock, 100);
+            history = new MemoryBuffer(3, rawMemory);
+            MemoryObject sonarMO = createMemoryObject("SONAR", 1.0d);
+            Codelet sonar = new Codelet() {
+                @Override
+                public void accessMemoryObjects() { }
+
+                @Override
+                public void calculateActivation() { }
+
+                @Override
+                public void proc() {
+                    sonarMO.setI(distance.getAsDouble());
+                }
+            };
+            sonar.setTimeStep(5);
+            insertCodelet(sonar);
+
+            Codelet keeper = new HistoryCodelet(history, rawMemory);
+            keeper.addInput(sonarMO);
+            keeper.setTimeStep(5);
+            insertCodelet(keeper);
+
+            ArrayList<Codelet> group = new ArrayList<>();
+            for (boolean far : new boolean[] {false, true}) {
+                NavigationCodelet c = new NavigationCodelet(far ? "Far" : "Near", far);
+                c.addInput(sonarMO);
+                c.addOutput(createMemoryObject(c.getName() + "_HEADING", ""));
+                c.setTimeStep(5);
+                group.add(c);
+            }
+            navigation = new CodeletContainer(group, false);
+            navigation.setName("NAVIGATION");
+            for (Codelet c : group) {
+                insertCodelet(c);
+            }
+
+            Codelet supervisor = new SupervisorCodelet(leaders);
+            supervisor.addInput(navigation);
+            supervisor.addOutput(createMemoryObject("LEADER", ""));
+            supervisor.addOutput(createMemoryObject("COALITION", 0.0));
+            supervisor.setTimeStep(5);
+            insertCodelet(supervisor);
+        }
+    }
+
+    @Test
+    void steppedTheGroupApplicationActsAsComputedByHand() {
+        double[] distances = {0.9, 0.7, 0.3, 0.1, 0.6};
+        int[] cycle = {0};
+        GroupMind mind = new GroupMind(() -> distances[cycle[0]], new SimulatedClock());
+        for (cycle[0] = 0; cycle[0] < distances.length; cycle[0]++) {
+            mind.step();
+        }
+        // Near's activation is 1 − d, Far's is d: Far leads when d > 0.5
+        assertEquals(List.of("Far", "Far", "Near", "Near", "Far"), mind.leaders);
+        assertEquals(3, mind.history.size());
+        List<Object> kept = new ArrayList<>();
+        for (MemoryObject mo : mind.history.getAll()) {
+            kept.add(mo.getI());
+        }
+        assertEquals(List.of(0.3, 0.1, 0.6), kept, "the last three readings, oldest first");
+        assertEquals(3, mind.getRawMemory().getAllOfType("READING").size(), "the buffer destroyed the two oldest");
+        MemoryObject coalition = (MemoryObject) mind.getRawMemory().getAllOfType("COALITION").get(0);
+        assertEquals(0.5, (Double) coalition.getI(), 1e-12, "mean of 1 − d and d");
+        assertEquals(0.6, mind.navigation.getActivation(), 1e-12, "the group's activation is its greatest: max(1 - 0.6, 0.6)");
+        assertEquals(2, mind.navigation.getOutputs().size(), "the group's outputs are both codelets' headings");
+        assertEquals("AHEAD", mind.getRawMemory().getAllOfType("Far_HEADING").get(0).getI());
+        assertEquals("BACK", mind.getRawMemory().getAllOfType("Near_HEADING").get(0).getI());
+    }
+
+    @Test
+    @Timeout(value = 30, unit = TimeUnit.SECONDS)
+    void threadedTheGroupApplicationRuns() throws Exception {
+        GroupMind mind = new GroupMind(() -> 0.8, SystemClock.INSTANCE);
+        mind.start();
+        try {
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
+            while (mind.leaders.size() < 5 && System.nanoTime() < deadline) {
+                Thread.sleep(5);
+            }
+        } finally {
+            assertTrue(mind.shutDown());
+        }
+        assertTrue(mind.leaders.size() >= 5, "the supervisor ran " + mind.leaders.size() + " times");
+        assertTrue(mind.leaders.contains("Far"));
+        assertTrue(mind.history.size() <= 3);
+        assertEquals(0, mind.getFailureCount());
+    }
+
+    // ================================================================ the tests of the first application
 
     @Test
     @SuppressWarnings("deprecation") // CST's older names are kept on purpose
