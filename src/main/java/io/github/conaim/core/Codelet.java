@@ -108,7 +108,7 @@ public abstract class Codelet implements Runnable, MemoryObserver {
                 return;
             }
             accessed = true;
-        } else {
+        } else if (enableCount.get() != 0) { // read first: a volatile write per run would cost the cycle
             enableCount.set(0); // a miss outside the first access does not skip a stepped run
         }
         calculateActivation();

@@ -1,6 +1,7 @@
 package io.github.conaim.core;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
@@ -51,6 +52,9 @@ public class MemoryContainer implements Memory {
     private static final Logger LOG = LoggerFactory.getLogger(MemoryContainer.class);
 
     private final ArrayList<Memory> memories = new ArrayList<>();
+    // the same memories as an array, for the selection's hot loops (both change only in add)
+    private Memory[] slots = new Memory[8];
+    private int count;
     private final CopyOnWriteArrayList<MemoryObserver> observers = new CopyOnWriteArrayList<>();
     private volatile String name;
     private volatile Long id;
@@ -159,7 +163,7 @@ public class MemoryContainer implements Memory {
     }
 
     private Memory choose() {
-        int n = memories.size();
+        int n = count;
         if (n == 0) {
             return null;
         }
@@ -169,12 +173,12 @@ public class MemoryContainer implements Memory {
             case MIN:
                 return extreme(n, false);
             case RANDOM_FLAT:
-                return memories.get(random.nextInt(n));
+                return slots[random.nextInt(n)];
             case RANDOM_PROPORTIONAL:
                 return proportional(n);
             case RANDOM_FLAT_STABLE:
                 if (kept == null) {
-                    kept = memories.get(random.nextInt(n));
+                    kept = slots[random.nextInt(n)];
                 }
                 return kept;
             case RANDOM_PROPORTIONAL_STABLE:
@@ -186,7 +190,7 @@ public class MemoryContainer implements Memory {
                 if (nextIterate >= n) {
                     nextIterate = 0;
                 }
-                Memory m = memories.get(nextIterate);
+                Memory m = slots[nextIterate];
                 // as CST, wrap as soon as the end is reached: a member added later starts a new round
                 nextIterate = nextIterate + 1 >= n ? 0 : nextIterate + 1;
                 return m;
@@ -204,7 +208,7 @@ public class MemoryContainer implements Memory {
             evals = e;
         }
         for (int i = 0; i < n; i++) {
-            Double v = memories.get(i).getEvaluation();
+            Double v = slots[i].getEvaluation();
             e[i] = v == null ? 0.0 : v;
         }
         return e;
@@ -235,18 +239,18 @@ public class MemoryContainer implements Memory {
         if (first < 0) { // every evaluation is NaN: nothing to prefer, draw among all
             Memory k = kept;
             if (k == null || !memories.contains(k)) {
-                k = memories.get(random.nextInt(n));
+                k = slots[random.nextInt(n)];
                 kept = k;
             }
             return k;
         }
         if (ties == 1) {
-            return memories.get(first);
+            return slots[first];
         }
         Memory k = kept;
         if (k != null) {
             for (int i = first; i < n; i++) {
-                if (e[i] == best && memories.get(i) == k) {
+                if (e[i] == best && slots[i] == k) {
                     return k;
                 }
             }
@@ -254,7 +258,7 @@ public class MemoryContainer implements Memory {
         int pick = random.nextInt(ties);
         for (int i = first; i < n; i++) {
             if (e[i] == best && pick-- == 0) {
-                k = memories.get(i);
+                k = slots[i];
                 kept = k;
                 return k;
             }
@@ -271,7 +275,7 @@ public class MemoryContainer implements Memory {
             total += w;
         }
         if (!(total > 0)) {
-            return memories.get(random.nextInt(n));
+            return slots[random.nextInt(n)];
         }
         double wheel = random.nextDouble() * total;
         double acc = 0;
@@ -282,11 +286,11 @@ public class MemoryContainer implements Memory {
                 acc += w;
                 lastPositive = i;
                 if (wheel < acc) {
-                    return memories.get(i);
+                    return slots[i];
                 }
             }
         }
-        return memories.get(lastPositive); // rounding put the wheel on the end of the last interval
+        return slots[lastPositive]; // rounding put the wheel on the end of the last interval
     }
 
     /** @return the information of the memory last chosen by {@link #getI()} or written, or null */
@@ -437,9 +441,9 @@ public class MemoryContainer implements Memory {
 
     /** @return the memory at {@code index}, or null for an index past the end (lenient mode) */
     private Memory at(int index) {
-        int n = memories.size();
+        int n = count;
         if (index >= 0 && index < n) {
-            return memories.get(index);
+            return slots[index];
         }
         String msg = "container '" + name + "' has " + n + " memories, no index " + index;
         if (index < 0 || strict) {
@@ -508,6 +512,10 @@ public class MemoryContainer implements Memory {
         kept = null;
         last = memory;
         memories.add(memory);
+        if (count == slots.length) {
+            slots = Arrays.copyOf(slots, Math.max(8, 2 * count));
+        }
+        slots[count++] = memory;
         for (MemoryObserver o : observers) {
             memory.addMemoryObserver(o);
         }
