@@ -67,8 +67,9 @@ public class MemoryContainer implements Memory {
     private int nextIterate;
     // The choice a tie of MAX/MIN or a stable policy drew; forgotten at every write (CST's randchoice).
     private Memory kept;
-    // Each member's evaluation, read once per selection (members' setters do not take our lock).
+    // Scratch of one selection, under the lock: the weights read once, the indices of a tie.
     private double[] evals = new double[8];
+    private int[] ties = new int[8];
 
     /** An unnamed container on the system clock. */
     public MemoryContainer() {
@@ -200,82 +201,88 @@ public class MemoryContainer implements Memory {
         }
     }
 
-    /** Reads every member's evaluation once into {@link #evals}; null counts as 0. */
-    private double[] snapshot(int n) {
-        double[] e = evals;
-        if (e.length < n) {
-            e = new double[Math.max(n, e.length * 2)];
-            evals = e;
-        }
-        for (int i = 0; i < n; i++) {
-            Double v = slots[i].getEvaluation();
-            e[i] = v == null ? 0.0 : v;
-        }
-        return e;
+    /** A member's evaluation, read once; null counts as 0. */
+    private static double evalOf(Memory m) {
+        Double v = m.getEvaluation();
+        return v == null ? 0.0 : v;
     }
 
     /**
-     * The greatest (or smallest) evaluation; NaN evaluations never win. A tie is drawn uniformly
-     * and the drawn memory kept while it stays among the tied ones and no write comes.
+     * The greatest (or smallest) evaluation; NaN evaluations never win. Each member's evaluation
+     * is read once (members' setters do not take this container's lock), and the indices of the
+     * tied ones are collected in the same pass. A tie is drawn uniformly and the drawn memory kept
+     * while it stays among the tied ones and no write comes through the container.
      */
     private Memory extreme(int n, boolean max) {
-        double[] e = snapshot(n);
-        int first = -1;
+        Memory[] s = slots;
+        int[] tied = ties;
+        if (tied.length < n) {
+            tied = new int[Math.max(n, 2 * tied.length)];
+            ties = tied;
+        }
+        int nTied = 0;
         double best = 0;
-        int ties = 0;
-        for (int i = 0; i < n; i++) {
-            double v = e[i];
-            if (v != v) { // NaN
-                continue;
+        if (max) {
+            for (int i = 0; i < n; i++) {
+                double v = evalOf(s[i]);
+                if (nTied == 0 ? v == v : v > best) { // v == v: not NaN
+                    best = v;
+                    tied[0] = i;
+                    nTied = 1;
+                } else if (v == best && nTied > 0) {
+                    tied[nTied++] = i;
+                }
             }
-            if (first < 0 || (max ? v > best : v < best)) {
-                best = v;
-                first = i;
-                ties = 1;
-            } else if (v == best) {
-                ties++;
+        } else {
+            for (int i = 0; i < n; i++) {
+                double v = evalOf(s[i]);
+                if (nTied == 0 ? v == v : v < best) {
+                    best = v;
+                    tied[0] = i;
+                    nTied = 1;
+                } else if (v == best && nTied > 0) {
+                    tied[nTied++] = i;
+                }
             }
         }
-        if (first < 0) { // every evaluation is NaN: nothing to prefer, draw among all
-            Memory k = kept;
+        if (nTied == 1) {
+            return s[tied[0]];
+        }
+        Memory k = kept;
+        if (nTied == 0) { // every evaluation is NaN: nothing to prefer, draw among all
             if (k == null || !memories.contains(k)) {
-                k = slots[random.nextInt(n)];
+                k = s[random.nextInt(n)];
                 kept = k;
             }
             return k;
         }
-        if (ties == 1) {
-            return slots[first];
-        }
-        Memory k = kept;
         if (k != null) {
-            for (int i = first; i < n; i++) {
-                if (e[i] == best && slots[i] == k) {
+            for (int j = 0; j < nTied; j++) {
+                if (s[tied[j]] == k) {
                     return k;
                 }
             }
         }
-        int pick = random.nextInt(ties);
-        for (int i = first; i < n; i++) {
-            if (e[i] == best && pick-- == 0) {
-                k = slots[i];
-                kept = k;
-                return k;
-            }
-        }
-        throw new AssertionError("tie count out of step"); // unreachable: e is a private snapshot
+        k = s[tied[random.nextInt(nTied)]];
+        kept = k;
+        return k;
     }
 
     private Memory proportional(int n) {
-        double[] e = snapshot(n);
+        Memory[] s = slots;
+        double[] e = evals;
+        if (e.length < n) {
+            e = new double[Math.max(n, 2 * e.length)];
+            evals = e;
+        }
         double total = 0;
         for (int i = 0; i < n; i++) {
-            double w = Math.max(0.0, e[i]); // negative evaluations weigh nothing
+            double w = Math.max(0.0, evalOf(s[i])); // read once; negative evaluations weigh nothing
             e[i] = w;
             total += w;
         }
         if (!(total > 0)) {
-            return slots[random.nextInt(n)];
+            return s[random.nextInt(n)];
         }
         double wheel = random.nextDouble() * total;
         double acc = 0;
