@@ -1,5 +1,7 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.app.report.SensitivityReport;
+import io.github.conaim.experiment.StudyAnalysis;
 import io.github.conaim.experiment.Sweep;
 import io.github.conaim.experiment.SweepDesign;
 import java.io.PrintWriter;
@@ -47,6 +49,11 @@ final class SweepCommand implements Callable<Integer> {
             description = "With --list-jobs: N jobs per printed command (default ${DEFAULT-VALUE}), so that one process runs"
                     + " several jobs and starts its JVM once.")
     int batch;
+
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "After the runs, write the study's report (docs/study-protocol.md's analysis) to FILE, its"
+                    + " plots in a folder beside it; with every job complete, only the report is written.")
+    Path report;
 
     @Option(names = "--status", description = "Print how many jobs are complete, and exit.")
     boolean status;
@@ -104,6 +111,9 @@ final class SweepCommand implements Callable<Integer> {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
+        if (report != null && chosen.stream().allMatch(sweep::isComplete)) {
+            return writeReport(sweep, stdout);
+        }
         sweep.writeDesign();
         AtomicInteger done = new AtomicInteger();
         long t0 = System.nanoTime();
@@ -115,6 +125,16 @@ final class SweepCommand implements Callable<Integer> {
             }
         });
         stdout.printf(Locale.ROOT, "wrote %s: %d jobs in %.1f s%n", out, chosen.size(), (System.nanoTime() - t0) / 1e9);
+        stdout.flush();
+        return report != null ? writeReport(sweep, stdout) : ConaimCli.EXIT_OK;
+    }
+
+    private int writeReport(Sweep sweep, PrintWriter stdout) {
+        StudyAnalysis analysis = new StudyAnalysis(sweep);
+        StudyAnalysis.SettingResult pick = SensitivityReport.write(analysis, report,
+                designFile + " --out " + out + " --report " + report);
+        stdout.println("pick of the rule: " + pick.id() + " " + pick.training().levels() + " " + pick.test().levels());
+        stdout.println("wrote " + report);
         stdout.flush();
         return ConaimCli.EXIT_OK;
     }
