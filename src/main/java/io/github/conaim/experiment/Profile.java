@@ -23,8 +23,20 @@ public enum Profile {
     SPEC(Map.of()),
     /** CST's learner, otherwise the thesis's stated values (and the SPEC's where it states none). */
     CST_THESIS(Map.of("learner", LearnerSemantics.CST.name())),
-    /** Picked by the learning study; see docs/sensitivity.md. */
-    CALIBRATED(Map.of("learner", LearnerSemantics.CST.name()));
+    /**
+     * Setting t55-p3 of the learning study, the first by its pre-registered rule (docs/sensitivity.md):
+     * the CST learner with e = ε, turns in place at ±4 rad/s, |ω| ≤ 7.07 rad/s, collision reward −10,
+     * 200 ms cycles, and tests with ε = 0.05 on a table that keeps learning.
+     */
+    CALIBRATED(Map.of("learner", LearnerSemantics.CST.name(),
+            "cstEMeaning", "GREEDY_IS_EPSILON",
+            "turnLeftWheels", new double[] {-4, 4},
+            "turnRightWheels", new double[] {4, -4},
+            "rotateMaxAngularSpeed", 7.07,
+            "rewardCollision", -10.0,
+            "cyclePeriodMs", 200,
+            "testEpsilon", 0.05,
+            "testLearning", true));
 
     private final Map<String, Object> overrides;
 
