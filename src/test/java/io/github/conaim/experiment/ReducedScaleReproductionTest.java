@@ -1,162 +1,93 @@
 package io.github.conaim.experiment;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.learning.Action;
-import io.github.conaim.learning.StateMode;
-import io.github.conaim.sim.scene.Scene;
-import io.github.conaim.sim.scene.SceneLoader;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.LinkedHashMap;
-import java.util.List;
-import java.util.Map;
-import java.util.function.ToDoubleFunction;
+import java.util.Comparator;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 
 /**
- * Issue 5's reduced-scale reproduction: 60 training episodes of EXP01 (sonar) and EXP02 (salience)
- * in the static scene, seeds 1..5 (the default seed count), every other parameter at its SPEC
- * default (3 greedy test runs of at most 3000 actions). The trained agent is compared with the
- * untrained one, the same agent with a fresh table (every choice a tie broken at random), tested
- * from the same start poses. Means are over the 15 test runs of the five seeds.
- *
- * <p>Two of the issue's three claims do not hold at this scale (nor, for the first, at 1000
- * episodes); their tests are disabled with the reason, see the report of branch exptests. Run them
- * with {@code -Djunit.jupiter.conditions.deactivate=org.junit.*DisabledCondition}.
+ * The calibrated profile at reduced scale: the learning study's four configurations (EXP01-sonar,
+ * EXP02 in its three modes), seeds 1–3, {@value #EPISODES} training episodes, the profile's own
+ * test protocol, each run with its untrained twin, scored by the study's own code
+ * ({@link StudyAnalysis}, docs/study-protocol.md). It asserts what the study found for this
+ * profile's setting and what holds at this scale, and that the claims the study refuted stay
+ * refuted.
  */
 class ReducedScaleReproductionTest {
 
     static final int EPISODES = 60;
-    static final long[] SEEDS = {1, 2, 3, 4, 5};
-    static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
-    static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
 
-    /** The runs of one configuration and seed. */
-    record Runs(ExperimentRun.Output trained, List<EpisodeMetrics> replayed, List<EpisodeMetrics> untrained) {
-    }
+    static final String DESIGN = """
+            {"name": "calibrated-reduced", "profile": "calibrated", "base": {"episodes": %d},
+             "configurations": ["EXP01-sonar", "EXP02-salience", "EXP02-sonar", "EXP02-salience-sonar"],
+             "seeds": [1, 2, 3], "untrainedTwins": true,
+             "factors": [{"name": "profile", "levels": {"calibrated": {}}}], "design": {"type": "full"}}
+            """.formatted(EPISODES);
 
-    static final Map<String, Runs> RUNS = new LinkedHashMap<>();
-    static Path tmp;
+    static Path out;
+    static StudyAnalysis.SettingResult result;
 
     @BeforeAll
-    static void run() throws IOException {
-        tmp = Files.createTempDirectory("conaim-reduced");
-        Scene scene = new SceneLoader().loadStandard("static");
-        ExperimentConfig p = ExperimentConfig.defaults();
-        p.episodes = EPISODES;
-        for (Configuration c : List.of(EXP01, EXP02)) {
-            for (long seed : SEEDS) {
-                Path cp = tmp.resolve(c.slug() + "-" + seed);
-                ExperimentRun.Output o = new ExperimentRun(c, p, scene, seed, cp).run();
-                RUNS.put(c.slug() + "/" + seed, new Runs(o, GreedyTestRuns.run(c, p, scene, seed, cp),
-                        GreedyTestRuns.run(c, p, scene, seed, null)));
-            }
-        }
+    static void run() throws Exception {
+        out = Files.createTempDirectory("conaim-calibrated");
+        Sweep sweep = new Sweep(SweepDesign.parse(DESIGN, "calibrated-reduced"), out);
+        sweep.runAll(sweep.jobs(), 2, (j, ran, wall) -> { });
+        result = new StudyAnalysis(sweep).results().get(0);
     }
 
     @AfterAll
     static void clean() throws IOException {
-        try (var files = Files.walk(tmp)) {
-            for (Path f : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+        try (Stream<Path> files = Files.walk(out)) {
+            for (Path f : files.sorted(Comparator.reverseOrder()).toList()) {
                 Files.deleteIfExists(f);
             }
         }
     }
 
-    private static List<EpisodeMetrics> trained(Configuration c) {
-        List<EpisodeMetrics> rows = new ArrayList<>();
-        for (long s : SEEDS) {
-            rows.addAll(RUNS.get(c.slug() + "/" + s).trained().test());
+    private static String numbers() {
+        StringBuilder b = new StringBuilder(result.claims().toString()).append(", C5 ").append(result.c5());
+        result.trained().forEach((c, s) -> b.append(String.format(java.util.Locale.ROOT,
+                "; %s survival %.1f (untrained %.1f) reward %.1f count %.1f", c.slug(), Statistics.mean(s.survival()),
+                Statistics.mean(result.untrained().get(c).survival()), Statistics.mean(s.reward()),
+                s.meanThesisCount())));
+        return b.toString();
+    }
+
+    @Test
+    void salienceSpaceRewardIsAtLeastFourFifthsOfSonarSpaceReward() {
+        // C3, which the study found for this setting at 1000 episodes, holds at this scale too
+        assertTrue(result.claims().get("C3"), numbers());
+        double ratio = Statistics.mean(result.trained().get(StudyAnalysis.SALIENCE).reward())
+                / Statistics.mean(result.trained().get(StudyAnalysis.SONAR).reward());
+        assertTrue(ratio >= 0.8, "ratio " + ratio + "; " + numbers());
+    }
+
+    @Test
+    void theClaimsTheStudyRefutedStayRefuted() {
+        // C1 (every trained agent beats its untrained twin) and C2 (the salience mode rotates most) hold in
+        // none of the study's 256 settings; this profile's setting held neither C4 at 1000 episodes
+        assertFalse(result.claims().get("C1"), numbers());
+        assertFalse(result.claims().get("C2"), numbers());
+        assertFalse(result.claims().get("C4"), numbers());
+    }
+
+    @Test
+    void everyRunHasItsUntrainedTwinTestedTheSameWay() {
+        for (StudyAnalysis.Scores s : result.untrained().values()) {
+            assertEquals(9, s.survival().length, "3 seeds x 3 test runs");
+            assertEquals(0, s.trainGain().length, "an untrained twin trains nothing");
         }
-        return rows;
-    }
-
-    private static List<EpisodeMetrics> untrained(Configuration c) {
-        List<EpisodeMetrics> rows = new ArrayList<>();
-        for (long s : SEEDS) {
-            rows.addAll(RUNS.get(c.slug() + "/" + s).untrained());
+        for (StudyAnalysis.Scores s : result.trained().values()) {
+            assertEquals(9, s.survival().length);
+            assertEquals(3, s.trainGain().length, "one training curve per seed");
         }
-        return rows;
-    }
-
-    private static double mean(List<EpisodeMetrics> rows, ToDoubleFunction<EpisodeMetrics> f) {
-        return rows.stream().mapToDouble(f).average().orElseThrow();
-    }
-
-    private static double count(List<EpisodeMetrics> rows, Configuration c, Action... actions) {
-        double s = 0;
-        for (Action a : actions) {
-            int i = c.experiment().actions().indexOf(a);
-            s += mean(rows, m -> m.actionCount(i));
-        }
-        return s;
-    }
-
-    private static String summary(String what, List<EpisodeMetrics> t, List<EpisodeMetrics> u) {
-        return String.format("%s: trained steps %.1f reward %.1f, untrained steps %.1f reward %.1f", what,
-                mean(t, EpisodeMetrics::steps), mean(t, EpisodeMetrics::totalReward), mean(u, EpisodeMetrics::steps),
-                mean(u, EpisodeMetrics::totalReward));
-    }
-
-    @Test
-    void theBaselineIsMeasuredExactlyAsTheRunnerTests() {
-        // on the final checkpoint's table the tester gives the runner's own test rows, bit for bit
-        for (Map.Entry<String, Runs> e : RUNS.entrySet()) {
-            assertEquals(e.getValue().trained().test(), e.getValue().replayed(), e.getKey());
-            assertEquals(3, e.getValue().untrained().size());
-        }
-    }
-
-    @Test
-    void learningOverTheSonarsSurvivesLongerAndEarnsMoreThanAnUntrainedAgent() {
-        List<EpisodeMetrics> t = trained(EXP01);
-        List<EpisodeMetrics> u = untrained(EXP01);
-        String s = summary("EXP01-sonar", t, u);
-        assertTrue(mean(t, EpisodeMetrics::steps) > mean(u, EpisodeMetrics::steps), s);
-        assertTrue(mean(t, EpisodeMetrics::totalReward) > mean(u, EpisodeMetrics::totalReward), s);
-    }
-
-    @Test
-    void learningOverSalienceFavoursTheMostRewardedAction() {
-        // eq. 7.3: forward earns 1, a rotation 0.5, nothing 0. An untrained agent picks each of the
-        // 3 actions a third of the time; one that learned anything picks forward more, and earns
-        // more per action.
-        List<EpisodeMetrics> t = trained(EXP02);
-        List<EpisodeMetrics> u = untrained(EXP02);
-        double tForward = count(t, EXP02, Action.MOVE_FORWARD) / mean(t, EpisodeMetrics::steps);
-        double uForward = count(u, EXP02, Action.MOVE_FORWARD) / mean(u, EpisodeMetrics::steps);
-        double tRate = mean(t, EpisodeMetrics::totalReward) / mean(t, EpisodeMetrics::steps);
-        double uRate = mean(u, EpisodeMetrics::totalReward) / mean(u, EpisodeMetrics::steps);
-        String s = String.format("forward share %.3f vs %.3f untrained; reward per action %.3f vs %.3f",
-                tForward, uForward, tRate, uRate);
-        assertTrue(tForward > uForward, s);
-        assertTrue(tRate > uRate, s);
-    }
-
-    @Test
-    @Disabled("Does not hold: at 60 episodes the trained EXP02-salience agent collides sooner and earns less than the"
-            + " untrained one (also at 1000 episodes); see the exptests report")
-    void learningOverSalienceSurvivesLongerAndEarnsMoreThanAnUntrainedAgent() {
-        List<EpisodeMetrics> t = trained(EXP02);
-        List<EpisodeMetrics> u = untrained(EXP02);
-        String s = summary("EXP02-salience", t, u);
-        assertTrue(mean(t, EpisodeMetrics::steps) > mean(u, EpisodeMetrics::steps), s);
-        assertTrue(mean(t, EpisodeMetrics::totalReward) > mean(u, EpisodeMetrics::totalReward), s);
-    }
-
-    @Test
-    @Disabled("Does not hold at 60 episodes: two EXP01 seeds learn to spin in place in the open (about 2000 turns of"
-            + " 3000 actions); see the exptests report")
-    void salienceRotatesTowardsTheWinnerMoreThanTheNonAttentiveAgentTurns() {
-        double rotations = count(trained(EXP02), EXP02, Action.ROTATE_TOWARDS_WINNER);
-        double turns = count(trained(EXP01), EXP01, Action.TURN_LEFT, Action.TURN_RIGHT);
-        assertTrue(rotations > turns, "EXP02-salience rotations " + rotations + ", EXP01 turns " + turns);
     }
 }
