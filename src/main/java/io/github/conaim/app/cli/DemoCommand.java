@@ -3,6 +3,7 @@ package io.github.conaim.app.cli;
 import io.github.conaim.experiment.Checkpoint;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.ExperimentId;
 import io.github.conaim.experiment.ExperimentRun;
 import io.github.conaim.experiment.GreedyDrive;
@@ -67,6 +68,11 @@ final class DemoCommand implements Callable<Integer> {
     @Option(names = "--config", paramLabel = "FILE",
             description = "JSON parameters of the training (see docs/reproduction-howto.md); not with --results.")
     Path config;
+
+    @Option(names = "--profile", paramLabel = "PROFILE", converter = RunOptions.ProfileConverter.class,
+            description = "Parameter profile of the training: ${COMPLETION-CANDIDATES} (default spec; see "
+                    + "docs/resolutions.md); not with --results.")
+    Profile profile;
 
     @Option(names = "--results", paramLabel = "DIR",
             description = "Drive with the table of the stored run DIR/<EXP-mode>/seed-<n>/ (its final checkpoint)"
@@ -144,9 +150,10 @@ final class DemoCommand implements Callable<Integer> {
         if (frames != null && frames <= 0) {
             throw new InputException("--frames must be positive, got " + frames);
         }
-        if (results != null && (config != null || spec.commandLine().getParseResult().hasMatchedOption("--episodes"))) {
-            throw new InputException("--results drives with the stored run's table and parameters: drop --episodes and"
-                    + " --config");
+        if (results != null && (config != null || profile != null
+                || spec.commandLine().getParseResult().hasMatchedOption("--episodes"))) {
+            throw new InputException("--results drives with the stored run's table and parameters: drop --episodes,"
+                    + " --profile and --config");
         }
     }
 
@@ -172,7 +179,8 @@ final class DemoCommand implements Callable<Integer> {
 
     /** Trains in process, into a temporary checkpoint folder, and drives with the final table. */
     private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out) throws IOException {
-        ExperimentConfig p = config == null ? ExperimentConfig.defaults() : ExperimentConfig.load(config);
+        ExperimentConfig base = profile == null ? ExperimentConfig.defaults() : profile.config();
+        ExperimentConfig p = config == null ? base : ExperimentConfig.load(config, base);
         p.episodes = episodes;
         p.testRuns = 0;
         p.checkpointEvery = episodes; // only the final table is needed
