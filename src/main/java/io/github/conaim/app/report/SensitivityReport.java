@@ -152,7 +152,8 @@ public final class SensitivityReport {
         md.append("## Main effects\n\n");
         md.append("Effect of a factor = mean over the settings at its second level minus the mean at its first ")
                 .append("(each setting's value is its mean over the 9 test runs), with a 95% Welch interval. ")
-                .append("Factors a configuration does not read have no effect on it by construction.\n\n");
+                .append("Bold: the interval excludes 0. \"not read\": the configuration's agent does not use what the ")
+                .append("factor changes, so its settings share their runs.\n\n");
         md.append("| factor | levels (first → second) |\n|---|---|\n");
         for (SweepDesign.Factor fa : allFactors(d)) {
             md.append("| ").append(fa.name()).append(" | ").append(String.join(" → ", fa.levelNames())).append(" |\n");
@@ -172,8 +173,7 @@ public final class SensitivityReport {
             for (SweepDesign.Factor fa : allFactors(d)) {
                 md.append("| ").append(fa.name()).append(" |");
                 for (Configuration c : d.configurations()) {
-                    Statistics.Estimate e = mainEffect(all, fa, c, sc);
-                    md.append(' ').append(effect(e)).append(" |");
+                    md.append(' ').append(relevant(d, fa, c) ? effect(mainEffect(all, fa, c, sc)) : "not read").append(" |");
                 }
                 md.append('\n');
             }
@@ -193,6 +193,9 @@ public final class SensitivityReport {
                 List<SweepDesign.Factor> fs = allFactors(d);
                 for (int i = 0; i < fs.size(); i++) {
                     for (int j = i + 1; j < fs.size(); j++) {
+                        if (!relevant(d, fs.get(i), c) || !relevant(d, fs.get(j), c)) {
+                            continue;
+                        }
                         Statistics.Estimate e = interaction(all, fs.get(i), fs.get(j), c, sc);
                         if (!Double.isNaN(e.value())) {
                             found.add(new Object[] {fs.get(i).name() + " × " + fs.get(j).name(), e});
@@ -276,6 +279,30 @@ public final class SensitivityReport {
         return v.length == 0 ? Double.NaN : Statistics.mean(v);
     }
 
+    /**
+     * @return whether configuration {@code c}'s agent reads what factor {@code fa} changes: in some
+     *         setting of the design, moving {@code fa} to its other level changes the agent's
+     *         effective parameters
+     */
+    static boolean relevant(SweepDesign d, SweepDesign.Factor fa, Configuration c) {
+        boolean test = d.testFactors().contains(fa);
+        for (SweepDesign.Setting s : d.settings()) {
+            SweepDesign.Setting t = d.tests().get(0);
+            SweepDesign.Setting varied = test ? t : s;
+            for (String level : fa.levelNames()) {
+                java.util.Map<String, String> m = new java.util.LinkedHashMap<>(varied.levels());
+                m.put(fa.name(), level);
+                SweepDesign.Setting other = new SweepDesign.Setting(varied.index(), varied.id(), m);
+                String a = d.params(s, t).effectiveFor(c).toJson();
+                String b = (test ? d.params(s, other) : d.params(other, t)).effectiveFor(c).toJson();
+                if (!a.equals(b)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
     static Statistics.Estimate mainEffect(List<SettingResult> all, SweepDesign.Factor fa, Configuration c, Score sc) {
         if (fa.levels().size() != 2) {
             return new Statistics.Estimate(Double.NaN, Double.NaN, Double.NaN, 0);
@@ -348,7 +375,8 @@ public final class SensitivityReport {
             List<Double> y = new ArrayList<>();
             List<Double> err = new ArrayList<>();
             for (SweepDesign.Factor f : fs) {
-                Statistics.Estimate e = mainEffect(all, f, c, sc);
+                Statistics.Estimate e = relevant(d, f, c) ? mainEffect(all, f, c, sc)
+                        : new Statistics.Estimate(Double.NaN, Double.NaN, Double.NaN, 0);
                 y.add(Double.isNaN(e.value()) ? 0.0 : e.value());
                 err.add(Double.isNaN(e.halfWidth()) ? 0.0 : e.halfWidth());
             }
@@ -371,6 +399,9 @@ public final class SensitivityReport {
     private static String f(double v) {
         if (Double.isNaN(v)) {
             return "–";
+        }
+        if (Math.abs(v) < 1e-9) {
+            return "0";
         }
         return Math.abs(v) >= 100 ? String.format(Locale.ROOT, "%.0f", v) : String.format(Locale.ROOT, "%.3g", v);
     }
