@@ -2,8 +2,10 @@ package io.github.conaim.experiment;
 
 import io.github.conaim.learning.LearnerSemantics;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 
 /**
  * Named sets of the parameters the thesis leaves open (docs/resolutions.md says which value each
@@ -45,6 +47,46 @@ public enum Profile {
     /** @return the command-line name: {@code spec}, {@code cst-thesis}, {@code calibrated} */
     public String label() {
         return name().toLowerCase(Locale.ROOT).replace('_', '-');
+    }
+
+    /**
+     * The fields of a run's scale rather than of its agent: how long it trains and tests, how often it
+     * writes a checkpoint, the window of its curves. {@code --quick}, {@code --episodes} and
+     * {@code --test-runs} change them, so {@link #differences} ignores them.
+     */
+    public static final List<String> SCALE_FIELDS = List.of("episodes", "testRuns", "checkpointEvery", "windowSize");
+
+    /**
+     * @param name a folder's name
+     * @return the profile whose {@link #label()} it is exactly ({@code spec}, {@code cst-thesis},
+     *         {@code calibrated}), if any
+     */
+    public static Optional<Profile> ofLabel(String name) {
+        for (Profile p : values()) {
+            if (p.label().equals(name)) {
+                return Optional.of(p);
+            }
+        }
+        return Optional.empty();
+    }
+
+    /**
+     * How a run's stored parameters differ from this profile's, as the configuration uses them: both
+     * sides are normalised by {@link ExperimentConfig#effectiveFor} (fields the configuration's agent
+     * never reads are put back to their defaults) and the {@link #SCALE_FIELDS} are taken from the
+     * stored side.
+     *
+     * @param stored        a run's {@code config.json}
+     * @param configuration the run's configuration
+     * @return {@code "field: stored vs profile"} per differing field; empty when the run is this profile's
+     */
+    public List<String> differences(ExperimentConfig stored, Configuration configuration) {
+        ExperimentConfig mine = config();
+        mine.episodes = stored.episodes;
+        mine.testRuns = stored.testRuns;
+        mine.checkpointEvery = stored.checkpointEvery;
+        mine.windowSize = stored.windowSize;
+        return stored.effectiveFor(configuration).differences(mine.effectiveFor(configuration));
     }
 
     /**

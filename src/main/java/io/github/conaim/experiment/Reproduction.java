@@ -89,6 +89,24 @@ public final class Reproduction {
     }
 
     /**
+     * Checks, before anything runs, what {@link #runJob} would refuse: a complete run made with other
+     * parameters, or an interrupted run when resuming was not asked for.
+     *
+     * @throws IllegalArgumentException naming the first such folder
+     */
+    public void checkStored(List<Job> jobs) {
+        for (Job job : jobs) {
+            Path dir = job.dir(out);
+            if (ResultsStore.isComplete(dir)) {
+                requireSameParameters(dir);
+            } else if (!resume && Files.exists(dir.resolve(CHECKPOINT_DIR).resolve(Checkpoint.MARKER))) {
+                throw new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume to continue it,"
+                        + " or remove the folder to start again");
+            }
+        }
+    }
+
+    /**
      * Runs the jobs on {@code threads} workers; the first failure stops the others.
      *
      * @return the results of the jobs that ran (skipped ones are absent)

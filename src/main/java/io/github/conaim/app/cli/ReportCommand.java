@@ -1,14 +1,20 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.app.report.ProfilesReport;
 import io.github.conaim.app.report.ReproductionReport;
+import io.github.conaim.experiment.Profile;
+import io.github.conaim.experiment.ProfileComparison;
 import io.github.conaim.experiment.ResultsScan;
 import io.github.conaim.experiment.ResultsStore;
 import io.github.conaim.app.report.TrajectoryRenderer;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -68,24 +74,99 @@ final class ReportCommand implements Callable<Integer> {
                 throw new InputException("results folder " + d + ": no such directory");
             }
         }
-        ResultsScan scan = ResultsStore.scan(resultDirs);
-        if (scan.runs().isEmpty() && scan.incomplete().isEmpty()) {
+        PrintWriter e = spec.commandLine().getErr();
+        List<ProfileComparison.RunSet> sets = sets(expand(resultDirs, e));
+        int runs = 0;
+        int incomplete = 0;
+        for (ProfileComparison.RunSet s : sets) {
+            runs += s.scan().runs().size();
+            incomplete += s.scan().incomplete().size();
+        }
+        if (runs == 0 && incomplete == 0) {
             throw new InputException("no run folders (<slug>/seed-<n>, e.g. EXP02-salience/seed-1) under "
                     + String.join(", ", resultDirs.stream().map(Path::toString).toList()));
         }
-        ReproductionReport.Written w = ReproductionReport.write(scan,
-                resultDirs.stream().map(Path::toString).toList(), out, TrajectoryRenderer.discover());
+        ProfilesReport.Written w = ProfilesReport.write(sets, ReproduceCommand.command("report",
+                spec.commandLine().getParseResult().originalArgs()), out, TrajectoryRenderer.discover());
         PrintWriter o = spec.commandLine().getOut();
-        o.printf("wrote %s and %d plots in %s (%d complete runs of %d configurations, %d incomplete)%n",
-                w.markdown(), w.plots().size(), w.plotDir(), w.runs(), w.configurations(), w.incomplete());
+        for (ReproductionReport.Written d : w.details()) {
+            o.printf("wrote %s and %d plots in %s (%d complete runs of %d configurations, %d incomplete)%n",
+                    d.markdown(), d.plots().size(), d.plotDir(), d.runs(), d.configurations(), d.incomplete());
+        }
+        if (w.details().size() != 1) {
+            o.printf("wrote %s (the summary of %d profiles: %s)%n", w.summary(), sets.size(),
+                    String.join(", ", sets.stream().map(ProfileComparison.RunSet::label).toList()));
+        }
         o.flush();
-        if (!w.failedPlots().isEmpty()) {
-            PrintWriter e = spec.commandLine().getErr();
-            for (Map.Entry<String, String> f : w.failedPlots().entrySet()) {
+        for (ReproductionReport.Written d : w.details()) {
+            for (Map.Entry<String, String> f : d.failedPlots().entrySet()) {
                 e.println("conaim report: warning: plot " + f.getKey() + " not drawn: " + f.getValue());
             }
-            e.flush();
         }
+        e.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /**
+     * A folder with sub-folders named after profiles ({@code OUT} of a {@code reproduce --profiles}
+     * run) stands for those sub-folders.
+     */
+    static List<Path> expand(List<Path> dirs, PrintWriter err) {
+        List<Path> out = new ArrayList<>();
+        for (Path d : dirs) {
+            List<Path> children = new ArrayList<>();
+            for (Profile p : Profile.values()) {
+                Path c = d.resolve(p.label());
+                if (Files.isDirectory(c)) {
+                    children.add(c);
+                }
+            }
+            if (children.isEmpty() || Profile.ofLabel(fileName(d)).isPresent()) {
+                out.add(d);
+            } else {
+                err.println("conaim report: " + d + " holds profile folders: reporting "
+                        + String.join(", ", children.stream().map(Path::toString).toList()));
+                out.addAll(children);
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Groups the folders into sets of runs, one per profile ({@link ProfileComparison#recognise}: by the
+     * folder's name, else by its runs' parameters); a folder of no profile is a set named after it. Folders
+     * of the same name merge (copies of one sweep from several machines).
+     */
+    static List<ProfileComparison.RunSet> sets(List<Path> dirs) {
+        Map<String, List<Path>> folders = new LinkedHashMap<>();
+        Map<String, Optional<Profile>> profiles = new LinkedHashMap<>();
+        Map<String, ResultsScan> scans = new LinkedHashMap<>();
+        for (Path d : dirs) {
+            ResultsScan scan = ResultsStore.scan(List.of(d));
+            Optional<Profile> p = ProfileComparison.recognise(d, scan);
+            String label = p.map(Profile::label).orElse(otherLabel(d));
+            folders.computeIfAbsent(label, k -> new ArrayList<>()).add(d);
+            profiles.put(label, p);
+            scans.put(label, scan);
+        }
+        List<ProfileComparison.RunSet> out = new ArrayList<>();
+        for (Map.Entry<String, List<Path>> f : folders.entrySet()) {
+            ResultsScan scan = f.getValue().size() == 1 ? scans.get(f.getKey()) : ResultsStore.scan(f.getValue());
+            out.add(new ProfileComparison.RunSet(f.getKey(), profiles.get(f.getKey()),
+                    f.getValue().stream().map(Path::toString).toList(), scan));
+        }
+        return out;
+    }
+
+    /** The name of a set of no profile: its folder's name, made safe for a file name. */
+    private static String otherLabel(Path d) {
+        String name = fileName(d).replaceAll("[^A-Za-z0-9._-]", "-");
+        // reproduction-piaget.md is the Piagetian report's name
+        return name.isEmpty() ? "runs" : name.equals("piaget") ? "piaget-runs" : name;
+    }
+
+    private static String fileName(Path d) {
+        Path n = d.toAbsolutePath().normalize().getFileName();
+        return n == null ? "" : n.toString();
     }
 }

@@ -4,8 +4,12 @@ import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.ExperimentId;
 import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.Profile;
+import io.github.conaim.experiment.ProfileComparison;
 import io.github.conaim.experiment.Reproduction;
+import io.github.conaim.experiment.ResultsStore;
 import io.github.conaim.experiment.RunResult;
+import io.github.conaim.app.report.ProfilesReport;
 import io.github.conaim.app.report.ReproductionReport;
 import io.github.conaim.app.report.TrajectoryRenderer;
 import java.io.PrintWriter;
@@ -14,6 +18,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -25,11 +30,18 @@ import picocli.CommandLine.Model.CommandSpec;
 /** Reproduces the thesis: the 14 configurations of EXP01–EXP06 over several seeds, and the report. */
 @Command(name = "reproduce",
         header = "Reproduce EXP01-EXP06 over several seeds and write the report.", mixinStandardHelpOptions = true,
-        description = {"Run EXP01-EXP06 (14 configurations) over several seeds and write the reproduction report.",
-            "Runs go in parallel into OUT/<EXP-mode>/seed-<n>/; the report (OUT/reproduction.md, plots in"
-                + " OUT/reproduction/) compares them with the thesis. Tracked files are rewritten only with"
-                + " --update-docs, which writes the report to " + ReproduceCommand.DOCS_REPORT + " instead.",
-            "--quick is a reduced run: one seed, 100 episodes per configuration, into results/quick."})
+        description = {"Run EXP01-EXP06 (14 configurations) over several seeds for each parameter profile and write the"
+                + " reproduction report.",
+            "Runs go in parallel into OUT/<profile>/<EXP-mode>/seed-<n>/, one folder per profile (default: the"
+                + " calibrated profile only, into OUT/calibrated). The report (OUT/reproduction.md, plots in"
+                + " OUT/reproduction/) opens with a one-line verdict and compares the runs with the thesis; with several"
+                + " profiles it is a summary, side by side, and each profile's detailed report is written beside it as"
+                + " reproduction-<profile>.md. Tracked files are rewritten only with --update-docs, which writes the"
+                + " report to " + ReproduceCommand.DOCS_REPORT + " instead.",
+            "--quick is a reduced run: one seed, 100 episodes per configuration, into results/quick."},
+        exitCodeListHeading = "Exit codes:%n",
+        exitCodeList = {"0:done", "1:failure", "2:bad arguments or input: a bad option value or parameter file, or a"
+                + " results folder holding runs made with other parameters"})
 final class ReproduceCommand implements Callable<Integer> {
 
     /** Episodes per configuration of {@code --quick}. */
@@ -78,6 +90,11 @@ final class ReproduceCommand implements Callable<Integer> {
             description = "Print one 'conaim run' command per job, for a batch scheduler, and exit; merge with 'conaim report'.")
     boolean listJobs;
 
+    @Option(names = "--profiles", paramLabel = "PROFILE", split = ",", converter = RunOptions.ProfileConverter.class,
+            description = "Parameter profiles to run, each into OUT/<profile>/, e.g. --profiles spec,cst-thesis,calibrated"
+                    + " (${COMPLETION-CANDIDATES}; default calibrated; --profile P is one profile).")
+    List<Profile> profiles;
+
     @Mixin
     RunOptions options;
 
@@ -88,7 +105,11 @@ final class ReproduceCommand implements Callable<Integer> {
     public Integer call() throws InterruptedException {
         int n = seeds != null ? seeds : quick ? 1 : 5;
         Path root = out != null ? out : quick ? Path.of("results", "quick") : Path.of("results");
-        ExperimentConfig p = options.parameters(quick ? QUICK_EPISODES : null);
+        List<Profile> chosen = profiles();
+        List<ExperimentConfig> params = new ArrayList<>();
+        for (Profile pr : chosen) {
+            params.add(options.parameters(pr, quick ? QUICK_EPISODES : null));
+        }
         Path md = reportPath(report, updateDocs, root.resolve(REPORT_NAME));
         if (noReport && (report != null || updateDocs)) {
             throw new InputException("--no-report writes no report: drop --report and --update-docs");
@@ -99,11 +120,15 @@ final class ReproduceCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--first-seed must not be negative, got " + firstSeed);
         }
         if (listJobs) {
-            for (Job j : all) {
-                stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
-                        + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
-                        + j.seed() + " --out " + Shell.quote(root.toString()) + passEpisodes(p)
-                        + options.passThrough() + " --no-progress");
+            for (int i = 0; i < chosen.size(); i++) {
+                Profile pr = chosen.get(i);
+                for (Job j : all) {
+                    stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
+                            + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
+                            + j.seed() + " --profile " + pr.label() + " --out "
+                            + Shell.quote(profileDir(root, pr).toString()) + passEpisodes(params.get(i))
+                            + options.passThroughWithoutProfile() + " --no-progress");
+                }
             }
             stdout.flush();
             return ConaimCli.EXIT_OK;
@@ -112,27 +137,90 @@ final class ReproduceCommand implements Callable<Integer> {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
-        long t0 = System.nanoTime();
-        List<RunResult> results;
-        try (ProgressReporter bar = new ProgressReporter("reproduce", all, p.episodes, p.testRuns,
-                !options.noProgress, System.err)) {
-            results = new Reproduction(p, root, options.resume).runAll(all, threads, bar);
+        List<Reproduction> reproductions = new ArrayList<>();
+        for (int i = 0; i < chosen.size(); i++) {
+            Reproduction r = new Reproduction(params.get(i), profileDir(root, chosen.get(i)), options.resume);
+            r.checkStored(all); // refuse a conflicting folder before any profile runs
+            reproductions.add(r);
         }
-        double wall = (System.nanoTime() - t0) / 1e9;
-        long cycles = 0;
-        for (RunResult r : results) {
-            stdout.println(RunCommand.summary(r));
-            cycles += r.totalCycles();
+        for (int i = 0; i < chosen.size(); i++) {
+            Path dir = profileDir(root, chosen.get(i));
+            ExperimentConfig p = params.get(i);
+            long t0 = System.nanoTime();
+            List<RunResult> results;
+            String task = chosen.size() == 1 ? "reproduce" : "reproduce " + chosen.get(i).label();
+            try (ProgressReporter bar = new ProgressReporter(task, all, p.episodes, p.testRuns, !options.noProgress,
+                    System.err)) {
+                results = reproductions.get(i).runAll(all, threads, bar);
+            }
+            double wall = (System.nanoTime() - t0) / 1e9;
+            long cycles = 0;
+            for (RunResult r : results) {
+                stdout.println(RunCommand.summary(r));
+                cycles += r.totalCycles();
+            }
+            stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
+                    all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));
+            stdout.println("wrote " + dir + " (" + results.size() + " runs)");
+            stdout.flush();
         }
-        stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
-                all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));
-        stdout.println("wrote " + root + " (" + results.size() + " runs)");
         if (!noReport) {
-            ReproductionReport.Written w = ReproductionReport.write(List.of(root), md, TrajectoryRenderer.discover());
-            stdout.println("wrote " + w.markdown() + " and " + w.plots().size() + " plots in " + w.plotDir());
+            List<ProfileComparison.RunSet> sets = new ArrayList<>();
+            for (Profile pr : chosen) {
+                Path dir = profileDir(root, pr);
+                sets.add(new ProfileComparison.RunSet(pr.label(), Optional.of(pr), List.of(dir.toString()),
+                        ResultsStore.scan(List.of(dir))));
+            }
+            ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover());
+            printWritten(stdout, w);
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /** Prints what a report wrote: each detailed report with its plots, then a summary of several. */
+    static void printWritten(PrintWriter stdout, ProfilesReport.Written w) {
+        for (ReproductionReport.Written d : w.details()) {
+            stdout.println("wrote " + d.markdown() + " and " + d.plots().size() + " plots in " + d.plotDir());
+        }
+        if (w.details().size() != 1) {
+            stdout.println("wrote " + w.summary() + " (the summary of " + w.details().size() + " profiles)");
+        }
+    }
+
+    /** @return the profiles to run: --profiles, else --profile, else the calibrated one */
+    private List<Profile> profiles() {
+        if (profiles != null && options.profile != null) {
+            throw new InputException("--profile " + options.profile.label() + " and --profiles: give one of them");
+        }
+        if (profiles != null && !profiles.isEmpty()) {
+            return List.copyOf(new LinkedHashSet<>(profiles));
+        }
+        return List.of(options.profile != null ? options.profile : Profile.CALIBRATED);
+    }
+
+    /** @return where the runs of {@code p} go: {@code OUT/<label>} */
+    static Path profileDir(Path root, Profile p) {
+        return root.resolve(p.label());
+    }
+
+    /** @return this command as typed, for the report's header */
+    private String commandLine() {
+        return command("reproduce", spec.commandLine().getParseResult().originalArgs());
+    }
+
+    /** @return {@code scripts/conaim NAME ARGS...}, each argument quoted for a POSIX shell */
+    static String command(String name, List<String> args) {
+        StringBuilder sb = new StringBuilder("scripts/conaim");
+        List<String> a = new ArrayList<>(args);
+        if (!a.isEmpty() && a.get(0).equals(name)) {
+            a.remove(0);
+        }
+        sb.append(' ').append(name);
+        for (String x : a) {
+            sb.append(' ').append(Shell.quote(x));
+        }
+        return sb.toString();
     }
 
     /**

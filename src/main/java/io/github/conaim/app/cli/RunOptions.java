@@ -23,8 +23,8 @@ final class RunOptions {
 
     @Option(names = "--profile", paramLabel = "PROFILE", converter = ProfileConverter.class,
             description = "Parameter profile: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the SPEC's resolutions "
-                    + "(the default), CST's learner with the thesis's values, or the learning study's pick; see "
-                    + "docs/resolutions.md.")
+                    + "(run's default), CST's learner with the thesis's values, or the learning study's pick "
+                    + "(reproduce's default); see docs/resolutions.md.")
     Profile profile;
 
     @Option(names = "--config", paramLabel = "FILE",
@@ -46,7 +46,18 @@ final class RunOptions {
 
     /** @return the parameters: the file's (or the defaults), then the command-line overrides */
     ExperimentConfig parameters(Integer defaultEpisodes) {
-        ExperimentConfig base = profile == null ? ExperimentConfig.defaults() : profile.config();
+        return parameters(profile, defaultEpisodes);
+    }
+
+    /**
+     * @param base the profile the parameters start from (null: the SPEC's defaults)
+     * @return the parameters: {@code base}'s, then the file's, then the command-line overrides
+     */
+    ExperimentConfig parameters(Profile base, Integer defaultEpisodes) {
+        return build(base == null ? ExperimentConfig.defaults() : base.config(), defaultEpisodes);
+    }
+
+    private ExperimentConfig build(ExperimentConfig base, Integer defaultEpisodes) {
         ExperimentConfig p = config == null ? base : ExperimentConfig.load(config, base);
         if (episodes != null) {
             p.episodes = episodes;
@@ -68,10 +79,12 @@ final class RunOptions {
 
     /** @return the options as they would be passed again, for {@code --list-jobs} */
     String passThrough() {
+        return (profile != null ? " --profile " + profile.label() : "") + passThroughWithoutProfile();
+    }
+
+    /** @return the options but {@code --profile} as they would be passed again */
+    String passThroughWithoutProfile() {
         StringBuilder sb = new StringBuilder();
-        if (profile != null) {
-            sb.append(" --profile ").append(profile.label());
-        }
         if (config != null) {
             sb.append(" --config ").append(Shell.quote(config.toString()));
         }

@@ -109,6 +109,12 @@ public final class ReproductionReport {
      */
     public static Written write(ResultsScan scan, List<String> sourceNames, Path markdown,
             TrajectoryRenderer renderer) {
+        return write(scan, sourceNames, markdown, renderer, ReportMarkdown.Header.DEFAULT);
+    }
+
+    /** Writes the report of runs already scanned, under {@code head}. */
+    static Written write(ResultsScan scan, List<String> sourceNames, Path markdown, TrajectoryRenderer renderer,
+            ReportMarkdown.Header head) {
         Objects.requireNonNull(renderer, "renderer");
         Path plotDir = plotDir(markdown);
         String linkPrefix = plotDir.getFileName().toString() + "/";
@@ -124,7 +130,7 @@ public final class ReproductionReport {
             public Optional<String> failure(String name) {
                 return Optional.ofNullable(failed.get(name));
             }
-        });
+        }, head);
         Map<Configuration, ConfigurationSummary> summaries = text.summaries();
         for (ConfigurationSummary s : summaries.values()) {
             Configuration c = s.configuration();
@@ -194,7 +200,7 @@ public final class ReproductionReport {
         }
     }
 
-    private static void removeStalePlots(Path dir, java.util.Set<String> keep) {
+    static void removeStalePlots(Path dir, java.util.Set<String> keep) {
         if (!Files.isDirectory(dir)) {
             return;
         }
@@ -217,7 +223,7 @@ public final class ReproductionReport {
      * The section pointing to the Piagetian experiments (Tables 5.1, 5.2), whose runs have their own
      * generated report beside this one; empty when there is none.
      */
-    private static String beyondTheThesis(Path markdown) {
+    static String beyondTheThesis(Path markdown) {
         Path sibling = markdown.toAbsolutePath().resolveSibling(PIAGET_REPORT);
         if (!java.nio.file.Files.exists(sibling)) {
             return "";
