@@ -24,11 +24,17 @@ import picocli.CommandLine.Spec;
 
 /**
  * {@code conaim report}: reads every stored run ({@code <slug>/seed-<n>/}) under one or more result
- * folders (for example those of a batch sweep's jobs), merges them and writes the reproduction
- * report with its plots in a folder beside it ({@code results/reproduction.md} and
- * {@code results/reproduction/} by default; {@code --update-docs} refreshes the committed
- * {@code docs/reproduction.md} and {@code docs/reproduction/} instead). Folders without {@code summary.json} are listed in the report as
- * incomplete runs; a complete run with a missing or malformed file stops the command (exit 2).
+ * folders, groups the folders by parameter profile and writes the reproduction report
+ * ({@code results/reproduction.md} by default; {@code --update-docs} refreshes the committed
+ * {@code docs/reproduction.md} instead). A folder's profile is the one its name is the label of
+ * ({@code OUT/spec}, {@code OUT/calibrated}), else the one profile whose parameters every run under
+ * it has, with the scale fields ignored ({@link io.github.conaim.experiment.ProfileComparison#recognise});
+ * a folder of no profile is a set of its own, named after it; folders of the same profile or name
+ * merge (a sweep's copies from several machines). A folder holding profile folders stands for them.
+ * One set gives one report with its plots in a folder beside it; several give a summary comparing
+ * them and, beside it, {@code <stem>-<label>.md} per set. Folders without {@code summary.json} are
+ * listed as incomplete runs; a complete run with a missing or malformed file stops the command
+ * (exit 2).
  */
 @Command(name = "report",
         header = "Merge result folders and write the reproduction report with its plots.", mixinStandardHelpOptions = true, sortOptions = false,
@@ -37,7 +43,12 @@ import picocli.CommandLine.Spec;
             "By default the report goes under results/, never over a tracked file; --update-docs refreshes the"
                 + " committed docs/reproduction.md and its plots.",
             "A run folder is <slug>/seed-<n>/ (e.g. EXP02-salience/seed-1/) anywhere under RESULTS_DIR; it is"
-                + " complete when it has summary.json."},
+                + " complete when it has summary.json.",
+            "Each RESULTS_DIR is one parameter profile's: the profile it is named after (spec, cst-thesis,"
+                + " calibrated), else the one whose parameters all its runs have (episodes, test runs, checkpoint"
+                + " interval and window aside), else a set named after the folder. A folder with profile"
+                + " sub-folders (OUT of 'reproduce --profiles') stands for them. Folders of one profile merge;"
+                + " several profiles give a summary, side by side, and REPORT-<profile>.md beside it for each."},
         exitCodeListHeading = "Exit codes:%n",
         exitCodeList = {"0:done", "1:failure", "2:bad arguments or input: a missing folder, no runs found, or a malformed"
                 + " result file"})
