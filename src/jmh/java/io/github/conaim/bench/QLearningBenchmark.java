@@ -21,7 +21,7 @@ import org.openjdk.jmh.annotations.Warmup;
 
 /**
  * One learner step as the Learner Codelet makes it: one ε-greedy selection plus one Q update, on
- * a 5^8-state table (SPEC §6, issue 5: target ≤ 50 ns/op).
+ * a 5^8-state table (SPEC §6; target ≤ 50 ns/op).
  *
  * <p>{@code states=visited}: the trajectory walks 4096 distinct states, about what one training
  * run visits, so the rows stay in cache as they do in a real run. {@code states=uniform}: every

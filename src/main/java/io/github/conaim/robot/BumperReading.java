@@ -3,7 +3,7 @@ package io.github.conaim.robot;
 import java.util.Arrays;
 
 /**
- * One reading of a bumper ring of contact sensors (issue 6): per segment, whether it was in
+ * One reading of a bumper ring of contact sensors: per segment, whether it was in
  * contact during the last cycle, and the simulated time of its last contact since the reset.
  * Immutable; the arrays are copied in and out.
  *

@@ -1,7 +1,7 @@
 package io.github.conaim.robot;
 
 /**
- * Optional senses of a body beyond {@link OutsideCommunication} (issue 6; the real Pioneer had
+ * Optional senses of a body beyond {@link OutsideCommunication} (the real Pioneer had
  * neither, thesis §7.2): a bumper ring of contact sensors and a left/right microphone pair. A body
  * that has them implements this interface next to {@code OutsideCommunication}, which stays
  * unchanged; minds test {@code body instanceof TouchAndHearing}.

@@ -1,7 +1,7 @@
 package io.github.conaim.sim;
 
 /**
- * The geometry of the simulated bumper ring (issue 6): {@code N} contact segments around the
+ * The geometry of the simulated bumper ring: {@code N} contact segments around the
  * robot's body, split by bearing from the body's centre (the axle midpoint). Segment k covers the
  * bearings {@code (β_k − π/N, β_k + π/N]} around its centre {@code β_k = π − (k + ½)·2π/N}, so
  * index 0 is the rear-left segment and the indices run clockwise, as the sonars do (index 0

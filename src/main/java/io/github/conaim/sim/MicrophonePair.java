@@ -5,7 +5,7 @@ import io.github.conaim.sim.scene.SoundSource;
 import java.util.List;
 
 /**
- * The simulated microphone pair (issue 6): a left and a right microphone on the robot's sides, at
+ * The simulated microphone pair: a left and a right microphone on the robot's sides, at
  * {@code (x, ±y)} in the robot frame (default (0, ±0.20) m: on the axle line, 1 cm outside the
  * 0.381 m wide body). Each hears every sound source that is on at the sensing time with intensity
  *

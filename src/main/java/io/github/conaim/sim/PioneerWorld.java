@@ -84,7 +84,7 @@ public final class PioneerWorld {
     private final List<Pioneer> robots = new ArrayList<>();
     private final Pioneer attentive;
     private final Map<Pioneer, Boolean> touched = new IdentityHashMap<>();
-    /** Bumper, microphones, moving objects and touch sources of the attentive robot (issue 6). */
+    /** Bumper, microphones, moving objects and touch sources of the attentive robot. */
     private final BumperRing bumperRing = new BumperRing(BumperRing.DEFAULT_SEGMENTS);
     private final MicrophonePair microphones = MicrophonePair.P3DX;
     private final StimulusField stimuli;

@@ -14,7 +14,7 @@ import io.github.conaim.sim.scene.Scene;
  * 8 sonars, 180-ray laser, ground truth and wheels, plus the simulation side (reset, step,
  * collision). Readings are the ones sensed at the end of the last {@link #step()} or reset, so
  * reading a sensor twice within a cycle gives the same values (and never draws new noise).
- * It also has the simulated bumper ring and microphone pair ({@link TouchAndHearing}, issue 6).
+ * It also has the simulated bumper ring and microphone pair ({@link TouchAndHearing}).
  */
 public final class SimOutsideCommunication implements SimulatedBody, TouchAndHearing {
 

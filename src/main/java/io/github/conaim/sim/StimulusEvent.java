@@ -1,7 +1,7 @@
 package io.github.conaim.sim;
 
 /**
- * Something that happened to the attentive robot's senses (issue 6), logged by the world for the
+ * Something that happened to the attentive robot's senses, logged by the world for the
  * experiments' metrics: a touch source's first contact, or the onset of a beep.
  *
  * @param kind   what happened

@@ -22,7 +22,7 @@ import org.dyn4j.geometry.Vector2;
 import org.dyn4j.world.World;
 
 /**
- * The attentive robot's touch and hearing, and the scene's stimulus bodies (issue 6), for
+ * The attentive robot's touch and hearing, and the scene's stimulus bodies, for
  * {@link PioneerWorld}:
  * <ul>
  *   <li><b>Bumper.</b> After every physics step, every contact point dyn4j reports between the

@@ -43,7 +43,7 @@ class ExperimentConfigTest {
         assertEquals(0.5, c.rewardTurn);
         assertEquals(0.0, c.rewardDoNothing);
         assertEquals(0.0, c.rewardCollision);
-        // SPEC §1: 100 ms cycles; issue 5: checkpoints every 50 episodes; windows of 50
+        // SPEC §1: 100 ms cycles; checkpoints every 50 episodes; windows of 50
         assertEquals(100, c.cyclePeriodMs);
         assertEquals(50, c.checkpointEvery);
         assertEquals(50, c.windowSize);

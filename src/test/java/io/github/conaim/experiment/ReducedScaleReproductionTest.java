@@ -21,14 +21,14 @@ import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 
 /**
- * Issue 5's reduced-scale reproduction: 60 training episodes of EXP01 (sonar) and EXP02 (salience)
+ * The reduced-scale reproduction: 60 training episodes of EXP01 (sonar) and EXP02 (salience)
  * in the static scene, seeds 1..5 (the default seed count), every other parameter at its SPEC
  * default (3 greedy test runs of at most 3000 actions). The trained agent is compared with the
  * untrained one, the same agent with a fresh table (every choice a tie broken at random), tested
  * from the same start poses. Means are over the 15 test runs of the five seeds.
  *
- * <p>Two of the issue's three claims do not hold at this scale (nor, for the first, at 1000
- * episodes); their tests are disabled with the reason, see the report of branch exptests. Run them
+ * <p>Two of its three claims do not hold at this scale (nor, for the first, at 1000 episodes);
+ * their tests are disabled with the reason (docs/reproduction-notes.md has the numbers). Run them
  * with {@code -Djunit.jupiter.conditions.deactivate=org.junit.*DisabledCondition}.
  */
 class ReducedScaleReproductionTest {
@@ -142,7 +142,7 @@ class ReducedScaleReproductionTest {
 
     @Test
     @Disabled("Does not hold: at 60 episodes the trained EXP02-salience agent collides sooner and earns less than the"
-            + " untrained one (also at 1000 episodes); see the exptests report")
+            + " untrained one (also at 1000 episodes); see docs/reproduction-notes.md")
     void learningOverSalienceSurvivesLongerAndEarnsMoreThanAnUntrainedAgent() {
         List<EpisodeMetrics> t = trained(EXP02);
         List<EpisodeMetrics> u = untrained(EXP02);
@@ -153,7 +153,7 @@ class ReducedScaleReproductionTest {
 
     @Test
     @Disabled("Does not hold at 60 episodes: two EXP01 seeds learn to spin in place in the open (about 2000 turns of"
-            + " 3000 actions); see the exptests report")
+            + " 3000 actions); see docs/reproduction-notes.md")
     void salienceRotatesTowardsTheWinnerMoreThanTheNonAttentiveAgentTurns() {
         double rotations = count(trained(EXP02), EXP02, Action.ROTATE_TOWARDS_WINNER);
         double turns = count(trained(EXP01), EXP01, Action.TURN_LEFT, Action.TURN_RIGHT);

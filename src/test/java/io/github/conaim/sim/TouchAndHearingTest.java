@@ -13,7 +13,7 @@ import io.github.conaim.sim.scene.SoundSource;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-/** Bumper ring and microphones against hand-worked geometry (issue 6). */
+/** Bumper ring and microphones against hand-worked geometry. */
 class TouchAndHearingTest {
 
     private static final double HL = 0.455 / 2;

@@ -19,7 +19,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * The Pioneer's attentional pathway with touch and hearing (issue 6): {@link AttentionPathway}
+ * The Pioneer's attentional pathway with touch and hearing: {@link AttentionPathway}
  * plus, when enabled, the bumper and microphone readers (SENSING, memories {@value #BUMPER} and
  * {@value #MICROPHONES}), the touch and hearing feature maps (PERCEPTION, {@value #TOUCH_FEATURE_MAP},
  * {@value #HEARING_FEATURE_MAP}) and their weights in the combined map:

@@ -31,7 +31,7 @@ import io.github.conaim.robot.codelets.GetSensorCodelet;
 import io.github.conaim.sensory.TimedMap;
 
 /**
- * The mind of the Piagetian experiments (issue 6): the attentional pathway with touch and/or
+ * The mind of the Piagetian experiments: the attentional pathway with touch and/or
  * hearing ({@link TouchHearingAttention}), Q-learning over the salience map (state mode SALIENCE,
  * eq. 7.1), and four behaviours: rotate towards the winner, turn left, turn right, do nothing.
  * The robot never drives forward: these are "look at" experiments, it turns on the spot.

@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * The runnable Piagetian experiments (issue 6) and their conditions. Each condition is one scene
+ * The runnable Piagetian experiments and their conditions. Each condition is one scene
  * in {@code scenes/}; each is run with the random agent (substage 1) and the learned agent
  * (substage 2) and measured the same way.
  */
@@ -32,7 +32,7 @@ public enum PiagetExperiment {
 
     /** Weight of the experiment's own sense in the combined map (F1 and F2 weigh 1). */
     public static final double STIMULUS_WEIGHT = 2.0;
-    /** "Looking at" tolerance: heading error at most this, degrees (the issue's ±15°). */
+    /** "Looking at" tolerance: heading error at most this, degrees (±15°; Table 5.1 gives no angle). */
     public static final double TOLERANCE_DEG = 15.0;
     /** TOUCH and SOUND: the response window after each stimulus, cycles. */
     public static final int RESPONSE_CYCLES = 20;

@@ -13,7 +13,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * One condition of a Piagetian experiment with one seed (issue 6): the random agent (substage 1)
+ * One condition of a Piagetian experiment with one seed: the random agent (substage 1)
  * on the test episodes, the reflex agent (always rotate towards the winner: what the attentional
  * pathway allows without learning, a reference), then the learned agent (substage 2) trained and
  * tested on the same test episodes (same start poses and stimulus seeds).

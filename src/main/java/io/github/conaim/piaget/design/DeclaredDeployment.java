@@ -54,6 +54,6 @@ public final class DeclaredDeployment implements Deployment {
     @Override
     public String description() {
         return "declared structure of " + figure + " (DeclaredCodelets with empty procs, wired as the"
-                + " temporal course; the real experiment wiring replaces it)";
+                + " temporal course; a DeploymentProvider can put the real wiring in its place)";
     }
 }

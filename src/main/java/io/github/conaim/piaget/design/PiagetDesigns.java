@@ -28,13 +28,16 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The Piagetian experiments beyond the thesis (issue 6), declared with the six-step methodology:
+ * The Piagetian experiments beyond the thesis, declared with the six-step methodology:
  * {@value #TOUCH} and {@value #SOUND} (Table 5.2 substages 1-2) and {@value #TRACK} (Table 5.1
  * substages 1-3). They run with {@code scripts/conaim piaget run}; the metric keys of their criteria
  * are the ones {@code io.github.conaim.app.report.PiagetReport} measures. Deployment: the
  * declared structure (the runnable wiring is {@code PiagetAgent}).
  */
 public final class PiagetDesigns {
+
+    /** What the declared deployments name: the mind the runs use is not registered as a deployment. */
+    private static final String RUN_BY = "the Piagetian course, which the runs wire as io.github.conaim.experiment.piaget.PiagetAgent";
 
     /** Id of the touch experiment. */
     public static final String TOUCH = "TOUCH";
@@ -109,7 +112,7 @@ public final class PiagetDesigns {
         ExperimentDesign.Builder b = ExperimentDesign.builder(id)
                 .title((touch ? "Look at the source of a touch" : "Look at the source of a sound")
                         + " (Table 5.2, substages 1-2)")
-                .sources("thesis Table 5.2 and §5 intro; issue 6; docs/piaget-designs-draft.md")
+                .sources("thesis Table 5.2 and §5 intro; docs/piaget-designs.md")
                 .purpose("Substage 1 (reflexes): " + (touch ? "touched" : "called") + " from different places, the"
                         + " robot moves at random and does not find the source. Substage 2 (primary circular reactions):"
                         + " it learns to turn and look at the source, without intention. The salience map now includes"
@@ -128,11 +131,11 @@ public final class PiagetDesigns {
                                 : SensorSubstitution.by(ThesisDesigns.HEARING, MICROPHONE_DEVICE,
                                 "the simulated microphone pair (the real Pioneer had none, §7.2)"))));
         modules(b, touch ? "direction F1, distance F2 and the touch map" : "direction F1, distance F2 and the hearing map");
-        b.course(course).deployment(new DeclaredDeployment(course, "issue 6, PiagetAgent"));
+        b.course(course).deployment(new DeclaredDeployment(course, RUN_BY));
         String m = key + ".headingError.";
         b.criterion(EvaluationCriterion.relative("substage 2 looks at the source", m + "learned", LT, m + "random",
                 "mean |heading error| to the source in the 2 s after each stimulus: the learned agent's is below the"
-                        + " random agent's (issue 6)"));
+                        + " random agent's"));
         b.criterion(EvaluationCriterion.threshold("substage 1 does not identify the source", m + "random", GE, 60,
                 "the random agent's mean error stays near that of a random heading (90° for uniform bearings): at"
                         + " least 60° (Table 5.2 substage 1: random moves / does not identify the source)"));
@@ -153,7 +156,7 @@ public final class PiagetDesigns {
         String a25 = "Position robot in front of an object at 25 cm";
         ExperimentDesign.Builder b = ExperimentDesign.builder(TRACK)
                 .title("Track a moving object (Table 5.1, substages 1-3)")
-                .sources("thesis Table 5.1 and §5 intro; issue 6; docs/piaget-designs-draft.md")
+                .sources("thesis Table 5.1 and §5 intro; docs/piaget-designs.md")
                 .purpose("Keep a moving object of primary colour in view: at substage 1 (25 cm) a slowly moving object"
                         + " is tracked and a quickly moving one is not; at substage 2 (80 cm) and 3 (1.5 m) an object at"
                         + " medium speed is tracked. Speeds are angular speeds seen from the robot (slow 0.2, medium"
@@ -171,7 +174,7 @@ public final class PiagetDesigns {
                                 + " the laser's 180 rays (and the sonars within 1 m) see the ball; acuity and the"
                                 + " field of view of the table are not modelled"))));
         modules(b, "direction F1 (RARITY) and distance F2");
-        b.course(course).deployment(new DeclaredDeployment(course, "issue 6, PiagetAgent"));
+        b.course(course).deployment(new DeclaredDeployment(course, RUN_BY));
         String m = "track.inView.learned.";
         b.criterion(EvaluationCriterion.threshold("substage 1 tracks the slow object", m + "s1-slow", GE, 0.5,
                 "the ball is within ±15° of the heading more than half the time (Table 5.1 substage 1: 'Track object"

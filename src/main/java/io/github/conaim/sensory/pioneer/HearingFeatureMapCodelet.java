@@ -7,7 +7,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * The hearing feature map (issue 6): where the sound comes from, as loud as it is. From the
+ * The hearing feature map: where the sound comes from, as loud as it is. From the
  * left and right microphone intensities I_L, I_R (total {@code I = I_L + I_R}):
  *
  * <pre>

@@ -8,7 +8,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * The touch feature map (issue 6): which direction of the body was touched, weighted by how
+ * The touch feature map: which direction of the body was touched, weighted by how
  * recently. For each bumper segment k with a last contact at {@code t_k} and
  * {@code Δ = now − t_k ≤ window} (now = the reading's time):
  *

@@ -4,7 +4,7 @@ import java.util.Arrays;
 import java.util.Objects;
 
 /**
- * Parameters of the touch and hearing feature maps (issue 6). Both maps have one value per
+ * Parameters of the touch and hearing feature maps. Both maps have one value per
  * salience-map direction, the 8 front sonar headings by default, so they combine with F1 and F2.
  *
  * @param headingsDeg       the map's directions in the robot frame, degrees (default the sonars':

@@ -1,7 +1,7 @@
 package io.github.conaim.sim.scene;
 
 /**
- * A moving object of a scene (issue 6, Table 5.1): a disc that follows a scripted kinematic
+ * A moving object of a scene (Table 5.1): a disc that follows a scripted kinematic
  * {@link Path}, seen by sonar and laser, colliding with robots but not with the scenery.
  *
  * @param name   name (may be empty)

@@ -14,7 +14,7 @@ import java.util.List;
  * @param obstacles    obstacles, in file order
  * @param robots       robots, in file order; exactly one is {@link RobotRole#ATTENTIVE}
  * @param startRegions where random start positions are drawn
- * @param stimuli      moving objects, touch and sound sources (issue 6); {@link Stimuli#NONE} if none
+ * @param stimuli      moving objects, touch and sound sources; {@link Stimuli#NONE} if none
  */
 public record Scene(String name, String description, String source, WorldSettings world, List<Wall> walls,
         List<Obstacle> obstacles, List<RobotSpec> robots, List<StartRegion> startRegions, Stimuli stimuli) {

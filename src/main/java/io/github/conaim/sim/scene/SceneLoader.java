@@ -223,7 +223,7 @@ public final class SceneLoader {
             return new Scene(name, description, source, world, walls, obstacles, robots, regions, stimuli);
         }
 
-        // ---- stimuli (issue 6; docs/scenes.md "Stimuli") -------------------------------------
+        // ---- stimuli (docs/scenes.md "Stimuli") -------------------------------------
 
         private Stimuli stimuli(JsonNode root) {
             List<MovingObject> movers = new ArrayList<>();

@@ -1,7 +1,7 @@
 package io.github.conaim.sim.scene;
 
 /**
- * A sound source of a scene (issue 6, Table 5.2): a fixed point that beeps on a {@link Schedule}.
+ * A sound source of a scene (Table 5.2): a fixed point that beeps on a {@link Schedule}.
  * It is not a body: range sensors do not see it and nothing collides with it. While on, it is heard
  * by the attentive robot's microphones with intensity {@code level / max(d, floor)²} at distance d
  * (see {@code docs/scenes.md}).

@@ -3,7 +3,7 @@ package io.github.conaim.sim.scene;
 import java.util.List;
 
 /**
- * The stimulus elements of a scene (issue 6): moving objects, touch sources and sound sources.
+ * The stimulus elements of a scene: moving objects, touch sources and sound sources.
  * All optional; the three thesis scenes have none.
  *
  * @param movers  moving objects

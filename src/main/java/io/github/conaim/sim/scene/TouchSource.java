@@ -3,7 +3,7 @@ package io.github.conaim.sim.scene;
 import java.util.List;
 
 /**
- * An external source that touches the attentive robot (issue 6, Table 5.2): a small disc, a
+ * An external source that touches the attentive robot (Table 5.2): a small disc, a
  * "finger", that at each onset of its {@link Schedule} appears {@code startGap} metres outside the
  * robot's body along a bearing (robot frame, at the onset), moves straight towards the robot's
  * centre at {@code speed} until dyn4j reports its contact with the body, rests there until the

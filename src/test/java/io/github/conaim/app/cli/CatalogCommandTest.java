@@ -36,7 +36,7 @@ class CatalogCommandTest {
     }
 
     @Test
-    void jsonHasTheRowsAndKeysOfTheIssue() throws IOException {
+    void jsonHasTheRowsAndTheDocumentedKeys() throws IOException {
         JsonNode rows = json(run("catalog", "--ability", "track objects", "--substage", "1", "--format", "json"));
         assertEquals(3, rows.size());
         List<String> keys = new ArrayList<>();

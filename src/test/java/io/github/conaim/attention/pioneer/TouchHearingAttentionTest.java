@@ -12,7 +12,7 @@ import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.scene.SceneLoader;
 import org.junit.jupiter.api.Test;
 
-/** The touch and hearing maps in the combined map (issue 6). */
+/** The touch and hearing maps in the combined map. */
 class TouchHearingAttentionTest {
 
     private static SimOutsideCommunication beepingBody() {

@@ -8,7 +8,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 
 /**
- * Reduced-scale runs of the Piagetian experiments showing the substages' difference (issue 6):
+ * Reduced-scale runs of the Piagetian experiments showing the substages' difference:
  * substage 2 (learned) looks at a touch or a sound better than substage 1 (random), and an object
  * is kept in view at slow and medium speeds but not when it is fast.
  */

@@ -8,7 +8,7 @@ import io.github.conaim.piaget.PiagetCatalog;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-/** The TOUCH, SOUND and TRACK designs (issue 6) link the catalog rows of Tables 5.2 and 5.1 and check out. */
+/** The TOUCH, SOUND and TRACK designs link the catalog rows of Tables 5.2 and 5.1 and check out. */
 class PiagetDesignsTest {
 
     private final PiagetCatalog catalog = PiagetCatalog.loadDefault();

@@ -10,7 +10,7 @@ import io.github.conaim.robot.BumperReading;
 import io.github.conaim.sensory.TimedMap;
 import org.junit.jupiter.api.Test;
 
-/** The touch and hearing feature maps computed by hand (issue 6). */
+/** The touch and hearing feature maps computed by hand. */
 class TouchHearingFeatureMapsTest {
 
     private static final TouchHearingFeatureParameters P = TouchHearingFeatureParameters.DEFAULTS;

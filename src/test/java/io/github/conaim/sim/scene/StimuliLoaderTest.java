@@ -10,7 +10,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.api.Test;
 
-/** The scene format's stimulus fields (issue 6): parsed values and one clear error per mistake. */
+/** The scene format's stimulus fields: parsed values and one clear error per mistake. */
 class StimuliLoaderTest {
 
     private static final String HEAD = "{\"name\": \"s\", \"walls\": [], "
