@@ -17,6 +17,7 @@ import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.LearnerCodelet;
+import io.github.conaim.learning.RewardFunction;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateDiscretiserCodelet;
 import io.github.conaim.learning.StateMode;
@@ -61,8 +62,9 @@ public final class LearningAgent implements EpisodicAgent {
     private final LearnerCodelet learner;
     private final AttentionPathway attention;
 
-    private LearningAgent(AgentSpec spec, OutsideCommunication body, long learnerSeed) {
+    private LearningAgent(AgentSpec spec, OutsideCommunication body, long learnerSeed, RewardFunction rewards) {
         this.spec = Objects.requireNonNull(spec, "spec");
+        Objects.requireNonNull(rewards, "rewards");
         Objects.requireNonNull(body, "body");
         this.mind = Mind.stepped(spec.cyclePeriodMs());
 
@@ -102,7 +104,7 @@ public final class LearningAgent implements EpisodicAgent {
         q = TabularLearner.create(ls.semantics(), ls.cst(), discretiser.stateCount(), spec.actions(), learnerSeed);
         q.setAlpha(ls.alpha());
         q.setGamma(ls.gamma());
-        learner = new LearnerCodelet(q, spec.actions(), spec.rewards().function());
+        learner = new LearnerCodelet(q, spec.actions(), rewards);
         MemoryObject action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
         learner.addInput(state);
         learner.addOutput(action);
@@ -134,7 +136,22 @@ public final class LearningAgent implements EpisodicAgent {
      * @return the agent, its mind stepped and not yet run
      */
     public static LearningAgent build(AgentSpec spec, OutsideCommunication body, long learnerSeed) {
-        return new LearningAgent(spec, body, learnerSeed);
+        return new LearningAgent(spec, body, learnerSeed, spec.rewards().function());
+    }
+
+    /**
+     * Builds the agent's mind around a body, with a reward function of one's own in place of the
+     * spec's {@link AgentSpec#rewards()}.
+     *
+     * @param spec        what the agent is; its rewards are not used
+     * @param body        the body the mind senses and drives
+     * @param learnerSeed seed of the learner's generator
+     * @param rewards     the reward of each executed action
+     * @return the agent, its mind stepped and not yet run
+     */
+    public static LearningAgent build(AgentSpec spec, OutsideCommunication body, long learnerSeed,
+            RewardFunction rewards) {
+        return new LearningAgent(spec, body, learnerSeed, rewards);
     }
 
     private static BehaviorCodelet behaviour(Action a, AgentSpec spec) {
