@@ -37,7 +37,8 @@ final class BenchWorldCommand implements Callable<Integer> {
     double seconds;
 
     @Option(names = "--scene", defaultValue = "static", paramLabel = "SCENE",
-            description = "A scene file, or a standard scene by name: static, dynamic, validation (default ${DEFAULT-VALUE}).")
+            description = "A scene file, or a standard scene by name: " + SceneLoader.STANDARD_NAMES
+                    + " (default ${DEFAULT-VALUE}).")
     String scene;
 
     @Option(names = "--rounds", defaultValue = "5", paramLabel = "N", description = "Alternating rounds per path (default ${DEFAULT-VALUE}).")

@@ -30,7 +30,7 @@ final class SenseCommand implements Callable<Integer> {
     picocli.CommandLine.Model.CommandSpec spec;
 
     @Parameters(index = "0", paramLabel = "SCENE",
-            description = "A scene file, or a standard scene by name: static, dynamic, validation.")
+            description = "A scene file, or a standard scene by name: " + SceneLoader.STANDARD_NAMES + ".")
     String scene;
 
     @Option(names = "--pose", required = true, paramLabel = "X,Y,YAW", converter = PoseConverter.class,

@@ -24,7 +24,7 @@ final class ViewCommand implements Callable<Integer> {
     picocli.CommandLine.Model.CommandSpec spec;
 
     @Parameters(index = "0", paramLabel = "SCENE",
-            description = "A scene file, or a standard scene by name: static, dynamic, validation.")
+            description = "A scene file, or a standard scene by name: " + SceneLoader.STANDARD_NAMES + ".")
     String scene;
 
     @Option(names = "--drive", defaultValue = "KEYS", paramLabel = "DRIVE",

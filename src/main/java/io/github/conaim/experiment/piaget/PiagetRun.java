@@ -9,6 +9,7 @@ import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.StimulusEvent;
 import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -71,7 +72,7 @@ public final class PiagetRun {
         this.experiment = experiment;
         this.condition = condition;
         this.params = params;
-        this.scene = PiagetScenes.load(condition.scene());
+        this.scene = new SceneLoader().resolve(condition.scene());
         this.seed = seed;
     }
 

@@ -32,15 +32,20 @@ import org.dyn4j.geometry.Transform;
  * or missing field, a wrong type, NaN or infinity, a non-positive size, a start region crossing a
  * wall, a robot overlapping an obstacle, a wall or another robot.
  *
- * <p>The three standard scenes ({@value #STANDARD_NAMES}) ship inside the jar under
- * {@code scenes/} and load by name with {@link #loadStandard(String)}.
+ * <p>This class is the one place that knows the standard scenes ({@value #STANDARD_NAMES}): the
+ * files of the repository's {@code scenes/} folder, shipped inside the jar under {@code scenes/}.
+ * They load by name with {@link #loadStandard(String)} or {@link #resolve(String)}.
  */
 public final class SceneLoader {
 
-    /** The scenes shipped on the classpath under {@code scenes/}. */
-    public static final String STANDARD_NAMES = "static, dynamic, validation";
+    /**
+     * The scenes shipped on the classpath under {@code scenes/}: the thesis's (static, dynamic,
+     * validation) and the Piagetian experiments' (touch, sound, track-*).
+     */
+    public static final String STANDARD_NAMES = "static, dynamic, validation, touch, sound, track-s1-slow,"
+            + " track-s1-fast, track-s2-medium, track-s3-medium";
 
-    private static final List<String> STANDARD = List.of("static", "dynamic", "validation");
+    private static final List<String> STANDARD = List.of(STANDARD_NAMES.split(", "));
 
     private static final ObjectMapper MAPPER = JsonMapper.builder()
             // NaN and Infinity are parsed so the validator can name them instead of a parse error.
@@ -92,7 +97,7 @@ public final class SceneLoader {
     /**
      * Loads one of the standard scenes from the classpath ({@code scenes/NAME.json}).
      *
-     * @param name {@code static}, {@code dynamic} or {@code validation} (a {@code .json} suffix is accepted)
+     * @param name one of {@link #standardNames()} (a {@code .json} suffix is accepted)
      * @throws SceneException if there is no such scene
      */
     public Scene loadStandard(String name) {

@@ -9,7 +9,6 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
-import org.junit.jupiter.params.provider.ValueSource;
 
 /** Scene files: the standard scenes, and one test per validation error (file, JSON path, problem). */
 class SceneLoaderTest {
@@ -52,8 +51,27 @@ class SceneLoaderTest {
         assertTrue(s.attentive().pose().isEmpty());
     }
 
+    @Test
+    void theStandardScenesAreTheFilesOfTheScenesFolder() throws java.io.IOException {
+        java.util.Set<String> files;
+        try (java.util.stream.Stream<Path> l = java.nio.file.Files.list(Path.of("scenes"))) {
+            files = l.map(p -> p.getFileName().toString()).filter(n -> n.endsWith(".json"))
+                    .map(n -> n.substring(0, n.length() - 5)).collect(java.util.stream.Collectors.toSet());
+        }
+        assertEquals(files, java.util.Set.copyOf(SceneLoader.standardNames()));
+        assertEquals(SceneLoader.STANDARD_NAMES, String.join(", ", SceneLoader.standardNames()));
+    }
+
+    @Test
+    void anUnknownSceneNameIsAnErrorNamingTheStandardScenes() {
+        SceneException e = assertThrows(SceneException.class, () -> loader.resolve("nowhere"));
+        assertTrue(e.getMessage().contains(SceneLoader.STANDARD_NAMES), e.getMessage());
+        SceneException s = assertThrows(SceneException.class, () -> loader.loadStandard("nowhere"));
+        assertTrue(s.getMessage().contains(SceneLoader.STANDARD_NAMES), s.getMessage());
+    }
+
     @ParameterizedTest
-    @ValueSource(strings = {"static", "dynamic", "validation"})
+    @org.junit.jupiter.params.provider.MethodSource("io.github.conaim.sim.scene.SceneLoader#standardNames")
     void theStandardScenesLoadFromTheClasspathAndMatchTheRepositoryFiles(String name) {
         Scene fromJar = loader.loadStandard(name);
         Scene fromFile = loader.load(Path.of("scenes", name + ".json"));
