@@ -1,5 +1,7 @@
 package io.github.conaim.bench;
 
+import io.github.conaim.robot.codelets.GetLaserCodelet;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.MemoryObject;
@@ -38,8 +40,8 @@ public class AttentionCycleBenchmark {
     @Setup
     public void setUp() {
         mind = Mind.stepped(Mind.DEFAULT_CYCLE_PERIOD_MS);
-        sonar = mind.createMemoryObject(AttentionPathway.SONAR);
-        laser = mind.createMemoryObject(AttentionPathway.LASER);
+        sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+        laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
         pathway = AttentionPathway.install(mind, sonar, laser, AttentionParameters.DEFAULTS);
         for (int i = 0; i < 8; i++) {
             sonars[0][i] = 0.3 + 0.08 * i;

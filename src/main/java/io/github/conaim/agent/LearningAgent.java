@@ -54,7 +54,7 @@ import java.util.Objects;
 public final class LearningAgent implements EpisodicAgent {
 
     /** Memory the ground-truth codelet writes. */
-    public static final String GROUND_TRUTH = RotateBehaviorCodelet.GROUND_TRUTH_MEMORY;
+    public static final String GROUND_TRUTH = GroundTruthCodelet.OUTPUT;
 
     private final AgentSpec spec;
     private final Mind mind;
@@ -68,8 +68,8 @@ public final class LearningAgent implements EpisodicAgent {
         Objects.requireNonNull(body, "body");
         this.mind = Mind.stepped(spec.cyclePeriodMs());
 
-        MemoryObject groundTruth = mind.createMemoryObject(GROUND_TRUTH);
-        GroundTruthCodelet readPose = new GroundTruthCodelet(body, GROUND_TRUTH);
+        MemoryObject groundTruth = mind.createMemoryObject(GroundTruthCodelet.OUTPUT);
+        GroundTruthCodelet readPose = new GroundTruthCodelet(body, GroundTruthCodelet.OUTPUT);
         readPose.addOutput(groundTruth);
         mind.insertCodelet(readPose, CyclePhase.SENSING);
         Memory sonar;
@@ -78,8 +78,8 @@ public final class LearningAgent implements EpisodicAgent {
             sonar = attention.getSonarMemory();
         } else {
             attention = null;
-            MemoryObject sonarMemory = mind.createMemoryObject(AttentionPathway.SONAR);
-            GetSonarCodelet getSonar = new GetSonarCodelet(body, AttentionPathway.SONAR);
+            MemoryObject sonarMemory = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+            GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
             getSonar.addOutput(sonarMemory);
             mind.insertCodelet(getSonar, CyclePhase.SENSING);
             sonar = sonarMemory;

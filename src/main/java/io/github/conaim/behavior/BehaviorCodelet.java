@@ -36,30 +36,12 @@ public abstract class BehaviorCodelet extends Codelet {
     @Override
     public final void accessMemoryObjects() {
         actionMemory = requireInput(LearnerCodelet.ACTION_MEMORY);
-        Memory out = getOutput(WheelsContainer.NAME);
-        if (!(out instanceof MemoryContainer)) {
-            throw new IllegalStateException("codelet '" + getName() + "' needs an output memory container named '"
-                    + WheelsContainer.NAME + "'" + (out == null ? "" : ", got a " + out.getClass().getSimpleName()));
-        }
-        wheels = (MemoryContainer) out;
+        wheels = requireOutput(WheelsContainer.NAME, MemoryContainer.class);
         accessMoreMemoryObjects();
     }
 
     /** Binds a subclass's further memories; called at the end of {@link #accessMemoryObjects()}. */
     protected void accessMoreMemoryObjects() {
-    }
-
-    /**
-     * @param name the input's name
-     * @return that input
-     * @throws IllegalStateException naming the codelet and the memory when it is missing
-     */
-    protected Memory requireInput(String name) {
-        Memory m = getInput(name);
-        if (m == null) {
-            throw new IllegalStateException("codelet '" + getName() + "' needs an input memory named '" + name + "'");
-        }
-        return m;
     }
 
     @Override

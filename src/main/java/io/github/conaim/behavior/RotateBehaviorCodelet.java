@@ -1,6 +1,8 @@
 package io.github.conaim.behavior;
 
+import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.robot.SonarHeadings;
+import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.EpisodeListener;
@@ -25,24 +27,26 @@ import java.util.OptionalInt;
  *
  * <p>When not chosen it writes (with evaluation 0) the command it would give if chosen now.
  *
- * <p>Inputs, besides the action: {@value #WINNER_MEMORY}, the winner (an Integer index by default,
- * see {@link #setWinnerReader(WinnerReader)}), and {@value #GROUND_TRUTH_MEMORY}, the robot's
+ * <p>Inputs, besides the action: {@value AttentionPathway#WINNER}, the winner (an Integer index by default,
+ * see {@link #setWinnerReader(WinnerReader)}), and {@value GroundTruthCodelet#OUTPUT}, the robot's
  * {@link Pose}. A missing pose stops the wheels.
  */
 public class RotateBehaviorCodelet extends BehaviorCodelet implements EpisodeListener {
 
-    /** Default name of the winner input memory. */
-    public static final String WINNER_MEMORY = "WINNER";
-    /** Default name of the ground-truth pose input memory (the thesis's GroundTMO). */
-    public static final String GROUND_TRUTH_MEMORY = "GROUND_TRUTH";
+    /** @deprecated the name belongs to its writer: use {@link AttentionPathway#WINNER} */
+    @Deprecated
+    public static final String WINNER_MEMORY = AttentionPathway.WINNER;
+    /** @deprecated the name belongs to its writer: use {@link GroundTruthCodelet#OUTPUT} */
+    @Deprecated
+    public static final String GROUND_TRUTH_MEMORY = GroundTruthCodelet.OUTPUT;
 
     private final HeadingController controller;
     private final TargetLatch latch;
     private final double offset;
     private WinnerReader winnerReader = WinnerReader.INDEX;
     private double[] headings = SonarHeadings.radians();
-    private String winnerName = WINNER_MEMORY;
-    private String poseName = GROUND_TRUTH_MEMORY;
+    private String winnerName = AttentionPathway.WINNER;
+    private String poseName = GroundTruthCodelet.OUTPUT;
     private Memory winnerMemory;
     private Memory poseMemory;
 

@@ -39,12 +39,7 @@ public class WheelsCommandCodelet extends Codelet {
 
     @Override
     public void accessMemoryObjects() {
-        Memory in = getInput(WheelsContainer.NAME);
-        if (!(in instanceof MemoryContainer)) {
-            throw new IllegalStateException("codelet '" + getName() + "' needs an input memory container named '"
-                    + WheelsContainer.NAME + "'" + (in == null ? "" : ", got a " + in.getClass().getSimpleName()));
-        }
-        wheels = (MemoryContainer) in;
+        wheels = requireInput(WheelsContainer.NAME, MemoryContainer.class);
         motorMemory = getOutput(MOTOR_MEMORY);
     }
 

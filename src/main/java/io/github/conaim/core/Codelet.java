@@ -679,6 +679,67 @@ public abstract class Codelet implements Runnable, MemoryObserver {
     }
 
     /**
+     * The first input named {@code name}, for a codelet that cannot run without it. Unlike
+     * {@link #getInput(String, int)}, a miss does not disable the codelet: it is an error of the
+     * wiring, reported at once in the one message every library codelet uses.
+     *
+     * @param name the memory's name, compared ignoring case
+     * @return that input
+     * @throws IllegalStateException "codelet 'C' needs an input memory named 'N'" if there is none
+     */
+    protected Memory requireInput(String name) {
+        return require(getInput(name), "input", name, Memory.class);
+    }
+
+    /**
+     * As {@link #requireInput(String)}, for an input that must be of a given kind (e.g. a
+     * {@link MemoryContainer}).
+     *
+     * @param name the memory's name, compared ignoring case
+     * @param type the kind of memory it must be
+     * @param <M>  that kind
+     * @return that input
+     * @throws IllegalStateException if there is none, or it is of another kind
+     */
+    protected <M extends Memory> M requireInput(String name, Class<M> type) {
+        return require(getInput(name), "input", name, type);
+    }
+
+    /**
+     * The first output named {@code name}, for a codelet that cannot run without it (see
+     * {@link #requireInput(String)}).
+     *
+     * @param name the memory's name, compared ignoring case
+     * @return that output
+     * @throws IllegalStateException "codelet 'C' needs an output memory named 'N'" if there is none
+     */
+    protected Memory requireOutput(String name) {
+        return require(getOutput(name), "output", name, Memory.class);
+    }
+
+    /**
+     * As {@link #requireOutput(String)}, for an output that must be of a given kind.
+     *
+     * @param name the memory's name, compared ignoring case
+     * @param type the kind of memory it must be
+     * @param <M>  that kind
+     * @return that output
+     * @throws IllegalStateException if there is none, or it is of another kind
+     */
+    protected <M extends Memory> M requireOutput(String name, Class<M> type) {
+        return require(getOutput(name), "output", name, type);
+    }
+
+    private <M extends Memory> M require(Memory m, String kind, String memoryName, Class<M> type) {
+        if (m == null || !type.isInstance(m)) {
+            String what = type == Memory.class ? "" : " (a " + type.getSimpleName() + ")";
+            throw new IllegalStateException("codelet '" + name + "' needs an " + kind + " memory named '" + memoryName
+                    + "'" + what + (m == null ? "" : ", got a " + m.getClass().getSimpleName()));
+        }
+        return type.cast(m);
+    }
+
+    /**
      * @param type a memory name, compared ignoring case
      * @return every input with that name, in order
      */

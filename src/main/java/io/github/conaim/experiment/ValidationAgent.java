@@ -39,12 +39,12 @@ public final class ValidationAgent {
             int cyclePeriodMs) {
         Objects.requireNonNull(body, "body");
         mind = Mind.stepped(cyclePeriodMs);
-        MemoryObject sonar = mind.createMemoryObject(AttentionPathway.SONAR);
-        MemoryObject laser = mind.createMemoryObject(AttentionPathway.LASER);
-        GetSonarCodelet getSonar = new GetSonarCodelet(body, AttentionPathway.SONAR);
+        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+        MemoryObject laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
+        GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
         getSonar.addOutput(sonar);
         mind.insertCodelet(getSonar, CyclePhase.SENSING);
-        GetLaserCodelet getLaser = new GetLaserCodelet(body, AttentionPathway.LASER);
+        GetLaserCodelet getLaser = new GetLaserCodelet(body, GetLaserCodelet.OUTPUT);
         getLaser.addOutput(laser);
         mind.insertCodelet(getLaser, CyclePhase.SENSING);
         attention = AttentionPathway.install(mind, sonar, laser, params, ior);

@@ -162,14 +162,8 @@ public class LearnerCodelet extends Codelet {
 
     @Override
     public void accessMemoryObjects() {
-        stateMemory = getInput(STATE_MEMORY);
-        if (stateMemory == null) {
-            throw new IllegalStateException("codelet '" + getName() + "' needs an input memory named '" + STATE_MEMORY + "'");
-        }
-        actionMemory = getOutput(ACTION_MEMORY);
-        if (actionMemory == null) {
-            throw new IllegalStateException("codelet '" + getName() + "' needs an output memory named '" + ACTION_MEMORY + "'");
-        }
+        stateMemory = requireInput(STATE_MEMORY);
+        actionMemory = requireOutput(ACTION_MEMORY);
     }
 
     @Override

@@ -1,7 +1,9 @@
 package io.github.conaim.learning;
 
+import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
 import java.util.Objects;
 import java.util.function.Function;
 
@@ -11,22 +13,24 @@ import java.util.function.Function;
  * to the {@value LearnerCodelet#STATE_MEMORY} memory. Run it in the LEARNING phase before the
  * {@link LearnerCodelet}, after attention.
  *
- * <p>Inputs, by name: {@value #SALIENCE_MAP_MEMORY} (a {@code double[]} of 8 values, needed by
- * SALIENCE and SALIENCE_SONAR) and {@value #SONAR_MEMORY} (a {@code double[]} of 8 readings in
+ * <p>Inputs, by name: {@value AttentionPathway#SALIENCE_MAP} (a {@code double[]} of 8 values, needed by
+ * SALIENCE and SALIENCE_SONAR) and {@value GetSonarCodelet#OUTPUT} (a {@code double[]} of 8 readings in
  * metres, divided here by the sonar range; needed by SONAR and SALIENCE_SONAR). Memories holding
  * another type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
  */
 public class StateDiscretiserCodelet extends Codelet {
 
-    /** Default name of the salience map memory. */
-    public static final String SALIENCE_MAP_MEMORY = "SALIENCE_MAP";
-    /** Default name of the sonar memory (readings in metres). */
-    public static final String SONAR_MEMORY = "SONAR";
+    /** @deprecated the name belongs to its writer: use {@link AttentionPathway#SALIENCE_MAP} */
+    @Deprecated
+    public static final String SALIENCE_MAP_MEMORY = AttentionPathway.SALIENCE_MAP;
+    /** @deprecated the name belongs to its writer: use {@link GetSonarCodelet#OUTPUT} */
+    @Deprecated
+    public static final String SONAR_MEMORY = GetSonarCodelet.OUTPUT;
 
     private final StateDiscretiser discretiser;
     private final double sonarRange;
-    private String salienceName = SALIENCE_MAP_MEMORY;
-    private String sonarName = SONAR_MEMORY;
+    private String salienceName = AttentionPathway.SALIENCE_MAP;
+    private String sonarName = GetSonarCodelet.OUTPUT;
     private Function<Object, double[]> salienceReader = StateDiscretiserCodelet::asDoubles;
     private Function<Object, double[]> sonarReader = StateDiscretiserCodelet::asDoubles;
     private Memory salience;
@@ -76,20 +80,12 @@ public class StateDiscretiserCodelet extends Codelet {
     public void accessMemoryObjects() {
         StateMode mode = discretiser.mode();
         if (mode != StateMode.SONAR) {
-            salience = require(getInput(salienceName), "input", salienceName);
+            salience = requireInput(salienceName);
         }
         if (mode != StateMode.SALIENCE) {
-            sonar = require(getInput(sonarName), "input", sonarName);
+            sonar = requireInput(sonarName);
         }
-        state = require(getOutput(LearnerCodelet.STATE_MEMORY), "output", LearnerCodelet.STATE_MEMORY);
-    }
-
-    private Memory require(Memory m, String kind, String name) {
-        if (m == null) {
-            throw new IllegalStateException("codelet '" + getName() + "' needs an " + kind + " memory named '"
-                    + name + "' (mode " + discretiser.mode() + ")");
-        }
-        return m;
+        state = requireOutput(LearnerCodelet.STATE_MEMORY);
     }
 
     @Override

@@ -1,5 +1,7 @@
 package io.github.conaim.behavior;
 
+import io.github.conaim.attention.pioneer.AttentionPathway;
+import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.robot.SonarHeadings;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -62,8 +64,8 @@ class BehaviorCodeletsTest {
     void wire() {
         mind = Mind.stepped(100);
         action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
-        winner = mind.createMemoryObject(RotateBehaviorCodelet.WINNER_MEMORY);
-        pose = mind.createMemoryObject(RotateBehaviorCodelet.GROUND_TRUTH_MEMORY, new Pose(0, 0, 0));
+        winner = mind.createMemoryObject(AttentionPathway.WINNER);
+        pose = mind.createMemoryObject(GroundTruthCodelet.OUTPUT, new Pose(0, 0, 0));
         wheels = WheelsContainer.create(mind);
         motor = new WheelsCommandCodelet(left, right);
         motor.addInput(wheels);
@@ -299,8 +301,8 @@ class BehaviorCodeletsTest {
         Mind m = Mind.stepped(100);
         mind = m;
         action = m.createMemoryObject(LearnerCodelet.ACTION_MEMORY, Action.ROTATE_TOWARDS_WINNER);
-        winner = m.createMemoryObject(RotateBehaviorCodelet.WINNER_MEMORY, 0);
-        pose = m.createMemoryObject(RotateBehaviorCodelet.GROUND_TRUTH_MEMORY, new Pose(0, 0, 0));
+        winner = m.createMemoryObject(AttentionPathway.WINNER, 0);
+        pose = m.createMemoryObject(GroundTruthCodelet.OUTPUT, new Pose(0, 0, 0));
         wheels = WheelsContainer.create(m);
         RotateBehaviorCodelet onWinner = add(new RotateTowardsWinnerCodelet(new HeadingController(),
                 TargetLatch.ON_SELECTION_OR_NEW_WINNER));
@@ -373,6 +375,6 @@ class BehaviorCodeletsTest {
         f.addOutput(m.createMemoryObject(WheelsContainer.NAME)); // an object, not a container
         m.insertCodelet(f, CyclePhase.BEHAVIOR);
         CodeletFailedException e = assertThrows(CodeletFailedException.class, m::step);
-        assertTrue(e.getCause().getMessage().contains("memory container named 'WheelsContainer'"), e.getCause().getMessage());
+        assertTrue(e.getCause().getMessage().contains("memory named 'WheelsContainer' (a MemoryContainer)"), e.getCause().getMessage());
     }
 }

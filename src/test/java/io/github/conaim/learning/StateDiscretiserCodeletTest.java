@@ -1,5 +1,7 @@
 package io.github.conaim.learning;
 
+import io.github.conaim.attention.pioneer.AttentionPathway;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -15,10 +17,10 @@ class StateDiscretiserCodeletTest {
     @Test
     void writesTheSalienceSonarStateFromMetres() {
         Mind mind = Mind.stepped(100);
-        MemoryObject salience = mind.createMemoryObject(StateDiscretiserCodelet.SALIENCE_MAP_MEMORY,
+        MemoryObject salience = mind.createMemoryObject(AttentionPathway.SALIENCE_MAP,
                 new double[] {0, 1, 2, 3, 4, 5, 6, 10});
         // range 2 m: central sonars 2..5 at 1.0, 0.6, 1.1, 0.2 m → 0.5, 0.3, 0.55, 0.1 → three near
-        MemoryObject sonar = mind.createMemoryObject(StateDiscretiserCodelet.SONAR_MEMORY,
+        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT,
                 new double[] {2, 2, 1.0, 0.6, 1.1, 0.2, 2, 2});
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE_SONAR), 2.0);
@@ -47,7 +49,7 @@ class StateDiscretiserCodeletTest {
     @Test
     void aReaderAdaptsAnotherType() {
         Mind mind = Mind.stepped(100);
-        MemoryObject salience = mind.createMemoryObject(StateDiscretiserCodelet.SALIENCE_MAP_MEMORY,
+        MemoryObject salience = mind.createMemoryObject(AttentionPathway.SALIENCE_MAP,
                 java.util.List.of(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0));
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE), 1.0);
@@ -62,7 +64,7 @@ class StateDiscretiserCodeletTest {
     @Test
     void errorsNameTheCodeletAndTheMemory() {
         Mind mind = Mind.stepped(100);
-        MemoryObject salience = mind.createMemoryObject(StateDiscretiserCodelet.SALIENCE_MAP_MEMORY, "not a map");
+        MemoryObject salience = mind.createMemoryObject(AttentionPathway.SALIENCE_MAP, "not a map");
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE), 1.0);
         c.addInput(salience);

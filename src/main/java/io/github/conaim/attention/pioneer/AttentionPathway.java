@@ -54,10 +54,20 @@ import java.util.Objects;
  */
 public final class AttentionPathway {
 
-    /** Memory name: sonar readings, {@code double[8]} in metres. */
-    public static final String SONAR = "SONAR";
-    /** Memory name: laser readings, {@code double[180]} in metres. */
-    public static final String LASER = "LASER";
+    /**
+     * Memory name: sonar readings, {@code double[8]} in metres.
+     *
+     * @deprecated the name belongs to its writer: use {@link GetSonarCodelet#OUTPUT}
+     */
+    @Deprecated
+    public static final String SONAR = GetSonarCodelet.OUTPUT;
+    /**
+     * Memory name: laser readings, {@code double[180]} in metres.
+     *
+     * @deprecated the name belongs to its writer: use {@link GetLaserCodelet#OUTPUT}
+     */
+    @Deprecated
+    public static final String LASER = GetLaserCodelet.OUTPUT;
     /** Memory name: the sonar's sensor buffer. */
     public static final String SONAR_BUFFER = "SONAR_BUFFER";
     /** Memory name: the laser's sensor buffer. */
@@ -203,12 +213,12 @@ public final class AttentionPathway {
      */
     public static AttentionPathway install(Mind mind, OutsideCommunication body, AttentionParameters params) {
         Objects.requireNonNull(body, "body");
-        MemoryObject sonar = mind.createMemoryObject(SONAR);
-        MemoryObject laser = mind.createMemoryObject(LASER);
-        GetSonarCodelet getSonar = new GetSonarCodelet(body, SONAR);
+        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+        MemoryObject laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
+        GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
         getSonar.addOutput(sonar);
         mind.insertCodelet(getSonar, CyclePhase.SENSING);
-        GetLaserCodelet getLaser = new GetLaserCodelet(body, LASER);
+        GetLaserCodelet getLaser = new GetLaserCodelet(body, GetLaserCodelet.OUTPUT);
         getLaser.addOutput(laser);
         mind.insertCodelet(getLaser, CyclePhase.SENSING);
         return install(mind, sonar, laser, params);

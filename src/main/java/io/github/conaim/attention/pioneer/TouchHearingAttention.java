@@ -102,12 +102,12 @@ public final class TouchHearingAttention {
             throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no touch or hearing"
                     + " (it does not implement TouchAndHearing)");
         }
-        MemoryObject sonar = mind.createMemoryObject(AttentionPathway.SONAR);
-        MemoryObject laser = mind.createMemoryObject(AttentionPathway.LASER);
-        GetSonarCodelet getSonar = new GetSonarCodelet(body, AttentionPathway.SONAR);
+        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+        MemoryObject laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
+        GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
         getSonar.addOutput(sonar);
         mind.insertCodelet(getSonar, CyclePhase.SENSING);
-        GetLaserCodelet getLaser = new GetLaserCodelet(body, AttentionPathway.LASER);
+        GetLaserCodelet getLaser = new GetLaserCodelet(body, GetLaserCodelet.OUTPUT);
         getLaser.addOutput(laser);
         mind.insertCodelet(getLaser, CyclePhase.SENSING);
         List<Memory> maps = new ArrayList<>();

@@ -1,5 +1,6 @@
 package io.github.conaim.experiment.piaget;
 
+import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.agent.EpisodicAgent;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TouchHearingAttention;
@@ -106,7 +107,7 @@ public final class PiagetAgent implements EpisodicAgent {
     public PiagetAgent(OutsideCommunication body, TouchHearingAttention.Options options, TargetLatch latch,
             PiagetParameters p, long seed) {
         mind = Mind.stepped(p.cyclePeriodMs());
-        MemoryObject groundTruth = mind.createMemoryObject(RotateBehaviorCodelet.GROUND_TRUTH_MEMORY);
+        MemoryObject groundTruth = mind.createMemoryObject(GroundTruthCodelet.OUTPUT);
         mind.insertCodelet(new GetSensorCodelet<>(body.getGroundTruth(), groundTruth), CyclePhase.SENSING);
         attention = TouchHearingAttention.install(mind, body,
                 AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE), options);

@@ -25,6 +25,12 @@ import static io.github.conaim.piaget.design.ConaimModule.SENSORS;
 import static io.github.conaim.piaget.design.ConaimModule.SENSORY_MEMORY;
 import static io.github.conaim.piaget.design.ConaimModule.WORKING_MEMORY;
 
+import io.github.conaim.attention.pioneer.AttentionPathway;
+import io.github.conaim.behavior.WheelsContainer;
+import io.github.conaim.learning.LearnerCodelet;
+import io.github.conaim.robot.codelets.GetLaserCodelet;
+import io.github.conaim.robot.codelets.GetSonarCodelet;
+import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -94,39 +100,40 @@ public final class ThesisDesigns {
     /** Behaviour: rotate away from the winner (App. A). */
     public static final String ROTATE_AWAY = "ROTATE_AWAY_FROM_WINNER";
 
-    // Memories, as the real minds name them (thesis names in brackets).
+    // Memories, as the real minds name them (thesis names in brackets): each is the constant of the
+    // package that writes it.
     /** Sonar readings [SonarMO]. */
-    public static final String SONAR_MO = "SONAR";
+    public static final String SONAR_MO = GetSonarCodelet.OUTPUT;
     /** Laser readings [LaserMO]. */
-    public static final String LASER_MO = "LASER";
+    public static final String LASER_MO = GetLaserCodelet.OUTPUT;
     /** The attentive robot's pose [GroundTMO, §7.4]. */
-    public static final String GROUND_T_MO = "GROUND_TRUTH";
+    public static final String GROUND_T_MO = GroundTruthCodelet.OUTPUT;
     /** Recent sonar readings [SonarBufferMO]. */
-    public static final String SONAR_BUFFER_MO = "SONAR_BUFFER";
+    public static final String SONAR_BUFFER_MO = AttentionPathway.SONAR_BUFFER;
     /** Recent laser readings [LaserBufferMO]. */
-    public static final String LASER_BUFFER_MO = "LASER_BUFFER";
+    public static final String LASER_BUFFER_MO = AttentionPathway.LASER_BUFFER;
     /** F1 [DirectionFMMO]. */
-    public static final String DIRECTION_FM_MO = "DIRECTION_FM";
+    public static final String DIRECTION_FM_MO = AttentionPathway.DIRECTION_FEATURE_MAP;
     /** F2 [DistanceFMMO]. */
-    public static final String DISTANCE_FM_MO = "DISTANCE_FM";
+    public static final String DISTANCE_FM_MO = AttentionPathway.DISTANCE_FEATURE_MAP;
     /** Feature-map weights [§6.1 "WeigthMO"]. */
-    public static final String WEIGHTS_MO = "FEATURE_WEIGHTS";
+    public static final String WEIGHTS_MO = AttentionPathway.FEATURE_WEIGHTS;
     /** The combined feature map [CombinedFMMO]. */
-    public static final String COMBINED_FM_MO = "COMBINED_FM";
+    public static final String COMBINED_FM_MO = AttentionPathway.COMBINED_FEATURE_MAP;
     /** The salience map [SalienceMapMO]. */
-    public static final String SALIENCE_MAP_MO = "SALIENCE_MAP";
+    public static final String SALIENCE_MAP_MO = AttentionPathway.SALIENCE_MAP;
     /** The attentional map [AttentionalMapMO]. */
-    public static final String ATTENTIONAL_MAP_MO = "ATTENTIONAL_MAP";
+    public static final String ATTENTIONAL_MAP_MO = AttentionPathway.ATTENTIONAL_MAP;
     /** The active winners [WinnersMO]. */
-    public static final String WINNERS_MO = "WINNERS";
+    public static final String WINNERS_MO = AttentionPathway.WINNERS;
     /** This cycle's winner index, what the rotate behaviours aim at (part of the thesis's WinnersMO). */
-    public static final String WINNER_MO = "WINNER";
+    public static final String WINNER_MO = AttentionPathway.WINNER;
     /** The learner's discretised state (eq. 7.1; inside the thesis's Learner). */
-    public static final String STATE_MO = "STATE";
+    public static final String STATE_MO = LearnerCodelet.STATE_MEMORY;
     /** The learner's action [§7.4 "ActionListMO"]. */
-    public static final String ACTION_LIST_MO = "ACTION";
+    public static final String ACTION_LIST_MO = LearnerCodelet.ACTION_MEMORY;
     /** The behaviours' wheel commands, a memory container [§7.4 WheelsContainer]. */
-    public static final String WHEELS_CONTAINER = "WheelsContainer";
+    public static final String WHEELS_CONTAINER = WheelsContainer.NAME;
     /** Validation: the fixed wheel speeds {left, right} [Fig. 6.7: LeftWheelSpeedMO, RightWheelSpeedMO]. */
     public static final String WHEELS_MO = "WHEELS";
 

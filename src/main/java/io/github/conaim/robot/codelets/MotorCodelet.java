@@ -42,10 +42,7 @@ public final class MotorCodelet extends Codelet {
     @Override
     public void accessMemoryObjects() {
         if (input == null) {
-            input = getInput(inputName);
-            if (input == null) {
-                throw new IllegalStateException(getName() + " needs an input memory named \"" + inputName + "\"");
-            }
+            input = requireInput(inputName);
         }
     }
 

@@ -38,10 +38,7 @@ public abstract class SensorCodelet<T> extends Codelet {
     @Override
     public void accessMemoryObjects() {
         if (output == null) {
-            output = getOutput(outputName);
-            if (output == null) {
-                throw new IllegalStateException(getName() + " needs an output memory named \"" + outputName + "\"");
-            }
+            output = requireOutput(outputName);
         }
     }
 
