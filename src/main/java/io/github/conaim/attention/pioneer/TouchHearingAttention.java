@@ -19,7 +19,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * The Pioneer's attentional pathway with touch and hearing (issue 6): {@link AttentionPathway}
+ * The Pioneer's attentional pathway with touch and hearing: {@link AttentionPathway}
  * plus, when enabled, the bumper and microphone readers (SENSING, memories {@value #BUMPER} and
  * {@value #MICROPHONES}), the touch and hearing feature maps (PERCEPTION, {@value #TOUCH_FEATURE_MAP},
  * {@value #HEARING_FEATURE_MAP}) and their weights in the combined map:
@@ -102,12 +102,12 @@ public final class TouchHearingAttention {
             throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no touch or hearing"
                     + " (it does not implement TouchAndHearing)");
         }
-        MemoryObject sonar = mind.createMemoryObject(AttentionPathway.SONAR);
-        MemoryObject laser = mind.createMemoryObject(AttentionPathway.LASER);
-        GetSonarCodelet getSonar = new GetSonarCodelet(body, AttentionPathway.SONAR);
+        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+        MemoryObject laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
+        GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
         getSonar.addOutput(sonar);
         mind.insertCodelet(getSonar, CyclePhase.SENSING);
-        GetLaserCodelet getLaser = new GetLaserCodelet(body, AttentionPathway.LASER);
+        GetLaserCodelet getLaser = new GetLaserCodelet(body, GetLaserCodelet.OUTPUT);
         getLaser.addOutput(laser);
         mind.insertCodelet(getLaser, CyclePhase.SENSING);
         List<Memory> maps = new ArrayList<>();

@@ -9,11 +9,12 @@ import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.StimulusEvent;
 import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
 import java.util.ArrayList;
 import java.util.List;
 
 /**
- * One condition of a Piagetian experiment with one seed (issue 6): the random agent (substage 1)
+ * One condition of a Piagetian experiment with one seed: the random agent (substage 1)
  * on the test episodes, the reflex agent (always rotate towards the winner: what the attentional
  * pathway allows without learning, a reference), then the learned agent (substage 2) trained and
  * tested on the same test episodes (same start poses and stimulus seeds).
@@ -71,7 +72,7 @@ public final class PiagetRun {
         this.experiment = experiment;
         this.condition = condition;
         this.params = params;
-        this.scene = PiagetScenes.load(condition.scene());
+        this.scene = new SceneLoader().resolve(condition.scene());
         this.seed = seed;
     }
 
