@@ -18,6 +18,10 @@ import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.core.io.JsonMessages;
+import io.github.conaim.core.io.MemoryBudget;
+import io.github.conaim.core.io.Range;
+import io.github.conaim.core.io.TextFiles;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
@@ -175,15 +179,23 @@ public final class ExperimentConfig {
      * @throws IllegalArgumentException naming the file, the field and the value
      */
     public static ExperimentConfig load(Path file) {
-        String text;
+        return parse(read(file), file.toString());
+    }
+
+    /** @return the file's text, strictly UTF-8; @throws IllegalArgumentException naming the file */
+    private static String read(Path file) {
+        if (Files.isDirectory(file)) {
+            throw new IllegalArgumentException(file + ": is a directory, expected a JSON file of parameters");
+        }
         try {
-            text = Files.readString(file);
+            return TextFiles.readUtf8(file);
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException(file + ": no such file");
+        } catch (TextFiles.NotTextException e) {
+            throw new IllegalArgumentException(file + ": " + e.getMessage());
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
         }
-        return parse(text, file.toString());
     }
 
     /**
@@ -197,9 +209,9 @@ public final class ExperimentConfig {
         JsonNode defaults = JSON.valueToTree(new ExperimentConfig());
         JsonNode tree;
         try {
-            tree = JSON.readTree(Files.readString(file));
+            tree = JSON.readTree(read(file));
         } catch (IOException e) {
-            throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
+            throw new IllegalArgumentException(file + ": cannot read: " + JsonMessages.clean(e.getMessage()));
         }
         java.util.Map<String, Object> fields = new java.util.LinkedHashMap<>();
         for (Iterator<String> it = tree.fieldNames(); it.hasNext();) {
@@ -220,10 +232,10 @@ public final class ExperimentConfig {
         try {
             tree = JSON.readTree(text);
         } catch (JsonProcessingException e) {
-            String m = e.getOriginalMessage();
-            int cut = m.indexOf(" (start marker");
-            throw new IllegalArgumentException(source + ": not valid JSON at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr() + ": " + (cut > 0 ? m.substring(0, cut) : m));
+            String where = e.getLocation() == null ? "" : " at line " + e.getLocation().getLineNr()
+                    + ", column " + e.getLocation().getColumnNr();
+            throw new IllegalArgumentException(source + ": not valid JSON" + where + ": "
+                    + JsonMessages.clean(e.getOriginalMessage()));
         }
         if (tree == null || tree.isMissingNode() || tree.isNull()) {
             throw new IllegalArgumentException(source + ": empty configuration");
@@ -246,7 +258,8 @@ public final class ExperimentConfig {
         } catch (JsonProcessingException e) { // e.g. a number out of the int range
             String field = e.getProcessor() instanceof JsonParser p ? p.getParsingContext().getCurrentName() : null;
             throw new IllegalArgumentException(source + ": field '" + field + "': expected an integer, got "
-                    + (field == null ? "a value out of range" : tree.path(field)) + " (" + e.getOriginalMessage() + ")");
+                    + (field == null ? "a value out of range" : tree.path(field)) + " ("
+                    + JsonMessages.clean(e.getOriginalMessage()) + ")");
         }
         return c.validate(source);
     }
@@ -278,9 +291,13 @@ public final class ExperimentConfig {
      */
     public ExperimentConfig validate(String source) {
         nonNegative(source, "episodes", episodes);
+        range(source, "episodes", episodes, Range.EPISODES);
         positive(source, "maxActions", maxActions);
+        range(source, "maxActions", maxActions, Range.COUNT);
         nonNegative(source, "testRuns", testRuns);
+        range(source, "testRuns", testRuns, Range.TEST_RUNS);
         positive(source, "testMaxActions", testMaxActions);
+        range(source, "testMaxActions", testMaxActions, Range.COUNT);
         unit(source, "alpha", alpha, false);
         unit(source, "gamma", gamma, true);
         unit(source, "epsilonStart", epsilonStart, true);
@@ -288,24 +305,33 @@ public final class ExperimentConfig {
         if (tau < 2) {
             throw bad(source, "tau", tau, "must be at least 2");
         }
+        range(source, "tau", tau, Range.TAU);
         if (!(lambda > 0) || !Double.isFinite(lambda)) {
             throw bad(source, "lambda", lambda, "must be a positive number");
         }
-        finite(source, "rewardForward", rewardForward);
-        finite(source, "rewardTurn", rewardTurn);
-        finite(source, "rewardDoNothing", rewardDoNothing);
-        finite(source, "rewardCollision", rewardCollision);
+        range(source, "lambda", lambda, Range.LAMBDA);
+        for (String f : List.of("rewardForward", "rewardTurn", "rewardDoNothing", "rewardCollision")) {
+            double v = f.equals("rewardForward") ? rewardForward : f.equals("rewardTurn") ? rewardTurn
+                    : f.equals("rewardDoNothing") ? rewardDoNothing : rewardCollision;
+            finite(source, f, v);
+            range(source, f, v, Range.REWARD);
+        }
         positive(source, "cyclePeriodMs", cyclePeriodMs);
+        range(source, "cyclePeriodMs", cyclePeriodMs, Range.CYCLE_PERIOD_MS);
         positive(source, "checkpointEvery", checkpointEvery);
+        range(source, "checkpointEvery", checkpointEvery, Range.COUNT);
         positive(source, "windowSize", windowSize);
-        if (!directionScore.equals("AGREEMENT") && !directionScore.equals("RARITY")) {
-            throw bad(source, "directionScore", "\"" + directionScore + "\"", "must be AGREEMENT or RARITY");
+        range(source, "windowSize", windowSize, Range.COUNT);
+        if (directionScore == null || !directionScore.equals("AGREEMENT") && !directionScore.equals("RARITY")) {
+            throw bad(source, "directionScore", directionScore == null ? "null" : "\"" + directionScore + "\"",
+                    "must be AGREEMENT or RARITY");
         }
         wheels(source, "forwardWheels", forwardWheels);
         wheels(source, "turnLeftWheels", turnLeftWheels);
         wheels(source, "turnRightWheels", turnRightWheels);
-        if (!java.util.Set.of("ON_SELECTION", "ON_SELECTION_OR_NEW_WINNER", "EVERY_CYCLE").contains(rotateLatch)) {
-            throw bad(source, "rotateLatch", "\"" + rotateLatch + "\"",
+        if (rotateLatch == null
+                || !java.util.Set.of("ON_SELECTION", "ON_SELECTION_OR_NEW_WINNER", "EVERY_CYCLE").contains(rotateLatch)) {
+            throw bad(source, "rotateLatch", rotateLatch == null ? "null" : "\"" + rotateLatch + "\"",
                     "must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE");
         }
         if (!(rotateMaxAngularSpeed > 0) || !(rotateMaxAngularSpeed <= MAX_ANGULAR_SPEED)) {
@@ -325,6 +351,46 @@ public final class ExperimentConfig {
                     + " (the world's fixed start clearance; other values are not supported yet)");
         }
         return this;
+    }
+
+    /**
+     * The bytes of the Q table these parameters give {@code configuration}'s learner: states ×
+     * actions doubles, plus one long per state for the CST learner's bookkeeping.
+     *
+     * @return the count, {@link Long#MAX_VALUE} when it overflows
+     */
+    public long tableBytes(Configuration configuration) {
+        long states = StateDiscretiser.stateCount(configuration.mode(), tau);
+        long cells = MemoryBudget.times(states, configuration.experiment().actions().size(), Double.BYTES);
+        long extra = learner == LearnerSemantics.CST ? MemoryBudget.times(states, Long.BYTES) : 0;
+        return cells == Long.MAX_VALUE || extra == Long.MAX_VALUE ? Long.MAX_VALUE : cells + extra;
+    }
+
+    /**
+     * Refuses parameters whose Q tables would not fit in this JVM: the largest table among
+     * {@code configurations} times the runs held in memory at once.
+     *
+     * @param parallel runs at the same time (worker threads)
+     * @throws IllegalArgumentException naming {@code tau} and the size it would need
+     */
+    public void requireMemory(List<Configuration> configurations, int parallel) {
+        long most = 0;
+        Configuration worst = null;
+        for (Configuration c : configurations) {
+            long b = tableBytes(c);
+            if (worst == null || b > most) {
+                most = b;
+                worst = c;
+            }
+        }
+        if (worst == null) {
+            return;
+        }
+        long states = StateDiscretiser.stateCount(worst.mode(), tau);
+        MemoryBudget.require("field 'tau' = " + tau + ": " + worst.slug() + "'s Q table of "
+                + (states == Long.MAX_VALUE ? "more than 9e18" : Long.toString(states)) + " states × "
+                + worst.experiment().actions().size() + " actions" + (parallel > 1 ? " × " + parallel
+                + " runs in parallel (--jobs)" : ""), MemoryBudget.times(most, Math.max(1, parallel)));
     }
 
     /**
@@ -364,6 +430,20 @@ public final class ExperimentConfig {
         if (v == null || v.length != 2 || !Double.isFinite(v[0]) || !Double.isFinite(v[1])) {
             throw bad(source, field, v == null ? "null" : java.util.Arrays.toString(v),
                     "must be two finite wheel speeds [left, right] in rad/s");
+        }
+        for (int i = 0; i < 2; i++) {
+            String p = Range.WHEEL_SPEED.problem(v[i]);
+            if (p != null) {
+                throw new IllegalArgumentException(source + ": field '" + field + "[" + i + "]' " + p
+                        + " (the wheels' limit)");
+            }
+        }
+    }
+
+    private static void range(String source, String field, double v, Range r) {
+        String p = r.problem(v);
+        if (p != null) {
+            throw new IllegalArgumentException(source + ": field '" + field + "' " + p);
         }
     }
 

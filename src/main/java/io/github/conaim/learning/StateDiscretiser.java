@@ -76,6 +76,24 @@ public final class StateDiscretiser {
     }
 
     /**
+     * The number of states of the default discretiser of {@code mode} with {@code tau} levels,
+     * without building it: τ^8, or τ^9 with the sonar digit of {@link StateMode#SALIENCE_SONAR}.
+     *
+     * @return the count, or {@link Long#MAX_VALUE} when it overflows a long
+     */
+    public static long stateCount(StateMode mode, int tau) {
+        int digits = DEFAULT_DIMENSION + (mode == StateMode.SALIENCE_SONAR ? 1 : 0);
+        long count = 1;
+        for (int i = 0; i < digits; i++) {
+            if (tau != 0 && count > Long.MAX_VALUE / Math.abs(tau)) {
+                return Long.MAX_VALUE;
+            }
+            count *= tau;
+        }
+        return count;
+    }
+
+    /**
      * @param mode          what the state is computed from
      * @param tau           levels per dimension, ≥ 2
      * @param lambda        width of one level, positive and finite

@@ -299,7 +299,7 @@ public final class PioneerWorld {
     private Pose drawStart(Pioneer p, SplittableRandom rng) {
         List<StartRegion> regions = scene.startRegions();
         if (regions.isEmpty()) {
-            throw new IllegalStateException(scene.source() + ": no start regions to draw a pose for robot \""
+            throw new IllegalArgumentException(scene.source() + ": no start regions to draw a pose for robot \""
                     + p.name() + "\"");
         }
         double total = 0;
@@ -327,7 +327,7 @@ public final class PioneerWorld {
                 return p.pose();
             }
         }
-        throw new IllegalStateException(scene.source() + ": no collision-free start pose for robot \"" + p.name()
+        throw new IllegalArgumentException(scene.source() + ": $.startRegions: no collision-free start pose for robot \"" + p.name()
                 + "\" in " + MAX_START_ATTEMPTS + " draws");
     }
 
@@ -398,17 +398,19 @@ public final class PioneerWorld {
             for (Pioneer p : robots) {
                 p.applyDrive();
             }
+            // exact sub-step times (not integer division, which truncates when subSteps does not divide the period)
+            double endMs = timeMs + (double) (k + 1) * settings.cyclePeriodMs() / settings.subSteps();
             stimuli.beforeSubStep(world, timeMs + (double) k * settings.cyclePeriodMs() / settings.subSteps(), attentive);
             world.step(1);
-            stimuli.afterSubStep(world, timeMs + (k + 1) * settings.cyclePeriodMs() / settings.subSteps(), attentive);
+            stimuli.afterSubStep(world, endMs, attentive);
             for (Pioneer p : robots) {
                 String other = touching(p);
                 if (other != null) {
                     touched.put(p, true);
                     if (p == attentive && !collided) {
                         collided = true;
-                        collisionCause = "body touched " + other + " at t=" + (timeMs
-                                + (k + 1) * settings.cyclePeriodMs() / settings.subSteps()) + " ms";
+                        collisionCause = "body touched " + other + " at t=" + (endMs == Math.rint(endMs)
+                                ? Long.toString((long) endMs) : Double.toString(endMs)) + " ms";
                     }
                 }
             }

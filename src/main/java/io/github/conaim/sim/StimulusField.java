@@ -248,8 +248,13 @@ final class StimulusField {
         world.getBroadphaseDetector().update(b);
     }
 
-    /** Counts the attentive robot's contacts of the step that ended at {@code endMs}; touch sources withdraw. */
-    void afterSubStep(World<Body> world, long endMs, Pioneer robot) {
+    /**
+     * Counts the attentive robot's contacts of the step that ended at {@code endMs} (exact, a
+     * fraction when the sub-steps do not divide the cycle; contacts and events are stamped with
+     * its whole milliseconds); touch sources withdraw from that exact time.
+     */
+    void afterSubStep(World<Body> world, double endMs, Pioneer robot) {
+        long stamp = (long) Math.floor(endMs);
         Pose p = robot.pose();
         for (ContactConstraint<Body> c : world.getContacts(robot.body)) {
             Body other = c.getOtherBody(robot.body);
@@ -264,14 +269,14 @@ final class StimulusField {
                 Vector2 pt = sc.getPoint();
                 int seg = ring.segmentOf(pt.x, pt.y, p.x(), p.y(), p.yaw());
                 inContact[seg] = true;
-                lastContact[seg] = endMs;
+                lastContact[seg] = stamp;
                 px += pt.x;
                 py += pt.y;
                 n++;
             }
             for (Toucher k : touchers) {
                 if (k.body == other && k.phase == Phase.APPROACH) {
-                    events.add(new StimulusEvent(StimulusEvent.Kind.TOUCH, endMs, px / n, py / n, k.label));
+                    events.add(new StimulusEvent(StimulusEvent.Kind.TOUCH, stamp, px / n, py / n, k.label));
                     Vector2 at = k.body.getTransform().getTranslation();
                     k.ox = at.x;
                     k.oy = at.y;

@@ -88,13 +88,13 @@ class ExperimentConfigTest {
     @Test
     void anUnknownFieldIsNamedWithTheKnownOnes() {
         String m = error("{\"episdes\": 7}");
-        assertTrue(m.startsWith("p.json: unknown field 'episdes'; known fields: alpha, checkpointEvery, cyclePeriodMs,"
-                + " directionScore, episodes,"), m);
+        assertTrue(m.startsWith("p.json: unknown field 'episdes'; known fields: alpha, checkpointEvery, cstEMeaning,"
+                + " cstPrefill, cstRewardAlignment, cstStickiness, cstTieOrder, cyclePeriodMs, directionScore, episodes,"), m);
     }
 
     @Test
     void outOfRangeValuesNameTheSourceFieldAndValue() {
-        assertEquals("p.json: field 'episodes' must be positive, got -3", error("{\"episodes\": -3}"));
+        assertEquals("p.json: field 'episodes' must not be negative, got -3", error("{\"episodes\": -3}"));
         assertEquals("p.json: field 'maxActions' must be positive, got 0", error("{\"maxActions\": 0}"));
         assertEquals("p.json: field 'testRuns' must not be negative, got -1", error("{\"testRuns\": -1}"));
         assertEquals("p.json: field 'alpha' must be in (0, 1], got 0.0", error("{\"alpha\": 0}"));

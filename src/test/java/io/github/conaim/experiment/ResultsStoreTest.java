@@ -235,7 +235,7 @@ class ResultsStoreTest {
         stored();
         Files.writeString(dir.resolve("config.json"), "{\"episodes\": -3}");
         m = error(dir);
-        assertTrue(m.startsWith(dir.resolve("config.json") + ": field 'episodes' must be positive"), m);
+        assertTrue(m.startsWith(dir.resolve("config.json") + ": field 'episodes' must not be negative"), m);
     }
 
     @Test

@@ -7,6 +7,9 @@ import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.json.JsonMapper;
+import io.github.conaim.core.io.JsonMessages;
+import io.github.conaim.core.io.Range;
+import io.github.conaim.core.io.TextFiles;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.sim.PioneerModel;
 import java.io.IOException;
@@ -79,10 +82,15 @@ public final class SceneLoader {
     public Scene load(Path file) {
         String source = file.toString();
         String text;
+        if (Files.isDirectory(file)) {
+            throw new SceneException(source, "$", "is a directory, expected a scene file (JSON)");
+        }
         try {
-            text = Files.readString(file, StandardCharsets.UTF_8);
+            text = TextFiles.readUtf8(file);
         } catch (NoSuchFileException e) {
             throw new SceneException(source, "$", "file not found");
+        } catch (TextFiles.NotTextException e) {
+            throw new SceneException(source, "$", e.getMessage());
         } catch (IOException e) {
             throw new SceneException(source, "$", "cannot read file: " + e.getMessage());
         }
@@ -149,9 +157,17 @@ public final class SceneLoader {
         } catch (JsonProcessingException e) {
             String where = e.getLocation() == null ? ""
                     : " at line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr();
-            throw new SceneException(source, "$", "malformed JSON" + where + ": " + e.getOriginalMessage());
+            throw new SceneException(source, "$", "malformed JSON" + where + ": "
+                    + JsonMessages.clean(e.getOriginalMessage()));
         }
-        return new Reader(source).scene(root);
+        try {
+            return new Reader(source).scene(root);
+        } catch (SceneException e) {
+            throw e;
+        } catch (IllegalArgumentException e) {
+            // a geometry the physics library refuses although every value is in range
+            throw new SceneException(source, "$", "cannot build the scene: " + e.getMessage());
+        }
     }
 
     /** Walks the JSON tree, keeping the path of every value for the error messages. */
@@ -265,22 +281,24 @@ public final class SceneLoader {
             switch (type) {
                 case "orbit": {
                     object(p, pp, List.of("type", "centre", "radius", "angularSpeed"), List.of("startAngle"));
-                    double[] c = vector(p.get("centre"), pp + ".centre", 2, 2);
+                    double[] c = coordinates(p.get("centre"), pp + ".centre", 2, 2);
                     double rr = number(p.get("radius"), pp + ".radius");
                     positive(rr, pp + ".radius");
-                    double a0 = p.has("startAngle") ? number(p.get("startAngle"), pp + ".startAngle") : 0.0;
-                    double w = number(p.get("angularSpeed"), pp + ".angularSpeed");
+                    double a0 = p.has("startAngle")
+                            ? within(number(p.get("startAngle"), pp + ".startAngle"), Range.ANGLE, pp + ".startAngle") : 0.0;
+                    double w = within(number(p.get("angularSpeed"), pp + ".angularSpeed"), Range.ANGULAR_SPEED,
+                            pp + ".angularSpeed");
                     trajectory = new MovingObject.Orbit(c[0], c[1], rr, a0, w);
                     break;
                 }
                 case "line": {
                     object(p, pp, List.of("type", "from", "to", "speed"), List.of());
-                    double[] a = vector(p.get("from"), pp + ".from", 2, 2);
-                    double[] b = vector(p.get("to"), pp + ".to", 2, 2);
+                    double[] a = coordinates(p.get("from"), pp + ".from", 2, 2);
+                    double[] b = coordinates(p.get("to"), pp + ".to", 2, 2);
                     if (a[0] == b[0] && a[1] == b[1]) {
                         throw error(pp + ".to", "a line path needs distinct ends, both are (" + a[0] + ", " + a[1] + ")");
                     }
-                    double v = nonNegative(p.get("speed"), pp + ".speed");
+                    double v = within(nonNegative(p.get("speed"), pp + ".speed"), Range.SPEED, pp + ".speed");
                     trajectory = new MovingObject.Line(a[0], a[1], b[0], b[1], v);
                     break;
                 }
@@ -307,6 +325,7 @@ public final class SceneLoader {
                 if (!(speed > 0)) {
                     throw error(path + ".speed", "must be > 0, got " + speed);
                 }
+                within(speed, Range.SPEED, path + ".speed");
             }
             double gap = 0.05;
             if (n.has("startGap")) {
@@ -314,6 +333,7 @@ public final class SceneLoader {
                 if (!(gap > 0)) {
                     throw error(path + ".startGap", "must be > 0, got " + gap);
                 }
+                within(gap, Range.SIZE, path + ".startGap");
             }
             JsonNode bs = array(n.get("bearingsDeg"), path + ".bearingsDeg");
             if (bs.size() == 0) {
@@ -321,7 +341,8 @@ public final class SceneLoader {
             }
             List<Double> bearings = new ArrayList<>();
             for (int i = 0; i < bs.size(); i++) {
-                bearings.add(number(bs.get(i), path + ".bearingsDeg[" + i + "]"));
+                bearings.add(within(number(bs.get(i), path + ".bearingsDeg[" + i + "]"), Range.ANGLE,
+                        path + ".bearingsDeg[" + i + "]"));
             }
             boolean random = true;
             if (n.has("order")) {
@@ -338,13 +359,14 @@ public final class SceneLoader {
 
         private SoundSource sound(JsonNode n, String path) {
             object(n, path, List.of("position", "schedule"), List.of("name", "level"));
-            double[] pos = vector(n.get("position"), path + ".position", 2, 2);
+            double[] pos = coordinates(n.get("position"), path + ".position", 2, 2);
             double level = 1.0;
             if (n.has("level")) {
                 level = number(n.get("level"), path + ".level");
                 if (!(level > 0)) {
                     throw error(path + ".level", "must be > 0, got " + level);
                 }
+                within(level, Range.LEVEL, path + ".level");
             }
             return new SoundSource(name(n, path), pos[0], pos[1], level, schedule(n.get("schedule"), path + ".schedule"));
         }
@@ -370,6 +392,7 @@ public final class SceneLoader {
             if (strictlyPositive ? v <= 0 : v < 0) {
                 throw error(path, "must be " + (strictlyPositive ? "> 0" : ">= 0") + ", got " + v);
             }
+            within(v, Range.SCHEDULE_MS, path);
             return v;
         }
 
@@ -425,16 +448,24 @@ public final class SceneLoader {
             WorldSettings d = WorldSettings.DEFAULT;
             int cycle = n.has("cyclePeriodMs") ? positiveInt(n.get("cyclePeriodMs"), path + ".cyclePeriodMs")
                     : d.cyclePeriodMs();
+            within(cycle, Range.CYCLE_PERIOD_MS, path + ".cyclePeriodMs");
             int sub = n.has("subSteps") ? positiveInt(n.get("subSteps"), path + ".subSteps") : d.subSteps();
+            within(sub, Range.SUB_STEPS, path + ".subSteps");
             double sn = n.has("sonarNoise") ? nonNegative(n.get("sonarNoise"), path + ".sonarNoise") : 0.0;
+            within(sn, Range.NOISE_STD, path + ".sonarNoise");
             double ln = n.has("laserNoise") ? nonNegative(n.get("laserNoise"), path + ".laserNoise") : 0.0;
+            within(ln, Range.NOISE_STD, path + ".laserNoise");
+            String steps = WorldSettings.subStepProblem(cycle, sub);
+            if (steps != null) {
+                throw error(path + ".subSteps", steps);
+            }
             return new WorldSettings(cycle, sub, sn, ln);
         }
 
         private Wall wall(JsonNode n, String path) {
             object(n, path, List.of("from", "to"), List.of("colour"));
-            double[] a = vector(n.get("from"), path + ".from", 2, 2);
-            double[] b = vector(n.get("to"), path + ".to", 2, 2);
+            double[] a = coordinates(n.get("from"), path + ".from", 2, 2);
+            double[] b = coordinates(n.get("to"), path + ".to", 2, 2);
             if (a[0] == b[0] && a[1] == b[1]) {
                 throw error(path, "wall has zero length (from equals to)");
             }
@@ -452,7 +483,7 @@ public final class SceneLoader {
             switch (type) {
                 case "box": {
                     object(n, path, List.of("type", "pose", "size"), List.of("name", "colour"));
-                    double[] pose = vector(n.get("pose"), path + ".pose", 2, 3);
+                    double[] pose = coordinates(n.get("pose"), path + ".pose", 2, 3);
                     double[] size = vector(n.get("size"), path + ".size", 2, 2);
                     positive(size[0], path + ".size[0]");
                     positive(size[1], path + ".size[1]");
@@ -461,21 +492,21 @@ public final class SceneLoader {
                 }
                 case "cylinder": {
                     object(n, path, List.of("type", "pose", "radius"), List.of("name", "colour"));
-                    double[] pose = vector(n.get("pose"), path + ".pose", 2, 2);
+                    double[] pose = coordinates(n.get("pose"), path + ".pose", 2, 2);
                     double r = number(n.get("radius"), path + ".radius");
                     positive(r, path + ".radius");
                     return new Obstacle.Cylinder(name(n, path), pose[0], pose[1], r, colour(n, path, DEFAULT_OBSTACLE_RGB));
                 }
                 case "polygon": {
                     object(n, path, List.of("type", "pose", "vertices"), List.of("name", "colour"));
-                    double[] pose = vector(n.get("pose"), path + ".pose", 2, 3);
+                    double[] pose = coordinates(n.get("pose"), path + ".pose", 2, 3);
                     JsonNode vs = array(n.get("vertices"), path + ".vertices");
                     if (vs.size() < 3) {
                         throw error(path + ".vertices", "a polygon needs at least 3 vertices, got " + vs.size());
                     }
                     double[][] v = new double[vs.size()][];
                     for (int i = 0; i < vs.size(); i++) {
-                        v[i] = vector(vs.get(i), path + ".vertices[" + i + "]", 2, 2);
+                        v[i] = coordinates(vs.get(i), path + ".vertices[" + i + "]", 2, 2);
                     }
                     v = convexCounterClockwise(v, path + ".vertices");
                     return new Obstacle.Polygon(name(n, path), pose[0], pose[1], pose.length > 2 ? pose[2] : 0.0, v,
@@ -522,8 +553,8 @@ public final class SceneLoader {
 
         private StartRegion region(JsonNode n, String path) {
             object(n, path, List.of("min", "max"), List.of());
-            double[] lo = vector(n.get("min"), path + ".min", 2, 2);
-            double[] hi = vector(n.get("max"), path + ".max", 2, 2);
+            double[] lo = coordinates(n.get("min"), path + ".min", 2, 2);
+            double[] hi = coordinates(n.get("max"), path + ".max", 2, 2);
             if (!(hi[0] > lo[0])) {
                 throw error(path, "non-positive size: max x " + hi[0] + " must exceed min x " + lo[0]);
             }
@@ -548,7 +579,7 @@ public final class SceneLoader {
             }
             Optional<Pose> pose = Optional.empty();
             if (n.has("pose")) {
-                double[] p = vector(n.get("pose"), path + ".pose", 3, 3);
+                double[] p = coordinates(n.get("pose"), path + ".pose", 3, 3);
                 pose = Optional.of(new Pose(p[0], p[1], p[2]));
             }
             boolean fixed = false;
@@ -620,6 +651,25 @@ public final class SceneLoader {
             if (!(v > 0)) {
                 throw error(path, "non-positive size: must be > 0, got " + v);
             }
+            within(v, Range.SIZE, path);
+        }
+
+        /** @return {@code v}, or a {@link SceneException} at {@code path} when it is outside {@code r} */
+        private double within(double v, Range r, String path) {
+            String p = r.problem(v);
+            if (p != null) {
+                throw error(path, p);
+            }
+            return v;
+        }
+
+        /** A coordinate: within {@link Range#COORDINATE}. */
+        private double[] coordinates(JsonNode n, String path, int min, int max) {
+            double[] v = vector(n, path, min, max);
+            for (int i = 0; i < v.length; i++) {
+                within(v[i], i == 2 ? Range.ANGLE : Range.COORDINATE, path + "[" + i + "]");
+            }
+            return v;
         }
 
         private double nonNegative(JsonNode n, String path) {
