@@ -4,6 +4,9 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.conaim.core.io.AtomicFiles;
+import io.github.conaim.core.io.Digests;
+import io.github.conaim.core.io.JsonMessages;
+import io.github.conaim.core.io.TextFiles;
 import java.io.IOException;
 import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
@@ -15,6 +18,13 @@ import java.util.List;
  * mind's clock and the metrics so far. The table and the metrics are written under names that
  * carry the episode number, then {@code checkpoint.json} (atomically) names them, so a run killed
  * at any moment leaves the previous checkpoint intact.
+ *
+ * <p><b>Integrity.</b> Beside {@code checkpoint.json} a digest file {@code digest-<episode>.json}
+ * holds the SHA-256 of {@code checkpoint.json} itself (its counters, configuration and file names)
+ * and of every file it names; it is written before the manifest, and {@link #read} refuses a
+ * checkpoint whose files or counters do not match it, or that has none (an older build's: remove
+ * it and train again). The digests live beside the manifest so that the manifest's bytes stay those
+ * of the first results format.
  *
  * @param nextEpisode  the first episode still to run
  * @param learnerState the learner generator's state
@@ -58,16 +68,30 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
         n.put("qFile", qName);
         n.put("metricsFile", mName);
         n.set("config", JSON.readTree(configJson));
-        AtomicFiles.writeString(dir.resolve(MARKER), JSON.writerWithDefaultPrettyPrinter().writeValueAsString(n));
-        try (DirectoryStream<Path> old = Files.newDirectoryStream(dir, "{qtable-,train-}*")) {
+        String manifest = JSON.writerWithDefaultPrettyPrinter().writeValueAsString(n);
+        // the digests first: a run killed before the manifest is renamed keeps the previous checkpoint,
+        // whose own digest file is still there
+        ObjectNode d = JSON.createObjectNode();
+        d.put(MARKER, Digests.sha256(manifest));
+        d.put(qName, Digests.sha256(dir.resolve(qName)));
+        d.put(mName, Digests.sha256(dir.resolve(mName)));
+        String dName = digestFile(nextEpisode);
+        AtomicFiles.writeString(dir.resolve(dName), JSON.writerWithDefaultPrettyPrinter().writeValueAsString(d) + "\n");
+        AtomicFiles.writeString(dir.resolve(MARKER), manifest);
+        try (DirectoryStream<Path> old = Files.newDirectoryStream(dir, "{qtable-,train-,digest-}*")) {
             for (Path p : old) {
                 String name = p.getFileName().toString();
-                if (!name.equals(qName) && !name.equals(mName)) {
+                if (!name.equals(qName) && !name.equals(mName) && !name.equals(dName)) {
                     Files.deleteIfExists(p);
                 }
             }
         }
         return c;
+    }
+
+    /** @return the name of the digest file of the checkpoint before episode {@code nextEpisode} */
+    public static String digestFile(int nextEpisode) {
+        return "digest-" + String.format("%06d", nextEpisode) + ".json";
     }
 
     /** Writes a Q table to a path. */
@@ -88,8 +112,14 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
         if (!Files.exists(marker)) {
             return null;
         }
+        if (!Files.isRegularFile(marker)) {
+            throw new IllegalArgumentException(marker + ": is not a regular file");
+        }
         try {
-            JsonNode n = JSON.readTree(marker.toFile());
+            JsonNode n = JSON.readTree(TextFiles.readUtf8(marker));
+            if (n == null || !n.isObject()) {
+                throw new IllegalArgumentException(marker + ": expected a JSON object");
+            }
             int version = n.path("version").asInt(-1);
             if (version != VERSION) {
                 throw new IllegalArgumentException(marker + ": checkpoint format version " + n.path("version")
@@ -127,13 +157,46 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
                     n.get("clockMs").asLong(), n.get("totalCycles").asLong(), n.get("config").toString(),
                     n.get("qFile").asText(), n.get("metricsFile").asText());
             for (String f : List.of(c.qFile, c.metricsFile)) {
-                if (!Files.exists(dir.resolve(f))) {
+                if (!Files.isRegularFile(dir.resolve(f))) {
                     throw new IllegalArgumentException(marker + ": names " + f + ", which is missing");
                 }
             }
+            verify(dir, c);
             return c;
         } catch (IOException e) {
-            throw new IllegalArgumentException(marker + ": unreadable checkpoint: " + e.getMessage());
+            throw new IllegalArgumentException(marker + ": unreadable checkpoint: " + JsonMessages.clean(e.getMessage()));
+        }
+    }
+
+    /**
+     * Checks the checkpoint against its digest file: the SHA-256 of {@code checkpoint.json} itself
+     * (so its counters, configuration and file names) and of every file it names.
+     *
+     * @throws IllegalArgumentException naming the file whose content changed, or the missing digest file
+     */
+    private static void verify(Path dir, Checkpoint c) throws IOException {
+        Path digests = dir.resolve(digestFile(c.nextEpisode));
+        if (!Files.isRegularFile(digests)) {
+            throw new IllegalArgumentException(dir.resolve(MARKER) + ": no digest file " + digests.getFileName()
+                    + " for it (a checkpoint of an older build, or its episode count was changed); remove " + dir
+                    + " to train that run again");
+        }
+        JsonNode d;
+        try {
+            d = JSON.readTree(TextFiles.readUtf8(digests));
+        } catch (IOException e) {
+            throw new IllegalArgumentException(digests + ": unreadable digest file: " + JsonMessages.clean(e.getMessage()));
+        }
+        for (String f : List.of(MARKER, c.qFile, c.metricsFile)) {
+            JsonNode want = d == null ? null : d.get(f);
+            if (want == null || !want.isTextual()) {
+                throw new IllegalArgumentException(digests + ": no SHA-256 for " + f);
+            }
+            if (!Digests.sha256(dir.resolve(f)).equals(want.asText())) {
+                throw new IllegalArgumentException(dir.resolve(f) + ": its content changed since the checkpoint was"
+                        + " written (SHA-256 differs from " + digests.getFileName() + "); remove " + dir
+                        + " to train that run again");
+            }
         }
     }
 }

@@ -50,6 +50,7 @@ public final class ExperimentRun {
             Path checkpointDir) {
         this.configuration = configuration;
         this.params = params.copy().validate("parameters");
+        this.params.requireMemory(List.of(configuration), 1);
         this.scene = withCyclePeriod(scene, this.params);
         this.seed = seed;
         this.checkpointDir = checkpointDir;
@@ -69,6 +70,11 @@ public final class ExperimentRun {
         }
         LOG.info("{}: a cycle of the world is {} ms, as in the parameters (the scene says {} ms)", scene.name(),
                 params.cyclePeriodMs, w.cyclePeriodMs());
+        String steps = WorldSettings.subStepProblem(params.cyclePeriodMs, w.subSteps());
+        if (steps != null) {
+            throw new IllegalArgumentException("parameters: field 'cyclePeriodMs' with scene " + scene.name() + ": "
+                    + steps);
+        }
         return scene.withWorld(new WorldSettings(params.cyclePeriodMs, w.subSteps(), w.sonarNoiseStd(),
                 w.laserNoiseStd()));
     }
@@ -82,7 +88,15 @@ public final class ExperimentRun {
     /** What a run produced. */
     public record Output(Configuration configuration, long seed, ExperimentConfig params, List<String> actionNames,
             List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
-            List<AttentionSample> attentionTrace, long totalCycles, int resumedFromEpisode) {
+            List<AttentionSample> attentionTrace, long totalCycles, int resumedFromEpisode, long cyclesRun) {
+
+        /** A run whose cycles all ran in this process. */
+        public Output(Configuration configuration, long seed, ExperimentConfig params, List<String> actionNames,
+                List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
+                List<AttentionSample> attentionTrace, long totalCycles, int resumedFromEpisode) {
+            this(configuration, seed, params, actionNames, train, test, testTrajectories, attentionTrace, totalCycles,
+                    resumedFromEpisode, totalCycles);
+        }
     }
 
     /**
@@ -106,6 +120,7 @@ public final class ExperimentRun {
             first = resume(agent, clock, train, cycles);
         }
         int resumedFrom = first;
+        long cyclesBefore = cycles[0];
 
         learner.setLearning(true);
         learner.setEpsilonSchedule(params.episodes == 0 ? null
@@ -133,7 +148,15 @@ public final class ExperimentRun {
             progress.episodeDone(EpisodeMetrics.TEST, k + 1, params.testRuns, recentMean(test));
         }
         return new Output(configuration, seed, params, List.copyOf(actionNames), List.copyOf(train),
-                List.copyOf(test), trajectories, trace, cycles[0], resumedFrom);
+                List.copyOf(test), trajectories, trace, cycles[0], resumedFrom, cycles[0] - cyclesBefore);
+    }
+
+    private static List<String> actionNames(Configuration configuration) {
+        List<String> names = new ArrayList<>();
+        for (int a = 0; a < configuration.experiment().actions().size(); a++) {
+            names.add(configuration.experiment().actions().get(a).name());
+        }
+        return names;
     }
 
     private double recentMean(List<EpisodeMetrics> rows) {
@@ -214,10 +237,33 @@ public final class ExperimentRun {
         agent.q().setRandomState(c.learnerState());
         clock.reset(c.clockMs());
         cycles[0] = c.totalCycles();
-        MetricsCsv.Table t = MetricsCsv.read(checkpointDir.resolve(c.metricsFile()));
+        Path metrics = checkpointDir.resolve(c.metricsFile());
+        MetricsCsv.Table t = MetricsCsv.read(metrics); // episodes 0, 1, ... in order, finite numbers
         if (t.rows().size() != c.nextEpisode()) {
-            throw new IllegalArgumentException(checkpointDir.resolve(c.metricsFile()) + ": holds " + t.rows().size()
+            throw new IllegalArgumentException(metrics + ": holds " + t.rows().size()
                     + " episodes, the checkpoint says " + c.nextEpisode());
+        }
+        if (!t.actionNames().equals(actionNames(configuration))) {
+            throw new IllegalArgumentException(metrics + ": line 1: action columns " + t.actionNames() + ", expected "
+                    + actionNames(configuration));
+        }
+        long steps = 0;
+        for (EpisodeMetrics m : t.rows()) {
+            if (!m.phase().equals(EpisodeMetrics.TRAIN)) {
+                throw new IllegalArgumentException(metrics + ": episode " + m.episode() + ": column 'phase' is '"
+                        + m.phase() + "', expected '" + EpisodeMetrics.TRAIN + "'");
+            }
+            steps += m.steps();
+        }
+        // every action is a cycle, and an episode may end with one more (the learner's final update)
+        if (c.totalCycles() < steps || c.totalCycles() > steps + c.nextEpisode()) {
+            throw new IllegalArgumentException(marker + ": field 'totalCycles' is " + c.totalCycles() + ", but the "
+                    + steps + " steps of " + metrics.getFileName() + " make " + steps + " to " + (steps + c.nextEpisode()));
+        }
+        if (c.clockMs() != c.totalCycles() * params.cyclePeriodMs) {
+            throw new IllegalArgumentException(marker + ": field 'clockMs' is " + c.clockMs() + ", but "
+                    + c.totalCycles() + " cycles of " + params.cyclePeriodMs + " ms make " + c.totalCycles()
+                    * params.cyclePeriodMs);
         }
         train.addAll(t.rows());
         LOG.info("{} seed {}: resuming at episode {}", configuration.slug(), seed, c.nextEpisode());

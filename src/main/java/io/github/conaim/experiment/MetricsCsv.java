@@ -2,7 +2,9 @@ package io.github.conaim.experiment;
 
 import io.github.conaim.core.io.AtomicFiles;
 import java.io.IOException;
+import io.github.conaim.core.io.TextFiles;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -45,6 +47,17 @@ public final class MetricsCsv {
         AtomicFiles.writeString(file, format(actionNames, rows));
     }
 
+    /**
+     * @return the lines of a UTF-8 text file, as {@link Files#readAllLines} gives them
+     * @throws TextFiles.NotTextException at the first byte that is not UTF-8 text
+     */
+    static List<String> readLines(Path file) throws IOException {
+        if (Files.isDirectory(file)) {
+            throw new IOException("is a directory, expected a file");
+        }
+        return TextFiles.readUtf8(file).lines().toList();
+    }
+
     /** The content of a metrics file. */
     public record Table(List<String> actionNames, List<EpisodeMetrics> rows) {
     }
@@ -57,7 +70,11 @@ public final class MetricsCsv {
     public static Table read(Path file) {
         List<String> lines;
         try {
-            lines = Files.readAllLines(file);
+            lines = readLines(file);
+        } catch (TextFiles.NotTextException e) {
+            throw new IllegalArgumentException(file + ": " + e.getMessage());
+        } catch (NoSuchFileException e) {
+            throw new IllegalArgumentException(file + ": no such file");
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
         }
@@ -103,9 +120,23 @@ public final class MetricsCsv {
                 for (int a = 0; a < counts.length; a++) {
                     counts[a] = Integer.parseInt(f[col++]);
                 }
+                if (!Double.isFinite(reward)) {
+                    col = 3;
+                    throw new NumberFormatException("not a finite number: " + f[2]);
+                }
+                if (!Double.isFinite(distance) || distance < 0) {
+                    col = 6;
+                    throw new NumberFormatException("not a finite non-negative number: " + f[5]);
+                }
+                if (episode != rows.size()) {
+                    col = 2;
+                    throw new NumberFormatException("episode " + episode + " where " + rows.size() + " was expected"
+                            + " (episodes are numbered 0, 1, ... in order: " + (episode < rows.size()
+                            ? "a duplicate or out of order" : "one is missing") + ")");
+                }
                 rows.add(new EpisodeMetrics(phase, episode, reward, steps, Boolean.parseBoolean(collided), distance,
                         area, states, counts));
-            } catch (NumberFormatException e) {
+            } catch (IllegalArgumentException e) { // NumberFormatException, or a value EpisodeMetrics refuses
                 throw new IllegalArgumentException(file + ": line " + (ln + 1) + ", column '" + header[col - 1]
                         + "': " + e.getMessage());
             }

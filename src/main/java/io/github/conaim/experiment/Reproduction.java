@@ -72,19 +72,23 @@ public final class Reproduction {
             return null;
         }
         Path checkpoints = dir.resolve(CHECKPOINT_DIR);
-        if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
-            throw new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume to continue it,"
-                    + " or remove the folder to start again");
+        RunResult r;
+        double wall;
+        try (ResultsLock lock = ResultsLock.acquire(dir)) {
+            if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
+                throw new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume to continue it,"
+                        + " or remove the folder to start again");
+            }
+            long t0 = System.nanoTime();
+            ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
+                    .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
+                    .run();
+            wall = (System.nanoTime() - t0) / 1e9;
+            r = RunResult.of(o, wall);
+            ResultsStore.write(out, r);
         }
-        long t0 = System.nanoTime();
-        ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
-                .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
-                .run();
-        double wall = (System.nanoTime() - t0) / 1e9;
-        RunResult r = RunResult.of(o, wall);
-        ResultsStore.write(out, r);
         listener.finished(job, r);
-        LOG.info("{}: {} cycles in {} s", job, o.totalCycles(), String.format("%.1f", wall));
+        LOG.info("{}: {} cycles in {} s", job, r.totalCycles(), String.format("%.1f", wall));
         return r;
     }
 
@@ -97,9 +101,13 @@ public final class Reproduction {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
+        List<Configuration> configurations = new ArrayList<>();
         for (Job j : jobs) {
             scene(j); // load (and validate) every scene before any work starts
+            ExperimentRun.withCyclePeriod(scene(j), params);
+            configurations.add(j.configuration());
         }
+        params.requireMemory(configurations, Math.min(threads, Math.max(1, jobs.size())));
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
             Thread t = new Thread(r, "conaim-job");
             t.setDaemon(true);

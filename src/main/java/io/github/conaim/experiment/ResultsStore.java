@@ -209,6 +209,10 @@ public final class ResultsStore {
         root.put("totalCycles", run.totalCycles());
         number(root, "cyclesPerSecond", run.cyclesPerSecond());
         root.put("resumedFromEpisode", run.resumedFromEpisode());
+        if (run.cyclesRun() != run.totalCycles()) {
+            // a resumed run: cyclesPerSecond is over the cycles this process ran, which this says
+            root.put("cyclesRun", run.cyclesRun());
+        }
         ArrayNode actions = root.putArray("actions");
         run.actionNames().forEach(actions::add);
         PhaseStats test = run.testStats();
@@ -260,6 +264,9 @@ public final class ResultsStore {
      */
     public static RunResult read(Path dir) {
         Path summaryFile = dir.resolve(SUMMARY);
+        if (Files.isDirectory(summaryFile)) {
+            throw new ResultsFormatException(summaryFile, "is a directory, expected the run's summary file");
+        }
         if (!Files.isRegularFile(summaryFile)) {
             throw new ResultsFormatException(summaryFile, "no such file: the run is incomplete");
         }
@@ -291,7 +298,7 @@ public final class ResultsStore {
         }
         try {
             return new RunResult(s.configuration, s.seed, config, s.actions, train, test, trajectories, attention,
-                    s.wallSeconds, s.totalCycles, s.resumedFromEpisode);
+                    s.wallSeconds, s.totalCycles, s.resumedFromEpisode, s.cyclesRun);
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(dir, "inconsistent run: " + e.getMessage(), e);
         }
@@ -304,7 +311,8 @@ public final class ResultsStore {
 
     /** The identity and counts {@code summary.json} states. */
     private record Summary(Configuration configuration, long seed, List<String> actions, int episodes,
-            int testRuns, int attentionSamples, double wallSeconds, long totalCycles, int resumedFromEpisode) {
+            int testRuns, int attentionSamples, double wallSeconds, long totalCycles, int resumedFromEpisode,
+            long cyclesRun) {
     }
 
     private static Summary parseSummary(Path file) {
@@ -312,8 +320,9 @@ public final class ResultsStore {
         try {
             root = JSON.readTree(file.toFile());
         } catch (JsonProcessingException e) {
-            throw new ResultsFormatException(file, "not valid JSON at line " + e.getLocation().getLineNr() + ": "
-                    + e.getOriginalMessage(), e);
+            throw new ResultsFormatException(file, "not valid JSON" + (e.getLocation() == null ? ""
+                    : " at line " + e.getLocation().getLineNr()) + ": "
+                    + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()), e);
         } catch (IOException e) {
             throw new ResultsFormatException(file, "cannot read: " + e.getMessage(), e);
         }
@@ -363,6 +372,7 @@ public final class ResultsStore {
         long totalCycles = integer(file, root, "totalCycles", 0, Long.MAX_VALUE);
         int resumed = root.has("resumedFromEpisode")
                 ? (int) integer(file, root, "resumedFromEpisode", 0, episodes) : 0;
+        long cyclesRun = root.has("cyclesRun") ? integer(file, root, "cyclesRun", 0, totalCycles) : totalCycles;
         JsonNode actionsNode = root.get("actions");
         if (actionsNode == null || !actionsNode.isArray()) {
             throw new ResultsFormatException(file, "field 'actions' must be an array of action names, got "
@@ -381,7 +391,7 @@ public final class ResultsStore {
                     + "'s actions are " + expected);
         }
         return new Summary(configuration, seed, List.copyOf(actions), episodes, testRuns, attentionSamples,
-                wall.asDouble(), totalCycles, resumed);
+                wall.asDouble(), totalCycles, resumed, cyclesRun);
     }
 
     private static String text(Path file, JsonNode root, String field) {
@@ -445,7 +455,9 @@ public final class ResultsStore {
 
     private static List<String> lines(Path file) {
         try {
-            return Files.readAllLines(file);
+            return MetricsCsv.readLines(file);
+        } catch (io.github.conaim.core.io.TextFiles.NotTextException e) {
+            throw new ResultsFormatException(file, e.getMessage());
         } catch (NoSuchFileException e) {
             throw new ResultsFormatException(file, "no such file");
         } catch (IOException e) {
@@ -584,6 +596,13 @@ public final class ResultsStore {
         List<StoredRun> runs = new ArrayList<>();
         List<IncompleteRun> incomplete = new ArrayList<>();
         for (Map.Entry<String, List<Path>> e : found.entrySet()) {
+            for (Path d : e.getValue()) {
+                Path summary = d.resolve(SUMMARY);
+                if (Files.exists(summary) && !Files.isRegularFile(summary)) {
+                    throw new ResultsFormatException(summary, "is not a regular file (a directory?), expected the run's"
+                            + " summary");
+                }
+            }
             List<Path> complete = e.getValue().stream().filter(ResultsStore::isComplete).collect(Collectors.toList());
             if (complete.size() > 1) {
                 throw new ResultsFormatException(complete.get(1), "run " + e.getKey() + " is also complete in "

@@ -28,7 +28,8 @@ import java.util.Objects;
  */
 public record RunResult(Configuration configuration, long seed, ExperimentConfig config, List<String> actionNames,
         List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
-        List<AttentionSample> attention, double wallSeconds, long totalCycles, int resumedFromEpisode) {
+        List<AttentionSample> attention, double wallSeconds, long totalCycles, int resumedFromEpisode,
+        long cyclesRun) {
 
     /**
      * Checks the parts agree and copies them.
@@ -70,11 +71,23 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
         if (totalCycles < 0) {
             throw new IllegalArgumentException("totalCycles must not be negative, got " + totalCycles);
         }
+        if (cyclesRun < 0 || cyclesRun > totalCycles) {
+            throw new IllegalArgumentException("cyclesRun must be in [0, totalCycles " + totalCycles + "], got "
+                    + cyclesRun);
+        }
         if (resumedFromEpisode < 0 || resumedFromEpisode > train.size()) {
             throw new IllegalArgumentException("resumedFromEpisode must be in [0, " + train.size() + "], got "
                     + resumedFromEpisode);
         }
         config = config.copy();
+    }
+
+    /** A run whose cycles all ran in the process that timed it. */
+    public RunResult(Configuration configuration, long seed, ExperimentConfig config, List<String> actionNames,
+            List<EpisodeMetrics> train, List<EpisodeMetrics> test, List<List<TimedPose>> testTrajectories,
+            List<AttentionSample> attention, double wallSeconds, long totalCycles, int resumedFromEpisode) {
+        this(configuration, seed, config, actionNames, train, test, testTrajectories, attention, wallSeconds,
+                totalCycles, resumedFromEpisode, totalCycles);
     }
 
     /** A run that went straight through (not resumed from a checkpoint). */
@@ -94,7 +107,8 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
      */
     public static RunResult of(ExperimentRun.Output out, double wallSeconds) {
         return new RunResult(out.configuration(), out.seed(), out.params(), out.actionNames(), out.train(), out.test(),
-                out.testTrajectories(), out.attentionTrace(), wallSeconds, out.totalCycles(), out.resumedFromEpisode());
+                out.testTrajectories(), out.attentionTrace(), wallSeconds, out.totalCycles(), out.resumedFromEpisode(),
+                out.cyclesRun());
     }
 
     private static List<EpisodeMetrics> checkPhase(List<EpisodeMetrics> rows, String phase, int actions) {
@@ -155,9 +169,13 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
         return testStats().meanActionCount(i);
     }
 
-    /** @return cycles per wall-clock second (NaN when the wall time is 0) */
+    /**
+     * @return cycles per wall-clock second over the cycles run in the timed process
+     *         ({@link #cyclesRun}: a resumed run's cycles before its checkpoint took other time);
+     *         NaN when the wall time is 0
+     */
     public double cyclesPerSecond() {
-        return wallSeconds > 0 ? totalCycles / wallSeconds : Double.NaN;
+        return wallSeconds > 0 ? cyclesRun / wallSeconds : Double.NaN;
     }
 
     @Override
@@ -166,7 +184,8 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
                 && config.toJson().equals(r.config.toJson()) && actionNames.equals(r.actionNames)
                 && train.equals(r.train) && test.equals(r.test) && testTrajectories.equals(r.testTrajectories)
                 && attention.equals(r.attention) && Double.compare(wallSeconds, r.wallSeconds) == 0
-                && totalCycles == r.totalCycles && resumedFromEpisode == r.resumedFromEpisode;
+                && totalCycles == r.totalCycles && resumedFromEpisode == r.resumedFromEpisode
+                && cyclesRun == r.cyclesRun;
     }
 
     @Override

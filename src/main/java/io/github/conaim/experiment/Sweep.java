@@ -329,9 +329,14 @@ public final class Sweep {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
+        int parallel = Math.min(threads, Math.max(1, jobs.size()));
+        long most = 0;
         for (TrainingJob j : jobs) {
             scene(j.configuration());
+            most = Math.max(most, j.training().tableBytes(j.configuration()));
         }
+        io.github.conaim.core.io.MemoryBudget.require("the sweep's largest Q table (field 'tau') × " + parallel
+                + " jobs in parallel (--jobs)", io.github.conaim.core.io.MemoryBudget.times(most, parallel));
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
             Thread t = new Thread(r, "conaim-sweep");
             t.setDaemon(true);

@@ -4,7 +4,12 @@ import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.cfg.CoercionAction;
+import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
+import com.fasterxml.jackson.databind.type.LogicalType;
 import io.github.conaim.core.io.AtomicFiles;
+import io.github.conaim.core.io.JsonMessages;
+import io.github.conaim.core.io.TextFiles;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -19,8 +24,23 @@ import java.util.stream.Stream;
  */
 public final class PiagetResults {
 
-    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT)
-            .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES);
+    private static final ObjectMapper JSON = strict(new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT)
+            .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
+            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
+            .enable(DeserializationFeature.FAIL_ON_NULL_CREATOR_PROPERTIES)
+            .enable(DeserializationFeature.FAIL_ON_MISSING_CREATOR_PROPERTIES)
+            .enable(com.fasterxml.jackson.core.JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
+            .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT));
+
+    /** Numbers must be JSON numbers: "NaN" or "0.5" strings are not read as numbers. */
+    private static ObjectMapper strict(ObjectMapper m) {
+        for (LogicalType t : new LogicalType[] {LogicalType.Integer, LogicalType.Float}) {
+            m.coercionConfigFor(t).setCoercion(CoercionInputShape.String, CoercionAction.Fail)
+                    .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail)
+                    .setCoercion(CoercionInputShape.EmptyString, CoercionAction.Fail);
+        }
+        return m;
+    }
 
     private PiagetResults() {
     }
@@ -42,6 +62,54 @@ public final class PiagetResults {
         return f;
     }
 
+    /** A stored run must name a known experiment and condition, a seed, and finite measures. */
+    private static void check(Path f, PiagetRun.Output o) {
+        if (o == null || o.experiment() == null) {
+            throw new IllegalArgumentException(f + ": field 'experiment' missing or null");
+        }
+        List<String> ids = o.experiment().conditions().stream().map(PiagetExperiment.Condition::id).toList();
+        if (o.condition() == null || !ids.contains(o.condition())) {
+            throw new IllegalArgumentException(f + ": field 'condition' is " + (o.condition() == null ? "null"
+                    : "\"" + o.condition() + "\"") + ", not a condition of " + o.experiment() + " (" + String.join(", ", ids)
+                    + ")");
+        }
+        if (o.seed() < 0 || o.params() == null) {
+            throw new IllegalArgumentException(f + ": field '" + (o.params() == null ? "params" : "seed")
+                    + "' is missing or invalid");
+        }
+        if (o.cycles() < 0) {
+            throw new IllegalArgumentException(f + ": field 'cycles' must not be negative, got " + o.cycles());
+        }
+        finite(f, "random", o.random());
+        finite(f, "learned", o.learned());
+        finite(f, "reflex", o.reflex());
+        for (String name : List.of("randomTest", "learnedTest", "train")) {
+            List<Double> v = name.equals("randomTest") ? o.randomTest() : name.equals("learnedTest") ? o.learnedTest()
+                    : o.train();
+            if (v == null) {
+                throw new IllegalArgumentException(f + ": field '" + name + "' missing or null");
+            }
+            for (int i = 0; i < v.size(); i++) {
+                if (v.get(i) == null) {
+                    throw new IllegalArgumentException(f + ": field '" + name + "[" + i + "]' is null");
+                }
+                finite(f, name + "[" + i + "]", v.get(i));
+            }
+        }
+        Path expected = file(f.getParent().getParent(), o.experiment(), o.condition(), o.seed());
+        if (!expected.getFileName().equals(f.getFileName()) || !f.getParent().getFileName().toString()
+                .equals(o.experiment().name())) {
+            throw new IllegalArgumentException(f + ": describes " + o.experiment() + "/" + o.condition() + "-seed-"
+                    + o.seed() + ".json, but the file is named otherwise");
+        }
+    }
+
+    private static void finite(Path f, String field, double v) {
+        if (!Double.isFinite(v)) {
+            throw new IllegalArgumentException(f + ": field '" + field + "' must be a finite number, got " + v);
+        }
+    }
+
     /**
      * Reads every stored run under {@code dir}.
      *
@@ -54,11 +122,20 @@ public final class PiagetResults {
         List<PiagetRun.Output> out = new ArrayList<>();
         try (Stream<Path> s = Files.walk(dir)) {
             for (Path f : (Iterable<Path>) s.filter(p -> p.toString().endsWith(".json")).sorted()::iterator) {
+                PiagetRun.Output o;
                 try {
-                    out.add(JSON.readValue(f.toFile(), PiagetRun.Output.class));
+                    o = JSON.readValue(TextFiles.readUtf8(f), PiagetRun.Output.class);
+                } catch (TextFiles.NotTextException e) {
+                    throw new IllegalArgumentException(f + ": " + e.getMessage());
                 } catch (JsonProcessingException e) {
-                    throw new IllegalArgumentException(f + ": not a Piagetian run result: " + e.getOriginalMessage());
+                    throw new IllegalArgumentException(f + ": not a Piagetian run result: "
+                            + JsonMessages.clean(e.getOriginalMessage()));
+                } catch (IllegalArgumentException e) { // a record's own check (the parameters')
+                    throw new IllegalArgumentException(f + ": not a Piagetian run result: "
+                            + JsonMessages.clean(e.getMessage()));
                 }
+                check(f, o);
+                out.add(o);
             }
         } catch (IOException e) {
             throw new java.io.UncheckedIOException("cannot read " + dir + ": " + e.getMessage(), e);
