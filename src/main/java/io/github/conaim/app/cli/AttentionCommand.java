@@ -106,13 +106,18 @@ final class AttentionCommand implements Callable<Integer> {
         if (input == null) {
             throw new InputException("missing the sensor log FILE (see 'conaim attention --help')");
         }
+        if (Files.isDirectory(input)) {
+            throw new InputException("FILE " + input + ": is a folder, expected a sensor log (JSON Lines)");
+        }
         if (!Files.isRegularFile(input)) {
             throw new InputException("FILE " + input + ": no such file");
         }
         Path output = outputFile(input);
-        if (Files.exists(output) && Files.isSameFile(input, output)) {
-            throw new InputException(output + " is the input file");
+        PathGuard guard = new PathGuard().inputFile("FILE", input);
+        if (legacyOutput == null) {
+            guard.outputFolder("--out", out);
         }
+        guard.outputFile(legacyOutput != null ? "--output" : "--out", output);
         Path partial = partialPath(output);
         Path parent = output.toAbsolutePath().getParent();
         if (parent != null) {

@@ -1,6 +1,15 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.core.io.JsonMessages;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.charset.CharacterCodingException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.DirectoryNotEmptyException;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.NotDirectoryException;
 import picocli.CommandLine;
 import picocli.CommandLine.IExecutionExceptionHandler;
 import picocli.CommandLine.IParameterExceptionHandler;
@@ -10,9 +19,12 @@ import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.ParseResult;
 
 /**
- * Turns exceptions escaping a subcommand into one line on stderr and an exit code:
- * {@link InputException} and {@link IllegalArgumentException} mean bad input (2), the rest failure (1).
- * The stack trace is logged at debug level only, so users never see one.
+ * The one mapping from an exception escaping a subcommand to an exit code and one line on stderr
+ * ({@link #exitCode}): bad input or arguments (2) are {@link InputException},
+ * {@link IllegalArgumentException} (scene, configuration, results and replay errors among them),
+ * a file that is not text, and a path the file system refuses (missing, not a folder, read-only,
+ * already there); the rest is a failure (1). The message is cleaned of Jackson's source noise and
+ * kept to one line. The stack trace is logged at debug level only, so users never see one.
  */
 final class CliExceptionHandler implements IExecutionExceptionHandler {
 
@@ -21,11 +33,57 @@ final class CliExceptionHandler implements IExecutionExceptionHandler {
     @Override
     public int handleExecutionException(Exception ex, CommandLine cl, ParseResult parseResult) {
         LOG.debug("command failed", ex);
-        boolean badInput = ex instanceof InputException || ex instanceof IllegalArgumentException;
-        String message = ex.getMessage() == null ? ex.getClass().getSimpleName() : ex.getMessage();
-        cl.getErr().println("conaim: " + (badInput ? "" : "error: ") + message);
+        int code = exitCode(ex);
+        boolean badInput = code == ConaimCli.EXIT_BAD_INPUT;
+        cl.getErr().println("conaim: " + (badInput ? "" : "error: ") + message(ex));
         cl.getErr().flush();
+        return code;
+    }
+
+    /** @return {@link ConaimCli#EXIT_BAD_INPUT} for bad input or arguments, else {@link ConaimCli#EXIT_FAILURE} */
+    static int exitCode(Throwable ex) {
+        Throwable t = ex instanceof UncheckedIOException u && u.getCause() != null ? u.getCause() : ex;
+        boolean badInput = ex instanceof InputException || ex instanceof IllegalArgumentException
+                || t instanceof CharacterCodingException || t instanceof NoSuchFileException
+                || t instanceof NotDirectoryException || t instanceof AccessDeniedException
+                || t instanceof FileAlreadyExistsException || t instanceof DirectoryNotEmptyException
+                || t instanceof java.nio.file.ReadOnlyFileSystemException;
         return badInput ? ConaimCli.EXIT_BAD_INPUT : ConaimCli.EXIT_FAILURE;
+    }
+
+    /** @return the exception's message for people: one line, without Jackson's noise; its kind when it has none */
+    static String message(Throwable ex) {
+        String m = ex.getMessage();
+        if (ex instanceof FileSystemException f && f.getReason() == null) {
+            m = f.getFile() + ": " + kind(f);
+        } else if (ex instanceof UncheckedIOException u && u.getCause() instanceof FileSystemException f
+                && (m == null || m.isBlank() || m.equals(f.getMessage()) || m.endsWith(": " + f.getMessage()))) {
+            String head = m == null || m.equals(f.getMessage()) ? "" : m.substring(0, m.length() - f.getMessage().length());
+            m = head + f.getFile() + ": " + (f.getReason() != null ? f.getReason() : kind(f));
+        }
+        if (m == null || m.isBlank()) {
+            m = ex.getClass().getSimpleName().replaceAll("([a-z])([A-Z])", "$1 $2").toLowerCase(java.util.Locale.ROOT);
+        }
+        return JsonMessages.clean(m);
+    }
+
+    private static String kind(FileSystemException f) {
+        if (f instanceof NoSuchFileException) {
+            return "no such file or folder";
+        }
+        if (f instanceof NotDirectoryException) {
+            return "not a folder";
+        }
+        if (f instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        if (f instanceof FileAlreadyExistsException) {
+            return "already exists (and is not what was expected: a file where a folder goes, or the other way round)";
+        }
+        if (f instanceof DirectoryNotEmptyException) {
+            return "folder not empty";
+        }
+        return "file system error";
     }
 
     /**

@@ -1,5 +1,6 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.core.io.MemoryBudget;
 import io.github.conaim.experiment.Checkpoint;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
@@ -107,6 +108,13 @@ final class DemoCommand implements Callable<Integer> {
             return ConaimCli.EXIT_FAILURE;
         }
         Scene scene = new SceneLoader().loadStandard(id.scene());
+        if (png != null) {
+            new PathGuard().inputFile("--config", config)
+                    .inputFolder("--results", results, rel -> true).outputFile("--png", png);
+        }
+        WorldRenderer sized = new WorldRenderer(scene, width);
+        MemoryBudget.require("--width " + width + ": a " + sized.width() + "×" + sized.height() + " image",
+                MemoryBudget.times(sized.width(), sized.height(), 4 * (png != null ? 2 : 3)));
         GreedyDrive drive = results != null ? stored(c, scene, out) : trained(c, scene, out);
         if (frames != null) {
             for (int f = 0; f < frames; f++) {
@@ -128,6 +136,9 @@ final class DemoCommand implements Callable<Integer> {
     private void checkArguments() {
         if (seed < 0) {
             throw new InputException("--seed must not be negative, got " + seed);
+        }
+        if (seed > Job.MAX_SEED) {
+            throw new InputException("--seed must be at most " + Job.MAX_SEED + ", got " + seed);
         }
         if (episodes <= 0) {
             throw new InputException("--episodes must be positive, got " + episodes);

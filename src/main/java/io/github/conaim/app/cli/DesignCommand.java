@@ -96,6 +96,9 @@ final class DesignCommand implements Callable<Integer> {
         }
         ExperimentDesign d = registry.find(id).orElseThrow(() -> new InputException(
                 "unknown design '" + id + "'; known designs: " + String.join(", ", registry.ids())));
+        if (png != null) {
+            new PathGuard().outputFile("--png", png);
+        }
         DesignCheck check = d.check(catalog);
         MindGraph graph = d.graph();
         String title = d.id() + ": " + d.title();

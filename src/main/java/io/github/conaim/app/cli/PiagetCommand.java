@@ -10,6 +10,7 @@ import io.github.conaim.experiment.piaget.PiagetResults;
 import io.github.conaim.experiment.piaget.PiagetRun;
 import io.github.conaim.piaget.design.DesignRegistry;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
@@ -91,6 +92,7 @@ final class PiagetCommand implements Callable<Integer> {
             if ((episodes != null && episodes < 1) || (testEpisodes != null && testEpisodes < 1)) {
                 throw new IllegalArgumentException("--episodes and --test-episodes must be at least 1");
             }
+            new PathGuard().outputFolder("--out", out);
             List<PiagetExperiment> which = experiment.trim().equalsIgnoreCase("ALL")
                     ? List.of(PiagetExperiment.values()) : List.of(PiagetExperiment.parse(experiment));
             PrintWriter stdout = spec.commandLine().getOut();
@@ -166,6 +168,11 @@ final class PiagetCommand implements Callable<Integer> {
             }
             Path output = report != null ? report : updateDocs ? Path.of(PiagetReport.DOC_PATH)
                     : results.resolve(REPORT_NAME);
+            if (Files.isDirectory(results)) {
+                new PathGuard().inputFolder("DIR", results, rel -> rel.toString().endsWith(".json"))
+                        .outputFile(report != null ? "--report" : updateDocs ? "--update-docs" : "the default report",
+                                output);
+            }
             List<PiagetRun.Output> runs = PiagetResults.readAll(results);
             if (runs.isEmpty()) {
                 throw new IllegalArgumentException(results + ": no Piagetian runs (run scripts/conaim piaget run first)");

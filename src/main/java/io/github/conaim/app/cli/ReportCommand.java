@@ -55,6 +55,17 @@ final class ReportCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "RESULTS_DIR", description = "result folders to merge")
     List<Path> resultDirs;
 
+    /** @return whether {@code p} is in a run folder ({@code <slug>/seed-<n>/...}), whose files a scan reads */
+    static boolean insideRunFolder(Path p) {
+        for (Path q = p.getParent(); q != null && q.getParent() != null; q = q.getParent()) {
+            if (q.getFileName().toString().matches("seed-\\d{1,18}") && q.getParent().getFileName() != null
+                    && ResultsStore.parseSlug(q.getParent().getFileName().toString()).isPresent()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     @Override
     public Integer call() {
         System.setProperty("java.awt.headless", "true");
@@ -63,11 +74,17 @@ final class ReportCommand implements Callable<Integer> {
         }
         Path out = ReproduceCommand.reportPath(report != null ? report : legacyOut, updateDocs,
                 Path.of(ReproduceCommand.RESULTS_REPORT));
+        PathGuard guard = new PathGuard();
         for (Path d : resultDirs) {
             if (!Files.isDirectory(d)) {
-                throw new InputException("results folder " + d + ": no such directory");
+                throw new InputException("results folder " + d + (Files.exists(d) ? ": is a file, expected a folder"
+                        : ": no such directory"));
             }
+            guard.inputFolder("RESULTS_DIR", d, rel -> insideRunFolder(PathGuard.real(d).resolve(rel)));
         }
+        String option = report != null ? "--report" : legacyOut != null ? "--out" : updateDocs ? "--update-docs"
+                : "the default report";
+        guard.outputFile(option, out).outputFolder(option + " (its plots)", ReproductionReport.plotDir(out));
         ResultsScan scan = ResultsStore.scan(resultDirs);
         if (scan.runs().isEmpty() && scan.incomplete().isEmpty()) {
             throw new InputException("no run folders (<slug>/seed-<n>, e.g. EXP02-salience/seed-1) under "

@@ -93,11 +93,12 @@ final class ReproduceCommand implements Callable<Integer> {
         if (noReport && (report != null || updateDocs)) {
             throw new InputException("--no-report writes no report: drop --report and --update-docs");
         }
-        List<Job> all = Job.sweep(configurations(), n, firstSeed);
-        PrintWriter stdout = spec.commandLine().getOut();
         if (firstSeed < 0) {
             throw new IllegalArgumentException("--first-seed must not be negative, got " + firstSeed);
         }
+        Job.checkSeeds(firstSeed, n);
+        List<Job> all = Job.sweep(configurations(), n, firstSeed);
+        PrintWriter stdout = spec.commandLine().getOut();
         if (listJobs) {
             for (Job j : all) {
                 stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
@@ -111,6 +112,11 @@ final class ReproduceCommand implements Callable<Integer> {
         int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
+        }
+        PathGuard guard = options.guard().outputFolder("--out", root);
+        if (!noReport) {
+            String option = report != null ? "--report" : updateDocs ? "--update-docs" : "--out";
+            guard.outputFile(option, md).outputFolder(option + " (its plots)", ReproductionReport.plotDir(md));
         }
         long t0 = System.nanoTime();
         List<RunResult> results;

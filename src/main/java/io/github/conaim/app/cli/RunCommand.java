@@ -54,7 +54,12 @@ final class RunCommand implements Callable<Integer> {
         if (seed < 0) {
             throw new IllegalArgumentException("--seed must not be negative, got " + seed);
         }
+        if (seed > Job.MAX_SEED) {
+            throw new IllegalArgumentException("--seed must be at most " + Job.MAX_SEED
+                    + " (18 digits, as result folders are named), got " + seed);
+        }
         ExperimentConfig p = options.parameters(null);
+        options.guard().outputFolder("--out", out);
         Job job = new Job(c, seed);
         PrintWriter stdout = spec.commandLine().getOut();
         RunResult r;

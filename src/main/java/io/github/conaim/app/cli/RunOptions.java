@@ -66,6 +66,11 @@ final class RunOptions {
         return p.validate(source);
     }
 
+    /** @return a path guard that knows this command's input files ({@code --config}) */
+    PathGuard guard() {
+        return new PathGuard().inputFile("--config", config);
+    }
+
     /** @return the options as they would be passed again, for {@code --list-jobs} */
     String passThrough() {
         StringBuilder sb = new StringBuilder();

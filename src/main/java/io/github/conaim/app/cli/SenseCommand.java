@@ -56,7 +56,20 @@ final class SenseCommand implements Callable<Integer> {
             throw new InputException("--width: must be at least 200 pixels, got " + width);
         }
         Pose p = pose;
+        if (png != null) {
+            PathGuard guard = new PathGuard();
+            if (java.nio.file.Files.exists(Path.of(scene))) {
+                guard.inputFile("SCENE", Path.of(scene));
+            }
+            guard.outputFile("--png", png);
+        }
         Scene s = new SceneLoader().resolve(scene);
+        if (png != null) {
+            WorldRenderer sized = new WorldRenderer(s, width);
+            io.github.conaim.core.io.MemoryBudget.require("--width " + width + ": a " + sized.width() + "×"
+                    + sized.height() + " image", io.github.conaim.core.io.MemoryBudget.times(sized.width(),
+                    sized.height(), 4 * 2));
+        }
         PioneerWorld world = new PioneerWorld(s, PioneerModel.P3DX, reference ? SensingMode.DYN4J : SensingMode.CACHED, seed);
         try {
             world.reset(p, seed);

@@ -104,6 +104,7 @@ final class SweepCommand implements Callable<Integer> {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
+        new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out);
         sweep.writeDesign();
         AtomicInteger done = new AtomicInteger();
         long t0 = System.nanoTime();

@@ -71,6 +71,14 @@ final class ValidateCommand implements Callable<Integer> {
         if (report != null && !report.getFileName().toString().endsWith(".md")) {
             throw new InputException("--report: must name a markdown file ending in .md, got " + report);
         }
+        PathGuard guard = new PathGuard();
+        if (java.nio.file.Files.exists(Path.of(scene))) {
+            guard.inputFile("--scene", Path.of(scene));
+        }
+        guard.outputFolder("--out", out);
+        if (report != null) {
+            guard.outputFile("--report", report);
+        }
         Scene s = new SceneLoader().resolve(scene);
         ValidationReport r = ValidationReport.run(s, seconds, scores, seed);
         List<Path> pngs = r.write(out);

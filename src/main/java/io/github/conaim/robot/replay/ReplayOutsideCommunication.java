@@ -1,5 +1,8 @@
 package io.github.conaim.robot.replay;
 
+import io.github.conaim.core.io.JsonMessages;
+import io.github.conaim.core.io.TextFiles;
+
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.json.JsonReadFeature;
@@ -53,6 +56,7 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
 
     private static final ObjectMapper JSON = JsonMapper.builder()
             .enable(JsonReadFeature.ALLOW_NON_NUMERIC_NUMBERS)
+            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
             .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
             .enable(StreamReadFeature.USE_FAST_DOUBLE_PARSER) // same values, parsed faster
             .build();
@@ -62,6 +66,7 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
     private final int sonarCount;
     private final int laserCount;
     private long lineNumber;
+    private Path file;
     private ReplayRecord current;
     private boolean ended;
 
@@ -103,7 +108,10 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
      * @throws IOException if the file cannot be opened
      */
     public static ReplayOutsideCommunication open(Path log) throws IOException {
-        return new ReplayOutsideCommunication(Files.newBufferedReader(log, StandardCharsets.UTF_8), log.toString());
+        ReplayOutsideCommunication r = new ReplayOutsideCommunication(Files.newBufferedReader(log, StandardCharsets.UTF_8),
+                log.toString());
+        r.file = log;
+        return r;
     }
 
     /**
@@ -118,20 +126,47 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
         if (ended) {
             return false;
         }
-        String line;
-        try {
-            line = reader.readLine();
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + source + " after line " + lineNumber + ": " + e.getMessage(), e);
-        }
+        String line = readLine();
         if (line == null) {
             ended = true;
             return false;
         }
         lineNumber++;
+        if (line.isBlank()) {
+            // blank lines may end a log; anywhere else they are an error
+            long blank = lineNumber;
+            String next;
+            while ((next = readLine()) != null) {
+                lineNumber++;
+                if (!next.isBlank()) {
+                    throw bad(blank, "empty line, expected a JSON object (only the end of a log may be blank)");
+                }
+            }
+            ended = true;
+            return false;
+        }
         long previous = current == null ? 0L : current.timeMs();
         current = parse(line, lineNumber, previous);
         return true;
+    }
+
+    private String readLine() {
+        try {
+            return reader.readLine();
+        } catch (java.nio.charset.CharacterCodingException e) {
+            String at = "";
+            if (file != null) {
+                try {
+                    long offset = TextFiles.firstNonText(file);
+                    at = offset >= 0 ? " at byte " + offset : "";
+                } catch (IOException ignored) {
+                    // the line number alone
+                }
+            }
+            throw bad(lineNumber + 1, "not UTF-8 text" + at);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read " + source + " after line " + lineNumber + ": " + e.getMessage(), e);
+        }
     }
 
     /**
@@ -148,7 +183,8 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
         try {
             root = JSON.readTree(line);
         } catch (JsonProcessingException e) {
-            throw bad(number, "not valid JSON (column " + e.getLocation().getColumnNr() + "): " + e.getOriginalMessage());
+            String where = e.getLocation() == null ? "" : " (column " + e.getLocation().getColumnNr() + ")";
+            throw bad(number, "not valid JSON" + where + ": " + JsonMessages.clean(e.getOriginalMessage()));
         }
         if (root == null || root.isMissingNode()) {
             throw bad(number, "empty line, expected a JSON object");
