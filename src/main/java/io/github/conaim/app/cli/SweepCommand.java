@@ -111,6 +111,11 @@ final class SweepCommand implements Callable<Integer> {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
+        PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out);
+        if (report != null) {
+            guard.outputFile("--report", report).outputFolder("--report (its plots)",
+                    report.resolveSibling(report.getFileName().toString().replaceFirst("\\.md$", "")));
+        }
         if (report != null && chosen.stream().allMatch(sweep::isComplete)) {
             return writeReport(sweep, stdout);
         }
