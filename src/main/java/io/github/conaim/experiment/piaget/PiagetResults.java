@@ -62,7 +62,11 @@ public final class PiagetResults {
         return f;
     }
 
-    /** A stored run must name a known experiment and condition, a seed, and finite measures. */
+    /**
+     * A stored run must name a known experiment and condition, a seed, and measures that are finite
+     * or NaN: NaN is what a run stores for a measure with no sample (an episode in which no response
+     * window opened), never an infinity.
+     */
     private static void check(Path f, PiagetRun.Output o) {
         if (o == null || o.experiment() == null) {
             throw new IllegalArgumentException(f + ": field 'experiment' missing or null");
@@ -105,8 +109,9 @@ public final class PiagetResults {
     }
 
     private static void finite(Path f, String field, double v) {
-        if (!Double.isFinite(v)) {
-            throw new IllegalArgumentException(f + ": field '" + field + "' must be a finite number, got " + v);
+        if (Double.isInfinite(v)) {
+            throw new IllegalArgumentException(f + ": field '" + field + "' must be a finite number or NaN (no sample),"
+                    + " got " + v);
         }
     }
 

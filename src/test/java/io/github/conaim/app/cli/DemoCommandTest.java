@@ -119,7 +119,7 @@ class DemoCommandTest {
             {"conaim: --frames and --png go together: --frames N --png FILE", "--frames", "3"},
             {"conaim: --frames must be positive, got 0", "--frames", "0", "--png", png},
             {"conaim: --episodes must be positive, got 0", "--episodes", "0", "--frames", "1", "--png", png},
-            {"conaim: --results drives with the stored run's table and parameters: drop --episodes and --config",
+            {"conaim: --results drives with the stored run's table and parameters: drop --episodes, --profile and --config",
                 "--results", empty.toString(), "--episodes", "5", "--frames", "1", "--png", png},
             {"conaim: --results " + dir.resolve("none") + ": no such directory", "--results",
                 dir.resolve("none").toString(), "--frames", "1", "--png", png},

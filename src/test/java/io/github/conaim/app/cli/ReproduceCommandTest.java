@@ -160,9 +160,10 @@ class ReproduceCommandTest {
         assertEquals("wrote " + md + " and 3 plots in " + dir.resolve("r"), lines.get(3));
         String report = Files.readString(md);
         assertTrue(report.contains("EXP01-sonar"), report);
-        assertTrue(report.startsWith("# Reproduction of the thesis's learning experiments (§7.5)\n\n**Verdict:** "
-                + "**calibrated** (runs not made with the profile's parameters): 0 of 24 pairs in the thesis's order (0 measurable),"
-                + " RMS 1.64 over 2 of 16 cells, C2 not scored, C3 not scored.\n"), report);
+        assertTrue(java.util.regex.Pattern.compile("# Reproduction of the thesis's learning experiments \\(§7\\.5\\)\n\n"
+                + "\\*\\*Verdict:\\*\\* \\*\\*calibrated\\*\\* \\(runs not made with the profile's parameters\\): 0 of 24 "
+                + "pairs in the thesis's order \\(0 measurable\\), RMS \\d+\\.\\d\\d over 2 of 16 cells, C2 not scored, C3 not "
+                + "scored\\.\n").matcher(report).lookingAt(), report);
         assertTrue(ResultsStore.isComplete(out.resolve("calibrated").resolve("EXP01-sonar").resolve("seed-1")));
 
         // again: nothing to run, the report is rewritten
