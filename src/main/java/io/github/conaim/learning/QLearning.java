@@ -313,29 +313,18 @@ public final class QLearning implements TabularLearner {
     // ---------------------------------------------------------------- checks
 
     private int row(int state) {
-        if (state < 0 || state >= stateCount) {
-            throw new IndexOutOfBoundsException("state " + state + " outside [0, " + stateCount + ")");
-        }
-        return state * actionCount;
+        return TableChecks.row(state, stateCount, actionCount);
     }
 
     private int cell(int state, int action) {
-        if (action < 0 || action >= actionCount) {
-            throw new IndexOutOfBoundsException("action " + action + " outside [0, " + actionCount + ")");
-        }
-        return row(state) + action;
+        return TableChecks.cell(state, action, stateCount, actionCount);
     }
 
     private static void requireFinite(double v, String what) {
-        if (!Double.isFinite(v)) {
-            throw new IllegalArgumentException(what + " must be finite, got " + v);
-        }
+        TableChecks.requireFinite(v, what);
     }
 
     private static double requireUnit(double v, String what) {
-        if (!(v >= 0.0 && v <= 1.0)) {
-            throw new IllegalArgumentException(what + " must be in [0, 1], got " + v);
-        }
-        return v;
+        return TableChecks.requireUnit(v, what);
     }
 }
