@@ -72,7 +72,8 @@ final class ReproduceCommand implements Callable<Integer> {
 
     @Option(names = "--report", paramLabel = "FILE",
             description = "The report to write (default OUT/" + REPORT_NAME + "); its plots go to a folder of the"
-                    + " same name beside it.")
+                    + " same name beside it; with several profiles it is a summary, and each profile's report goes"
+                    + " beside it as <name>-<profile>.md.")
     Path report;
 
     @Option(names = "--update-docs",

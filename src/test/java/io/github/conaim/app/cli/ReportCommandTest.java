@@ -100,6 +100,34 @@ class ReportCommandTest {
     }
 
     @Test
+    void foldersOfSeveralProfilesGiveASummaryAndAReportEach() throws IOException {
+        // named after profiles; and one of no profile's parameters, named after its folder
+        ResultsStore.write(dir.resolve("spec"), exp01(1));
+        ResultsStore.write(dir.resolve("calibrated"), exp01(1));
+        RunResult r = exp01(1);
+        ExperimentConfig other = r.config();
+        other.gamma = 0.5;
+        ResultsStore.write(dir.resolve("custom"), new RunResult(EXP01, 1, other, r.actionNames(), r.train(), r.test(),
+                r.testTrajectories(), r.attention(), 3.0, 4000));
+        Path md = dir.resolve("out").resolve("reproduction.md");
+        CliRun c = run("report", "--report", md.toString(), dir.resolve("spec").toString(),
+                dir.resolve("calibrated").toString(), dir.resolve("custom").toString());
+        assertEquals(0, c.exit(), c.err());
+        assertTrue(c.out().contains("wrote " + md + " (the summary of 3 profiles: spec, calibrated, custom)"), c.out());
+        assertTrue(c.out().contains("wrote " + dir.resolve("out").resolve("reproduction-custom.md") + " and "), c.out());
+        String text = Files.readString(md);
+        assertTrue(text.contains("- **custom** — `" + dir.resolve("custom") + "`: 1 complete run"), text);
+        assertTrue(text.contains("parameters: no profile's"), text);
+        // the calibrated folder holds SPEC parameters: the verdict says so
+        assertTrue(text.lines().filter(l -> l.startsWith("**Verdict:**")).findFirst().orElseThrow()
+                .contains("calibrated (runs not made with the profile's parameters): "), text);
+        assertTrue(text.contains("| EXP02 | non-attentive (EXP01) | 261.66 | 7.00 | 7.00 | 7.00 | 7.00 | 7.00 | 7.00 |"),
+                text);
+        assertTrue(Files.readString(dir.resolve("out").resolve("reproduction-spec.md"))
+                .contains("| EXP02 | non-attentive | EXP01-sonar | TURN_LEFT+TURN_RIGHT | 1 | 7.00 "));
+    }
+
+    @Test
     void noFolderIsAUsageError() {
         CliRun r = run("report");
         assertEquals(2, r.exit());
