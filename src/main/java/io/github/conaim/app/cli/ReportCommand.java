@@ -136,7 +136,8 @@ final class ReportCommand implements Callable<Integer> {
                 out.add(d);
             } else {
                 err.println("conaim report: " + d + " holds profile folders: reporting "
-                        + String.join(", ", children.stream().map(Path::toString).toList()));
+                        + String.join(", ", children.stream().map(Path::toString).toList())
+                        + " (name other folders under it to report them too)");
                 out.addAll(children);
             }
         }

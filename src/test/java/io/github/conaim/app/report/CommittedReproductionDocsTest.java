@@ -52,6 +52,9 @@ class CommittedReproductionDocsTest {
             assertTrue(lines.get(0).startsWith("# " + ReportMarkdown.TITLE), md + ": " + lines.get(0));
             assertEquals(1, lines.stream().filter(l -> GENERATED.matcher(l).matches()).count(),
                     md + ": one line names the command and the result folders");
+            if (lines.contains("## How the verdict is scored")) {
+                assertTrue(lines.get(2).startsWith("**Verdict:** "), md + ": the verdict is right under the title");
+            }
             boolean summary = lines.stream().anyMatch(l -> l.equals("## Runs compared"))
                     && lines.stream().noneMatch(l -> l.equals("## Runs"));
             if (summary) {
