@@ -9,8 +9,9 @@
  * the §6.6 attention validation ({@link io.github.conaim.experiment.ValidationExperiment}) and the
  * thesis's reference figures.
  *
- * <p>Start with {@link io.github.conaim.experiment.ExperimentRun}: it shows a whole cycle — the
- * {@link io.github.conaim.experiment.LearningAgent}'s mind steps, then the body — and the episode
- * protocol. Reports and plots are drawn by the application ({@code io.github.conaim.app.report}).
+ * <p>Start with {@link io.github.conaim.experiment.ExperimentRun}: it trains and tests the
+ * {@link io.github.conaim.agent.LearningAgent} of a configuration, episode by episode through
+ * {@link io.github.conaim.agent.Episode} (the mind steps, then the body). Reports and plots are
+ * drawn by the application ({@code io.github.conaim.app.report}).
  */
 package io.github.conaim.experiment;
