@@ -24,7 +24,15 @@ import java.util.stream.Stream;
  */
 public final class PiagetResults {
 
-    private static final ObjectMapper JSON = strict(new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT)
+    /**
+     * An undefined measure (no test episode saw the source) is NaN: written as the bare token
+     * {@code NaN} and read back as one, while a string such as {@code "NaN"} or {@code "0.5"} in
+     * a number's place is refused.
+     */
+    private static final ObjectMapper JSON = strict(new ObjectMapper(com.fasterxml.jackson.core.JsonFactory.builder()
+            .disable(com.fasterxml.jackson.core.json.JsonWriteFeature.WRITE_NAN_AS_STRINGS)
+            .enable(com.fasterxml.jackson.core.json.JsonReadFeature.ALLOW_NON_NUMERIC_NUMBERS).build())
+            .enable(SerializationFeature.INDENT_OUTPUT)
             .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
             .enable(DeserializationFeature.FAIL_ON_NULL_CREATOR_PROPERTIES)
@@ -62,7 +70,28 @@ public final class PiagetResults {
         return f;
     }
 
-    /** A stored run must name a known experiment and condition, a seed, and finite measures. */
+    /** Only {@code experiment} and {@code condition} are strings: a number written as one ("NaN", "0.5") is refused. */
+    private static void numbersAreNumbers(Path f, com.fasterxml.jackson.databind.JsonNode n, String path) {
+        if (n == null) {
+            return;
+        }
+        if (n.isTextual() && !path.equals("experiment") && !path.equals("condition")) {
+            throw new IllegalArgumentException(f + ": field '" + path + "' must be a number, got " + n
+                    + " (a string)");
+        }
+        if (n.isObject()) {
+            for (java.util.Iterator<String> it = n.fieldNames(); it.hasNext();) {
+                String k = it.next();
+                numbersAreNumbers(f, n.get(k), path.isEmpty() ? k : path + "." + k);
+            }
+        } else if (n.isArray()) {
+            for (int i = 0; i < n.size(); i++) {
+                numbersAreNumbers(f, n.get(i), path + "[" + i + "]");
+            }
+        }
+    }
+
+    /** A stored run must name a known experiment and condition, a seed, and finite (or undefined) measures. */
     private static void check(Path f, PiagetRun.Output o) {
         if (o == null || o.experiment() == null) {
             throw new IllegalArgumentException(f + ": field 'experiment' missing or null");
@@ -104,9 +133,11 @@ public final class PiagetResults {
         }
     }
 
+    /** A measure is a finite number, or NaN for undefined (as written); never infinite. */
     private static void finite(Path f, String field, double v) {
-        if (!Double.isFinite(v)) {
-            throw new IllegalArgumentException(f + ": field '" + field + "' must be a finite number, got " + v);
+        if (Double.isInfinite(v)) {
+            throw new IllegalArgumentException(f + ": field '" + field + "' must be a finite number (or NaN for"
+                    + " undefined), got " + v);
         }
     }
 
@@ -124,13 +155,18 @@ public final class PiagetResults {
             for (Path f : (Iterable<Path>) s.filter(p -> p.toString().endsWith(".json")).sorted()::iterator) {
                 PiagetRun.Output o;
                 try {
-                    o = JSON.readValue(TextFiles.readUtf8(f), PiagetRun.Output.class);
+                    com.fasterxml.jackson.databind.JsonNode tree = JSON.readTree(TextFiles.readUtf8(f));
+                    numbersAreNumbers(f, tree, "");
+                    o = JSON.treeToValue(tree, PiagetRun.Output.class);
                 } catch (TextFiles.NotTextException e) {
                     throw new IllegalArgumentException(f + ": " + e.getMessage());
                 } catch (JsonProcessingException e) {
                     throw new IllegalArgumentException(f + ": not a Piagetian run result: "
                             + JsonMessages.clean(e.getOriginalMessage()));
                 } catch (IllegalArgumentException e) { // a record's own check (the parameters')
+                    if (e.getMessage() != null && e.getMessage().startsWith(f + ": ")) {
+                        throw e;
+                    }
                     throw new IllegalArgumentException(f + ": not a Piagetian run result: "
                             + JsonMessages.clean(e.getMessage()));
                 }
