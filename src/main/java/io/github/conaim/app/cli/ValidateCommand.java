@@ -31,6 +31,9 @@ import picocli.CommandLine.Spec;
             "Example: conaim validate --direction-score AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
 final class ValidateCommand implements Callable<Integer> {
 
+    /** The fewest cycles a validation run may have: its plots and windows need samples. */
+    static final int MIN_CYCLES = 10;
+
     @Spec
     CommandSpec spec;
 
@@ -80,6 +83,11 @@ final class ValidateCommand implements Callable<Integer> {
             guard.outputFile("--report", report);
         }
         Scene s = new SceneLoader().resolve(scene);
+        int period = s.world().cyclePeriodMs();
+        if (seconds * 1000 < MIN_CYCLES * period) {
+            throw new InputException("--seconds: must cover at least " + MIN_CYCLES + " cycles of the scene's " + period
+                    + " ms (" + MIN_CYCLES * period / 1000.0 + " s), got " + seconds);
+        }
         ValidationReport r = ValidationReport.run(s, seconds, scores, seed);
         List<Path> pngs = r.write(out);
         PrintWriter stdout = spec.commandLine().getOut();
