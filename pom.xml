@@ -265,6 +265,27 @@
     <!-- JMH micro-benchmarks live in src/jmh/java and never run in `mvn test`:
          mvn -Pbench -DskipTests package && java -jar target/benchmarks.jar -->
     <profile>
+      <!-- mvn test -Pfuzz: the fuzz harness with 20000 generated cases (conaim.fuzz.cases to change it) -->
+      <id>fuzz</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <test>FuzzTest</test>
+              <systemPropertyVariables>
+                <conaim.fuzz.cases>${conaim.fuzz.cases}</conaim.fuzz.cases>
+              </systemPropertyVariables>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+      <properties>
+        <conaim.fuzz.cases>20000</conaim.fuzz.cases>
+      </properties>
+    </profile>
+    <profile>
       <id>bench</id>
       <dependencies>
         <dependency>

@@ -103,4 +103,43 @@ class CheckpointTest {
         Files.writeString(dir.resolve(Checkpoint.MARKER), "{ not json");
         assertTrue(readError().startsWith(dir.resolve(Checkpoint.MARKER) + ": unreadable checkpoint:"));
     }
+
+    @Test
+    void aChangedFileOrCounterIsRefusedNamingTheFile() throws IOException {
+        write(50, "table");
+        Path metrics = dir.resolve("train-000050.csv");
+        Files.writeString(metrics, "metrics of 51\n"); // one digit
+        assertTrue(readError().startsWith(metrics + ": its content changed since the checkpoint was written"
+                + " (SHA-256 differs from digest-000050.json)"), readError());
+
+        write(50, "table");
+        Files.writeString(dir.resolve("qtable-000050.bin"), "tablf");
+        assertTrue(readError().startsWith(dir.resolve("qtable-000050.bin") + ": its content changed"), readError());
+
+        write(50, "table");
+        editMarker("\"learnerState\" : -42", "\"learnerState\" : -41");
+        assertTrue(readError().startsWith(dir.resolve(Checkpoint.MARKER) + ": its content changed"), readError());
+
+        write(50, "table");
+        editMarker("\"totalCycles\" : 5678", "\"totalCycles\" : 1");
+        assertTrue(readError().startsWith(dir.resolve(Checkpoint.MARKER) + ": its content changed"), readError());
+    }
+
+    @Test
+    void aCheckpointWithoutDigestsIsRefusedWithWhatToDo() throws IOException {
+        write(50, "table");
+        Files.delete(dir.resolve(Checkpoint.digestFile(50)));
+        assertEquals(dir.resolve(Checkpoint.MARKER) + ": no digest file digest-000050.json for it (a checkpoint of an"
+                + " older build, or its episode count was changed); remove " + dir + " to train that run again",
+                readError());
+    }
+
+    @Test
+    void onlyTheLatestDigestFileIsKept() throws IOException {
+        write(50, "a");
+        write(100, "b");
+        assertFalse(Files.exists(dir.resolve("digest-000050.json")));
+        assertTrue(Files.exists(dir.resolve("digest-000100.json")));
+        assertEquals(100, Checkpoint.read(dir).nextEpisode());
+    }
 }

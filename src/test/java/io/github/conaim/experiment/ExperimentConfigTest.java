@@ -193,4 +193,31 @@ class ExperimentConfigTest {
         e = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.load(missing));
         assertEquals(missing + ": no such file", e.getMessage());
     }
+
+    @Test
+    void finiteButAbsurdValuesAndNullsAreRefusedByTheirRange() {
+        assertEquals("p.json: field 'rewardForward' must be in [-1000000, 1000000], got 1.0E308",
+                error("{\"rewardForward\": 1e308}"));
+        assertEquals("p.json: field 'forwardWheels[1]' must be in [-12, 12] rad/s, got -12.5 (the wheels' limit)",
+                error("{\"forwardWheels\": [4, -12.5]}"));
+        assertEquals("p.json: field 'cyclePeriodMs' must be in [1, 10000] ms, got 2000000000",
+                error("{\"cyclePeriodMs\": 2000000000}"));
+        assertEquals("p.json: field 'tau' must be in [2, 20], got 21", error("{\"tau\": 21}"));
+        assertEquals("p.json: field 'episodes' must be in [0, 10000000], got 10000001", error("{\"episodes\": 10000001}"));
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got null",
+                error("{\"directionScore\": null}"));
+        assertEquals("p.json: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
+                + " got null", error("{\"rotateLatch\": null}"));
+    }
+
+    @Test
+    void theQTableMustFitInMemory() {
+        ExperimentConfig c = ExperimentConfig.defaults();
+        Configuration exp02 = new Configuration(ExperimentId.EXP02, io.github.conaim.learning.StateMode.SALIENCE);
+        assertEquals(390_625L * 3 * 8, c.tableBytes(exp02)); // 5^8 states × 3 actions × 8 bytes
+        c.tau = 20;
+        String m = assertThrows(IllegalArgumentException.class, () -> c.requireMemory(List.of(exp02), 2)).getMessage();
+        assertTrue(m.startsWith("field 'tau' = 20: EXP02-salience's Q table of 25600000000 states × 3 actions × 2 runs"
+                + " in parallel (--jobs): needs about 1.1 TiB"), m);
+    }
 }

@@ -46,4 +46,24 @@ class MetricsCsvTest {
         e = assertThrows(IllegalArgumentException.class, () -> MetricsCsv.read(f));
         assertEquals(f + ": line 2: 4 columns, the header has 11", e.getMessage());
     }
+
+    @Test
+    void aNanRewardAndMisnumberedEpisodesAreNamedByLine() throws IOException {
+        Path f = dir.resolve("m.csv");
+        String head = MetricsCsv.format(NAMES, List.of());
+        Files.writeString(f, head + "train,0,NaN,3,false,0.5,1,1,1,1,1\n");
+        assertEquals(f + ": line 2, column 'reward': not a finite number: NaN", error(f));
+        Files.writeString(f, head + "train,0,1.0,3,false,0.5,1,1,1,1,1\ntrain,0,1.0,3,false,0.5,1,1,1,1,1\n");
+        assertEquals(f + ": line 3, column 'episode': episode 0 where 1 was expected (episodes are numbered 0, 1, ..."
+                + " in order: a duplicate or out of order)", error(f));
+        Files.writeString(f, head + "train,0,1.0,3,false,0.5,1,1,1,1,1\ntrain,2,1.0,3,false,0.5,1,1,1,1,1\n");
+        assertEquals(f + ": line 3, column 'episode': episode 2 where 1 was expected (episodes are numbered 0, 1, ..."
+                + " in order: one is missing)", error(f));
+        Files.write(f, new byte[] {'p', 'h', (byte) 0xc3});
+        assertEquals(f + ": not UTF-8 text at byte 2", error(f));
+    }
+
+    private static String error(Path f) {
+        return assertThrows(IllegalArgumentException.class, () -> MetricsCsv.read(f)).getMessage();
+    }
 }

@@ -134,4 +134,27 @@ class ReplayOutsideCommunicationTest {
         assertEquals(1, e.getLineNumber());
         assertTrue(e.getProblem().contains("\"t\" is -5, must be ≥ 0"), e.getProblem());
     }
+
+    @Test
+    void blankLinesMayEndALogButNotSplitIt() {
+        ReplayOutsideCommunication r = replay(line(0, 1, 10), line(100, 1, 10), "", "  ", "");
+        assertTrue(r.step());
+        assertTrue(r.step());
+        assertFalse(r.step());
+        ReplayFormatException e = assertThrows(ReplayFormatException.class, () -> {
+            ReplayOutsideCommunication m = replay(line(0, 1, 10), "", line(100, 1, 10));
+            m.step();
+            m.step();
+        });
+        assertEquals(2, e.getLineNumber());
+    }
+
+    @Test
+    void aDuplicateKeyAndDeepNestingAreMalformedLines() {
+        ReplayFormatException e = assertThrows(ReplayFormatException.class,
+                () -> replay(line(0, 1, 10).replace("{\"t\":0,", "{\"t\":0,\"t\":5,")).step());
+        assertTrue(e.getProblem().contains("Duplicate field 't'"), e.getProblem());
+        e = assertThrows(ReplayFormatException.class, () -> replay("[".repeat(5000) + "]".repeat(5000)).step());
+        assertTrue(e.getProblem().startsWith("not valid JSON: Document nesting depth"), e.getProblem());
+    }
 }
