@@ -32,6 +32,19 @@ class RunResultTest {
     }
 
     @Test
+    void aResumedRunsSpeedIsOverTheCyclesItRan() {
+        List<String> names = RunResult.actionNames(ActionSet.GO_TO_SALIENCE);
+        // 40 cycles in all, 10 of them after the resume, in 2 s: 5 cycles/s, not 20
+        RunResult r = new RunResult(EXP02, 1, ExperimentConfig.defaults(), names, List.of(row("train", 0, 1, 2, 3)),
+                List.of(), List.of(), List.of(), 2.0, 40, 1, 10);
+        assertEquals(5.0, r.cyclesPerSecond());
+        String json = ResultsStore.summaryJson(r);
+        assertTrue(json.contains("\"cyclesRun\" : 10"), json);
+        RunResult straight = run(EXP02, names, List.of(row("train", 0, 1, 2, 3)), List.of(), List.of(), List.of());
+        assertTrue(!ResultsStore.summaryJson(straight).contains("cyclesRun"), "a straight run's summary is unchanged");
+    }
+
+    @Test
     void meansAreOverTheTestRuns() {
         RunResult r = run(EXP02, RunResult.actionNames(ActionSet.GO_TO_SALIENCE),
                 List.of(row("train", 0, 1, 2, 3)), List.of(row("test", 0, 4, 6, 0), row("test", 1, 2, 10, 2)),

@@ -128,7 +128,7 @@ final class ReproduceCommand implements Callable<Integer> {
         long cycles = 0;
         for (RunResult r : results) {
             stdout.println(RunCommand.summary(r));
-            cycles += r.totalCycles();
+            cycles += r.cyclesRun(); // a resumed run's earlier cycles took other processes' time
         }
         stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
                 all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));

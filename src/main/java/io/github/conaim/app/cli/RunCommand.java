@@ -82,8 +82,9 @@ final class RunCommand implements Callable<Integer> {
         StringBuilder sb = new StringBuilder();
         sb.append(r.configuration().slug()).append(" seed ").append(r.seed()).append(": ").append(r.totalCycles())
                 .append(" cycles in ").append(String.format("%.1f s", r.wallSeconds())).append(" (")
-                .append(String.format("%.0f", r.totalCycles() / Math.max(1e-9, r.wallSeconds())))
-                .append(" cycles/s); test action counts (mean of ").append(r.test().size()).append(" runs):");
+                .append(String.format("%.0f", r.cyclesRun() / Math.max(1e-9, r.wallSeconds())))
+                .append(" cycles/s").append(r.cyclesRun() != r.totalCycles() ? " over the " + r.cyclesRun()
+                        + " cycles run since the resume" : "").append("); test action counts (mean of ").append(r.test().size()).append(" runs):");
         for (int a = 0; a < r.actionNames().size(); a++) {
             double s = 0;
             for (EpisodeMetrics m : r.test()) {
