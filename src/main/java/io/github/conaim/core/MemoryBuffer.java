@@ -126,10 +126,15 @@ public class MemoryBuffer {
     }
 
     /** Prints the buffer's contents and size on {@code System.out}, as CST's {@code printStatus} is defined to do. */
-    public synchronized void printStatus() {
-        System.out.println("###### Memory Buffer ########");
-        System.out.println("# Content: " + memoryObjects);
-        System.out.println("# Size: " + memoryObjects.size());
-        System.out.println("###############################");
+    public void printStatus() {
+        printStatus(System.out);
+    }
+
+    /** @param out where {@link #printStatus()} writes, for code that should not print on {@code System.out} */
+    public synchronized void printStatus(java.io.PrintStream out) {
+        out.println("###### Memory Buffer ########");
+        out.println("# Content: " + memoryObjects);
+        out.println("# Size: " + memoryObjects.size());
+        out.println("###############################");
     }
 }

@@ -67,11 +67,17 @@ public class RawMemory {
 
     /**
      * Prints every memory's {@code toString()} on {@code System.out}, one a line, as CST's
-     * {@code printContent} is defined to do; the only place this library prints.
+     * {@code printContent} is defined to do (with {@link MemoryBuffer#printStatus()}, the only
+     * places this library prints).
      */
     public void printContent() {
+        printContent(System.out);
+    }
+
+    /** @param out where {@link #printContent()} writes, for code that should not print on {@code System.out} */
+    public void printContent(java.io.PrintStream out) {
         for (Memory m : memories) {
-            System.out.println(m);
+            out.println(m);
         }
     }
 

@@ -1,7 +1,6 @@
 package io.github.conaim.experiment;
 
 import io.github.conaim.learning.LearnerSemantics;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -43,12 +42,12 @@ public enum Profile {
     private final Map<String, Object> overrides;
 
     Profile(Map<String, Object> overrides) {
-        this.overrides = new LinkedHashMap<>(overrides);
+        this.overrides = overrides;
     }
 
     /** @return the fields this profile changes from the SPEC's defaults */
     public Map<String, Object> overrides() {
-        return Map.copyOf(overrides);
+        return overrides;
     }
 
     /** @return the parameters of this profile */

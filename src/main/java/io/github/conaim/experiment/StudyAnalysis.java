@@ -105,10 +105,9 @@ public final class StudyAnalysis {
                 .thenComparing(Comparator.comparingInt(SettingResult::claimsHeld).reversed())
                 .thenComparing(Comparator.comparingInt(SettingResult::c5).reversed())
                 .thenComparingDouble(SettingResult::rms)
-                .thenComparing(Comparator.comparingDouble(SettingResult::medianSurvival).reversed())
-                .thenComparingInt(r -> results.indexOf(r));
+                .thenComparing(Comparator.comparingDouble(SettingResult::medianSurvival).reversed());
         List<SettingResult> out = new ArrayList<>(results);
-        out.sort(byRule);
+        out.sort(byRule); // stable: equal settings stay in design order, the rule's last key
         return out;
     }
 

@@ -107,27 +107,28 @@ public final class Sweep {
     }
 
     private static List<TrainingJob> enumerate(SweepDesign d) {
-        Map<String, List<Target>> byKey = new LinkedHashMap<>();
-        Map<String, Object[]> first = new HashMap<>();
+        Map<String, TrainingJob> byKey = new LinkedHashMap<>();
+        Map<String, List<Target>> targets = new HashMap<>();
         for (long seed : d.seeds()) {
             for (SweepDesign.Setting s : d.settings()) {
                 for (SweepDesign.Setting t : d.tests()) {
                     for (Configuration c : d.configurations()) {
                         ExperimentConfig p = d.params(s, t).effectiveFor(c);
                         ExperimentConfig training = trainingPart(p);
-                        String k = c.slug() + "/" + seed + "/" + training.toJson();
-                        byKey.computeIfAbsent(k, x -> new ArrayList<>()).add(new Target(SweepDesign.id(s, t), p));
-                        first.putIfAbsent(k, new Object[] {c, seed, training});
+                        String json = training.toJson();
+                        String k = c.slug() + "/" + seed + "/" + json;
+                        byKey.computeIfAbsent(k, x -> new TrainingJob(byKey.size(), c, seed, training, digest(json),
+                                List.of()));
+                        targets.computeIfAbsent(k, x -> new ArrayList<>()).add(new Target(SweepDesign.id(s, t), p));
                     }
                 }
             }
         }
         List<TrainingJob> out = new ArrayList<>();
-        for (Map.Entry<String, List<Target>> e : byKey.entrySet()) {
-            Object[] f = first.get(e.getKey());
-            ExperimentConfig training = (ExperimentConfig) f[2];
-            out.add(new TrainingJob(out.size(), (Configuration) f[0], (Long) f[1], training, digest(training.toJson()),
-                    List.copyOf(e.getValue())));
+        for (Map.Entry<String, TrainingJob> e : byKey.entrySet()) {
+            TrainingJob j = e.getValue();
+            out.add(new TrainingJob(j.index(), j.configuration(), j.seed(), j.training(), j.key(),
+                    List.copyOf(targets.get(e.getKey()))));
         }
         return List.copyOf(out);
     }

@@ -285,11 +285,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
             Map.Entry<String, JsonNode> e = it.next();
             out.put(e.getKey(), e.getValue());
         }
-        try {
-            ExperimentConfig.defaults().with(out, source + " (" + field + ")");
-        } catch (IllegalArgumentException e) {
-            throw e;
-        }
+        ExperimentConfig.defaults().with(out, source + " (" + field + ")"); // refuses unknown fields and bad values
         return out;
     }
 

@@ -113,8 +113,7 @@ final class SweepCommand implements Callable<Integer> {
         }
         PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out);
         if (report != null) {
-            guard.outputFile("--report", report).outputFolder("--report (its plots)",
-                    report.resolveSibling(report.getFileName().toString().replaceFirst("\\.md$", "")));
+            guard.outputFile("--report", report).outputFolder("--report (its plots)", SensitivityReport.plotDir(report));
         }
         if (report != null && chosen.stream().allMatch(sweep::isComplete)) {
             return writeReport(sweep, stdout);

@@ -56,7 +56,8 @@ public final class SensitivityReport {
      * @return the pick of the rule
      */
     public static SettingResult write(StudyAnalysis analysis, Path markdown, String command) {
-        Path plots = markdown.resolveSibling(stripMd(markdown.getFileName().toString()));
+        Path plots = plotDir(markdown);
+        Relevance relevant = new Relevance(analysis.sweep().design());
         StringBuilder md = new StringBuilder();
         SweepDesign d = analysis.sweep().design();
         List<SettingResult> all = analysis.results();
@@ -173,13 +174,13 @@ public final class SensitivityReport {
             for (SweepDesign.Factor fa : allFactors(d)) {
                 md.append("| ").append(fa.name()).append(" |");
                 for (Configuration c : d.configurations()) {
-                    md.append(' ').append(relevant(d, fa, c) ? effect(mainEffect(all, fa, c, sc)) : "not read").append(" |");
+                    md.append(' ').append(relevant.test(fa, c) ? effect(mainEffect(all, fa, c, sc)) : "not read").append(" |");
                 }
                 md.append('\n');
             }
             md.append("\n![main effects on ").append(sc.name()).append("](").append(plots.getFileName()).append('/')
                     .append(sc.name()).append(".png)\n\n");
-            writePlot(all, d, sc, plots.resolve(sc.name()));
+            writePlot(all, d, relevant, sc, plots.resolve(sc.name()));
         }
 
         md.append("## Strongest two-factor interactions\n\n");
@@ -193,7 +194,7 @@ public final class SensitivityReport {
                 List<SweepDesign.Factor> fs = allFactors(d);
                 for (int i = 0; i < fs.size(); i++) {
                     for (int j = i + 1; j < fs.size(); j++) {
-                        if (!relevant(d, fs.get(i), c) || !relevant(d, fs.get(j), c)) {
+                        if (!relevant.test(fs.get(i), c) || !relevant.test(fs.get(j), c)) {
                             continue;
                         }
                         Statistics.Estimate e = interaction(all, fs.get(i), fs.get(j), c, sc);
@@ -223,8 +224,24 @@ public final class SensitivityReport {
         return pick;
     }
 
-    private static String stripMd(String name) {
-        return name.endsWith(".md") ? name.substring(0, name.length() - 3) : name + "-plots";
+    /** @return the folder of a report's plots: its name without {@code .md}, beside it */
+    public static Path plotDir(Path markdown) {
+        String name = markdown.getFileName().toString();
+        return markdown.resolveSibling(name.endsWith(".md") ? name.substring(0, name.length() - 3) : name + "-plots");
+    }
+
+    /** {@link #relevant} of every factor and configuration, worked out once per report. */
+    private static final class Relevance {
+        private final SweepDesign design;
+        private final Map<String, Boolean> known = new LinkedHashMap<>();
+
+        Relevance(SweepDesign design) {
+            this.design = design;
+        }
+
+        boolean test(SweepDesign.Factor f, Configuration c) {
+            return known.computeIfAbsent(f.name() + "/" + c.slug(), k -> relevant(design, f, c));
+        }
     }
 
     static List<SweepDesign.Factor> allFactors(SweepDesign d) {
@@ -358,7 +375,7 @@ public final class SensitivityReport {
         return new Statistics.Estimate(e, e - h, e + h, n);
     }
 
-    private static void writePlot(List<SettingResult> all, SweepDesign d, Score sc, Path base) {
+    private static void writePlot(List<SettingResult> all, SweepDesign d, Relevance relevant, Score sc, Path base) {
         List<SweepDesign.Factor> fs = allFactors(d);
         CategoryChart chart = new CategoryChartBuilder().width(1100).height(520)
                 .title("Main effects on " + sc.name() + " (second level minus first, 95% interval)")
@@ -375,7 +392,7 @@ public final class SensitivityReport {
             List<Double> y = new ArrayList<>();
             List<Double> err = new ArrayList<>();
             for (SweepDesign.Factor f : fs) {
-                Statistics.Estimate e = relevant(d, f, c) ? mainEffect(all, f, c, sc)
+                Statistics.Estimate e = relevant.test(f, c) ? mainEffect(all, f, c, sc)
                         : new Statistics.Estimate(Double.NaN, Double.NaN, Double.NaN, 0);
                 y.add(Double.isNaN(e.value()) ? 0.0 : e.value());
                 err.add(Double.isNaN(e.halfWidth()) ? 0.0 : e.halfWidth());
