@@ -4,6 +4,7 @@ import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.behavior.HeadingController;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.core.Mind;
 import io.github.conaim.learning.ActionRewards;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
@@ -34,8 +35,8 @@ import java.util.Objects;
 public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet actions, Learner learner,
         Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs) {
 
-    /** SPEC §1: one cognitive cycle is 100 ms of simulated time. */
-    public static final int DEFAULT_CYCLE_PERIOD_MS = 100;
+    /** SPEC §1: one cognitive cycle is 100 ms of simulated time ({@link Mind#DEFAULT_CYCLE_PERIOD_MS}). */
+    public static final int DEFAULT_CYCLE_PERIOD_MS = Mind.DEFAULT_CYCLE_PERIOD_MS;
 
     public AgentSpec {
         Objects.requireNonNull(stateMode, "stateMode");

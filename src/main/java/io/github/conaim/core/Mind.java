@@ -23,7 +23,7 @@ import org.slf4j.LoggerFactory;
  * </ul>
  *
  * <pre>{@code
- * Mind mind = Mind.stepped(100);            // 100 ms of simulated time per cycle
+ * Mind mind = Mind.stepped(Mind.DEFAULT_CYCLE_PERIOD_MS); // 100 ms of simulated time per cycle
  * MemoryObject seen = mind.createMemoryObject("SEEN", 0);
  * mind.insertCodelet(new MyPerception(seen), CyclePhase.PERCEPTION);
  * for (int i = 0; i < 10; i++) mind.step();
@@ -32,7 +32,7 @@ import org.slf4j.LoggerFactory;
 public class Mind {
 
     /** SPEC §1: one cognitive cycle is 100 ms of simulated time. */
-    public static final long DEFAULT_CYCLE_PERIOD_MS = 100L;
+    public static final int DEFAULT_CYCLE_PERIOD_MS = 100;
 
     private final MindClock clock;
     private final long cyclePeriodMs;

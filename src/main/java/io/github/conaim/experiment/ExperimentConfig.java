@@ -5,6 +5,7 @@ import com.fasterxml.jackson.annotation.JsonPropertyOrder;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -12,12 +13,13 @@ import com.fasterxml.jackson.databind.cfg.CoercionAction;
 import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
-import com.fasterxml.jackson.databind.type.LogicalType;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.databind.type.LogicalType;
 import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.core.Mind;
 import io.github.conaim.core.io.JsonMessages;
 import io.github.conaim.core.io.MemoryBudget;
 import io.github.conaim.core.io.Range;
@@ -25,9 +27,9 @@ import io.github.conaim.core.io.TextFiles;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
-import io.github.conaim.learning.StateMode;
 import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
+import io.github.conaim.learning.StateMode;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sim.PioneerWorld;
 import java.io.IOException;
@@ -35,18 +37,33 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Iterator;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.stream.Collectors;
 
 /**
- * Every parameter of a learning run, with the defaults of SPEC §6–§7. Loaded from JSON (missing
- * fields keep their defaults, unknown fields are errors) and validated with errors that name the
- * source, the field and the value.
+ * Every parameter of a learning run, with the defaults of SPEC §6–§7, as an immutable value.
+ *
+ * <p>JSON is its edge: {@link #parse}, {@link #load} and {@link #with(Map, String)} read it (missing
+ * fields keep their defaults, unknown fields and values of the wrong type are errors) and
+ * {@link #toJson()} writes it, the enums by their names. In Java, {@link #toBuilder()} and
+ * {@link Builder} make modified copies:
+ *
+ * <pre>{@code
+ * ExperimentConfig p = ExperimentConfig.defaults().toBuilder().episodes(300).rewardCollision(-1).build();
+ * }</pre>
+ *
+ * <p>Every instance is valid: {@link Builder#build(String)} checks every parameter's range and
+ * throws an error that names the source, the field and the value. {@link #agentSpec} turns the
+ * parameters into the typed {@link AgentSpec} of one configuration's agent.
  */
-@JsonAutoDetect(fieldVisibility = JsonAutoDetect.Visibility.ANY,
-        getterVisibility = JsonAutoDetect.Visibility.NONE, isGetterVisibility = JsonAutoDetect.Visibility.NONE)
+@JsonAutoDetect(fieldVisibility = JsonAutoDetect.Visibility.ANY, getterVisibility = JsonAutoDetect.Visibility.NONE,
+        isGetterVisibility = JsonAutoDetect.Visibility.NONE, setterVisibility = JsonAutoDetect.Visibility.NONE,
+        creatorVisibility = JsonAutoDetect.Visibility.NONE)
 @JsonPropertyOrder(alphabetic = false)
 public final class ExperimentConfig {
 
@@ -54,100 +71,23 @@ public final class ExperimentConfig {
             .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
             .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
+            .enable(DeserializationFeature.FAIL_ON_NUMBERS_FOR_ENUMS)
             .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
             .enable(SerializationFeature.INDENT_OUTPUT));
 
-    /** Numbers must be JSON numbers: Jackson would otherwise read "0.9" as 0.9 and 2.5 episodes as 2. */
+    /**
+     * Numbers must be JSON numbers and booleans JSON booleans: Jackson would otherwise read "0.9" as
+     * 0.9, 2.5 episodes as 2 and 1 as true.
+     */
     private static ObjectMapper strict(ObjectMapper m) {
-        for (LogicalType t : new LogicalType[] {LogicalType.Integer, LogicalType.Float}) {
+        for (LogicalType t : new LogicalType[] {LogicalType.Integer, LogicalType.Float, LogicalType.Boolean}) {
             m.coercionConfigFor(t).setCoercion(CoercionInputShape.String, CoercionAction.Fail)
                     .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail)
                     .setCoercion(CoercionInputShape.EmptyString, CoercionAction.Fail);
         }
-        m.coercionConfigFor(LogicalType.Textual).setCoercion(CoercionInputShape.Integer, CoercionAction.Fail)
-                .setCoercion(CoercionInputShape.Float, CoercionAction.Fail)
-                .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail);
+        m.coercionConfigFor(LogicalType.Boolean).setCoercion(CoercionInputShape.Integer, CoercionAction.Fail);
         return m;
     }
-
-    /** Training episodes (§7.5: 1000); 0 tests an untrained agent. */
-    public int episodes = 1000;
-    /** Most actions per training episode (§7.5: 700). */
-    public int maxActions = 700;
-    /** Greedy test runs after training (SPEC §6: 3). */
-    public int testRuns = 3;
-    /** Most actions per test run (SPEC §6: 3000). */
-    public int testMaxActions = 3000;
-    /** Learning rate α. */
-    public double alpha = 0.5;
-    /** Discount γ. */
-    public double gamma = 0.9;
-    /** ε at the first training episode; it decays linearly to {@link #epsilonEnd} at the last. */
-    public double epsilonStart = 0.95;
-    /** ε at the last training episode. */
-    public double epsilonEnd = 0.0;
-    /** Discretisation levels τ of eq. 7.1. */
-    public int tau = 5;
-    /** Level width λ of eq. 7.1. */
-    public double lambda = 0.2;
-    /** Reward of moving forward (eq. 7.3). */
-    public double rewardForward = 1.0;
-    /** Reward of any turn or rotation. */
-    public double rewardTurn = 0.5;
-    /** Reward of doing nothing. */
-    public double rewardDoNothing = 0.0;
-    /** Reward of the step that collides (replaces the action's reward). */
-    public double rewardCollision = 0.0;
-    /** Simulated milliseconds per cognitive cycle (one action per cycle). */
-    public int cyclePeriodMs = 100;
-    /** Episodes between checkpoints. */
-    public int checkpointEvery = 50;
-    /** Episodes per window in the mean ± std reports and plots. */
-    public int windowSize = 50;
-    /** Direction feature scoring: AGREEMENT (eq. 6.2 as printed) or RARITY. */
-    public String directionScore = "AGREEMENT";
-    /**
-     * Smallest distance from a random start pose to the nearest laser hit, m. The world applies
-     * {@link PioneerWorld#START_CLEARANCE} and takes no other value yet, so only that one is valid.
-     */
-    public double minStartClearance = PioneerWorld.START_CLEARANCE;
-    /** Wheel speeds {left, right} of Move forward, rad/s (SPEC §6 resolution: 4, 4). */
-    public double[] forwardWheels = {4.0, 4.0};
-    /** Wheel speeds {left, right} of Turn left, rad/s (SPEC §6 resolution: 0, 2). */
-    public double[] turnLeftWheels = {0.0, 2.0};
-    /** Wheel speeds {left, right} of Turn right, rad/s (SPEC §6 resolution: 2, 0). */
-    public double[] turnRightWheels = {2.0, 0.0};
-    /**
-     * When the rotate behaviours fix their target heading: ON_SELECTION (default),
-     * ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE (see docs/learning.md).
-     */
-    public String rotateLatch = "ON_SELECTION";
-    /**
-     * Largest |ω| of the rotate behaviours' P controller, rad/s (SPEC §6 resolution: 2; the wheels'
-     * own limit of 12 rad/s allows 7.07).
-     */
-    public double rotateMaxAngularSpeed = 2.0;
-    /** The Q-learner: STANDARD (SPEC §6) or CST (CST 1.6's {@code QLearning}, which the thesis used, §7.4). */
-    public LearnerSemantics learner = LearnerSemantics.STANDARD;
-    /** CST learner: what {@code e} means for the thesis's ε (our resolution: e = 1 − ε, the text's meaning). */
-    public CstOptions.EMeaning cstEMeaning = CstOptions.DEFAULTS.eMeaning();
-    /** CST learner: which action's reward the late update credits (our resolution: ALIGNED, the previous one). */
-    public CstOptions.RewardAlignment cstRewardAlignment = CstOptions.DEFAULTS.rewardAlignment();
-    /** CST learner: every state's actions recorded at 0 from the start (the 2018 application) or none (CST's code). */
-    public boolean cstPrefill = CstOptions.DEFAULTS.prefill();
-    /** CST learner: the order the greedy choice walks a state's actions in (CST's code: NAME_HASH). */
-    public CstOptions.TieOrder cstTieOrder = CstOptions.DEFAULTS.tieOrder();
-    /** CST learner: probability that a random choice repeats the previous action (CST's code: 0.95). */
-    public double cstStickiness = CstOptions.DEFAULTS.stickiness();
-    /**
-     * How salience values become levels: MIN_MAX (eq. 7.1) or ABSOLUTE (beyond the thesis: the raw
-     * values, which keep distance; never part of the cst-thesis profile).
-     */
-    public StateDiscretiser.SalienceScaling salienceScaling = StateDiscretiser.SalienceScaling.MIN_MAX;
-    /** ε during the greedy test runs (SPEC §6 resolution: 0). */
-    public double testEpsilon = 0.0;
-    /** Whether the table keeps learning during the test runs (SPEC §6 resolution: false, frozen). */
-    public boolean testLearning = false;
 
     /**
      * Fields added after the first results format. {@link #toJson()} writes each only when it
@@ -162,15 +102,293 @@ public final class ExperimentConfig {
     public static final List<String> TEST_FIELDS = List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning");
 
     /**
-     * The largest valid {@link #rotateMaxAngularSpeed}, rad/s: the body's angular speed with the
+     * The largest valid {@link #rotateMaxAngularSpeed()}, rad/s: the body's angular speed with the
      * wheels at ∓12 rad/s is 12 · 0.0975 / 0.1655 ≈ 7.0695, rounded up here (the drive clamps the
      * wheels at 12 rad/s anyway).
      */
     public static final double MAX_ANGULAR_SPEED = 7.07;
 
-    /** @return a configuration with every default */
+    /** Names the parameters in errors when no file or option gave them. */
+    private static final String PARAMETERS = "parameters";
+
+    // The JSON fields, in the order toJson() writes them.
+    private final int episodes;
+    private final int maxActions;
+    private final int testRuns;
+    private final int testMaxActions;
+    private final double alpha;
+    private final double gamma;
+    private final double epsilonStart;
+    private final double epsilonEnd;
+    private final int tau;
+    private final double lambda;
+    private final double rewardForward;
+    private final double rewardTurn;
+    private final double rewardDoNothing;
+    private final double rewardCollision;
+    private final int cyclePeriodMs;
+    private final int checkpointEvery;
+    private final int windowSize;
+    private final DirectionScore directionScore;
+    private final double minStartClearance;
+    private final double[] forwardWheels;
+    private final double[] turnLeftWheels;
+    private final double[] turnRightWheels;
+    private final TargetLatch rotateLatch;
+    private final double rotateMaxAngularSpeed;
+    private final LearnerSemantics learner;
+    private final CstOptions.EMeaning cstEMeaning;
+    private final CstOptions.RewardAlignment cstRewardAlignment;
+    private final boolean cstPrefill;
+    private final CstOptions.TieOrder cstTieOrder;
+    private final double cstStickiness;
+    private final StateDiscretiser.SalienceScaling salienceScaling;
+    private final double testEpsilon;
+    private final boolean testLearning;
+
+    private static final ExperimentConfig DEFAULTS = new Builder().build("the defaults");
+
+    private ExperimentConfig(Builder b, String source) {
+        this.episodes = b.episodes;
+        this.maxActions = b.maxActions;
+        this.testRuns = b.testRuns;
+        this.testMaxActions = b.testMaxActions;
+        this.alpha = b.alpha;
+        this.gamma = b.gamma;
+        this.epsilonStart = b.epsilonStart;
+        this.epsilonEnd = b.epsilonEnd;
+        this.tau = b.tau;
+        this.lambda = b.lambda;
+        this.rewardForward = b.rewardForward;
+        this.rewardTurn = b.rewardTurn;
+        this.rewardDoNothing = b.rewardDoNothing;
+        this.rewardCollision = b.rewardCollision;
+        this.cyclePeriodMs = b.cyclePeriodMs;
+        this.checkpointEvery = b.checkpointEvery;
+        this.windowSize = b.windowSize;
+        this.directionScore = b.directionScore;
+        this.minStartClearance = b.minStartClearance;
+        this.forwardWheels = b.forwardWheels == null ? null : b.forwardWheels.clone();
+        this.turnLeftWheels = b.turnLeftWheels == null ? null : b.turnLeftWheels.clone();
+        this.turnRightWheels = b.turnRightWheels == null ? null : b.turnRightWheels.clone();
+        this.rotateLatch = b.rotateLatch;
+        this.rotateMaxAngularSpeed = b.rotateMaxAngularSpeed;
+        this.learner = b.learner;
+        this.cstEMeaning = b.cstEMeaning;
+        this.cstRewardAlignment = b.cstRewardAlignment;
+        this.cstPrefill = b.cstPrefill;
+        this.cstTieOrder = b.cstTieOrder;
+        this.cstStickiness = b.cstStickiness;
+        this.salienceScaling = b.salienceScaling;
+        this.testEpsilon = b.testEpsilon;
+        this.testLearning = b.testLearning;
+        validate(source);
+    }
+
+    /** @return the configuration with every default */
     public static ExperimentConfig defaults() {
-        return new ExperimentConfig();
+        return DEFAULTS;
+    }
+
+    /** @return a builder that starts from every default */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** @return a builder that starts from these parameters */
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
+
+    /** Training episodes (§7.5: 1000); 0 tests an untrained agent. */
+    public int episodes() {
+        return episodes;
+    }
+
+    /** Most actions per training episode (§7.5: 700). */
+    public int maxActions() {
+        return maxActions;
+    }
+
+    /** Greedy test runs after training (SPEC §6: 3). */
+    public int testRuns() {
+        return testRuns;
+    }
+
+    /** Most actions per test run (SPEC §6: 3000). */
+    public int testMaxActions() {
+        return testMaxActions;
+    }
+
+    /** Learning rate α. */
+    public double alpha() {
+        return alpha;
+    }
+
+    /** Discount γ. */
+    public double gamma() {
+        return gamma;
+    }
+
+    /** ε at the first training episode; it decays linearly to {@link #epsilonEnd()} at the last. */
+    public double epsilonStart() {
+        return epsilonStart;
+    }
+
+    /** ε at the last training episode. */
+    public double epsilonEnd() {
+        return epsilonEnd;
+    }
+
+    /** Discretisation levels τ of eq. 7.1. */
+    public int tau() {
+        return tau;
+    }
+
+    /** Level width λ of eq. 7.1. */
+    public double lambda() {
+        return lambda;
+    }
+
+    /** Reward of moving forward (eq. 7.3). */
+    public double rewardForward() {
+        return rewardForward;
+    }
+
+    /** Reward of any turn or rotation. */
+    public double rewardTurn() {
+        return rewardTurn;
+    }
+
+    /** Reward of doing nothing. */
+    public double rewardDoNothing() {
+        return rewardDoNothing;
+    }
+
+    /** Reward of the step that collides (replaces the action's reward). */
+    public double rewardCollision() {
+        return rewardCollision;
+    }
+
+    /** Simulated milliseconds per cognitive cycle (one action per cycle; SPEC §1: 100). */
+    public int cyclePeriodMs() {
+        return cyclePeriodMs;
+    }
+
+    /** Episodes between checkpoints. */
+    public int checkpointEvery() {
+        return checkpointEvery;
+    }
+
+    /** Episodes per window in the mean ± std reports and plots. */
+    public int windowSize() {
+        return windowSize;
+    }
+
+    /** Direction feature scoring: AGREEMENT (eq. 6.2 as printed) or RARITY. */
+    public DirectionScore directionScore() {
+        return directionScore;
+    }
+
+    /**
+     * Smallest distance from a random start pose to the nearest laser hit, m. The world applies {@link
+     * PioneerWorld#START_CLEARANCE} and takes no other value yet, so only that one is valid.
+     */
+    public double minStartClearance() {
+        return minStartClearance;
+    }
+
+    /** Wheel speeds {left, right} of Move forward, rad/s (SPEC §6 resolution: 4, 4). */
+    public WheelCommand forwardWheels() {
+        return new WheelCommand(forwardWheels[0], forwardWheels[1]);
+    }
+
+    /** Wheel speeds {left, right} of Turn left, rad/s (SPEC §6 resolution: 0, 2). */
+    public WheelCommand turnLeftWheels() {
+        return new WheelCommand(turnLeftWheels[0], turnLeftWheels[1]);
+    }
+
+    /** Wheel speeds {left, right} of Turn right, rad/s (SPEC §6 resolution: 2, 0). */
+    public WheelCommand turnRightWheels() {
+        return new WheelCommand(turnRightWheels[0], turnRightWheels[1]);
+    }
+
+    /**
+     * When the rotate behaviours fix their target heading: ON_SELECTION (default),
+     * ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE (see docs/learning.md).
+     */
+    public TargetLatch rotateLatch() {
+        return rotateLatch;
+    }
+
+    /**
+     * Largest |ω| of the rotate behaviours' P controller, rad/s (SPEC §6 resolution: 2; the wheels' own
+     * limit of 12 rad/s allows 7.07).
+     */
+    public double rotateMaxAngularSpeed() {
+        return rotateMaxAngularSpeed;
+    }
+
+    /**
+     * The Q-learner: STANDARD (SPEC §6) or CST (CST 1.6's {@code QLearning}, which the thesis used, §7.4).
+     */
+    public LearnerSemantics learner() {
+        return learner;
+    }
+
+    /**
+     * CST learner: what {@code e} means for the thesis's ε (our resolution: e = 1 − ε, the text's meaning).
+     */
+    public CstOptions.EMeaning cstEMeaning() {
+        return cstEMeaning;
+    }
+
+    /**
+     * CST learner: which action's reward the late update credits (our resolution: ALIGNED, the previous
+     * one).
+     */
+    public CstOptions.RewardAlignment cstRewardAlignment() {
+        return cstRewardAlignment;
+    }
+
+    /**
+     * CST learner: every state's actions recorded at 0 from the start (the 2018 application) or none (CST's
+     * code).
+     */
+    public boolean cstPrefill() {
+        return cstPrefill;
+    }
+
+    /** CST learner: the order the greedy choice walks a state's actions in (CST's code: NAME_HASH). */
+    public CstOptions.TieOrder cstTieOrder() {
+        return cstTieOrder;
+    }
+
+    /** CST learner: probability that a random choice repeats the previous action (CST's code: 0.95). */
+    public double cstStickiness() {
+        return cstStickiness;
+    }
+
+    /**
+     * How salience values become levels: MIN_MAX (eq. 7.1) or ABSOLUTE (beyond the thesis: the raw values,
+     * which keep distance; never part of the cst-thesis profile).
+     */
+    public StateDiscretiser.SalienceScaling salienceScaling() {
+        return salienceScaling;
+    }
+
+    /** ε during the greedy test runs (SPEC §6 resolution: 0). */
+    public double testEpsilon() {
+        return testEpsilon;
+    }
+
+    /** Whether the table keeps learning during the test runs (SPEC §6 resolution: false, frozen). */
+    public boolean testLearning() {
+        return testLearning;
+    }
+    /** @return the CST learner's options ({@code cst…} fields), read only when {@link #learner()} is CST */
+    public CstOptions cstOptions() {
+        return new CstOptions(cstEMeaning, cstRewardAlignment, cstPrefill, cstTieOrder, cstStickiness);
     }
 
     /**
@@ -206,14 +424,13 @@ public final class ExperimentConfig {
     public static ExperimentConfig load(Path file, ExperimentConfig base) {
         ExperimentConfig onDefaults = load(file); // checks the file on its own first
         JsonNode mine = JSON.valueToTree(onDefaults);
-        JsonNode defaults = JSON.valueToTree(new ExperimentConfig());
         JsonNode tree;
         try {
             tree = JSON.readTree(read(file));
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + JsonMessages.clean(e.getMessage()));
         }
-        java.util.Map<String, Object> fields = new java.util.LinkedHashMap<>();
+        Map<String, Object> fields = new LinkedHashMap<>();
         for (Iterator<String> it = tree.fieldNames(); it.hasNext();) {
             String f = it.next();
             fields.put(f, mine.get(f));
@@ -242,26 +459,33 @@ public final class ExperimentConfig {
         }
         if (!tree.isObject()) {
             throw new IllegalArgumentException(source + ": expected a JSON object of parameters, e.g. "
-                    + "{\"episodes\": 100}, got " + tree.getNodeType().name().toLowerCase(java.util.Locale.ROOT));
+                    + "{\"episodes\": 100}, got " + tree.getNodeType().name().toLowerCase(Locale.ROOT));
         }
-        ExperimentConfig c;
+        Builder b;
         try {
-            c = JSON.treeToValue(tree, ExperimentConfig.class);
+            b = JSON.treeToValue(tree, Builder.class);
         } catch (UnrecognizedPropertyException e) {
             throw new IllegalArgumentException(source + ": unknown field '" + e.getPropertyName()
                     + "'; known fields: " + e.getKnownPropertyIds().stream().map(Object::toString)
                     .sorted().collect(Collectors.joining(", ")));
         } catch (MismatchedInputException e) { // also InvalidFormatException: 2.5 episodes, "0.9" for a number
             String field = path(e);
-            throw new IllegalArgumentException(source + ": field '" + field + "': expected " + expected(e.getTargetType())
-                    + ", got " + tree.path(field));
+            JsonNode value = valueAt(tree, e);
+            Class<?> type = e.getTargetType();
+            if (enumType(type) != null) {
+                throw bad(source, field, value, "must be " + alternatives(enumType(type).getEnumConstants()));
+            }
+            boolean element = !e.getPath().isEmpty() && e.getPath().get(e.getPath().size() - 1).getFieldName() == null;
+            String what = type != null && type.isArray() && !element ? "an array of numbers"
+                    : expected(type != null && type.isArray() ? type.getComponentType() : type);
+            throw new IllegalArgumentException(source + ": field '" + field + "': expected " + what + ", got " + value);
         } catch (JsonProcessingException e) { // e.g. a number out of the int range
             String field = e.getProcessor() instanceof JsonParser p ? p.getParsingContext().getCurrentName() : null;
             throw new IllegalArgumentException(source + ": field '" + field + "': expected an integer, got "
                     + (field == null ? "a value out of range" : tree.path(field)) + " ("
                     + JsonMessages.clean(e.getOriginalMessage()) + ")");
         }
-        return c.validate(source);
+        return b.build(source);
     }
 
     private static String expected(Class<?> type) {
@@ -271,25 +495,57 @@ public final class ExperimentConfig {
         if (type == double.class || type == Double.class || type == float.class || type == Float.class) {
             return "a number";
         }
-        if (type != null && type.isEnum()) {
-            return "one of " + java.util.Arrays.toString(type.getEnumConstants());
+        if (type == boolean.class || type == Boolean.class) {
+            return "true or false";
         }
         return type == String.class ? "a string" : type == null ? "another value" : type.getSimpleName();
     }
 
+    /** @return the enum {@code type} is (or whose constant's body it is), null if none */
+    private static Class<?> enumType(Class<?> type) {
+        if (type == null) {
+            return null;
+        }
+        if (type.isEnum()) {
+            return type;
+        }
+        return type.getSuperclass() != null && type.getSuperclass().isEnum() ? type.getSuperclass() : null;
+    }
+
+    /** @return {@code "A, B or C"} */
+    private static String alternatives(Object[] values) {
+        List<String> names = Arrays.stream(values).map(v -> ((Enum<?>) v).name()).toList();
+        return names.size() == 1 ? names.get(0)
+                : String.join(", ", names.subList(0, names.size() - 1)) + " or " + names.get(names.size() - 1);
+    }
+
+    /** @return e.g. {@code forwardWheels[1]} */
     private static String path(MismatchedInputException e) {
-        return e.getPath().stream().map(r -> r.getFieldName() != null ? r.getFieldName() : "[" + r.getIndex() + "]")
-                .collect(Collectors.joining("."));
+        StringBuilder sb = new StringBuilder();
+        for (JsonMappingException.Reference r : e.getPath()) {
+            if (r.getFieldName() != null) {
+                sb.append(sb.length() == 0 ? "" : ".").append(r.getFieldName());
+            } else {
+                sb.append('[').append(r.getIndex()).append(']');
+            }
+        }
+        return sb.toString();
+    }
+
+    /** @return the JSON value the error's path points at, as written (a missing node prints as "") */
+    private static JsonNode valueAt(JsonNode tree, MismatchedInputException e) {
+        JsonNode n = tree;
+        for (JsonMappingException.Reference r : e.getPath()) {
+            n = r.getFieldName() != null ? n.path(r.getFieldName()) : n.path(r.getIndex());
+        }
+        return n;
     }
 
     /**
-     * Checks every parameter's range.
-     *
-     * @param source names the configuration in errors
-     * @return this
-     * @throws IllegalArgumentException naming the source, the field and the value
+     * Checks every parameter's range; @throws IllegalArgumentException naming the source, the field and the
+     * value
      */
-    public ExperimentConfig validate(String source) {
+    private void validate(String source) {
         nonNegative(source, "episodes", episodes);
         range(source, "episodes", episodes, Range.EPISODES);
         positive(source, "maxActions", maxActions);
@@ -310,30 +566,21 @@ public final class ExperimentConfig {
             throw bad(source, "lambda", lambda, "must be a positive number");
         }
         range(source, "lambda", lambda, Range.LAMBDA);
-        for (String f : List.of("rewardForward", "rewardTurn", "rewardDoNothing", "rewardCollision")) {
-            double v = f.equals("rewardForward") ? rewardForward : f.equals("rewardTurn") ? rewardTurn
-                    : f.equals("rewardDoNothing") ? rewardDoNothing : rewardCollision;
-            finite(source, f, v);
-            range(source, f, v, Range.REWARD);
-        }
+        reward(source, "rewardForward", rewardForward);
+        reward(source, "rewardTurn", rewardTurn);
+        reward(source, "rewardDoNothing", rewardDoNothing);
+        reward(source, "rewardCollision", rewardCollision);
         positive(source, "cyclePeriodMs", cyclePeriodMs);
         range(source, "cyclePeriodMs", cyclePeriodMs, Range.CYCLE_PERIOD_MS);
         positive(source, "checkpointEvery", checkpointEvery);
         range(source, "checkpointEvery", checkpointEvery, Range.COUNT);
         positive(source, "windowSize", windowSize);
         range(source, "windowSize", windowSize, Range.COUNT);
-        if (directionScore == null || !directionScore.equals("AGREEMENT") && !directionScore.equals("RARITY")) {
-            throw bad(source, "directionScore", directionScore == null ? "null" : "\"" + directionScore + "\"",
-                    "must be AGREEMENT or RARITY");
-        }
+        notNull(source, "directionScore", directionScore, DirectionScore.values());
         wheels(source, "forwardWheels", forwardWheels);
         wheels(source, "turnLeftWheels", turnLeftWheels);
         wheels(source, "turnRightWheels", turnRightWheels);
-        if (rotateLatch == null
-                || !java.util.Set.of("ON_SELECTION", "ON_SELECTION_OR_NEW_WINNER", "EVERY_CYCLE").contains(rotateLatch)) {
-            throw bad(source, "rotateLatch", rotateLatch == null ? "null" : "\"" + rotateLatch + "\"",
-                    "must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE");
-        }
+        notNull(source, "rotateLatch", rotateLatch, TargetLatch.values());
         if (!(rotateMaxAngularSpeed > 0) || !(rotateMaxAngularSpeed <= MAX_ANGULAR_SPEED)) {
             throw bad(source, "rotateMaxAngularSpeed", rotateMaxAngularSpeed, "must be in (0, " + MAX_ANGULAR_SPEED
                     + "] rad/s (the wheels' 12 rad/s limit)");
@@ -350,7 +597,6 @@ public final class ExperimentConfig {
             throw bad(source, "minStartClearance", minStartClearance, "must be " + PioneerWorld.START_CLEARANCE
                     + " (the world's fixed start clearance; other values are not supported yet)");
         }
-        return this;
     }
 
     /**
@@ -428,7 +674,7 @@ public final class ExperimentConfig {
 
     private static void wheels(String source, String field, double[] v) {
         if (v == null || v.length != 2 || !Double.isFinite(v[0]) || !Double.isFinite(v[1])) {
-            throw bad(source, field, v == null ? "null" : java.util.Arrays.toString(v),
+            throw bad(source, field, v == null ? "null" : Arrays.toString(v),
                     "must be two finite wheel speeds [left, right] in rad/s");
         }
         for (int i = 0; i < 2; i++) {
@@ -440,6 +686,11 @@ public final class ExperimentConfig {
         }
     }
 
+    private static void reward(String source, String field, double v) {
+        finite(source, field, v);
+        range(source, field, v, Range.REWARD);
+    }
+
     private static void range(String source, String field, double v, Range r) {
         String p = r.problem(v);
         if (p != null) {
@@ -449,7 +700,7 @@ public final class ExperimentConfig {
 
     private static void notNull(String source, String field, Object v, Enum<?>[] values) {
         if (v == null) {
-            throw bad(source, field, "null", "must be one of " + java.util.Arrays.toString(values));
+            throw bad(source, field, "null", "must be " + alternatives(values));
         }
     }
 
@@ -484,7 +735,8 @@ public final class ExperimentConfig {
     /**
      * A copy with some fields replaced, as a JSON object of fields would replace them in a file.
      *
-     * @param overrides field values; unknown fields and wrong types are errors, as in {@link #parse}
+     * @param overrides field values, as JSON would hold them (enums may also be given by name);
+     *                  unknown fields and wrong types are errors, as in {@link #parse}
      * @param source    names the overrides in errors
      * @return the validated copy
      * @throws IllegalArgumentException naming the source, the field and the value
@@ -503,41 +755,32 @@ public final class ExperimentConfig {
      * wheels, the salience scaling of the sonar mode, the CST options of the standard learner), so
      * that two parameter sets that make the same agent compare equal.
      *
-     * @return a normalised copy
+     * @return the normalised parameters
      */
     public ExperimentConfig effectiveFor(Configuration configuration) {
-        ExperimentConfig d = new ExperimentConfig();
-        ExperimentConfig c = copy();
+        ExperimentConfig d = DEFAULTS;
+        Builder c = toBuilder();
         ActionSet actions = configuration.experiment().actions();
         if (!actions.contains(Action.ROTATE_TOWARDS_WINNER) && !actions.contains(Action.ROTATE_AWAY_FROM_WINNER)) {
-            c.rotateLatch = d.rotateLatch;
-            c.rotateMaxAngularSpeed = d.rotateMaxAngularSpeed;
+            c.rotateLatch(d.rotateLatch).rotateMaxAngularSpeed(d.rotateMaxAngularSpeed);
         }
         if (!actions.contains(Action.TURN_LEFT)) {
-            c.turnLeftWheels = d.turnLeftWheels.clone();
+            c.turnLeftWheels(d.turnLeftWheels());
         }
         if (!actions.contains(Action.TURN_RIGHT)) {
-            c.turnRightWheels = d.turnRightWheels.clone();
+            c.turnRightWheels(d.turnRightWheels());
         }
         if (!configuration.experiment().attentive()) {
-            c.directionScore = d.directionScore;
+            c.directionScore(d.directionScore);
         }
         if (configuration.mode() == StateMode.SONAR) {
-            c.salienceScaling = d.salienceScaling;
+            c.salienceScaling(d.salienceScaling);
         }
         if (learner == LearnerSemantics.STANDARD) {
-            c.cstEMeaning = d.cstEMeaning;
-            c.cstRewardAlignment = d.cstRewardAlignment;
-            c.cstPrefill = d.cstPrefill;
-            c.cstTieOrder = d.cstTieOrder;
-            c.cstStickiness = d.cstStickiness;
+            c.cstEMeaning(d.cstEMeaning).cstRewardAlignment(d.cstRewardAlignment).cstPrefill(d.cstPrefill)
+                    .cstTieOrder(d.cstTieOrder).cstStickiness(d.cstStickiness);
         }
-        return c;
-    }
-
-    /** @return a copy (not validated: {@link #validate} names the source of a bad value) */
-    public ExperimentConfig copy() {
-        return JSON.convertValue(this, ExperimentConfig.class);
+        return c.build();
     }
 
     /**
@@ -549,14 +792,11 @@ public final class ExperimentConfig {
     public AgentSpec agentSpec(Configuration configuration) {
         ExperimentId exp = configuration.experiment();
         return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
-                new AgentSpec.Learner(learner, new CstOptions(cstEMeaning, cstRewardAlignment, cstPrefill, cstTieOrder,
-                        cstStickiness), alpha, gamma, tau, lambda, salienceScaling),
+                new AgentSpec.Learner(learner, cstOptions(), alpha, gamma, tau, lambda, salienceScaling),
                 new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision),
-                new AgentSpec.Wheels(new WheelCommand(forwardWheels[0], forwardWheels[1]),
-                        new WheelCommand(turnLeftWheels[0], turnLeftWheels[1]),
-                        new WheelCommand(turnRightWheels[0], turnRightWheels[1])),
-                new AgentSpec.Rotation(rotateMaxAngularSpeed, TargetLatch.valueOf(rotateLatch)),
-                AttentionParameters.DEFAULTS.withDirectionScore(DirectionScore.valueOf(directionScore)),
+                new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
+                new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
+                AttentionParameters.DEFAULTS.withDirectionScore(directionScore),
                 cyclePeriodMs);
     }
 
@@ -567,7 +807,7 @@ public final class ExperimentConfig {
     public String toJson() {
         try {
             ObjectNode tree = JSON.valueToTree(this);
-            JsonNode defaults = JSON.valueToTree(new ExperimentConfig());
+            JsonNode defaults = JSON.valueToTree(DEFAULTS);
             for (String f : LATER_FIELDS) {
                 if (tree.get(f).equals(defaults.get(f))) {
                     tree.remove(f);
@@ -576,6 +816,344 @@ public final class ExperimentConfig {
             return JSON.writeValueAsString(tree);
         } catch (JsonProcessingException e) {
             throw new IllegalStateException("cannot serialise the configuration", e);
+        }
+    }
+
+    private Object[] values() {
+        return new Object[] {episodes, maxActions, testRuns, testMaxActions, alpha, gamma, epsilonStart,
+                epsilonEnd, tau, lambda, rewardForward, rewardTurn, rewardDoNothing, rewardCollision, cyclePeriodMs, checkpointEvery,
+                windowSize, directionScore, minStartClearance, forwardWheels, turnLeftWheels, turnRightWheels,
+                rotateLatch, rotateMaxAngularSpeed, learner, cstEMeaning, cstRewardAlignment, cstPrefill,
+                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning};
+    }
+
+    /** @return whether {@code o} holds the same parameters (doubles compared as {@link Double#equals}) */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof ExperimentConfig c && Arrays.deepEquals(values(), c.values());
+    }
+
+    @Override
+    public int hashCode() {
+        return Arrays.deepHashCode(values());
+    }
+
+    /** @return every field as one line of JSON */
+    @Override
+    public String toString() {
+        return JSON.valueToTree(this).toString();
+    }
+
+    /**
+     * The parameters being put together: starts from the defaults or from a configuration
+     * ({@link ExperimentConfig#toBuilder()}); each setter replaces one field; {@link #build(String)}
+     * checks them all. The JSON readers fill it field by field, so its fields are the JSON's.
+     */
+    @JsonAutoDetect(fieldVisibility = JsonAutoDetect.Visibility.ANY, getterVisibility = JsonAutoDetect.Visibility.NONE,
+            isGetterVisibility = JsonAutoDetect.Visibility.NONE, setterVisibility = JsonAutoDetect.Visibility.NONE,
+            creatorVisibility = JsonAutoDetect.Visibility.NONE)
+    public static final class Builder {
+
+        private int episodes = 1000;
+        private int maxActions = 700;
+        private int testRuns = 3;
+        private int testMaxActions = 3000;
+        private double alpha = 0.5;
+        private double gamma = 0.9;
+        private double epsilonStart = 0.95;
+        private double epsilonEnd = 0.0;
+        private int tau = 5;
+        private double lambda = 0.2;
+        private double rewardForward = 1.0;
+        private double rewardTurn = 0.5;
+        private double rewardDoNothing = 0.0;
+        private double rewardCollision = 0.0;
+        private int cyclePeriodMs = Mind.DEFAULT_CYCLE_PERIOD_MS;
+        private int checkpointEvery = 50;
+        private int windowSize = 50;
+        private DirectionScore directionScore = DirectionScore.AGREEMENT;
+        private double minStartClearance = PioneerWorld.START_CLEARANCE;
+        private double[] forwardWheels = {4.0, 4.0};
+        private double[] turnLeftWheels = {0.0, 2.0};
+        private double[] turnRightWheels = {2.0, 0.0};
+        private TargetLatch rotateLatch = TargetLatch.ON_SELECTION;
+        private double rotateMaxAngularSpeed = 2.0;
+        private LearnerSemantics learner = LearnerSemantics.STANDARD;
+        private CstOptions.EMeaning cstEMeaning = CstOptions.DEFAULTS.eMeaning();
+        private CstOptions.RewardAlignment cstRewardAlignment = CstOptions.DEFAULTS.rewardAlignment();
+        private boolean cstPrefill = CstOptions.DEFAULTS.prefill();
+        private CstOptions.TieOrder cstTieOrder = CstOptions.DEFAULTS.tieOrder();
+        private double cstStickiness = CstOptions.DEFAULTS.stickiness();
+        private StateDiscretiser.SalienceScaling salienceScaling = StateDiscretiser.SalienceScaling.MIN_MAX;
+        private double testEpsilon = 0.0;
+        private boolean testLearning = false;
+
+        private Builder() {
+        }
+
+        private Builder(ExperimentConfig c) {
+            episodes = c.episodes;
+            maxActions = c.maxActions;
+            testRuns = c.testRuns;
+            testMaxActions = c.testMaxActions;
+            alpha = c.alpha;
+            gamma = c.gamma;
+            epsilonStart = c.epsilonStart;
+            epsilonEnd = c.epsilonEnd;
+            tau = c.tau;
+            lambda = c.lambda;
+            rewardForward = c.rewardForward;
+            rewardTurn = c.rewardTurn;
+            rewardDoNothing = c.rewardDoNothing;
+            rewardCollision = c.rewardCollision;
+            cyclePeriodMs = c.cyclePeriodMs;
+            checkpointEvery = c.checkpointEvery;
+            windowSize = c.windowSize;
+            directionScore = c.directionScore;
+            minStartClearance = c.minStartClearance;
+            forwardWheels = c.forwardWheels.clone();
+            turnLeftWheels = c.turnLeftWheels.clone();
+            turnRightWheels = c.turnRightWheels.clone();
+            rotateLatch = c.rotateLatch;
+            rotateMaxAngularSpeed = c.rotateMaxAngularSpeed;
+            learner = c.learner;
+            cstEMeaning = c.cstEMeaning;
+            cstRewardAlignment = c.cstRewardAlignment;
+            cstPrefill = c.cstPrefill;
+            cstTieOrder = c.cstTieOrder;
+            cstStickiness = c.cstStickiness;
+            salienceScaling = c.salienceScaling;
+            testEpsilon = c.testEpsilon;
+            testLearning = c.testLearning;
+        }
+
+        /** @see ExperimentConfig#episodes() */
+        public Builder episodes(int v) {
+            episodes = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#maxActions() */
+        public Builder maxActions(int v) {
+            maxActions = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#testRuns() */
+        public Builder testRuns(int v) {
+            testRuns = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#testMaxActions() */
+        public Builder testMaxActions(int v) {
+            testMaxActions = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#alpha() */
+        public Builder alpha(double v) {
+            alpha = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#gamma() */
+        public Builder gamma(double v) {
+            gamma = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#epsilonStart() */
+        public Builder epsilonStart(double v) {
+            epsilonStart = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#epsilonEnd() */
+        public Builder epsilonEnd(double v) {
+            epsilonEnd = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#tau() */
+        public Builder tau(int v) {
+            tau = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#lambda() */
+        public Builder lambda(double v) {
+            lambda = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rewardForward() */
+        public Builder rewardForward(double v) {
+            rewardForward = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rewardTurn() */
+        public Builder rewardTurn(double v) {
+            rewardTurn = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rewardDoNothing() */
+        public Builder rewardDoNothing(double v) {
+            rewardDoNothing = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rewardCollision() */
+        public Builder rewardCollision(double v) {
+            rewardCollision = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#cyclePeriodMs() */
+        public Builder cyclePeriodMs(int v) {
+            cyclePeriodMs = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#checkpointEvery() */
+        public Builder checkpointEvery(int v) {
+            checkpointEvery = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#windowSize() */
+        public Builder windowSize(int v) {
+            windowSize = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#directionScore() */
+        public Builder directionScore(DirectionScore v) {
+            directionScore = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#minStartClearance() */
+        public Builder minStartClearance(double v) {
+            minStartClearance = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#forwardWheels() */
+        public Builder forwardWheels(double left, double right) {
+            forwardWheels = new double[] {left, right};
+            return this;
+        }
+
+        /** @see ExperimentConfig#forwardWheels() */
+        public Builder forwardWheels(WheelCommand w) {
+            return forwardWheels(w.left(), w.right());
+        }
+
+        /** @see ExperimentConfig#turnLeftWheels() */
+        public Builder turnLeftWheels(double left, double right) {
+            turnLeftWheels = new double[] {left, right};
+            return this;
+        }
+
+        /** @see ExperimentConfig#turnLeftWheels() */
+        public Builder turnLeftWheels(WheelCommand w) {
+            return turnLeftWheels(w.left(), w.right());
+        }
+
+        /** @see ExperimentConfig#turnRightWheels() */
+        public Builder turnRightWheels(double left, double right) {
+            turnRightWheels = new double[] {left, right};
+            return this;
+        }
+
+        /** @see ExperimentConfig#turnRightWheels() */
+        public Builder turnRightWheels(WheelCommand w) {
+            return turnRightWheels(w.left(), w.right());
+        }
+
+        /** @see ExperimentConfig#rotateLatch() */
+        public Builder rotateLatch(TargetLatch v) {
+            rotateLatch = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rotateMaxAngularSpeed() */
+        public Builder rotateMaxAngularSpeed(double v) {
+            rotateMaxAngularSpeed = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#learner() */
+        public Builder learner(LearnerSemantics v) {
+            learner = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#cstEMeaning() */
+        public Builder cstEMeaning(CstOptions.EMeaning v) {
+            cstEMeaning = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#cstRewardAlignment() */
+        public Builder cstRewardAlignment(CstOptions.RewardAlignment v) {
+            cstRewardAlignment = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#cstPrefill() */
+        public Builder cstPrefill(boolean v) {
+            cstPrefill = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#cstTieOrder() */
+        public Builder cstTieOrder(CstOptions.TieOrder v) {
+            cstTieOrder = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#cstStickiness() */
+        public Builder cstStickiness(double v) {
+            cstStickiness = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#salienceScaling() */
+        public Builder salienceScaling(StateDiscretiser.SalienceScaling v) {
+            salienceScaling = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#testEpsilon() */
+        public Builder testEpsilon(double v) {
+            testEpsilon = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#testLearning() */
+        public Builder testLearning(boolean v) {
+            testLearning = v;
+            return this;
+        }
+        /**
+         * @return the parameters
+         * @throws IllegalArgumentException naming "parameters", the field and the value, if a value is out of range
+         */
+        public ExperimentConfig build() {
+            return build(PARAMETERS);
+        }
+
+        /**
+         * @param source names the parameters in errors (a file name, "command line")
+         * @return the parameters
+         * @throws IllegalArgumentException naming the source, the field and the value, if a value is out of range
+         */
+        public ExperimentConfig build(String source) {
+            return new ExperimentConfig(this, source);
         }
     }
 }

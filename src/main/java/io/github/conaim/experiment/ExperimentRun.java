@@ -18,6 +18,7 @@ import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Objects;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -42,14 +43,14 @@ public final class ExperimentRun {
      * @param configuration the experiment and state mode
      * @param params        the parameters
      * @param scene         the scene, usually {@code configuration.experiment().scene()} loaded; its
-     *                      world steps {@code params.cyclePeriodMs} per cycle (see {@link #withCyclePeriod})
+     *                      world steps {@code params.cyclePeriodMs()} per cycle (see {@link #withCyclePeriod})
      * @param seed          the run's seed
      * @param checkpointDir where checkpoints go (and are resumed from); null for none
      */
     public ExperimentRun(Configuration configuration, ExperimentConfig params, Scene scene, long seed,
             Path checkpointDir) {
         this.configuration = configuration;
-        this.params = params.copy().validate("parameters");
+        this.params = Objects.requireNonNull(params, "params");
         this.params.requireMemory(List.of(configuration), 1);
         this.scene = withCyclePeriod(scene, this.params);
         this.seed = seed;
@@ -58,24 +59,24 @@ public final class ExperimentRun {
 
     /**
      * The scene as a run with {@code params} simulates it: one cycle of the world is the mind's
-     * cycle, {@code params.cyclePeriodMs} (the scene's sub-step count and noise are kept). Without
+     * cycle, {@code params.cyclePeriodMs()} (the scene's sub-step count and noise are kept). Without
      * this the mind's clock, which times the attentional course, and the physics would disagree.
      *
      * @return {@code scene}, or a copy with that cycle period
      */
     public static Scene withCyclePeriod(Scene scene, ExperimentConfig params) {
         WorldSettings w = scene.world();
-        if (w.cyclePeriodMs() == params.cyclePeriodMs) {
+        if (w.cyclePeriodMs() == params.cyclePeriodMs()) {
             return scene;
         }
         LOG.info("{}: a cycle of the world is {} ms, as in the parameters (the scene says {} ms)", scene.name(),
-                params.cyclePeriodMs, w.cyclePeriodMs());
-        String steps = WorldSettings.subStepProblem(params.cyclePeriodMs, w.subSteps());
+                params.cyclePeriodMs(), w.cyclePeriodMs());
+        String steps = WorldSettings.subStepProblem(params.cyclePeriodMs(), w.subSteps());
         if (steps != null) {
             throw new IllegalArgumentException("parameters: field 'cyclePeriodMs' with scene " + scene.name() + ": "
                     + steps);
         }
-        return scene.withWorld(new WorldSettings(params.cyclePeriodMs, w.subSteps(), w.sonarNoiseStd(),
+        return scene.withWorld(new WorldSettings(params.cyclePeriodMs(), w.subSteps(), w.sonarNoiseStd(),
                 w.laserNoiseStd()));
     }
 
@@ -123,29 +124,29 @@ public final class ExperimentRun {
         long cyclesBefore = cycles[0];
 
         learner.setLearning(true);
-        learner.setEpsilonSchedule(params.episodes == 0 ? null
-                : new LinearEpsilonSchedule(params.epsilonStart, params.epsilonEnd, params.episodes));
-        for (int k = first; k < params.episodes; k++) {
+        learner.setEpsilonSchedule(params.episodes() == 0 ? null
+                : new LinearEpsilonSchedule(params.epsilonStart(), params.epsilonEnd(), params.episodes()));
+        for (int k = first; k < params.episodes(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "train", k));
-            train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.maxActions, cycles, null, null));
-            progress.episodeDone(EpisodeMetrics.TRAIN, k + 1, params.episodes, recentMean(train));
-            if (checkpointDir != null && ((k + 1) % params.checkpointEvery == 0 || k + 1 == params.episodes)) {
+            train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.maxActions(), cycles, null, null));
+            progress.episodeDone(EpisodeMetrics.TRAIN, k + 1, params.episodes(), recentMean(train));
+            if (checkpointDir != null && ((k + 1) % params.checkpointEvery() == 0 || k + 1 == params.episodes())) {
                 checkpoint(agent, clock, k + 1, cycles[0], actionNames, train);
             }
         }
 
-        learner.setLearning(params.testLearning);
-        learner.setEpsilonSchedule(EpsilonSchedule.constant(params.testEpsilon));
+        learner.setLearning(params.testLearning());
+        learner.setEpsilonSchedule(EpsilonSchedule.constant(params.testEpsilon()));
         List<EpisodeMetrics> test = new ArrayList<>();
         List<List<TimedPose>> trajectories = new ArrayList<>();
         List<AttentionSample> trace = new ArrayList<>();
-        for (int k = 0; k < params.testRuns; k++) {
+        for (int k = 0; k < params.testRuns(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "test", k));
             List<TimedPose> path = new ArrayList<>();
-            test.add(episode(agent, body, EpisodeMetrics.TEST, k, start, params.testMaxActions, cycles, path,
+            test.add(episode(agent, body, EpisodeMetrics.TEST, k, start, params.testMaxActions(), cycles, path,
                     k == 0 && agent.attention() != null ? trace : null));
             trajectories.add(path);
-            progress.episodeDone(EpisodeMetrics.TEST, k + 1, params.testRuns, recentMean(test));
+            progress.episodeDone(EpisodeMetrics.TEST, k + 1, params.testRuns(), recentMean(test));
         }
         return new Output(configuration, seed, params, List.copyOf(actionNames), List.copyOf(train),
                 List.copyOf(test), trajectories, trace, cycles[0], resumedFrom, cycles[0] - cyclesBefore);
@@ -160,7 +161,7 @@ public final class ExperimentRun {
     }
 
     private double recentMean(List<EpisodeMetrics> rows) {
-        int from = Math.max(0, rows.size() - params.windowSize);
+        int from = Math.max(0, rows.size() - params.windowSize());
         double s = 0;
         for (int i = from; i < rows.size(); i++) {
             s += rows.get(i).totalReward();
@@ -185,7 +186,7 @@ public final class ExperimentRun {
                 tracker.state(learner.getLastState());
                 if (trace != null) {
                     TimedMap s = agent.attention().salience();
-                    trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.cyclePeriodMs,
+                    trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.cyclePeriodMs(),
                             s == null ? new double[8] : s.toArray(), agent.attention().winner()));
                 }
             }
@@ -195,7 +196,7 @@ public final class ExperimentRun {
                 Pose p = b.getGroundTruth().getData();
                 tracker.pose(p);
                 if (path != null) {
-                    path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs, p));
+                    path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs(), p));
                 }
             }
         });
@@ -260,10 +261,10 @@ public final class ExperimentRun {
             throw new IllegalArgumentException(marker + ": field 'totalCycles' is " + c.totalCycles() + ", but the "
                     + steps + " steps of " + metrics.getFileName() + " make " + steps + " to " + (steps + c.nextEpisode()));
         }
-        if (c.clockMs() != c.totalCycles() * params.cyclePeriodMs) {
+        if (c.clockMs() != c.totalCycles() * params.cyclePeriodMs()) {
             throw new IllegalArgumentException(marker + ": field 'clockMs' is " + c.clockMs() + ", but "
-                    + c.totalCycles() + " cycles of " + params.cyclePeriodMs + " ms make " + c.totalCycles()
-                    * params.cyclePeriodMs);
+                    + c.totalCycles() + " cycles of " + params.cyclePeriodMs() + " ms make " + c.totalCycles()
+                    * params.cyclePeriodMs());
         }
         train.addAll(t.rows());
         LOG.info("{} seed {}: resuming at episode {}", configuration.slug(), seed, c.nextEpisode());

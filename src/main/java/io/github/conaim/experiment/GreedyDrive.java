@@ -18,6 +18,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Objects;
 
 /**
  * A trained agent driving greedily, one cognitive cycle at a time, for a viewer: the test phase of
@@ -48,7 +49,7 @@ public final class GreedyDrive {
 
     private GreedyDrive(Configuration configuration, ExperimentConfig params, Scene scene, long seed) {
         this.configuration = configuration;
-        this.params = params.copy().validate("parameters");
+        this.params = Objects.requireNonNull(params, "params");
         this.seed = seed;
         this.body = SimOutsideCommunication.of(ExperimentRun.withCyclePeriod(scene, this.params));
         this.agent = LearningAgent.build(this.params.agentSpec(configuration), body, Seeds.derive(seed, "learner", 0));
@@ -76,8 +77,8 @@ public final class GreedyDrive {
         }
         d.agent.q().setRandomState(c.learnerState());
         ((SimulatedClock) d.agent.mind().getClock()).reset(c.clockMs());
-        d.learner.setLearning(d.params.testLearning);
-        d.learner.setEpsilonSchedule(EpsilonSchedule.constant(d.params.testEpsilon));
+        d.learner.setLearning(d.params.testLearning());
+        d.learner.setEpsilonSchedule(EpsilonSchedule.constant(d.params.testEpsilon()));
         return d;
     }
 
@@ -103,7 +104,7 @@ public final class GreedyDrive {
         trajectory.clear();
         trajectory.add(start);
         lastCollided = false;
-        current = Episode.begin(agent, body, episode, params.testMaxActions, new Episode.Observer() {
+        current = Episode.begin(agent, body, episode, params.testMaxActions(), new Episode.Observer() {
             @Override
             public void afterMind(EpisodicAgent a, int t) {
                 actionCounts[configuration.experiment().actions().indexOf(learner.getLastAction())]++;

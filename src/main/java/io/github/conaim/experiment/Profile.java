@@ -92,11 +92,12 @@ public enum Profile {
      * @return {@code "field: stored vs profile"} per differing field; empty when the run is this profile's
      */
     public List<String> differences(ExperimentConfig stored, Configuration configuration) {
-        ExperimentConfig mine = config();
-        mine.episodes = stored.episodes;
-        mine.testRuns = stored.testRuns;
-        mine.checkpointEvery = stored.checkpointEvery;
-        mine.windowSize = stored.windowSize;
+        ExperimentConfig mine = config().toBuilder()
+                .episodes(stored.episodes())
+                .testRuns(stored.testRuns())
+                .checkpointEvery(stored.checkpointEvery())
+                .windowSize(stored.windowSize())
+                .build("profile " + label());
         return stored.effectiveFor(configuration).differences(mine.effectiveFor(configuration));
     }
 

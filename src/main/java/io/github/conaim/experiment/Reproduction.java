@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Objects;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -52,7 +53,7 @@ public final class Reproduction {
      * @param resume whether an interrupted run may continue from its checkpoint
      */
     public Reproduction(ExperimentConfig params, Path out, boolean resume) {
-        this.params = params.copy().validate("parameters");
+        this.params = Objects.requireNonNull(params, "params");
         this.out = out;
         this.resume = resume;
     }

@@ -14,7 +14,7 @@ import java.util.Objects;
  *
  * @param configuration    the experiment and state mode
  * @param seed             the run's seed, non-negative
- * @param config           every parameter of the run (copied)
+ * @param config           every parameter of the run
  * @param actionNames      the names of the experiment's actions in Q-table order ({@link #actionNames(ActionSet)})
  * @param train            one row per training episode, phase {@link EpisodeMetrics#TRAIN}
  * @param test             one row per greedy test run, phase {@link EpisodeMetrics#TEST}
@@ -79,7 +79,6 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
             throw new IllegalArgumentException("resumedFromEpisode must be in [0, " + train.size() + "], got "
                     + resumedFromEpisode);
         }
-        config = config.copy();
     }
 
     /** A run whose cycles all ran in the process that timed it. */
@@ -135,12 +134,6 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
         return List.copyOf(names);
     }
 
-    /** @return the parameters (a copy: {@link ExperimentConfig} is mutable) */
-    @Override
-    public ExperimentConfig config() {
-        return config.copy();
-    }
-
     /** @return e.g. {@code EXP02-salience} */
     public String slug() {
         return configuration.slug();
@@ -181,7 +174,7 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
     @Override
     public boolean equals(Object o) {
         return o instanceof RunResult r && configuration.equals(r.configuration) && seed == r.seed
-                && config.toJson().equals(r.config.toJson()) && actionNames.equals(r.actionNames)
+                && config.equals(r.config) && actionNames.equals(r.actionNames)
                 && train.equals(r.train) && test.equals(r.test) && testTrajectories.equals(r.testTrajectories)
                 && attention.equals(r.attention) && Double.compare(wallSeconds, r.wallSeconds) == 0
                 && totalCycles == r.totalCycles && resumedFromEpisode == r.resumedFromEpisode
@@ -190,7 +183,7 @@ public record RunResult(Configuration configuration, long seed, ExperimentConfig
 
     @Override
     public int hashCode() {
-        return Objects.hash(configuration, seed, config.toJson(), actionNames, train, test, testTrajectories,
+        return Objects.hash(configuration, seed, config, actionNames, train, test, testTrajectories,
                 attention, wallSeconds, totalCycles, resumedFromEpisode);
     }
 

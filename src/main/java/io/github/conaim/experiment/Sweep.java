@@ -135,12 +135,8 @@ public final class Sweep {
 
     private static ExperimentConfig trainingPart(ExperimentConfig p) {
         ExperimentConfig d = ExperimentConfig.defaults();
-        ExperimentConfig c = p.copy();
-        c.testRuns = 0;
-        c.testMaxActions = d.testMaxActions;
-        c.testEpsilon = d.testEpsilon;
-        c.testLearning = d.testLearning;
-        return c;
+        return p.toBuilder().testRuns(0).testMaxActions(d.testMaxActions()).testEpsilon(d.testEpsilon())
+                .testLearning(d.testLearning()).build();
     }
 
     private static String digest(String text) {
@@ -228,7 +224,7 @@ public final class Sweep {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         Checkpoint c = Checkpoint.read(trainCheckpoints);
-        if (c == null || c.nextEpisode() < j.training().episodes) {
+        if (c == null || c.nextEpisode() < j.training().episodes()) {
             new ExperimentRun(j.configuration(), j.training(), scene, j.seed(), trainCheckpoints).run();
         }
         int ran = 0;
@@ -249,8 +245,7 @@ public final class Sweep {
             made.putIfAbsent(k, dir);
             if (design.untrainedTwins()) {
                 Path twin = untrainedDir(t.setting(), j.configuration(), j.seed());
-                ExperimentConfig u = t.params().copy();
-                u.episodes = 0;
+                ExperimentConfig u = t.params().toBuilder().episodes(0).build();
                 String uk = u.toJson();
                 if (!ResultsStore.isComplete(twin)) {
                     Path same = twins.get(uk);

@@ -1,5 +1,6 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.sim.PioneerModel;
@@ -52,22 +53,23 @@ public record TaskValue(double forwardStep, int turnSteps, int crashSteps, doubl
      */
     public static TaskValue of(ExperimentConfig p, ActionSet actions) {
         PioneerModel m = PioneerModel.P3DX;
-        double dt = p.cyclePeriodMs / 1000.0;
+        double dt = p.cyclePeriodMs() / 1000.0;
         if (!actions.contains(Action.MOVE_FORWARD)) {
             throw new IllegalArgumentException("the action set " + actions + " cannot move forward");
         }
-        double vForward = m.wheelRadius() * (clamp(p.forwardWheels[0], m) + clamp(p.forwardWheels[1], m)) / 2.0;
+        WheelCommand forward = p.forwardWheels();
+        double vForward = m.wheelRadius() * (clamp(forward.left(), m) + clamp(forward.right(), m)) / 2.0;
         double step = vForward * dt;
         double bestOmega = 0;
         double bestRoom = 0;
-        double[][] turns = {
-            actions.contains(Action.TURN_LEFT) ? p.turnLeftWheels : null,
-            actions.contains(Action.TURN_RIGHT) ? p.turnRightWheels : null,
+        WheelCommand[] turns = {
+            actions.contains(Action.TURN_LEFT) ? p.turnLeftWheels() : null,
+            actions.contains(Action.TURN_RIGHT) ? p.turnRightWheels() : null,
         };
-        for (double[] w : turns) {
+        for (WheelCommand w : turns) {
             if (w != null) {
-                double l = clamp(w[0], m);
-                double r = clamp(w[1], m);
+                double l = clamp(w.left(), m);
+                double r = clamp(w.right(), m);
                 double omega = Math.abs(m.wheelRadius() * (r - l) / m.track());
                 if (omega > bestOmega) {
                     bestOmega = omega;
@@ -76,7 +78,7 @@ public record TaskValue(double forwardStep, int turnSteps, int crashSteps, doubl
             }
         }
         if (actions.contains(Action.ROTATE_TOWARDS_WINNER) || actions.contains(Action.ROTATE_AWAY_FROM_WINNER)) {
-            double wheel = Math.min(m.maxWheelSpeed(), p.rotateMaxAngularSpeed * (m.track() / 2.0) / m.wheelRadius());
+            double wheel = Math.min(m.maxWheelSpeed(), p.rotateMaxAngularSpeed() * (m.track() / 2.0) / m.wheelRadius());
             double omega = m.wheelRadius() * 2 * wheel / m.track();
             if (omega > bestOmega) {
                 bestOmega = omega;
@@ -88,17 +90,18 @@ public record TaskValue(double forwardStep, int turnSteps, int crashSteps, doubl
                     + " these wheel speeds");
         }
         int turnSteps = (int) Math.ceil((Math.PI / 2) / (bestOmega * dt) - 1e-9);
-        double level = p.lambda * m.sonarRange();
+        double level = p.lambda() * m.sonarRange();
         double budget = level - m.collisionSonarRange();
         while (budget < bestRoom) {
             budget += level;
         }
         int crashSteps = Math.max(1, (int) Math.ceil(budget / step - 1e-9));
-        double g = p.gamma;
-        double crash = geometric(p.rewardForward, g, crashSteps - 1) + Math.pow(g, crashSteps - 1) * p.rewardCollision;
-        double avoid = geometric(p.rewardTurn, g, turnSteps) + Math.pow(g, turnSteps) * forever(p.rewardForward, g);
-        double spin = forever(p.rewardTurn, g);
-        double still = actions.contains(Action.DO_NOTHING) ? forever(p.rewardDoNothing, g) : Double.NEGATIVE_INFINITY;
+        double g = p.gamma();
+        double crash = geometric(p.rewardForward(), g, crashSteps - 1)
+                + Math.pow(g, crashSteps - 1) * p.rewardCollision();
+        double avoid = geometric(p.rewardTurn(), g, turnSteps) + Math.pow(g, turnSteps) * forever(p.rewardForward(), g);
+        double spin = forever(p.rewardTurn(), g);
+        double still = actions.contains(Action.DO_NOTHING) ? forever(p.rewardDoNothing(), g) : Double.NEGATIVE_INFINITY;
         return new TaskValue(step, turnSteps, crashSteps, crash, avoid, spin, still);
     }
 

@@ -1,15 +1,23 @@
 package io.github.conaim.experiment;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotSame;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.conaim.agent.AgentSpec;
+import io.github.conaim.behavior.TargetLatch;
+import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StateDiscretiser;
+import io.github.conaim.learning.StateMode;
+import io.github.conaim.sensory.pioneer.DirectionScore;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -26,44 +34,44 @@ class ExperimentConfigTest {
     void defaultsAreTheSpecValues() {
         ExperimentConfig c = ExperimentConfig.defaults();
         // SPEC §6: 1000 episodes of at most 700 actions; 3 test runs of at most 3000 actions
-        assertEquals(1000, c.episodes);
-        assertEquals(700, c.maxActions);
-        assertEquals(3, c.testRuns);
-        assertEquals(3000, c.testMaxActions);
+        assertEquals(1000, c.episodes());
+        assertEquals(700, c.maxActions());
+        assertEquals(3, c.testRuns());
+        assertEquals(3000, c.testMaxActions());
         // SPEC §6: α = 0.5, γ = 0.9, ε 0.95 -> 0
-        assertEquals(0.5, c.alpha);
-        assertEquals(0.9, c.gamma);
-        assertEquals(0.95, c.epsilonStart);
-        assertEquals(0.0, c.epsilonEnd);
+        assertEquals(0.5, c.alpha());
+        assertEquals(0.9, c.gamma());
+        assertEquals(0.95, c.epsilonStart());
+        assertEquals(0.0, c.epsilonEnd());
         // eq. 7.1: τ = 5, λ = 0.2
-        assertEquals(5, c.tau);
-        assertEquals(0.2, c.lambda);
+        assertEquals(5, c.tau());
+        assertEquals(0.2, c.lambda());
         // eq. 7.3: forward 1, turns 0.5, nothing 0, collision 0
-        assertEquals(1.0, c.rewardForward);
-        assertEquals(0.5, c.rewardTurn);
-        assertEquals(0.0, c.rewardDoNothing);
-        assertEquals(0.0, c.rewardCollision);
+        assertEquals(1.0, c.rewardForward());
+        assertEquals(0.5, c.rewardTurn());
+        assertEquals(0.0, c.rewardDoNothing());
+        assertEquals(0.0, c.rewardCollision());
         // SPEC §1: 100 ms cycles; checkpoints every 50 episodes; windows of 50
-        assertEquals(100, c.cyclePeriodMs);
-        assertEquals(50, c.checkpointEvery);
-        assertEquals(50, c.windowSize);
+        assertEquals(100, c.cyclePeriodMs());
+        assertEquals(50, c.checkpointEvery());
+        assertEquals(50, c.windowSize());
         // SPEC §4: eq. 6.2 as printed; SPEC §6: nearest laser hit >= 0.5 m
-        assertEquals("AGREEMENT", c.directionScore);
-        assertEquals(0.5, c.minStartClearance);
+        assertEquals(DirectionScore.AGREEMENT, c.directionScore());
+        assertEquals(0.5, c.minStartClearance());
         // SPEC §6 action resolutions: forward (4, 4), turn left (0, 2), turn right (2, 0); the rotate
         // target is fixed when the rotation is chosen (docs/learning.md)
-        assertArrayEquals(new double[] {4, 4}, c.forwardWheels);
-        assertArrayEquals(new double[] {0, 2}, c.turnLeftWheels);
-        assertArrayEquals(new double[] {2, 0}, c.turnRightWheels);
-        assertEquals("ON_SELECTION", c.rotateLatch);
+        assertEquals(new WheelCommand(4, 4), c.forwardWheels());
+        assertEquals(new WheelCommand(0, 2), c.turnLeftWheels());
+        assertEquals(new WheelCommand(2, 0), c.turnRightWheels());
+        assertEquals(TargetLatch.ON_SELECTION, c.rotateLatch());
     }
 
     @Test
     void wheelSpeedsAndTheLatchAreParametersWithNamedErrors() {
         ExperimentConfig c = ExperimentConfig.parse("{\"turnLeftWheels\": [-2, 2], \"rotateLatch\": \"EVERY_CYCLE\"}",
                 "p.json");
-        assertArrayEquals(new double[] {-2, 2}, c.turnLeftWheels);
-        assertEquals("EVERY_CYCLE", c.rotateLatch);
+        assertEquals(new WheelCommand(-2, 2), c.turnLeftWheels());
+        assertEquals(TargetLatch.EVERY_CYCLE, c.rotateLatch());
         assertEquals("p.json: field 'turnRightWheels' must be two finite wheel speeds [left, right] in rad/s, got [1.0]",
                 error("{\"turnRightWheels\": [1]}"));
         assertEquals("p.json: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
@@ -74,13 +82,12 @@ class ExperimentConfigTest {
     void missingFieldsKeepTheirDefaults() {
         ExperimentConfig c = ExperimentConfig.parse("{\"episodes\": 7, \"gamma\": 0.5, \"directionScore\": \"RARITY\"}",
                 "p.json");
-        assertEquals(7, c.episodes);
-        assertEquals(0.5, c.gamma);
-        assertEquals("RARITY", c.directionScore);
-        ExperimentConfig d = ExperimentConfig.defaults();
-        d.episodes = 7;
-        d.gamma = 0.5;
-        d.directionScore = "RARITY";
+        assertEquals(7, c.episodes());
+        assertEquals(0.5, c.gamma());
+        assertEquals(DirectionScore.RARITY, c.directionScore());
+        ExperimentConfig d = ExperimentConfig.builder().episodes(7).gamma(0.5).directionScore(DirectionScore.RARITY)
+                .build();
+        assertEquals(d, c);
         assertEquals(d.toJson(), c.toJson());
         assertEquals(ExperimentConfig.defaults().toJson(), ExperimentConfig.parse("{}", "p.json").toJson());
     }
@@ -116,7 +123,18 @@ class ExperimentConfigTest {
         assertEquals("p.json: field 'episodes': expected an integer, got 2.5", error("{\"episodes\": 2.5}"));
         assertEquals("p.json: field 'episodes': expected an integer, got null", error("{\"episodes\": null}"));
         assertEquals("p.json: field 'episodes': expected an integer, got true", error("{\"episodes\": true}"));
-        assertEquals("p.json: field 'directionScore': expected a string, got 3", error("{\"directionScore\": 3}"));
+        // enums are names, not indices; booleans are JSON booleans
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got 3",
+                error("{\"directionScore\": 3}"));
+        assertEquals("p.json: field 'learner' must be STANDARD or CST, got 1", error("{\"learner\": 1}"));
+        assertEquals("p.json: field 'learner' must be STANDARD or CST, got \"cst\"", error("{\"learner\": \"cst\"}"));
+        assertEquals("p.json: field 'cstPrefill': expected true or false, got 1", error("{\"cstPrefill\": 1}"));
+        assertEquals("p.json: field 'cstPrefill': expected true or false, got \"true\"",
+                error("{\"cstPrefill\": \"true\"}"));
+        assertEquals("p.json: field 'forwardWheels[1]': expected a number, got \"a\"",
+                error("{\"forwardWheels\": [1, \"a\"]}"));
+        assertEquals("p.json: field 'forwardWheels': expected an array of numbers, got 4",
+                error("{\"forwardWheels\": 4}"));
         assertTrue(error("{\"episodes\": 10000000000}").startsWith("p.json: field 'episodes': expected an integer,"
                 + " got 10000000000"));
     }
@@ -135,30 +153,17 @@ class ExperimentConfigTest {
 
     @Test
     void everyFieldSurvivesARoundTrip() {
-        ExperimentConfig c = new ExperimentConfig();
-        c.episodes = 11;
-        c.maxActions = 12;
-        c.testRuns = 0;
-        c.testMaxActions = 14;
-        c.alpha = 0.25;
-        c.gamma = 0.125;
-        c.epsilonStart = 0.75;
-        c.epsilonEnd = 0.0625;
-        c.tau = 3;
-        c.lambda = 0.3;
-        c.rewardForward = 2.5;
-        c.rewardTurn = -0.5;
-        c.rewardDoNothing = 0.1;
-        c.rewardCollision = -10;
-        c.cyclePeriodMs = 50;
-        c.checkpointEvery = 5;
-        c.windowSize = 4;
-        c.directionScore = "RARITY";
+        ExperimentConfig c = ExperimentConfig.builder().episodes(11).maxActions(12).testRuns(0).testMaxActions(14)
+                .alpha(0.25).gamma(0.125).epsilonStart(0.75).epsilonEnd(0.0625).tau(3).lambda(0.3).rewardForward(2.5)
+                .rewardTurn(-0.5).rewardDoNothing(0.1).rewardCollision(-10).cyclePeriodMs(50).checkpointEvery(5)
+                .windowSize(4).directionScore(DirectionScore.RARITY).build();
         ExperimentConfig back = ExperimentConfig.parse(c.toJson(), "round trip");
         assertEquals(c.toJson(), back.toJson());
         assertEquals(List.of(), back.differences(c));
-        assertEquals(0.1, back.rewardDoNothing);
-        assertEquals(-10.0, back.rewardCollision);
+        assertEquals(c, back);
+        assertEquals(c.hashCode(), back.hashCode());
+        assertEquals(0.1, back.rewardDoNothing());
+        assertEquals(-10.0, back.rewardCollision());
         // every default differs from these values but minStartClearance, which has one valid value
         assertEquals(18, ExperimentConfig.defaults().differences(c).size());
     }
@@ -166,26 +171,78 @@ class ExperimentConfigTest {
     @Test
     void differencesNameEachFieldWithBothValues() {
         ExperimentConfig a = ExperimentConfig.defaults();
-        ExperimentConfig b = ExperimentConfig.defaults();
-        b.episodes = 5;
-        b.directionScore = "RARITY";
+        ExperimentConfig b = ExperimentConfig.builder().episodes(5).directionScore(DirectionScore.RARITY).build();
         assertEquals(List.of("episodes: 1000 vs 5", "directionScore: \"AGREEMENT\" vs \"RARITY\""), a.differences(b));
     }
 
     @Test
-    void aCopyIsIndependent() {
+    void aBuilderMakesNewValuesAndLeavesTheOldOnesAlone() {
         ExperimentConfig a = ExperimentConfig.defaults();
-        ExperimentConfig b = a.copy();
-        assertNotSame(a, b);
-        b.episodes = 3;
-        assertEquals(1000, a.episodes);
+        ExperimentConfig.Builder b = a.toBuilder().episodes(3).turnLeftWheels(-1, 1);
+        ExperimentConfig three = b.build();
+        ExperimentConfig four = b.episodes(4).turnLeftWheels(new WheelCommand(-3, 3)).build();
+        assertEquals(1000, a.episodes());
+        assertEquals(new WheelCommand(0, 2), a.turnLeftWheels());
+        assertEquals(3, three.episodes());
+        assertEquals(new WheelCommand(-1, 1), three.turnLeftWheels());
+        assertEquals(4, four.episodes());
+        assertEquals(new WheelCommand(-3, 3), four.turnLeftWheels());
+        assertEquals(List.of("episodes: 3 vs 4", "turnLeftWheels: [-1.0,1.0] vs [-3.0,3.0]"), three.differences(four));
+        assertNotEquals(three, four);
+        assertEquals(a, ExperimentConfig.builder().build());
+    }
+
+    @Test
+    void aBuilderRefusesWhatAFileWouldNamingTheSource() {
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> ExperimentConfig.builder().alpha(0).build("command line"));
+        assertEquals("command line: field 'alpha' must be in (0, 1], got 0.0", e.getMessage());
+        e = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.builder().rotateLatch(null).build());
+        assertEquals("parameters: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
+                + " got null", e.getMessage());
+        e = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.builder().forwardWheels(4, 13).build());
+        assertEquals("parameters: field 'forwardWheels[1]' must be in [-12, 12] rad/s, got 13 (the wheels' limit)",
+                e.getMessage());
+    }
+
+    @Test
+    void theEnumsAreWrittenAndReadByTheirNames() {
+        ExperimentConfig c = ExperimentConfig.builder().directionScore(DirectionScore.RARITY)
+                .rotateLatch(TargetLatch.ON_SELECTION_OR_NEW_WINNER).learner(LearnerSemantics.CST)
+                .salienceScaling(StateDiscretiser.SalienceScaling.ABSOLUTE).build();
+        String json = c.toJson();
+        assertTrue(json.contains("\"directionScore\" : \"RARITY\""), json);
+        assertTrue(json.contains("\"rotateLatch\" : \"ON_SELECTION_OR_NEW_WINNER\""), json);
+        assertTrue(json.contains("\"learner\" : \"CST\""), json);
+        assertTrue(json.contains("\"salienceScaling\" : \"ABSOLUTE\""), json);
+        assertEquals(c, ExperimentConfig.parse(json, "c.json"));
+        // the typed spec gets the same constants
+        AgentSpec spec = c.agentSpec(new Configuration(ExperimentId.EXP02, StateMode.SALIENCE));
+        assertEquals(DirectionScore.RARITY, spec.attention().features().directionScore());
+        assertEquals(TargetLatch.ON_SELECTION_OR_NEW_WINNER, spec.rotation().latch());
+        // overrides may name an enum as JSON would, or give the constant
+        ExperimentConfig agreement = c.toBuilder().directionScore(DirectionScore.AGREEMENT).build();
+        assertEquals(agreement, c.with(Map.of("directionScore", "AGREEMENT"), "o"));
+        assertEquals(agreement, c.with(Map.of("directionScore", DirectionScore.AGREEMENT), "o"));
+    }
+
+    @Test
+    void theLaterFieldsAreWrittenOnlyWhenTheyAreNotTheirDefaults() {
+        String defaults = ExperimentConfig.defaults().toJson();
+        for (String later : List.of("rotateMaxAngularSpeed", "learner", "cstPrefill", "testEpsilon", "testLearning")) {
+            assertFalse(defaults.contains("\"" + later + "\""), later);
+        }
+        assertTrue(defaults.endsWith("\"rotateLatch\" : \"ON_SELECTION\"\n}"), defaults);
+        String set = ExperimentConfig.builder().testLearning(true).build().toJson();
+        // the same text up to the last first-format field, then the one later field
+        assertEquals(defaults.substring(0, defaults.lastIndexOf('\n')) + ",\n  \"testLearning\" : true\n}", set);
     }
 
     @Test
     void loadNamesTheFile() throws IOException {
         Path f = dir.resolve("params.json");
         Files.writeString(f, "{\"testRuns\": 2}");
-        assertEquals(2, ExperimentConfig.load(f).testRuns);
+        assertEquals(2, ExperimentConfig.load(f).testRuns());
         Files.writeString(f, "{\"alpha\": 2}");
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.load(f));
         assertEquals(f + ": field 'alpha' must be in (0, 1], got 2.0", e.getMessage());
@@ -212,10 +269,9 @@ class ExperimentConfigTest {
 
     @Test
     void theQTableMustFitInMemory() {
-        ExperimentConfig c = ExperimentConfig.defaults();
-        Configuration exp02 = new Configuration(ExperimentId.EXP02, io.github.conaim.learning.StateMode.SALIENCE);
-        assertEquals(390_625L * 3 * 8, c.tableBytes(exp02)); // 5^8 states × 3 actions × 8 bytes
-        c.tau = 20;
+        Configuration exp02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+        assertEquals(390_625L * 3 * 8, ExperimentConfig.defaults().tableBytes(exp02)); // 5^8 states × 3 actions × 8 B
+        ExperimentConfig c = ExperimentConfig.builder().tau(20).build();
         String m = assertThrows(IllegalArgumentException.class, () -> c.requireMemory(List.of(exp02), 2)).getMessage();
         assertTrue(m.startsWith("field 'tau' = 20: EXP02-salience's Q table of 25600000000 states × 3 actions × 2 runs"
                 + " in parallel (--jobs): needs about 1.1 TiB"), m);

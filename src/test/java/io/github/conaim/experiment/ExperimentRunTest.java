@@ -28,14 +28,8 @@ class ExperimentRunTest {
 
     /** A small run: 6 episodes of at most 40 actions, checkpoints every 2, 2 test runs of 30. */
     static ExperimentConfig small() {
-        ExperimentConfig p = ExperimentConfig.defaults();
-        p.episodes = 6;
-        p.maxActions = 40;
-        p.checkpointEvery = 2;
-        p.testRuns = 2;
-        p.testMaxActions = 30;
-        p.windowSize = 3;
-        return p;
+        return ExperimentConfig.builder().episodes(6).maxActions(40).checkpointEvery(2).testRuns(2).testMaxActions(30)
+                .windowSize(3).build();
     }
 
     /** Stops a run from its progress listener, as a kill would. */
@@ -158,8 +152,7 @@ class ExperimentRunTest {
         Path cp = dir.resolve("cp");
         assertThrows(Interrupted.class,
                 () -> new ExperimentRun(EXP01, p, STATIC, 5, cp).withProgress(stopAt("train", 3)).run());
-        ExperimentConfig q = small();
-        q.alpha = 0.25;
+        ExperimentConfig q = small().toBuilder().alpha(0.25).build();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> new ExperimentRun(EXP01, q, STATIC, 5, cp).run());
         assertEquals(cp.resolve(Checkpoint.MARKER) + ": the checkpoint was made with other parameters (checkpoint vs"
@@ -168,16 +161,14 @@ class ExperimentRunTest {
 
     @Test
     void theWorldStepsTheCyclePeriodOfTheParameters() {
-        ExperimentConfig p = small();
-        assertSame(STATIC, ExperimentRun.withCyclePeriod(STATIC, p), "100 ms: the scene as it is");
-        p.cyclePeriodMs = 50;
+        assertSame(STATIC, ExperimentRun.withCyclePeriod(STATIC, small()), "100 ms: the scene as it is");
+        ExperimentConfig p = small().toBuilder().cyclePeriodMs(50).testMaxActions(60).build();
         Scene s = ExperimentRun.withCyclePeriod(STATIC, p);
         assertEquals(50, s.world().cyclePeriodMs());
         assertEquals(STATIC.world().subSteps(), s.world().subSteps());
 
         // forward is the fastest action, (4, 4) rad/s on 0.0975 m wheels: 0.39 m/s, so 0.0195 m per
         // 50 ms cycle; the world must not move the robot 100 ms per cycle
-        p.testMaxActions = 60;
         ExperimentRun.Output o = new ExperimentRun(EXP01, p, STATIC, 2, null).run();
         double longest = 0;
         for (List<TimedPose> path : o.testTrajectories()) {

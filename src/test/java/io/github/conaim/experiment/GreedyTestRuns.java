@@ -47,7 +47,7 @@ final class GreedyTestRuns {
         learner.setLearning(false);
         learner.setEpsilonSchedule(EpsilonSchedule.constant(0.0));
         List<EpisodeMetrics> rows = new ArrayList<>();
-        for (int k = 0; k < p.testRuns; k++) {
+        for (int k = 0; k < p.testRuns(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "test", k));
             agent.resetPerception();
             learner.beginEpisode(k);
@@ -64,7 +64,7 @@ final class GreedyTestRuns {
                     collided = true;
                     break;
                 }
-                if (t + 1 == p.testMaxActions) {
+                if (t + 1 == p.testMaxActions()) {
                     learner.endEpisodeTruncated();
                     agent.mind().step();
                     break;

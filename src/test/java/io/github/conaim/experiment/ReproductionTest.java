@@ -67,9 +67,7 @@ class ReproductionTest {
     @Test
     void aCompleteRunOfOtherParametersIsNotTakenForThisJob() {
         new Reproduction(ExperimentRunTest.small(), out, false).runJob(JOB, new Recorder());
-        ExperimentConfig other = ExperimentRunTest.small();
-        other.episodes = 8;
-        other.rewardCollision = -1;
+        ExperimentConfig other = ExperimentRunTest.small().toBuilder().episodes(8).rewardCollision(-1).build();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> new Reproduction(other, out, true).runJob(JOB, new Recorder()));
         assertEquals(JOB.dir(out) + ": holds a complete run made with other parameters (stored vs now: episodes: 6 vs 8;"
@@ -108,8 +106,7 @@ class ReproductionTest {
 
     @Test
     void parallelJobsGiveWhatEachGivesAlone() throws Exception {
-        ExperimentConfig p = ExperimentRunTest.small();
-        p.episodes = 3;
+        ExperimentConfig p = ExperimentRunTest.small().toBuilder().episodes(3).build();
         List<Job> jobs = Job.sweep(List.of(ExperimentRunTest.EXP01, ExperimentRunTest.EXP02), 2, 1);
         List<RunResult> parallel = new Reproduction(p, out.resolve("par"), false).runAll(jobs, 2, new Recorder());
         assertEquals(4, parallel.size());

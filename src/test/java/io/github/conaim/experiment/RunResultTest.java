@@ -106,14 +106,11 @@ class RunResultTest {
     }
 
     @Test
-    void theParametersAreCopied() {
+    void aRunOfNoWallTimeHasNoSpeed() {
         ExperimentConfig config = ExperimentConfig.defaults();
         RunResult r = new RunResult(EXP01, 0, config, RunResult.actionNames(ActionSet.NON_ATTENTIVE), List.of(),
                 List.of(), List.of(), List.of(), 0, 0);
-        config.episodes = 3;
-        assertEquals(1000, r.config().episodes);
-        r.config().episodes = 4;
-        assertEquals(1000, r.config().episodes);
+        assertEquals(config, r.config());
         assertTrue(Double.isNaN(r.cyclesPerSecond()));
     }
 }

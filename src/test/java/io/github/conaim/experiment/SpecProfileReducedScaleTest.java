@@ -48,8 +48,7 @@ class SpecProfileReducedScaleTest {
     static void run() throws IOException {
         tmp = Files.createTempDirectory("conaim-reduced");
         Scene scene = new SceneLoader().loadStandard("static");
-        ExperimentConfig p = ExperimentConfig.defaults();
-        p.episodes = EPISODES;
+        ExperimentConfig p = ExperimentConfig.builder().episodes(EPISODES).build();
         for (Configuration c : List.of(EXP01, EXP02)) {
             for (long seed : SEEDS) {
                 Path cp = tmp.resolve(c.slug() + "-" + seed);

@@ -26,10 +26,8 @@ public final class SyntheticRuns {
     }
 
     public static RunResult run(Configuration c, long seed, int episodes, int[][] testCounts, int attentionSamples) {
-        ExperimentConfig config = ExperimentConfig.defaults();
-        config.episodes = episodes;
-        config.testRuns = testCounts.length;
-        config.windowSize = 10;
+        ExperimentConfig config = ExperimentConfig.builder().episodes(episodes).testRuns(testCounts.length).windowSize(10)
+                .build();
         SplittableRandom rng = new SplittableRandom(seed);
         int actions = c.experiment().actions().size();
         List<EpisodeMetrics> train = new ArrayList<>();

@@ -33,9 +33,7 @@ class TaskValueTest {
     void turningInPlaceMakesAvoidingOptimal() {
         // ±4 rad/s in place: ω = 0.0975·8/0.331 = 2.356 rad/s, 7 cycles; the corners (radius 0.2967 m) reach
         // 0.069 m beyond the front, within 0.13 m: 4 steps to the wall. crash = 1 + 0.9 + 0.81 + 0.9³·0 = 2.71.
-        ExperimentConfig p = ExperimentConfig.defaults();
-        p.turnLeftWheels = new double[] {-4, 4};
-        p.turnRightWheels = new double[] {4, -4};
+        ExperimentConfig p = ExperimentConfig.builder().turnLeftWheels(-4, 4).turnRightWheels(4, -4).build();
         TaskValue v = TaskValue.of(p, ActionSet.NON_ATTENTIVE);
         assertEquals(7, v.turnSteps());
         assertEquals(4, v.crashSteps());
@@ -52,15 +50,13 @@ class TaskValueTest {
         assertEquals(4, v.crashSteps());
         assertTrue(v.taskIsOptimal());
         // with only the wheels' limit the rotation is 7.07 rad/s: 3 cycles
-        ExperimentConfig fast = ExperimentConfig.defaults();
-        fast.rotateMaxAngularSpeed = 7.07;
+        ExperimentConfig fast = ExperimentConfig.builder().rotateMaxAngularSpeed(7.07).build();
         assertEquals(3, TaskValue.of(fast, ActionSet.GO_TO_SALIENCE).turnSteps());
     }
 
     @Test
     void aHeavyCollisionPenaltyMakesTheSpecTurnsWorthAvoiding() {
-        ExperimentConfig p = ExperimentConfig.defaults();
-        p.rewardCollision = -10;
+        ExperimentConfig p = ExperimentConfig.builder().rewardCollision(-10).build();
         TaskValue v = TaskValue.of(p, ActionSet.NON_ATTENTIVE);
         assertEquals((1 - Math.pow(0.9, 8)) / 0.1 - 10 * Math.pow(0.9, 8), v.crash(), 1e-9);
         assertTrue(v.taskIsOptimal());

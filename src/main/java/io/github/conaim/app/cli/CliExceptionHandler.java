@@ -1,5 +1,6 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.app.report.Plotting;
 import io.github.conaim.core.io.JsonMessages;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
@@ -22,8 +23,9 @@ import picocli.CommandLine.ParseResult;
  * The one mapping from an exception escaping a subcommand to an exit code and one line on stderr
  * ({@link #exitCode}): bad input or arguments (2) are {@link InputException},
  * {@link IllegalArgumentException} (scene, configuration, results and replay errors among them),
- * a file that is not text, and a path the file system refuses (missing, not a folder, read-only,
- * already there); the rest is a failure (1). The message is cleaned of Jackson's source noise and
+ * a file that is not text, a path the file system refuses (missing, not a folder, read-only,
+ * already there), and a report asked for without XChart on the class path
+ * ({@link Plotting.UnavailableException}); the rest is a failure (1). The message is cleaned of Jackson's source noise and
  * kept to one line. The stack trace is logged at debug level only, so users never see one.
  */
 final class CliExceptionHandler implements IExecutionExceptionHandler {
@@ -44,6 +46,7 @@ final class CliExceptionHandler implements IExecutionExceptionHandler {
     static int exitCode(Throwable ex) {
         Throwable t = ex instanceof UncheckedIOException u && u.getCause() != null ? u.getCause() : ex;
         boolean badInput = ex instanceof InputException || ex instanceof IllegalArgumentException
+                || ex instanceof Plotting.UnavailableException
                 || t instanceof CharacterCodingException || t instanceof NoSuchFileException
                 || t instanceof NotDirectoryException || t instanceof AccessDeniedException
                 || t instanceof FileAlreadyExistsException || t instanceof DirectoryNotEmptyException

@@ -182,7 +182,7 @@ final class DemoCommand implements Callable<Integer> {
         }
         ExperimentConfig p = ExperimentConfig.parse(k.configJson(), cp.resolve(Checkpoint.MARKER).toString());
         String state = ResultsStore.isComplete(run) ? "complete" : "interrupted";
-        out.println("demo: the table of " + run + " after episode " + k.nextEpisode() + " of " + p.episodes + " ("
+        out.println("demo: the table of " + run + " after episode " + k.nextEpisode() + " of " + p.episodes() + " ("
                 + state + " run)");
         out.flush();
         return GreedyDrive.fromCheckpoint(c, p, scene, seed, cp);
@@ -191,23 +191,23 @@ final class DemoCommand implements Callable<Integer> {
     /** Trains in process, into a temporary checkpoint folder, and drives with the final table. */
     private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out) throws IOException {
         ExperimentConfig base = profile == null ? ExperimentConfig.defaults() : profile.config();
-        ExperimentConfig p = config == null ? base : ExperimentConfig.load(config, base);
-        p.episodes = episodes;
-        p.testRuns = 0;
-        p.checkpointEvery = episodes; // only the final table is needed
-        p.validate(config == null ? "command line" : config.toString());
+        ExperimentConfig p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder()
+                .episodes(episodes)
+                .testRuns(0)
+                .checkpointEvery(episodes) // only the final table is needed
+                .build(config == null ? "command line" : config.toString());
         Path tmp = Files.createTempDirectory("conaim-demo-");
         try {
             Job job = new Job(c, seed);
             long t0 = System.nanoTime();
-            try (ProgressReporter bar = new ProgressReporter("training " + job, List.of(job), p.episodes, 0,
+            try (ProgressReporter bar = new ProgressReporter("training " + job, List.of(job), p.episodes(), 0,
                     !noProgress, System.err)) {
                 new ExperimentRun(c, p, scene, seed, tmp)
                         .withProgress((phase, done, total, mean) -> bar.progress(job, phase, done, total, mean))
                         .run();
             }
-            out.printf(Locale.ROOT, "demo: trained %s seed %d for %d episodes in %.1f s%n", c.slug(), seed, p.episodes,
-                    (System.nanoTime() - t0) / 1e9);
+            out.printf(Locale.ROOT, "demo: trained %s seed %d for %d episodes in %.1f s%n", c.slug(), seed,
+                    p.episodes(), (System.nanoTime() - t0) / 1e9);
             out.flush();
             return GreedyDrive.fromCheckpoint(c, p, scene, seed, tmp);
         } finally {

@@ -1,5 +1,6 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.ProfilesReport;
 import io.github.conaim.app.report.ReproductionReport;
 import io.github.conaim.experiment.Profile;
@@ -86,6 +87,7 @@ final class ReportCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         System.setProperty("java.awt.headless", "true");
+        Plotting.require();
         if (legacyOut != null) {
             CliExceptionHandler.deprecated(spec.commandLine(), "report --out FILE", "--report FILE");
         }

@@ -9,6 +9,7 @@ import io.github.conaim.experiment.ProfileComparison;
 import io.github.conaim.experiment.Reproduction;
 import io.github.conaim.experiment.ResultsStore;
 import io.github.conaim.experiment.RunResult;
+import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.ProfilesReport;
 import io.github.conaim.app.report.ReproductionReport;
 import io.github.conaim.app.report.TrajectoryRenderer;
@@ -141,6 +142,7 @@ final class ReproduceCommand implements Callable<Integer> {
         }
         PathGuard guard = options.guard().outputFolder("--out", root);
         if (!noReport) {
+            Plotting.require(); // before any run, not after the last
             String option = report != null ? "--report" : updateDocs ? "--update-docs" : "--out";
             guard.outputFile(option, md).outputFolder(option + " (its plots)", ReproductionReport.plotDir(md));
         }
@@ -156,7 +158,7 @@ final class ReproduceCommand implements Callable<Integer> {
             long t0 = System.nanoTime();
             List<RunResult> results;
             String task = chosen.size() == 1 ? "reproduce" : "reproduce " + chosen.get(i).label();
-            try (ProgressReporter bar = new ProgressReporter(task, all, p.episodes, p.testRuns, !options.noProgress,
+            try (ProgressReporter bar = new ProgressReporter(task, all, p.episodes(), p.testRuns(), !options.noProgress,
                     System.err)) {
                 results = reproductions.get(i).runAll(all, threads, bar);
             }
@@ -244,7 +246,7 @@ final class ReproduceCommand implements Callable<Integer> {
 
     /** With --quick the episode count is not the default, so the listed commands must carry it. */
     private String passEpisodes(ExperimentConfig p) {
-        return quick && options.episodes == null && options.config == null ? " --episodes " + p.episodes : "";
+        return quick && options.episodes == null && options.config == null ? " --episodes " + p.episodes() : "";
     }
 
     private List<Configuration> configurations() {

@@ -63,7 +63,7 @@ final class RunCommand implements Callable<Integer> {
         Job job = new Job(c, seed);
         PrintWriter stdout = spec.commandLine().getOut();
         RunResult r;
-        try (ProgressReporter bar = new ProgressReporter(job.toString(), List.of(job), p.episodes, p.testRuns,
+        try (ProgressReporter bar = new ProgressReporter(job.toString(), List.of(job), p.episodes(), p.testRuns(),
                 !options.noProgress, System.err)) {
             r = new Reproduction(p, out, options.resume).runJob(job, bar);
         }

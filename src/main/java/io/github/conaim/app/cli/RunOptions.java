@@ -58,14 +58,14 @@ final class RunOptions {
     }
 
     private ExperimentConfig build(ExperimentConfig base, Integer defaultEpisodes) {
-        ExperimentConfig p = config == null ? base : ExperimentConfig.load(config, base);
+        ExperimentConfig.Builder p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder();
         if (episodes != null) {
-            p.episodes = episodes;
+            p.episodes(episodes);
         } else if (defaultEpisodes != null && config == null) {
-            p.episodes = defaultEpisodes;
+            p.episodes(defaultEpisodes);
         }
         if (testRuns != null) {
-            p.testRuns = testRuns;
+            p.testRuns(testRuns);
         }
         String source = config == null ? "command line" : config.toString();
         if (episodes != null && episodes <= 0) {
@@ -74,7 +74,7 @@ final class RunOptions {
         if (testRuns != null && testRuns < 0) {
             throw new IllegalArgumentException("--test-runs must not be negative, got " + testRuns);
         }
-        return p.validate(source);
+        return p.build(source);
     }
 
     /** @return a path guard that knows this command's input files ({@code --config}) */

@@ -1,5 +1,6 @@
 package io.github.conaim.app.cli;
 
+import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.SensitivityReport;
 import io.github.conaim.experiment.StudyAnalysis;
 import io.github.conaim.experiment.Sweep;
@@ -63,6 +64,9 @@ final class SweepCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws InterruptedException {
+        if (report != null && !listJobs && !status) {
+            Plotting.require(); // before any run, not after the last
+        }
         SweepDesign design = SweepDesign.load(designFile);
         Sweep sweep = new Sweep(design, out);
         PrintWriter stdout = spec.commandLine().getOut();

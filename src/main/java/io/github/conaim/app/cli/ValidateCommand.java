@@ -2,6 +2,7 @@ package io.github.conaim.app.cli;
 
 import io.github.conaim.experiment.ValidationExperiment;
 import io.github.conaim.experiment.ValidationExperiment.Result;
+import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.ValidationReport;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sim.scene.Scene;
@@ -74,6 +75,7 @@ final class ValidateCommand implements Callable<Integer> {
         if (report != null && !report.getFileName().toString().endsWith(".md")) {
             throw new InputException("--report: must name a markdown file ending in .md, got " + report);
         }
+        Plotting.require(); // the traces come with plots
         PathGuard guard = new PathGuard();
         if (java.nio.file.Files.exists(Path.of(scene))) {
             guard.inputFile("--scene", Path.of(scene));

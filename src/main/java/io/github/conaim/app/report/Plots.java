@@ -20,6 +20,7 @@ import java.util.List;
 import java.util.function.ToDoubleFunction;
 import javax.imageio.ImageIO;
 import org.knowm.xchart.BitmapEncoder;
+import org.knowm.xchart.VectorGraphicsEncoder;
 import org.knowm.xchart.XYChart;
 import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
@@ -58,6 +59,7 @@ public final class Plots {
      * @param png    the file to write
      */
     public static void rewardCurve(String title, List<RunResult> runs, int window, Path png) {
+        Plotting.require();
         requireRuns(runs);
         XYChart chart = curveChart(title, "reward per episode", runs.size(), window);
         addBand(chart, "reward", PALETTE[0], series(runs, EpisodeMetrics::totalReward), window);
@@ -74,6 +76,7 @@ public final class Plots {
      * @param png    the file to write
      */
     public static void actionCurves(String title, List<RunResult> runs, int window, Path png) {
+        Plotting.require();
         requireRuns(runs);
         XYChart chart = curveChart(title, "actions per episode", runs.size(), window);
         List<String> names = runs.get(0).actionNames();
@@ -95,6 +98,7 @@ public final class Plots {
      */
     public static void rewardComparison(String title, java.util.Map<String, List<RunResult>> groups, int window,
             Path png) {
+        Plotting.require();
         if (groups.isEmpty()) {
             throw new IllegalArgumentException("a comparison needs at least one configuration");
         }
@@ -198,6 +202,7 @@ public final class Plots {
      * @param png   the file to write
      */
     public static void attention(String title, List<AttentionSample> trace, Path png) {
+        Plotting.require();
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("an attention plot needs at least one sample");
         }
@@ -306,9 +311,14 @@ public final class Plots {
         }
     }
 
-    /** Renders {@code chart} to PNG bytes. */
-    static byte[] png(Chart<?, ?> chart) {
-        BufferedImage image = BitmapEncoder.getBufferedImage(chart);
+    /**
+     * Renders {@code chart}, an XChart {@code Chart}, to PNG bytes. The parameter is an
+     * {@code Object} so that the classes that draw charts still link without XChart on the class
+     * path (the JVM's verifier would otherwise load {@code Chart} to check an argument is one); their
+     * entry points can then report a missing XChart with {@link Plotting#require()}.
+     */
+    static byte[] png(Object chart) {
+        BufferedImage image = BitmapEncoder.getBufferedImage((Chart<?, ?>) chart);
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         try {
             ImageIO.write(image, "png", out);
@@ -318,8 +328,20 @@ public final class Plots {
         return out.toByteArray();
     }
 
-    /** Writes {@code chart} to {@code file} atomically. */
-    static void write(Chart<?, ?> chart, Path file) {
+    /** Renders {@code chart}, an XChart {@code Chart}, to SVG bytes (an {@code Object}: see {@link #png}). */
+    static byte[] svg(Object chart) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try {
+            VectorGraphicsEncoder.saveVectorGraphic((Chart<?, ?>) chart, out,
+                    VectorGraphicsEncoder.VectorGraphicsFormat.SVG);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot encode an SVG: " + e.getMessage(), e);
+        }
+        return out.toByteArray();
+    }
+
+    /** Writes {@code chart}, an XChart {@code Chart}, to {@code file} atomically (see {@link #png}). */
+    static void write(Object chart, Path file) {
         AtomicFiles.writeBytes(file, png(chart));
     }
 }

@@ -63,6 +63,7 @@ public final class ProfilesReport {
      * @throws IllegalArgumentException if there is no set, or two share a label
      */
     public static Written write(List<RunSet> sets, String command, Path summary, TrajectoryRenderer renderer) {
+        Plotting.require();
         Objects.requireNonNull(renderer, "renderer");
         if (sets.isEmpty()) {
             throw new IllegalArgumentException("no runs to report");

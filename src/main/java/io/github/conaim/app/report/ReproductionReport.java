@@ -94,6 +94,7 @@ public final class ReproductionReport {
      * @throws IllegalArgumentException if a source is not a folder
      */
     public static Written write(List<Path> sources, Path markdown, TrajectoryRenderer renderer) {
+        Plotting.require();
         ResultsScan scan = ResultsStore.scan(sources);
         return write(scan, sources.stream().map(Path::toString).toList(), markdown, renderer);
     }
@@ -109,6 +110,7 @@ public final class ReproductionReport {
      */
     public static Written write(ResultsScan scan, List<String> sourceNames, Path markdown,
             TrajectoryRenderer renderer) {
+        Plotting.require();
         return write(scan, sourceNames, markdown, renderer, ReportMarkdown.Header.DEFAULT);
     }
 
@@ -168,7 +170,7 @@ public final class ReproductionReport {
                             : "non-attentive (" + c.experiment() + ")";
                     groups.put(label, s.results());
                     episodes = Math.min(episodes, s.episodes());
-                    window = Math.max(window, s.first().config().windowSize);
+                    window = Math.max(window, s.first().config().windowSize());
                 }
             }
             if (groups.size() >= 2) {

@@ -8,9 +8,6 @@ import io.github.conaim.experiment.StudyAnalysis.Scores;
 import io.github.conaim.experiment.StudyAnalysis.SettingResult;
 import io.github.conaim.experiment.SweepDesign;
 import java.awt.Color;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -21,7 +18,6 @@ import java.util.Map;
 import java.util.function.Function;
 import org.knowm.xchart.CategoryChart;
 import org.knowm.xchart.CategoryChartBuilder;
-import org.knowm.xchart.VectorGraphicsEncoder;
 import org.knowm.xchart.style.Styler;
 
 /**
@@ -56,6 +52,7 @@ public final class SensitivityReport {
      * @return the pick of the rule
      */
     public static SettingResult write(StudyAnalysis analysis, Path markdown, String command) {
+        Plotting.require();
         Path plots = plotDir(markdown);
         Relevance relevant = new Relevance(analysis.sweep().design());
         StringBuilder md = new StringBuilder();
@@ -400,13 +397,7 @@ public final class SensitivityReport {
             chart.addSeries(c.slug(), names, y, err);
         }
         AtomicFiles.writeBytes(base.resolveSibling(base.getFileName() + ".png"), Plots.png(chart));
-        try {
-            ByteArrayOutputStream out = new ByteArrayOutputStream();
-            VectorGraphicsEncoder.saveVectorGraphic(chart, out, VectorGraphicsEncoder.VectorGraphicsFormat.SVG);
-            AtomicFiles.writeBytes(base.resolveSibling(base.getFileName() + ".svg"), out.toByteArray());
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + base + ".svg: " + e.getMessage(), e);
-        }
+        AtomicFiles.writeBytes(base.resolveSibling(base.getFileName() + ".svg"), Plots.svg(chart));
     }
 
     private static double[] arr(List<Double> v) {

@@ -49,6 +49,7 @@ public final class ValidationPlots {
      * @param png    the file to write
      */
     public static void map(String title, ValidationExperiment.Result result, MapKind kind, Path png) {
+        Plotting.require();
         List<ValidationSample> trace = result.trace();
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("a map plot needs at least one sample");
@@ -152,6 +153,7 @@ public final class ValidationPlots {
      * @param png   the file to write
      */
     public static void course(String title, List<ValidationExperiment.Result> runs, IorParameters ior, Path png) {
+        Plotting.require();
         if (runs.isEmpty()) {
             throw new IllegalArgumentException("a course plot needs at least one run");
         }

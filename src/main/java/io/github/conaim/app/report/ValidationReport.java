@@ -173,6 +173,7 @@ public final class ValidationReport {
      * @throws UncheckedIOException naming a file that cannot be written
      */
     public List<Path> write(Path dir) {
+        Plotting.require();
         List<Path> pngs = new ArrayList<>();
         for (Result r : results) {
             AtomicFiles.writeString(dir.resolve(traceFile(r.settings())), csv(r));

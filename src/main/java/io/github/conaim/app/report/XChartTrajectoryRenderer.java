@@ -25,7 +25,7 @@ public final class XChartTrajectoryRenderer implements TrajectoryRenderer {
 
     /** Creates the renderer. */
     public XChartTrajectoryRenderer() {
-        // stateless
+        Plotting.require(); // stateless otherwise
     }
 
     @Override

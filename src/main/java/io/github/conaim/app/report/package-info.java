@@ -8,5 +8,11 @@
  * the §6.6 validation report ({@link io.github.conaim.app.report.ValidationReport}) and the
  * Piagetian report ({@link io.github.conaim.app.report.PiagetReport}). The runs themselves are read
  * with {@code io.github.conaim.experiment.ResultsStore}.
+ *
+ * <p>XChart is an optional dependency of the library: a build that uses these classes adds
+ * {@code org.knowm.xchart:xchart}. Without it, every entry point that draws throws
+ * {@link io.github.conaim.app.report.Plotting.UnavailableException} (an
+ * {@code IllegalStateException}) with {@link io.github.conaim.app.report.Plotting#MISSING}, before
+ * it writes anything; the command line prints that line and exits 2.
  */
 package io.github.conaim.app.report;

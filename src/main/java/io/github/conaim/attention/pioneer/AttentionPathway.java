@@ -43,7 +43,7 @@ import java.util.Objects;
  * cycle with those wheel speeds and senses again, for the next {@code mind.step()}.
  *
  * <pre>{@code
- * Mind mind = Mind.stepped(100);
+ * Mind mind = Mind.stepped(Mind.DEFAULT_CYCLE_PERIOD_MS);
  * AttentionPathway attention = AttentionPathway.install(mind, body, AttentionParameters.DEFAULTS);
  * for (int i = 0; i < 50; i++) {
  *     mind.step();

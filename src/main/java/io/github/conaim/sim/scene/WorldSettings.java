@@ -1,5 +1,6 @@
 package io.github.conaim.sim.scene;
 
+import io.github.conaim.core.Mind;
 import io.github.conaim.core.io.Range;
 
 /**
@@ -14,7 +15,7 @@ import io.github.conaim.core.io.Range;
 public record WorldSettings(int cyclePeriodMs, int subSteps, double sonarNoiseStd, double laserNoiseStd) {
 
     /** The SPEC defaults: 100 ms cycles of 4 sub-steps, no noise. */
-    public static final WorldSettings DEFAULT = new WorldSettings(100, 4, 0.0, 0.0);
+    public static final WorldSettings DEFAULT = new WorldSettings(Mind.DEFAULT_CYCLE_PERIOD_MS, 4, 0.0, 0.0);
 
     /**
      * @throws IllegalArgumentException if a value is outside its {@link Range}: cycle period

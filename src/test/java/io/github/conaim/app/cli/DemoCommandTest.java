@@ -54,10 +54,7 @@ class DemoCommandTest {
         assertTrue(lines[0].startsWith("demo: trained EXP02-salience seed 4 for 2 episodes in "), r.out());
 
         // the same training and 40 greedy cycles, drawn with the demo's overlay
-        ExperimentConfig p = ExperimentConfig.load(cfg);
-        p.episodes = 2;
-        p.testRuns = 0;
-        p.checkpointEvery = 2;
+        ExperimentConfig p = ExperimentConfig.load(cfg).toBuilder().episodes(2).testRuns(0).checkpointEvery(2).build();
         Scene scene = new SceneLoader().loadStandard("static");
         Path cp = dir.resolve("cp");
         new ExperimentRun(EXP02, p, scene, 4, cp).run();

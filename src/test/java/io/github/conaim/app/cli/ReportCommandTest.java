@@ -105,8 +105,7 @@ class ReportCommandTest {
         ResultsStore.write(dir.resolve("spec"), exp01(1));
         ResultsStore.write(dir.resolve("calibrated"), exp01(1));
         RunResult r = exp01(1);
-        ExperimentConfig other = r.config();
-        other.gamma = 0.5;
+        ExperimentConfig other = r.config().toBuilder().gamma(0.5).build();
         ResultsStore.write(dir.resolve("custom"), new RunResult(EXP01, 1, other, r.actionNames(), r.train(), r.test(),
                 r.testTrajectories(), r.attention(), 3.0, 4000));
         Path md = dir.resolve("out").resolve("reproduction.md");

@@ -268,8 +268,7 @@ class ProfilesReportTest {
         assertEquals(Optional.of(Profile.CALIBRATED), ProfileComparison.recognise(named,
                 ResultsStore.scan(List.of(named))), "the folder's name wins");
         Path other = dir.resolve("other");
-        var p = spec.config();
-        p.alpha = 0.25;
+        var p = spec.config().toBuilder().alpha(0.25).build();
         ResultsStore.write(other, new RunResult(EXP01, 1, p, spec.actionNames(), spec.train(), spec.test(),
                 spec.testTrajectories(), spec.attention(), 1, 10));
         assertEquals(Optional.empty(), ProfileComparison.recognise(other, ResultsStore.scan(List.of(other))));
