@@ -58,7 +58,7 @@ class ReadmeExamplesTest {
             Files.writeString(file, code);
             args.add(file.toString());
         }
-        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer"), List.copyOf(EXAMPLES.keySet()));
+        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer", "OwnLearner"), List.copyOf(EXAMPLES.keySet()));
         JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         int rc = javac.run(null, null, err, args.toArray(new String[0]));
@@ -105,6 +105,19 @@ class ReadmeExamplesTest {
         assertTrue(m.matches(), out);
         int winner = Integer.parseInt(m.group(1));
         assertTrue(winner >= 0 && winner < 8, "winner " + winner);
+    }
+
+    @Test
+    void aLearnerOfOnesOwnLearnsThroughTheEnvironmentToStayClearOfTheWalls() throws Exception {
+        String out = run("OwnLearner");
+        Matcher m = Pattern.compile("actions per episode: first 50 (\\d+), last 50 (\\d+) \\(of 300\\)").matcher(out);
+        assertTrue(m.matches(), out);
+        int first = Integer.parseInt(m.group(1));
+        int last = Integer.parseInt(m.group(2));
+        assertTrue(last > 2 * first, "the learner survives longer after training: " + out);
+        assertEquals(out, run("OwnLearner"), "the environment is deterministic");
+        assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
+                "the README quotes what the example prints: " + out);
     }
 
     @Test

@@ -21,7 +21,8 @@ import java.util.Objects;
  *       observed.</li>
  * </ol>
  * The body is placed by the caller before {@link #begin}; the agent's perception is reset and
- * the learner's episode opened here.
+ * the learner's episode opened here. An agent without a learner (a {@link LookingAgent}) runs
+ * the same cycles with no learning: its outcome has no reward and no action counts.
  *
  * <pre>{@code
  * Pose start = body.resetRandom(seed);
@@ -102,7 +103,9 @@ public final class Episode {
             Observer observer) {
         Episode e = new Episode(agent, body, index, maxActions, observer);
         agent.resetPerception();
-        e.learner.beginEpisode(index);
+        if (e.learner != null) {
+            e.learner.beginEpisode(index);
+        }
         return e;
     }
 
@@ -137,11 +140,15 @@ public final class Episode {
         body.step();
         observer.afterBody(body, t);
         if (body.isCollided()) {
-            learner.endEpisodeTerminal();
+            if (learner != null) {
+                learner.endEpisodeTerminal();
+            }
             collided = true;
             finish();
         } else if (t + 1 == maxActions) {
-            learner.endEpisodeTruncated();
+            if (learner != null) {
+                learner.endEpisodeTruncated();
+            }
             finish();
         }
         t++;
@@ -154,13 +161,15 @@ public final class Episode {
      */
     public void abort() {
         if (!over) {
-            learner.endEpisodeTerminal();
+            if (learner != null) {
+                learner.endEpisodeTerminal();
+            }
             finish();
         }
     }
 
     private void finish() {
-        if (learner.isFinalCycleDue()) {
+        if (learner != null && learner.isFinalCycleDue()) {
             agent.mind().step();
             cycles++;
         }
@@ -189,6 +198,9 @@ public final class Episode {
     public Outcome outcome() {
         if (!over) {
             throw new IllegalStateException("episode " + index + " is still open");
+        }
+        if (learner == null) {
+            return new Outcome(index, 0.0, t, collided, new int[0], cycles);
         }
         return new Outcome(index, learner.getEpisodeReward(), learner.getEpisodeSteps(), collided,
                 learner.getActionCounts(), cycles);

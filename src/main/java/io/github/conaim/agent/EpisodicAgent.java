@@ -13,7 +13,7 @@ public interface EpisodicAgent {
     /** @return the stepped mind */
     Mind mind();
 
-    /** @return the learner codelet of that mind */
+    /** @return the learner codelet of that mind, or null for a mind that does not learn */
     LearnerCodelet learner();
 
     /** Forgets what perception holds from the last episode (buffers, winners); called before each. */

@@ -51,7 +51,8 @@ public abstract class BehaviorCodelet extends Codelet {
 
     @Override
     public void proc() {
-        boolean selected = actionMemory.getI() == action;
+        Object chosen = actionMemory.getI();
+        boolean selected = chosen == action || action.equals(chosen);
         WheelCommand c = command(selected);
         wheels.setI(c, selected ? 1.0 : 0.0, action.name());
     }

@@ -48,6 +48,8 @@ public class Mind {
     private volatile boolean threadedRunning;
     private volatile boolean strict;
     private long cycles;
+    private int openAt = -1;
+    private long openCycle;
 
     private static final Logger LOG = LoggerFactory.getLogger(Mind.class);
 
@@ -321,17 +323,29 @@ public class Mind {
     }
 
     private void runCycle() {
+        if (openAt >= 0) {
+            throw new IllegalStateException("a split cycle is open: finish it with finishStep() before stepping");
+        }
+        long cycle = beginCycle();
+        runCodelets(0, order.length, cycle);
+    }
+
+    private long beginCycle() {
         if (threadedRunning) {
             throw new IllegalStateException("the mind is running threaded; shut it down before stepping");
         }
         if (orderVersion != codeRack.version()) {
             rebuildOrder();
         }
-        long cycle;
         synchronized (this) {
-            cycle = ++cycles;
+            return ++cycles;
         }
-        for (Codelet c : order) {
+    }
+
+    private void runCodelets(int from, int to, long cycle) {
+        Codelet[] o = order;
+        for (int i = from; i < to; i++) {
+            Codelet c = o[i];
             if (!c.dueInStep()) {
                 continue;
             }
@@ -343,6 +357,62 @@ public class Mind {
                 throw new CodeletFailedException(c.getName(), cycle, clock.millis(), e);
             }
         }
+    }
+
+    /**
+     * Runs the first part of a cognitive cycle: the codelets of the phases before {@code phase}
+     * (for an environment stepped from outside: sensing to state, then an action decided by the
+     * caller, then {@link #finishStep()}). Together the two calls run exactly what
+     * {@link #step()} runs, in the same order, and advance the clock once.
+     *
+     * @param phase the first phase left for {@link #finishStep()}
+     * @throws IllegalStateException    while a split cycle is open or the threaded mode runs
+     * @throws CodeletFailedException naming the codelet that threw; the cycle stays closed
+     */
+    public void stepUntil(CyclePhase phase) {
+        Objects.requireNonNull(phase, "phase");
+        if (openAt >= 0) {
+            throw new IllegalStateException("a split cycle is already open: finish it with finishStep()");
+        }
+        long cycle = beginCycle();
+        Codelet[] o = order;
+        int split = 0;
+        synchronized (this) {
+            while (split < o.length && phases.get(o[split]).compareTo(phase) < 0) {
+                split++;
+            }
+        }
+        runCodelets(0, split, cycle);
+        openAt = split;
+        openCycle = cycle;
+    }
+
+    /**
+     * Runs the rest of the cycle {@link #stepUntil} opened, then advances a simulated clock by
+     * the cycle period.
+     *
+     * @throws IllegalStateException  if no split cycle is open, or the codelets changed since
+     * @throws CodeletFailedException naming the codelet that threw; the cycle is closed, the clock
+     *                                not advanced
+     */
+    public void finishStep() {
+        if (openAt < 0) {
+            throw new IllegalStateException("no split cycle is open: call stepUntil(phase) first");
+        }
+        int from = openAt;
+        openAt = -1;
+        if (orderVersion != codeRack.version()) {
+            throw new IllegalStateException("codelets were inserted or removed in the middle of a split cycle");
+        }
+        runCodelets(from, order.length, openCycle);
+        if (clock instanceof SimulatedClock) {
+            ((SimulatedClock) clock).advance(cyclePeriodMs);
+        }
+    }
+
+    /** @return whether {@link #stepUntil} has opened a cycle that {@link #finishStep()} has not closed */
+    public boolean isCycleOpen() {
+        return openAt >= 0;
     }
 
     /** @return how many stepped cycles have started */

@@ -8,6 +8,7 @@ import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.learning.LinearEpsilonSchedule;
 import io.github.conaim.robot.Pose;
+import io.github.conaim.robot.PoseSensor;
 import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.sensory.TimedMap;
 import io.github.conaim.sim.SimOutsideCommunication;
@@ -18,6 +19,8 @@ import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Objects;
+import java.util.function.Function;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -37,6 +40,7 @@ public final class ExperimentRun {
     private final long seed;
     private final Path checkpointDir;
     private RunProgress progress = RunProgress.NONE;
+    private Function<? super Scene, ? extends SimulatedBody> bodies = SimOutsideCommunication::of;
 
     /**
      * @param configuration the experiment and state mode
@@ -79,7 +83,23 @@ public final class ExperimentRun {
                 w.laserNoiseStd()));
     }
 
-    /** @param progress told after each episode and test run */
+    /**
+     * Runs on another body than the dyn4j Pioneer of the scene (the default,
+     * {@link SimOutsideCommunication#of}): any {@link SimulatedBody} with the capabilities the
+     * configuration needs and a pose for the metrics.
+     *
+     * @param factory makes the body from the run's scene (its cycle period already the run's)
+     * @return this run
+     */
+    public ExperimentRun withBody(Function<? super Scene, ? extends SimulatedBody> factory) {
+        this.bodies = Objects.requireNonNull(factory, "factory");
+        return this;
+    }
+
+    /**
+     * @param progress told of each finished episode
+     * @return this run
+     */
     public ExperimentRun withProgress(RunProgress progress) {
         this.progress = progress;
         return this;
@@ -105,7 +125,11 @@ public final class ExperimentRun {
      * @throws IllegalArgumentException when the checkpoint was made with other parameters
      */
     public Output run() {
-        SimOutsideCommunication body = SimOutsideCommunication.of(scene);
+        SimulatedBody body = Objects.requireNonNull(bodies.apply(scene), "body");
+        if (!(body instanceof PoseSensor)) {
+            throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no pose (PoseSensor),"
+                    + " which the run's metrics need");
+        }
         LearningAgent agent = LearningAgent.build(params.agentSpec(configuration), body, Seeds.derive(seed, "learner", 0));
         LearnerCodelet learner = agent.learner();
         SimulatedClock clock = (SimulatedClock) agent.mind().getClock();
@@ -169,7 +193,7 @@ public final class ExperimentRun {
     }
 
     /** One episode by the {@link Episode} protocol, with the metrics of this run. */
-    private EpisodeMetrics episode(LearningAgent agent, SimOutsideCommunication body, String phase, int k, Pose start,
+    private EpisodeMetrics episode(LearningAgent agent, SimulatedBody body, String phase, int k, Pose start,
             int maxActions, long[] cycles, List<TimedPose> path, List<AttentionSample> trace) {
         LearnerCodelet learner = agent.learner();
         EpisodeTracker tracker = new EpisodeTracker(false);
@@ -192,7 +216,7 @@ public final class ExperimentRun {
 
             @Override
             public void afterBody(SimulatedBody b, int t) {
-                Pose p = b.getGroundTruth().getData();
+                Pose p = ((PoseSensor) b).getGroundTruth().getData();
                 tracker.pose(p);
                 if (path != null) {
                     path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs, p));

@@ -111,7 +111,7 @@ public final class GreedyDrive {
 
             @Override
             public void afterBody(SimulatedBody b, int t) {
-                trajectory.add(b.getGroundTruth().getData());
+                trajectory.add(body.getGroundTruth().getData());
             }
         });
     }

@@ -1,5 +1,7 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.agent.Episode;
+import io.github.conaim.agent.EpisodicAgent;
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.InhibitionOfReturn;
 import io.github.conaim.attention.NoInhibitionOfReturn;
@@ -158,38 +160,53 @@ public final class ValidationExperiment {
         long cycles = Math.round(settings.seconds() * 1000.0 / period);
         List<ValidationSample> trace = new ArrayList<>((int) cycles);
         List<Winner> recorded = new ArrayList<>();
-        for (long k = 0; k < cycles; k++) {
-            long t = agent.mind().getClock().millis();
-            long before = a.recordedWinners();
-            agent.mind().step();
-            boolean isNew = a.recordedWinners() > before;
-            if (isNew) {
-                List<Winner> active = a.winners();
-                recorded.add(active.get(active.size() - 1));
+        if (cycles > 0) {
+            if (cycles > Integer.MAX_VALUE) {
+                throw new IllegalArgumentException("validation of " + settings.seconds() + " s is too long: " + cycles
+                        + " cycles");
             }
-            double[][] maps = new double[MapKind.values().length][];
-            maps[MapKind.DIRECTION.ordinal()] = values(a.direction());
-            maps[MapKind.DISTANCE.ordinal()] = values(a.distance());
-            maps[MapKind.COMBINED.ordinal()] = values(a.combined());
-            maps[MapKind.SALIENCE.ordinal()] = values(a.salience());
-            maps[MapKind.ATTENTIONAL.ordinal()] = values(a.attentional());
-            Pose self = world.attentive().pose();
-            ValidationSample s;
-            if (wanderer == null) {
-                s = new ValidationSample(t, maps, a.winner(), isNew, null, Double.NaN, Double.NaN, -1);
-            } else {
-                Pose r = wanderer.pose();
-                double bearing = SonarBearing.bearing(self, r.x(), r.y());
-                int index = SonarBearing.inFront(bearing) ? SonarBearing.nearestIndex(bearing) : -1;
-                s = new ValidationSample(t, maps, a.winner(), isNew, r, bearing,
-                        Math.hypot(r.x() - self.x(), r.y() - self.y()), index);
+            Episode e = Episode.begin(agent.agent(), body, 0, (int) cycles, new Episode.Observer() {
+                private long before = a.recordedWinners();
+
+                @Override
+                public void afterMind(EpisodicAgent looking, int k) {
+                    long t = looking.mind().getClock().millis() - period;
+                    boolean isNew = a.recordedWinners() > before;
+                    before = a.recordedWinners();
+                    if (isNew) {
+                        List<Winner> active = a.winners();
+                        recorded.add(active.get(active.size() - 1));
+                    }
+                    ValidationSample s = sample(t, a, world, wanderer, isNew);
+                    trace.add(s);
+                    listener.cycle(world, s);
+                }
+            });
+            while (e.cycle()) {
+                // one cycle of looking
             }
-            trace.add(s);
-            listener.cycle(world, s);
-            body.step();
         }
         ValidationMetrics m = ValidationMetrics.of(trace, recorded, initialM, p.ior(), period);
         return new Result(settings, scene.name(), trace, recorded, initialM, m);
+    }
+
+    private static ValidationSample sample(long t, AttentionPathway a, PioneerWorld world, Pioneer wanderer,
+            boolean isNew) {
+        double[][] maps = new double[MapKind.values().length][];
+        maps[MapKind.DIRECTION.ordinal()] = values(a.direction());
+        maps[MapKind.DISTANCE.ordinal()] = values(a.distance());
+        maps[MapKind.COMBINED.ordinal()] = values(a.combined());
+        maps[MapKind.SALIENCE.ordinal()] = values(a.salience());
+        maps[MapKind.ATTENTIONAL.ordinal()] = values(a.attentional());
+        Pose self = world.attentive().pose();
+        if (wanderer == null) {
+            return new ValidationSample(t, maps, a.winner(), isNew, null, Double.NaN, Double.NaN, -1);
+        }
+        Pose r = wanderer.pose();
+        double bearing = SonarBearing.bearing(self, r.x(), r.y());
+        int index = SonarBearing.inFront(bearing) ? SonarBearing.nearestIndex(bearing) : -1;
+        return new ValidationSample(t, maps, a.winner(), isNew, r, bearing, Math.hypot(r.x() - self.x(), r.y() - self.y()),
+                index);
     }
 
     private static double[] values(TimedMap m) {

@@ -1,31 +1,65 @@
 package io.github.conaim.learning;
 
 /**
- * The attentive robot's actions (thesis §7.4–7.5, SPEC §6). Each has a behaviour codelet in
- * {@code io.github.conaim.behavior} that turns it into wheel speeds.
+ * An action the learner can choose: the Q table's columns are an {@link ActionSet} of them, and a
+ * behaviour codelet in {@code io.github.conaim.behavior} turns each into wheel speeds.
+ *
+ * <p>The thesis's six actions (§7.4–7.5, SPEC §6) are built in as {@link ThesisAction}; the
+ * constants below name them. A new action is any implementation with a name unique within its
+ * set, for example an enum of one's own:
+ *
+ * <pre>{@code
+ * enum Manoeuvre implements Action {
+ *     U_TURN;
+ *     public Motion motion() { return Motion.TURN; }
+ * }
+ * ActionSet actions = ActionSet.of(Action.MOVE_FORWARD, Manoeuvre.U_TURN, Action.DO_NOTHING);
+ * }</pre>
+ *
+ * and its behaviour is given to the agent's builder ({@code agent.LearningAgent.Builder#behaviour}).
+ * Implementations must be immutable; the learner compares them with {@link Object#equals}.
  */
-public enum Action {
+public interface Action {
+
     /** Both wheels forward. */
-    MOVE_FORWARD,
+    Action MOVE_FORWARD = ThesisAction.MOVE_FORWARD;
     /** Turn left: left wheel stopped, right wheel forward. */
-    TURN_LEFT,
+    Action TURN_LEFT = ThesisAction.TURN_LEFT;
     /** Turn right: right wheel stopped, left wheel forward. */
-    TURN_RIGHT,
+    Action TURN_RIGHT = ThesisAction.TURN_RIGHT;
     /** Both wheels stopped. */
-    DO_NOTHING,
+    Action DO_NOTHING = ThesisAction.DO_NOTHING;
     /** Rotate in place until facing the sonar direction of the attentional winner. */
-    ROTATE_TOWARDS_WINNER,
+    Action ROTATE_TOWARDS_WINNER = ThesisAction.ROTATE_TOWARDS_WINNER;
     /** Rotate in place until facing away from the sonar direction of the attentional winner. */
-    ROTATE_AWAY_FROM_WINNER;
+    Action ROTATE_AWAY_FROM_WINNER = ThesisAction.ROTATE_AWAY_FROM_WINNER;
+
+    /** How eq. 7.3's rewards ({@link ActionRewards}) class an action. */
+    enum Motion {
+        /** Driving ahead: rewarded like move forward. */
+        FORWARD,
+        /** Turning or rotating: rewarded like a turn. */
+        TURN,
+        /** Standing still: rewarded like do nothing. */
+        STILL
+    }
+
+    /**
+     * @return the action's name, unique within an action set: it labels the action in results,
+     *         in checkpoints and in CST's tie order ({@link CstOptions.TieOrder#NAME_HASH})
+     */
+    String name();
+
+    /** @return how {@link ActionRewards} rewards the action */
+    Motion motion();
 
     /** @return whether this is a turn or a rotation, rewarded 0.5 by eq. 7.3 */
-    public boolean isTurn() {
-        return this == TURN_LEFT || this == TURN_RIGHT || this == ROTATE_TOWARDS_WINNER
-                || this == ROTATE_AWAY_FROM_WINNER;
+    default boolean isTurn() {
+        return motion() == Motion.TURN;
     }
 
     /** @return whether the action needs the attentional winner */
-    public boolean needsWinner() {
-        return this == ROTATE_TOWARDS_WINNER || this == ROTATE_AWAY_FROM_WINNER;
+    default boolean needsWinner() {
+        return false;
     }
 }

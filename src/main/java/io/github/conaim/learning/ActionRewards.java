@@ -2,7 +2,8 @@ package io.github.conaim.learning;
 
 /**
  * The rewards of eq. 7.3 and §7.5 (SPEC §6): move forward 1, any turn or rotation 0.5, do nothing
- * 0. The step that ends in a collision earns the collision reward instead of its action's
+ * 0, by the action's {@link Action#motion() motion}, so an action of one's own is rewarded as
+ * the motion it declares. The step that ends in a collision earns the collision reward instead of its action's
  * (0 by default, a parameter).
  */
 public final class ActionRewards implements RewardFunction {
@@ -46,17 +47,27 @@ public final class ActionRewards implements RewardFunction {
     }
 
     @Override
+    public double reward(Step step) {
+        return reward(step.action(), step.collided());
+    }
+
+    /**
+     * @param action   the executed action
+     * @param collided whether its step ended in a collision
+     * @return the collision reward, or the reward of the action's {@link Action#motion() motion}
+     */
     public double reward(Action action, boolean collided) {
         if (collided) {
             return collision;
         }
-        if (action == Action.MOVE_FORWARD) {
-            return forward;
+        switch (action.motion()) {
+            case FORWARD:
+                return forward;
+            case STILL:
+                return doNothing;
+            default:
+                return turn;
         }
-        if (action == Action.DO_NOTHING) {
-            return doNothing;
-        }
-        return turn; // every other action is a turn or a rotation
     }
 
     private static double finite(double v, String name) {

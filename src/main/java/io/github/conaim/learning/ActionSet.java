@@ -1,10 +1,11 @@
 package io.github.conaim.learning;
 
 import java.util.ArrayList;
-import java.util.EnumSet;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
+import java.util.Set;
 
 /**
  * An ordered set of actions: the Q table's action index i is {@link #get(int) get(i)}.
@@ -23,33 +24,40 @@ public final class ActionSet {
             Action.DO_NOTHING);
 
     private final Action[] actions;
-    private final int[] indexOf = new int[Action.values().length];
 
     private ActionSet(Action[] actions) {
         this.actions = actions;
-        java.util.Arrays.fill(indexOf, -1);
-        for (int i = 0; i < actions.length; i++) {
-            indexOf[actions[i].ordinal()] = i;
-        }
     }
 
     /**
-     * @param actions distinct actions, at least one, in Q-table order
+     * @param actions distinct actions with distinct names, at least one, in Q-table order
      * @return the set
-     * @throws IllegalArgumentException if empty or with a repeated action
+     * @throws IllegalArgumentException if empty, with a repeated action or a repeated name
      */
     public static ActionSet of(Action... actions) {
         Objects.requireNonNull(actions, "actions");
         if (actions.length == 0) {
             throw new IllegalArgumentException("an action set needs at least one action");
         }
-        EnumSet<Action> seen = EnumSet.noneOf(Action.class);
+        Set<String> names = new HashSet<>();
         for (Action a : actions) {
-            if (!seen.add(Objects.requireNonNull(a, "action"))) {
-                throw new IllegalArgumentException("action " + a + " appears twice");
+            Objects.requireNonNull(a, "action");
+            String name = Objects.requireNonNull(a.name(), "action name");
+            if (!names.add(name)) {
+                throw new IllegalArgumentException("action " + name + " appears twice");
             }
+            Objects.requireNonNull(a.motion(), "motion of action " + name);
         }
         return new ActionSet(actions.clone());
+    }
+
+    /**
+     * @param actions distinct actions with distinct names, at least one, in Q-table order
+     * @return the set
+     * @throws IllegalArgumentException if empty, with a repeated action or a repeated name
+     */
+    public static ActionSet of(List<? extends Action> actions) {
+        return of(Objects.requireNonNull(actions, "actions").toArray(new Action[0]));
     }
 
     /**
@@ -89,7 +97,27 @@ public final class ActionSet {
 
     /** @return the Q-table index of {@code action}, or −1 if it is not in the set */
     public int indexOf(Action action) {
-        return indexOf[action.ordinal()];
+        for (int i = 0; i < actions.length; i++) {
+            if (actions[i] == action) {
+                return i;
+            }
+        }
+        for (int i = 0; i < actions.length; i++) {
+            if (actions[i].equals(action)) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /** @return the Q-table index of the action named {@code name}, or −1 if the set has none */
+    public int indexOf(String name) {
+        for (int i = 0; i < actions.length; i++) {
+            if (actions[i].name().equals(name)) {
+                return i;
+            }
+        }
+        return -1;
     }
 
     /** @return whether the set has {@code action} */

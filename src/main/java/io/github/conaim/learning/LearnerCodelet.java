@@ -62,7 +62,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
  * }
  * }</pre>
  * In the final cycle after {@link #endEpisodeTerminal()} the pending pair (s_T, a_T) is credited
- * with the collision reward {@code rewards.reward(a_T, true)} and updated bootstrapping from the
+ * with the collision reward (the reward of a_T with {@code collided} true) and updated bootstrapping from the
  * post-collision state (floored at 0, as CST would). After {@link #endEpisodeTruncated()}: ALIGNED
  * credits {@code reward(a_T, false)} the same way; SHIFTED has no reward for that pair (it would be
  * the reward of an action never taken), so the pair is dropped without an update. The pending
@@ -182,7 +182,7 @@ public class LearnerCodelet extends Codelet {
             return;
         }
         if (pendingAction >= 0) {
-            double r = rewards.reward(actions.get(pendingAction), false);
+            double r = reward(pendingState, pendingAction, s, false);
             credit(r);
             if (learning) {
                 standard.update(pendingState, pendingAction, r, s);
@@ -207,7 +207,7 @@ public class LearnerCodelet extends Codelet {
         lastState = s;
         if (finalCycleDue) {
             if (pendingAction >= 0 && (finalTerminal || alignment == CstOptions.RewardAlignment.ALIGNED)) {
-                double r = rewards.reward(actions.get(pendingAction), finalTerminal);
+                double r = reward(pendingState, pendingAction, s, finalTerminal);
                 credit(r);
                 if (learning) {
                     cst.updatePending(s, r);
@@ -219,12 +219,12 @@ public class LearnerCodelet extends Codelet {
         boolean pending = pendingAction >= 0;
         double r = 0.0;
         if (pending && alignment == CstOptions.RewardAlignment.ALIGNED) {
-            r = rewards.reward(actions.get(pendingAction), false);
+            r = reward(pendingState, pendingAction, s, false);
             checkReward(r);
         }
         int a = cst.getAction(s);
         if (alignment == CstOptions.RewardAlignment.SHIFTED) {
-            r = rewards.reward(actions.get(a), false);
+            r = reward(s, a, RewardFunction.Step.NONE, false);
             checkReward(r);
         }
         if (pending) {
@@ -255,6 +255,10 @@ public class LearnerCodelet extends Codelet {
                     + stateMemory.getName() + "' is outside [0, " + learner.getStatesCount() + ")");
         }
         return s;
+    }
+
+    private double reward(int state, int action, int nextState, boolean collided) {
+        return rewards.reward(new RewardFunction.Step(actions.get(action), state, nextState, collided));
     }
 
     private void checkReward(double r) {
@@ -314,7 +318,7 @@ public class LearnerCodelet extends Codelet {
 
     /**
      * Ends the episode with a collision after the last chosen action: that action earns
-     * {@code rewards.reward(action, true)}. STANDARD: its update's target is that reward alone,
+     * the reward of a step with {@code collided} true. STANDARD: its update's target is that reward alone,
      * and the episode closes now. CST: like a truncation, a final cycle is armed (if an action was
      * taken), which updates the pending pair with that reward bootstrapping from the
      * post-collision state; the runner must step the mind once more ({@link #isFinalCycleDue()}).
@@ -328,7 +332,7 @@ public class LearnerCodelet extends Codelet {
             return;
         }
         if (pendingAction >= 0) {
-            double r = rewards.reward(actions.get(pendingAction), true);
+            double r = reward(pendingState, pendingAction, RewardFunction.Step.NONE, true);
             credit(r);
             if (learning) {
                 standard.updateTerminal(pendingState, pendingAction, r);

@@ -4,6 +4,7 @@ import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
+import io.github.conaim.sensory.TimedMap;
 import java.util.Objects;
 import java.util.function.Function;
 
@@ -13,8 +14,9 @@ import java.util.function.Function;
  * to the {@value LearnerCodelet#STATE_MEMORY} memory. Run it in the LEARNING phase before the
  * {@link LearnerCodelet}, after attention.
  *
- * <p>Inputs, by name: {@value AttentionPathway#SALIENCE_MAP} (a {@code double[]} of 8 values, needed by
- * SALIENCE and SALIENCE_SONAR) and {@value GetSonarCodelet#OUTPUT} (a {@code double[]} of 8 readings in
+ * <p>Inputs, by name: {@value AttentionPathway#SALIENCE_MAP} (the pathway's {@link TimedMap}, or a
+ * {@code double[]}, of 8 values, needed by SALIENCE and SALIENCE_SONAR) and
+ * {@value GetSonarCodelet#OUTPUT} (a {@code double[]} of 8 readings in
  * metres, divided here by the sonar range; needed by SONAR and SALIENCE_SONAR). Memories holding
  * another type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
  */
@@ -130,6 +132,9 @@ public class StateDiscretiserCodelet extends Codelet {
     }
 
     private static double[] asDoubles(Object info) {
+        if (info instanceof TimedMap m) {
+            return m.toArray();
+        }
         return info instanceof double[] ? (double[]) info : null;
     }
 }

@@ -1,11 +1,13 @@
 /**
- * The door between a mind and a body (thesis §6.5):
- * {@link io.github.conaim.robot.OutsideCommunication} (the Pioneer's sonar, laser, ground truth and
- * wheels as {@link io.github.conaim.robot.Sensor}s and {@link io.github.conaim.robot.Motor}s),
- * {@link io.github.conaim.robot.SimulatedBody} and {@link io.github.conaim.robot.Steppable} for
- * bodies that are stepped on simulated time, {@link io.github.conaim.robot.TouchAndHearing} for the
- * optional bumper ring and microphones, and the shared value types
- * ({@link io.github.conaim.robot.Pose}, {@link io.github.conaim.robot.SonarHeadings}).
+ * The door between a mind and a body (thesis §6.5), as capabilities a body implements as it has
+ * them: {@link io.github.conaim.robot.SonarArray} (range sensors of any count and bearings),
+ * {@link io.github.conaim.robot.LaserScanner}, {@link io.github.conaim.robot.PoseSensor},
+ * {@link io.github.conaim.robot.DifferentialDrive} and {@link io.github.conaim.robot.TouchAndHearing}
+ * (the optional bumper ring and microphones), each made of {@link io.github.conaim.robot.Sensor}s
+ * and {@link io.github.conaim.robot.Motor}s. {@link io.github.conaim.robot.OutsideCommunication} is
+ * the attentive Pioneer's full set in SPEC §3's geometry; {@link io.github.conaim.robot.SimulatedBody}
+ * and {@link io.github.conaim.robot.Steppable} are for bodies stepped on simulated time; and the
+ * shared value types ({@link io.github.conaim.robot.Pose}, {@link io.github.conaim.robot.SonarHeadings}).
  *
  * <p>Start with {@link io.github.conaim.robot.OutsideCommunication}. Implementations: the dyn4j world
  * ({@code io.github.conaim.sim.SimOutsideCommunication}) and a sensor-log replay

@@ -2,6 +2,7 @@ package io.github.conaim.sim;
 
 import io.github.conaim.robot.BumperReading;
 import io.github.conaim.robot.Motor;
+import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.Sensors;
@@ -16,7 +17,7 @@ import io.github.conaim.sim.scene.Scene;
  * reading a sensor twice within a cycle gives the same values (and never draws new noise).
  * It also has the simulated bumper ring and microphone pair ({@link TouchAndHearing}).
  */
-public final class SimOutsideCommunication implements SimulatedBody, TouchAndHearing {
+public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, TouchAndHearing {
 
     private final PioneerWorld world;
     private final Sensor<double[]> sonar;
@@ -114,6 +115,7 @@ public final class SimOutsideCommunication implements SimulatedBody, TouchAndHea
      *
      * @return the start pose
      */
+    @Override
     public Pose resetRandom(long seed) {
         return world.resetRandom(seed);
     }

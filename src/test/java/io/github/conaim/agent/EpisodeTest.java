@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.Motor;
+import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.SimulatedBody;
@@ -20,7 +21,7 @@ import org.junit.jupiter.api.Test;
 class EpisodeTest {
 
     /** A body that stands in open space and reports a collision after a given number of steps. */
-    static final class ScriptedBody implements SimulatedBody {
+    static final class ScriptedBody implements SimulatedBody, OutsideCommunication {
         final int collideAfter;
         int steps;
         double left;
@@ -94,6 +95,11 @@ class EpisodeTest {
 
         public void reset(Pose start, long seed) {
             steps = 0;
+        }
+
+        public Pose resetRandom(long seed) {
+            reset(new Pose(0, 0, 0), seed);
+            return new Pose(0, 0, 0);
         }
 
         public boolean isCollided() {

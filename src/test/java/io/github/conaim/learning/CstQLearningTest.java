@@ -181,7 +181,7 @@ class CstQLearningTest {
     @Test
     void nameHashOrderIsTheOrderAJavaHashMapIterates() {
         for (ActionSet set : List.of(ActionSet.NON_ATTENTIVE, ActionSet.GO_TO_SALIENCE)) {
-            List<String> names = set.asList().stream().map(Enum::name).toList();
+            List<String> names = set.asList().stream().map(Action::name).toList();
             Map<String, Double> map = new HashMap<>();
             for (String n : names) {
                 map.put(n, 0.0);

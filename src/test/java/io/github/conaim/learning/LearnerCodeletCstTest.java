@@ -224,7 +224,7 @@ class LearnerCodeletCstTest {
     void stickyActionPersistsAcrossEpisodes() {
         ScriptedRandom r = new ScriptedRandom(0.5, 0.99, RIGHT, 0.5, 0.10);
         CstQLearning c = new CstQLearning(3, 4, r, CstOptions.DEFAULTS, ActionSet.NON_ATTENTIVE.asList().stream()
-                .map(Enum::name).toList());
+                .map(Action::name).toList());
         c.setEpsilon(1.0);
         assertEquals(0.0, c.getE());
         wire(c);

@@ -214,7 +214,7 @@ class LearnerCodeletTest {
         QLearning table = new QLearning(1, 3, 1);
         table.setEpsilon(0);
         table.setQ(1.0, 0, 2); // do nothing is greedy
-        LearnerCodelet l = new LearnerCodelet(table, ActionSet.GO_TO_SALIENCE, (act, collided) -> act == Action.DO_NOTHING ? -1 : 5);
+        LearnerCodelet l = new LearnerCodelet(table, ActionSet.GO_TO_SALIENCE, RewardFunction.ofAction((act, collided) -> act == Action.DO_NOTHING ? -1 : 5));
         l.addInput(s);
         l.addOutput(a);
         m.insertCodelet(l, CyclePhase.LEARNING);

@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.robot.Pose;
-import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.sim.scene.SceneLoader;
 import org.junit.jupiter.api.Test;
 
@@ -16,7 +15,7 @@ class SimOutsideCommunicationTest {
     @Test
     void sensorsMotorsAndTime() {
         SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
-        SimulatedBody door = body;
+        SimOutsideCommunication door = body;
         door.reset(new Pose(0, 0, 0), 9);
         assertEquals("sonar", door.getSonar().getName());
         assertEquals("laser", door.getLaser().getName());

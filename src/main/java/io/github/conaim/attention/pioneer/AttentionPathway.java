@@ -9,7 +9,9 @@ import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
+import io.github.conaim.robot.LaserScanner;
 import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.SonarArray;
 import io.github.conaim.robot.codelets.GetLaserCodelet;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.sensory.SensorBufferCodelet;
@@ -213,15 +215,39 @@ public final class AttentionPathway {
      */
     public static AttentionPathway install(Mind mind, OutsideCommunication body, AttentionParameters params) {
         Objects.requireNonNull(body, "body");
-        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
-        MemoryObject laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
-        GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
-        getSonar.addOutput(sonar);
+        Readings r = installSensing(mind, body, body);
+        return install(mind, r.sonar(), r.laser(), params);
+    }
+
+    /**
+     * The memories the sensing codelets of {@link #installSensing} fill.
+     *
+     * @param sonar memory {@value #SONAR}, the range readings in metres
+     * @param laser memory {@value #LASER}, the laser readings in metres
+     */
+    public record Readings(MemoryObject sonar, MemoryObject laser) {
+    }
+
+    /**
+     * Installs, in the SENSING phase, the codelets that read a body's range sensors and laser into
+     * memories {@value #SONAR} and {@value #LASER}: the pathway's inputs.
+     *
+     * @param mind  the mind
+     * @param sonar the body's range sensors
+     * @param laser the body's laser
+     * @return the two memories
+     */
+    public static Readings installSensing(Mind mind, SonarArray sonar, LaserScanner laser) {
+        Objects.requireNonNull(mind, "mind");
+        MemoryObject sonarMemory = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
+        MemoryObject laserMemory = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
+        GetSonarCodelet getSonar = new GetSonarCodelet(Objects.requireNonNull(sonar, "sonar"), GetSonarCodelet.OUTPUT);
+        getSonar.addOutput(sonarMemory);
         mind.insertCodelet(getSonar, CyclePhase.SENSING);
-        GetLaserCodelet getLaser = new GetLaserCodelet(body, GetLaserCodelet.OUTPUT);
-        getLaser.addOutput(laser);
+        GetLaserCodelet getLaser = new GetLaserCodelet(Objects.requireNonNull(laser, "laser"), GetLaserCodelet.OUTPUT);
+        getLaser.addOutput(laserMemory);
         mind.insertCodelet(getLaser, CyclePhase.SENSING);
-        return install(mind, sonar, laser, params);
+        return new Readings(sonarMemory, laserMemory);
     }
 
     /**

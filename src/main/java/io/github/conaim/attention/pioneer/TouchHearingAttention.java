@@ -5,7 +5,9 @@ import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
+import io.github.conaim.robot.LaserScanner;
 import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.SonarArray;
 import io.github.conaim.robot.TouchAndHearing;
 import io.github.conaim.robot.codelets.GetLaserCodelet;
 import io.github.conaim.robot.codelets.GetSensorCodelet;
@@ -102,14 +104,35 @@ public final class TouchHearingAttention {
             throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no touch or hearing"
                     + " (it does not implement TouchAndHearing)");
         }
-        MemoryObject sonar = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
-        MemoryObject laser = mind.createMemoryObject(GetLaserCodelet.OUTPUT);
-        GetSonarCodelet getSonar = new GetSonarCodelet(body, GetSonarCodelet.OUTPUT);
-        getSonar.addOutput(sonar);
-        mind.insertCodelet(getSonar, CyclePhase.SENSING);
-        GetLaserCodelet getLaser = new GetLaserCodelet(body, GetLaserCodelet.OUTPUT);
-        getLaser.addOutput(laser);
-        mind.insertCodelet(getLaser, CyclePhase.SENSING);
+        return install(mind, body, body, th, params, options);
+    }
+
+    /**
+     * Installs the pathway on a body given by its capabilities, with its range sensors, its laser
+     * and, as the options ask, its bumper and microphones.
+     *
+     * @param mind    the mind
+     * @param ranges  the body's range sensors
+     * @param scanner the body's laser
+     * @param th      the body's touch and hearing; may be null when the options enable neither
+     * @param params  the pathway's parameters (F1, F2, IOR)
+     * @param options which maps, and their weights
+     * @return the pathway and the new memories
+     * @throws IllegalArgumentException if a map is enabled and {@code th} is null
+     */
+    public static TouchHearingAttention install(Mind mind, SonarArray ranges, LaserScanner scanner, TouchAndHearing th,
+            AttentionParameters params, Options options) {
+        Objects.requireNonNull(options, "options");
+        AttentionPathway.Readings readings = AttentionPathway.installSensing(mind, ranges, scanner);
+        if (!options.touch() && !options.hearing()) {
+            return new TouchHearingAttention(AttentionPathway.install(mind, readings.sonar(), readings.laser(), params),
+                    null, null);
+        }
+        if (th == null) {
+            throw new IllegalArgumentException("touch or hearing asked of a body without them (no TouchAndHearing)");
+        }
+        MemoryObject sonar = readings.sonar();
+        MemoryObject laser = readings.laser();
         List<Memory> maps = new ArrayList<>();
         List<Double> weights = new ArrayList<>();
         MemoryObject touchMap = null;

@@ -1,35 +1,25 @@
 package io.github.conaim.experiment.piaget;
 
-import io.github.conaim.robot.codelets.GroundTruthCodelet;
+import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.agent.EpisodicAgent;
+import io.github.conaim.agent.LearningAgent;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TouchHearingAttention;
-import io.github.conaim.behavior.BehaviorCodelet;
-import io.github.conaim.behavior.DoNothingCodelet;
 import io.github.conaim.behavior.HeadingController;
-import io.github.conaim.behavior.RotateBehaviorCodelet;
-import io.github.conaim.behavior.RotateTowardsWinnerCodelet;
 import io.github.conaim.behavior.TargetLatch;
-import io.github.conaim.behavior.TurnLeftCodelet;
-import io.github.conaim.behavior.TurnRightCodelet;
-import io.github.conaim.behavior.WheelsCommandCodelet;
-import io.github.conaim.behavior.WheelsContainer;
-import io.github.conaim.core.CyclePhase;
-import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
+import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.LinearEpsilonSchedule;
 import io.github.conaim.learning.QLearning;
 import io.github.conaim.learning.RewardFunction;
 import io.github.conaim.learning.StateDiscretiser;
-import io.github.conaim.learning.StateDiscretiserCodelet;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.OutsideCommunication;
-import io.github.conaim.robot.codelets.GetSensorCodelet;
-import io.github.conaim.sensory.TimedMap;
 
 /**
  * The mind of the Piagetian experiments: the attentional pathway with touch and/or
@@ -85,19 +75,19 @@ public final class PiagetAgent implements EpisodicAgent {
         }
 
         @Override
-        public double reward(Action action, boolean collided) {
-            return collided ? 0.0 : value;
+        public double reward(Step step) {
+            return step.collided() ? 0.0 : value;
         }
     }
 
-    private final Mind mind;
-    private final TouchHearingAttention attention;
-    private final LearnerCodelet learner;
+    private final LearningAgent agent;
     private final QLearning q;
     private final EnvironmentReward reward = new EnvironmentReward();
-    private final RotateBehaviorCodelet rotate;
 
     /**
+     * The agent builder's Piagetian configuration: attentive with the chosen touch and hearing,
+     * state SALIENCE, the four {@link #ACTIONS} with the thesis's wheels, the standard learner.
+     *
      * @param body     the body
      * @param options  which of touch and hearing join the salience map
      * @param latch    when the rotation's target is fixed
@@ -106,61 +96,39 @@ public final class PiagetAgent implements EpisodicAgent {
      */
     public PiagetAgent(OutsideCommunication body, TouchHearingAttention.Options options, TargetLatch latch,
             PiagetParameters p, long seed) {
-        mind = Mind.stepped(p.cyclePeriodMs());
-        MemoryObject groundTruth = mind.createMemoryObject(GroundTruthCodelet.OUTPUT);
-        mind.insertCodelet(new GetSensorCodelet<>(body.getGroundTruth(), groundTruth), CyclePhase.SENSING);
-        attention = TouchHearingAttention.install(mind, body,
-                AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE), options);
+        agent = LearningAgent.builder(spec(latch, p), body).seed(seed).rewards(reward).touchAndHearing(options).build();
+        q = (QLearning) agent.q();
+    }
 
-        StateDiscretiser discretiser = new StateDiscretiser(StateMode.SALIENCE, p.tau(), p.lambda());
-        StateDiscretiserCodelet state = new StateDiscretiserCodelet(discretiser, body.getSonarRange());
-        MemoryObject stateMemory = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
-        state.addInput(attention.pathway().getSalienceMemory());
-        state.setSalienceReader(info -> ((TimedMap) info).toArray());
-        state.addOutput(stateMemory);
-        mind.insertCodelet(state, CyclePhase.LEARNING);
-
-        q = new QLearning(discretiser.stateCount(), ACTIONS.size(), seed);
-        q.setAlpha(p.alpha());
-        q.setGamma(p.gamma());
-        learner = new LearnerCodelet(q, ACTIONS, reward);
-        MemoryObject action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
-        learner.addInput(stateMemory);
-        learner.addOutput(action);
-        mind.insertCodelet(learner, CyclePhase.LEARNING);
-
-        WheelsContainer wheels = WheelsContainer.create(mind);
-        rotate = new RotateTowardsWinnerCodelet(new HeadingController(), latch);
-        BehaviorCodelet[] behaviours = {rotate, new TurnLeftCodelet(), new TurnRightCodelet(), new DoNothingCodelet()};
-        for (BehaviorCodelet b : behaviours) {
-            b.addInput(action);
-            b.addOutput(wheels);
-            mind.insertCodelet(b, CyclePhase.BEHAVIOR);
-        }
-        rotate.addInput(attention.pathway().getWinnerMemory());
-        rotate.addInput(groundTruth);
-        learner.addEpisodeListener(rotate);
-        WheelsCommandCodelet motor = new WheelsCommandCodelet(body.getLeftWheel(), body.getRightWheel());
-        motor.addInput(wheels);
-        mind.insertCodelet(motor, CyclePhase.MOTOR);
+    /**
+     * @param latch when the rotation's target is fixed
+     * @param p     the learning parameters
+     * @return the spec of the Piagetian agent
+     */
+    public static AgentSpec spec(TargetLatch latch, PiagetParameters p) {
+        AgentSpec.Learner learner = new AgentSpec.Learner(LearnerSemantics.STANDARD, CstOptions.DEFAULTS, p.alpha(),
+                p.gamma(), p.tau(), p.lambda(), StateDiscretiser.SalienceScaling.MIN_MAX);
+        return new AgentSpec(true, StateMode.SALIENCE, ACTIONS, learner, AgentSpec.Rewards.THESIS,
+                AgentSpec.Wheels.THESIS, new AgentSpec.Rotation(HeadingController.DEFAULT_MAX_ANGULAR_SPEED, latch),
+                AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE), p.cyclePeriodMs());
     }
 
     /** Sets up training: learning on, ε decaying linearly over {@code episodes}. */
     public void train(int episodes, double epsilonStart) {
-        learner.setLearning(true);
-        learner.setEpsilonSchedule(new LinearEpsilonSchedule(epsilonStart, 0.0, episodes));
+        agent.learner().setLearning(true);
+        agent.learner().setEpsilonSchedule(new LinearEpsilonSchedule(epsilonStart, 0.0, episodes));
     }
 
     /** Sets up testing: frozen table, greedy. */
     public void test() {
-        learner.setLearning(false);
-        learner.setEpsilonSchedule(EpsilonSchedule.constant(0.0));
+        agent.learner().setLearning(false);
+        agent.learner().setEpsilonSchedule(EpsilonSchedule.constant(0.0));
     }
 
     /** Sets up the random agent: frozen table, ε = 1. */
     public void random() {
-        learner.setLearning(false);
-        learner.setEpsilonSchedule(EpsilonSchedule.constant(1.0));
+        agent.learner().setLearning(false);
+        agent.learner().setEpsilonSchedule(EpsilonSchedule.constant(1.0));
     }
 
     /** Sets up the reflex agent: frozen table where rotating towards the winner is best in every state. */
@@ -175,19 +143,19 @@ public final class PiagetAgent implements EpisodicAgent {
     /** Forgets buffers and winners: call before each episode. */
     @Override
     public void resetPerception() {
-        attention.pathway().reset();
+        agent.resetPerception();
     }
 
     /** @return the mind */
     @Override
     public Mind mind() {
-        return mind;
+        return agent.mind();
     }
 
     /** @return the learner */
     @Override
     public LearnerCodelet learner() {
-        return learner;
+        return agent.learner();
     }
 
     /** @return the Q table */
@@ -202,6 +170,6 @@ public final class PiagetAgent implements EpisodicAgent {
 
     /** @return the attention pathway */
     public TouchHearingAttention attention() {
-        return attention;
+        return agent.touchAndHearing();
     }
 }

@@ -1,6 +1,6 @@
 package io.github.conaim.robot.codelets;
 
-import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.LaserScanner;
 
 /** The thesis's Get Laser codelet: the 180 laser readings (m) into the {@value #OUTPUT} memory. */
 public final class GetLaserCodelet extends SensorCodelet<double[]> {
@@ -9,7 +9,7 @@ public final class GetLaserCodelet extends SensorCodelet<double[]> {
     public static final String OUTPUT = "LASER";
 
     /** @param body the robot's outside communication */
-    public GetLaserCodelet(OutsideCommunication body) {
+    public GetLaserCodelet(LaserScanner body) {
         this(body, OUTPUT);
     }
 
@@ -17,7 +17,7 @@ public final class GetLaserCodelet extends SensorCodelet<double[]> {
      * @param body       the robot's outside communication
      * @param outputName the output memory's name
      */
-    public GetLaserCodelet(OutsideCommunication body, String outputName) {
+    public GetLaserCodelet(LaserScanner body, String outputName) {
         super(body.getLaser(), outputName, "GetLaserCodelet");
     }
 }

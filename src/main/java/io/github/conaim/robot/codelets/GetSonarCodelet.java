@@ -1,6 +1,6 @@
 package io.github.conaim.robot.codelets;
 
-import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.SonarArray;
 
 /** The thesis's Get Sonar codelet: the 8 front sonar readings (m) into the {@value #OUTPUT} memory. */
 public final class GetSonarCodelet extends SensorCodelet<double[]> {
@@ -9,7 +9,7 @@ public final class GetSonarCodelet extends SensorCodelet<double[]> {
     public static final String OUTPUT = "SONAR";
 
     /** @param body the robot's outside communication */
-    public GetSonarCodelet(OutsideCommunication body) {
+    public GetSonarCodelet(SonarArray body) {
         this(body, OUTPUT);
     }
 
@@ -17,7 +17,7 @@ public final class GetSonarCodelet extends SensorCodelet<double[]> {
      * @param body       the robot's outside communication
      * @param outputName the output memory's name
      */
-    public GetSonarCodelet(OutsideCommunication body, String outputName) {
+    public GetSonarCodelet(SonarArray body, String outputName) {
         super(body.getSonar(), outputName, "GetSonarCodelet");
     }
 }

@@ -1,6 +1,6 @@
 package io.github.conaim.robot.codelets;
 
-import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.PoseSensor;
 import io.github.conaim.robot.Pose;
 
 /** The thesis's Ground Truth codelet (§7.2): the robot's pose into the {@value #OUTPUT} memory. */
@@ -10,7 +10,7 @@ public final class GroundTruthCodelet extends SensorCodelet<Pose> {
     public static final String OUTPUT = "GROUND_TRUTH";
 
     /** @param body the robot's outside communication */
-    public GroundTruthCodelet(OutsideCommunication body) {
+    public GroundTruthCodelet(PoseSensor body) {
         this(body, OUTPUT);
     }
 
@@ -18,7 +18,7 @@ public final class GroundTruthCodelet extends SensorCodelet<Pose> {
      * @param body       the robot's outside communication
      * @param outputName the output memory's name
      */
-    public GroundTruthCodelet(OutsideCommunication body, String outputName) {
+    public GroundTruthCodelet(PoseSensor body, String outputName) {
         super(body.getGroundTruth(), outputName, "GroundTruthCodelet");
     }
 }

@@ -3,7 +3,7 @@ package io.github.conaim.robot.codelets;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.robot.Motor;
-import io.github.conaim.robot.OutsideCommunication;
+import io.github.conaim.robot.DifferentialDrive;
 
 /**
  * The thesis's Motor codelet (§6.5, §7.4): applies the wheel command held by its input memory to
@@ -23,7 +23,7 @@ public final class MotorCodelet extends Codelet {
     private Memory input;
 
     /** @param body the robot's outside communication */
-    public MotorCodelet(OutsideCommunication body) {
+    public MotorCodelet(DifferentialDrive body) {
         this(body, INPUT);
     }
 
@@ -31,7 +31,7 @@ public final class MotorCodelet extends Codelet {
      * @param body      the robot's outside communication
      * @param inputName the input memory's name
      */
-    public MotorCodelet(OutsideCommunication body, String inputName) {
+    public MotorCodelet(DifferentialDrive body, String inputName) {
         this.left = body.getLeftWheel();
         this.right = body.getRightWheel();
         this.inputName = java.util.Objects.requireNonNull(inputName, "inputName");
