@@ -135,6 +135,29 @@ public final class ValidationExperiment {
         this.settings = Objects.requireNonNull(settings, "settings");
     }
 
+    /**
+     * The validation's protocol (thesis §6.6): for each direction score, the run with SPEC §5's
+     * inhibition of return, then its control with IOR off, in that order.
+     *
+     * @param scene     the scene (normally the standard {@code validation})
+     * @param seconds   simulated seconds per run
+     * @param scores    the direction scores, in order
+     * @param seed      the world's seed
+     * @param listeners the listener of each run with IOR (e.g. a frame capture); the controls
+     *                  run unobserved
+     * @return the results, two per score
+     */
+    public static List<Result> runProtocol(Scene scene, double seconds, List<DirectionScore> scores, long seed,
+            java.util.function.Function<Settings, CycleListener> listeners) {
+        List<Result> results = new ArrayList<>();
+        for (DirectionScore score : scores) {
+            Settings on = new Settings(seconds, score, true, seed, AttentionParameters.DEFAULTS);
+            results.add(new ValidationExperiment(scene, on).run(listeners.apply(on)));
+            results.add(new ValidationExperiment(scene, on.withIor(false)).run());
+        }
+        return results;
+    }
+
     /** @return the run's result */
     public Result run() {
         return run((w, s) -> { });

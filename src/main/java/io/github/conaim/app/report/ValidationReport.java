@@ -69,7 +69,8 @@ public final class ValidationReport {
     }
 
     /**
-     * Runs, for each score, the IOR run (capturing a frame) and the IOR-off control.
+     * Runs the validation's protocol ({@link ValidationExperiment#runProtocol}), capturing a frame
+     * of each IOR run, and reports it.
      *
      * @param scene   the scene (normally the standard {@code validation})
      * @param seconds simulated seconds per run
@@ -78,20 +79,20 @@ public final class ValidationReport {
      * @return the runs
      */
     public static ValidationReport run(Scene scene, double seconds, List<DirectionScore> scores, long seed) {
-        List<Result> results = new ArrayList<>();
+        Map<String, FrameCapture> captures = new LinkedHashMap<>();
+        List<Result> results = ValidationExperiment.runProtocol(scene, seconds, scores, seed, on -> {
+            FrameCapture capture = new FrameCapture(scene, frameTimeMs(seconds), on.score());
+            captures.put(on.slug(), capture);
+            return capture;
+        });
         Map<String, BufferedImage> frames = new LinkedHashMap<>();
         Map<String, String> captions = new LinkedHashMap<>();
-        for (DirectionScore score : scores) {
-            Settings on = new Settings(seconds, score, true, seed,
-                    io.github.conaim.attention.pioneer.AttentionParameters.DEFAULTS);
-            FrameCapture capture = new FrameCapture(scene, frameTimeMs(seconds), score);
-            results.add(new ValidationExperiment(scene, on).run(capture));
+        captures.forEach((slug, capture) -> {
             if (capture.image != null) {
-                frames.put(on.slug(), capture.image);
-                captions.put(on.slug(), capture.caption);
+                frames.put(slug, capture.image);
+                captions.put(slug, capture.caption);
             }
-            results.add(new ValidationExperiment(scene, on.withIor(false)).run());
-        }
+        });
         return new ValidationReport(scene, seconds, results, frames, captions);
     }
 
