@@ -172,7 +172,7 @@ public final class Statistics {
         return 1 - phi(zz);
     }
 
-    /** The standard normal distribution function (Abramowitz–Stegun 7.1.26 through erf, |error| < 1.5e-7). */
+    /** The standard normal distribution function (Abramowitz–Stegun 7.1.26 through erf, |error| &lt; 1.5e-7). */
     public static double phi(double z) {
         double x = Math.abs(z) / Math.sqrt(2);
         double t = 1 / (1 + 0.3275911 * x);
