@@ -63,10 +63,12 @@ public final class PiagetReport {
                             + " experiment below), then `scripts/conaim piaget report DIR --update-docs`. Runs are"
                             + " deterministic: the same seed gives the same numbers.\n\n");
         }
+        int periodMs = runs.isEmpty() ? io.github.conaim.core.Mind.DEFAULT_CYCLE_PERIOD_MS
+                : runs.get(0).params().cyclePeriodMs();
         sb.append("Speeds and the expected failure (Table 5.1 gives words only): the ball's angular speed seen from"
                 + " the robot is 0.2 rad/s (slow), 0.6 rad/s (medium) and 3.0 rad/s (fast). Rotating towards the"
-                + " winner turns at most 2 rad/s (`HeadingController`, SPEC §6) and the winner is one cycle (100 ms)"
-                + " old, so at 3 rad/s the ball outruns the robot and the substage-1 failure with the fast object"
+                + " winner turns at most 2 rad/s (`HeadingController`, SPEC §6) and the winner is one cycle (" + periodMs
+                + " ms) old, so at 3 rad/s the ball outruns the robot and the substage-1 failure with the fast object"
                 + " comes from that limit, not from a rule. The acuity and field of view of the table are not"
                 + " modelled (the laser always covers the front 180°).\n\n");
         Map<PiagetExperiment, List<PiagetRun.Output>> by = new TreeMap<>();
