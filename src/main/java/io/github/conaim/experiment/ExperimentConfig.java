@@ -854,37 +854,41 @@ public final class ExperimentConfig {
             creatorVisibility = JsonAutoDetect.Visibility.NONE)
     public static final class Builder {
 
+        private static double[] wheels(WheelCommand w) {
+            return new double[] {w.left(), w.right()};
+        }
+
         private int episodes = 1000;
         private int maxActions = 700;
         private int testRuns = 3;
         private int testMaxActions = 3000;
-        private double alpha = 0.5;
-        private double gamma = 0.9;
+        private double alpha = AgentSpec.Learner.THESIS.alpha();
+        private double gamma = AgentSpec.Learner.THESIS.gamma();
         private double epsilonStart = 0.95;
         private double epsilonEnd = 0.0;
-        private int tau = 5;
-        private double lambda = 0.2;
-        private double rewardForward = 1.0;
-        private double rewardTurn = 0.5;
-        private double rewardDoNothing = 0.0;
-        private double rewardCollision = 0.0;
+        private int tau = AgentSpec.Learner.THESIS.tau();
+        private double lambda = AgentSpec.Learner.THESIS.lambda();
+        private double rewardForward = AgentSpec.Rewards.THESIS.forward();
+        private double rewardTurn = AgentSpec.Rewards.THESIS.turn();
+        private double rewardDoNothing = AgentSpec.Rewards.THESIS.doNothing();
+        private double rewardCollision = AgentSpec.Rewards.THESIS.collision();
         private int cyclePeriodMs = Mind.DEFAULT_CYCLE_PERIOD_MS;
         private int checkpointEvery = 50;
         private int windowSize = 50;
         private DirectionScore directionScore = DirectionScore.AGREEMENT;
         private double minStartClearance = PioneerWorld.START_CLEARANCE;
-        private double[] forwardWheels = {4.0, 4.0};
-        private double[] turnLeftWheels = {0.0, 2.0};
-        private double[] turnRightWheels = {2.0, 0.0};
-        private TargetLatch rotateLatch = TargetLatch.ON_SELECTION;
-        private double rotateMaxAngularSpeed = 2.0;
-        private LearnerSemantics learner = LearnerSemantics.STANDARD;
+        private double[] forwardWheels = wheels(AgentSpec.Wheels.THESIS.forward());
+        private double[] turnLeftWheels = wheels(AgentSpec.Wheels.THESIS.turnLeft());
+        private double[] turnRightWheels = wheels(AgentSpec.Wheels.THESIS.turnRight());
+        private TargetLatch rotateLatch = AgentSpec.Rotation.THESIS.latch();
+        private double rotateMaxAngularSpeed = AgentSpec.Rotation.THESIS.maxAngularSpeed();
+        private LearnerSemantics learner = AgentSpec.Learner.THESIS.semantics();
         private CstOptions.EMeaning cstEMeaning = CstOptions.DEFAULTS.eMeaning();
         private CstOptions.RewardAlignment cstRewardAlignment = CstOptions.DEFAULTS.rewardAlignment();
         private boolean cstPrefill = CstOptions.DEFAULTS.prefill();
         private CstOptions.TieOrder cstTieOrder = CstOptions.DEFAULTS.tieOrder();
         private double cstStickiness = CstOptions.DEFAULTS.stickiness();
-        private StateDiscretiser.SalienceScaling salienceScaling = StateDiscretiser.SalienceScaling.MIN_MAX;
+        private StateDiscretiser.SalienceScaling salienceScaling = AgentSpec.Learner.THESIS.salienceScaling();
         private double testEpsilon = 0.0;
         private boolean testLearning = false;
 
