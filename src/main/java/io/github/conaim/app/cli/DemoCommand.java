@@ -13,6 +13,7 @@ import io.github.conaim.experiment.Reproduction;
 import io.github.conaim.experiment.ResultsStore;
 import io.github.conaim.learning.Action;
 import io.github.conaim.sim.render.Overlay;
+import io.github.conaim.app.report.Figures;
 import io.github.conaim.sim.render.WorldRenderer;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
@@ -91,7 +92,7 @@ final class DemoCommand implements Callable<Integer> {
     @Option(names = "--frames", paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
     Integer frames;
 
-    @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles.")
+    @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles (a PNG, and an SVG beside it).")
     Path png;
 
     @Option(names = "--no-progress",
@@ -126,9 +127,9 @@ final class DemoCommand implements Callable<Integer> {
             for (int f = 0; f < frames; f++) {
                 drive.cycle();
             }
-            WorldRenderer.writePng(new WorldRenderer(scene, width).render(drive.world(), overlay(drive)), png);
+            Figures.writeWorld(new WorldRenderer(scene, width), drive.world(), overlay(drive), png);
             out.println(summary(drive));
-            out.println("wrote " + png);
+            out.println("wrote " + png + " and " + Figures.svgOf(png));
             out.flush();
             return ConaimCli.EXIT_OK;
         }

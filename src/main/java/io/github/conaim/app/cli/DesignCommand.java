@@ -12,6 +12,7 @@ import io.github.conaim.app.designdoc.MethodologyDoc;
 import io.github.conaim.piaget.design.MindGraph;
 import io.github.conaim.app.designdoc.MindGraphDot;
 import io.github.conaim.app.designdoc.MindGraphPng;
+import io.github.conaim.app.report.Figures;
 import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -53,7 +54,8 @@ final class DesignCommand implements Callable<Integer> {
                     + " the graph as Graphviz DOT; any case).")
     Format format;
 
-    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the design's codelet/memory graph into FILE.")
+    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the design's codelet/memory graph into FILE (a PNG), and an"
+            + " SVG of it beside it.")
     Path png;
 
     @Option(names = "--write-doc", paramLabel = "FILE",
@@ -111,7 +113,8 @@ final class DesignCommand implements Callable<Integer> {
         if (png != null) {
             BufferedImage img = MindGraphPng.write(graph, title, png);
             PrintWriter err = spec.commandLine().getErr();
-            err.println("wrote " + png + " (" + img.getWidth() + "x" + img.getHeight() + " px)");
+            err.println("wrote " + png + " (" + img.getWidth() + "x" + img.getHeight() + " px) and "
+                    + Figures.svgOf(png));
             err.flush();
         }
         if (!check.ok()) {

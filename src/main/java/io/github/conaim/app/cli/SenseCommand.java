@@ -8,6 +8,7 @@ import io.github.conaim.sim.PioneerModel;
 import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.SensingMode;
 import io.github.conaim.sim.render.Overlay;
+import io.github.conaim.app.report.Figures;
 import io.github.conaim.sim.render.WorldRenderer;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
@@ -43,7 +44,7 @@ final class SenseCommand implements Callable<Integer> {
     @Option(names = "--reference", description = "Cast every ray with dyn4j's World.raycastClosest instead of the cached path.")
     boolean reference;
 
-    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the scene, robots and rays to this PNG file.")
+    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the scene, robots and rays to this PNG file, and an SVG of it beside it.")
     Path png;
 
     @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
@@ -92,8 +93,8 @@ final class SenseCommand implements Callable<Integer> {
         spec.commandLine().getOut().println(mapper.writeValueAsString(out));
         spec.commandLine().getOut().flush();
         if (png != null) {
-            WorldRenderer.writePng(new WorldRenderer(s, width).render(world, Overlay.SENSORS), png);
-            spec.commandLine().getErr().println("wrote " + png);
+            Figures.writeWorld(new WorldRenderer(s, width), world, Overlay.SENSORS, png);
+            spec.commandLine().getErr().println("wrote " + png + " and " + Figures.svgOf(png));
             spec.commandLine().getErr().flush();
         }
         return ConaimCli.EXIT_OK;

@@ -17,8 +17,9 @@ import java.util.Map;
  * cycle phase (within a phase, a codelet sits right of the memories it reads), memories in the
  * column after their first writer, long edges routed through reserved slots in the columns they
  * cross (a simple Sugiyama layout: dummy slots, barycentre ordering, balanced stacking). Reads of
- * the previous cycle's value run right to left. Pure geometry, measured with a {@link TextMeasure}
- * so that it does not depend on the fonts of the machine.
+ * the previous cycle's value run right to left. A layout much wider than tall is then wrapped into
+ * rows of whole phases, stacked top to bottom ({@link #ASPECT}). Pure geometry, measured with a
+ * {@link TextMeasure} so that it does not depend on the fonts of the machine.
  */
 final class GraphLayout {
 
@@ -42,12 +43,17 @@ final class GraphLayout {
         }
     }
 
-    /** A laid-out edge: a polyline whose segments between columns are drawn as curves. */
-    record Route(MindGraph.Edge edge, List<Point2D.Double> points, boolean feedback, boolean backward) {
+    /**
+     * A laid-out edge: a polyline through {@code points}; segment i (from point i to i + 1) is drawn
+     * straight where {@code straight.get(i)} (through a slot, or around the end of a row when the
+     * layout wraps), else as a curve from column to column.
+     */
+    record Route(MindGraph.Edge edge, List<Point2D.Double> points, List<Boolean> straight, boolean feedback,
+            boolean backward) {
     }
 
-    /** The horizontal extent of a cycle phase. */
-    record Band(String label, double x0, double x1) {
+    /** The extent of a cycle phase: its columns' x range within its row's y range. */
+    record Band(String label, double x0, double x1, double y0, double y1) {
     }
 
     static final double MARGIN = 24;
@@ -58,12 +64,21 @@ final class GraphLayout {
     static final int WRAP = 18;            // characters per label line
     static final double PAD_X = 10;
     static final double PAD_Y = 7;
+    /** The width/height the wrapped layout aims at: landscape, as a page or a slide is. */
+    static final double ASPECT = 1.6;
+    static final int MAX_ROWS = 4;
+    static final double LANE = 7;          // between the lines that wrap from a row to the next
+    static final double ROW_GAP = 20;      // between a row's lowest wrap lane and the next row
 
     final Map<String, Placed> nodes = new LinkedHashMap<>();
     final List<Route> routes = new ArrayList<>();
     final List<Band> bands = new ArrayList<>();
+    /** Rows of the wrapped layout, each its first column; one row: {0}. */
+    int[] rowStarts = {0};
     double width;
     double height;
+    /** The column of each point of each route (parallel to {@link #routes}). */
+    private final List<List<Integer>> pointColumns = new ArrayList<>();
 
     /** An item of a column: a node, or a slot an edge passes through. */
     private static final class Item {
@@ -168,6 +183,7 @@ final class GraphLayout {
         }
         routes(g, chains, x, w);
         bands(g, col, x, w);
+        wrap(cols, x, w, columns);
     }
 
     /** Column of every node: phases left to right, readers right of what they read this cycle. */
@@ -538,22 +554,27 @@ final class GraphLayout {
             boolean backward = b.column() < a.column();
             boolean same = b.column() == a.column();
             List<Point2D.Double> pts = new ArrayList<>();
+            List<Integer> pc = new ArrayList<>();
+            List<Boolean> straight = new ArrayList<>();
             pts.add(new Point2D.Double(backward ? edgeX(a, false) : edgeX(a, true), portY.get(i + ":0")));
+            pc.add(a.column());
             for (int k = 1; k + 1 < chain.size(); k++) {
                 Item s = chain.get(k);
                 double y = s.cy();
                 double left = x[s.column];
                 double right = x[s.column] + w[s.column];
-                if (backward) {
-                    pts.add(new Point2D.Double(right, y));
-                    pts.add(new Point2D.Double(left, y));
-                } else {
-                    pts.add(new Point2D.Double(left, y));
-                    pts.add(new Point2D.Double(right, y));
-                }
+                pts.add(new Point2D.Double(backward ? right : left, y));
+                pts.add(new Point2D.Double(backward ? left : right, y));
+                pc.add(s.column);
+                pc.add(s.column);
+                straight.add(false);
+                straight.add(true);
             }
             pts.add(new Point2D.Double(backward || same ? edgeX(b, true) : edgeX(b, false), portY.get(i + ":1")));
-            routes.add(new Route(edges.get(i), pts, g.readsPreviousCycle(edges.get(i)), backward));
+            pc.add(b.column());
+            straight.add(false);
+            routes.add(new Route(edges.get(i), pts, straight, g.readsPreviousCycle(edges.get(i)), backward));
+            pointColumns.add(pc);
         }
     }
 
@@ -578,7 +599,325 @@ final class GraphLayout {
             }
         }
         range.forEach((label, r) -> bands.add(new Band(label, x[r[0]] - COLUMN_GAP / 2 + 3,
-                x[r[1]] + w[r[1]] + COLUMN_GAP / 2 - 3)));
+                x[r[1]] + w[r[1]] + COLUMN_GAP / 2 - 3, BAND_TOP, height - 6)));
+        bandColumns.addAll(range.values());
+    }
+
+    static final double BAND_TOP = 32;
+    private final List<int[]> bandColumns = new ArrayList<>();
+
+    // ------------------------------------------------------------------ wrapping
+
+    /**
+     * Breaks a layout much wider than {@link #ASPECT} into rows stacked top to bottom, each a run of
+     * whole phases (cut only between phase bands), as balanced in width as the phases allow, with
+     * the number of rows whose drawing comes closest to the aspect ratio. An edge from one row to
+     * the next leaves its row on the right, runs below it in a lane of its own and enters the next
+     * row from the left.
+     */
+    private void wrap(List<List<Item>> cols, double[] x, double[] w, int columns) {
+        List<Integer> cuts = new ArrayList<>(); // a row may start at these columns
+        for (int c = 1; c < columns; c++) {
+            boolean inside = false;
+            boolean atBand = false;
+            for (int[] r : bandColumns) {
+                inside |= r[0] < c && c <= r[1];
+                atBand |= r[0] == c;
+            }
+            if (!inside && atBand) {
+                cuts.add(c);
+            }
+        }
+        double[] top = new double[columns];
+        double[] bottom = new double[columns];
+        for (int c = 0; c < columns; c++) {
+            top[c] = cols.get(c).stream().mapToDouble(it -> it.y).min().orElse(TOP);
+            bottom[c] = cols.get(c).stream().mapToDouble(it -> it.y + it.h).max().orElse(TOP);
+        }
+        int[] best = {0};
+        double bestScore = Math.abs(Math.log(width / height / ASPECT));
+        for (int rows = 2; rows <= Math.min(MAX_ROWS, cuts.size() + 1); rows++) {
+            int[] starts = balanced(cuts, rows, x, w, columns);
+            double[] size = wrappedSize(starts, x, w, top, bottom, columns);
+            double score = Math.abs(Math.log(size[0] / size[1] / ASPECT));
+            if (score < bestScore - 1e-9) {
+                bestScore = score;
+                best = starts;
+            }
+        }
+        if (best.length == 1) {
+            return;
+        }
+        rowStarts = best;
+        apply(best, x, w, top, bottom, columns);
+    }
+
+    /** @return the row starts (first 0) among {@code cuts} that give {@code rows} rows of the least widest row */
+    private static int[] balanced(List<Integer> cuts, int rows, double[] x, double[] w, int columns) {
+        int[] chosen = new int[rows - 1];
+        int[] best = null;
+        double bestWidest = Double.MAX_VALUE;
+        int[] idx = new int[rows - 1];
+        for (int i = 0; i < idx.length; i++) {
+            idx[i] = i;
+        }
+        while (true) {
+            for (int i = 0; i < idx.length; i++) {
+                chosen[i] = cuts.get(idx[i]);
+            }
+            int[] starts = new int[rows];
+            System.arraycopy(chosen, 0, starts, 1, rows - 1);
+            double widest = 0;
+            for (int r = 0; r < rows; r++) {
+                int last = (r + 1 < rows ? starts[r + 1] : columns) - 1;
+                widest = Math.max(widest, x[last] + w[last] - x[starts[r]]);
+            }
+            if (widest < bestWidest - 1e-9) {
+                bestWidest = widest;
+                best = starts;
+            }
+            int i = idx.length - 1;
+            while (i >= 0 && idx[i] == cuts.size() - idx.length + i) {
+                i--;
+            }
+            if (i < 0) {
+                return best;
+            }
+            idx[i]++;
+            for (int j = i + 1; j < idx.length; j++) {
+                idx[j] = idx[j - 1] + 1;
+            }
+        }
+    }
+
+    private int row(int[] starts, int column) {
+        int r = 0;
+        while (r + 1 < starts.length && starts[r + 1] <= column) {
+            r++;
+        }
+        return r;
+    }
+
+    /** The route segments that go from row r to row r + 1, per r, each as {route, segment}. */
+    private List<List<int[]>> crossings(int[] starts) {
+        List<List<int[]>> out = new ArrayList<>();
+        for (int r = 0; r + 1 < starts.length; r++) {
+            out.add(new ArrayList<>());
+        }
+        for (int i = 0; i < routes.size(); i++) {
+            List<Integer> pc = pointColumns.get(i);
+            for (int k = 0; k + 1 < pc.size(); k++) {
+                int ra = row(starts, pc.get(k));
+                int rb = row(starts, pc.get(k + 1));
+                if (ra != rb) {
+                    out.get(Math.min(ra, rb)).add(new int[] {i, k});
+                }
+            }
+        }
+        return out;
+    }
+
+    private double left(int[] starts) {
+        int most = crossings(starts).stream().mapToInt(List::size).max().orElse(0);
+        return MARGIN + (most == 0 ? 0 : 10 + LANE * most);
+    }
+
+    /** @return {width, height} of the layout wrapped at {@code starts} */
+    private double[] wrappedSize(int[] starts, double[] x, double[] w, double[] top, double[] bottom, int columns) {
+        List<List<int[]>> cross = crossings(starts);
+        double left = left(starts);
+        double wide = 0;
+        double y = BAND_TOP;
+        for (int r = 0; r < starts.length; r++) {
+            int first = starts[r];
+            int last = (r + 1 < starts.length ? starts[r + 1] : columns) - 1;
+            int lanes = r < cross.size() ? cross.get(r).size() : 0;
+            wide = Math.max(wide, left + x[last] + w[last] - x[first] + (lanes == 0 ? 0 : 10 + LANE * lanes) + MARGIN);
+            double h = rowBottom(first, last, bottom) - rowTop(first, last, top);
+            y += (TOP - BAND_TOP) + h + 6 + (r + 1 < starts.length ? (lanes == 0 ? 0 : 10 + LANE * lanes) + ROW_GAP : 0);
+        }
+        return new double[] {wide, y + MARGIN};
+    }
+
+    private static double rowTop(int first, int last, double[] top) {
+        double t = Double.MAX_VALUE;
+        for (int c = first; c <= last; c++) {
+            t = Math.min(t, top[c]);
+        }
+        return t;
+    }
+
+    private static double rowBottom(int first, int last, double[] bottom) {
+        double b = 0;
+        for (int c = first; c <= last; c++) {
+            b = Math.max(b, bottom[c]);
+        }
+        return b;
+    }
+
+    /** Moves every node, route point and band into its row, and routes the edges between rows. */
+    private void apply(int[] starts, double[] x, double[] w, double[] top, double[] bottom, int columns) {
+        List<List<int[]>> cross = crossings(starts);
+        double left = left(starts);
+        int rows = starts.length;
+        tuckSlots(starts, top, bottom, columns);
+        double[] dx = new double[rows];
+        double[] dy = new double[rows];
+        double[] bandTop = new double[rows];
+        double[] bandBottom = new double[rows];
+        double[] rowRight = new double[rows];
+        double y = BAND_TOP;
+        double wide = 0;
+        for (int r = 0; r < rows; r++) {
+            int first = starts[r];
+            int last = (r + 1 < rows ? starts[r + 1] : columns) - 1;
+            int lanes = r < cross.size() ? cross.get(r).size() : 0;
+            double t = rowTop(first, last, top);
+            double h = rowBottom(first, last, bottom) - t;
+            dx[r] = left - x[first];
+            bandTop[r] = y;
+            dy[r] = y + (TOP - BAND_TOP) - t;
+            bandBottom[r] = y + (TOP - BAND_TOP) + h + 6;
+            rowRight[r] = x[last] + w[last] + dx[r] + COLUMN_GAP / 2;
+            wide = Math.max(wide, rowRight[r] + (lanes == 0 ? 0 : 10 + LANE * lanes) + MARGIN);
+            y = bandBottom[r] + (r + 1 < rows ? (lanes == 0 ? 0 : 10 + LANE * lanes) + ROW_GAP : 0);
+        }
+        width = wide;
+        height = y + MARGIN;
+        for (Map.Entry<String, Placed> e : nodes.entrySet()) {
+            Placed p = e.getValue();
+            int r = row(starts, p.column());
+            e.setValue(new Placed(p.node(), p.column(), p.x() + dx[r], p.y() + dy[r], p.w(), p.h(), p.lines()));
+        }
+        List<Band> moved = new ArrayList<>();
+        for (int b = 0; b < bands.size(); b++) {
+            Band band = bands.get(b);
+            int r = row(starts, bandColumns.get(b)[0]);
+            moved.add(new Band(band.label(), band.x0() + dx[r], band.x1() + dx[r], bandTop[r], bandBottom[r]));
+        }
+        bands.clear();
+        bands.addAll(moved);
+        // lanes: the segment whose upper end is highest takes the outermost lane on the right and the
+        // lowest below the row, and the innermost on the left, so that the lanes do not cross there
+        java.util.Map<String, double[]> lane = new java.util.HashMap<>(); // "route:segment" -> {right x, below y, left x}
+        for (int r = 0; r < cross.size(); r++) {
+            List<int[]> segs = new ArrayList<>(cross.get(r));
+            int row = r;
+            segs.sort(java.util.Comparator.comparingDouble(s -> upperY(s, starts, row, dy)));
+            int n = segs.size();
+            for (int j = 0; j < n; j++) {
+                int outer = n - 1 - j;
+                lane.put(segs.get(j)[0] + ":" + segs.get(j)[1], new double[] {rowRight[r] - COLUMN_GAP / 2 + 10
+                    + LANE * outer, bandBottom[r] + 10 + LANE * outer, left - 10 - LANE * j});
+            }
+        }
+        List<Route> out = new ArrayList<>();
+        for (int i = 0; i < routes.size(); i++) {
+            Route route = routes.get(i);
+            List<Integer> pc = pointColumns.get(i);
+            List<Point2D.Double> pts = new ArrayList<>();
+            List<Boolean> straight = new ArrayList<>();
+            for (int k = 0; k < pc.size(); k++) {
+                Point2D.Double p = route.points().get(k);
+                int r = row(starts, pc.get(k));
+                Point2D.Double q = new Point2D.Double(p.x + dx[r], p.y + dy[r]);
+                if (k > 0) {
+                    int rp = row(starts, pc.get(k - 1));
+                    double[] l = lane.get(i + ":" + (k - 1));
+                    if (rp != r && l != null) {
+                        Point2D.Double from = pts.get(pts.size() - 1);
+                        boolean down = r > rp;
+                        // down: out to the right, below the row, back to the left, into the next row
+                        double[][] via = down
+                                ? new double[][] {{l[0], from.y}, {l[0], l[1]}, {l[2], l[1]}, {l[2], q.y}}
+                                : new double[][] {{l[2], from.y}, {l[2], l[1]}, {l[0], l[1]}, {l[0], q.y}};
+                        for (double[] v : via) {
+                            pts.add(new Point2D.Double(v[0], v[1]));
+                            straight.add(true);
+                        }
+                        straight.add(true);
+                        pts.add(q);
+                        continue;
+                    }
+                    straight.add(route.straight().get(k - 1));
+                }
+                pts.add(q);
+            }
+            out.add(new Route(route.edge(), pts, straight, route.feedback(), route.backward()));
+        }
+        routes.clear();
+        routes.addAll(out);
+    }
+
+    /**
+     * In each row, moves the lines that pass above (below) all of the row's nodes to just above
+     * (below) them, one lane apart, the nearest first: a long edge crossing a row would otherwise
+     * keep the height it had in the unwrapped layout and leave the row tall and empty. Then sets
+     * each column's top and bottom to what its row now holds.
+     */
+    private void tuckSlots(int[] starts, double[] top, double[] bottom, int columns) {
+        int rows = starts.length;
+        double[] nodeTop = new double[rows];
+        double[] nodeBottom = new double[rows];
+        java.util.Arrays.fill(nodeTop, Double.MAX_VALUE);
+        java.util.Arrays.fill(nodeBottom, -Double.MAX_VALUE);
+        for (Placed p : nodes.values()) {
+            int r = row(starts, p.column());
+            nodeTop[r] = Math.min(nodeTop[r], p.y());
+            nodeBottom[r] = Math.max(nodeBottom[r], p.y() + p.h());
+        }
+        double[] rowTop = nodeTop.clone();
+        double[] rowBottom = nodeBottom.clone();
+        for (int r = 0; r < rows; r++) {
+            if (nodeTop[r] == Double.MAX_VALUE) {
+                continue;
+            }
+            List<List<Point2D.Double>> above = new ArrayList<>();
+            List<List<Point2D.Double>> below = new ArrayList<>();
+            for (int i = 0; i < routes.size(); i++) {
+                List<Point2D.Double> pts = routes.get(i).points();
+                List<Integer> pc = pointColumns.get(i);
+                List<Point2D.Double> inRow = new ArrayList<>();
+                for (int k = 1; k + 1 < pts.size(); k++) {
+                    if (row(starts, pc.get(k)) == r) {
+                        inRow.add(pts.get(k));
+                    }
+                }
+                double t = nodeTop[r];
+                double b = nodeBottom[r];
+                if (!inRow.isEmpty() && inRow.stream().allMatch(p -> p.y < t - GAP / 2)) {
+                    above.add(inRow);
+                } else if (!inRow.isEmpty() && inRow.stream().allMatch(p -> p.y > b + GAP / 2)) {
+                    below.add(inRow);
+                }
+            }
+            above.sort(Comparator.comparingDouble(l -> -l.stream().mapToDouble(p -> p.y).max().orElse(0)));
+            below.sort(Comparator.comparingDouble(l -> l.stream().mapToDouble(p -> p.y).min().orElse(0)));
+            for (int j = 0; j < above.size(); j++) {
+                double y = nodeTop[r] - GAP - LANE * j;
+                above.get(j).forEach(p -> p.y = y);
+                rowTop[r] = Math.min(rowTop[r], y - SLOT);
+            }
+            for (int j = 0; j < below.size(); j++) {
+                double y = nodeBottom[r] + GAP + LANE * j;
+                below.get(j).forEach(p -> p.y = y);
+                rowBottom[r] = Math.max(rowBottom[r], y + SLOT);
+            }
+        }
+        for (int c = 0; c < columns; c++) {
+            int r = row(starts, c);
+            if (rowTop[r] != Double.MAX_VALUE) {
+                top[c] = rowTop[r];
+                bottom[c] = rowBottom[r];
+            }
+        }
+    }
+
+    /** @return the y, in the wrapped layout, of a crossing segment's end in the upper row */
+    private double upperY(int[] seg, int[] starts, int upper, double[] dy) {
+        List<Integer> pc = pointColumns.get(seg[0]);
+        int k = row(starts, pc.get(seg[1])) == upper ? seg[1] : seg[1] + 1;
+        return routes.get(seg[0]).points().get(k).y + dy[upper];
     }
 
     private static String firstWriter(MindGraph g, String memory) {

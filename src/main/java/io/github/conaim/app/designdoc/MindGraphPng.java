@@ -2,7 +2,7 @@ package io.github.conaim.app.designdoc;
 
 import io.github.conaim.piaget.design.*;
 
-import io.github.conaim.core.io.AtomicFiles;
+import io.github.conaim.app.report.Figures;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Font;
@@ -17,16 +17,13 @@ import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.List;
-import javax.imageio.ImageIO;
 
 /**
- * Draws a {@link MindGraph} as a PNG with Java2D alone (no Graphviz): the {@link GraphLayout}
- * columns on shaded cycle-phase bands, codelets as boxes, memory objects as ellipses, memory
+ * Draws a {@link MindGraph} as a PNG, and the same drawing as an SVG beside it, with Java2D alone
+ * (no Graphviz): the {@link GraphLayout} columns, wrapped into rows of whole phases when the graph
+ * is long, on shaded cycle-phase bands, codelets as boxes, memory objects as ellipses, memory
  * containers as double octagons; inputs grey, outputs blue, reads of the previous cycle's value
  * dashed red running right to left, broadcasts dotted; a title and a legend.
  */
@@ -54,30 +51,66 @@ public final class MindGraphPng {
      * @return the image
      */
     public static BufferedImage render(MindGraph graph, String title) {
-        FontMetrics fm = metrics(LABEL);
-        GraphLayout layout = GraphLayout.of(graph, new GraphLayout.TextMeasure() {
-            @Override
-            public double width(String line) {
-                return fm.stringWidth(line);
-            }
-
-            @Override
-            public double lineHeight() {
-                return fm.getHeight();
-            }
-        });
-        int titleW = metrics(TITLE).stringWidth(title) + (int) (2 * GraphLayout.MARGIN);
-        int w = (int) Math.ceil(Math.max(Math.max(layout.width, titleW), 720));
-        int h = (int) Math.ceil(layout.height + LEGEND_H);
-        BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        Drawing d = new Drawing(graph, title);
+        BufferedImage img = new BufferedImage(d.width, d.height, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         try {
+            d.paint(g);
+        } finally {
+            g.dispose();
+        }
+        return img;
+    }
+
+    /**
+     * Renders and writes a PNG and, beside it, an SVG of the same drawing ({@link Figures#svgOf}),
+     * each atomically (temporary file, then rename).
+     *
+     * @param graph  the graph
+     * @param title  the title
+     * @param target the PNG
+     * @return the image written
+     */
+    public static BufferedImage write(MindGraph graph, String title, Path target) {
+        Drawing d = new Drawing(graph, title);
+        BufferedImage img = render(graph, title);
+        Figures.write(target, d.width, d.height, d::paint);
+        return img;
+    }
+
+    /** The laid-out graph and its size. */
+    private static final class Drawing {
+        final GraphLayout layout;
+        final String title;
+        final int width;
+        final int height;
+
+        Drawing(MindGraph graph, String title) {
+            FontMetrics fm = metrics(LABEL);
+            this.layout = GraphLayout.of(graph, new GraphLayout.TextMeasure() {
+                @Override
+                public double width(String line) {
+                    return fm.stringWidth(line);
+                }
+
+                @Override
+                public double lineHeight() {
+                    return fm.getHeight();
+                }
+            });
+            this.title = title;
+            int titleW = metrics(TITLE).stringWidth(title) + (int) (2 * GraphLayout.MARGIN);
+            this.width = (int) Math.ceil(Math.max(Math.max(layout.width, titleW), 720));
+            this.height = (int) Math.ceil(layout.height + LEGEND_H);
+        }
+
+        void paint(Graphics2D g) {
             g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
             g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
             g.setColor(Color.WHITE);
-            g.fillRect(0, 0, w, h);
-            drawBands(g, layout, h);
+            g.fillRect(0, 0, width, height);
+            drawBands(g, layout);
             g.setFont(TITLE);
             g.setColor(BORDER);
             g.drawString(title, (float) GraphLayout.MARGIN, 22f);
@@ -88,32 +121,7 @@ public final class MindGraphPng {
                 drawNode(g, p);
             }
             drawLegend(g, layout.height + 6);
-        } finally {
-            g.dispose();
         }
-        return img;
-    }
-
-    /**
-     * Renders and writes a PNG atomically (temporary file, then rename).
-     *
-     * @param graph  the graph
-     * @param title  the title
-     * @param target the file
-     * @return the image written
-     */
-    public static BufferedImage write(MindGraph graph, String title, Path target) {
-        BufferedImage img = render(graph, title);
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        try {
-            if (!ImageIO.write(img, "png", out)) {
-                throw new IllegalStateException("no PNG writer in this Java runtime");
-            }
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot encode the PNG for " + target, e);
-        }
-        AtomicFiles.writeBytes(target, out.toByteArray());
-        return img;
     }
 
     private static FontMetrics metrics(Font f) {
@@ -127,17 +135,17 @@ public final class MindGraphPng {
         }
     }
 
-    private static void drawBands(Graphics2D g, GraphLayout layout, int h) {
+    private static void drawBands(Graphics2D g, GraphLayout layout) {
         g.setFont(PHASE);
         FontMetrics fm = g.getFontMetrics();
         int i = 0;
         for (GraphLayout.Band b : layout.bands) {
             g.setColor(BANDS[i++ % BANDS.length]);
-            Shape band = new Rectangle2D.Double(b.x0(), 32, b.x1() - b.x0(), layout.height - 32 - 6);
+            Shape band = new Rectangle2D.Double(b.x0(), b.y0(), b.x1() - b.x0(), b.y1() - b.y0());
             g.fill(band);
             g.setColor(new Color(0x88, 0x88, 0x88));
             int tw = fm.stringWidth(b.label());
-            g.drawString(b.label(), (float) ((b.x0() + b.x1()) / 2 - tw / 2.0), 48f);
+            g.drawString(b.label(), (float) ((b.x0() + b.x1()) / 2 - tw / 2.0), (float) (b.y0() + 16));
         }
     }
 
@@ -160,8 +168,7 @@ public final class MindGraphPng {
         for (int i = 0; !same && i + 1 < pts.size(); i++) {
             Point2D.Double a = pts.get(i);
             Point2D.Double b = pts.get(i + 1);
-            boolean throughSlot = i % 2 == 1; // points come as: port, (slot in, slot out)*, port
-            if (throughSlot && pts.size() > 2) {
+            if (r.straight().get(i)) { // through a slot, or around the end of a row
                 path.lineTo(b.x, b.y);
             } else {
                 double dx = (b.x - a.x) / 2;
@@ -170,7 +177,8 @@ public final class MindGraphPng {
         }
         g.draw(path);
         Point2D.Double end = pts.get(pts.size() - 1);
-        boolean pointsLeft = r.backward() || same;
+        // the arrow points the way the last segment runs
+        boolean pointsLeft = same || pts.get(pts.size() - 2).x > end.x;
         arrow(g, end, pointsLeft);
     }
 

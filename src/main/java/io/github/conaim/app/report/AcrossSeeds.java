@@ -2,7 +2,6 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.experiment.*;
 
-import io.github.conaim.experiment.WindowStatistics;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -12,10 +11,9 @@ import java.util.List;
  * <p>Two kinds are used. A number per seed (its test-phase mean action count, its mean reward in a
  * window) is summarised by {@link #estimate}: the mean and the <em>sample</em> standard deviation
  * (n − 1) across seeds, the spread one would expect between independent repetitions. Training curves
- * are {@link #pooledWindows pooled}: window w holds the episodes [w·size, (w+1)·size) of every seed,
- * and its mean ± (population) std is taken over all of them, so with one seed the curve is exactly
- * the thesis's mean ± std per window of episodes (Figs. 7.7–7.14), and with several the band also
- * holds the spread between seeds.
+ * take {@link #seedWindows each seed's mean per window} of episodes ([w·size, (w+1)·size)) and draw
+ * the mean of those across seeds with its 95% Student-t interval: the uncertainty of the mean
+ * between independent repetitions, not the spread of the episodes within a window.
  */
 public final class AcrossSeeds {
 
@@ -59,14 +57,46 @@ public final class AcrossSeeds {
     }
 
     /**
-     * Pools the seeds' series per window of {@code size} entries; seeds may have different lengths
-     * (a window holds what each seed has of it).
+     * One window of a training curve across seeds.
+     *
+     * @param first the window's first episode
+     * @param end   one past its last episode in the longest series (where the curve draws it: the
+     *              episodes done by then)
+     * @param seeds each seed's mean over its episodes of the window, NaN for a seed without any
+     * @param mean  the mean of the seeds' values
+     * @param low   the lower end of the mean's 95% Student-t interval across those seeds, raised to
+     *              the floor if below it; NaN with fewer than two seeds
+     * @param high  its upper end, likewise
+     * @param n     the seeds with episodes in the window
+     */
+    public record SeedWindow(int first, int end, double[] seeds, double mean, double low, double high, int n) {
+
+        /** Copies the seeds' values. */
+        public SeedWindow {
+            seeds = seeds.clone();
+        }
+
+        /** @return each seed's mean over the window (a copy) */
+        @Override
+        public double[] seeds() {
+            return seeds.clone();
+        }
+    }
+
+    /**
+     * Each seed's mean per window of {@code size} entries, and across the seeds their mean with its
+     * 95% Student-t interval ({@link Statistics#meanCi}: t(0.975, n − 1) · s / √n over the n seeds'
+     * values, not over the pooled episodes). Seeds may have different lengths: a window holds the
+     * seeds that have entries in it. The interval is clamped at {@code floor} (0 for counts, which
+     * cannot be negative; {@code Double.NEGATIVE_INFINITY} for none).
      *
      * @param series one series per seed (e.g. the reward of each training episode)
+     * @param size   entries per window
+     * @param floor  the least value the interval may reach
      * @return one window per {@code size} entries of the longest series
      * @throws IllegalArgumentException if {@code size} is not positive
      */
-    public static List<WindowStatistics.Window> pooledWindows(List<double[]> series, int size) {
+    public static List<SeedWindow> seedWindows(List<double[]> series, int size, double floor) {
         if (size <= 0) {
             throw new IllegalArgumentException("window size must be positive, got " + size);
         }
@@ -74,20 +104,29 @@ public final class AcrossSeeds {
         for (double[] s : series) {
             longest = Math.max(longest, s.length);
         }
-        List<WindowStatistics.Window> out = new ArrayList<>();
+        List<SeedWindow> out = new ArrayList<>();
         for (int start = 0; start < longest; start += size) {
-            List<Double> pool = new ArrayList<>();
-            for (double[] s : series) {
-                for (int i = start; i < Math.min(s.length, start + size); i++) {
-                    pool.add(s[i]);
+            double[] perSeed = new double[series.size()];
+            List<Double> present = new ArrayList<>();
+            for (int k = 0; k < series.size(); k++) {
+                double[] s = series.get(k);
+                int to = Math.min(s.length, start + size);
+                if (to <= start) {
+                    perSeed[k] = Double.NaN;
+                    continue;
                 }
+                double sum = 0;
+                for (int i = start; i < to; i++) {
+                    sum += s[i];
+                }
+                perSeed[k] = sum / (to - start);
+                present.add(perSeed[k]);
             }
-            double[] values = new double[pool.size()];
-            for (int i = 0; i < values.length; i++) {
-                values[i] = pool.get(i);
-            }
-            WindowStatistics.Window w = WindowStatistics.all(values);
-            out.add(new WindowStatistics.Window(start, w.count(), w.mean(), w.std()));
+            Statistics.Estimate ci = Statistics.meanCi(present.stream().mapToDouble(Double::doubleValue).toArray());
+            double low = Double.isNaN(ci.low()) ? Double.NaN : Math.max(floor, ci.low());
+            double high = Double.isNaN(ci.high()) ? Double.NaN : Math.max(floor, ci.high());
+            out.add(new SeedWindow(start, start + Math.min(size, longest - start), perSeed, ci.value(), low, high,
+                    present.size()));
         }
         return out;
     }

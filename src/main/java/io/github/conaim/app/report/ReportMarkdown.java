@@ -544,7 +544,8 @@ final class ReportMarkdown {
     private void image(String name, String alt) {
         Optional<String> link = plots.link(name);
         if (link.isPresent()) {
-            line("![" + alt + "](" + link.get() + ")");
+            // the image links its SVG, for print
+            line("[![" + alt + "](" + link.get() + ")](" + link.get().replaceFirst("\\.png$", ".svg") + ")");
             line();
         } else {
             plots.failure(name).ifPresent(why -> {

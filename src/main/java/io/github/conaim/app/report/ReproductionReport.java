@@ -30,8 +30,9 @@ import java.util.stream.Stream;
  * beside the thesis's table of SPEC §7 ({@link ThesisMeasure} says what is counted), every action's
  * test counts, the training curves, the trajectories and attention of the lowest seed, the
  * statements of what agrees with the thesis (all computed), the parameters, seeds, wall times and
- * cycles per second, and the incomplete runs. Plots are written first, the markdown last, each
- * atomically; PNGs of an earlier report that this one no longer draws are removed.
+ * cycles per second, and the incomplete runs. Plots are written first, each as PNG and SVG, the
+ * markdown last, each file atomically; plots of an earlier report that this one no longer draws are
+ * removed.
  */
 public final class ReproductionReport {
 
@@ -51,7 +52,7 @@ public final class ReproductionReport {
     }
 
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(ReproductionReport.class);
-    private static final Pattern OUR_PLOT = Pattern.compile("EXP\\d\\d-.*\\.png");
+    private static final Pattern OUR_PLOT = Pattern.compile("EXP\\d\\d-.*\\.(png|svg)");
 
     private ReproductionReport() {
     }
@@ -142,7 +143,7 @@ public final class ReproductionReport {
             RunResult first = s.first();
             if (!first.testTrajectories().isEmpty()) {
                 draw(plotDir, trajectoryPlot(c), written, failed,
-                        p -> renderer.render(c.experiment().scene(), first.testTrajectories(), p));
+                        p -> renderer.render(first, p));
             }
             if (s.hasAttention()) {
                 draw(plotDir, attentionPlot(c), written, failed, p -> Plots.attention(c.slug() + ", seed "
@@ -207,7 +208,8 @@ public final class ReproductionReport {
         try (Stream<Path> files = Files.list(dir)) {
             for (Path f : files.collect(Collectors.toList())) {
                 String n = f.getFileName().toString();
-                if (OUR_PLOT.matcher(n).matches() && !keep.contains(n)) {
+                if (OUR_PLOT.matcher(n).matches() && !keep.contains(n)
+                        && !keep.contains(n.replaceFirst("\\.svg$", ".png"))) {
                     Files.deleteIfExists(f);
                 }
             }

@@ -8,9 +8,6 @@ import io.github.conaim.experiment.StudyAnalysis.Scores;
 import io.github.conaim.experiment.StudyAnalysis.SettingResult;
 import io.github.conaim.experiment.SweepDesign;
 import java.awt.Color;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -21,7 +18,6 @@ import java.util.Map;
 import java.util.function.Function;
 import org.knowm.xchart.CategoryChart;
 import org.knowm.xchart.CategoryChartBuilder;
-import org.knowm.xchart.VectorGraphicsEncoder;
 import org.knowm.xchart.style.Styler;
 
 /**
@@ -178,8 +174,9 @@ public final class SensitivityReport {
                 }
                 md.append('\n');
             }
-            md.append("\n![main effects on ").append(sc.name()).append("](").append(plots.getFileName()).append('/')
-                    .append(sc.name()).append(".png)\n\n");
+            String link = plots.getFileName() + "/" + sc.name();
+            md.append("\n[![main effects on ").append(sc.name()).append("](").append(link).append(".png)](").append(link)
+                    .append(".svg)\n\n");
             writePlot(all, d, relevant, sc, plots.resolve(sc.name()));
         }
 
@@ -380,9 +377,18 @@ public final class SensitivityReport {
         CategoryChart chart = new CategoryChartBuilder().width(1100).height(520)
                 .title("Main effects on " + sc.name() + " (second level minus first, 95% interval)")
                 .xAxisTitle("factor").yAxisTitle(sc.name()).build();
-        chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideNE);
+        chart.getStyler().setLegendPosition(Styler.LegendPosition.OutsideS); // clear of the bars
+        chart.getStyler().setLegendLayout(Styler.LegendLayout.Horizontal);
         chart.getStyler().setChartBackgroundColor(Color.WHITE);
+        chart.getStyler().setPlotBackgroundColor(Color.WHITE);
+        chart.getStyler().setChartTitleBoxVisible(false);
+        chart.getStyler().setChartTitleFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.BOLD, 15));
+        chart.getStyler().setAxisTitleFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 13));
+        chart.getStyler().setAxisTickLabelsFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12));
+        chart.getStyler().setLegendFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12));
         chart.getStyler().setPlotGridVerticalLinesVisible(false);
+        chart.getStyler().setPlotGridLinesColor(new Color(0xe6e6e6));
+        chart.getStyler().setPlotGridLinesStroke(new java.awt.BasicStroke(1f)); // solid: smaller SVG
         chart.getStyler().setXAxisLabelRotation(30);
         List<String> names = new ArrayList<>();
         for (SweepDesign.Factor f : fs) {
@@ -399,14 +405,7 @@ public final class SensitivityReport {
             }
             chart.addSeries(c.slug(), names, y, err);
         }
-        AtomicFiles.writeBytes(base.resolveSibling(base.getFileName() + ".png"), Plots.png(chart));
-        try {
-            ByteArrayOutputStream out = new ByteArrayOutputStream();
-            VectorGraphicsEncoder.saveVectorGraphic(chart, out, VectorGraphicsEncoder.VectorGraphicsFormat.SVG);
-            AtomicFiles.writeBytes(base.resolveSibling(base.getFileName() + ".svg"), out.toByteArray());
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + base + ".svg: " + e.getMessage(), e);
-        }
+        Figures.write(chart, base.resolveSibling(base.getFileName() + ".png"));
     }
 
     private static double[] arr(List<Double> v) {

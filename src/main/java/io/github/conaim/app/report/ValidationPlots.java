@@ -23,7 +23,8 @@ import org.knowm.xchart.style.markers.SeriesMarkers;
 /**
  * The plots of the attentional modules validation (thesis §6.6): a map of the 8 directions over
  * time as 8 stacked rows with the winner and the Braitenberg robot's direction, and the mean
- * attentional course around winners. Same style as {@link Plots}; files are written atomically.
+ * attentional course around winners. Same style as {@link Plots}; each plot is written as PNG and
+ * SVG, each file atomically.
  */
 public final class ValidationPlots {
 
@@ -81,27 +82,16 @@ public final class ValidationPlots {
         chart.getStyler().setYAxisMin(-0.6);
         chart.getStyler().setYAxisMax(size - 0.4);
         chart.getStyler().setYAxisDecimalPattern("0");
-        chart.getStyler().setMarkerSize(4);
+        chart.getStyler().setMarkerSize(8);
         for (int i = 0; i < size; i++) {
             double base = centred ? i : i - 0.45;
-            double[] px = new double[2 * n];
-            double[] py = new double[2 * n];
+            double[] top = new double[n];
             for (int k = 0; k < n; k++) {
                 double v = trace.get(k).value(kind, i);
-                double h = Double.isNaN(v) ? 0 : scale * (centred ? v - 1.0 : v);
-                px[k] = t[k];
-                py[k] = base + h;
-                px[2 * n - 1 - k] = t[k];
-                py[2 * n - 1 - k] = base;
+                top[k] = base + (Double.isNaN(v) ? 0 : scale * (centred ? v - 1.0 : v));
             }
-            Color c = Plots.PALETTE[i % Plots.PALETTE.length];
-            XYSeries row = chart.addSeries(kind.label() + " " + i, px, py);
-            row.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.PolygonArea);
-            row.setFillColor(new Color(c.getRed(), c.getGreen(), c.getBlue(), 140));
-            row.setLineColor(c);
-            row.setLineStyle(new BasicStroke(0.6f));
-            row.setMarker(SeriesMarkers.NONE);
-            row.setShowInLegend(false);
+            Plots.row(chart, kind.label() + " " + i, t, top, base, Plots.PALETTE[i % Plots.PALETTE.length], 140, 0.6f);
+            chart.getSeriesMap().get(kind.label() + " " + i).setShowInLegend(false);
         }
         List<Double> rx = new ArrayList<>();
         List<Double> ry = new ArrayList<>();
@@ -112,12 +102,13 @@ public final class ValidationPlots {
             }
         }
         if (!rx.isEmpty()) {
-            XYSeries robot = chart.addSeries("Braitenberg robot (ground truth)",
+            XYSeries robot = chart.addSeries("the Braitenberg robot's direction (ground truth)   ",
                     rx.stream().mapToDouble(Double::doubleValue).toArray(),
                     ry.stream().mapToDouble(Double::doubleValue).toArray());
             robot.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
+            // wider than the winner's line drawn over it, so both show where they agree
             robot.setMarker(SeriesMarkers.CIRCLE);
-            robot.setMarkerColor(new Color(90, 90, 90, 110));
+            robot.setMarkerColor(new Color(255, 140, 0, 150));
         }
         addWinner(chart, trace, t);
         Plots.write(chart, png);
@@ -143,27 +134,22 @@ public final class ValidationPlots {
 
     /**
      * The attentional map at each recorded winner's index, averaged over the winners, against the
-     * time since it fired; with SPEC §5's course of a lone winner, 1 + δ(Δ), for comparison, and
-     * the same mean of every other run given (e.g. the IOR-off control, flat at 1).
+     * time since it fired: one panel per direction score, with shared axes, each holding that score's
+     * runs (IOR on as a line, the IOR-off control as a line with a marker every half second, so that it
+     * shows where it lies on SPEC §5's course of a lone winner, 1 + δ(Δ), the thin dark line drawn
+     * over both in every panel).
      *
      * @param title the chart's title
      * @param runs  the runs to draw, labelled by their settings
      * @param ior   the course parameters of the lone-winner reference
-     * @param png   the file to write
+     * @param png   the file to write (and its SVG beside it)
      */
     public static void course(String title, List<ValidationExperiment.Result> runs, IorParameters ior, Path png) {
         if (runs.isEmpty()) {
             throw new IllegalArgumentException("a course plot needs at least one run");
         }
-        XYChart chart = new XYChartBuilder().width(WIDTH).height(COURSE_HEIGHT).title(title)
-                .xAxisTitle("time since the winner fired, s").yAxisTitle("attentional map M at the winner's index").build();
-        Plots.style(chart.getStyler());
-        chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideNE);
-        chart.getStyler().setXAxisDecimalPattern("0.#");
-        chart.getStyler().setXAxisTickMarkSpacingHint(70);
         ExponentialInhibitionOfReturn reference = new ExponentialInhibitionOfReturn(ior);
-        // the lone winner at 10 ms steps plus its exact peaks; the uneven union of x values also
-        // keeps XChart from putting a tick at every 100 ms sample
+        // the lone winner at 10 ms steps plus its exact peaks
         double peakX = Math.log(ior.tauMMs() / ior.tauSMs()) * ior.tauMMs() * ior.tauSMs() / (ior.tauMMs() - ior.tauSMs());
         java.util.TreeSet<Double> at = new java.util.TreeSet<>();
         for (long d = 0; d <= ior.courseMs(); d += 10) {
@@ -174,32 +160,91 @@ public final class ValidationPlots {
         double[] x = new double[at.size()];
         double[] y = new double[at.size()];
         int p = 0;
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
         for (double d : at) {
             x[p] = d / 1000.0;
             y[p] = 1.0 + amplitude(reference, ior, d);
+            lo = Math.min(lo, y[p]);
+            hi = Math.max(hi, y[p]);
             p++;
         }
-        XYSeries lone = chart.addSeries("a lone winner (SPEC §5)", x, y);
-        lone.setLineColor(new Color(150, 150, 150));
-        lone.setLineStyle(new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {6f, 4f}, 0f));
-        lone.setMarker(SeriesMarkers.NONE);
-        for (int r = 0; r < runs.size(); r++) {
-            ValidationExperiment.Result run = runs.get(r);
-            ValidationMetrics m = run.metrics();
-            double[] mean = m.courseMean();
-            double[] rx = new double[mean.length];
-            for (int j = 0; j < mean.length; j++) {
-                rx[j] = j * m.periodMs() / 1000.0;
+        java.util.Map<String, List<ValidationExperiment.Result>> byScore = new java.util.LinkedHashMap<>();
+        for (ValidationExperiment.Result r : runs) {
+            byScore.computeIfAbsent(r.settings().score().toString(), k -> new ArrayList<>()).add(r);
+            for (double v : r.metrics().courseMean()) {
+                if (Double.isFinite(v) && r.metrics().courseWinners() > 0) {
+                    lo = Math.min(lo, v);
+                    hi = Math.max(hi, v);
+                }
             }
-            if (m.courseWinners() == 0) {
-                continue;
-            }
-            XYSeries s = chart.addSeries(String.format(Locale.ROOT, "%s, IOR %s: mean of %d winners",
-                    run.settings().score(), run.settings().ior() ? "on" : "off", m.courseWinners()), rx, mean);
-            s.setLineColor(Plots.PALETTE[r % Plots.PALETTE.length]);
-            s.setLineStyle(new BasicStroke(2f));
-            s.setMarker(SeriesMarkers.NONE);
         }
-        Plots.write(chart, png);
+        double[] range = Plots.niceRange(lo, hi);
+        int columns = Math.min(2, byScore.size());
+        List<XYChart> panels = new ArrayList<>();
+        for (java.util.Map.Entry<String, List<ValidationExperiment.Result>> e : byScore.entrySet()) {
+            List<String> counts = new ArrayList<>();
+            for (ValidationExperiment.Result r : e.getValue()) {
+                counts.add(String.format(Locale.ROOT, "IOR %s: %d winners", r.settings().ior() ? "on" : "off",
+                        r.metrics().courseWinners()));
+            }
+            XYChart chart = Plots.panel(e.getKey() + " (" + String.join(", ", counts) + ")", columns == 1 ? 900 : 470,
+                    360);
+            chart.getStyler().setXAxisMin(0.0);
+            chart.getStyler().setXAxisMax(ior.courseMs() / 1000.0);
+            chart.getStyler().setYAxisMin(range[0]);
+            chart.getStyler().setYAxisMax(range[1]);
+            chart.getStyler().setXAxisDecimalPattern("0.#");
+            chart.getStyler().setMarkerSize(5);
+            for (ValidationExperiment.Result run : e.getValue()) {
+                ValidationMetrics m = run.metrics();
+                if (m.courseWinners() == 0) {
+                    continue;
+                }
+                double[] mean = m.courseMean();
+                double[] rx = new double[mean.length];
+                for (int j = 0; j < mean.length; j++) {
+                    rx[j] = j * m.periodMs() / 1000.0;
+                }
+                boolean on = run.settings().ior();
+                XYSeries s = chart.addSeries("IOR " + (on ? "on" : "off"), rx, mean);
+                s.setLineColor(on ? IOR_ON : IOR_OFF);
+                s.setLineStyle(new BasicStroke(on ? 2.2f : 1.6f));
+                s.setMarker(SeriesMarkers.NONE);
+                if (!on) { // a marker every half second, so that the reference line shows between them
+                    int every = (int) Math.max(1, Math.round(500.0 / m.periodMs()));
+                    int k = (mean.length + every - 1) / every;
+                    double[] mx = new double[k];
+                    double[] my = new double[k];
+                    for (int j = 0; j < k; j++) {
+                        mx[j] = rx[j * every];
+                        my[j] = mean[j * every];
+                    }
+                    XYSeries marks = chart.addSeries("IOR off, markers", mx, my);
+                    marks.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
+                    marks.setMarker(SeriesMarkers.SQUARE);
+                    marks.setMarkerColor(IOR_OFF);
+                }
+            }
+            // the reference last and thin, so that it never hides a run's line
+            XYSeries lone = chart.addSeries("a lone winner", x, y);
+            lone.setLineColor(LONE);
+            lone.setLineStyle(LONE_STROKE);
+            lone.setMarker(SeriesMarkers.NONE);
+            panels.add(chart);
+        }
+        List<PanelFigure.LegendItem> legend = List.of(
+                PanelFigure.LegendItem.line("IOR on: mean over its winners", IOR_ON, 2.2f),
+                new PanelFigure.LegendItem("IOR off (control): mean over its winners", IOR_OFF, new BasicStroke(1.6f),
+                        false, SeriesMarkers.SQUARE),
+                PanelFigure.LegendItem.stroke("a lone winner, 1 + δ(Δ) (SPEC §5)", LONE, LONE_STROKE));
+        // (a dash pattern would not show: the reference is drawn in 10 ms segments of about a pixel)
+        new PanelFigure(title, panels, columns, "time since the winner fired, s",
+                "attentional map M at the winner's index", List.of(legend), 6).write(png);
     }
+
+    private static final Color IOR_ON = Plots.PALETTE[0];
+    private static final Color IOR_OFF = Plots.PALETTE[1];
+    private static final Color LONE = new Color(70, 70, 70);
+    private static final BasicStroke LONE_STROKE = new BasicStroke(1.2f);
 }

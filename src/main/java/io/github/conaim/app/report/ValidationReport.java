@@ -56,10 +56,14 @@ public final class ValidationReport {
     private final Scene scene;
     private final double seconds;
     private final List<Result> results;
-    private final Map<String, BufferedImage> frames;
+    private final Map<String, Frame> frames;
+
+    /** A scene frame drawn twice: the image for the PNG and the SVG of the same drawing. */
+    private record Frame(BufferedImage image, byte[] svg) {
+    }
     private final Map<String, String> frameCaptions;
 
-    private ValidationReport(Scene scene, double seconds, List<Result> results, Map<String, BufferedImage> frames,
+    private ValidationReport(Scene scene, double seconds, List<Result> results, Map<String, Frame> frames,
             Map<String, String> frameCaptions) {
         this.scene = scene;
         this.seconds = seconds;
@@ -79,7 +83,7 @@ public final class ValidationReport {
      */
     public static ValidationReport run(Scene scene, double seconds, List<DirectionScore> scores, long seed) {
         List<Result> results = new ArrayList<>();
-        Map<String, BufferedImage> frames = new LinkedHashMap<>();
+        Map<String, Frame> frames = new LinkedHashMap<>();
         Map<String, String> captions = new LinkedHashMap<>();
         for (DirectionScore score : scores) {
             Settings on = new Settings(seconds, score, true, seed,
@@ -87,7 +91,7 @@ public final class ValidationReport {
             FrameCapture capture = new FrameCapture(scene, frameTimeMs(seconds), score);
             results.add(new ValidationExperiment(scene, on).run(capture));
             if (capture.image != null) {
-                frames.put(on.slug(), capture.image);
+                frames.put(on.slug(), new Frame(capture.image, capture.svg));
                 captions.put(on.slug(), capture.caption);
             }
             results.add(new ValidationExperiment(scene, on.withIor(false)).run());
@@ -106,6 +110,7 @@ public final class ValidationReport {
         private final long fromMs;
         private final DirectionScore score;
         private BufferedImage image;
+        private byte[] svg;
         private String caption;
         private boolean matched;
 
@@ -127,7 +132,9 @@ public final class ValidationReport {
                         s.robotInView() ? "  (robot at " + s.robotIndex() + ")" : "  (robot behind)");
                 double[] l = s.map(MapKind.SALIENCE);
                 Overlay o = Overlay.SENSORS.withWinner(s.winner()).withCaption(caption);
-                image = renderer.render(world, l == null ? o : o.withSalience(l));
+                Overlay overlay = l == null ? o : o.withSalience(l);
+                image = renderer.render(world, overlay);
+                svg = Figures.svg(renderer.width(), renderer.height(), g -> renderer.paint(g, world, overlay));
                 matched = at;
             }
         }
@@ -169,7 +176,7 @@ public final class ValidationReport {
     /**
      * Writes every trace, the summary and the plots into {@code dir}.
      *
-     * @return the PNG files written, in report order
+     * @return the PNG files written, in report order (each has its SVG beside it)
      * @throws UncheckedIOException naming a file that cannot be written
      */
     public List<Path> write(Path dir) {
@@ -185,10 +192,11 @@ public final class ValidationReport {
                         MapKind.ATTENTIONAL, att);
                 pngs.add(sal);
                 pngs.add(att);
-                BufferedImage frame = frames.get(r.settings().slug());
+                Frame frame = frames.get(r.settings().slug());
                 if (frame != null) {
                     Path f = dir.resolve(frameFile(r.settings()));
-                    WorldRenderer.writePng(frame, f);
+                    WorldRenderer.writePng(frame.image(), f);
+                    AtomicFiles.writeBytes(Figures.svgOf(f), frame.svg());
                     pngs.add(f);
                 }
             }
@@ -216,9 +224,10 @@ public final class ValidationReport {
         try {
             Files.createDirectories(figures);
             for (Path p : pngs) {
-                Path target = figures.resolve(p.getFileName());
                 if (!Files.isSameFile(p.toAbsolutePath().getParent(), figures)) {
-                    Files.copy(p, target, StandardCopyOption.REPLACE_EXISTING);
+                    for (Path f : List.of(p, Figures.svgOf(p))) {
+                        Files.copy(f, figures.resolve(f.getFileName()), StandardCopyOption.REPLACE_EXISTING);
+                    }
                 }
             }
             Path summary = outDir.resolve(SUMMARY);
@@ -229,6 +238,11 @@ public final class ValidationReport {
             throw new UncheckedIOException("cannot copy the figures into " + figures + ": " + e.getMessage(), e);
         }
         AtomicFiles.writeString(report, markdown(base + "/", command));
+    }
+
+    /** A markdown image that links its SVG (for print). */
+    private static String image(String alt, String png) {
+        return "[![" + alt + "](" + png + ")](" + png.replaceFirst("\\.png$", ".svg") + ")\n\n";
     }
 
     private static IorParameters ior() {
@@ -467,21 +481,21 @@ public final class ValidationReport {
             }
             Settings s = r.settings();
             md.append("### ").append(s.score()).append(", IOR on\n\n");
-            md.append("![salience map over time](").append(figures).append(salienceFile(s)).append(")\n\n");
-            md.append("![attentional map over time](").append(figures).append(attentionalFile(s)).append(")\n\n");
+            md.append(image("salience map over time", figures + salienceFile(s)));
+            md.append(image("attentional map over time", figures + attentionalFile(s)));
             if (frames.containsKey(s.slug())) {
-                md.append("![scene frame](").append(figures).append(frameFile(s)).append(")\n\n");
+                md.append(image("scene frame", figures + frameFile(s)));
                 md.append("Frame: ").append(frameCaptions.get(s.slug())).append(". Laser rays in red, sonar cones in"
                         + " green, the winner's direction as the orange arrow, the salience map as the bar strip.\n\n");
             }
         }
         md.append("### Attentional course around winners\n\n");
-        md.append("![attentional course](").append(figures).append(courseFile()).append(")\n\n");
+        md.append(image("attentional course", figures + courseFile()));
         md.append("## Files\n\n");
         md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
                 + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
-                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots; with"
-                + " `--report` it also copies the plots and the summary next to the report. The traces are not"
+                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots"
+                + " (PNG, and SVG for print); with `--report` it also copies the plots and the summary next to the report. The traces are not"
                 + " committed: rerun the command to get them (the runs are deterministic).\n\n");
         md.append("Reproduce:\n\n```\n").append(command).append("\n```\n");
         return md.toString();
