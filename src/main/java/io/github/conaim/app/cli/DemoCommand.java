@@ -92,7 +92,8 @@ final class DemoCommand implements Callable<Integer> {
     @Option(names = "--frames", paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
     Integer frames;
 
-    @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles (a PNG, and an SVG beside it).")
+    @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles (a PNG, and an SVG"
+            + " beside it).")
     Path png;
 
     @Option(names = "--no-progress",

@@ -27,7 +27,7 @@ import picocli.CommandLine.Spec;
  * {@code conaim design}: shows an experiment designed with the six-step methodology of the
  * thesis's Fig. 5.1 (purpose, robotics equivalent, CONAIM modules, temporal course, deployment,
  * evaluation), as text, Graphviz DOT of its codelet/memory graph, or JSON, and draws the graph as
- * a PNG. Exits 1 when the design's own check fails (its output is still printed).
+ * a PNG with an SVG beside it. Exits 1 when the design's own check fails (its output is still printed).
  */
 @Command(name = "design",
         header = "Show an experiment design (Fig. 5.1) with its codelet/memory graph.", mixinStandardHelpOptions = true,

@@ -39,7 +39,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "report",
         header = "Merge result folders and write the reproduction report with its plots.", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Merge the result folders of finished runs and write the reproduction report (markdown) and"
-                + " its PNG plots, in a folder named after the report, beside it.",
+                + " its plots (PNG, and SVG for print), in a folder named after the report, beside it.",
             "By default the report goes under results/, never over a tracked file; --update-docs refreshes the"
                 + " committed docs/reproduction.md and its plots.",
             "A run folder is <slug>/seed-<n>/ (e.g. EXP02-salience/seed-1/) anywhere under RESULTS_DIR; it is"

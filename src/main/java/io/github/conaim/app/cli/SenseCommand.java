@@ -44,7 +44,8 @@ final class SenseCommand implements Callable<Integer> {
     @Option(names = "--reference", description = "Cast every ray with dyn4j's World.raycastClosest instead of the cached path.")
     boolean reference;
 
-    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the scene, robots and rays to this PNG file, and an SVG of it beside it.")
+    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the scene, robots and rays to this PNG file, and an SVG"
+            + " of it beside it.")
     Path png;
 
     @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,

@@ -27,7 +27,7 @@ import picocli.CommandLine.Spec;
             "Run the attentional modules validation (thesis §6.6): the attentive robot stands still among walls,"
                 + " objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is run"
                 + " with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json and"
-                + " PNG plots into --out, and with --report the markdown report (its figures go next to it).",
+                + " plots (PNG and SVG) into --out, and with --report the markdown report (its figures go next to it).",
             "Example: conaim validate --direction-score AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
 final class ValidateCommand implements Callable<Integer> {
 

@@ -1,7 +1,7 @@
 /**
  * Renders the designs of {@code io.github.conaim.piaget.design} for people: the six steps as text
  * ({@link io.github.conaim.app.designdoc.DesignText}), the codelet/memory graph as Graphviz DOT
- * ({@link io.github.conaim.app.designdoc.MindGraphDot}) or as a PNG drawn with Java2D
+ * ({@link io.github.conaim.app.designdoc.MindGraphDot}) or as a PNG (and SVG) drawn with Java2D
  * ({@link io.github.conaim.app.designdoc.MindGraphPng}, laid out by
  * {@link io.github.conaim.app.designdoc.GraphLayout}), and the generated section of
  * {@code docs/methodology.md} ({@link io.github.conaim.app.designdoc.MethodologyDoc}). Start with

@@ -39,7 +39,7 @@ import java.util.Map;
 /**
  * The attentional modules validation (thesis §6.6) as a set of runs and the files they make: for
  * each direction score, a run with SPEC §5's inhibition of return and a control without it; per
- * run a CSV trace; one {@code summary.json}; PNG plots of the IOR runs (salience and attentional
+ * run a CSV trace; one {@code summary.json}; plots (PNG and SVG) of the IOR runs (salience and attentional
  * maps over time with the winner, the attentional course around winners) and a frame of the
  * scene; and a markdown report whose every number comes from the runs. Deterministic: the same
  * scene and settings give the same files byte for byte.

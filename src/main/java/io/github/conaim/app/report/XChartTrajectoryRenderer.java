@@ -62,6 +62,17 @@ public final class XChartTrajectoryRenderer implements TrajectoryRenderer {
         }
     };
 
+    /** The marker of an end without a collision: a bold cross. */
+    static final Marker END = new Marker() {
+        @Override
+        public void paint(Graphics2D g, double x, double y, int size) {
+            double h = size * 0.5;
+            g.setStroke(new BasicStroke(2.4f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+            g.draw(new java.awt.geom.Line2D.Double(x - h, y - h, x + h, y + h));
+            g.draw(new java.awt.geom.Line2D.Double(x - h, y + h, x + h, y - h));
+        }
+    };
+
     /** Creates the renderer. */
     public XChartTrajectoryRenderer() {
         // stateless
@@ -116,7 +127,7 @@ public final class XChartTrajectoryRenderer implements TrajectoryRenderer {
                     m.steps(), m.collided() ? "collided" : "no collision"), colour(k), 2f));
         }
         marks.add(PanelFigure.LegendItem.marker("start", Plots.NEUTRAL, SeriesMarkers.CIRCLE));
-        marks.add(PanelFigure.LegendItem.marker("end (no collision)", Plots.NEUTRAL, SeriesMarkers.CROSS));
+        marks.add(PanelFigure.LegendItem.marker("end (no collision)", Plots.NEUTRAL, END));
         marks.add(PanelFigure.LegendItem.marker("end by a collision", Plots.NEUTRAL, COLLISION));
         if (scene != null && scene.robots().stream().anyMatch(XChartTrajectoryRenderer::drawnRobot)) {
             marks.add(PanelFigure.LegendItem.band("Braitenberg robot at its start pose", robotColour(scene)));
@@ -195,7 +206,7 @@ public final class XChartTrajectoryRenderer implements TrajectoryRenderer {
             path.setMarker(SeriesMarkers.NONE);
             point(chart, "run " + k + " start", x[0], y[0], SeriesMarkers.CIRCLE, c);
             point(chart, "run " + k + " end", x[x.length - 1], y[y.length - 1],
-                    run.test().get(k).collided() ? COLLISION : SeriesMarkers.CROSS, c);
+                    run.test().get(k).collided() ? COLLISION : END, c);
         }
         if (!any) {
             XYSeries none = chart.addSeries("no poses", new double[] {(b[0] + b[2]) / 2}, new double[] {(b[1] + b[3]) / 2});

@@ -66,7 +66,8 @@ class DemoCommandTest {
             d.cycle();
         }
         assertEquals(DemoCommand.summary(d), lines[1]);
-        assertEquals("wrote " + png, lines[2]);
+        assertEquals("wrote " + png + " and " + dir.resolve("demo.svg"), lines[2]);
+        assertTrue(Files.readString(dir.resolve("demo.svg")).contains("<svg"), "an SVG of the same frame");
         Overlay o = DemoCommand.overlay(d);
         assertArrayEquals(d.salience(), o.salience(), "the salience strip");
         assertEquals(8, o.salience().length);
@@ -108,7 +109,7 @@ class DemoCommandTest {
                 .collect(Collectors.joining(" "));
         assertEquals("EXP02-salience: " + (test0.steps() + (test0.collided() ? 0 : 1)) + " cycles, episode 0, 1 ended ("
                 + (test0.collided() ? 1 : 0) + " collisions); actions " + counts, lines[1]);
-        assertEquals("wrote " + dir.resolve("d.png"), lines[2]);
+        assertEquals("wrote " + dir.resolve("d.png") + " and " + dir.resolve("d.svg"), lines[2]);
     }
 
     @Test

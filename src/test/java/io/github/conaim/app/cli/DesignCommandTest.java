@@ -95,7 +95,9 @@ class DesignCommandTest {
         CliRun r = run("design", "EXP05", "--format", "dot", "--png", png.toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("digraph"), "stdout stays the DOT text");
-        assertTrue(r.err().startsWith("wrote " + png + " ("), r.err());
+        assertTrue(r.err().startsWith("wrote " + png + " (") && r.err().trim().endsWith(" and " + dir.resolve("exp05.svg")),
+                r.err());
+        assertTrue(Files.isRegularFile(dir.resolve("exp05.svg")));
         BufferedImage img = ImageIO.read(png.toFile());
         assertNotNull(img);
         assertTrue(r.err().contains(img.getWidth() + "x" + img.getHeight() + " px"), r.err());

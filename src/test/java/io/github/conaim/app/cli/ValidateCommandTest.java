@@ -29,7 +29,8 @@ class ValidateCommandTest {
         assertTrue(r.out().contains("rarity-ior"), r.out());
         assertTrue(r.out().contains("rarity-no-ior"), r.out());
         for (String f : new String[] {"trace-rarity-ior.csv", "trace-rarity-no-ior.csv", "summary.json",
-            "salience-rarity-ior.png", "attentional-rarity-ior.png", "frame-rarity-ior.png", "course.png"}) {
+            "salience-rarity-ior.png", "attentional-rarity-ior.png", "frame-rarity-ior.png", "course.png",
+            "salience-rarity-ior.svg", "attentional-rarity-ior.svg", "frame-rarity-ior.svg", "course.svg"}) {
             assertTrue(Files.size(out.resolve(f)) > 100, f);
         }
         assertFalse(Files.exists(out.resolve("salience-rarity-no-ior.png"))); // the control gets no map plots
@@ -43,6 +44,8 @@ class ValidateCommandTest {
         String md = Files.readString(report);
         assertTrue(md.contains("](validation/salience-rarity-ior.png)"), md);
         assertTrue(Files.exists(dir.resolve("docs/validation/course.png")));
+        assertTrue(Files.exists(dir.resolve("docs/validation/course.svg")), "the SVGs are copied too");
+        assertTrue(md.contains("[![attentional course](validation/course.png)](validation/course.svg)"), md);
         assertTrue(md.contains("scripts/conaim validate --seconds 12 --direction-score RARITY"), md);
         int switches = summary.get("runs").get(0).get("switches").asInt();
         assertTrue(md.contains("| winner switches | " + switches + " |"), md);
@@ -50,11 +53,13 @@ class ValidateCommandTest {
         byte[] first = Files.readAllBytes(report);
         byte[] trace = Files.readAllBytes(out.resolve("trace-rarity-ior.csv"));
         byte[] png = Files.readAllBytes(out.resolve("salience-rarity-ior.png"));
+        byte[] svg = Files.readAllBytes(out.resolve("frame-rarity-ior.svg"));
         assertEquals(0, run("validate", "--seconds", "12", "--direction-score", "rarity", "--out", out.toString(),
                 "--report", report.toString()).exit());
         assertArrayEquals(first, Files.readAllBytes(report));
         assertArrayEquals(trace, Files.readAllBytes(out.resolve("trace-rarity-ior.csv")));
         assertArrayEquals(png, Files.readAllBytes(out.resolve("salience-rarity-ior.png")));
+        assertArrayEquals(svg, Files.readAllBytes(out.resolve("frame-rarity-ior.svg")));
     }
 
     @Test

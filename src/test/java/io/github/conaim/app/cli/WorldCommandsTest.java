@@ -38,7 +38,8 @@ class WorldCommandsTest {
         // Ray 179 (−89.5°) meets the top face y = −2.275 of the purple box.
         assertEquals(2.275 / Math.cos(Math.toRadians(0.5)), n.get("laser").get(179).asDouble(), 1e-9);
         assertTrue(Files.size(png) > 1000);
-        assertEquals("wrote " + png, r.err().trim());
+        assertEquals("wrote " + png + " and " + dir.resolve("frame.svg"), r.err().trim());
+        assertTrue(Files.size(dir.resolve("frame.svg")) > 1000);
     }
 
     @Test

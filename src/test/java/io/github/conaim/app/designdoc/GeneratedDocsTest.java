@@ -3,6 +3,7 @@ package io.github.conaim.app.designdoc;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.conaim.app.report.Figures;
 import io.github.conaim.experiment.ThesisDeployments;
 import io.github.conaim.piaget.design.DesignRegistry;
 import io.github.conaim.piaget.design.ExperimentDesign;
@@ -15,10 +16,10 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
- * The docs made from code alone stay what the code makes: the design graphs of docs/designs (the
- * designs section of docs/methodology.md and docs/piaget-catalog.md have their own tests,
- * MethodologyDocTest and CatalogMarkdownTest). Docs made from runs are not compared: they name the
- * command that made them in their header.
+ * The docs made from code alone stay what the code makes: the design graphs of docs/designs, PNG
+ * and SVG (the designs section of docs/methodology.md and docs/piaget-catalog.md have their own
+ * tests, MethodologyDocTest and CatalogMarkdownTest). Docs made from runs are not compared: they name the
+ * command that made them in their header. Every figure under docs has its SVG beside it.
  */
 class GeneratedDocsTest {
 
@@ -37,6 +38,28 @@ class GeneratedDocsTest {
             MindGraphPng.write(d.graph(), d.id() + ": " + d.title(), drawn);
             assertArrayEquals(Files.readAllBytes(committed), Files.readAllBytes(drawn),
                     committed + " is stale: run scripts/conaim design " + id + " --png " + committed);
+            assertArrayEquals(Files.readAllBytes(Figures.svgOf(committed)), Files.readAllBytes(Figures.svgOf(drawn)),
+                    Figures.svgOf(committed) + " is stale: run scripts/conaim design " + id + " --png " + committed);
+        }
+    }
+
+    @Test
+    void everyFigureUnderDocsHasItsSvgBesideIt() throws IOException {
+        List<Path> pngs;
+        try (Stream<Path> l = Files.walk(Path.of("docs"))) {
+            pngs = l.filter(p -> p.toString().endsWith(".png")).sorted().toList();
+        }
+        assertTrue(pngs.size() > 100, "docs holds the reports' figures: " + pngs.size());
+        for (Path png : pngs) {
+            assertTrue(Files.isRegularFile(Figures.svgOf(png)), png + " has no SVG beside it: run the command that"
+                    + " made it again (docs/reproduction-howto.md)");
+        }
+        try (Stream<Path> l = Files.walk(Path.of("docs"))) {
+            for (Path svg : l.filter(p -> p.toString().endsWith(".svg")).toList()) {
+                String name = svg.getFileName().toString();
+                assertTrue(Files.isRegularFile(svg.resolveSibling(name.substring(0, name.length() - 4) + ".png")),
+                        svg + " has no PNG: a figure the code no longer draws");
+            }
         }
     }
 

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.conaim.app.report.Figures;
 import io.github.conaim.core.CyclePhase;
 import java.awt.geom.Point2D;
 import java.awt.image.BufferedImage;
@@ -43,11 +44,16 @@ class MindGraphPngTest {
         assertNotNull(read, "not a decodable image");
         assertEquals(written.getWidth(), read.getWidth());
         assertEquals(written.getHeight(), read.getHeight());
-        // 15 codelets and 14 memories over about 18 columns: wide, not tall
-        assertTrue(read.getWidth() > 1500 && read.getWidth() < 6000, "width " + read.getWidth());
-        assertTrue(read.getHeight() > 200 && read.getHeight() < 1500, "height " + read.getHeight());
+        // 15 codelets and 14 memories over about 18 columns, wrapped into rows: a page's shape, not a strip
+        double aspect = (double) read.getWidth() / read.getHeight();
+        assertTrue(aspect > 0.8 && aspect < 2.2, read.getWidth() + "×" + read.getHeight());
+        assertTrue(read.getWidth() > 700 && read.getWidth() < 2000, "width " + read.getWidth());
+        Path svg = Figures.svgOf(file);
+        String text = Files.readString(svg);
+        assertTrue(text.contains("<svg") && text.contains("width=\"" + read.getWidth() + "px\""), "the SVG beside it");
+        assertTrue(text.contains(">GroundTruthCodelet</text>"), "its labels are text");
         try (Stream<Path> files = Files.list(file.getParent())) {
-            assertEquals(List.of(file), files.toList(), "the atomic write leaves no temporary file");
+            assertEquals(List.of(file, svg), files.sorted().toList(), "the atomic writes leave no temporary file");
         }
     }
 
@@ -108,22 +114,36 @@ class MindGraphPngTest {
     }
 
     @Test
-    void edgesRunLeftToRightExceptReadsOfThePreviousCycle() {
+    void edgesRunLeftToRightExceptReadsOfThePreviousCycleAndWrapBelowTheirRow() {
         MindGraph g = ThesisDesigns.exp02().graph();
         GraphLayout l = GraphLayout.of(g, FIXED);
+        assertTrue(l.rowStarts.length >= 2, "the long EXP02 graph is wrapped into rows");
+        assertEquals(0, l.rowStarts[0]);
         int backward = 0;
         for (GraphLayout.Route r : l.routes) {
             List<Point2D.Double> p = r.points();
-            double dx = p.get(p.size() - 1).x - p.get(0).x;
+            assertEquals(p.size() - 1, r.straight().size(), r.edge().toString());
+            GraphLayout.Placed from = l.nodes.get(r.edge().from());
+            GraphLayout.Placed to = l.nodes.get(r.edge().to());
             if (r.feedback()) {
                 backward++;
-                assertTrue(dx < 0, r.edge().toString());
+                assertTrue(to.column() < from.column(), r.edge().toString());
             } else {
-                assertTrue(dx > 0, r.edge().toString());
+                assertTrue(to.column() > from.column(), r.edge().toString());
             }
             for (int i = 0; i + 1 < p.size(); i++) {
-                assertTrue(r.backward() ? p.get(i + 1).x <= p.get(i).x : p.get(i + 1).x >= p.get(i).x,
-                        "a route doubles back: " + r.edge());
+                boolean forward = r.backward() ? p.get(i + 1).x <= p.get(i).x : p.get(i + 1).x >= p.get(i).x;
+                if (!forward) {
+                    // the way back runs straight and level in the lane below a row, clear of every node
+                    Point2D.Double a = p.get(i);
+                    Point2D.Double b = p.get(i + 1);
+                    assertTrue(r.straight().get(i) && Math.abs(a.y - b.y) < 1e-9, "a route doubles back: " + r.edge());
+                    for (GraphLayout.Placed n : l.nodes.values()) {
+                        boolean crosses = a.y > n.y() && a.y < n.y() + n.h() && Math.max(a.x, b.x) > n.x()
+                                && Math.min(a.x, b.x) < n.x() + n.w();
+                        assertTrue(!crosses, r.edge() + " runs back through " + n.node().id());
+                    }
+                }
             }
         }
         assertEquals(1, backward, "only the attentional map is read from the previous cycle");
@@ -136,7 +156,24 @@ class MindGraphPngTest {
         assertEquals(List.of("SENSING", "PERCEPTION", "ATTENTION", "LEARNING", "BEHAVIOR", "MOTOR"),
                 l.bands.stream().map(GraphLayout.Band::label).toList());
         for (int i = 0; i + 1 < l.bands.size(); i++) {
-            assertTrue(l.bands.get(i).x1() <= l.bands.get(i + 1).x0(), "phase bands overlap");
+            GraphLayout.Band a = l.bands.get(i);
+            GraphLayout.Band b = l.bands.get(i + 1);
+            boolean sameRow = Math.abs(a.y0() - b.y0()) < 1e-9;
+            assertTrue(sameRow ? a.x1() <= b.x0() : a.y1() <= b.y0(), "phase bands overlap: " + a + ", " + b);
+        }
+        // every node lies inside its phase band's rows
+        for (GraphLayout.Placed n : l.nodes.values()) {
+            assertTrue(l.bands.stream().anyMatch(b -> n.y() >= b.y0() && n.y() + n.h() <= b.y1())
+                    || n.node().kind() != MindGraph.NodeKind.CODELET, n.node().id() + " is outside every band");
+        }
+    }
+
+    @Test
+    void everyThesisDesignHasAReadableAspectRatio() {
+        for (ExperimentDesign d : ThesisDesigns.all()) {
+            GraphLayout l = GraphLayout.of(d.graph(), FIXED);
+            double aspect = l.width / l.height;
+            assertTrue(aspect > 0.7 && aspect < 2.5, d.id() + ": " + l.width + " × " + l.height);
         }
     }
 

@@ -20,8 +20,8 @@ import org.junit.jupiter.api.Test;
  * Keeps the committed reproduction report honest. Its runs are not committed (results/ is ignored),
  * so it cannot be regenerated here; instead each generated report under docs/ must say which
  * command wrote it and from which folders, count its runs as its table of runs lists them, link only
- * files that exist, and its plot folder must hold only plots it links (no plot left from an earlier
- * report). With several profiles the summary must link each profile's report and list each
+ * files that exist, link each plot's SVG beside its PNG, and its plot folder must hold only plots it
+ * links (no plot left from an earlier report). With several profiles the summary must link each profile's report and list each
  * profile's runs.
  */
 class CommittedReproductionDocsTest {
@@ -99,11 +99,17 @@ class CommittedReproductionDocsTest {
                 assertTrue(Files.exists(file), md + " links " + target + ", which is not committed");
                 linked.add(file);
             }
+            for (Path f : linked) {
+                if (f.toString().endsWith(".png") && f.startsWith(ReproductionReport.plotDir(md).normalize())) {
+                    assertTrue(linked.contains(Figures.svgOf(f)), md + " links " + f + " but not its SVG");
+                }
+            }
             Path plots = ReproductionReport.plotDir(md);
             if (Files.isDirectory(plots)) {
                 try (Stream<Path> files = Files.list(plots)) {
-                    for (Path png : files.filter(f -> f.toString().endsWith(".png")).toList()) {
-                        assertTrue(linked.contains(png.normalize()), png + " is not linked from " + md
+                    for (Path plot : files.filter(f -> f.toString().endsWith(".png") || f.toString().endsWith(".svg"))
+                            .toList()) {
+                        assertTrue(linked.contains(plot.normalize()), plot + " is not linked from " + md
                                 + ": a plot of an earlier report (run the command again)");
                     }
                 }

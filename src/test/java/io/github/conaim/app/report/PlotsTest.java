@@ -2,6 +2,7 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.experiment.*;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -33,14 +34,25 @@ class PlotsTest {
     @TempDir
     Path dir;
 
-    /** Decodes a PNG and checks its size and that it is not nearly empty. */
-    static BufferedImage decode(Path png, int width, int height) throws IOException {
+    /** Decodes a PNG, checks that it is not nearly empty and that its SVG is beside it, as large. */
+    static BufferedImage decode(Path png) throws IOException {
         assertTrue(Files.size(png) > 8_000, png + " is only " + Files.size(png) + " bytes");
         BufferedImage img = ImageIO.read(png.toFile());
         assertNotNull(img, png + " is not a readable PNG");
-        assertEquals(width, img.getWidth());
-        assertEquals(height, img.getHeight());
+        assertSvgBeside(png, img.getWidth(), img.getHeight());
         return img;
+    }
+
+    /** Checks that {@code png}'s SVG exists, is an SVG document of the same size and draws something. */
+    static void assertSvgBeside(Path png, int width, int height) throws IOException {
+        Path svg = Figures.svgOf(png);
+        assertTrue(Files.isRegularFile(svg), "no SVG beside " + png);
+        String text = Files.readString(svg);
+        assertTrue(text.startsWith("<?xml") && text.contains("<svg"), svg + " is not an SVG");
+        assertTrue(text.contains("width=\"" + width + "px\"") && text.contains("height=\"" + height + "px\""),
+                svg + " is not " + width + "×" + height);
+        assertTrue(text.contains("<path"), svg + " draws nothing");
+        assertTrue(text.trim().endsWith("</svg>"), svg + " is cut short");
     }
 
     /** @return pixels of exactly {@code c} */
@@ -62,28 +74,62 @@ class PlotsTest {
     }
 
     @Test
-    void curvesAreDecodablePngsWithALinePerSeries() throws IOException {
+    void curvesAreDecodablePngsAndSvgsWithALinePerPanel() throws IOException {
         Path reward = dir.resolve("reward.png");
         Plots.rewardCurve("EXP01 reward", seeds(EXP01), 10, reward);
-        BufferedImage r = decode(reward, Plots.WIDTH, Plots.HEIGHT);
+        BufferedImage r = decode(reward);
         assertTrue(pixels(r, Plots.PALETTE[0]) > 200, "the reward line");
 
         Path actions = dir.resolve("actions.png");
         Plots.actionCurves("EXP01 actions", seeds(EXP01), 10, actions);
-        BufferedImage a = decode(actions, Plots.WIDTH, Plots.HEIGHT);
+        BufferedImage a = decode(actions);
         for (int i = 0; i < 4; i++) {
-            assertTrue(pixels(a, Plots.PALETTE[i]) > 20, "the line of action " + i);
+            assertTrue(pixels(a, Plots.PALETTE[i]) > 20, "the panel of action " + i);
         }
         assertEquals(0, pixels(a, Plots.PALETTE[4]), "four actions, four colours");
+        assertTrue(a.getHeight() > r.getHeight(), "four panels in two rows");
 
         Map<String, List<RunResult>> groups = new LinkedHashMap<>();
         groups.put("Salience", seeds(EXP02));
         groups.put("non-attentive", seeds(EXP01));
         Path cmp = dir.resolve("cmp.png");
         Plots.rewardComparison("EXP02 modes", groups, 10, cmp);
-        BufferedImage c = decode(cmp, Plots.WIDTH, Plots.HEIGHT);
+        BufferedImage c = decode(cmp);
         assertTrue(pixels(c, Plots.PALETTE[0]) > 20 && pixels(c, Plots.PALETTE[1]) > 20);
+        assertTrue(pixels(c, Plots.REFERENCE) > 20, "each panel shows the other's mean in grey");
         assertThrows(IllegalArgumentException.class, () -> Plots.rewardCurve("none", List.of(), 10, reward));
+    }
+
+    @Test
+    void theSameCurvesGiveTheSameBytes() throws IOException {
+        Path a = dir.resolve("a.png");
+        Path b = dir.resolve("b.png");
+        Plots.actionCurves("EXP01 actions", seeds(EXP01), 10, a);
+        Plots.actionCurves("EXP01 actions", seeds(EXP01), 10, b);
+        assertArrayEquals(Files.readAllBytes(a), Files.readAllBytes(b));
+        assertArrayEquals(Files.readAllBytes(Figures.svgOf(a)), Files.readAllBytes(Figures.svgOf(b)));
+    }
+
+    @Test
+    void roundRangesAndSteps() {
+        assertArrayEquals(new double[] {0, 70}, Plots.niceRange(0, 62), 1e-12); // step 10
+        assertArrayEquals(new double[] {50, 250}, Plots.niceRange(58, 231), 1e-12); // step 25
+        assertArrayEquals(new double[] {-20, 30}, Plots.niceRange(-14, 27), 1e-12); // step 10
+        assertEquals(2.5, Plots.niceStep(2.1), 1e-12);
+        assertEquals(0.2, Plots.niceStep(0.176), 1e-12);
+    }
+
+    @Test
+    void theSvgIsCompactedWithoutChangingTheDrawing() {
+        String lines = "<g>\n  <line style=\"s\" x1=\"1.234\" x2=\"2\" y1=\"3\" y2=\"4\"/>\n"
+                + "  <line style=\"s\" x1=\"2\" x2=\"5.06\" y1=\"4\" y2=\"6\"/>\n"
+                + "  <line style=\"t\" x1=\"5.06\" x2=\"7\" y1=\"6\" y2=\"8\"/>\n"
+                + "  <rect style=\"fill-opacity:0.2745\" x=\"-0.04\"/>\n</g>";
+        // one polyline of two segments, then a line of another style; numbers to 0.1 px, opacity kept
+        assertEquals("<g>\n  <path style=\"s\" d=\"M1.2,3 L2,4 L5.1,6\"/>\n  <path style=\"t\" d=\"M5.1,6 L7,8\"/>\n"
+                + "  <rect style=\"fill-opacity:0.2745\" x=\"0\"/>\n</g>", Figures.compact(lines));
+        assertEquals("<clipPath id=\"clip1\"/><clipPath id=\"clip2\"/><g clip-path=\"url(#clip1)\"/>",
+                Figures.stableIds("<clipPath id=\"clip-93\"/><clipPath id=\"clip77\"/><g clip-path=\"url(#clip-93)\"/>"));
     }
 
     @Test
@@ -91,7 +137,9 @@ class PlotsTest {
         RunResult r = SyntheticRuns.run(EXP02, 1, 3, new int[][] {{1, 2, 3}}, 300);
         Path png = dir.resolve("attention.png");
         Plots.attention("salience", r.attention(), png);
-        BufferedImage img = decode(png, Plots.WIDTH, 560);
+        BufferedImage img = decode(png);
+        assertEquals(Plots.WIDTH, img.getWidth());
+        assertEquals(Plots.HEIGHT, img.getHeight());
         int withWinner = pixels(img, Color.BLACK);
 
         // the same trace without winners: the winner's black step line is gone
@@ -99,7 +147,7 @@ class PlotsTest {
                 .map(s -> new AttentionSample(s.tMs(), s.salience(), AttentionSample.NO_WINNER)).toList();
         Path png2 = dir.resolve("none.png");
         Plots.attention("salience", none, png2);
-        int without = pixels(decode(png2, Plots.WIDTH, 560), Color.BLACK);
+        int without = pixels(decode(png2), Color.BLACK);
         assertTrue(withWinner > without + 300, withWinner + " black pixels with winners, " + without + " without");
 
         Path zero = dir.resolve("zero.png");
@@ -110,16 +158,48 @@ class PlotsTest {
     }
 
     @Test
-    void theFallbackTrajectoryRendererDrawsEachRun() throws IOException {
+    void aLongTraceIsDrawnAsItsEnvelope() {
+        double[] x = new double[4000];
+        double[] y = new double[4000];
+        for (int i = 0; i < x.length; i++) {
+            x[i] = i;
+            y[i] = i == 1234 ? 9 : i == 2345 ? -9 : Math.sin(i);
+        }
+        double[][] e = Plots.envelope(x, y, 1600);
+        assertEquals(1600, e[0].length);
+        double max = java.util.Arrays.stream(e[1]).max().orElseThrow();
+        double min = java.util.Arrays.stream(e[1]).min().orElseThrow();
+        assertEquals(9, max, "the peak is kept");
+        assertEquals(-9, min, "and the trough");
+        for (int i = 1; i < e[0].length; i++) {
+            assertTrue(e[0][i] > e[0][i - 1], "in time order");
+        }
+        assertEquals(3, Plots.envelope(new double[] {0, 1, 2}, new double[] {5, 6, 7}, 1600)[0].length);
+    }
+
+    @Test
+    void theTrajectoryRenderersDrawEachRunWithItsStartEndAndCollision() throws IOException {
         RunResult r = SyntheticRuns.run(EXP02, 1, 3, new int[][] {{1, 2, 3}, {1, 2, 3}});
         Path png = dir.resolve("traj.png");
-        new XChartTrajectoryRenderer().render("static", r.testTrajectories(), png);
-        BufferedImage img = decode(png, XChartTrajectoryRenderer.SIZE, XChartTrajectoryRenderer.SIZE + 10);
+        new XChartTrajectoryRenderer().render(r, png);
+        BufferedImage img = decode(png);
         assertTrue(pixels(img, Plots.PALETTE[0]) > 50 && pixels(img, Plots.PALETTE[1]) > 50);
         assertEquals(0, pixels(img, Plots.PALETTE[2]), "two runs, two colours");
+        assertTrue(Files.readString(Figures.svgOf(png)).contains("test run 1: 6 actions, collided"),
+                "the legend names each run and whether it collided");
 
-        Path empty = dir.resolve("empty.png");
-        new XChartTrajectoryRenderer().render("static", List.of(List.<TimedPose>of()), empty);
-        assertNotNull(ImageIO.read(empty.toFile()));
+        Path scene = dir.resolve("scene.png");
+        new SceneTrajectoryRenderer().render(r, scene);
+        BufferedImage withScene = decode(scene);
+        // the static scene's walls are dark grey, its green cylinder green
+        assertTrue(pixels(withScene, Plots.PALETTE[0]) > 50);
+        assertTrue(withScene.getHeight() > 400 && withScene.getWidth() > 400);
+
+        RunResult empty = new RunResult(r.configuration(), 2, r.config(), r.actionNames(), r.train(),
+                r.test().subList(0, 1), List.of(List.<TimedPose>of()), r.attention(), 1, 1);
+        Path none = dir.resolve("empty.png");
+        new XChartTrajectoryRenderer().render(empty, none);
+        assertNotNull(ImageIO.read(none.toFile()));
+        assertTrue(Files.exists(Figures.svgOf(none)));
     }
 }

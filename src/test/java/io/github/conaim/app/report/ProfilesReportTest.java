@@ -228,7 +228,7 @@ class ProfilesReportTest {
         Path stale = md.resolveSibling("reproduction").resolve("EXP01-sonar-reward.png");
         Files.writeString(stale, "an earlier one-profile report's plot");
         ProfilesReport.Written w = ProfilesReport.write(List.of(spec(), good()), "scripts/conaim reproduce", md,
-                (scene, trajectories, png) -> { });
+                (run, png) -> { });
         assertEquals(2, w.details().size());
         assertEquals(md.resolveSibling("reproduction-spec.md"), w.details().get(0).markdown());
         assertEquals(md.resolveSibling("reproduction-good"), w.details().get(1).plotDir());
@@ -245,7 +245,7 @@ class ProfilesReportTest {
 
         // one set: one report, the summary's sections first, then the detailed ones, plots beside it
         Path one = dir.resolve("one.md");
-        ProfilesReport.write(List.of(good()), "scripts/conaim report good", one, (scene, trajectories, png) -> { });
+        ProfilesReport.write(List.of(good()), "scripts/conaim report good", one, (run, png) -> { });
         String text = Files.readString(one);
         assertTrue(text.startsWith("# Reproduction of the thesis's learning experiments (§7.5)\n\n**Verdict:** **good**:"),
                 text);

@@ -179,6 +179,7 @@ class ReproductionReportTest {
         Path plots = ReproductionReport.plotDir(md);
         assertEquals(dir.resolve("docs").resolve("reproduction"), plots);
         AtomicFiles.writeString(plots.resolve("EXP06-sonar-reward.png"), "stale");
+        AtomicFiles.writeString(plots.resolve("EXP06-sonar-reward.svg"), "stale");
         AtomicFiles.writeString(plots.resolve("notes.txt"), "kept");
 
         ReproductionReport.Written w = ReproductionReport.write(List.of(results), md, new XChartTrajectoryRenderer());
@@ -206,8 +207,11 @@ class ReproductionReportTest {
         for (String link : links) {
             Path png = md.getParent().resolve(link);
             assertNotNull(ImageIO.read(png.toFile()), link);
+            assertTrue(Files.isRegularFile(Figures.svgOf(png)), "every plot has its SVG: " + link);
+            assertTrue(text.contains("](" + link + ")](" + link.replace(".png", ".svg") + ")"), "and links it");
         }
         assertFalse(Files.exists(plots.resolve("EXP06-sonar-reward.png")), "a stale plot is removed");
+        assertFalse(Files.exists(plots.resolve("EXP06-sonar-reward.svg")), "with its SVG");
         assertTrue(Files.exists(plots.resolve("notes.txt")), "other files are left alone");
         try (var s = Files.list(md.getParent())) {
             assertTrue(s.noneMatch(p -> p.getFileName().toString().endsWith(".tmp")));
@@ -250,23 +254,26 @@ class ReproductionReportTest {
         ResultsStore.write(results, run(EXP04, 1, 3));
         List<String> calls = new ArrayList<>();
         List<List<List<TimedPose>>> given = new ArrayList<>();
-        TrajectoryRenderer recording = (scene, runs, png) -> {
-            calls.add(scene + ":" + runs.size() + ":" + png.getFileName());
-            given.add(runs);
+        TrajectoryRenderer recording = (run, png) -> {
+            String scene = run.configuration().experiment().scene();
+            calls.add(scene + ":" + run.seed() + ":" + run.testTrajectories().size() + ":" + png.getFileName());
+            given.add(run.testTrajectories());
             if (scene.equals("dynamic")) {
                 throw new IllegalStateException("no dynamic scene here");
             }
-            new XChartTrajectoryRenderer().render(scene, runs, png);
+            new XChartTrajectoryRenderer().render(run, png);
         };
         Path md = dir.resolve("report.md");
         ReproductionReport.Written w = ReproductionReport.write(List.of(results), md, recording);
-        assertEquals(List.of("static:2:EXP02-salience-trajectories.png", "dynamic:1:EXP04-sonar-trajectories.png"),
+        assertEquals(List.of("static:1:2:EXP02-salience-trajectories.png", "dynamic:1:1:EXP04-sonar-trajectories.png"),
                 calls);
         assertEquals(seed1.testTrajectories(), given.get(0));
         assertEquals("no dynamic scene here", w.failedPlots().get("EXP04-sonar-trajectories.png"));
         String text = Files.readString(md);
         assertTrue(text.contains("*EXP04-sonar test trajectories: the plot could not be drawn: no dynamic scene here*"),
                 text);
-        assertTrue(text.contains("![EXP02-salience test trajectories](report/EXP02-salience-trajectories.png)"), text);
+        assertTrue(text.contains("[![EXP02-salience test trajectories](report/EXP02-salience-trajectories.png)]"
+                + "(report/EXP02-salience-trajectories.svg)"), "the image links its SVG: " + text);
+        assertTrue(Files.isRegularFile(dir.resolve("report/EXP02-salience-trajectories.svg")));
     }
 }
