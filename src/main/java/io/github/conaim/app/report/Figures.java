@@ -37,6 +37,8 @@ public final class Figures {
 
     private static final Pattern CLIP_ID = Pattern.compile("clip-?\\d+");
     private static final Pattern LONG_NUMBER = Pattern.compile("(?<!opacity:)-?\\d+\\.\\d{2,}");
+    /** A text element; group 2 is its content. */
+    private static final Pattern TEXT = Pattern.compile("(<text[^>]*>)([^<]*)(</text>)");
     /** The font family of a text element, to which generic fallbacks are added. */
     private static final Pattern FONT_FAMILY = Pattern.compile("font-family:(&quot;[^&;]*&quot;|[^;\"]*);");
     /** A line element as VectorGraphics2D writes it, with the whitespace before it. */
@@ -132,17 +134,20 @@ public final class Figures {
     }
 
     /**
-     * Shrinks an SVG without changing the drawing: numbers rounded to 1/10 px (opacities kept), and
-     * each run of {@code <line>} elements of one style that continue each other (XChart draws a
-     * polyline one segment at a time) joined into one {@code <path>}.
+     * Shrinks an SVG without changing the drawing: numbers rounded to 1/10 px (opacities and text
+     * kept), and each run of {@code <line>} elements of one style that continue each other (XChart
+     * draws a polyline one segment at a time) joined into one {@code <path>}.
      */
     static String compact(String svg) {
-        Matcher n = LONG_NUMBER.matcher(svg);
         StringBuilder rounded = new StringBuilder(svg.length());
-        while (n.find()) {
-            n.appendReplacement(rounded, round(n.group()));
+        Matcher t = TEXT.matcher(svg);
+        int from = 0;
+        while (t.find()) { // the words and numbers of a text element stay as they are
+            roundNumbers(svg.substring(from, t.start(2)), rounded);
+            rounded.append(t.group(2));
+            from = t.end(2);
         }
-        n.appendTail(rounded);
+        roundNumbers(svg.substring(from), rounded);
         Matcher m = LINE.matcher(rounded);
         StringBuilder out = new StringBuilder(rounded.length());
         int at = 0;
@@ -173,6 +178,14 @@ public final class Figures {
         }
         out.append(rounded, at, rounded.length());
         return out.toString();
+    }
+
+    private static void roundNumbers(String part, StringBuilder out) {
+        Matcher n = LONG_NUMBER.matcher(part);
+        while (n.find()) {
+            n.appendReplacement(out, round(n.group()));
+        }
+        n.appendTail(out);
     }
 
     private static String round(String number) {

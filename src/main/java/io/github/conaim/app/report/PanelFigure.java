@@ -168,28 +168,24 @@ final class PanelFigure {
         if (!title.isEmpty()) {
             text(g, title, TITLE, width() / 2.0, 23, 0.5);
         }
+        // the state is saved and restored by hand: VectorGraphics2D's SVG does not undo a
+        // create()d graphics' transform on dispose()
+        AffineTransform base = g.getTransform();
         for (int i = 0; i < panels.size(); i++) {
             int x = gx + (i % columns) * cellW;
             int y = gy + (i / columns) * cellH;
-            Graphics2D p = (Graphics2D) g.create();
-            try {
-                p.translate(x, y);
-                p.clip(new Rectangle2D.Double(0, 0, cellW, cellH));
-                panels.get(i).paint(p, cellW, cellH);
-            } finally {
-                p.dispose();
-            }
+            g.translate(x, y);
+            g.setClip(new Rectangle2D.Double(0, 0, cellW, cellH));
+            panels.get(i).paint(g, cellW, cellH);
+            g.setClip(null);
+            g.setTransform(base);
         }
         int bottom = gy + rows() * cellH;
         if (!yTitle.isEmpty()) {
-            Graphics2D r = (Graphics2D) g.create();
-            try {
-                r.translate(MARGIN + 15, gy + rows() * cellH / 2.0);
-                r.rotate(-Math.PI / 2);
-                text(r, yTitle, AXIS, 0, 0, 0.5);
-            } finally {
-                r.dispose();
-            }
+            g.translate(MARGIN + 15, gy + rows() * cellH / 2.0);
+            g.rotate(-Math.PI / 2);
+            text(g, yTitle, AXIS, 0, 0, 0.5);
+            g.setTransform(base);
         }
         if (!xTitle.isEmpty()) {
             text(g, xTitle, AXIS, gx + columns * cellW / 2.0, bottom + 18, 0.5);
@@ -209,22 +205,17 @@ final class PanelFigure {
     }
 
     private void sample(Graphics2D g, LegendItem it, double x, double cy) {
-        Graphics2D s = (Graphics2D) g.create();
-        try {
-            s.setColor(it.colour());
-            if (it.fill()) {
-                s.fill(new Rectangle2D.Double(x, cy - 6, SAMPLE_W, 12));
-            }
-            if (it.stroke() != null) {
-                s.setStroke(it.stroke());
-                s.draw(new Line2D.Double(x, cy, x + SAMPLE_W, cy));
-            }
-            if (it.marker() != null) {
-                s.setStroke(new BasicStroke(1.5f));
-                it.marker().paint(s, x + SAMPLE_W / 2.0, cy, legendMarkerSize);
-            }
-        } finally {
-            s.dispose();
+        g.setColor(it.colour());
+        if (it.fill()) {
+            g.fill(new Rectangle2D.Double(x, cy - 6, SAMPLE_W, 12));
+        }
+        if (it.stroke() != null) {
+            g.setStroke(it.stroke());
+            g.draw(new Line2D.Double(x, cy, x + SAMPLE_W, cy));
+        }
+        if (it.marker() != null) {
+            g.setStroke(new BasicStroke(1.5f));
+            it.marker().paint(g, x + SAMPLE_W / 2.0, cy, legendMarkerSize);
         }
     }
 

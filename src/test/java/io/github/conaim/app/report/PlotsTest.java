@@ -124,10 +124,11 @@ class PlotsTest {
         String lines = "<g>\n  <line style=\"s\" x1=\"1.234\" x2=\"2\" y1=\"3\" y2=\"4\"/>\n"
                 + "  <line style=\"s\" x1=\"2\" x2=\"5.06\" y1=\"4\" y2=\"6\"/>\n"
                 + "  <line style=\"t\" x1=\"5.06\" x2=\"7\" y1=\"6\" y2=\"8\"/>\n"
-                + "  <rect style=\"fill-opacity:0.2745\" x=\"-0.04\"/>\n</g>";
-        // one polyline of two segments, then a line of another style; numbers to 0.1 px, opacity kept
+                + "  <rect style=\"fill-opacity:0.2745\" x=\"-0.04\"/>\n<text x=\"3.14159\">1: 0.115</text></g>";
+        // one polyline of two segments, then a line of another style; numbers to 0.1 px, opacity and text kept
         assertEquals("<g>\n  <path style=\"s\" d=\"M1.2,3 L2,4 L5.1,6\"/>\n  <path style=\"t\" d=\"M5.1,6 L7,8\"/>\n"
-                + "  <rect style=\"fill-opacity:0.2745\" x=\"0\"/>\n</g>", Figures.compact(lines));
+                + "  <rect style=\"fill-opacity:0.2745\" x=\"0\"/>\n<text x=\"3.1\">1: 0.115</text></g>",
+                Figures.compact(lines));
         assertEquals("<clipPath id=\"clip1\"/><clipPath id=\"clip2\"/><g clip-path=\"url(#clip1)\"/>",
                 Figures.stableIds("<clipPath id=\"clip-93\"/><clipPath id=\"clip77\"/><g clip-path=\"url(#clip-93)\"/>"));
     }
