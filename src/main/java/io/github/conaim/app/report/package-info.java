@@ -4,7 +4,8 @@
  * ({@link io.github.conaim.app.report.ReproductionReport}, start here; its text in
  * {@link io.github.conaim.app.report.ReportMarkdown}, its tables in
  * {@link io.github.conaim.app.report.ThesisTable}), the plots ({@link io.github.conaim.app.report.Plots},
- * with the {@link io.github.conaim.app.report.TrajectoryRenderer} hook for the world's renderer),
+ * with the {@link io.github.conaim.app.report.TrajectoryRenderer} hook for the trajectories; every
+ * figure is written as PNG and SVG by {@link io.github.conaim.app.report.Figures}),
  * the §6.6 validation report ({@link io.github.conaim.app.report.ValidationReport}) and the
  * Piagetian report ({@link io.github.conaim.app.report.PiagetReport}). The runs themselves are read
  * with {@code io.github.conaim.experiment.ResultsStore}.
