@@ -12,6 +12,7 @@ import io.github.conaim.app.designdoc.MethodologyDoc;
 import io.github.conaim.piaget.design.MindGraph;
 import io.github.conaim.app.designdoc.MindGraphDot;
 import io.github.conaim.app.designdoc.MindGraphPng;
+import io.github.conaim.app.report.Figures;
 import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -26,7 +27,7 @@ import picocli.CommandLine.Spec;
  * {@code conaim design}: shows an experiment designed with the six-step methodology of the
  * thesis's Fig. 5.1 (purpose, robotics equivalent, CONAIM modules, temporal course, deployment,
  * evaluation), as text, Graphviz DOT of its codelet/memory graph, or JSON, and draws the graph as
- * a PNG. Exits 1 when the design's own check fails (its output is still printed).
+ * a PNG with an SVG beside it. Exits 1 when the design's own check fails (its output is still printed).
  */
 @Command(name = "design",
         header = "Show an experiment design (Fig. 5.1) with its codelet/memory graph.", mixinStandardHelpOptions = true,
@@ -53,7 +54,8 @@ final class DesignCommand implements Callable<Integer> {
                     + " the graph as Graphviz DOT; any case).")
     Format format;
 
-    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the design's codelet/memory graph into FILE.")
+    @Option(names = "--png", paramLabel = "FILE", description = "Also draw the design's codelet/memory graph into FILE (a PNG), and an"
+            + " SVG of it beside it.")
     Path png;
 
     @Option(names = "--write-doc", paramLabel = "FILE",
@@ -111,7 +113,8 @@ final class DesignCommand implements Callable<Integer> {
         if (png != null) {
             BufferedImage img = MindGraphPng.write(graph, title, png);
             PrintWriter err = spec.commandLine().getErr();
-            err.println("wrote " + png + " (" + img.getWidth() + "x" + img.getHeight() + " px)");
+            err.println("wrote " + png + " (" + img.getWidth() + "x" + img.getHeight() + " px) and "
+                    + Figures.svgOf(png));
             err.flush();
         }
         if (!check.ok()) {

@@ -39,7 +39,7 @@ import java.util.Map;
 /**
  * The attentional modules validation (thesis §6.6) as a set of runs and the files they make: for
  * each direction score, a run with SPEC §5's inhibition of return and a control without it; per
- * run a CSV trace; one {@code summary.json}; PNG plots of the IOR runs (salience and attentional
+ * run a CSV trace; one {@code summary.json}; plots (PNG and SVG) of the IOR runs (salience and attentional
  * maps over time with the winner, the attentional course around winners) and a frame of the
  * scene; and a markdown report whose every number comes from the runs. Deterministic: the same
  * scene and settings give the same files byte for byte.
@@ -56,10 +56,14 @@ public final class ValidationReport {
     private final Scene scene;
     private final double seconds;
     private final List<Result> results;
-    private final Map<String, BufferedImage> frames;
+    private final Map<String, Frame> frames;
+
+    /** A scene frame drawn twice: the image for the PNG and the SVG of the same drawing. */
+    private record Frame(BufferedImage image, byte[] svg) {
+    }
     private final Map<String, String> frameCaptions;
 
-    private ValidationReport(Scene scene, double seconds, List<Result> results, Map<String, BufferedImage> frames,
+    private ValidationReport(Scene scene, double seconds, List<Result> results, Map<String, Frame> frames,
             Map<String, String> frameCaptions) {
         this.scene = scene;
         this.seconds = seconds;
@@ -85,11 +89,11 @@ public final class ValidationReport {
             captures.put(on.slug(), capture);
             return capture;
         });
-        Map<String, BufferedImage> frames = new LinkedHashMap<>();
+        Map<String, Frame> frames = new LinkedHashMap<>();
         Map<String, String> captions = new LinkedHashMap<>();
         captures.forEach((slug, capture) -> {
             if (capture.image != null) {
-                frames.put(slug, capture.image);
+                frames.put(slug, new Frame(capture.image, capture.svg));
                 captions.put(slug, capture.caption);
             }
         });
@@ -107,6 +111,7 @@ public final class ValidationReport {
         private final long fromMs;
         private final DirectionScore score;
         private BufferedImage image;
+        private byte[] svg;
         private String caption;
         private boolean matched;
 
@@ -128,7 +133,9 @@ public final class ValidationReport {
                         s.robotInView() ? "  (robot at " + s.robotIndex() + ")" : "  (robot behind)");
                 double[] l = s.map(MapKind.SALIENCE);
                 Overlay o = Overlay.SENSORS.withWinner(s.winner()).withCaption(caption);
-                image = renderer.render(world, l == null ? o : o.withSalience(l));
+                Overlay overlay = l == null ? o : o.withSalience(l);
+                image = renderer.render(world, overlay);
+                svg = Figures.svg(renderer.width(), renderer.height(), g -> renderer.paint(g, world, overlay));
                 matched = at;
             }
         }
@@ -170,7 +177,7 @@ public final class ValidationReport {
     /**
      * Writes every trace, the summary and the plots into {@code dir}.
      *
-     * @return the PNG files written, in report order
+     * @return the PNG files written, in report order (each has its SVG beside it)
      * @throws UncheckedIOException naming a file that cannot be written
      */
     public List<Path> write(Path dir) {
@@ -187,10 +194,11 @@ public final class ValidationReport {
                         MapKind.ATTENTIONAL, att);
                 pngs.add(sal);
                 pngs.add(att);
-                BufferedImage frame = frames.get(r.settings().slug());
+                Frame frame = frames.get(r.settings().slug());
                 if (frame != null) {
                     Path f = dir.resolve(frameFile(r.settings()));
-                    WorldRenderer.writePng(frame, f);
+                    WorldRenderer.writePng(frame.image(), f);
+                    AtomicFiles.writeBytes(Figures.svgOf(f), frame.svg());
                     pngs.add(f);
                 }
             }
@@ -218,9 +226,10 @@ public final class ValidationReport {
         try {
             Files.createDirectories(figures);
             for (Path p : pngs) {
-                Path target = figures.resolve(p.getFileName());
                 if (!Files.isSameFile(p.toAbsolutePath().getParent(), figures)) {
-                    Files.copy(p, target, StandardCopyOption.REPLACE_EXISTING);
+                    for (Path f : List.of(p, Figures.svgOf(p))) {
+                        Files.copy(f, figures.resolve(f.getFileName()), StandardCopyOption.REPLACE_EXISTING);
+                    }
                 }
             }
             Path summary = outDir.resolve(SUMMARY);
@@ -231,6 +240,11 @@ public final class ValidationReport {
             throw new UncheckedIOException("cannot copy the figures into " + figures + ": " + e.getMessage(), e);
         }
         AtomicFiles.writeString(report, markdown(base + "/", command));
+    }
+
+    /** A markdown image that links its SVG (for print). */
+    private static String image(String alt, String png) {
+        return "[![" + alt + "](" + png + ")](" + png.replaceFirst("\\.png$", ".svg") + ")\n\n";
     }
 
     private static IorParameters ior() {
@@ -469,21 +483,21 @@ public final class ValidationReport {
             }
             Settings s = r.settings();
             md.append("### ").append(s.score()).append(", IOR on\n\n");
-            md.append("![salience map over time](").append(figures).append(salienceFile(s)).append(")\n\n");
-            md.append("![attentional map over time](").append(figures).append(attentionalFile(s)).append(")\n\n");
+            md.append(image("salience map over time", figures + salienceFile(s)));
+            md.append(image("attentional map over time", figures + attentionalFile(s)));
             if (frames.containsKey(s.slug())) {
-                md.append("![scene frame](").append(figures).append(frameFile(s)).append(")\n\n");
+                md.append(image("scene frame", figures + frameFile(s)));
                 md.append("Frame: ").append(frameCaptions.get(s.slug())).append(". Laser rays in red, sonar cones in"
                         + " green, the winner's direction as the orange arrow, the salience map as the bar strip.\n\n");
             }
         }
         md.append("### Attentional course around winners\n\n");
-        md.append("![attentional course](").append(figures).append(courseFile()).append(")\n\n");
+        md.append(image("attentional course", figures + courseFile()));
         md.append("## Files\n\n");
         md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
                 + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
-                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots; with"
-                + " `--report` it also copies the plots and the summary next to the report. The traces are not"
+                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots"
+                + " (PNG, and SVG for print); with `--report` it also copies the plots and the summary next to the report. The traces are not"
                 + " committed: rerun the command to get them (the runs are deterministic).\n\n");
         md.append("Reproduce:\n\n```\n").append(command).append("\n```\n");
         return md.toString();
