@@ -95,6 +95,7 @@ public final class CachedRaycastSensing implements RangeSensing {
     private final int[] candShape;
     private final double[] candLb;
     private final int[] near;
+    private final int[] cone;
 
     /**
      * Builds the cache from every fixture of {@code world}.
@@ -184,6 +185,7 @@ public final class CachedRaycastSensing implements RangeSensing {
         candShape = new int[rays * Math.max(1, n)];
         candLb = new double[rays * Math.max(1, n)];
         near = new int[Math.max(1, n)];
+        cone = new int[Math.max(1, n)];
     }
 
     /** Recomputes shape {@code s} in world coordinates from its body's transform. */
@@ -297,24 +299,56 @@ public final class CachedRaycastSensing implements RangeSensing {
             }
         }
         java.util.Arrays.fill(out, range);
-        for (int i = 0; i < fan.size(); i++) {
-            exact[i] = range;
-            candCount[i] = 0;
+        // The rays of one cone share their origin: only shapes within reach of it are tried.
+        for (int i0 = 0; i0 < fan.size(); ) {
+            int i1 = fan.originRunEnd(i0);
+            double ox = fan.ox[i0];
+            double oy = fan.oy[i0];
+            int nc = 0;
             for (int k = 0; k < nn; k++) {
                 int s = near[k];
+                if (withinReach(s, ox, oy, range)) {
+                    cone[nc++] = s;
+                }
+            }
+            for (int i = i0; i < i1; i++) {
+                exact[i] = range;
+                candCount[i] = 0;
+            }
+            for (int k = 0; k < nc; k++) {
+                int s = cone[k];
                 if (kind[s] != POLYGON) {
-                    closedForm(fan, i, s, range);
+                    closedForm(fan, s, i0, i1 - 1, range);
                 }
             }
-            for (int k = 0; k < nn; k++) {
-                int s = near[k];
-                if (kind[s] == POLYGON) {
-                    polygonCandidate(fan, i, s);
+            for (int i = i0; i < i1; i++) {
+                for (int k = 0; k < nc; k++) {
+                    int s = cone[k];
+                    if (kind[s] == POLYGON) {
+                        polygonCandidate(fan, i, s);
+                    }
                 }
+                int sensor = fan.sensorOf(i);
+                out[sensor] = Math.min(out[sensor], resolve(fan, i));
             }
-            int sensor = fan.sensorOf(i);
-            out[sensor] = Math.min(out[sensor], resolve(fan, i));
+            i0 = i1;
         }
+    }
+
+    /**
+     * Whether a ray from (ox, oy) of length {@code range} can reach shape s: false only when every
+     * point of the shape (grown by the margin) lies more than {@code range} plus twice the margin
+     * away, so that neither the closed form nor dyn4j can report a hit within the range.
+     */
+    private boolean withinReach(int s, double ox, double oy, double range) {
+        double lim = range + 2 * MARGIN;
+        if (kind[s] == SEGMENT) {
+            return !(segmentDistance(s, ox, oy) > lim);
+        }
+        double ex = cx[s] - ox;
+        double ey = cy[s] - oy;
+        double r = lim + cr[s] + MARGIN;
+        return !(ex * ex + ey * ey > r * r);
     }
 
     private void laser(Pioneer robot, double[] out) {
@@ -403,8 +437,75 @@ public final class CachedRaycastSensing implements RangeSensing {
                 }
             }
         } else {
-            for (int i = first; i <= last; i++) {
-                closedForm(fan, i, s, range);
+            closedForm(fan, s, first, last, range);
+        }
+    }
+
+    /**
+     * Rays first..last against a segment or circle in closed form. Rays that share an origin with
+     * a segment share the parts of its equations that depend on the origin alone, worked out once.
+     */
+    private void closedForm(RayFan fan, int s, int first, int last, double range) {
+        int i = first;
+        while (i <= last) {
+            int end = Math.min(last + 1, fan.originRunEnd(i));
+            if (kind[s] == SEGMENT && end - i > 1) {
+                segmentRays(fan, s, i, end - 1, range);
+            } else {
+                for (int j = i; j < end; j++) {
+                    closedForm(fan, j, s, range);
+                }
+            }
+            i = end;
+        }
+    }
+
+    /**
+     * {@link #closedForm(RayFan, int, int, double)} for rays first..last, which share their origin,
+     * on segment s: the same equations term by term, so the same bits, as {@link #segment}.
+     */
+    private void segmentRays(RayFan fan, int s, int first, int last, double range) {
+        double ax = sx1[s];
+        double ay = sy1[s];
+        double ex = sx2[s] - ax;
+        double ey = sy2[s] - ay;
+        double len = Math.abs(ex) + Math.abs(ey);
+        double degenerate = DEGENERATE * len;
+        double wx = ax - fan.ox[first];
+        double wy = ay - fan.oy[first];
+        double tn = ex * wy - ey * wx;
+        double[] rdx = fan.dx;
+        double[] rdy = fan.dy;
+        double[] best = exact;
+        for (int i = first; i <= last; i++) {
+            double dx = rdx[i];
+            double dy = rdy[i];
+            double den = ex * dy - ey * dx;
+            double t;
+            if (Math.abs(den) <= degenerate) {
+                t = dyn4j(fan, i, s, range);
+            } else {
+                double un = dx * wy - dy * wx;
+                double ad = Math.abs(den);
+                double tp = den < 0 ? -tn : tn;
+                double up = den < 0 ? -un : un;
+                double m = 2 * DEGENERATE * ad;
+                double limit = best[i];
+                if (tp < -m || up < -m || up > ad + m
+                        || tp > m && up > m && up < ad - m && tp > limit * (1 + 2 * DEGENERATE) * ad) {
+                    continue; // see segment: a miss, or a clear hit beyond the nearest so far
+                }
+                t = tn / den;
+                double u = un / den;
+                if (t < -DEGENERATE || u < -DEGENERATE || u > 1 + DEGENERATE) {
+                    continue;
+                }
+                if (t <= DEGENERATE || u <= DEGENERATE || u >= 1 - DEGENERATE) {
+                    t = dyn4j(fan, i, s, range);
+                }
+            }
+            if (t <= range && t < best[i]) {
+                best[i] = t;
             }
         }
     }
@@ -415,7 +516,7 @@ public final class CachedRaycastSensing implements RangeSensing {
         double oy = fan.oy[i];
         double dx = fan.dx[i];
         double dy = fan.dy[i];
-        double t = kind[s] == SEGMENT ? segment(s, ox, oy, dx, dy) : circle(s, ox, oy, dx, dy);
+        double t = kind[s] == SEGMENT ? segment(s, ox, oy, dx, dy, exact[i]) : circle(s, ox, oy, dx, dy);
         if (Double.isNaN(t)) {
             t = dyn4j(fan, i, s, range);
         }
@@ -441,9 +542,15 @@ public final class CachedRaycastSensing implements RangeSensing {
     /**
      * Ray o + t·d against segment a–b, solved like dyn4j's {@code SegmentDetector}.
      *
+     * <p>Most pairs are settled before dividing: t = tn/den and u = un/den, and comparing tn and un
+     * with den scaled by twice the degeneracy margin decides the misses, and the hits that cannot
+     * beat {@code limit}, exactly as the quotients would (rounding moves a quotient by ~1e-16
+     * relative, far less than the margin). Only the remaining pairs divide, as before.
+     *
+     * @param limit the nearest hit so far: a clear hit beyond it may be reported as MISS
      * @return the hit distance, MISS, or NaN for a near-degenerate case dyn4j must decide
      */
-    private double segment(int s, double ox, double oy, double dx, double dy) {
+    private double segment(int s, double ox, double oy, double dx, double dy, double limit) {
         double ax = sx1[s];
         double ay = sy1[s];
         double ex = sx2[s] - ax;
@@ -455,8 +562,21 @@ public final class CachedRaycastSensing implements RangeSensing {
         }
         double wx = ax - ox;
         double wy = ay - oy;
-        double t = (ex * wy - ey * wx) / den;
-        double u = (dx * wy - dy * wx) / den;
+        double tn = ex * wy - ey * wx;
+        double un = dx * wy - dy * wx;
+        // the numerators with den's sign taken out: t = tp / ad, u = up / ad
+        double ad = Math.abs(den);
+        double tp = den < 0 ? -tn : tn;
+        double up = den < 0 ? -un : un;
+        double m = 2 * DEGENERATE * ad;
+        if (tp < -m || up < -m || up > ad + m) {
+            return MISS; // t < -DEGENERATE, u < -DEGENERATE or u > 1 + DEGENERATE
+        }
+        if (tp > m && up > m && up < ad - m && tp > limit * (1 + 2 * DEGENERATE) * ad) {
+            return MISS; // a clear hit (not near-degenerate) beyond limit
+        }
+        double t = tn / den;
+        double u = un / den;
         if (t < -DEGENERATE || u < -DEGENERATE || u > 1 + DEGENERATE) {
             return MISS;
         }

@@ -15,6 +15,8 @@ public final class RayFan {
     private final double[] localCos;
     private final double[] localSin;
     private final double[] localAngle;
+    /** Per ray: the end (exclusive) of the run of consecutive rays sharing its origin in the robot frame. */
+    private final int[] originRunEnd;
 
     final double[] ox;
     final double[] oy;
@@ -31,6 +33,7 @@ public final class RayFan {
         this.localCos = new double[size];
         this.localSin = new double[size];
         this.localAngle = new double[size];
+        this.originRunEnd = new int[size];
         this.ox = new double[size];
         this.oy = new double[size];
         this.dx = new double[size];
@@ -48,6 +51,7 @@ public final class RayFan {
                 fan.set(s * per + k, s, sx[s], sy[s], model.sonarHeading(s) + model.sonarRayOffset(k));
             }
         }
+        fan.findOriginRuns();
         return fan;
     }
 
@@ -57,6 +61,7 @@ public final class RayFan {
         for (int i = 0; i < model.laserRays(); i++) {
             fan.set(i, i, 0.0, 0.0, model.laserHeading(i));
         }
+        fan.findOriginRuns();
         return fan;
     }
 
@@ -67,6 +72,25 @@ public final class RayFan {
         localAngle[i] = angle;
         localCos[i] = Math.cos(angle);
         localSin[i] = Math.sin(angle);
+    }
+
+    private void findOriginRuns() {
+        for (int i = size - 1; i >= 0; i--) {
+            boolean same = i + 1 < size && Double.doubleToRawLongBits(localX[i + 1]) == Double.doubleToRawLongBits(localX[i])
+                    && Double.doubleToRawLongBits(localY[i + 1]) == Double.doubleToRawLongBits(localY[i]);
+            originRunEnd[i] = same ? originRunEnd[i + 1] : i + 1;
+        }
+    }
+
+    /**
+     * Rays that share an origin in the robot frame share it, bit for bit, in the world frame:
+     * {@link #place} computes each origin from its local one by the same expression.
+     *
+     * @return the end (exclusive) of the run of consecutive rays, from ray {@code i} on, that have
+     *         ray {@code i}'s origin
+     */
+    int originRunEnd(int i) {
+        return originRunEnd[i];
     }
 
     /** Places the fan for a robot at (x, y) with heading {@code yaw} (c = cos yaw, s = sin yaw). */
