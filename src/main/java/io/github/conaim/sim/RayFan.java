@@ -96,11 +96,26 @@ public final class RayFan {
     /** Places the fan for a robot at (x, y) with heading {@code yaw} (c = cos yaw, s = sin yaw). */
     void place(double x, double y, double yaw, double c, double s) {
         this.yaw = yaw;
+        double[] lx = localX;
+        double[] ly = localY;
+        double[] lc = localCos;
+        double[] ls = localSin;
+        double[] wox = ox;
+        double[] woy = oy;
+        double[] wdx = dx;
+        double[] wdy = dy;
+        // four plain loops over local arrays, which the JIT can vectorise
         for (int i = 0; i < size; i++) {
-            ox[i] = x + c * localX[i] - s * localY[i];
-            oy[i] = y + s * localX[i] + c * localY[i];
-            dx[i] = c * localCos[i] - s * localSin[i];
-            dy[i] = s * localCos[i] + c * localSin[i];
+            wox[i] = x + c * lx[i] - s * ly[i];
+        }
+        for (int i = 0; i < size; i++) {
+            woy[i] = y + s * lx[i] + c * ly[i];
+        }
+        for (int i = 0; i < size; i++) {
+            wdx[i] = c * lc[i] - s * ls[i];
+        }
+        for (int i = 0; i < size; i++) {
+            wdy[i] = s * lc[i] + c * ls[i];
         }
     }
 

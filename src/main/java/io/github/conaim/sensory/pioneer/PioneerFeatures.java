@@ -38,12 +38,18 @@ public final class PioneerFeatures {
     private final int[] laserSigns;
     private final int[] counts = new int[3]; // index sign + 1
     private final double[] bySign = new double[3];
+    /** Normalised readings at t and t−1, reused from call to call (the largest sensor's length). */
+    private final double[] nowScratch;
+    private final double[] prevScratch;
 
     /** @param parameters the feature parameters */
     public PioneerFeatures(PioneerFeatureParameters parameters) {
         this.p = Objects.requireNonNull(parameters, "parameters");
         this.sonarSigns = new int[p.sonarCount()];
         this.laserSigns = new int[p.laserCount()];
+        int n = Math.max(p.sonarCount(), p.laserCount());
+        this.nowScratch = new double[n];
+        this.prevScratch = new double[n];
     }
 
     /**
@@ -111,14 +117,28 @@ public final class PioneerFeatures {
 
     /** Fills {@code signs} with eq. 6.1 over normalised readings and {@link #counts} with the tallies. */
     private void signs(double[] prev, double[] now, double range, int[] signs) {
-        counts[0] = 0;
-        counts[1] = 0;
-        counts[2] = 0;
-        for (int i = 0; i < signs.length; i++) {
-            int s = sign(normalise(now[i], range) - normalise(prev[i], range));
+        int n = signs.length;
+        double[] a = normaliseAll(now, range, n, nowScratch);
+        double[] b = normaliseAll(prev, range, n, prevScratch);
+        int down = 0;
+        int up = 0;
+        for (int i = 0; i < n; i++) {
+            int s = sign(a[i] - b[i]);
             signs[i] = s;
-            counts[s + 1]++;
+            down += s < 0 ? 1 : 0;
+            up += s > 0 ? 1 : 0;
         }
+        counts[0] = down;
+        counts[1] = n - down - up;
+        counts[2] = up;
+    }
+
+    /** @return {@code out}, its first n values the readings normalised by {@link #normalise} */
+    private static double[] normaliseAll(double[] readings, double range, int n, double[] out) {
+        for (int i = 0; i < n; i++) {
+            out[i] = Math.min(Math.max(readings[i], 0.0), range) / range;
+        }
+        return out;
     }
 
     /**
@@ -132,15 +152,16 @@ public final class PioneerFeatures {
         checkLength("laser", laserNow, p.laserCount());
         checkLength("F2", out, p.sonarCount());
         double range = p.laserRangeM();
+        double[] norm = normaliseAll(laserNow, range, laserNow.length, nowScratch);
         double sum = 0.0;
-        for (double o : laserNow) {
-            sum += normalise(o, range);
+        for (int i = 0; i < laserNow.length; i++) {
+            sum += norm[i];
         }
         double mean = sum / laserNow.length;
         for (int k = 0; k < out.length; k++) {
             double m = 0.0;
             for (int i = p.sliceStart(k), end = p.sliceEnd(k); i < end; i++) {
-                double f = Math.abs(normalise(laserNow[i], range) - mean);
+                double f = Math.abs(norm[i] - mean);
                 if (f > m) {
                     m = f;
                 }
