@@ -264,7 +264,8 @@ public final class CachedRaycastSensing implements RangeSensing {
     public void sense(Pioneer robot, double[] sonarOut, double[] laserOut) {
         robot.placeFans();
         for (int s = 0; s < count; s++) {
-            if (moving[s]) {
+            // a robot never senses itself: its own shapes are refreshed when another robot senses
+            if (moving[s] && owner[s] != robot) {
                 refresh(s);
             }
         }
@@ -282,13 +283,9 @@ public final class CachedRaycastSensing implements RangeSensing {
         Transform t = robot.body.getTransform();
         double rx = t.getTranslationX();
         double ry = t.getTranslationY();
-        double reach = 0;
-        for (int i = 0; i < fan.size(); i++) {
-            double ex = fan.ox[i] - rx;
-            double ey = fan.oy[i] - ry;
-            reach = Math.max(reach, Math.sqrt(ex * ex + ey * ey));
-        }
-        reach += range + MARGIN;
+        // the fan's origins lie within its largest local radius of the body's origin (rounding aside,
+        // which the margin covers)
+        double reach = fan.maxOriginRadius() + range + 2 * MARGIN;
         int nn = 0;
         for (int s = 0; s < count; s++) {
             double ex = cx[s] - rx;
@@ -343,7 +340,25 @@ public final class CachedRaycastSensing implements RangeSensing {
     private boolean withinReach(int s, double ox, double oy, double range) {
         double lim = range + 2 * MARGIN;
         if (kind[s] == SEGMENT) {
-            return !(segmentDistance(s, ox, oy) > lim);
+            // the squared distance to the segment, compared without dividing
+            double ax = sx1[s];
+            double ay = sy1[s];
+            double ex = sx2[s] - ax;
+            double ey = sy2[s] - ay;
+            double px = ox - ax;
+            double py = oy - ay;
+            double dot = px * ex + py * ey;
+            double ee = ex * ex + ey * ey;
+            if (dot <= 0) {
+                return !(px * px + py * py > lim * lim);
+            }
+            if (dot >= ee) {
+                double qx = ox - sx2[s];
+                double qy = oy - sy2[s];
+                return !(qx * qx + qy * qy > lim * lim);
+            }
+            double cross = px * ey - py * ex;
+            return !(cross * cross > lim * lim * ee);
         }
         double ex = cx[s] - ox;
         double ey = cy[s] - oy;
@@ -496,12 +511,16 @@ public final class CachedRaycastSensing implements RangeSensing {
                     continue; // see segment: a miss, or a clear hit beyond the nearest so far
                 }
                 t = tn / den;
-                double u = un / den;
-                if (t < -DEGENERATE || u < -DEGENERATE || u > 1 + DEGENERATE) {
-                    continue;
-                }
-                if (t <= DEGENERATE || u <= DEGENERATE || u >= 1 - DEGENERATE) {
-                    t = dyn4j(fan, i, s, range);
+                if (!(tp > m && up > m && up < ad - m)) {
+                    // near an end, or starting near the segment: u decides, as in segment (a clear
+                    // hit has DEGENERATE < t and DEGENERATE < u < 1 − DEGENERATE, so needs no u)
+                    double u = un / den;
+                    if (t < -DEGENERATE || u < -DEGENERATE || u > 1 + DEGENERATE) {
+                        continue;
+                    }
+                    if (t <= DEGENERATE || u <= DEGENERATE || u >= 1 - DEGENERATE) {
+                        t = dyn4j(fan, i, s, range);
+                    }
                 }
             }
             if (t <= range && t < best[i]) {

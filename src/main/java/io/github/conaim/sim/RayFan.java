@@ -17,6 +17,7 @@ public final class RayFan {
     private final double[] localAngle;
     /** Per ray: the end (exclusive) of the run of consecutive rays sharing its origin in the robot frame. */
     private final int[] originRunEnd;
+    private double maxOriginRadius;
 
     final double[] ox;
     final double[] oy;
@@ -75,6 +76,9 @@ public final class RayFan {
     }
 
     private void findOriginRuns() {
+        for (int i = 0; i < size; i++) {
+            maxOriginRadius = Math.max(maxOriginRadius, Math.hypot(localX[i], localY[i]));
+        }
         for (int i = size - 1; i >= 0; i--) {
             boolean same = i + 1 < size && Double.doubleToRawLongBits(localX[i + 1]) == Double.doubleToRawLongBits(localX[i])
                     && Double.doubleToRawLongBits(localY[i + 1]) == Double.doubleToRawLongBits(localY[i]);
@@ -91,6 +95,11 @@ public final class RayFan {
      */
     int originRunEnd(int i) {
         return originRunEnd[i];
+    }
+
+    /** @return the largest distance of a ray's origin from the robot's origin, m */
+    double maxOriginRadius() {
+        return maxOriginRadius;
     }
 
     /** Places the fan for a robot at (x, y) with heading {@code yaw} (c = cos yaw, s = sin yaw). */
