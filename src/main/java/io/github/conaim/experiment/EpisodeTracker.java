@@ -2,9 +2,7 @@ package io.github.conaim.experiment;
 
 import io.github.conaim.robot.Pose;
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 
 /** Accumulates the pose-based metrics of one episode: distance, area cells, states, trajectory. */
 public final class EpisodeTracker {
@@ -12,8 +10,8 @@ public final class EpisodeTracker {
     /** Side of the cells counted as area covered, m (SPEC §6). */
     public static final double CELL_SIZE = 0.25;
 
-    private final Set<Long> cells = new HashSet<>();
-    private final Set<Integer> states = new HashSet<>();
+    private final LongSet cells = new LongSet();
+    private final LongSet states = new LongSet();
     private final List<Pose> trajectory;
     private Pose last;
     private double distance;
@@ -62,5 +60,55 @@ public final class EpisodeTracker {
     /** @return the poses recorded, or an empty list when not kept */
     public List<Pose> trajectory() {
         return trajectory == null ? List.of() : List.copyOf(trajectory);
+    }
+
+    /** A set of longs by open addressing with linear probing, without boxing: only its size is read. */
+    private static final class LongSet {
+        private long[] keys = new long[64];
+        private boolean[] full = new boolean[64];
+        private int size;
+
+        void add(long key) {
+            int mask = keys.length - 1;
+            int i = slot(key, mask);
+            while (full[i]) {
+                if (keys[i] == key) {
+                    return;
+                }
+                i = (i + 1) & mask;
+            }
+            keys[i] = key;
+            full[i] = true;
+            if (++size * 2 > keys.length) {
+                grow();
+            }
+        }
+
+        int size() {
+            return size;
+        }
+
+        private static int slot(long key, int mask) {
+            long h = key * 0x9E3779B97F4A7C15L;
+            return (int) (h ^ (h >>> 32)) & mask;
+        }
+
+        private void grow() {
+            long[] oldKeys = keys;
+            boolean[] oldFull = full;
+            keys = new long[oldKeys.length * 2];
+            full = new boolean[oldKeys.length * 2];
+            int mask = keys.length - 1;
+            for (int j = 0; j < oldKeys.length; j++) {
+                if (oldFull[j]) {
+                    int i = slot(oldKeys[j], mask);
+                    while (full[i]) {
+                        i = (i + 1) & mask;
+                    }
+                    keys[i] = oldKeys[j];
+                    full[i] = true;
+                }
+            }
+        }
     }
 }

@@ -188,6 +188,49 @@ public final class CachedRaycastSensing implements RangeSensing {
         cone = new int[Math.max(1, n)];
     }
 
+    /**
+     * Takes a rebuilt world holding the same bodies with the same fixtures, in the same order, and
+     * the same ray-cast detector: the cache is then what {@link #CachedRaycastSensing(World, List)}
+     * would build, every shape recomputed from its body's transform.
+     *
+     * @param world the rebuilt world
+     * @return false, and nothing changed, if the world holds other bodies or fixtures (build a new cache)
+     */
+    public boolean rebind(World<Body> world) {
+        if (world.getRaycastDetector() != detector) {
+            return false;
+        }
+        int s = 0;
+        for (Body b : world.getBodies()) {
+            for (BodyFixture f : b.getFixtures()) {
+                if (f.isSensor()) {
+                    continue;
+                }
+                Object data = b.getUserData();
+                if (s >= count || body[s] != b || convex[s] != f.getShape() || moving[s] != (data != null)
+                        || owner[s] != (data instanceof Pioneer r ? r : null)
+                        || kind[s] == POLYGON && ((Polygon) convex[s]).getVertices().length != planeCount[s]) {
+                    return false;
+                }
+                s++;
+            }
+        }
+        if (s != count) {
+            return false;
+        }
+        for (int k = 0; k < count; k++) {
+            if (kind[k] == POLYGON) {
+                Vector2[] v = ((Polygon) convex[k]).getVertices();
+                for (int j = 0; j < v.length; j++) {
+                    localVx[k][j] = v[j].x;
+                    localVy[k][j] = v[j].y;
+                }
+            }
+            refresh(k);
+        }
+        return true;
+    }
+
     /** Recomputes shape {@code s} in world coordinates from its body's transform. */
     private void refresh(int s) {
         Transform t = body[s].getTransform();

@@ -216,7 +216,11 @@ public final class PioneerWorld {
         }
         world = w;
         reference = new Dyn4jRaycastSensing(w);
-        sensing = mode == SensingMode.DYN4J ? reference : new CachedRaycastSensing(w, robots);
+        if (mode == SensingMode.DYN4J) {
+            sensing = reference;
+        } else if (!(sensing instanceof CachedRaycastSensing c && c.rebind(w))) {
+            sensing = new CachedRaycastSensing(w, robots);
+        }
     }
 
     /**

@@ -61,4 +61,25 @@ class EpisodeTrackerTest {
         }
         assertEquals(3, t.visitedStates());
     }
+
+    @Test
+    void manyStatesAndCellsAreCountedOnceEach() {
+        EpisodeTracker t = new EpisodeTracker(false);
+        // 5000 distinct states, each seen three times, in an order that mixes old and new ones
+        for (int round = 0; round < 3; round++) {
+            for (int s = 0; s < 5000; s++) {
+                t.state((s * 7919 + round) % 5000);
+            }
+        }
+        assertEquals(5000, t.visitedStates());
+        // a 40 x 40 grid of cell centres, walked twice: 1600 cells, on both sides of zero
+        for (int pass = 0; pass < 2; pass++) {
+            for (int i = 0; i < 40; i++) {
+                for (int j = 0; j < 40; j++) {
+                    t.pose(new Pose((i - 20) * 0.25 + 0.125, (j - 20) * 0.25 + 0.125, 0));
+                }
+            }
+        }
+        assertEquals(1600, t.areaCells());
+    }
 }
