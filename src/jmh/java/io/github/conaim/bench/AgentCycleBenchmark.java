@@ -47,8 +47,8 @@ import org.openjdk.jmh.annotations.Warmup;
  * as a run does. Episodes go round the run's 1000 with its linearly decaying ε; the Q-table keeps
  * learning across rounds. Throughput, cycles per second.
  *
- * <p>The machine may be shared, so each measured iteration also prints the cycles per CPU-second of
- * the benchmark thread ({@code ThreadMXBean}). {@link #main} is a JMH-free harness that prints only
+ * <p>The machine may be shared, so each iteration also prints the cycles per CPU-second of the
+ * benchmark thread ({@code ThreadMXBean}). {@link #main} is a JMH-free harness that prints only
  * that figure; {@code scripts/bench-agent-cycle} compares two commits with both.
  *
  * <pre>mvn -q -Pbench -DskipTests package &amp;&amp; java -jar target/benchmarks.jar AgentCycle -f 1 -wi 3 -i 5
@@ -63,6 +63,8 @@ import org.openjdk.jmh.annotations.Warmup;
 public class AgentCycleBenchmark {
 
     private static final long SEED = 1;
+    /** Cycles run by {@link #setUpAndWarm} before the measured iterations. */
+    public static final int WARM_UP_CYCLES = 300_000;
     private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
 
     private ExperimentConfig params;
@@ -79,8 +81,20 @@ public class AgentCycleBenchmark {
     private long iterationCpu0;
     private long iterationCycles0;
 
-    /** Builds the body and the agent as {@code ExperimentRun.run} does and opens the first episode. */
+    /**
+     * Builds the agent and runs {@value #WARM_UP_CYCLES} cycles before JMH's own warm-up: on a
+     * loaded machine the JIT needs several seconds for this many codelets, more than short warm-up
+     * iterations ({@code -w 1s}) give it.
+     */
     @Setup(Level.Trial)
+    public void setUpAndWarm() {
+        setUp();
+        for (int i = 0; i < WARM_UP_CYCLES; i++) {
+            cycle();
+        }
+    }
+
+    /** Builds the body and the agent as {@code ExperimentRun.run} does and opens the first episode. */
     public void setUp() {
         Configuration c = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
         params = Profile.SPEC.config();
