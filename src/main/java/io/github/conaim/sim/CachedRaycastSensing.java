@@ -21,15 +21,20 @@ import org.dyn4j.world.World;
  * <ol>
  *   <li><b>A geometry cache.</b> Every fixture of the world is copied into flat arrays in world
  *       coordinates: segments (walls) and circles exactly, polygons as half-planes grown by
- *       {@link #MARGIN}. The static part is built once; the robots' rectangles are refreshed from
- *       their transforms at every call, so moving robots are seen where they are.</li>
+ *       {@link #MARGIN}. The static part is built once (and kept when {@link PioneerWorld}
+ *       rebuilds its world from the same bodies, see {@link #rebind}); the robots' rectangles are
+ *       refreshed from their transforms at every call, so moving robots are seen where they are.</li>
  *   <li><b>Culling.</b> For the laser, each shape's angular extent seen from the laser origin
  *       selects the few rays that can touch it; for the sonars, only shapes within reach of the
- *       robot are tried.</li>
+ *       robot are kept, and of those, per cone, only the ones within the sonar range (plus the
+ *       margin) of the cone's origin are tried.</li>
  *   <li><b>Segments and circles</b> are intersected in closed form, as dyn4j's
  *       {@code SegmentDetector} and {@code CircleDetector} do (same equations, so results agree to
  *       rounding, ~1e-15 m). Near-degenerate cases (a ray nearly parallel to a wall, grazing an end
- *       or a circle's edge, starting on the shape) go to dyn4j's own detector instead.</li>
+ *       or a circle's edge, starting on the shape) go to dyn4j's own detector instead. Rays that
+ *       share an origin (the laser's, a sonar cone's) work out a segment's origin terms once, and
+ *       most misses, and hits beyond the nearest one found, are settled by comparing numerators
+ *       without dividing; the readings are the same bits as with the plain equations.</li>
  *   <li><b>Polygons</b> (the robots; {@link PioneerWorld} builds boxes and polygon obstacles from
  *       segments) are ray-cast by dyn4j itself: dyn4j casts polygons with an iterative GJK that
  *       stops within about 1.2e-4 m of the surface ({@code Gjk}'s ray-cast epsilon is
