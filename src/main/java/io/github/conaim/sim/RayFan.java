@@ -15,6 +15,9 @@ public final class RayFan {
     private final double[] localCos;
     private final double[] localSin;
     private final double[] localAngle;
+    /** Per ray: the end (exclusive) of the run of consecutive rays sharing its origin in the robot frame. */
+    private final int[] originRunEnd;
+    private double maxOriginRadius;
 
     final double[] ox;
     final double[] oy;
@@ -31,6 +34,7 @@ public final class RayFan {
         this.localCos = new double[size];
         this.localSin = new double[size];
         this.localAngle = new double[size];
+        this.originRunEnd = new int[size];
         this.ox = new double[size];
         this.oy = new double[size];
         this.dx = new double[size];
@@ -48,6 +52,7 @@ public final class RayFan {
                 fan.set(s * per + k, s, sx[s], sy[s], model.sonarHeading(s) + model.sonarRayOffset(k));
             }
         }
+        fan.findOriginRuns();
         return fan;
     }
 
@@ -57,6 +62,7 @@ public final class RayFan {
         for (int i = 0; i < model.laserRays(); i++) {
             fan.set(i, i, 0.0, 0.0, model.laserHeading(i));
         }
+        fan.findOriginRuns();
         return fan;
     }
 
@@ -69,14 +75,56 @@ public final class RayFan {
         localSin[i] = Math.sin(angle);
     }
 
+    private void findOriginRuns() {
+        for (int i = 0; i < size; i++) {
+            maxOriginRadius = Math.max(maxOriginRadius, Math.hypot(localX[i], localY[i]));
+        }
+        for (int i = size - 1; i >= 0; i--) {
+            boolean same = i + 1 < size && Double.doubleToRawLongBits(localX[i + 1]) == Double.doubleToRawLongBits(localX[i])
+                    && Double.doubleToRawLongBits(localY[i + 1]) == Double.doubleToRawLongBits(localY[i]);
+            originRunEnd[i] = same ? originRunEnd[i + 1] : i + 1;
+        }
+    }
+
+    /**
+     * Rays that share an origin in the robot frame share it, bit for bit, in the world frame:
+     * {@link #place} computes each origin from its local one by the same expression.
+     *
+     * @return the end (exclusive) of the run of consecutive rays, from ray {@code i} on, that have
+     *         ray {@code i}'s origin
+     */
+    int originRunEnd(int i) {
+        return originRunEnd[i];
+    }
+
+    /** @return the largest distance of a ray's origin from the robot's origin, m */
+    double maxOriginRadius() {
+        return maxOriginRadius;
+    }
+
     /** Places the fan for a robot at (x, y) with heading {@code yaw} (c = cos yaw, s = sin yaw). */
     void place(double x, double y, double yaw, double c, double s) {
         this.yaw = yaw;
+        double[] lx = localX;
+        double[] ly = localY;
+        double[] lc = localCos;
+        double[] ls = localSin;
+        double[] wox = ox;
+        double[] woy = oy;
+        double[] wdx = dx;
+        double[] wdy = dy;
+        // four plain loops over local arrays, which the JIT can vectorise
         for (int i = 0; i < size; i++) {
-            ox[i] = x + c * localX[i] - s * localY[i];
-            oy[i] = y + s * localX[i] + c * localY[i];
-            dx[i] = c * localCos[i] - s * localSin[i];
-            dy[i] = s * localCos[i] + c * localSin[i];
+            wox[i] = x + c * lx[i] - s * ly[i];
+        }
+        for (int i = 0; i < size; i++) {
+            woy[i] = y + s * lx[i] + c * ly[i];
+        }
+        for (int i = 0; i < size; i++) {
+            wdx[i] = c * lc[i] - s * ls[i];
+        }
+        for (int i = 0; i < size; i++) {
+            wdy[i] = s * lc[i] + c * ls[i];
         }
     }
 
