@@ -63,6 +63,15 @@ import org.openjdk.jmh.annotations.Warmup;
 public class AgentCycleBenchmark {
 
     private static final long SEED = 1;
+    /*
+     * The spec profile's training values (SPEC §6), written out rather than read from
+     * ExperimentConfig, whose accessors changed, so that the benchmark compiles against older
+     * commits too (scripts/bench-agent-cycle).
+     */
+    private static final int EPISODES = 1000;
+    private static final int MAX_ACTIONS = 700;
+    private static final double EPSILON_START = 0.95;
+    private static final double EPSILON_END = 0.0;
     /** Cycles run by {@link #setUpAndWarm} before the measured iterations. */
     public static final int WARM_UP_CYCLES = 300_000;
     private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
@@ -103,17 +112,17 @@ public class AgentCycleBenchmark {
         agent = LearningAgent.build(params.agentSpec(c), body, Seeds.derive(SEED, "learner", 0));
         learner = agent.learner();
         learner.setLearning(true);
-        learner.setEpsilonSchedule(new LinearEpsilonSchedule(params.epsilonStart, params.epsilonEnd, params.episodes));
+        learner.setEpsilonSchedule(new LinearEpsilonSchedule(EPSILON_START, EPSILON_END, EPISODES));
         nextEpisode();
     }
 
     private void nextEpisode() {
-        k = (k + 1) % params.episodes;
+        k = (k + 1) % EPISODES;
         Pose start = body.resetRandom(Seeds.derive(SEED, "train", k));
         EpisodeTracker t = new EpisodeTracker(false);
         t.pose(start);
         tracker = t;
-        episode = Episode.begin(agent, body, k, params.maxActions, new Episode.Observer() {
+        episode = Episode.begin(agent, body, k, MAX_ACTIONS, new Episode.Observer() {
             @Override
             public void afterMind(EpisodicAgent a, int step) {
                 t.state(learner.getLastState());
@@ -121,7 +130,7 @@ public class AgentCycleBenchmark {
 
             @Override
             public void afterBody(SimulatedBody b, int step) {
-                t.pose(b.getGroundTruth().getData());
+                t.pose(body.getGroundTruth().getData());
             }
         });
     }
