@@ -35,7 +35,9 @@ import io.github.conaim.robot.TouchAndHearing;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.robot.codelets.MotorCodelet;
+import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 
@@ -260,7 +262,7 @@ public final class LearningAgent implements EpisodicAgent {
      */
     record Wiring(Mind mind, Senses senses, TouchHearingAttention touchHearing, MemoryObject state,
             MemoryObject action, StateDiscretiser discretiser, TabularLearner q, LearnerCodelet learner,
-            RewardFunction rewards, java.util.List<EpisodeListener> behaviourListeners) {
+            RewardFunction rewards, List<EpisodeListener> behaviourListeners) {
     }
 
     /**
@@ -316,7 +318,7 @@ public final class LearningAgent implements EpisodicAgent {
 
         // BEHAVIOR: one codelet per action, into the wheels container
         WheelsContainer wheels = WheelsContainer.create(mind);
-        java.util.List<EpisodeListener> listeners = new java.util.ArrayList<>();
+        List<EpisodeListener> listeners = new ArrayList<>();
         for (Action a : spec.actions().asList()) {
             BehaviourFactory f = b.behaviours.get(a.name());
             BehaviorCodelet c = f != null ? f.create(spec, senses) : builtIn(a, spec, senses);
@@ -340,7 +342,7 @@ public final class LearningAgent implements EpisodicAgent {
         motor.addInput(wheels);
         mind.insertCodelet(motor, CyclePhase.MOTOR);
         return new Wiring(mind, senses, installed.touchHearing(), state, action, discretiser, q, learner, rewards,
-                java.util.List.copyOf(listeners));
+                List.copyOf(listeners));
     }
 
     private record Installed(Senses senses, TouchHearingAttention touchHearing) {
