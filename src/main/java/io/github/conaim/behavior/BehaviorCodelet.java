@@ -51,8 +51,7 @@ public abstract class BehaviorCodelet extends Codelet {
 
     @Override
     public void proc() {
-        Object chosen = actionMemory.getI();
-        boolean selected = chosen == action || action.equals(chosen);
+        boolean selected = action.equals(actionMemory.getI());
         WheelCommand c = command(selected);
         wheels.setI(c, selected ? 1.0 : 0.0, action.name());
     }

@@ -98,11 +98,6 @@ public final class ActionSet {
     /** @return the Q-table index of {@code action}, or −1 if it is not in the set */
     public int indexOf(Action action) {
         for (int i = 0; i < actions.length; i++) {
-            if (actions[i] == action) {
-                return i;
-            }
-        }
-        for (int i = 0; i < actions.length; i++) {
             if (actions[i].equals(action)) {
                 return i;
             }

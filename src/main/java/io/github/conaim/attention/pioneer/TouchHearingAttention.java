@@ -96,15 +96,8 @@ public final class TouchHearingAttention {
      */
     public static TouchHearingAttention install(Mind mind, OutsideCommunication body, AttentionParameters params,
             Options options) {
-        Objects.requireNonNull(options, "options");
-        if (!options.touch() && !options.hearing()) {
-            return new TouchHearingAttention(AttentionPathway.install(mind, body, params), null, null);
-        }
-        if (!(body instanceof TouchAndHearing th)) {
-            throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no touch or hearing"
-                    + " (it does not implement TouchAndHearing)");
-        }
-        return install(mind, body, body, th, params, options);
+        Objects.requireNonNull(body, "body");
+        return install(mind, body, body, body instanceof TouchAndHearing th ? th : null, params, options);
     }
 
     /**
@@ -123,13 +116,14 @@ public final class TouchHearingAttention {
     public static TouchHearingAttention install(Mind mind, SonarArray ranges, LaserScanner scanner, TouchAndHearing th,
             AttentionParameters params, Options options) {
         Objects.requireNonNull(options, "options");
+        if ((options.touch() || options.hearing()) && th == null) {
+            throw new IllegalArgumentException("the body " + ranges.getClass().getName() + " has no touch or hearing"
+                    + " (it does not implement TouchAndHearing)");
+        }
         AttentionPathway.Readings readings = AttentionPathway.installSensing(mind, ranges, scanner);
         if (!options.touch() && !options.hearing()) {
             return new TouchHearingAttention(AttentionPathway.install(mind, readings.sonar(), readings.laser(), params),
                     null, null);
-        }
-        if (th == null) {
-            throw new IllegalArgumentException("touch or hearing asked of a body without them (no TouchAndHearing)");
         }
         MemoryObject sonar = readings.sonar();
         MemoryObject laser = readings.laser();
