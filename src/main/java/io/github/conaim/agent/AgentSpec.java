@@ -10,6 +10,7 @@ import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
+import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
 import java.util.Objects;
 
@@ -18,12 +19,13 @@ import java.util.Objects;
  * attends, the state it learns over, its actions and their wheel speeds, the rotate controller,
  * the rewards, the learner and the cycle period. {@link LearningAgent#build} turns it into a mind.
  *
- * <p>{@link #thesis(boolean, StateMode, ActionSet)} gives the SPEC §6 values; the {@code with…}
+ * <p>{@link #thesis(boolean, StateEncoder.Factory, ActionSet)} gives the SPEC §6 values; the {@code with…}
  * methods return modified copies. Every component validates itself, so an {@code AgentSpec} that
  * exists is one that can be built.
  *
  * @param attentive     whether the CONAIM bottom-up pathway runs (EXP02/03/05/06) or not (EXP01/04)
- * @param stateMode     what the learner's state is made of (eq. 7.1)
+ * @param encoder       what the learner's state is made of: a built-in {@link StateMode} (the
+ *                      thesis's eq. 7.1, or an attentional encoder beyond it) or one's own
  * @param actions       the actions, in Q-table order
  * @param learner       the Q-learner's parameters
  * @param rewards       the reward of each executed action
@@ -32,14 +34,14 @@ import java.util.Objects;
  * @param attention     the attention pathway's parameters (used when {@code attentive})
  * @param cyclePeriodMs simulated milliseconds per cognitive cycle (one action per cycle), positive
  */
-public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet actions, Learner learner,
+public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
         Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs) {
 
     /** SPEC §1: one cognitive cycle is 100 ms of simulated time ({@link Mind#DEFAULT_CYCLE_PERIOD_MS}). */
     public static final int DEFAULT_CYCLE_PERIOD_MS = Mind.DEFAULT_CYCLE_PERIOD_MS;
 
     public AgentSpec {
-        Objects.requireNonNull(stateMode, "stateMode");
+        Objects.requireNonNull(encoder, "encoder");
         Objects.requireNonNull(actions, "actions");
         Objects.requireNonNull(learner, "learner");
         Objects.requireNonNull(rewards, "rewards");
@@ -49,8 +51,8 @@ public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet action
         if (cyclePeriodMs <= 0) {
             throw new IllegalArgumentException("cyclePeriodMs must be positive, got " + cyclePeriodMs);
         }
-        if (!attentive && stateMode != StateMode.SONAR) {
-            throw new IllegalArgumentException("a non-attentive agent has no salience map: state mode " + stateMode
+        if (!attentive && encoder instanceof StateMode m && m.needsAttention()) {
+            throw new IllegalArgumentException("a non-attentive agent has no salience map or winner: state mode " + m
                     + " needs attentive = true");
         }
         if (!attentive && actions.asList().stream().anyMatch(a -> a.needsWinner())) {
@@ -61,64 +63,81 @@ public record AgentSpec(boolean attentive, StateMode stateMode, ActionSet action
     /**
      * @return the SPEC §6 agent with these senses, state and actions
      */
-    public static AgentSpec thesis(boolean attentive, StateMode stateMode, ActionSet actions) {
-        return new AgentSpec(attentive, stateMode, actions, Learner.THESIS, Rewards.THESIS, Wheels.THESIS,
+    public static AgentSpec thesis(boolean attentive, StateEncoder.Factory encoder, ActionSet actions) {
+        return new AgentSpec(attentive, encoder, actions, Learner.THESIS, Rewards.THESIS, Wheels.THESIS,
                 Rotation.THESIS, AttentionParameters.DEFAULTS, DEFAULT_CYCLE_PERIOD_MS);
+    }
+
+    /** @return a copy with another state encoder */
+    public AgentSpec withEncoder(StateEncoder.Factory e) {
+        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs);
     }
 
     /** @return a copy with another learner */
     public AgentSpec withLearner(Learner l) {
-        return new AgentSpec(attentive, stateMode, actions, l, rewards, wheels, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, cyclePeriodMs);
     }
 
     /** @return a copy with other rewards */
     public AgentSpec withRewards(Rewards r) {
-        return new AgentSpec(attentive, stateMode, actions, learner, r, wheels, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, cyclePeriodMs);
     }
 
     /** @return a copy with other wheel speeds */
     public AgentSpec withWheels(Wheels w) {
-        return new AgentSpec(attentive, stateMode, actions, learner, rewards, w, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, cyclePeriodMs);
     }
 
     /** @return a copy with another rotate controller or latch */
     public AgentSpec withRotation(Rotation r) {
-        return new AgentSpec(attentive, stateMode, actions, learner, rewards, wheels, r, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, cyclePeriodMs);
     }
 
     /** @return a copy with other attention parameters */
     public AgentSpec withAttention(AttentionParameters a) {
-        return new AgentSpec(attentive, stateMode, actions, learner, rewards, wheels, rotation, a, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, cyclePeriodMs);
     }
 
     /** @return a copy with another cycle period */
     public AgentSpec withCyclePeriodMs(int ms) {
-        return new AgentSpec(attentive, stateMode, actions, learner, rewards, wheels, rotation, attention, ms);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, ms);
     }
 
     /**
      * The rewards of eq. 7.3 and §7.5 by kind of action; the step that collides earns
-     * {@code collision} instead.
+     * {@code collision} instead. {@code novelty}, beyond the thesis, is added for each step that
+     * enters a cell not yet visited in the episode ({@link NoveltyReward}); 0 leaves it out.
      */
-    public record Rewards(double forward, double turn, double doNothing, double collision) {
+    public record Rewards(double forward, double turn, double doNothing, double collision, double novelty) {
 
-        /** SPEC §6: forward 1, any turn or rotation 0.5, do nothing 0, collision 0. */
+        /** SPEC §6: forward 1, any turn or rotation 0.5, do nothing 0, collision 0, no novelty term. */
         public static final Rewards THESIS = new Rewards(ActionRewards.DEFAULT_FORWARD, ActionRewards.DEFAULT_TURN,
-                ActionRewards.DEFAULT_DO_NOTHING, ActionRewards.DEFAULT_COLLISION);
+                ActionRewards.DEFAULT_DO_NOTHING, ActionRewards.DEFAULT_COLLISION, 0.0);
 
         public Rewards {
             finite(forward, "forward reward");
             finite(turn, "turn reward");
             finite(doNothing, "do-nothing reward");
             finite(collision, "collision reward");
+            finite(novelty, "novelty reward");
+        }
+
+        /** The rewards of eq. 7.3 without a novelty term. */
+        public Rewards(double forward, double turn, double doNothing, double collision) {
+            this(forward, turn, doNothing, collision, 0.0);
         }
 
         /** @return a copy with another collision reward */
         public Rewards withCollision(double c) {
-            return new Rewards(forward, turn, doNothing, c);
+            return new Rewards(forward, turn, doNothing, c, novelty);
         }
 
-        /** @return the reward function these values define */
+        /** @return a copy with another novelty term (beyond the thesis) */
+        public Rewards withNovelty(double n) {
+            return new Rewards(forward, turn, doNothing, collision, n);
+        }
+
+        /** @return the reward of eq. 7.3 these values define, without the novelty term */
         public ActionRewards function() {
             return new ActionRewards(forward, turn, doNothing, collision);
         }

@@ -221,7 +221,7 @@ public final class Environment {
 
     /** @return the number of discretised states (the observations' {@code state} is below it) */
     public int stateCount() {
-        return w.discretiser().stateCount();
+        return w.encoder().stateCount();
     }
 
     /** @return the spec the environment's mind was built from */

@@ -22,9 +22,8 @@ import io.github.conaim.learning.Action;
 import io.github.conaim.learning.EpisodeListener;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.learning.RewardFunction;
-import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateDiscretiserCodelet;
-import io.github.conaim.learning.StateMode;
+import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.TabularLearner;
 import io.github.conaim.learning.ThesisAction;
 import io.github.conaim.robot.DifferentialDrive;
@@ -40,6 +39,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
 
 /**
  * The learning agent of thesis Fig. 7.2, wired in a stepped {@link Mind} around one body. This is
@@ -51,8 +51,8 @@ import java.util.Objects;
  *       bottom-up pathway ({@link AttentionPathway}: sonar and laser buffers, feature maps,
  *       combined and salience maps, winner-takes-all with inhibition of return), with touch and
  *       hearing maps when asked ({@link TouchHearingAttention});</li>
- *   <li>LEARNING: the state discretiser (eq. 7.1) over the salience map, the range readings or
- *       both, then the learner codelet, which rewards the last action, updates Q and chooses the
+ *   <li>LEARNING: the state encoder (eq. 7.1 over the salience map, the range readings or both,
+ *       an attentional encoder, or one's own: {@link AgentSpec#encoder()}), then the learner codelet, which rewards the last action, updates Q and chooses the
  *       next one;</li>
  *   <li>BEHAVIOR: one behaviour codelet per action, each writing its wheel speeds into the
  *       {@link WheelsContainer} with evaluation 1 when the learner chose it;</li>
@@ -261,7 +261,7 @@ public final class LearningAgent implements EpisodicAgent {
      * @param q       null likewise
      */
     record Wiring(Mind mind, Senses senses, TouchHearingAttention touchHearing, MemoryObject state,
-            MemoryObject action, StateDiscretiser discretiser, TabularLearner q, LearnerCodelet learner,
+            MemoryObject action, StateEncoder encoder, TabularLearner q, LearnerCodelet learner,
             RewardFunction rewards, List<EpisodeListener> behaviourListeners) {
     }
 
@@ -271,32 +271,44 @@ public final class LearningAgent implements EpisodicAgent {
      */
     static Wiring wire(Builder b, boolean learn) {
         AgentSpec spec = b.spec;
-        RewardFunction rewards = b.rewards != null ? b.rewards : spec.rewards().function();
         Mind mind = Mind.stepped(spec.cyclePeriodMs());
 
         // SENSING, PERCEPTION, ATTENTION
-        boolean needsPose = spec.actions().asList().stream().anyMatch(Action::needsWinner);
+        double novelty = spec.rewards().novelty();
+        boolean needsPose = novelty != 0 || spec.actions().asList().stream().anyMatch(Action::needsWinner);
         Installed installed = installSenses(mind, b, true, needsPose);
         Senses senses = installed.senses();
         AttentionPathway attention = senses.attention();
+        RewardFunction rewards = b.rewards != null ? b.rewards : spec.rewards().function();
+        List<EpisodeListener> listeners = new ArrayList<>();
+        if (novelty != 0) {
+            NoveltyReward n = new NoveltyReward(rewards, novelty, senses.groundTruth());
+            listeners.add(n);
+            rewards = n;
+        }
 
-        // LEARNING: the state of eq. 7.1, then the learner
-        StateMode mode = spec.stateMode();
+        // LEARNING: the state (eq. 7.1, or the spec's encoder), then the learner
         AgentSpec.Learner ls = spec.learner();
         int dimension = senses.sonarBearings.length;
-        StateDiscretiser discretiser = dimension == StateDiscretiser.DEFAULT_DIMENSION
-                ? new StateDiscretiser(mode, ls.tau(), ls.lambda())
-                : new StateDiscretiser(mode, ls.tau(), ls.lambda(), dimension, dimension / 4,
-                        dimension - 1 - dimension / 4, StateDiscretiser.DEFAULT_NEAR_THRESHOLD);
-        discretiser = discretiser.withSalienceScaling(ls.salienceScaling());
-        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(discretiser,
+        StateEncoder encoder = spec.encoder().create(new StateEncoder.Shape(dimension, ls.tau(), ls.lambda(),
+                ls.salienceScaling()));
+        Set<StateEncoder.Input> reads = encoder.inputs();
+        if (attention == null && (reads.contains(StateEncoder.Input.SALIENCE)
+                || reads.contains(StateEncoder.Input.WINNER))) {
+            throw new IllegalArgumentException("the encoder " + encoder + " reads " + reads
+                    + ", but a non-attentive agent has no salience map or winner");
+        }
+        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
                 ((SonarArray) b.body).getSonarRange());
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
-        if (mode != StateMode.SONAR) {
+        if (reads.contains(StateEncoder.Input.SALIENCE)) {
             stateCodelet.addInput(attention.getSalienceMemory());
         }
-        if (mode != StateMode.SALIENCE) {
+        if (reads.contains(StateEncoder.Input.SONAR)) {
             stateCodelet.addInput(senses.sonar());
+        }
+        if (reads.contains(StateEncoder.Input.WINNER)) {
+            stateCodelet.addInput(attention.getWinnerMemory());
         }
         stateCodelet.addOutput(state);
         mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
@@ -304,7 +316,7 @@ public final class LearningAgent implements EpisodicAgent {
         TabularLearner q = null;
         LearnerCodelet learner = null;
         if (learn) {
-            q = TabularLearner.create(ls.semantics(), ls.cst(), discretiser.stateCount(), spec.actions(), b.seed);
+            q = TabularLearner.create(ls.semantics(), ls.cst(), encoder.stateCount(), spec.actions(), b.seed);
             q.setAlpha(ls.alpha());
             q.setGamma(ls.gamma());
             learner = new LearnerCodelet(q, spec.actions(), rewards);
@@ -318,7 +330,9 @@ public final class LearningAgent implements EpisodicAgent {
 
         // BEHAVIOR: one codelet per action, into the wheels container
         WheelsContainer wheels = WheelsContainer.create(mind);
-        List<EpisodeListener> listeners = new ArrayList<>();
+        if (learner != null) {
+            listeners.forEach(learner::addEpisodeListener);
+        }
         for (Action a : spec.actions().asList()) {
             BehaviourFactory f = b.behaviours.get(a.name());
             BehaviorCodelet c = f != null ? f.create(spec, senses) : builtIn(a, spec, senses);
@@ -341,7 +355,7 @@ public final class LearningAgent implements EpisodicAgent {
         WheelsCommandCodelet motor = new WheelsCommandCodelet(b.body.getLeftWheel(), b.body.getRightWheel());
         motor.addInput(wheels);
         mind.insertCodelet(motor, CyclePhase.MOTOR);
-        return new Wiring(mind, senses, installed.touchHearing(), state, action, discretiser, q, learner, rewards,
+        return new Wiring(mind, senses, installed.touchHearing(), state, action, encoder, q, learner, rewards,
                 List.copyOf(listeners));
     }
 
@@ -364,7 +378,7 @@ public final class LearningAgent implements EpisodicAgent {
             mind.insertCodelet(getPose, CyclePhase.SENSING);
             groundTruth = m;
         } else if (needsPose) {
-            throw missing(body, "a pose (PoseSensor)", "rotations towards or away from the winner");
+            throw missing(body, "a pose (PoseSensor)", "rotations towards or away from the winner and a novelty reward");
         }
         SonarArray ranges = require(body, SonarArray.class, "range sensors (SonarArray)", "the learner's state");
         double[] bearings = ranges.getSonarBearings();

@@ -6,19 +6,26 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * One of the 14 configurations of SPEC §7: an experiment and a state mode.
+ * An experiment and a state mode: one of the 14 configurations of SPEC §7, or an attentive
+ * experiment with an encoder beyond the thesis ({@link StateMode#beyondThesis()}).
  *
  * @param experiment the experiment
- * @param mode       one of its state modes
+ * @param mode       one of its state modes, or for an attentive experiment an encoder beyond the thesis
  */
 public record Configuration(ExperimentId experiment, StateMode mode) {
 
     /** @throws IllegalArgumentException if the experiment is not run with that mode */
     public Configuration {
-        if (!experiment.modes().contains(mode)) {
+        if (!experiment.modes().contains(mode) && !(experiment.attentive() && mode.beyondThesis())) {
             throw new IllegalArgumentException(experiment + " is not run with mode " + mode
-                    + "; its modes are " + experiment.modes());
+                    + "; its modes are " + experiment.modes()
+                    + (experiment.attentive() ? " and the encoders beyond the thesis" : ""));
         }
+    }
+
+    /** @return whether the configuration is one of the thesis's 14 */
+    public boolean thesis() {
+        return !mode.beyondThesis();
     }
 
     /** @return every configuration, EXP01 to EXP06, modes in SPEC order */
@@ -50,7 +57,8 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
                 return m;
             }
         }
-        throw new IllegalArgumentException("unknown mode '" + text + "'; known: salience, sonar, salience-sonar");
+        throw new IllegalArgumentException("unknown mode '" + text + "'; known: salience, sonar, salience-sonar"
+                + " (the thesis's), focus, focus-winner-clearance, focus-salience (beyond the thesis)");
     }
 
     @Override

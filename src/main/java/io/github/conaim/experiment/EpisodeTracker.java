@@ -8,7 +8,7 @@ import java.util.List;
 public final class EpisodeTracker {
 
     /** Side of the cells counted as area covered, m (SPEC §6). */
-    public static final double CELL_SIZE = 0.25;
+    public static final double CELL_SIZE = io.github.conaim.agent.NoveltyReward.CELL_SIZE;
 
     private final LongSet cells = new LongSet();
     private final LongSet states = new LongSet();

@@ -96,7 +96,7 @@ public final class ExperimentConfig {
      */
     private static final List<String> LATER_FIELDS = List.of("rotateMaxAngularSpeed", "learner", "cstEMeaning",
             "cstRewardAlignment", "cstPrefill", "cstTieOrder", "cstStickiness", "salienceScaling", "testEpsilon",
-            "testLearning");
+            "testLearning", "rewardNovelty");
 
     /** The fields that only the test runs read: a training checkpoint holds nothing of them. */
     public static final List<String> TEST_FIELDS = List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning");
@@ -145,6 +145,7 @@ public final class ExperimentConfig {
     private final StateDiscretiser.SalienceScaling salienceScaling;
     private final double testEpsilon;
     private final boolean testLearning;
+    private final double rewardNovelty;
 
     private static final ExperimentConfig DEFAULTS = new Builder().build("the defaults");
 
@@ -182,6 +183,7 @@ public final class ExperimentConfig {
         this.salienceScaling = b.salienceScaling;
         this.testEpsilon = b.testEpsilon;
         this.testLearning = b.testLearning;
+        this.rewardNovelty = b.rewardNovelty;
         validate(source);
     }
 
@@ -386,6 +388,15 @@ public final class ExperimentConfig {
     public boolean testLearning() {
         return testLearning;
     }
+
+    /**
+     * Beyond the thesis: the reward added for each step that enters a 0.25 m cell not yet visited in
+     * the episode (default 0: none; never part of the spec or thesis profiles).
+     */
+    public double rewardNovelty() {
+        return rewardNovelty;
+    }
+
     /** @return the CST learner's options ({@code cst…} fields), read only when {@link #learner()} is CST */
     public CstOptions cstOptions() {
         return new CstOptions(cstEMeaning, cstRewardAlignment, cstPrefill, cstTieOrder, cstStickiness);
@@ -570,6 +581,7 @@ public final class ExperimentConfig {
         reward(source, "rewardTurn", rewardTurn);
         reward(source, "rewardDoNothing", rewardDoNothing);
         reward(source, "rewardCollision", rewardCollision);
+        reward(source, "rewardNovelty", rewardNovelty);
         positive(source, "cyclePeriodMs", cyclePeriodMs);
         range(source, "cyclePeriodMs", cyclePeriodMs, Range.CYCLE_PERIOD_MS);
         positive(source, "checkpointEvery", checkpointEvery);
@@ -606,7 +618,7 @@ public final class ExperimentConfig {
      * @return the count, {@link Long#MAX_VALUE} when it overflows
      */
     public long tableBytes(Configuration configuration) {
-        long states = StateDiscretiser.stateCount(configuration.mode(), tau);
+        long states = configuration.mode().stateCount(tau, StateDiscretiser.DEFAULT_DIMENSION);
         long cells = MemoryBudget.times(states, configuration.experiment().actions().size(), Double.BYTES);
         long extra = learner == LearnerSemantics.CST ? MemoryBudget.times(states, Long.BYTES) : 0;
         return cells == Long.MAX_VALUE || extra == Long.MAX_VALUE ? Long.MAX_VALUE : cells + extra;
@@ -632,7 +644,7 @@ public final class ExperimentConfig {
         if (worst == null) {
             return;
         }
-        long states = StateDiscretiser.stateCount(worst.mode(), tau);
+        long states = worst.mode().stateCount(tau, StateDiscretiser.DEFAULT_DIMENSION);
         MemoryBudget.require("field 'tau' = " + tau + ": " + worst.slug() + "'s Q table of "
                 + (states == Long.MAX_VALUE ? "more than 9e18" : Long.toString(states)) + " states × "
                 + worst.experiment().actions().size() + " actions" + (parallel > 1 ? " × " + parallel
@@ -773,7 +785,7 @@ public final class ExperimentConfig {
         if (!configuration.experiment().attentive()) {
             c.directionScore(d.directionScore);
         }
-        if (configuration.mode() == StateMode.SONAR) {
+        if (configuration.mode() != StateMode.SALIENCE && configuration.mode() != StateMode.SALIENCE_SONAR) {
             c.salienceScaling(d.salienceScaling);
         }
         if (learner == LearnerSemantics.STANDARD) {
@@ -793,7 +805,7 @@ public final class ExperimentConfig {
         ExperimentId exp = configuration.experiment();
         return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
                 new AgentSpec.Learner(learner, cstOptions(), alpha, gamma, tau, lambda, salienceScaling),
-                new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision),
+                new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision, rewardNovelty),
                 new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
                 new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
                 AttentionParameters.DEFAULTS.withDirectionScore(directionScore),
@@ -824,7 +836,7 @@ public final class ExperimentConfig {
                 epsilonEnd, tau, lambda, rewardForward, rewardTurn, rewardDoNothing, rewardCollision, cyclePeriodMs, checkpointEvery,
                 windowSize, directionScore, minStartClearance, forwardWheels, turnLeftWheels, turnRightWheels,
                 rotateLatch, rotateMaxAngularSpeed, learner, cstEMeaning, cstRewardAlignment, cstPrefill,
-                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning};
+                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning, rewardNovelty};
     }
 
     /** @return whether {@code o} holds the same parameters (doubles compared as {@link Double#equals}) */
@@ -891,6 +903,7 @@ public final class ExperimentConfig {
         private StateDiscretiser.SalienceScaling salienceScaling = AgentSpec.Learner.THESIS.salienceScaling();
         private double testEpsilon = 0.0;
         private boolean testLearning = false;
+        private double rewardNovelty = AgentSpec.Rewards.THESIS.novelty();
 
         private Builder() {
         }
@@ -929,6 +942,7 @@ public final class ExperimentConfig {
             salienceScaling = c.salienceScaling;
             testEpsilon = c.testEpsilon;
             testLearning = c.testLearning;
+            rewardNovelty = c.rewardNovelty;
         }
 
         /** @see ExperimentConfig#episodes() */
@@ -1141,6 +1155,12 @@ public final class ExperimentConfig {
         /** @see ExperimentConfig#testLearning() */
         public Builder testLearning(boolean v) {
             testLearning = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rewardNovelty() */
+        public Builder rewardNovelty(double v) {
+            rewardNovelty = v;
             return this;
         }
         /**

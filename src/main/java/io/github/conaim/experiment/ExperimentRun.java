@@ -147,7 +147,7 @@ public final class ExperimentRun {
         long cyclesBefore = cycles[0];
 
         learner.setLearning(true);
-        learner.setEpsilonSchedule(params.episodes() == 0 ? null
+        learner.setTrainingSchedule(params.episodes() == 0 ? null
                 : new LinearEpsilonSchedule(params.epsilonStart(), params.epsilonEnd(), params.episodes()));
         for (int k = first; k < params.episodes(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "train", k));

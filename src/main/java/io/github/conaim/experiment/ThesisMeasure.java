@@ -69,6 +69,9 @@ public record ThesisMeasure(Configuration configuration, String column, List<Act
             case SALIENCE -> "Salience";
             case SONAR -> "Sonar";
             case SALIENCE_SONAR -> "Salience + Sonar";
+            case FOCUS -> "Focus (beyond the thesis)";
+            case FOCUS_WINNER_CLEARANCE -> "Focus × winner clearance (beyond the thesis)";
+            case FOCUS_SALIENCE -> "Focus × winner salience (beyond the thesis)";
         };
     }
 

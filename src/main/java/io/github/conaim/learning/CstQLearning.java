@@ -43,9 +43,12 @@ import java.util.random.RandomGenerator;
  * between episodes.
  *
  * <h2>ε</h2>
- * {@link #setEpsilon(double)} takes the thesis's ε (probability of a random action) and sets
- * {@code e = 1 − ε} or {@code e = ε} by {@link CstOptions#eMeaning()}; {@link #setE(double)} sets
- * CST's {@code e} directly.
+ * {@link #setEpsilon(double)} takes ε, the probability of a random action, and sets
+ * {@code e = 1 − ε}, whatever the options: a test's ε means the same under every e meaning.
+ * {@link #setTrainingEpsilon(double)} takes the value of the training schedule and maps it by
+ * {@link CstOptions#eMeaning()}: {@code e = 1 − ε} (the text's meaning) or {@code e = ε} (the
+ * schedule's value passed straight to CST's {@code setE}, as the thesis's code may have done).
+ * {@link #setE(double)} sets CST's {@code e} directly.
  *
  * <p>A checkpoint is {@link #getRandomState()} plus {@link #storeQ(Path)}, which keeps the values,
  * the recorded masks, the pending pair and the sticky action ({@link CstQTableFile}). Not
@@ -394,11 +397,25 @@ public final class CstQLearning implements TabularLearner {
         return epsilon;
     }
 
-    /** Sets ε and CST's e from it by {@link CstOptions#eMeaning()}. */
+    /** Sets ε, the probability of a random action, and CST's e = 1 − ε, under every e meaning. */
     @Override
     public void setEpsilon(double epsilon) {
         this.epsilon = requireUnit(epsilon, "epsilon");
-        this.e = options.eMeaning() == CstOptions.EMeaning.GREEDY_IS_ONE_MINUS_EPSILON ? 1.0 - epsilon : epsilon;
+        this.e = 1.0 - epsilon;
+    }
+
+    /**
+     * Sets CST's e from the training schedule's value by {@link CstOptions#eMeaning()}: e = 1 − v,
+     * or e = v; {@link #getEpsilon()} then reports the probability of a random action, 1 − e.
+     */
+    @Override
+    public void setTrainingEpsilon(double v) {
+        requireUnit(v, "epsilon");
+        if (options.eMeaning() == CstOptions.EMeaning.GREEDY_IS_ONE_MINUS_EPSILON) {
+            setEpsilon(v);
+        } else {
+            setE(v);
+        }
     }
 
     /** @return CST's e: a draw u ≤ e takes the greedy branch */
@@ -406,10 +423,10 @@ public final class CstQLearning implements TabularLearner {
         return e;
     }
 
-    /** Sets CST's e directly (and ε by the inverse of the e meaning). */
+    /** Sets CST's e directly, and ε = 1 − e, the probability of a random action. */
     public void setE(double e) {
         this.e = requireUnit(e, "e");
-        this.epsilon = options.eMeaning() == CstOptions.EMeaning.GREEDY_IS_ONE_MINUS_EPSILON ? 1.0 - e : e;
+        this.epsilon = 1.0 - e;
     }
 
     @Override

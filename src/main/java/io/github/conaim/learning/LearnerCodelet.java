@@ -93,6 +93,7 @@ public class LearnerCodelet extends Codelet {
     private final List<EpisodeListener> listeners = new CopyOnWriteArrayList<>();
     private final int[] actionCounts;
     private EpsilonSchedule schedule;
+    private boolean training;
     private boolean learning = true;
     private Memory stateMemory;
     private Memory actionMemory;
@@ -133,9 +134,23 @@ public class LearnerCodelet extends Codelet {
 
     // ---------------------------------------------------------------- configuration
 
-    /** @param schedule sets ε at each {@link #beginEpisode(int)}; null leaves ε alone */
+    /**
+     * @param schedule sets ε, the probability of a random action, at each {@link #beginEpisode(int)},
+     *                 under every learner and option (a test's ε); null leaves ε alone
+     */
     public synchronized void setEpsilonSchedule(EpsilonSchedule schedule) {
         this.schedule = schedule;
+        this.training = false;
+    }
+
+    /**
+     * @param schedule the training schedule: at each {@link #beginEpisode(int)} its value goes to
+     *                 {@link TabularLearner#setTrainingEpsilon(double)}, which the CST learner maps
+     *                 by {@link CstOptions#eMeaning()}; null leaves ε alone
+     */
+    public synchronized void setTrainingSchedule(EpsilonSchedule schedule) {
+        this.schedule = schedule;
+        this.training = true;
     }
 
     /** @param learning false freezes the table (testing); selection and rewards go on */
@@ -309,7 +324,12 @@ public class LearnerCodelet extends Codelet {
             cst.clearPending();
         }
         if (schedule != null) {
-            learner.setEpsilon(schedule.epsilon(episode));
+            double v = schedule.epsilon(episode);
+            if (training) {
+                learner.setTrainingEpsilon(v);
+            } else {
+                learner.setEpsilon(v);
+            }
         }
         for (EpisodeListener l : listeners) {
             l.episodeStarted(episode);

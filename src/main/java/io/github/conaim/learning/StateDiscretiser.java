@@ -1,6 +1,7 @@
 package io.github.conaim.learning;
 
 import java.util.Objects;
+import java.util.Set;
 
 /**
  * The state of eq. 7.1 and Fig. 7.5 (SPEC §6): a vector of values becomes one integer.
@@ -22,7 +23,7 @@ import java.util.Objects;
  * {@link StateMode#SALIENCE_SONAR} appends a digit of weight τ^8: how many of the central sonars
  * (indices 2..5) read ≤ 0.5 normalised (SPEC §6 [resolution]).
  */
-public final class StateDiscretiser {
+public final class StateDiscretiser implements StateEncoder {
 
     /** How salience values become the n_i of the levels. */
     public enum SalienceScaling {
@@ -82,7 +83,16 @@ public final class StateDiscretiser {
      * @return the count, or {@link Long#MAX_VALUE} when it overflows a long
      */
     public static long stateCount(StateMode mode, int tau) {
-        int digits = DEFAULT_DIMENSION + (mode == StateMode.SALIENCE_SONAR ? 1 : 0);
+        return stateCount(mode, tau, DEFAULT_DIMENSION);
+    }
+
+    /**
+     * The number of states of a thesis discretiser over {@code dimension} values, without building it.
+     *
+     * @return the count, or {@link Long#MAX_VALUE} when it overflows a long
+     */
+    static long stateCount(StateMode mode, int tau, int dimension) {
+        int digits = dimension + (mode == StateMode.SALIENCE_SONAR ? 1 : 0);
         long count = 1;
         for (int i = 0; i < digits; i++) {
             if (tau != 0 && count > Long.MAX_VALUE / Math.abs(tau)) {
@@ -107,6 +117,10 @@ public final class StateDiscretiser {
     public StateDiscretiser(StateMode mode, int tau, double lambda, int dimension, int centralFrom, int centralTo,
             double nearThreshold) {
         this.mode = Objects.requireNonNull(mode, "mode");
+        if (mode.beyondThesis()) {
+            throw new IllegalArgumentException("mode " + mode + " is not one of eq. 7.1's: build it with "
+                    + "StateMode." + mode + ".create(shape)");
+        }
         if (tau < 2) {
             throw new IllegalArgumentException("tau must be at least 2, got " + tau);
         }
@@ -175,6 +189,7 @@ public final class StateDiscretiser {
     }
 
     /** @return the number of states: τ^8, or τ^9 for {@link StateMode#SALIENCE_SONAR} */
+    @Override
     public int stateCount() {
         return stateCount;
     }
@@ -192,6 +207,16 @@ public final class StateDiscretiser {
     /** @return λ */
     public double lambda() {
         return lambda;
+    }
+
+    @Override
+    public Set<Input> inputs() {
+        return mode.inputs();
+    }
+
+    @Override
+    public int encode(Readings readings) {
+        return encode(readings.salience(), readings.sonar());
     }
 
     /**
@@ -276,6 +301,14 @@ public final class StateDiscretiser {
 
     /** @return N = min(τ − 1, ⌊n/λ⌋) for n in [0, 1] */
     int level(double n) {
+        return level(n, tau, lambda);
+    }
+
+    /**
+     * @return N = min(τ − 1, ⌊n/λ⌋), 0 for negative n; {@code n/λ} taken within
+     *         {@value #BOUNDARY_TOLERANCE} of the integer above it
+     */
+    static int level(double n, int tau, double lambda) {
         int k = (int) Math.floor(n / lambda + BOUNDARY_TOLERANCE);
         return Math.min(tau - 1, Math.max(0, k));
     }

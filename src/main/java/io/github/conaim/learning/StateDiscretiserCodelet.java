@@ -5,22 +5,26 @@ import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.sensory.TimedMap;
+import java.util.EnumSet;
 import java.util.Objects;
+import java.util.Set;
 import java.util.function.Function;
 
 /**
- * Perception of the learner's state: reads the salience map and/or the sonar memory, discretises
- * them with a {@link StateDiscretiser} (eq. 7.1) and writes the state index, an {@link Integer},
- * to the {@value LearnerCodelet#STATE_MEMORY} memory. Run it in the LEARNING phase before the
+ * Perception of the learner's state: reads the memories its {@link StateEncoder} asks for
+ * ({@link StateEncoder#inputs()}), encodes them (eq. 7.1 for the thesis's {@link StateDiscretiser},
+ * or any other encoder) and writes the state index, an {@link Integer}, to the
+ * {@value LearnerCodelet#STATE_MEMORY} memory. Run it in the LEARNING phase before the
  * {@link LearnerCodelet}, after attention.
  *
  * <p>Inputs, by name: {@value AttentionPathway#SALIENCE_MAP} (the pathway's {@link TimedMap}, or a
- * {@code double[]}, of 8 values, needed by SALIENCE and SALIENCE_SONAR) and
- * {@value GetSonarCodelet#OUTPUT} (a {@code double[]} of 8 readings in
- * metres, divided here by the sonar range; needed by SONAR and SALIENCE_SONAR). Memories holding
- * another type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
+ * {@code double[]}, of 8 values, for {@link StateEncoder.Input#SALIENCE}),
+ * {@value GetSonarCodelet#OUTPUT} (a {@code double[]} of 8 readings in metres, divided here by the
+ * sonar range, for {@link StateEncoder.Input#SONAR}) and {@value AttentionPathway#WINNER} (an
+ * {@link Integer}, −1 for none, for {@link StateEncoder.Input#WINNER}). Memories holding another
+ * type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
  */
-public class StateDiscretiserCodelet extends Codelet {
+public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Readings {
 
     /** @deprecated the name belongs to its writer: use {@link AttentionPathway#SALIENCE_MAP} */
     @Deprecated
@@ -29,23 +33,39 @@ public class StateDiscretiserCodelet extends Codelet {
     @Deprecated
     public static final String SONAR_MEMORY = GetSonarCodelet.OUTPUT;
 
-    private final StateDiscretiser discretiser;
+    private final StateEncoder encoder;
+    private final Set<StateEncoder.Input> inputs;
     private final double sonarRange;
     private String salienceName = AttentionPathway.SALIENCE_MAP;
     private String sonarName = GetSonarCodelet.OUTPUT;
+    private String winnerName = AttentionPathway.WINNER;
     private Function<Object, double[]> salienceReader = StateDiscretiserCodelet::asDoubles;
     private Function<Object, double[]> sonarReader = StateDiscretiserCodelet::asDoubles;
     private Memory salience;
     private Memory sonar;
+    private Memory winner;
     private Memory state;
     private double[] sonarScratch;
+    private double[] salienceNow;
+    private double[] sonarNow;
+    private int winnerNow = -1;
 
     /**
-     * @param discretiser the state function
+     * @param discretiser the state function of eq. 7.1
      * @param sonarRange  the sonar's maximum range in metres (SPEC §3: 1 m), positive
      */
     public StateDiscretiserCodelet(StateDiscretiser discretiser, double sonarRange) {
-        this.discretiser = Objects.requireNonNull(discretiser, "discretiser");
+        this((StateEncoder) discretiser, sonarRange);
+    }
+
+    /**
+     * @param encoder    the state function
+     * @param sonarRange the sonar's maximum range in metres (SPEC §3: 1 m), positive
+     */
+    public StateDiscretiserCodelet(StateEncoder encoder, double sonarRange) {
+        this.encoder = Objects.requireNonNull(encoder, "encoder");
+        this.inputs = EnumSet.noneOf(StateEncoder.Input.class);
+        this.inputs.addAll(encoder.inputs());
         if (!(sonarRange > 0.0) || !Double.isFinite(sonarRange)) {
             throw new IllegalArgumentException("sonarRange must be positive and finite, got " + sonarRange);
         }
@@ -63,6 +83,11 @@ public class StateDiscretiserCodelet extends Codelet {
         this.sonarName = Objects.requireNonNull(name, "name");
     }
 
+    /** @param name the name of the input memory holding the winner's index */
+    public void setWinnerMemoryName(String name) {
+        this.winnerName = Objects.requireNonNull(name, "name");
+    }
+
     /** @param reader turns the salience memory's information into the 8 salience values */
     public void setSalienceReader(Function<Object, double[]> reader) {
         this.salienceReader = Objects.requireNonNull(reader, "reader");
@@ -73,19 +98,33 @@ public class StateDiscretiserCodelet extends Codelet {
         this.sonarReader = Objects.requireNonNull(reader, "reader");
     }
 
-    /** @return the discretiser */
+    /**
+     * @return the discretiser of eq. 7.1
+     * @throws IllegalStateException when the encoder is another one ({@link #getEncoder()})
+     */
     public StateDiscretiser getDiscretiser() {
-        return discretiser;
+        if (encoder instanceof StateDiscretiser d) {
+            return d;
+        }
+        throw new IllegalStateException("codelet '" + getName() + "' encodes with " + encoder
+                + ", not a StateDiscretiser");
+    }
+
+    /** @return the encoder */
+    public StateEncoder getEncoder() {
+        return encoder;
     }
 
     @Override
     public void accessMemoryObjects() {
-        StateMode mode = discretiser.mode();
-        if (mode != StateMode.SONAR) {
+        if (inputs.contains(StateEncoder.Input.SALIENCE)) {
             salience = requireInput(salienceName);
         }
-        if (mode != StateMode.SALIENCE) {
+        if (inputs.contains(StateEncoder.Input.SONAR)) {
             sonar = requireInput(sonarName);
+        }
+        if (inputs.contains(StateEncoder.Input.WINNER)) {
+            winner = requireInput(winnerName);
         }
         state = requireOutput(LearnerCodelet.STATE_MEMORY);
     }
@@ -97,8 +136,8 @@ public class StateDiscretiserCodelet extends Codelet {
 
     @Override
     public void proc() {
-        double[] s = salience == null ? null : read(salience, salienceReader);
-        double[] n = null;
+        salienceNow = salience == null ? null : read(salience, salienceReader);
+        sonarNow = null;
         if (sonar != null) {
             double[] metres = read(sonar, sonarReader);
             if (sonarScratch == null || sonarScratch.length != metres.length) {
@@ -107,15 +146,50 @@ public class StateDiscretiserCodelet extends Codelet {
             for (int i = 0; i < metres.length; i++) {
                 sonarScratch[i] = metres[i] / sonarRange;
             }
-            n = sonarScratch;
+            sonarNow = sonarScratch;
         }
+        winnerNow = winner == null ? -1 : readWinner(winner);
         int e;
         try {
-            e = discretiser.encode(s, n);
+            e = encoder.encode(this);
         } catch (IllegalArgumentException ex) {
             throw new IllegalArgumentException("codelet '" + getName() + "': " + ex.getMessage(), ex);
         }
+        if (e < 0 || e >= encoder.stateCount()) {
+            throw new IllegalStateException("codelet '" + getName() + "': " + encoder + " returned state " + e
+                    + ", outside [0, " + encoder.stateCount() + ")");
+        }
         state.setI(e);
+    }
+
+    /** @return this cycle's salience values (during {@link #proc()}) */
+    @Override
+    public double[] salience() {
+        return salienceNow;
+    }
+
+    /** @return this cycle's normalised range readings (during {@link #proc()}) */
+    @Override
+    public double[] sonar() {
+        return sonarNow;
+    }
+
+    /** @return this cycle's winner index, or −1 (during {@link #proc()}) */
+    @Override
+    public int winner() {
+        return winnerNow;
+    }
+
+    private int readWinner(Memory m) {
+        Object info = m.getI();
+        if (info == null) {
+            return -1;
+        }
+        if (info instanceof Number num) {
+            return Math.max(-1, num.intValue());
+        }
+        throw new IllegalStateException("codelet '" + getName() + "': memory '" + m.getName() + "' holds a "
+                + info.getClass().getName() + ", not a winner index");
     }
 
     private double[] read(Memory m, Function<Object, double[]> reader) {

@@ -92,11 +92,22 @@ public sealed interface TabularLearner permits QLearning, CstQLearning {
     /** @param gamma the discount factor, in [0, 1] */
     void setGamma(double gamma);
 
-    /** @return ε, the thesis's probability of a random action, as last set */
+    /** @return ε, the probability of a random action, as last set */
     double getEpsilon();
 
-    /** @param epsilon the thesis's probability of a random action, in [0, 1] */
+    /** @param epsilon the probability of a random action, in [0, 1], whatever the learner's options */
     void setEpsilon(double epsilon);
+
+    /**
+     * Sets exploration from the value of a training schedule, as the learner's semantics read it:
+     * the probability of a random action, except where the learner's options say otherwise
+     * ({@link CstOptions#eMeaning()} of {@link CstQLearning}).
+     *
+     * @param v the schedule's value, in [0, 1]
+     */
+    default void setTrainingEpsilon(double v) {
+        setEpsilon(v);
+    }
 
     /** @return the generator's state, for a checkpoint */
     long getRandomState();

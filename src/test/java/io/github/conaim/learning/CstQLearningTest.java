@@ -87,7 +87,7 @@ class CstQLearningTest {
     void randomChoicesRepeatThePreviousActionUnlessVReachesB() {
         ScriptedRandom r = new ScriptedRandom();
         CstQLearning q = scripted(CstOptions.DEFAULTS.withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
-        q.setEpsilon(0.0);
+        q.setE(0.0);
         assertEquals(0.0, q.getE());
         // no previous action: v is still drawn, then a uniform int
         r.add(0.5, 0.10, 2);
@@ -158,22 +158,55 @@ class CstQLearningTest {
         assertEquals(0, r.remaining());
     }
 
+    /** The training schedule's value is passed straight to e under GREEDY_IS_EPSILON. */
     @Test
-    void eIsEpsilonWhenPassedStraight() {
+    void trainingValueIsEWhenPassedStraight() {
         ScriptedRandom r = new ScriptedRandom();
         CstQLearning q = scripted(CstOptions.DEFAULTS.withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
         for (int a = 0; a < 4; a++) {
             q.setQ(a == 1 ? 1.0 : 0.0, 0, a);
         }
-        q.setEpsilon(0.25);
+        q.setTrainingEpsilon(0.25);
         assertEquals(0.25, q.getE());
+        assertEquals(0.75, q.getEpsilon()); // the probability of a random action
         r.add(0.25);
         assertEquals(1, q.getAction(0));
         r.add(0.5, 0.99, 0);
         assertEquals(0, q.getAction(0));
         q.setE(0.6);
-        assertEquals(0.6, q.getEpsilon());
+        assertEquals(0.4, q.getEpsilon(), 1e-15);
         assertEquals(0, r.remaining());
+    }
+
+    /**
+     * A test's ε is the probability of a random action under every e meaning: ε = 0.05 is e = 0.95,
+     * so a draw of 0.9 is greedy and 0.96 random, with GREEDY_IS_EPSILON as with the default.
+     */
+    @Test
+    void testEpsilonMeansTheSameUnderEveryEMeaning() {
+        for (CstOptions.EMeaning m : CstOptions.EMeaning.values()) {
+            ScriptedRandom r = new ScriptedRandom();
+            CstQLearning q = scripted(CstOptions.DEFAULTS.withEMeaning(m), r);
+            for (int a = 0; a < 4; a++) {
+                q.setQ(a == 1 ? 1.0 : 0.0, 0, a);
+            }
+            q.setEpsilon(0.05);
+            assertEquals(0.95, q.getE(), 1e-15, m.name());
+            r.add(0.9);
+            assertEquals(1, q.getAction(0), m.name());
+            r.add(0.96, 0.99, 2);
+            assertEquals(2, q.getAction(0), m.name());
+            assertEquals(0, r.remaining());
+        }
+    }
+
+    /** The default meaning maps a training value as a test's ε: e = 1 − v. */
+    @Test
+    void trainingValueIsEpsilonByDefault() {
+        CstQLearning q = scripted(CstOptions.DEFAULTS, new ScriptedRandom());
+        q.setTrainingEpsilon(0.3);
+        assertEquals(0.7, q.getE(), 1e-15);
+        assertEquals(0.3, q.getEpsilon(), 1e-15);
     }
 
     // ---------------------------------------------------------------- greedy branch
@@ -207,7 +240,7 @@ class CstQLearningTest {
         for (CstOptions.TieOrder t : CstOptions.TieOrder.values()) {
             ScriptedRandom r = new ScriptedRandom();
             CstQLearning q = scripted(order(t).withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
-            q.setEpsilon(1.0);
+            q.setE(1.0);
             q.setQ(1.0, 0, 0);
             q.setQ(0.5, 0, 1);
             q.setQ(1.0, 0, 2);
@@ -223,7 +256,7 @@ class CstQLearningTest {
     void unknownStateIsARandomChoiceEvenInTheGreedyBranch() {
         ScriptedRandom r = new ScriptedRandom();
         CstQLearning q = scripted(CstOptions.DEFAULTS.withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
-        q.setEpsilon(1.0);
+        q.setE(1.0);
         assertFalse(q.isKnown(1));
         r.add(0.0, 0.99, 3);
         assertEquals(3, q.getAction(1));
@@ -238,7 +271,7 @@ class CstQLearningTest {
     void negativeBestWithUnrecordedActionsChoosesAmongTheUnrecorded() {
         ScriptedRandom r = new ScriptedRandom();
         CstQLearning q = scripted(CstOptions.DEFAULTS.withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
-        q.setEpsilon(1.0);
+        q.setE(1.0);
         q.setQ(-1.0, 0, 0);
         q.setQ(-0.5, 0, 2);
         assertEquals(0b0101L, q.recordedMask(0));
@@ -263,7 +296,7 @@ class CstQLearningTest {
     void zeroBestIsKeptOverUnrecordedActions() {
         ScriptedRandom r = new ScriptedRandom(0.1);
         CstQLearning q = scripted(CstOptions.DEFAULTS.withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
-        q.setEpsilon(1.0);
+        q.setE(1.0);
         q.setQ(0.0, 0, 3);
         assertEquals(3, q.getAction(0));
         assertEquals(0, r.remaining());
@@ -339,7 +372,7 @@ class CstQLearningTest {
         ScriptedRandom r = new ScriptedRandom();
         CstQLearning pre = scripted(order(CstOptions.TieOrder.ACTION_ORDER).withPrefill(true)
                 .withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r);
-        pre.setEpsilon(1.0);
+        pre.setE(1.0);
         assertTrue(pre.isKnown(2));
         assertEquals(0b1111L, pre.recordedMask(2));
         r.add(0.5); // greedy over four recorded zeros: the first, forward
@@ -349,7 +382,7 @@ class CstQLearningTest {
         ScriptedRandom r2 = new ScriptedRandom();
         CstQLearning empty = scripted(order(CstOptions.TieOrder.ACTION_ORDER)
                 .withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON), r2);
-        empty.setEpsilon(1.0);
+        empty.setE(1.0);
         assertFalse(empty.isKnown(2));
         r2.add(0.5, 0.99, 2); // unknown: a random choice
         assertEquals(2, empty.getAction(2));

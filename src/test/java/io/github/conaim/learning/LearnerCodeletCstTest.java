@@ -51,7 +51,7 @@ class LearnerCodeletCstTest {
         CstOptions o = CstOptions.DEFAULTS.withPrefill(true).withTieOrder(CstOptions.TieOrder.ACTION_ORDER)
                 .withEMeaning(CstOptions.EMeaning.GREEDY_IS_EPSILON).withRewardAlignment(alignment);
         q = (CstQLearning) TabularLearner.create(LearnerSemantics.CST, o, 3, ActionSet.NON_ATTENTIVE, 5L);
-        q.setEpsilon(1.0);
+        q.setE(1.0);
         q.setQ(1.0, 0, FORWARD);
         q.setQ(2.0, 1, LEFT);
         q.setQ(3.0, 2, NOTHING);
@@ -262,12 +262,22 @@ class LearnerCodeletCstTest {
     }
 
     @Test
-    void scheduleSetsTheThesisEpsilon() {
+    void trainingScheduleIsMappedByTheEMeaning() {
         wire(CstOptions.RewardAlignment.ALIGNED);
-        learner.setEpsilonSchedule(LinearEpsilonSchedule.thesis(11));
+        learner.setTrainingSchedule(LinearEpsilonSchedule.thesis(11));
         learner.beginEpisode(5);
-        assertEquals(0.475, q.getEpsilon(), 1e-15);
-        assertEquals(0.475, q.getE(), 1e-15); // GREEDY_IS_EPSILON in this fixture
+        assertEquals(0.475, q.getE(), 1e-15); // GREEDY_IS_EPSILON in this fixture: e = v
+        assertEquals(0.525, q.getEpsilon(), 1e-15);
+    }
+
+    /** A schedule set as a test's ε is the probability of a random action, whatever the e meaning. */
+    @Test
+    void testScheduleIsTheProbabilityOfARandomAction() {
+        wire(CstOptions.RewardAlignment.ALIGNED);
+        learner.setEpsilonSchedule(EpsilonSchedule.constant(0.05));
+        learner.beginEpisode(0);
+        assertEquals(0.95, q.getE(), 1e-15);
+        assertEquals(0.05, q.getEpsilon(), 1e-15);
     }
 
     /** STANDARD keeps its immediate terminal update: no final cycle after a collision. */

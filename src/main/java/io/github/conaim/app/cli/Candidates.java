@@ -25,7 +25,7 @@ final class Candidates {
         }
     }
 
-    /** The state modes as {@code --mode} spells them: {@code salience, sonar, salience-sonar}. */
+    /** The state modes as {@code --mode} spells them: {@code salience, sonar, salience-sonar, focus, …}. */
     static final class Modes implements Iterable<String> {
         @Override
         public Iterator<String> iterator() {

@@ -40,6 +40,7 @@ import picocli.CommandLine.Model.CommandSpec;
             ReportCommand.class,
             ValidateCommand.class,
             PiagetCommand.class,
+            ProbeStateCommand.class,
         })
 public final class ConaimCli implements Callable<Integer> {
 

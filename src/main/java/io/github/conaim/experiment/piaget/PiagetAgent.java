@@ -116,7 +116,7 @@ public final class PiagetAgent implements EpisodicAgent {
     /** Sets up training: learning on, ε decaying linearly over {@code episodes}. */
     public void train(int episodes, double epsilonStart) {
         agent.learner().setLearning(true);
-        agent.learner().setEpsilonSchedule(new LinearEpsilonSchedule(epsilonStart, 0.0, episodes));
+        agent.learner().setTrainingSchedule(new LinearEpsilonSchedule(epsilonStart, 0.0, episodes));
     }
 
     /** Sets up testing: frozen table, greedy. */
