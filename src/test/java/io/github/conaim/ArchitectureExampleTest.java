@@ -41,7 +41,7 @@ class ArchitectureExampleTest {
         assertTrue(m.find(), "docs/architecture.md has a java block");
         String code = m.group(1);
         assertTrue(!m.find(), "docs/architecture.md has one java block");
-        assertTrue(code.contains("implements SimulatedBody") && code.contains("LearningAgent.builder(spec, body)") && code.contains(".behaviour(")
+        assertTrue(code.contains("implements SimulatedBody") && code.contains("new StateEncoder()") && code.contains("LearningAgent.builder(spec, body)") && code.contains(".behaviour(")
                 && code.contains("Episode.run("), code);
         Path src = Files.createDirectories(classes.resolve("src")).resolve("PointRobotInASquare.java");
         Files.writeString(src, code);

@@ -1,7 +1,9 @@
 package io.github.conaim.app.cli;
 
 import io.github.conaim.app.report.Plotting;
+import io.github.conaim.app.report.ConfirmatoryReport;
 import io.github.conaim.app.report.SensitivityReport;
+import io.github.conaim.experiment.ConfirmatoryAnalysis;
 import io.github.conaim.experiment.StudyAnalysis;
 import io.github.conaim.experiment.Sweep;
 import io.github.conaim.experiment.SweepDesign;
@@ -59,12 +61,41 @@ final class SweepCommand implements Callable<Integer> {
     @Option(names = "--status", description = "Print how many jobs are complete, and exit.")
     boolean status;
 
+    /** Which analysis {@code --report} writes. */
+    enum Analysis {
+        /** The first learning study's (docs/study-protocol.md): claims C1–C5, its four configurations. */
+        LEARNING_STUDY,
+        /** The confirmatory study's (docs/study-2-protocol.md): the gate, exploration, any configurations. */
+        CONFIRMATORY
+    }
+
+    @Option(names = "--analysis", paramLabel = "KIND", defaultValue = "LEARNING_STUDY",
+            converter = AnalysisConverter.class,
+            description = "The analysis --report writes: learning-study (docs/study-protocol.md, with plots) or"
+                    + " confirmatory (docs/study-2-protocol.md, text only) (default learning-study).")
+    Analysis analysis;
+
+    /** Reads {@code learning-study} or {@code confirmatory}, any case. */
+    static final class AnalysisConverter implements picocli.CommandLine.ITypeConverter<Analysis> {
+        @Override
+        public Analysis convert(String value) {
+            String v = value.trim().toUpperCase(Locale.ROOT).replace('-', '_');
+            for (Analysis a : Analysis.values()) {
+                if (a.name().equals(v)) {
+                    return a;
+                }
+            }
+            throw new picocli.CommandLine.TypeConversionException("expected learning-study or confirmatory, got '"
+                    + value + "'");
+        }
+    }
+
     @Spec
     CommandSpec spec;
 
     @Override
     public Integer call() throws InterruptedException {
-        if (report != null && !listJobs && !status) {
+        if (report != null && !listJobs && !status && analysis == Analysis.LEARNING_STUDY) {
             Plotting.require(); // before any run, not after the last
         }
         SweepDesign design = SweepDesign.load(designFile);
@@ -117,7 +148,10 @@ final class SweepCommand implements Callable<Integer> {
         }
         PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out);
         if (report != null) {
-            guard.outputFile("--report", report).outputFolder("--report (its plots)", SensitivityReport.plotDir(report));
+            guard.outputFile("--report", report);
+            if (analysis == Analysis.LEARNING_STUDY) {
+                guard.outputFolder("--report (its plots)", SensitivityReport.plotDir(report));
+            }
         }
         if (report != null && chosen.stream().allMatch(sweep::isComplete)) {
             return writeReport(sweep, stdout);
@@ -138,6 +172,20 @@ final class SweepCommand implements Callable<Integer> {
     }
 
     private int writeReport(Sweep sweep, PrintWriter stdout) {
+        if (analysis == Analysis.CONFIRMATORY) {
+            List<ConfirmatoryAnalysis.SettingResult> picks = ConfirmatoryReport.write(new ConfirmatoryAnalysis(sweep),
+                    report, "The confirmatory learning study: " + sweep.design().name(), "scripts/conaim sweep "
+                    + designFile + " --out " + out + " --analysis confirmatory --report " + report);
+            String[] names = {"thesis", "attentive"};
+            for (int i = 0; i < 2; i++) {
+                ConfirmatoryAnalysis.SettingResult p = picks.get(i);
+                stdout.println("pick for the " + names[i] + " configurations: " + (p == null ? "none"
+                        : p.id() + " " + p.training().levels() + " " + p.test().levels()));
+            }
+            stdout.println("wrote " + report);
+            stdout.flush();
+            return ConaimCli.EXIT_OK;
+        }
         StudyAnalysis analysis = new StudyAnalysis(sweep);
         StudyAnalysis.SettingResult pick = SensitivityReport.write(analysis, report,
                 designFile + " --out " + out + " --report " + report);
