@@ -7,7 +7,6 @@ import java.util.List;
 import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.Condition;
@@ -63,7 +62,9 @@ public abstract class Codelet implements Runnable, MemoryObserver {
     // loop was cleared by stop() (as CST); start() gives it back so that a restart loops again
     private volatile boolean loopClearedByStop;
 
-    private final AtomicBoolean pending = new AtomicBoolean();
+    // writes to observed memories not yet served: the threaded loop serves them one run each, in
+    // order (CST: every write runs the observer); a stepped cycle serves them all with one run
+    private final AtomicLong triggers = new AtomicLong();
     private final AtomicLong failures = new AtomicLong();
     private volatile Throwable lastFailure;
     private final FailureLog failureLog = new FailureLog();
@@ -176,7 +177,7 @@ public abstract class Codelet implements Runnable, MemoryObserver {
         if (!runnable() || (!loop && !loopClearedByStop && ranOnce)) {
             return false;
         }
-        return !isMemoryObserver || pending.getAndSet(false);
+        return !isMemoryObserver || triggers.getAndSet(0) > 0;
     }
 
     /**
@@ -254,7 +255,7 @@ public abstract class Codelet implements Runnable, MemoryObserver {
     private void threadLoop() {
         while (active()) {
             boolean missed = false;
-            if (runnable() && (!isMemoryObserver || pending.getAndSet(false))) {
+            if (runnable() && (!isMemoryObserver || takeTrigger())) {
                 boolean ran;
                 try {
                     ran = runThreaded();
@@ -293,7 +294,7 @@ public abstract class Codelet implements Runnable, MemoryObserver {
         runnerLock.lock();
         try {
             if (isMemoryObserver && !periodic) {
-                while (active() && isMemoryObserver && !pending.get()) {
+                while (active() && isMemoryObserver && triggers.get() == 0) {
                     wake.await();
                 }
             } else if (timeStep == 0) {
@@ -334,10 +335,27 @@ public abstract class Codelet implements Runnable, MemoryObserver {
         return failureLog;
     }
 
-    /** Called by observed inputs: schedules a publish-subscribe run. */
+    /** @return true if a write was waiting for its run, which is now taken */
+    private boolean takeTrigger() {
+        long n;
+        do {
+            n = triggers.get();
+            if (n == 0) {
+                return false;
+            }
+        } while (!triggers.compareAndSet(n, n - 1));
+        return true;
+    }
+
+    /**
+     * Called by observed inputs: schedules a publish-subscribe run. In threaded mode every call
+     * is one run, on this codelet's thread, as CST runs its observer once per write (calls made
+     * before {@link #start()} are served when it starts); a stepped cycle serves all the calls
+     * since the codelet's last run with one run.
+     */
     @Override
     public void notifyCodelet() {
-        pending.set(true);
+        triggers.incrementAndGet();
         if (running) {
             signal();
         }
@@ -357,9 +375,11 @@ public abstract class Codelet implements Runnable, MemoryObserver {
 
     /**
      * Publish-subscribe: when true, the codelet runs only after one of its input or broadcast
-     * memories changed, instead of every period (threaded) or every cycle (stepped). A stepped
-     * mind runs it in the cycle in which the change happened if it comes later in the cycle's
-     * order than the writer, else in the next cycle.
+     * memories changed, instead of every period (threaded) or every cycle (stepped). Threaded, as
+     * in CST, each write to an observed memory runs it once (on its own thread, in the order of
+     * the writes, none merged). A stepped mind runs it once in the cycle in which the change
+     * happened if it comes later in the cycle's order than the writer, else in the next cycle,
+     * however many writes there were.
      *
      * @param observe true to run on changes only
      */
@@ -375,7 +395,7 @@ public abstract class Codelet implements Runnable, MemoryObserver {
             observe(m, observe);
         }
         if (!observe) {
-            pending.set(false);
+            triggers.set(0);
         }
         signal(); // a running thread re-evaluates how it waits
     }

@@ -37,7 +37,13 @@
  *   <li>a publish-subscribe codelet runs on its own thread (threaded mode) or in the cycle's
  *       order (stepped mode), not inside the writer's {@code setI}: running codelet code in the
  *       writer's thread would make a stepped run depend on who writes first. Its
- *       {@code start()} does start a thread (CST starts none for it);</li>
+ *       {@code start()} does start a thread (CST starts none for it). Threaded, CST's trigger is
+ *       kept: every write to an observed memory is one run of the observer, in the order of the
+ *       writes, none merged, and writes made before {@code start()} are served once it starts
+ *       (CST runs them at once); but {@code setI} returns before the run, where CST's returns
+ *       after it. Stepped, the mode stays deterministic: the observer runs in its cycle phase,
+ *       once for all the writes since its last run (in the writer's cycle if it comes later in
+ *       the cycle's order, else in the next);</li>
  *   <li>{@code setEnabled(false)} stops a codelet from being run (CST's loop ignores the flag). A
  *       {@code (type, index)} lookup that misses clears the flag and skips the next run as in
  *       CST, but the codelet is still run so that the lookup is retried, and a hit enables it

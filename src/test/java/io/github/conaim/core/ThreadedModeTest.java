@@ -208,6 +208,58 @@ class ThreadedModeTest {
     }
 
     @Test
+    void everyWriteToAnObservedMemoryIsOneRunNoneMerged() throws Exception {
+        mind = new Mind();
+        MemoryObject input = mind.createMemoryObject("INPUT", 0);
+        CountDownLatch inFirstRun = new CountDownLatch(1);
+        CountDownLatch release = new CountDownLatch(1);
+        CountDownLatch fourRuns = new CountDownLatch(4);
+        Probe subscriber = new Probe(unique("subscriber"), () -> {
+            inFirstRun.countDown();
+            try {
+                release.await(WAIT_S, TimeUnit.SECONDS); // the first run lasts until released
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+            fourRuns.countDown();
+        });
+        subscriber.addInput(input);
+        subscriber.setIsMemoryObserver(true);
+        mind.insertCodelet(subscriber);
+        mind.start();
+        input.setI(1);
+        await(inFirstRun, "the first run");
+        input.setI(2); // three writes while the first run is still going on
+        input.setI(3);
+        input.setI(4);
+        release.countDown();
+        await(fourRuns, "one run per write");
+        assertTrue(mind.shutDown());
+        assertEquals(4, subscriber.procCount.get(), "4 writes, 4 runs");
+    }
+
+    @Test
+    void writesBeforeStartAreServedOneRunEachOnceStarted() throws Exception {
+        mind = new Mind();
+        MemoryObject a = mind.createMemoryObject("A", 0);
+        MemoryObject b = mind.createMemoryObject("B", 0);
+        CountDownLatch runs = new CountDownLatch(3);
+        Probe subscriber = new Probe(unique("subscriber"), runs::countDown);
+        subscriber.setIsMemoryObserver(true);
+        subscriber.addInput(a);
+        subscriber.addBroadcast(b);
+        mind.insertCodelet(subscriber);
+        a.setI(1);
+        b.setI(1);
+        a.setI(2);
+        assertEquals(0, subscriber.procCount.get(), "not started: no run yet");
+        mind.start();
+        await(runs, "the three writes to be served");
+        assertTrue(mind.shutDown());
+        assertEquals(3, subscriber.procCount.get());
+    }
+
+    @Test
     void aDisabledSubscriberWaitsAndRunsOnceReEnabled() throws Exception {
         mind = new Mind();
         MemoryObject input = mind.createMemoryObject("INPUT", 0);
