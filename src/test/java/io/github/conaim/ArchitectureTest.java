@@ -36,6 +36,7 @@ class ArchitectureTest {
             Map.entry("sim", Set.of("core", "robot")),
             Map.entry("sensory", Set.of("core", "robot")),
             Map.entry("attention", Set.of("core", "robot", "sensory")),
+            Map.entry("cst", Set.of("core", "sensory", "attention")),
             Map.entry("learning", Set.of("core", "robot", "sensory", "attention")),
             Map.entry("behavior", Set.of("core", "robot", "sensory", "attention", "learning")),
             Map.entry("piaget", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior")),
