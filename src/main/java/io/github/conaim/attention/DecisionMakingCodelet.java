@@ -90,7 +90,7 @@ public class DecisionMakingCodelet extends Codelet {
         int xi = selectWinner(l);
         winner.setI(xi);
         if (xi >= 0 && (active.isEmpty() || active.get(active.size() - 1).index() != xi)) {
-            active.add(new Winner(xi, now, Winner.Origin.EXOGENOUS));
+            active.add(new Winner(xi, now, originOf(xi, l)));
             recorded++;
         }
         AttentionalMap.compute(active, now, ior, scratch);
@@ -109,6 +109,19 @@ public class DecisionMakingCodelet extends Codelet {
     protected int selectWinner(TimedMap salience) {
         int xi = salience.argmax();
         return xi >= 0 && salience.get(xi) > 0 ? xi : -1;
+    }
+
+    /**
+     * What caused a winner to be recorded; called before the attentional memory is updated, so
+     * that it still holds M(t−1). This decision maker is bottom-up: every winner is
+     * {@link Winner.Origin#EXOGENOUS}. A top-down pathway overrides it.
+     *
+     * @param xi       the winner's index
+     * @param salience L(t)
+     * @return the winner's origin
+     */
+    protected Winner.Origin originOf(int xi, TimedMap salience) {
+        return Winner.Origin.EXOGENOUS;
     }
 
     /** @return a copy of the active winners, oldest first */

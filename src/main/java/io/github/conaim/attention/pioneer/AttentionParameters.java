@@ -18,9 +18,11 @@ import java.util.Objects;
  *                       map (SPEC §5: 1.0 each); they go into the weights memory, which may be
  *                       changed later
  * @param ior            the attentional course of a winner
+ * @param topDown        the top-down map, beyond the thesis ({@link TopDownParameters#OFF} by
+ *                       default: the thesis pathway)
  */
 public record AttentionParameters(int bufferSize, PioneerFeatureParameters features, double[] featureWeights,
-        IorParameters ior) {
+        IorParameters ior, TopDownParameters topDown) {
 
     /** Feature maps of the Pioneer pathway: direction and distance. */
     public static final int FEATURE_MAP_COUNT = 2;
@@ -28,7 +30,7 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
     /** Every parameter at its SPEC default. */
     public static final AttentionParameters DEFAULTS = new AttentionParameters(SensorBufferCodelet.DEFAULT_CAPACITY,
             PioneerFeatureParameters.DEFAULTS, WeightedCombinedFeatureMapCodelet.defaultWeights(FEATURE_MAP_COUNT),
-            IorParameters.DEFAULTS);
+            IorParameters.DEFAULTS, TopDownParameters.OFF);
 
     /** @throws IllegalArgumentException naming the parameter that is out of range */
     public AttentionParameters {
@@ -38,6 +40,7 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
         }
         Objects.requireNonNull(features, "features");
         Objects.requireNonNull(ior, "ior");
+        Objects.requireNonNull(topDown, "topDown");
         featureWeights = Objects.requireNonNull(featureWeights, "featureWeights").clone();
         if (featureWeights.length != FEATURE_MAP_COUNT) {
             throw new IllegalArgumentException("featureWeights needs " + FEATURE_MAP_COUNT
@@ -50,6 +53,19 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
         }
     }
 
+    /**
+     * The thesis pathway's parameters, with no top-down map.
+     *
+     * @param bufferSize     snapshots kept by each sensor buffer
+     * @param features       the feature maps' parameters
+     * @param featureWeights the initial weights of F1 and F2
+     * @param ior            the attentional course of a winner
+     */
+    public AttentionParameters(int bufferSize, PioneerFeatureParameters features, double[] featureWeights,
+            IorParameters ior) {
+        this(bufferSize, features, featureWeights, ior, TopDownParameters.OFF);
+    }
+
     /** @return a copy of the weights of F1 and F2 */
     @Override
     public double[] featureWeights() {
@@ -58,12 +74,12 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
 
     /** @return these parameters with another buffer size */
     public AttentionParameters withBufferSize(int size) {
-        return new AttentionParameters(size, features, featureWeights, ior);
+        return new AttentionParameters(size, features, featureWeights, ior, topDown);
     }
 
     /** @return these parameters with other feature parameters */
     public AttentionParameters withFeatures(PioneerFeatureParameters f) {
-        return new AttentionParameters(bufferSize, f, featureWeights, ior);
+        return new AttentionParameters(bufferSize, f, featureWeights, ior, topDown);
     }
 
     /** @return these parameters with another direction score */
@@ -73,12 +89,20 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
 
     /** @return these parameters with other initial weights of F1 and F2 */
     public AttentionParameters withFeatureWeights(double direction, double distance) {
-        return new AttentionParameters(bufferSize, features, new double[] {direction, distance}, ior);
+        return new AttentionParameters(bufferSize, features, new double[] {direction, distance}, ior, topDown);
     }
 
     /** @return these parameters with another attentional course */
     public AttentionParameters withIor(IorParameters i) {
-        return new AttentionParameters(bufferSize, features, featureWeights, i);
+        return new AttentionParameters(bufferSize, features, featureWeights, i, topDown);
+    }
+
+    /**
+     * @param t the top-down map's parameters (beyond the thesis)
+     * @return these parameters with that top-down map
+     */
+    public AttentionParameters withTopDown(TopDownParameters t) {
+        return new AttentionParameters(bufferSize, features, featureWeights, ior, t);
     }
 
     @Override
@@ -91,17 +115,19 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
         }
         AttentionParameters p = (AttentionParameters) o;
         return bufferSize == p.bufferSize && features.equals(p.features) && Arrays.equals(featureWeights, p.featureWeights)
-                && ior.equals(p.ior);
+                && ior.equals(p.ior) && topDown.equals(p.topDown);
     }
 
     @Override
     public int hashCode() {
-        return Objects.hash(bufferSize, features, Arrays.hashCode(featureWeights), ior);
+        int h = Objects.hash(bufferSize, features, Arrays.hashCode(featureWeights), ior);
+        return topDown.equals(TopDownParameters.OFF) ? h : 31 * h + topDown.hashCode();
     }
 
     @Override
     public String toString() {
         return "AttentionParameters[bufferSize=" + bufferSize + ", features=" + features + ", featureWeights="
-                + Arrays.toString(featureWeights) + ", ior=" + ior + "]";
+                + Arrays.toString(featureWeights) + ", ior=" + ior
+                + (topDown.equals(TopDownParameters.OFF) ? "" : ", topDown=" + topDown) + "]";
     }
 }

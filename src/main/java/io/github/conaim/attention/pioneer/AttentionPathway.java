@@ -39,6 +39,13 @@ import java.util.Objects;
  * argmax of L, −1 when max L ≤ 0), FEATURE_WEIGHTS a {@code double[2]} (direction, distance)
  * that may be rewritten while the mind runs. ATTENTIONAL_MAP starts as all ones.
  *
+ * <p>Beyond the thesis, with {@link AttentionParameters#topDown()} on (it is off by default, and
+ * off the pathway is exactly the thesis's): a top-down feature map T ({@value #TOP_DOWN_FEATURE_MAP},
+ * from the goal memory {@value #TOP_DOWN_GOAL}, a {@code double[8]} the agent or the user writes,
+ * see {@link #setGoal(double[])}) joins C last, {@code C = Σ w_k F_k + w_T · T}, its weight last in
+ * FEATURE_WEIGHTS; a winner the top-down term caused (bottom-up alone would have chosen another)
+ * is recorded {@code ENDOGENOUS}.
+ *
  * <p>Step order, as every runner in {@code experiment} does it: the mind first, then the body.
  * {@code mind.step()} senses the readings the body took at its last step (or reset), runs the
  * pathway and lets behaviours set the wheels; {@code body.step()} then advances the world one
@@ -90,6 +97,10 @@ public final class AttentionPathway {
     public static final String WINNERS = "WINNERS";
     /** Memory name: this cycle's winner index. */
     public static final String WINNER = "WINNER";
+    /** Memory name: the top-down goal, a {@code double[8]} (only with a top-down map). */
+    public static final String TOP_DOWN_GOAL = "TOP_DOWN_GOAL";
+    /** Memory name: T, the top-down feature map (only with a top-down map). */
+    public static final String TOP_DOWN_FEATURE_MAP = "TOP_DOWN_FM";
 
     private final Memory sonar;
     private final Memory laser;
@@ -104,6 +115,8 @@ public final class AttentionPathway {
     private final MemoryObject winners;
     private final MemoryObject winner;
     private final DecisionMakingCodelet decisionMaking;
+    private final MemoryObject goal;
+    private final MemoryObject topDown;
 
     private AttentionPathway(Mind mind, Memory sonar, Memory laser, AttentionParameters p, InhibitionOfReturn ior,
             List<? extends Memory> extraMaps, double[] extraWeights) {
@@ -120,6 +133,16 @@ public final class AttentionPathway {
             w = java.util.Arrays.copyOf(w, w.length + extraWeights.length);
             System.arraycopy(extraWeights, 0, w, p.featureWeights().length, extraWeights.length);
         }
+        boolean withTopDown = p.topDown().enabled();
+        if (withTopDown) { // beyond the thesis: the top-down map's weight comes last
+            w = java.util.Arrays.copyOf(w, w.length + 1);
+            w[w.length - 1] = p.topDown().weight();
+            goal = mind.createMemoryObject(TOP_DOWN_GOAL);
+            topDown = mind.createMemoryObject(TOP_DOWN_FEATURE_MAP);
+        } else {
+            goal = null;
+            topDown = null;
+        }
         weights = mind.createMemoryObject(FEATURE_WEIGHTS, w);
         combined = mind.createMemoryObject(COMBINED_FEATURE_MAP);
         salience = mind.createMemoryObject(SALIENCE_MAP);
@@ -135,9 +158,16 @@ public final class AttentionPathway {
                 CyclePhase.PERCEPTION);
         List<Memory> maps = new java.util.ArrayList<>(List.of(direction, distance));
         maps.addAll(extraMaps);
+        if (withTopDown) {
+            mind.insertCodelet(new TopDownFeatureMapCodelet(goal, topDown, n), CyclePhase.PERCEPTION);
+            maps.add(topDown);
+        }
         mind.insertCodelet(new WeightedCombinedFeatureMapCodelet(maps, weights, combined, n), CyclePhase.ATTENTION);
         mind.insertCodelet(new SalienceMapCodelet(combined, attentional, salience, n), CyclePhase.ATTENTION);
-        decisionMaking = new DecisionMakingCodelet(salience, attentional, winners, winner, ior, n);
+        decisionMaking = withTopDown
+                ? new TopDownDecisionMakingCodelet(salience, attentional, winners, winner, ior, n, topDown, weights,
+                        w.length - 1)
+                : new DecisionMakingCodelet(salience, attentional, winners, winner, ior, n);
         mind.insertCodelet(decisionMaking, CyclePhase.ATTENTION);
     }
 
@@ -363,6 +393,41 @@ public final class AttentionPathway {
     /** @return the memory holding this cycle's winner index */
     public MemoryObject getWinnerMemory() {
         return winner;
+    }
+
+    /**
+     * Sets the top-down goal (beyond the thesis): one weight per direction, e.g.
+     * {@link TopDownFeatureMapCodelet#towards(int, int)}; null for no goal.
+     *
+     * @param weights the goal, one finite weight per direction, or null
+     * @throws IllegalStateException    if the pathway has no top-down map
+     * @throws IllegalArgumentException if {@code weights} has another length than the map
+     */
+    public void setGoal(double[] weights) {
+        if (goal == null) {
+            throw new IllegalStateException("this pathway has no top-down map (AttentionParameters.topDown() is off)");
+        }
+        int n = ((TimedMap) attentional.getI()).size();
+        if (weights != null && weights.length != n) {
+            throw new IllegalArgumentException("goal memory '" + TOP_DOWN_GOAL + "' needs " + n + " weights, got "
+                    + weights.length);
+        }
+        goal.setI(weights == null ? null : weights.clone());
+    }
+
+    /** @return the goal memory, or null without a top-down map */
+    public MemoryObject getGoalMemory() {
+        return goal;
+    }
+
+    /** @return the memory holding T, or null without a top-down map */
+    public MemoryObject getTopDownMemory() {
+        return topDown;
+    }
+
+    /** @return T of the last cycle, or null without a top-down map or before the first cycle */
+    public TimedMap topDown() {
+        return topDown == null ? null : (TimedMap) topDown.getI();
     }
 
     /** @return the decision-making codelet */

@@ -9,5 +9,10 @@
  * {@link io.github.conaim.attention.pioneer.AttentionParameters} holds every parameter with the
  * SPEC's defaults; {@link io.github.conaim.attention.pioneer.TouchHearingAttention} adds the touch
  * and hearing feature maps of the Piagetian experiments (off by default).
+ *
+ * <p>Beyond the thesis: {@link io.github.conaim.attention.pioneer.TopDownParameters} (off by
+ * default) gives the pathway a top-down feature map, a goal memory weighting the 8 directions
+ * ({@link io.github.conaim.attention.pioneer.TopDownFeatureMapCodelet}), joining the combined map
+ * with its own weight; the winners it causes are {@code ENDOGENOUS}.
  */
 package io.github.conaim.attention.pioneer;
