@@ -159,6 +159,9 @@ public final class AttentionPathway {
         List<Memory> maps = new java.util.ArrayList<>(List.of(direction, distance));
         maps.addAll(extraMaps);
         if (withTopDown) {
+            if (p.topDown().goal() == TopDownParameters.Goal.MOST_FREE_SPACE) {
+                mind.insertCodelet(new FreeSpaceGoalCodelet(sonar, goal, n), CyclePhase.PERCEPTION);
+            }
             mind.insertCodelet(new TopDownFeatureMapCodelet(goal, topDown, n), CyclePhase.PERCEPTION);
             maps.add(topDown);
         }

@@ -98,6 +98,22 @@ class TopDownValidationTest {
     }
 
     @Test
+    void aGoalOfMostFreeSpaceIsWrittenEveryCycleFromTheSonar() {
+        Rig r = new Rig(TopDownParameters.towardsFreeSpace(0.5), false);
+        double[] sonar = filled(N, 0.5);
+        sonar[6] = 0.9; // the most free space
+        r.sonar.setI(sonar);
+        assertEquals(repeat(6, 3), r.run(3));
+        sonar = filled(N, 0.5);
+        sonar[3] = 0.8;
+        r.sonar.setI(sonar);
+        assertEquals(repeat(3, 3), r.run(3));
+        assertEquals(List.of(new Winner(6, 0, Winner.Origin.ENDOGENOUS), new Winner(3, 300, Winner.Origin.ENDOGENOUS)),
+                r.pathway.winners());
+        assertEquals(TopDownFeatureMapCodelet.towards(3, N)[3], r.pathway.topDown().get(3));
+    }
+
+    @Test
     void withASalientStimulusBottomUpWinsUnlessTheTopDownWeightIsRaised() {
         double margin = 178.0 / 180.0;
         for (double w : new double[] {0.5, 0.98, 1.0, 2.0}) {
