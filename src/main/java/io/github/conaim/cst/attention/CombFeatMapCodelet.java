@@ -75,13 +75,26 @@ public abstract class CombFeatMapCodelet extends Codelet {
             }
             maps.add((MemoryObject) m);
         }
-        if (!maps.equals(feature_maps)) {
+        if (!sameMemories(maps, feature_maps)) {
             feature_maps.clear();
             feature_maps.addAll(maps);
         }
         weights = in.get(size - 1);
         comb_feature_mapMO = output(COMB_FM);
         winnersType = output(TYPE);
+    }
+
+    /** Identity, not MemoryObject's value equality: another memory with the same value is another input. */
+    private static boolean sameMemories(List<MemoryObject> a, List<MemoryObject> b) {
+        if (a.size() != b.size()) {
+            return false;
+        }
+        for (int i = 0; i < a.size(); i++) {
+            if (a.get(i) != b.get(i)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private MemoryObject output(String name) {

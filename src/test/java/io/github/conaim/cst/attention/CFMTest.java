@@ -117,6 +117,18 @@ class CFMTest {
     }
 
     @Test
+    void theFeatureMapsListIsRefilledNotGrownAtEachAccess() {
+        Rig r = new Rig(2, 10, 2);
+        for (int i = 0; i < 3; i++) {
+            r.cfm.accessMemoryObjects(); // CST's grows by two at each one
+        }
+        assertEquals(r.maps, r.cfm.feature_maps);
+        assertSame(r.weights, r.cfm.weights);
+        assertSame(r.comb, r.cfm.comb_feature_mapMO);
+        assertSame(r.type, r.cfm.winnersType);
+    }
+
+    @Test
     void badInputNamesTheMemoryAndTheSizes() {
         Rig few = new Rig(2, 10, 2);
         few.maps(new double[] {1, 2}, new double[] {3, 4});
