@@ -56,8 +56,10 @@ final class CstSupport {
     }
 
     /**
-     * Appends a row to the list a memory held (CST: trimmed to the time window first), unless
-     * strict. Anything but a list is left alone.
+     * Appends a row to the time window a memory held (CST: trimmed to the time window first),
+     * unless strict. A time window is a list of rows, or an empty list. Anything else is left
+     * alone, in particular a row an earlier run published (CST appends to it too, changing a row
+     * that other threads may be reading).
      */
     @SuppressWarnings("unchecked")
     static void appendToPrevious(Codelet codelet, Memory memory, Object row, int timeWindow) {
@@ -65,7 +67,7 @@ final class CstSupport {
             return;
         }
         Object previous = memory.getI();
-        if (previous instanceof List) {
+        if (previous instanceof List && isWindow((List<?>) previous)) {
             warnInPlace(codelet.getClass().getSimpleName() + " '" + codelet.getName() + "'");
             List<Object> list = (List<Object>) previous;
             try {
@@ -77,6 +79,14 @@ final class CstSupport {
                 throw new IllegalStateException("memory '" + memory.getName() + "' holds an unmodifiable list, which "
                         + "CST's update changes in place; give it a modifiable list or setStrict(true)", e);
             }
+        }
+    }
+
+    private static boolean isWindow(List<?> list) {
+        try {
+            return list.isEmpty() || list.get(0) instanceof List;
+        } catch (IndexOutOfBoundsException e) { // emptied meanwhile by another thread
+            return true;
         }
     }
 

@@ -26,12 +26,12 @@
  *   <li>each threaded run starts with CST's pause: 50 ms ({@code BottomUpFM}), 300 ms
  *       ({@code TopDownFM}, {@code CFM}); {@code setStrict(true)} removes it. A stepped mind
  *       never pauses;</li>
- *   <li>the list an output memory held is changed in place: the new row is appended to it
- *       (CST's time window), so that, once a map memory holds a row, the row published by the
- *       previous run grows by one element, the new row; and {@code CFM} appends its row of
- *       types to the list {@code TYPE} holds without writing {@code TYPE}. Readers on other
- *       threads may see these lists change. {@code setStrict(true)} leaves the previous lists
- *       alone, and writes {@code TYPE} a new list each run.</li>
+ *   <li>the time window an output memory held (a list of rows, or an empty list, as a user sets
+ *       it up before the first run) is changed in place: the new row is appended to it, its
+ *       first row dropped when it holds {@code timeWin}; and {@code CFM} appends its row of types
+ *       to the window {@code TYPE} holds without writing {@code TYPE}. Readers on other threads
+ *       may see these lists change. {@code setStrict(true)} leaves the previous lists alone, and
+ *       writes {@code TYPE} a new list each run.</li>
  * </ul>
  *
  * <h2>Where these classes differ from CST, and why</h2>
@@ -46,6 +46,9 @@
  *       {@code double[]} or a CST sensor buffer (its newest reading), and {@code CFM} reads,
  *       besides CST's list of rows, one row (what CST's own feature maps publish, which CST's
  *       {@code CFM} cannot read), a {@code TimedMap} or arrays;</li>
+ *   <li>a row that an earlier run published is never changed: CST appends the next run's row to
+ *       it (the memory holds a row after the first run, and CST treats it as the time window),
+ *       so that a reader holding it, on another thread, would see it grow by a nested list;</li>
  *   <li>{@code CombFeatMapCodelet.feature_maps} is refilled at each access (CST's grows by the
  *       feature maps at every threaded run, and reads only its first ones), and
  *       {@code TopDownFM} keeps one image per channel (CST's list of them grows by {@code qdn}

@@ -108,6 +108,11 @@ class BottomUpFMTest {
         cst.fm.setI(window);
         Object row = cst.run(floats(0, 0, 255, 0));
         assertEquals(List.of(row), window);
+        assertEquals(floats(0, 0.75, 0, 0), cst.run(floats(0, 255, 0, 0)));
+        // the memory held the first row, not the window: as CST, the window gets no second row;
+        // unlike CST, the published row is not given the second one either
+        assertEquals(List.of(row), window);
+        assertEquals(floats(0, 0, 0.75, 0), row);
 
         Rig strict = new Rig(4, 255, 2, 2, 1, 0);
         strict.codelet.setStrict(true);
