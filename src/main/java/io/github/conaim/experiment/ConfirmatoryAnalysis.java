@@ -235,7 +235,7 @@ public final class ConfirmatoryAnalysis {
 
     /**
      * @return the fields of {@code p} beyond the thesis: a γ other than 0.9, a novelty term,
-     *         absolute salience levels
+     *         absolute salience levels, a top-down map
      */
     public static List<String> beyondThesis(ExperimentConfig p) {
         List<String> out = new ArrayList<>();
@@ -247,6 +247,9 @@ public final class ConfirmatoryAnalysis {
         }
         if (p.salienceScaling() != StateDiscretiser.SalienceScaling.MIN_MAX) {
             out.add("salienceScaling " + p.salienceScaling());
+        }
+        if (p.topDownWeight() != 0) {
+            out.add("topDownWeight " + p.topDownWeight());
         }
         return out;
     }

@@ -17,6 +17,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.databind.type.LogicalType;
 import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.attention.pioneer.TopDownParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.core.Mind;
@@ -96,7 +97,7 @@ public final class ExperimentConfig {
      */
     private static final List<String> LATER_FIELDS = List.of("rotateMaxAngularSpeed", "learner", "cstEMeaning",
             "cstRewardAlignment", "cstPrefill", "cstTieOrder", "cstStickiness", "salienceScaling", "testEpsilon",
-            "testLearning", "rewardNovelty");
+            "testLearning", "rewardNovelty", "topDownWeight");
 
     /** The fields that only the test runs read: a training checkpoint holds nothing of them. */
     public static final List<String> TEST_FIELDS = List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning");
@@ -107,6 +108,9 @@ public final class ExperimentConfig {
      * wheels at 12 rad/s anyway).
      */
     public static final double MAX_ANGULAR_SPEED = 7.07;
+
+    /** The largest {@link #topDownWeight()}: the bottom-up maps' weights are 1 each. */
+    public static final double MAX_TOP_DOWN_WEIGHT = 100.0;
 
     /** Names the parameters in errors when no file or option gave them. */
     private static final String PARAMETERS = "parameters";
@@ -146,6 +150,7 @@ public final class ExperimentConfig {
     private final double testEpsilon;
     private final boolean testLearning;
     private final double rewardNovelty;
+    private final double topDownWeight;
 
     private static final ExperimentConfig DEFAULTS = new Builder().build("the defaults");
 
@@ -184,6 +189,7 @@ public final class ExperimentConfig {
         this.testEpsilon = b.testEpsilon;
         this.testLearning = b.testLearning;
         this.rewardNovelty = b.rewardNovelty;
+        this.topDownWeight = b.topDownWeight;
         validate(source);
     }
 
@@ -397,6 +403,14 @@ public final class ExperimentConfig {
         return rewardNovelty;
     }
 
+    /**
+     * Beyond the thesis: the weight of a top-down feature map towards the direction of most free
+     * space in the combined map (default 0: no top-down map, the thesis's pathway).
+     */
+    public double topDownWeight() {
+        return topDownWeight;
+    }
+
     /** @return the CST learner's options ({@code cst…} fields), read only when {@link #learner()} is CST */
     public CstOptions cstOptions() {
         return new CstOptions(cstEMeaning, cstRewardAlignment, cstPrefill, cstTieOrder, cstStickiness);
@@ -582,6 +596,10 @@ public final class ExperimentConfig {
         reward(source, "rewardDoNothing", rewardDoNothing);
         reward(source, "rewardCollision", rewardCollision);
         reward(source, "rewardNovelty", rewardNovelty);
+        if (!(topDownWeight >= 0) || !(topDownWeight <= MAX_TOP_DOWN_WEIGHT)) {
+            throw bad(source, "topDownWeight", topDownWeight, "must be in [0, " + MAX_TOP_DOWN_WEIGHT
+                    + "] (0: no top-down map)");
+        }
         positive(source, "cyclePeriodMs", cyclePeriodMs);
         range(source, "cyclePeriodMs", cyclePeriodMs, Range.CYCLE_PERIOD_MS);
         positive(source, "checkpointEvery", checkpointEvery);
@@ -783,7 +801,7 @@ public final class ExperimentConfig {
             c.turnRightWheels(d.turnRightWheels());
         }
         if (!configuration.experiment().attentive()) {
-            c.directionScore(d.directionScore);
+            c.directionScore(d.directionScore).topDownWeight(d.topDownWeight);
         }
         if (configuration.mode() != StateMode.SALIENCE && configuration.mode() != StateMode.SALIENCE_SONAR) {
             c.salienceScaling(d.salienceScaling);
@@ -808,7 +826,8 @@ public final class ExperimentConfig {
                 new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision, rewardNovelty),
                 new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
                 new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
-                AttentionParameters.DEFAULTS.withDirectionScore(directionScore),
+                AttentionParameters.DEFAULTS.withDirectionScore(directionScore).withTopDown(topDownWeight > 0
+                        ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF),
                 cyclePeriodMs);
     }
 
@@ -836,7 +855,7 @@ public final class ExperimentConfig {
                 epsilonEnd, tau, lambda, rewardForward, rewardTurn, rewardDoNothing, rewardCollision, cyclePeriodMs, checkpointEvery,
                 windowSize, directionScore, minStartClearance, forwardWheels, turnLeftWheels, turnRightWheels,
                 rotateLatch, rotateMaxAngularSpeed, learner, cstEMeaning, cstRewardAlignment, cstPrefill,
-                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning, rewardNovelty};
+                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning, rewardNovelty, topDownWeight};
     }
 
     /** @return whether {@code o} holds the same parameters (doubles compared as {@link Double#equals}) */
@@ -904,6 +923,7 @@ public final class ExperimentConfig {
         private double testEpsilon = 0.0;
         private boolean testLearning = false;
         private double rewardNovelty = AgentSpec.Rewards.THESIS.novelty();
+        private double topDownWeight = 0.0;
 
         private Builder() {
         }
@@ -943,6 +963,7 @@ public final class ExperimentConfig {
             testEpsilon = c.testEpsilon;
             testLearning = c.testLearning;
             rewardNovelty = c.rewardNovelty;
+            topDownWeight = c.topDownWeight;
         }
 
         /** @see ExperimentConfig#episodes() */
@@ -1161,6 +1182,12 @@ public final class ExperimentConfig {
         /** @see ExperimentConfig#rewardNovelty() */
         public Builder rewardNovelty(double v) {
             rewardNovelty = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#topDownWeight() */
+        public Builder topDownWeight(double v) {
+            topDownWeight = v;
             return this;
         }
         /**
