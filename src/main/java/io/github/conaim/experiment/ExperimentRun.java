@@ -236,14 +236,19 @@ public final class ExperimentRun {
             List<EpisodeMetrics> train) {
         try {
             Checkpoint.write(checkpointDir, next, agent.q().getRandomState(), clock.millis(), cycles,
-                    params.toJson(), f -> agent.q().storeQ(f), MetricsCsv.format(names, train));
+                    params.toJson(), identity(), f -> agent.q().storeQ(f), MetricsCsv.format(names, train));
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write a checkpoint in " + checkpointDir + ": " + e.getMessage(), e);
         }
     }
 
+    /** @return whose checkpoints this run writes and resumes: its seed, configuration and scene */
+    private Checkpoint.Identity identity() {
+        return Checkpoint.Identity.of(seed, configuration, scene);
+    }
+
     private int resume(LearningAgent agent, SimulatedClock clock, List<EpisodeMetrics> train, long[] cycles) {
-        Checkpoint c = Checkpoint.read(checkpointDir);
+        Checkpoint c = Checkpoint.read(checkpointDir, identity());
         if (c == null) {
             return 0;
         }

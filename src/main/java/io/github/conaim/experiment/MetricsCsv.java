@@ -55,7 +55,8 @@ public final class MetricsCsv {
         if (Files.isDirectory(file)) {
             throw new IOException("is a directory, expected a file");
         }
-        return TextFiles.readUtf8(file).lines().toList();
+        return io.github.conaim.core.io.InputFiles.read(file, io.github.conaim.core.io.InputFiles.Kind.RESULTS).lines()
+                .toList();
     }
 
     /** The content of a metrics file. */
@@ -71,7 +72,7 @@ public final class MetricsCsv {
         List<String> lines;
         try {
             lines = readLines(file);
-        } catch (TextFiles.NotTextException e) {
+        } catch (TextFiles.NotTextException | io.github.conaim.core.io.InputFiles.RefusedException e) {
             throw new IllegalArgumentException(file + ": " + e.getMessage());
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException(file + ": no such file");

@@ -68,7 +68,7 @@ public final class Reproduction {
     public RunResult runJob(Job job, Listener listener) {
         Path dir = job.dir(out);
         if (ResultsStore.isComplete(dir)) {
-            requireSameParameters(dir);
+            requireSameParameters(job, dir);
             listener.skipped(job);
             return null;
         }
@@ -77,8 +77,7 @@ public final class Reproduction {
         double wall;
         try (ResultsLock lock = ResultsLock.acquire(dir)) {
             if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
-                throw new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume to continue it,"
-                        + " or remove the folder to start again");
+                throw interrupted(dir, false);
             }
             long t0 = System.nanoTime();
             ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
@@ -103,10 +102,9 @@ public final class Reproduction {
         for (Job job : jobs) {
             Path dir = job.dir(out);
             if (ResultsStore.isComplete(dir)) {
-                requireSameParameters(dir);
+                requireSameParameters(job, dir);
             } else if (!resume && Files.exists(dir.resolve(CHECKPOINT_DIR).resolve(Checkpoint.MARKER))) {
-                throw new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume to continue it,"
-                        + " or remove the folder to start again");
+                throw interrupted(dir, true);
             }
         }
     }
@@ -160,14 +158,22 @@ public final class Reproduction {
     }
 
     /** A complete run counts as this job's only if it was made with these parameters. */
-    private void requireSameParameters(Path dir) {
-        Path stored = dir.resolve(ResultsStore.CONFIG);
-        ExperimentConfig there = ExperimentConfig.load(stored);
-        List<String> diff = there.differences(params);
-        if (!diff.isEmpty()) {
-            throw new IllegalArgumentException(dir + ": holds a complete run made with other parameters (stored vs now: "
-                    + String.join("; ", diff) + "); use another output folder, or remove this one to run again");
+    private void requireSameParameters(Job job, Path dir) {
+        StoredIdentity.requireSame(dir, job.configuration(), job.seed(), params);
+    }
+
+    /**
+     * An interrupted run, or a live one: only the first may be resumed or removed.
+     *
+     * @param checkLive whether another process may hold the folder (false once this one holds its lock)
+     */
+    private static IllegalArgumentException interrupted(Path dir, boolean checkLive) {
+        String live = checkLive ? ResultsLock.liveHolder(dir) : null;
+        if (live != null) {
+            return new IllegalArgumentException(live);
         }
+        return new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume"
+                + " to continue it, or remove the folder to start again");
     }
 
     private synchronized Scene scene(Job job) {

@@ -16,10 +16,13 @@ import org.slf4j.LoggerFactory;
 
 /**
  * A lock on one result folder, so that two runs never write into it at once: the file
- * {@value #NAME} holds {@code pid host start-time}, created atomically (create-new). A second run
- * into a folder whose lock is held by a live process is refused; a lock left by a process that is
- * no longer alive on this host (a killed run) is taken over, and a log line says so. A lock of
- * another host cannot be checked and is refused, with how to remove it.
+ * {@value #NAME} holds {@code pid host lock-time process-start-time}, created atomically
+ * (create-new). A second run into a folder whose lock is held by a live process is refused, with
+ * the holder and what to do; a lock left by a process that is no longer alive on this host (a
+ * killed run) is taken over, and a log line says so. A process id is reused once its process is
+ * gone, so a live process counts as the holder only when it started when the lock says (or, for a
+ * lock without that field, before the lock was taken). A lock of another host cannot be checked
+ * and is refused, with how to remove it.
  */
 public final class ResultsLock implements AutoCloseable {
 
@@ -28,6 +31,8 @@ public final class ResultsLock implements AutoCloseable {
 
     private static final Logger LOG = LoggerFactory.getLogger(ResultsLock.class);
     private static final int ATTEMPTS = 5;
+    /** How far two readings of one process's start time may differ (clock ticks, rounding). */
+    private static final long START_SLACK_MS = 2000;
     private static volatile String host;
 
     private final Path file;
@@ -60,7 +65,8 @@ public final class ResultsLock implements AutoCloseable {
      */
     public static ResultsLock acquire(Path dir) {
         Path file = dir.resolve(NAME);
-        String mine = ProcessHandle.current().pid() + " " + host() + " " + Instant.now() + "\n";
+        String mine = ProcessHandle.current().pid() + " " + host() + " " + Instant.now()
+                + ProcessHandle.current().info().startInstant().map(s -> " " + s).orElse("") + "\n";
         try {
             Files.createDirectories(dir);
             for (int attempt = 0; attempt < ATTEMPTS; attempt++) {
@@ -74,8 +80,9 @@ public final class ResultsLock implements AutoCloseable {
                     } catch (NoSuchFileException gone) {
                         continue; // released meanwhile
                     }
-                    if (!stale(file, held)) {
-                        continue;
+                    String live = holder(file, held);
+                    if (live != null) {
+                        throw new IllegalArgumentException(live);
                     }
                     LOG.warn("{}: taking over the lock of a run that is no longer alive ({})", file, held.strip());
                     // only the lock read as stale is removed: a lock renewed meanwhile stays
@@ -119,16 +126,40 @@ public final class ResultsLock implements AutoCloseable {
     }
 
     /**
-     * @return true when the lock's process is gone (on this host)
-     * @throws IllegalArgumentException when it is alive, or on another host
+     * Tells whether a live run holds {@code dir}, without taking its lock.
+     *
+     * @return the one-line description of the holder and what to do (as a refusal says it), or
+     *         null when the folder is not locked, or locked by a run that is gone
      */
-    private static boolean stale(Path file, String held) {
+    public static String liveHolder(Path dir) {
+        Path file = dir.resolve(NAME);
+        String held;
+        try {
+            held = readOrNull(file);
+        } catch (IOException e) {
+            return null;
+        }
+        if (held == null) {
+            return null;
+        }
+        try {
+            return holder(file, held);
+        } catch (IllegalArgumentException e) {
+            return e.getMessage();
+        }
+    }
+
+    /**
+     * @return null when the lock's process is gone (on this host); otherwise the refusal naming the live holder
+     * @throws IllegalArgumentException when the lock is another host's
+     */
+    private static String holder(Path file, String held) {
         String[] f = held.strip().split("\\s+");
         long pid;
         try {
             pid = Long.parseLong(f[0]);
         } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
-            return true; // not a lock this program wrote (empty or truncated): nobody holds it
+            return null; // not a lock this program wrote (empty or truncated): nobody holds it
         }
         String theirHost = f.length > 1 ? f[1] : "";
         String since = f.length > 2 ? " since " + f[2] : "";
@@ -136,12 +167,34 @@ public final class ResultsLock implements AutoCloseable {
             throw new IllegalArgumentException(file.getParent() + ": locked by a run on host " + theirHost + " (pid " + pid
                     + since + "); if that run is dead, remove " + file);
         }
-        boolean alive = ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false);
-        if (alive) {
-            throw new IllegalArgumentException(file.getParent() + ": another run (pid " + pid + " on " + theirHost + since
-                    + ") is writing into this folder; wait for it to finish, or use another --out");
+        Optional<ProcessHandle> process = ProcessHandle.of(pid).filter(ProcessHandle::isAlive);
+        if (process.isEmpty()) {
+            return null;
         }
-        return true;
+        Optional<Instant> started = process.get().info().startInstant();
+        Instant locked = f.length > 2 ? instant(f[2]) : null;
+        Instant recorded = f.length > 3 ? instant(f[3]) : null;
+        if (started.isPresent() && recorded != null
+                && Math.abs(started.get().toEpochMilli() - recorded.toEpochMilli()) > START_SLACK_MS) {
+            return null; // the pid is another process's now
+        }
+        if (started.isPresent() && recorded == null && locked != null
+                && started.get().toEpochMilli() > locked.toEpochMilli() + START_SLACK_MS) {
+            return null; // that process started after the lock was taken: not its lock
+        }
+        String command = process.get().info().command().map(c -> ", " + Path.of(c).getFileName()).orElse("");
+        return file.getParent() + ": another run (pid " + pid + " on " + theirHost + command
+                + started.map(s -> ", started " + s).orElse("") + ", holding the lock" + since
+                + ") is writing into this folder; wait for it to finish (or stop it: kill " + pid
+                + "), or use another --out";
+    }
+
+    private static Instant instant(String text) {
+        try {
+            return Instant.parse(text);
+        } catch (java.time.format.DateTimeParseException e) {
+            return null;
+        }
     }
 
     /** Releases the lock (when it is still this one's). */

@@ -318,11 +318,15 @@ public final class ResultsStore {
     private static Summary parseSummary(Path file) {
         JsonNode root;
         try {
-            root = JSON.readTree(file.toFile());
+            root = JSON.readTree(io.github.conaim.core.io.InputFiles.read(file,
+                    io.github.conaim.core.io.InputFiles.Kind.RESULTS));
         } catch (JsonProcessingException e) {
             throw new ResultsFormatException(file, "not valid JSON" + (e.getLocation() == null ? ""
                     : " at line " + e.getLocation().getLineNr()) + ": "
                     + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()), e);
+        } catch (io.github.conaim.core.io.TextFiles.NotTextException
+                | io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new ResultsFormatException(file, e.getMessage(), e);
         } catch (IOException e) {
             throw new ResultsFormatException(file, "cannot read: " + e.getMessage(), e);
         }
@@ -456,7 +460,8 @@ public final class ResultsStore {
     private static List<String> lines(Path file) {
         try {
             return MetricsCsv.readLines(file);
-        } catch (io.github.conaim.core.io.TextFiles.NotTextException e) {
+        } catch (io.github.conaim.core.io.TextFiles.NotTextException
+                | io.github.conaim.core.io.InputFiles.RefusedException e) {
             throw new ResultsFormatException(file, e.getMessage());
         } catch (NoSuchFileException e) {
             throw new ResultsFormatException(file, "no such file");

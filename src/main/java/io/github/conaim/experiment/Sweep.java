@@ -40,7 +40,11 @@ import java.util.stream.Stream;
  *   <li>{@code untrained/<setting>/<slug>/seed-<n>/}: its untrained twin.</li>
  * </ul>
  * Every job is deterministic and independent: complete folders are skipped, training resumes from
- * its checkpoint, and jobs may run in any order, in threads or in separate processes.
+ * its checkpoint, and jobs may run in any order, in threads or in separate processes. A folder
+ * counts as complete only when its run was made with the job's configuration, seed and parameters
+ * ({@link StoredIdentity}); one made otherwise is refused, never reused. A job runs holding the
+ * {@link ResultsLock} of its training folder, so two processes never run one job at once, and a
+ * job listed twice runs once.
  */
 public final class Sweep {
 
@@ -162,16 +166,40 @@ public final class Sweep {
         return out.resolve("train").resolve(j.configuration().slug()).resolve("seed-" + j.seed()).resolve(j.key());
     }
 
-    /** @return whether every run of the job is complete */
+    /**
+     * @return whether every run of the job is complete, with the job's parameters
+     * @throws IllegalArgumentException naming the folder and the field, when one of its folders holds
+     *                                  a complete run of other parameters, configuration or seed
+     */
     public boolean isComplete(TrainingJob j) {
+        boolean all = true;
         for (Target t : j.targets()) {
-            if (!ResultsStore.isComplete(runDir(t.setting(), j.configuration(), j.seed()))
-                    || design.untrainedTwins()
-                    && !ResultsStore.isComplete(untrainedDir(t.setting(), j.configuration(), j.seed()))) {
-                return false;
+            all &= done(runDir(t.setting(), j.configuration(), j.seed()), j, t.params());
+            if (design.untrainedTwins()) {
+                all &= done(untrainedDir(t.setting(), j.configuration(), j.seed()), j, untrained(t.params()));
             }
         }
-        return true;
+        return all;
+    }
+
+    private static boolean done(Path dir, TrainingJob j, ExperimentConfig params) {
+        return StoredIdentity.isCompleteWith(dir, j.configuration(), j.seed(), params);
+    }
+
+    private static ExperimentConfig untrained(ExperimentConfig params) {
+        return params.toBuilder().episodes(0).build();
+    }
+
+    /**
+     * Checks, before anything runs or is written, what {@link #run} would refuse: a folder of the
+     * jobs holding a complete run made otherwise.
+     *
+     * @throws IllegalArgumentException naming the first such folder and the field
+     */
+    public void checkStored(List<TrainingJob> jobs) {
+        for (TrainingJob j : jobs) {
+            isComplete(j);
+        }
     }
 
     /** Writes {@value #DESIGN_FILE}, the expanded design, atomically. */
@@ -221,6 +249,12 @@ public final class Sweep {
         if (isComplete(j)) {
             return 0;
         }
+        try (ResultsLock lock = ResultsLock.acquire(trainDir(j))) {
+            return isComplete(j) ? 0 : runLocked(j);
+        }
+    }
+
+    private int runLocked(TrainingJob j) {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         Checkpoint c = Checkpoint.read(trainCheckpoints);
@@ -233,7 +267,7 @@ public final class Sweep {
         for (Target t : j.targets()) {
             Path dir = runDir(t.setting(), j.configuration(), j.seed());
             String k = t.params().toJson();
-            if (!ResultsStore.isComplete(dir)) {
+            if (!done(dir, j, t.params())) {
                 Path same = made.get(k);
                 if (same != null) {
                     copyRun(same, dir);
@@ -245,9 +279,9 @@ public final class Sweep {
             made.putIfAbsent(k, dir);
             if (design.untrainedTwins()) {
                 Path twin = untrainedDir(t.setting(), j.configuration(), j.seed());
-                ExperimentConfig u = t.params().toBuilder().episodes(0).build();
+                ExperimentConfig u = untrained(t.params());
                 String uk = u.toJson();
-                if (!ResultsStore.isComplete(twin)) {
+                if (!done(twin, j, u)) {
                     Path same = twins.get(uk);
                     if (same != null) {
                         copyRun(same, twin);
@@ -325,6 +359,8 @@ public final class Sweep {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
+        jobs = List.copyOf(new java.util.LinkedHashSet<>(jobs)); // a job listed twice runs once
+        checkStored(jobs);
         int parallel = Math.min(threads, Math.max(1, jobs.size()));
         long most = 0;
         for (TrainingJob j : jobs) {

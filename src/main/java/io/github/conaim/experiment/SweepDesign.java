@@ -120,11 +120,12 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
     public static SweepDesign load(Path file) {
         String text;
         try {
-            text = Files.readString(file);
+            text = io.github.conaim.core.io.InputFiles.read(file, io.github.conaim.core.io.InputFiles.Kind.DESIGN);
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException(file + ": no such file");
-        } catch (MalformedInputException e) {
-            throw new IllegalArgumentException(file + ": not UTF-8 text");
+        } catch (io.github.conaim.core.io.TextFiles.NotTextException
+                | io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new IllegalArgumentException(file + ": " + e.getMessage());
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
         }
@@ -142,8 +143,10 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         try {
             root = JSON.readTree(text);
         } catch (JsonProcessingException e) {
-            throw new IllegalArgumentException(source + ": not valid JSON at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr() + ": " + e.getOriginalMessage());
+            String where = e.getLocation() == null ? "" : " at line " + e.getLocation().getLineNr() + ", column "
+                    + e.getLocation().getColumnNr();
+            throw new IllegalArgumentException(source + ": not valid JSON" + where + ": "
+                    + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()));
         }
         if (root == null || !root.isObject()) {
             throw new IllegalArgumentException(source + ": expected a JSON object (a design)");
@@ -181,6 +184,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
             configurations.add(parseConfiguration(c.asText(), source));
         }
         List<Long> seeds = new ArrayList<>();
+        Set<Long> seen = new java.util.HashSet<>();
         JsonNode ss = require(root, "seeds", source);
         if (!ss.isArray() || ss.isEmpty()) {
             throw new IllegalArgumentException(source + ": field 'seeds' must be a non-empty array of integers, got " + ss);
@@ -189,7 +193,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
             if (!s.isIntegralNumber() || !s.canConvertToLong() || s.asLong() < 0) {
                 throw new IllegalArgumentException(source + ": field 'seeds': expected non-negative integers, got " + s);
             }
-            if (seeds.contains(s.asLong())) {
+            if (!seen.add(s.asLong())) {
                 throw new IllegalArgumentException(source + ": field 'seeds': seed " + s + " is listed twice");
             }
             seeds.add(s.asLong());
@@ -206,6 +210,8 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
                 throw new IllegalArgumentException(source + ": factor '" + f.name() + "' is named twice");
             }
         }
+        DesignSize.require(source, root.path("design"), factors, testFactors, configurations.size(), seeds.size(),
+                root.path("untrainedTwins").asBoolean(false));
         List<Setting> settings = settings(root.path("design"), factors, source);
         List<Setting> tests = full(testFactors, "p");
         boolean twins = root.path("untrainedTwins").asBoolean(false);

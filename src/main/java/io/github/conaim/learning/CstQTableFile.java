@@ -143,9 +143,11 @@ public final class CstQTableFile {
     public static Table read(Path file) throws IOException {
         byte[] bytes;
         try {
-            bytes = Files.readAllBytes(file);
+            bytes = io.github.conaim.core.io.InputFiles.readBytes(file, io.github.conaim.core.io.InputFiles.Kind.QTABLE);
         } catch (NoSuchFileException e) {
             throw new QTableFileException(file, "does not exist", e);
+        } catch (io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new QTableFileException(file, e.getMessage(), e);
         }
         if (bytes.length >= MAGIC.length && !Arrays.equals(bytes, 0, MAGIC.length, MAGIC, 0, MAGIC.length)) {
             throw new QTableFileException(file, "not a conaim CST Q-table file (magic is not \"CONAIMQC\""

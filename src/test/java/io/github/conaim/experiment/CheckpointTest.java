@@ -18,9 +18,10 @@ class CheckpointTest {
     Path dir;
 
     private static final String CONFIG = ExperimentConfig.defaults().toJson();
+    private static final Checkpoint.Identity MINE = new Checkpoint.Identity(3, "EXP02-salience", "abc123");
 
     private Checkpoint write(int next, String q) throws IOException {
-        return Checkpoint.write(dir, next, -42L, 1234L, 5678L, CONFIG, f -> Files.writeString(f, q),
+        return Checkpoint.write(dir, next, -42L, 1234L, 5678L, CONFIG, MINE, f -> Files.writeString(f, q),
                 "metrics of " + next + "\n");
     }
 
@@ -141,5 +142,51 @@ class CheckpointTest {
         assertFalse(Files.exists(dir.resolve("digest-000050.json")));
         assertTrue(Files.exists(dir.resolve("digest-000100.json")));
         assertEquals(100, Checkpoint.read(dir).nextEpisode());
+    }
+
+    @Test
+    void aCheckpointResumesOnlyTheRunThatWroteIt() throws IOException {
+        write(50, "table");
+        assertEquals(MINE, Checkpoint.read(dir, MINE).identity());
+        String seed = assertThrows(IllegalArgumentException.class,
+                () -> Checkpoint.read(dir, new Checkpoint.Identity(4, "EXP02-salience", "abc123"))).getMessage();
+        assertEquals(dir + ": the checkpoint belongs to another run (field 'seed': checkpoint 3, this run 4); a"
+                + " checkpoint resumes only the run that wrote it: remove " + dir + " to train this run from the start",
+                seed);
+        String slug = assertThrows(IllegalArgumentException.class,
+                () -> Checkpoint.read(dir, new Checkpoint.Identity(3, "EXP02-sonar", "abc123"))).getMessage();
+        assertTrue(slug.contains("(field 'configuration': checkpoint EXP02-salience, this run EXP02-sonar)"), slug);
+        String scene = assertThrows(IllegalArgumentException.class,
+                () -> Checkpoint.read(dir, new Checkpoint.Identity(3, "EXP02-salience", "def456"))).getMessage();
+        assertTrue(scene.contains("(field 'scene': checkpoint digest abc123, this run digest def456)"), scene);
+    }
+
+    @Test
+    void aForgedFileWithItsPlainDigestIsRefused() throws IOException {
+        write(50, "table");
+        Path metrics = dir.resolve("train-000050.csv");
+        Files.writeString(metrics, "forged metrics\n");
+        Path digests = dir.resolve(Checkpoint.digestFile(50));
+        String text = Files.readString(digests);
+        int at = text.indexOf("\"train-000050.csv\" : \"") + "\"train-000050.csv\" : \"".length();
+        String old = text.substring(at, text.indexOf('"', at));
+        Files.writeString(digests, text.replace(old, io.github.conaim.core.io.Digests.sha256(metrics)));
+        assertTrue(readError().startsWith(metrics + ": its content changed"), readError());
+        // moving the checkpoint to another seed by editing its digest file breaks every keyed digest
+        write(50, "table");
+        Files.writeString(digests, Files.readString(digests).replace("\"seed\" : 3", "\"seed\" : 4"));
+        assertTrue(assertThrows(IllegalArgumentException.class,
+                () -> Checkpoint.read(dir, new Checkpoint.Identity(4, "EXP02-salience", "abc123"))).getMessage()
+                .contains("its content changed"));
+    }
+
+    @Test
+    void aCheckpointWithoutAnIdentityIsAnOlderBuildsAndRefused() throws IOException {
+        write(50, "table");
+        Path digests = dir.resolve(Checkpoint.digestFile(50));
+        String text = Files.readString(digests).replaceAll("(?m)^  \"(seed|configuration|scene)\" : [^\n]*\n", "");
+        Files.writeString(digests, text);
+        assertEquals(digests + ": records no seed, configuration or scene (a checkpoint of an older build); remove "
+                + dir + " to train that run again", readError());
     }
 }

@@ -50,7 +50,8 @@ final class CliExceptionHandler implements IExecutionExceptionHandler {
                 || t instanceof CharacterCodingException || t instanceof NoSuchFileException
                 || t instanceof NotDirectoryException || t instanceof AccessDeniedException
                 || t instanceof FileAlreadyExistsException || t instanceof DirectoryNotEmptyException
-                || t instanceof java.nio.file.ReadOnlyFileSystemException;
+                || t instanceof java.nio.file.ReadOnlyFileSystemException
+                || t instanceof io.github.conaim.core.io.InputFiles.RefusedException;
         return badInput ? ConaimCli.EXIT_BAD_INPUT : ConaimCli.EXIT_FAILURE;
     }
 

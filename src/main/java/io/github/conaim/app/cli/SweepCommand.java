@@ -108,7 +108,9 @@ final class SweepCommand implements Callable<Integer> {
                 if (k < 0 || k >= all.size()) {
                     throw new IllegalArgumentException("--job " + k + ": the design has jobs 0 to " + (all.size() - 1));
                 }
-                chosen.add(all.get(k));
+                if (!chosen.contains(all.get(k))) {
+                    chosen.add(all.get(k)); // a job listed twice runs once
+                }
             }
         }
         int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
@@ -119,6 +121,7 @@ final class SweepCommand implements Callable<Integer> {
         if (report != null) {
             guard.outputFile("--report", report).outputFolder("--report (its plots)", SensitivityReport.plotDir(report));
         }
+        sweep.checkStored(chosen); // a folder of other parameters is refused before anything is written
         if (report != null && chosen.stream().allMatch(sweep::isComplete)) {
             return writeReport(sweep, stdout);
         }

@@ -43,13 +43,14 @@ public final class TextFiles {
     }
 
     /**
-     * Reads a whole file as UTF-8.
+     * Reads a whole file as UTF-8, bounded as {@link InputFiles.Kind#TEXT}.
      *
      * @throws NotTextException at the first byte that is not UTF-8 (a NUL byte counts as binary)
-     * @throws IOException      as {@link Files#readAllBytes} does
+     * @throws InputFiles.RefusedException when it is not a regular file, or too large
+     * @throws IOException      as {@link Files#newByteChannel} does
      */
     public static String readUtf8(Path file) throws IOException {
-        return decode(Files.readAllBytes(file));
+        return InputFiles.read(file, InputFiles.Kind.TEXT);
     }
 
     /**

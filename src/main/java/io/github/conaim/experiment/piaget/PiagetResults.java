@@ -155,10 +155,11 @@ public final class PiagetResults {
             for (Path f : (Iterable<Path>) s.filter(p -> p.toString().endsWith(".json")).sorted()::iterator) {
                 PiagetRun.Output o;
                 try {
-                    com.fasterxml.jackson.databind.JsonNode tree = JSON.readTree(TextFiles.readUtf8(f));
+                    com.fasterxml.jackson.databind.JsonNode tree = JSON.readTree(io.github.conaim.core.io.InputFiles.read(f,
+                            io.github.conaim.core.io.InputFiles.Kind.PIAGET));
                     numbersAreNumbers(f, tree, "");
                     o = JSON.treeToValue(tree, PiagetRun.Output.class);
-                } catch (TextFiles.NotTextException e) {
+                } catch (TextFiles.NotTextException | io.github.conaim.core.io.InputFiles.RefusedException e) {
                     throw new IllegalArgumentException(f + ": " + e.getMessage());
                 } catch (JsonProcessingException e) {
                     throw new IllegalArgumentException(f + ": not a Piagetian run result: "

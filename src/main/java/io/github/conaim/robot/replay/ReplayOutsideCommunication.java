@@ -108,6 +108,11 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
      * @throws IOException if the file cannot be opened
      */
     public static ReplayOutsideCommunication open(Path log) throws IOException {
+        try {
+            io.github.conaim.core.io.InputFiles.check(log, io.github.conaim.core.io.InputFiles.Kind.LOG);
+        } catch (io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new IllegalArgumentException(log + ": " + e.getMessage(), e);
+        }
         ReplayOutsideCommunication r = new ReplayOutsideCommunication(Files.newBufferedReader(log, StandardCharsets.UTF_8),
                 log.toString());
         r.file = log;

@@ -91,10 +91,10 @@ public final class SceneLoader {
             throw new SceneException(source, "$", "is a directory, expected a scene file (JSON)");
         }
         try {
-            text = TextFiles.readUtf8(file);
+            text = io.github.conaim.core.io.InputFiles.read(file, io.github.conaim.core.io.InputFiles.Kind.SCENE);
         } catch (NoSuchFileException e) {
             throw new SceneException(source, "$", "file not found");
-        } catch (TextFiles.NotTextException e) {
+        } catch (TextFiles.NotTextException | io.github.conaim.core.io.InputFiles.RefusedException e) {
             throw new SceneException(source, "$", e.getMessage());
         } catch (IOException e) {
             throw new SceneException(source, "$", "cannot read file: " + e.getMessage());
