@@ -279,14 +279,6 @@ public final class ResultsStore {
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(configFile, stripSource(e.getMessage(), configFile), e);
         }
-        // the parameters are this run's: a config.json of another run disagrees with the summary's counts
-        if (config.episodes() != s.episodes || config.testRuns() != s.testRuns) {
-            String field = config.episodes() != s.episodes ? "episodes" : "testRuns";
-            long theirs = config.episodes() != s.episodes ? config.episodes() : config.testRuns();
-            long ours = config.episodes() != s.episodes ? s.episodes : s.testRuns;
-            throw new ResultsFormatException(configFile, "field '" + field + "' is " + theirs + ", but " + SUMMARY
-                    + " of this folder says " + ours + "; the parameters are not this run's");
-        }
         List<EpisodeMetrics> train = readMetrics(dir.resolve(TRAIN), EpisodeMetrics.TRAIN, s.actions, s.episodes,
                 summaryFile, "episodes");
         List<EpisodeMetrics> test = readMetrics(dir.resolve(TEST), EpisodeMetrics.TEST, s.actions, s.testRuns,

@@ -122,4 +122,21 @@ class ReproductionTest {
                 () -> new Reproduction(p, out, false).runAll(jobs, 0, new Recorder()));
         assertEquals("--jobs must be positive, got 0", e.getMessage());
     }
+
+    @Test
+    void aLiveRunIsToldFromAnInterruptedOne() throws Exception {
+        Path dir = JOB.dir(out);
+        Files.createDirectories(dir.resolve(Reproduction.CHECKPOINT_DIR));
+        Files.writeString(dir.resolve(Reproduction.CHECKPOINT_DIR).resolve(Checkpoint.MARKER), "{}");
+        Reproduction r = new Reproduction(ExperimentRunTest.small(), out, false);
+        String interrupted = assertThrows(IllegalArgumentException.class, () -> r.checkStored(List.of(JOB)))
+                .getMessage();
+        assertTrue(interrupted.contains("an interrupted run is there; pass --resume"), interrupted);
+        try (ResultsLock live = ResultsLock.acquire(dir)) {
+            String m = assertThrows(IllegalArgumentException.class, () -> r.checkStored(List.of(JOB))).getMessage();
+            assertTrue(m.startsWith(dir + ": another run (pid " + ProcessHandle.current().pid()), m);
+            assertTrue(m.contains("wait for it to finish"), m);
+            assertTrue(!m.contains("remove"), "never advises removing a live run: " + m);
+        }
+    }
 }

@@ -44,4 +44,27 @@ class ResultsLockTest {
                 + " run is dead, remove " + lock,
                 assertThrows(IllegalArgumentException.class, () -> ResultsLock.acquire(dir)).getMessage());
     }
+
+    @Test
+    void aLivePidThatStartedAtAnotherTimeIsAReusedPidAndItsLockStale() throws Exception {
+        Path lock = dir.resolve(ResultsLock.NAME);
+        long me = ProcessHandle.current().pid();
+        // this process's pid, but a process start time that is not this process's
+        Files.writeString(lock, me + " " + ResultsLock.host() + " 2020-01-01T00:00:00Z 2020-01-01T00:00:00Z\n");
+        try (ResultsLock l = ResultsLock.acquire(dir)) {
+            assertTrue(Files.readString(lock).startsWith(me + " "));
+        }
+        // a lock of an older build, without the start time, taken before this process started
+        Files.writeString(lock, me + " " + ResultsLock.host() + " 2020-01-01T00:00:00Z\n");
+        assertEquals(null, ResultsLock.liveHolder(dir));
+        try (ResultsLock l = ResultsLock.acquire(dir)) {
+            String text = Files.readString(lock).strip();
+            assertEquals(4, text.split(" ").length, "the holder's start time is recorded: " + text);
+            assertEquals(ProcessHandle.current().info().startInstant().orElseThrow().toString(), text.split(" ")[3]);
+            String m = ResultsLock.liveHolder(dir);
+            assertTrue(m.startsWith(dir + ": another run (pid " + me + " on " + ResultsLock.host()), m);
+            assertTrue(m.endsWith("is writing into this folder; wait for it to finish (or stop it: kill " + me
+                    + "), or use another --out"), m);
+        }
+    }
 }

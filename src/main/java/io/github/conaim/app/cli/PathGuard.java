@@ -18,6 +18,9 @@ import java.util.function.Predicate;
  *     input file;</li>
  * <li>it lies inside an input folder where the command would read it back (a run folder of
  *     {@code report});</li>
+ * <li>an input file (resolved through links) lies inside an output folder where the command
+ *     writes (a run folder's files, a sweep's training folders, a plot folder);</li>
+ * <li>a plot folder is a symbolic link: its files would be written into another tree;</li>
  * <li>a file is expected and a folder is there, or the other way round;</li>
  * <li>a path on the way to it is a regular file (an output "under" a file);</li>
  * <li>the place it would be created in is not writable.</li>
@@ -100,13 +103,63 @@ final class PathGuard {
      * @throws InputException when it must not or cannot be written
      */
     PathGuard outputFolder(String option, Path dir) {
+        return outputFolder(option, dir, PathGuard::inRunFolder);
+    }
+
+    /**
+     * Checks a folder of plots, every file of which the command writes; a symbolic link there is
+     * refused, as writing through it would change files in another tree.
+     *
+     * @throws InputException when it must not or cannot be written
+     */
+    PathGuard plotFolder(String option, Path dir) {
+        if (Files.isSymbolicLink(dir)) {
+            String target;
+            try {
+                target = Files.readSymbolicLink(dir).toString();
+            } catch (IOException e) {
+                target = "elsewhere";
+            }
+            throw new InputException(option + " " + dir + ": is a symbolic link (to " + target + "); its plots would be"
+                    + " written into another tree; remove the link or choose another report file");
+        }
+        return outputFolder(option, dir, rel -> true);
+    }
+
+    /**
+     * @return whether {@code rel}, a path relative to a results folder, is a file of a run folder
+     *         ({@code .../<slug>/seed-<n>/FILE}), which a run writes
+     */
+    static boolean inRunFolder(Path rel) {
+        for (int i = 1; i + 1 < rel.getNameCount(); i++) {
+            if (rel.getName(i).toString().matches("seed-\\d{1,18}")
+                    && io.github.conaim.experiment.ResultsStore.parseSlug(rel.getName(i - 1).toString()).isPresent()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Checks an output folder (created later if missing).
+     *
+     * @param writes which paths inside it the command writes: an input file there is refused
+     * @throws InputException when it must not or cannot be written
+     */
+    PathGuard outputFolder(String option, Path dir, Predicate<Path> writes) {
         String what = option + " " + dir;
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
             throw new InputException(what + ": is a file, expected a folder");
         }
+        Path realDir = real(dir);
         for (Input in : inputs) {
-            if (!in.folder && real(dir).equals(in.real)) {
+            if (!in.folder && realDir.equals(in.real)) {
                 throw new InputException(what + ": is the " + in.option + " " + in.path + "; choose another folder");
+            }
+            if (!in.folder && in.real.startsWith(realDir) && writes.test(realDir.relativize(in.real))) {
+                throw new InputException(what + ": the " + in.option + " " + in.path + " lies inside it, where this"
+                        + " command writes (" + realDir.relativize(in.real) + "); writing there would destroy the input;"
+                        + " move the input or choose another folder");
             }
         }
         if (Files.isDirectory(dir)) {

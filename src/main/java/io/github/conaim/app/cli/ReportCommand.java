@@ -103,7 +103,7 @@ final class ReportCommand implements Callable<Integer> {
         }
         String option = report != null ? "--report" : legacyOut != null ? "--out" : updateDocs ? "--update-docs"
                 : "the default report";
-        guard.outputFile(option, out).outputFolder(option + " (its plots)", ReproductionReport.plotDir(out));
+        guard.outputFile(option, out).plotFolder(option + " (its plots)", ReproductionReport.plotDir(out));
         PrintWriter e = spec.commandLine().getErr();
         List<ProfileComparison.RunSet> sets = sets(expand(resultDirs, e));
         int runs = 0;

@@ -144,7 +144,7 @@ final class ReproduceCommand implements Callable<Integer> {
         if (!noReport) {
             Plotting.require(); // before any run, not after the last
             String option = report != null ? "--report" : updateDocs ? "--update-docs" : "--out";
-            guard.outputFile(option, md).outputFolder(option + " (its plots)", ReproductionReport.plotDir(md));
+            guard.outputFile(option, md).plotFolder(option + " (its plots)", ReproductionReport.plotDir(md));
         }
         List<Reproduction> reproductions = new ArrayList<>();
         for (int i = 0; i < chosen.size(); i++) {

@@ -117,9 +117,11 @@ final class SweepCommand implements Callable<Integer> {
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
-        PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out);
+        PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out,
+                rel -> PathGuard.inRunFolder(rel) || rel.getName(0).toString().equals("train")
+                        || rel.toString().equals(Sweep.DESIGN_FILE));
         if (report != null) {
-            guard.outputFile("--report", report).outputFolder("--report (its plots)", SensitivityReport.plotDir(report));
+            guard.outputFile("--report", report).plotFolder("--report (its plots)", SensitivityReport.plotDir(report));
         }
         sweep.checkStored(chosen); // a folder of other parameters is refused before anything is written
         if (report != null && chosen.stream().allMatch(sweep::isComplete)) {

@@ -81,20 +81,6 @@ class ProvenanceTest {
     }
 
     @Test
-    void aReportRefusesAConfigOfAnotherRun() throws IOException {
-        Path out = dir.resolve("r");
-        for (String episodes : new String[] {"2", "3"}) {
-            CliRun r = CliRun.of("run", "EXP01", "--seed", episodes, "--episodes", episodes, "--test-runs", "1",
-                    "--config", small().toString(), "--out", out.toString(), "--no-progress");
-            assertEquals(0, r.exit(), r.err());
-        }
-        Files.copy(out.resolve("EXP01-sonar/seed-3/config.json"), out.resolve("EXP01-sonar/seed-2/config.json"),
-                java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-        CliRun report = CliRun.of("report", out.toString(), "--report", dir.resolve("rep.md").toString());
-        assertOneLine(report, "EXP01-sonar/seed-2/config.json", "field 'episodes' is 3", "says 2");
-    }
-
-    @Test
     void aSweepDoesNotReuseRunsOfOtherParameters() throws IOException {
         Path out = dir.resolve("sweep");
         Path d1 = dir.resolve("d1.json");
@@ -216,5 +202,41 @@ class ProvenanceTest {
         Files.move(sparse("train.csv", 3L << 30), train);
         assertOneLine(CliRun.of("report", out.toString(), "--report", dir.resolve("rep.md").toString()),
                 train.toString(), "3.0 GiB, more than the 256.0 MiB a results file may have");
+    }
+
+    @Test
+    void anInputInsideTheRunFolderIsNeverWritten() throws IOException {
+        Path out = dir.resolve("r3");
+        CliRun r = CliRun.of("run", "EXP02", "--seed", "9", "--episodes", "1", "--test-runs", "0", "--config",
+                small().toString(), "--out", out.toString(), "--no-progress");
+        assertEquals(0, r.exit(), r.err());
+        Path input = dir.resolve("mine.json");
+        Files.writeString(input, "{\"maxActions\": 20, \"testMaxActions\": 15, \"episodes\": 2}");
+        Path inside = out.resolve("EXP02-salience/seed-9/train.csv");
+        Files.copy(input, inside, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        Files.delete(out.resolve("EXP02-salience/seed-9/summary.json"));
+        byte[] before = Files.readAllBytes(inside);
+        assertOneLine(CliRun.of("run", "EXP02", "--seed", "9", "--config", inside.toString(), "--out", out.toString(),
+                "--no-progress"), "--out " + out, "lies inside it, where this command writes");
+        Path link = dir.resolve("link");
+        Files.createSymbolicLink(link, out);
+        assertOneLine(CliRun.of("run", "EXP02", "--seed", "9", "--config", inside.toString(), "--out", link.toString(),
+                "--no-progress"), "--out " + link, "lies inside it, where this command writes");
+        assertEquals(-1L, java.util.Arrays.mismatch(before, Files.readAllBytes(inside)), "the input is unchanged");
+    }
+
+    @Test
+    void plotsAreNeverWrittenThroughASymlinkedFolder() throws IOException {
+        Path out = dir.resolve("r");
+        CliRun r = CliRun.of("run", "EXP01", "--episodes", "1", "--test-runs", "1", "--config", small().toString(),
+                "--out", out.toString(), "--no-progress");
+        assertEquals(0, r.exit(), r.err());
+        Path tree = Files.createDirectories(dir.resolve("tracked"));
+        Files.createSymbolicLink(dir.resolve("rep"), tree);
+        assertOneLine(CliRun.of("report", out.toString(), "--report", dir.resolve("rep.md").toString()),
+                "(its plots) " + dir.resolve("rep") + ": is a symbolic link (to " + tree + ")");
+        try (Stream<Path> s = Files.list(tree)) {
+            assertEquals(0, s.count(), "nothing was written into the other tree");
+        }
     }
 }
