@@ -304,6 +304,7 @@ public final class LearningAgent implements EpisodicAgent {
         TabularLearner q = null;
         LearnerCodelet learner = null;
         if (learn) {
+            TableSize.require(ls.tau(), discretiser.stateCount(), spec.actions().size(), ls.semantics());
             q = TabularLearner.create(ls.semantics(), ls.cst(), discretiser.stateCount(), spec.actions(), b.seed);
             q.setAlpha(ls.alpha());
             q.setGamma(ls.gamma());

@@ -246,6 +246,12 @@ public abstract class Codelet implements Runnable, MemoryObserver {
         return running && t != null && t.isAlive();
     }
 
+    /** @return whether a thread of the threaded mode is still alive: after a stop, until its run ends */
+    boolean threadAlive() {
+        Thread t = thread;
+        return t != null && t.isAlive();
+    }
+
     /** @return whether the calling thread is this codelet's current, running thread */
     private boolean active() {
         return running && thread == Thread.currentThread();

@@ -350,7 +350,7 @@ public class MemoryContainer implements Memory {
      * @return the new memory's index
      */
     @Override
-    public synchronized int setI(Object info) {
+    public int setI(Object info) {
         return setI(info, 0.0);
     }
 
@@ -359,12 +359,16 @@ public class MemoryContainer implements Memory {
      *
      * @return the new memory's index
      */
-    public synchronized int setI(Object info, Double evaluation) {
-        kept = null;
-        MemoryObject mo = newMemoryObject("");
-        mo.setEvaluation(evaluation);
-        int index = add(mo);
-        mo.setI(info);
+    public int setI(Object info, Double evaluation) {
+        MemoryObject mo;
+        int index;
+        synchronized (this) {
+            kept = null;
+            mo = newMemoryObject("");
+            mo.setEvaluation(evaluation);
+            index = addLocked(mo);
+        }
+        mo.setI(info); // observers are told outside the container's monitor
         return index;
     }
 
@@ -378,13 +382,17 @@ public class MemoryContainer implements Memory {
      * @param index the memory's index
      * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
-    public synchronized void setI(Object info, int index) {
-        kept = null;
-        Memory m = at(index);
-        if (m == null) {
-            return;
+    public void setI(Object info, int index) {
+        Memory m;
+        synchronized (this) {
+            kept = null;
+            m = at(index);
+            if (m == null) {
+                return;
+            }
+            last = m;
         }
-        last = m;
+        // observers are told outside the container's monitor
         if (m instanceof MemoryContainer) {
             ((MemoryContainer) m).setI(info, index);
         } else {
@@ -401,13 +409,17 @@ public class MemoryContainer implements Memory {
      * @param index      the memory's index
      * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
-    public synchronized void setI(Object info, Double evaluation, int index) {
-        kept = null;
-        Memory m = at(index);
-        if (m == null) {
-            return;
+    public void setI(Object info, Double evaluation, int index) {
+        Memory m;
+        synchronized (this) {
+            kept = null;
+            m = at(index);
+            if (m == null) {
+                return;
+            }
+            last = m;
         }
-        last = m;
+        // observers are told outside the container's monitor
         if (m instanceof MemoryContainer) {
             ((MemoryContainer) m).setI(info, evaluation, index);
         } else {
@@ -422,21 +434,26 @@ public class MemoryContainer implements Memory {
      *
      * @return the memory's index
      */
-    public synchronized int setI(Object info, double evaluation, String type) {
-        kept = null;
-        for (int i = 0; i < memories.size(); i++) {
-            Memory m = memories.get(i);
-            if (m instanceof MemoryObject && type.equalsIgnoreCase(m.getName())) {
-                last = m;
-                m.setEvaluation(evaluation);
-                m.setI(info);
-                return i;
+    public int setI(Object info, double evaluation, String type) {
+        Memory m = null;
+        int index = -1;
+        synchronized (this) {
+            kept = null;
+            for (int i = 0; i < memories.size() && m == null; i++) {
+                Memory c = memories.get(i);
+                if (c instanceof MemoryObject && type.equalsIgnoreCase(c.getName())) {
+                    last = c;
+                    m = c;
+                    index = i;
+                }
             }
+            if (m == null) {
+                m = newMemoryObject(type);
+                index = addLocked(m);
+            }
+            m.setEvaluation(evaluation);
         }
-        MemoryObject mo = newMemoryObject(type);
-        mo.setEvaluation(evaluation);
-        int index = add(mo);
-        mo.setI(info);
+        m.setI(info); // observers are told outside the container's monitor
         return index;
     }
 
@@ -512,10 +529,46 @@ public class MemoryContainer implements Memory {
      *
      * @return its index, or -1 for null
      */
-    public synchronized int add(Memory memory) {
+    public int add(Memory memory) {
         if (memory == null) {
             return -1;
         }
+        requireNotInside(memory);
+        synchronized (this) {
+            return addLocked(memory);
+        }
+    }
+
+    /**
+     * A container cannot contain itself, directly or through containers inside it: reading it
+     * would never end.
+     *
+     * @throws IllegalArgumentException naming both containers
+     */
+    private void requireNotInside(Memory memory) {
+        if (!(memory instanceof MemoryContainer)) {
+            return;
+        }
+        java.util.Set<Memory> seen = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+        java.util.ArrayDeque<MemoryContainer> todo = new java.util.ArrayDeque<>();
+        todo.add((MemoryContainer) memory);
+        while (!todo.isEmpty()) {
+            MemoryContainer c = todo.poll();
+            if (c == this) {
+                throw new IllegalArgumentException("container '" + getName() + "' cannot contain "
+                        + (memory == this ? "itself" : "container '" + memory.getName() + "', which contains it"));
+            }
+            if (seen.add(c)) {
+                for (Memory m : c.getAllMemories()) {
+                    if (m instanceof MemoryContainer mc) {
+                        todo.add(mc);
+                    }
+                }
+            }
+        }
+    }
+
+    private int addLocked(Memory memory) {
         kept = null;
         last = memory;
         memories.add(memory);

@@ -46,6 +46,8 @@ public class Mind {
     private volatile Codelet[] order = new Codelet[0];
     private volatile int orderVersion = -1;
     private volatile boolean threadedRunning;
+    /** Whether the threaded mode was ever started: only then can a codelet thread outlive a shutdown. */
+    private volatile boolean everStarted;
     private volatile boolean strict;
     private long cycles;
     private int openAt = -1;
@@ -334,6 +336,11 @@ public class Mind {
         if (threadedRunning) {
             throw new IllegalStateException("the mind is running threaded; shut it down before stepping");
         }
+        Codelet lingering = lingering();
+        if (lingering != null) {
+            throw new IllegalStateException("codelet '" + lingering.getName() + "' of the threaded mode is still running"
+                    + " after shutDown(); wait for it to end (isRunning() is false then) before stepping");
+        }
         if (orderVersion != codeRack.version()) {
             rebuildOrder();
         }
@@ -425,6 +432,7 @@ public class Mind {
     /** Starts every codelet on its own thread (CST's threaded mode). */
     public synchronized void start() {
         threadedRunning = true;
+        everStarted = true;
         codeRack.start();
     }
 
@@ -437,12 +445,31 @@ public class Mind {
     public synchronized boolean shutDown() {
         boolean ok = codeRack.shutDown();
         threadedRunning = false;
+        if (ok) {
+            everStarted = false; // no thread outlived it
+        }
         return ok;
     }
 
-    /** @return whether the threaded mode is running */
+    /**
+     * @return whether the threaded mode is running: started and not shut down, or shut down while
+     *         a codelet's thread is still in its run ({@link #shutDown()} returned false)
+     */
     public boolean isRunning() {
-        return threadedRunning;
+        return threadedRunning || lingering() != null;
+    }
+
+    /** @return a codelet whose thread of the threaded mode has not ended, or null */
+    private Codelet lingering() {
+        if (!everStarted) {
+            return null;
+        }
+        for (Codelet c : codeRack.getAllCodelets()) {
+            if (c.threadAlive()) {
+                return c;
+            }
+        }
+        return null;
     }
 
     /** @return the total number of exceptions codelets threw in threaded mode */

@@ -46,6 +46,10 @@ public final class SimulatedClock implements MindClock {
         if (ms < 0) {
             throw new IllegalArgumentException("cannot advance by a negative duration: " + ms);
         }
+        if (ms > Long.MAX_VALUE - now) {
+            throw new IllegalArgumentException("advancing the simulated time " + now + " ms by " + ms
+                    + " ms would overflow a long; use a shorter period");
+        }
         now += ms;
     }
 

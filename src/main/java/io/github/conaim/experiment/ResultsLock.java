@@ -94,7 +94,8 @@ public final class ResultsLock implements AutoCloseable {
         } catch (IOException e) {
             throw new UncheckedIOException("cannot lock " + dir + ": " + e.getMessage(), e);
         }
-        throw new IllegalArgumentException(file + ": cannot take the lock (it keeps changing: other runs are starting into this folder); wait for them, or use another --out");
+        throw new IllegalArgumentException(file + ": cannot take the lock (it keeps changing: other runs are starting"
+                + " into this folder); wait for them, or use another --out");
     }
 
     /**

@@ -231,6 +231,7 @@ public final class PioneerWorld {
      * @throws IllegalArgumentException if {@code start} overlaps a body
      */
     public void reset(Pose start, long seed) {
+        java.util.Objects.requireNonNull(start, "start");
         SplittableRandom rng = new SplittableRandom(seed);
         beginReset();
         place(attentive, start);

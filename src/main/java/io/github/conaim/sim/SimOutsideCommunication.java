@@ -107,6 +107,7 @@ public final class SimOutsideCommunication implements OutsideCommunication, Simu
 
     @Override
     public void reset(Pose start, long seed) {
+        java.util.Objects.requireNonNull(start, "start");
         world.reset(start, seed);
     }
 

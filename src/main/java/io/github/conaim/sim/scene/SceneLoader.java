@@ -85,6 +85,7 @@ public final class SceneLoader {
      * @throws SceneException if the file is missing, unreadable or invalid
      */
     public Scene load(Path file) {
+        java.util.Objects.requireNonNull(file, "file");
         String source = file.toString();
         String text;
         if (Files.isDirectory(file)) {
@@ -109,6 +110,7 @@ public final class SceneLoader {
      * @throws SceneException if there is no such scene
      */
     public Scene loadStandard(String name) {
+        java.util.Objects.requireNonNull(name, "name");
         String base = name.endsWith(".json") ? name.substring(0, name.length() - 5) : name;
         String resource = "scenes/" + base + ".json";
         String source = "classpath:" + resource;
@@ -133,6 +135,7 @@ public final class SceneLoader {
      * @throws SceneException if neither exists or the scene is invalid
      */
     public Scene resolve(String nameOrPath) {
+        java.util.Objects.requireNonNull(nameOrPath, "nameOrPath");
         Path p = Path.of(nameOrPath);
         if (Files.exists(p)) {
             return load(p);
