@@ -76,6 +76,11 @@ public final class Reproduction {
         RunResult r;
         double wall;
         try (ResultsLock lock = ResultsLock.acquire(dir)) {
+            int left = io.github.conaim.core.io.AtomicFiles.removeLeftovers(dir)
+                    + io.github.conaim.core.io.AtomicFiles.removeLeftovers(checkpoints);
+            if (left > 0) {
+                LOG.info("{}: removed {} temporary files an interrupted run left", dir, left);
+            }
             if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
                 throw interrupted(dir, false);
             }

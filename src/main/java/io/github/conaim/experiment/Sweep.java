@@ -257,6 +257,7 @@ public final class Sweep {
     private int runLocked(TrainingJob j) {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
+        io.github.conaim.core.io.AtomicFiles.removeLeftovers(trainCheckpoints);
         Checkpoint c = Checkpoint.read(trainCheckpoints);
         if (c == null || c.nextEpisode() < j.training().episodes()) {
             new ExperimentRun(j.configuration(), j.training(), scene, j.seed(), trainCheckpoints).run();

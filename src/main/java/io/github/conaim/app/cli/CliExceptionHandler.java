@@ -31,6 +31,10 @@ import picocli.CommandLine.ParseResult;
 final class CliExceptionHandler implements IExecutionExceptionHandler {
 
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(CliExceptionHandler.class);
+    /** The reasons a file system gives for a path the user gave that cannot be: bad input, not a failure. */
+    private static final java.util.regex.Pattern BAD_PATH = java.util.regex.Pattern.compile("(?i)file name too long"
+            + "|too many levels of symbolic links|read-only file system|operation not permitted|not a directory"
+            + "|is a directory|no such device");
 
     @Override
     public int handleExecutionException(Exception ex, CommandLine cl, ParseResult parseResult) {
@@ -51,7 +55,8 @@ final class CliExceptionHandler implements IExecutionExceptionHandler {
                 || t instanceof NotDirectoryException || t instanceof AccessDeniedException
                 || t instanceof FileAlreadyExistsException || t instanceof DirectoryNotEmptyException
                 || t instanceof java.nio.file.ReadOnlyFileSystemException
-                || t instanceof io.github.conaim.core.io.InputFiles.RefusedException;
+                || t instanceof io.github.conaim.core.io.InputFiles.RefusedException
+                || t instanceof FileSystemException f && f.getReason() != null && BAD_PATH.matcher(f.getReason()).find();
         return badInput ? ConaimCli.EXIT_BAD_INPUT : ConaimCli.EXIT_FAILURE;
     }
 

@@ -111,6 +111,9 @@ public final class ConaimCli implements Callable<Integer> {
         if (System.getProperty("org.slf4j.simpleLogger.defaultLogLevel") == null) {
             System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
         }
-        System.exit(commandLine().execute(args));
+        Interruption.install(args, System.err);
+        int code = commandLine().execute(args);
+        Interruption.finished();
+        System.exit(code);
     }
 }

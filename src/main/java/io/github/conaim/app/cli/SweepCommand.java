@@ -143,6 +143,13 @@ final class SweepCommand implements Callable<Integer> {
     }
 
     private int writeReport(Sweep sweep, PrintWriter stdout) {
+        if (!io.github.conaim.app.report.PartialStudyReport.missing(sweep.design()).isEmpty()) {
+            String cannot = io.github.conaim.app.report.PartialStudyReport.write(sweep, report,
+                    designFile + " --out " + out + " --report " + report);
+            stdout.println("wrote " + report + " (each setting's test results; not scored: " + cannot + ")");
+            stdout.flush();
+            return ConaimCli.EXIT_OK;
+        }
         StudyAnalysis analysis = new StudyAnalysis(sweep);
         StudyAnalysis.SettingResult pick = SensitivityReport.write(analysis, report,
                 designFile + " --out " + out + " --report " + report);

@@ -85,4 +85,32 @@ public final class AtomicFiles {
     public static void writeBytes(Path target, byte[] content) {
         write(target, out -> out.write(content));
     }
+
+    /**
+     * Removes what interrupted atomic writes left in {@code dir} (not below it): the temporary
+     * files {@code .NAME<random>.tmp} of {@link #write} and {@code NAME.partial} files, but never
+     * a lock's temporary file ({@code .run.lock*}), which a live process may be creating. Call it
+     * only while holding the folder's lock.
+     *
+     * @return how many files were removed
+     */
+    public static int removeLeftovers(Path dir) {
+        if (!Files.isDirectory(dir, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            return 0;
+        }
+        int n = 0;
+        try (java.nio.file.DirectoryStream<Path> files = Files.newDirectoryStream(dir)) {
+            for (Path f : files) {
+                String name = f.getFileName().toString();
+                boolean tmp = name.startsWith(".") && name.endsWith(".tmp") && !name.startsWith(".run.lock");
+                if ((tmp || name.endsWith(".partial"))
+                        && Files.isRegularFile(f, java.nio.file.LinkOption.NOFOLLOW_LINKS) && Files.deleteIfExists(f)) {
+                    n++;
+                }
+            }
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException("cannot clean " + dir + ": " + e.getMessage(), e);
+        }
+        return n;
+    }
 }

@@ -1,0 +1,83 @@
+package io.github.conaim.app.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The small things: one line and the right exit code for each. */
+class MinorPointsTest {
+
+    @TempDir
+    Path dir;
+
+    private Path small() throws IOException {
+        Path f = dir.resolve("small.json");
+        Files.writeString(f, "{\"maxActions\": 20, \"testMaxActions\": 15, \"checkpointEvery\": 1}");
+        return f;
+    }
+
+    @Test
+    void aSweepReportWithoutTheStudysConfigurationsWritesWhatItCan() throws IOException {
+        Path d = dir.resolve("d.json");
+        Files.writeString(d, ProvenanceTest.DESIGN.formatted("partial", 2, "0", "-10"));
+        Path report = dir.resolve("study.md");
+        CliRun r = CliRun.of("sweep", d.toString(), "--out", dir.resolve("o").toString(), "--jobs", "1", "--report",
+                report.toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(r.out().contains("wrote " + report + " (each setting's test results; not scored: the claims C1-C5"
+                + " and the pick of the rule compare the study's four configurations, and the design lacks"
+                + " EXP02-salience, EXP02-sonar, EXP02-salience-sonar)"), r.out());
+        String md = Files.readString(report);
+        assertTrue(md.contains("| EXP01-sonar | 1 | 1 |"), md);
+    }
+
+    @Test
+    void anInterruptedCommandSaysHowToResume() {
+        assertEquals("conaim: interrupted; the checkpoints are kept; resume with: scripts/conaim run EXP02 --seed 3"
+                + " --out 'my results' --resume", Interruption.hint(new String[] {"run", "EXP02", "--seed", "3", "--out",
+                    "my results"}));
+        assertEquals("conaim: interrupted; the checkpoints are kept; resume with: scripts/conaim reproduce --resume",
+                Interruption.hint(new String[] {"reproduce", "--resume"}));
+        assertTrue(Interruption.hint(new String[] {"sweep", "d.json", "--out", "o"})
+                .endsWith("resume with the same command: scripts/conaim sweep d.json --out o"));
+        assertNull(Interruption.hint(new String[] {"sweep", "d.json", "--out", "o", "--status"}));
+        assertNull(Interruption.hint(new String[] {"catalog"}));
+        assertNull(Interruption.hint(new String[0]));
+    }
+
+    @Test
+    void pathsTheFileSystemCannotHaveAreBadInput() throws IOException {
+        CliRun tooLong = CliRun.of("run", "EXP01", "--episodes", "1", "--test-runs", "0", "--config", small().toString(),
+                "--out", dir.resolve("x".repeat(300)).toString(), "--no-progress");
+        assertEquals(2, tooLong.exit(), tooLong.err());
+        assertFalse(tooLong.err().strip().contains("\n"), tooLong.err());
+        Path loop = dir.resolve("loop");
+        Files.createSymbolicLink(loop, loop);
+        CliRun looped = CliRun.of("run", "EXP01", "--episodes", "1", "--test-runs", "0", "--config",
+                small().toString(), "--out", loop.resolve("r").toString(), "--no-progress");
+        assertEquals(2, looped.exit(), looped.err());
+        assertFalse(looped.err().strip().contains("\n"), looped.err());
+    }
+
+    @Test
+    void temporaryFilesAnInterruptedRunLeftAreCleanedAtTheNextStart() throws IOException {
+        Path run = dir.resolve("o/EXP01-sonar/seed-1");
+        Files.createDirectories(run.resolve("checkpoint"));
+        Path t1 = Files.writeString(run.resolve(".train.csv8123.tmp"), "half");
+        Path t2 = Files.writeString(run.resolve("checkpoint/.qtable-000001.bin77.tmp"), "half");
+        Path mine = Files.writeString(run.resolve("notes.txt"), "mine");
+        CliRun r = CliRun.of("run", "EXP01", "--episodes", "1", "--test-runs", "0", "--config", small().toString(),
+                "--out", dir.resolve("o").toString(), "--no-progress");
+        assertEquals(0, r.exit(), r.err());
+        assertFalse(Files.exists(t1));
+        assertFalse(Files.exists(t2));
+        assertTrue(Files.exists(mine));
+    }
+}
