@@ -12,7 +12,7 @@ import java.util.Locale;
 final class DesignSize {
 
     /** The most runs (settings × test variants × configurations × seeds, twins included) a sweep may have. */
-    static final long MAX_RUNS = 1_000_000;
+    static final long MAX_RUNS = 100_000;
 
     private DesignSize() {
     }

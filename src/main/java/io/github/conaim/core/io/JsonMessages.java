@@ -16,6 +16,53 @@ public final class JsonMessages {
     private JsonMessages() {
     }
 
+    /**
+     * Describes a failed mapping of JSON onto a type for people: the field's path and what was
+     * expected there, never the Java type's name.
+     *
+     * @return {@code field 'a.b[2]': expected a number}, or the cleaned message when it names no field
+     */
+    public static String describe(com.fasterxml.jackson.core.JsonProcessingException e) {
+        if (e instanceof com.fasterxml.jackson.databind.JsonMappingException m && !m.getPath().isEmpty()) {
+            StringBuilder path = new StringBuilder();
+            for (com.fasterxml.jackson.databind.JsonMappingException.Reference r : m.getPath()) {
+                if (r.getFieldName() != null) {
+                    path.append(path.length() > 0 ? "." : "").append(r.getFieldName());
+                } else {
+                    path.append('[').append(r.getIndex()).append(']');
+                }
+            }
+            Class<?> t = e instanceof com.fasterxml.jackson.databind.exc.MismatchedInputException mi
+                    ? mi.getTargetType() : null;
+            String what = e instanceof com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException
+                    ? "is not a known field" : "expected " + expected(t);
+            return "field '" + path + "': " + what;
+        }
+        return TYPE.matcher(clean(e.getOriginalMessage())).replaceAll("a value of another type");
+    }
+
+    private static final Pattern TYPE = Pattern.compile("`[^`]*`");
+
+    private static String expected(Class<?> t) {
+        if (t == null) {
+            return "a value of another type";
+        }
+        if (Number.class.isAssignableFrom(t) || t == double.class || t == int.class || t == long.class
+                || t == float.class || t == short.class) {
+            return "a number";
+        }
+        if (t == boolean.class || t == Boolean.class) {
+            return "true or false";
+        }
+        if (CharSequence.class.isAssignableFrom(t) || t.isEnum()) {
+            return "a string";
+        }
+        if (java.util.Collection.class.isAssignableFrom(t) || t.isArray()) {
+            return "an array";
+        }
+        return "an object";
+    }
+
     /** @return {@code message} without Jackson's source noise, on one line; "" for null */
     public static String clean(String message) {
         if (message == null) {

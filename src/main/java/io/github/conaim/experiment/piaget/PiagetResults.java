@@ -163,7 +163,7 @@ public final class PiagetResults {
                     throw new IllegalArgumentException(f + ": " + e.getMessage());
                 } catch (JsonProcessingException e) {
                     throw new IllegalArgumentException(f + ": not a Piagetian run result: "
-                            + JsonMessages.clean(e.getOriginalMessage()));
+                            + JsonMessages.describe(e));
                 } catch (IllegalArgumentException e) { // a record's own check (the parameters')
                     if (e.getMessage() != null && e.getMessage().startsWith(f + ": ")) {
                         throw e;

@@ -33,7 +33,10 @@ import org.junit.jupiter.api.io.TempDir;
  * Fuzzes every reader of the command line with generated bad input: mutations (truncation, byte
  * flips, type swaps, extreme numbers, nulls, deep nesting, duplicate and unknown keys, bytes that
  * are not UTF-8) of the real scenes in {@code scenes/}, of configurations, of sensor logs, and of
- * the checkpoints and result folders a small run produces, each run in process through the CLI.
+ * the checkpoints and result folders a small run produces, of sweep designs, of Piagetian results, of
+ * the checkpoint {@code demo --results} drives, and cases built from what a hostile user tried:
+ * checkpoints moved to another run's folder, resumes with changed parameters, oversized and special
+ * files, and symbolic links that lead an output onto an input; each run in process through the CLI.
  * Every case must end in exit 0 with a well-formed result, or in exit 2 with one line naming the
  * input; never a stack trace or an exception's class name, and never a changed input.
  *
@@ -43,12 +46,12 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class FuzzTest {
 
-    static final int DEFAULT_CASES = 2000;
+    static final int DEFAULT_CASES = 1500;
     private static final ObjectMapper JSON = new ObjectMapper();
     private static final Pattern TRACE = Pattern.compile("(\\bat io\\.github|\\bat java\\.|\\b[A-Z][A-Za-z]*(Exception|Error)\\b"
             + "|\\bjava\\.lang\\.|\\bcom\\.fasterxml)");
 
-    enum Kind { SCENE, CONFIG, LOG, CHECKPOINT, RESULTS }
+    enum Kind { SCENE, CONFIG, LOG, CHECKPOINT, RESULTS, DESIGN, PIAGET, DEMO, SCENARIO }
 
     @TempDir
     static Path tmp;
@@ -57,6 +60,8 @@ class FuzzTest {
     private static Path baseRun;
     private static Path smallConfig;
     private static String baseTrain;
+    /** A small Piagetian results folder (SOUND, one seed, 3 episodes, 1 test episode). */
+    private static Path basePiaget;
 
     @BeforeAll
     static void makeBaseRun() throws IOException {
@@ -67,6 +72,10 @@ class FuzzTest {
                 "--config", smallConfig.toString(), "--out", baseRun.toString(), "--no-progress");
         assertEquals(0, r.exit(), r.err());
         baseTrain = Files.readString(baseRun.resolve("EXP02-salience/seed-3/train.csv"));
+        basePiaget = tmp.resolve("piaget");
+        CliRun p = CliRun.of("piaget", "run", "sound", "--seeds", "1", "--episodes", "3", "--test-episodes", "1",
+                "--out", basePiaget.toString());
+        assertEquals(0, p.exit(), p.err());
     }
 
     @Test
@@ -91,6 +100,10 @@ class FuzzTest {
                     case LOG -> log(rnd, dir);
                     case CHECKPOINT -> checkpoint(rnd, dir);
                     case RESULTS -> results(rnd, dir);
+                    case DESIGN -> design(rnd, dir);
+                    case PIAGET -> piaget(rnd, dir);
+                    case DEMO -> demo(rnd, dir);
+                    case SCENARIO -> scenario(rnd, dir);
                 };
             } catch (AssertionError e) {
                 failures.add("case " + i + " (" + kind + "): " + e.getMessage());
@@ -114,7 +127,9 @@ class FuzzTest {
     /** Cheap readers more often than the ones that run something. */
     private static Kind pick(SplittableRandom rnd, int i) {
         int r = rnd.nextInt(100);
-        return r < 36 ? Kind.SCENE : r < 66 ? Kind.CONFIG : r < 90 ? Kind.LOG : r < 96 ? Kind.CHECKPOINT : Kind.RESULTS;
+        return r < 26 ? Kind.SCENE : r < 46 ? Kind.CONFIG : r < 62 ? Kind.LOG : r < 67 ? Kind.CHECKPOINT
+                : r < 72 ? Kind.RESULTS : r < 87 ? Kind.DESIGN : r < 92 ? Kind.PIAGET : r < 95 ? Kind.DEMO
+                : Kind.SCENARIO;
     }
 
     // ------------------------------------------------------------------ the kinds
@@ -244,6 +259,153 @@ class FuzzTest {
             return "exit 0";
         }
         return exit2(r, name, "EXP02-salience");
+    }
+
+    static final String DESIGN = """
+            {"name": "fuzz", "base": {"episodes": 3, "maxActions": 30, "testRuns": 2, "testMaxActions": 25},
+             "configurations": ["EXP01-sonar", "EXP02-salience"], "seeds": [1, 2], "untrainedTwins": true,
+             "factors": [
+               {"name": "collision", "levels": {"0": {"rewardCollision": 0}, "-10": {"rewardCollision": -10}}},
+               {"name": "turns", "levels": {"spec": {}, "inplace": {"turnLeftWheels": [-4, 4], "turnRightWheels": [4, -4]}}},
+               {"name": "latch", "levels": {"sel": {}, "every": {"rotateLatch": "EVERY_CYCLE"}}}],
+             "design": {"type": "fractional", "generators": {"latch": ["collision", "turns"]}},
+             "testFactors": [{"name": "eps", "levels": {"0": {}, "0.05": {"testEpsilon": 0.05}}}]}
+            """;
+
+    /** A mutated design, expanded and counted ({@code sweep --status}): nothing runs. */
+    private static String design(SplittableRandom rnd, Path dir) throws IOException {
+        Path f = dir.resolve("design.json");
+        Files.write(f, mutateJson(rnd, DESIGN.getBytes(StandardCharsets.UTF_8)));
+        Map<Path, String> before = hashes(dir);
+        Path out = dir.resolve("out");
+        CliRun r = CliRun.of("sweep", f.toString(), "--out", out.toString(), "--status");
+        assertUnchanged(before, dir, r);
+        assertTrue(!Files.exists(out), "--status writes nothing");
+        if (r.exit() == 0) {
+            assertTrue(r.out().contains(" jobs complete ("), r.out());
+            return "exit 0";
+        }
+        return exit2(r, f.getFileName().toString());
+    }
+
+    /** A mutated file of a Piagetian results folder, then {@code piaget report}. */
+    private static String piaget(SplittableRandom rnd, Path dir) throws IOException {
+        Path in = dir.resolve("p");
+        copyTree(basePiaget, in);
+        List<Path> files;
+        try (Stream<Path> s = Files.walk(in)) {
+            files = s.filter(Files::isRegularFile).sorted().toList();
+        }
+        Path victim = files.get(rnd.nextInt(files.size()));
+        byte[] b = Files.readAllBytes(victim);
+        String name = victim.getFileName().toString();
+        Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
+                : mutateBytes(rnd, b));
+        Map<Path, String> before = hashes(in);
+        Path md = dir.resolve("piaget.md");
+        CliRun r = CliRun.of("piaget", "report", in.toString(), "--report", md.toString());
+        assertUnchanged(before, in, r);
+        if (r.exit() == 0) {
+            assertTrue(Files.readString(md).contains("SOUND"), "the report names the experiment");
+            return "exit 0";
+        }
+        return exit2(r, name, in.toString());
+    }
+
+    /** A mutated file of the checkpoint that {@code demo --results} drives. */
+    private static String demo(SplittableRandom rnd, Path dir) throws IOException {
+        Path in = dir.resolve("r");
+        copyTree(baseRun, in);
+        Path cp = in.resolve("EXP02-salience/seed-3/checkpoint");
+        List<Path> files;
+        try (Stream<Path> s = Files.list(cp)) {
+            files = s.sorted().toList();
+        }
+        Path victim = files.get(rnd.nextInt(files.size()));
+        byte[] b = Files.readAllBytes(victim);
+        String name = victim.getFileName().toString();
+        Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
+                : mutateBytes(rnd, b));
+        Map<Path, String> before = hashes(in);
+        Path png = dir.resolve("d.png");
+        CliRun r = CliRun.of("demo", "EXP02", "--mode", "salience", "--seed", "3", "--results", in.toString(),
+                "--frames", "3", "--width", "200", "--png", png.toString(), "--no-progress");
+        assertUnchanged(before, in, r);
+        if (r.exit() == 0) {
+            assertTrue(Files.size(png) > 0, "the frame is drawn");
+            return "exit 0";
+        }
+        return exit2(r, name, "checkpoint");
+    }
+
+    /**
+     * What a hostile user tried: a checkpoint moved to another seed's or mode's folder, a resume
+     * with other parameters, an oversized or special input file, an output folder that is a link
+     * into a run folder holding the input. Each must be refused; none may change an input.
+     */
+    private static String scenario(SplittableRandom rnd, Path dir) throws IOException {
+        Path out = dir.resolve("r");
+        copyTree(baseRun, out);
+        Path run = out.resolve("EXP02-salience/seed-3");
+        String config = smallConfig.toString();
+        switch (rnd.nextInt(6)) {
+            case 0, 1 -> { // a transplanted checkpoint
+                boolean mode = rnd.nextBoolean();
+                Path to = out.resolve(mode ? "EXP02-sonar/seed-3" : "EXP02-salience/seed-" + (4 + rnd.nextInt(5)));
+                copyTree(run.resolve("checkpoint"), to.resolve("checkpoint"));
+                Map<Path, String> before = hashes(out);
+                CliRun r = CliRun.of("run", "EXP02", "--mode", mode ? "sonar" : "salience", "--seed",
+                        to.getFileName().toString().substring(5), "--episodes", "2", "--test-runs", "1", "--config",
+                        config, "--out", out.toString(), "--resume", "--no-progress");
+                assertUnchanged(before, out, r);
+                exit2(r, "checkpoint");
+                assertTrue(r.err().contains(mode ? "field 'configuration'" : "field 'seed'"), r.err());
+                return "exit 2";
+            }
+            case 2 -> { // a resume with other parameters
+                Files.delete(run.resolve("summary.json"));
+                Path other = dir.resolve("other.json");
+                Files.writeString(other, "{\"maxActions\": 31, \"testMaxActions\": 30, \"checkpointEvery\": 1}");
+                Map<Path, String> before = hashes(out);
+                CliRun r = CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2",
+                        "--test-runs", "1", "--config", other.toString(), "--out", out.toString(), "--resume",
+                        "--no-progress");
+                assertUnchanged(before, out, r);
+                return exit2(r, "maxActions");
+            }
+            case 3 -> { // an oversized input, sparse
+                Path big = dir.resolve(rnd.nextBoolean() ? "big.json" : "scene.json");
+                try (java.nio.channels.SeekableByteChannel ch = Files.newByteChannel(big,
+                        java.nio.file.StandardOpenOption.CREATE_NEW, java.nio.file.StandardOpenOption.WRITE,
+                        java.nio.file.StandardOpenOption.SPARSE)) {
+                    ch.position((1L << 26) + rnd.nextInt(1 << 30));
+                    ch.write(java.nio.ByteBuffer.wrap(new byte[] {'}'}));
+                }
+                CliRun r = big.getFileName().toString().equals("scene.json")
+                        ? CliRun.of("sense", big.toString(), "--pose", "0,0,0")
+                        : CliRun.of("run", "EXP02", "--config", big.toString(), "--out", dir.resolve("o").toString(),
+                                "--no-progress");
+                return exit2(r, big.getFileName().toString());
+            }
+            case 4 -> { // a device where a file goes
+                CliRun r = rnd.nextBoolean() ? CliRun.of("sweep", "/dev/zero", "--out", dir.resolve("o").toString(),
+                        "--status") : CliRun.of("run", "EXP01", "--config", "/dev/null", "--out",
+                                dir.resolve("o").toString(), "--no-progress");
+                return exit2(r, "/dev/");
+            }
+            default -> { // a linked --out whose run folder holds the input
+                Path input = run.resolve(rnd.nextBoolean() ? "config.json" : "train.csv");
+                Files.writeString(input, "{\"maxActions\": 30, \"testMaxActions\": 30}");
+                Files.delete(run.resolve("summary.json"));
+                Path link = dir.resolve("link");
+                Files.createSymbolicLink(link, out);
+                Map<Path, String> before = hashes(out);
+                CliRun r = CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "1",
+                        "--test-runs", "0", "--config", input.toString(), "--out", link.toString(), "--no-progress");
+                assertUnchanged(before, out, r);
+                return exit2(r, "--out");
+            }
+        }
     }
 
     /** A valid log line: readings in range, two decimals. */

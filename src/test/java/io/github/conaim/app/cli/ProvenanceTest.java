@@ -123,7 +123,7 @@ class ProvenanceTest {
         Path big = dir.resolve("big.json");
         Files.writeString(big, "{\"configurations\": [\"EXP01\"], \"seeds\": [1], \"factors\": [" + factors + "]}");
         assertOneLine(CliRun.of("sweep", big.toString(), "--out", dir.resolve("o").toString(), "--status"),
-                big + ": the design has more than 9.2e18 settings", "runs, more than the 1000000 a sweep may have");
+                big + ": the design has more than 9.2e18 settings", "runs, more than the 100000 a sweep may have");
         Path wide = dir.resolve("wide.json");
         Files.writeString(wide, "{\"configurations\": [\"EXP01\"], \"seeds\": [1], \"factors\": ["
                 + factors.substring(0, factors.indexOf("{\"name\": \"f24\"") - 1) + "]}");
