@@ -41,6 +41,7 @@ public final class ExperimentRun {
     private final Path checkpointDir;
     private RunProgress progress = RunProgress.NONE;
     private Function<? super Scene, ? extends SimulatedBody> bodies = SimOutsideCommunication::of;
+    private Checkpoint.Identity identity;
 
     /**
      * @param configuration the experiment and state mode
@@ -244,7 +245,10 @@ public final class ExperimentRun {
 
     /** @return whose checkpoints this run writes and resumes: its seed, configuration and scene */
     private Checkpoint.Identity identity() {
-        return Checkpoint.Identity.of(seed, configuration, scene);
+        if (identity == null) {
+            identity = Checkpoint.Identity.of(seed, configuration, scene);
+        }
+        return identity;
     }
 
     private int resume(LearningAgent agent, SimulatedClock clock, List<EpisodeMetrics> train, long[] cycles) {
