@@ -82,7 +82,8 @@ final class ValidateCommand implements Callable<Integer> {
         }
         guard.outputFolder("--out", out);
         if (report != null) {
-            guard.outputFile("--report", report);
+            guard.outputFile("--report", report).plotFolder("--report (its figures)",
+                    report.resolveSibling(report.getFileName().toString().replaceFirst("\\.md$", "")));
         }
         Scene s = new SceneLoader().resolve(scene);
         int period = s.world().cyclePeriodMs();

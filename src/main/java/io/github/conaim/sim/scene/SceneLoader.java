@@ -202,12 +202,14 @@ public final class SceneLoader {
 
             List<Wall> walls = new ArrayList<>();
             JsonNode wallsNode = array(root.get("walls"), "$.walls");
+            countAtMost(wallsNode, "$.walls", "walls");
             for (int i = 0; i < wallsNode.size(); i++) {
                 walls.add(wall(wallsNode.get(i), "$.walls[" + i + "]"));
             }
             List<Obstacle> obstacles = new ArrayList<>();
             if (root.has("obstacles")) {
                 JsonNode obs = array(root.get("obstacles"), "$.obstacles");
+                countAtMost(obs, "$.obstacles", "obstacles");
                 for (int i = 0; i < obs.size(); i++) {
                     obstacles.add(obstacle(obs.get(i), "$.obstacles[" + i + "]"));
                 }
@@ -243,6 +245,7 @@ public final class SceneLoader {
             }
             checkRegionsClearOfWalls(walls, regions);
             checkRobotsClear(walls, obstacles, robots);
+            checkFixedRobotsInside(walls, robots);
             Stimuli stimuli = stimuli(root);
             return new Scene(name, description, source, world, walls, obstacles, robots, regions, stimuli);
         }
@@ -402,6 +405,44 @@ public final class SceneLoader {
             }
             within(v, Range.SCHEDULE_MS, path);
             return v;
+        }
+
+        /** Scenes of more shapes than this are refused: every ray of every cycle is cast against them. */
+        private static final int MAX_SHAPES = 4096;
+
+        private void countAtMost(JsonNode array, String path, String what) {
+            if (array.size() > MAX_SHAPES) {
+                throw error(path, array.size() + " " + what + ", more than the " + MAX_SHAPES + " a scene may have");
+            }
+        }
+
+        /** A fixed robot stays where it is put: inside the walls' extent, or it is nowhere a run can meet it. */
+        private void checkFixedRobotsInside(List<Wall> walls, List<RobotSpec> robots) {
+            if (walls.isEmpty()) {
+                return;
+            }
+            double minX = Double.POSITIVE_INFINITY;
+            double minY = Double.POSITIVE_INFINITY;
+            double maxX = Double.NEGATIVE_INFINITY;
+            double maxY = Double.NEGATIVE_INFINITY;
+            for (Wall w : walls) {
+                minX = Math.min(minX, Math.min(w.x1(), w.x2()));
+                maxX = Math.max(maxX, Math.max(w.x1(), w.x2()));
+                minY = Math.min(minY, Math.min(w.y1(), w.y2()));
+                maxY = Math.max(maxY, Math.max(w.y1(), w.y2()));
+            }
+            for (int i = 0; i < robots.size(); i++) {
+                RobotSpec r = robots.get(i);
+                if (r.fixed() && r.pose().isPresent()) {
+                    double x = r.pose().get().x();
+                    double y = r.pose().get().y();
+                    if (x < minX || x > maxX || y < minY || y > maxY) {
+                        throw error("$.robots[" + i + "].pose", "robot \"" + r.name() + "\" is fixed at (" + x + ", "
+                                + y + "), outside the arena (the walls span x " + minX + " to " + maxX + ", y " + minY
+                                + " to " + maxY + ")");
+                    }
+                }
+            }
         }
 
         private void checkRegionsClearOfWalls(List<Wall> walls, List<StartRegion> regions) {

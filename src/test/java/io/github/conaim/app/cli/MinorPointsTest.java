@@ -80,4 +80,44 @@ class MinorPointsTest {
         assertFalse(Files.exists(t2));
         assertTrue(Files.exists(mine));
     }
+
+    private static final String WALLS = "[{\"from\": [-3, -3], \"to\": [3, -3]}, {\"from\": [3, -3], \"to\": [3, 3]},"
+            + " {\"from\": [3, 3], \"to\": [-3, 3]}, {\"from\": [-3, 3], \"to\": [-3, -3]}]";
+
+    @Test
+    void aRobotFixedOutsideTheArenaIsRefused() throws IOException {
+        Path scene = dir.resolve("outside.json");
+        Files.writeString(scene, "{\"name\": \"outside\", \"walls\": " + WALLS + ", \"robots\": [{\"name\":"
+                + " \"attentive\", \"controller\": \"attentive\", \"pose\": [0, 0, 0]}, {\"name\": \"far\", \"controller\": \"braitenberg\","
+                + " \"pose\": [40, 0, 0], \"fixed\": true}]}");
+        CliRun r = CliRun.of("sense", scene.toString(), "--pose", "0,0,0");
+        assertEquals(2, r.exit(), r.err());
+        assertTrue(r.err().contains("robot \"far\" is fixed at (40.0, 0.0), outside the arena"), r.err());
+    }
+
+    @Test
+    void aSceneOfTooManyWallsIsRefusedBeforeItIsBuilt() throws IOException {
+        StringBuilder walls = new StringBuilder(WALLS.substring(0, WALLS.length() - 1));
+        for (int i = 0; i < 5000; i++) {
+            walls.append(", {\"from\": [-2, ").append(i * 0.0001).append("], \"to\": [-1.9, ").append(i * 0.0001)
+                    .append("]}");
+        }
+        Path scene = dir.resolve("walls.json");
+        Files.writeString(scene, "{\"name\": \"walls\", \"walls\": " + walls + "], \"robots\": [{\"name\":"
+                + " \"attentive\", \"controller\": \"attentive\"}]}");
+        CliRun r = CliRun.of("sense", scene.toString(), "--pose", "0,0,0");
+        assertEquals(2, r.exit(), r.err());
+        assertTrue(r.err().contains("$.walls: 5004 walls, more than the 4096 a scene may have"), r.err());
+    }
+
+    @Test
+    void aValidateReportWhoseFiguresFolderIsAFileIsRefusedBeforeTheRun() throws IOException {
+        Files.writeString(dir.resolve("X.csv"), "mine");
+        CliRun r = CliRun.of("validate", "--seconds", "3600", "--out", dir.resolve("v").toString(), "--report",
+                dir.resolve("X.csv.md").toString());
+        assertEquals(2, r.exit(), r.err());
+        assertFalse(r.out().contains("wrote"), r.out());
+        assertTrue(r.err().contains("X.csv: is a file, expected a folder"), r.err());
+        assertEquals("mine", Files.readString(dir.resolve("X.csv")));
+    }
 }
