@@ -135,7 +135,12 @@ final class AttentionCommand implements Callable<Integer> {
                     : "; the " + kept + (kept == 1 ? " line" : " lines") + " before it are kept in " + partial;
             throw new InputException(e.getMessage() + keptWhat, e);
         } catch (NoSuchFileException e) {
+            Files.deleteIfExists(partial);
             throw new InputException("cannot open " + e.getFile() + ": no such file or directory", e);
+        } catch (IOException | java.io.UncheckedIOException | IllegalArgumentException e) {
+            // nothing of it is kept: a write that failed (a full disk) or an input refused before a line was read
+            Files.deleteIfExists(partial);
+            throw e;
         }
         moveIntoPlace(partial, output);
         double seconds = (System.nanoTime() - start) / 1e9;

@@ -197,9 +197,10 @@ public final class ReproductionReport {
             drawer.accept(file);
             written.put(name, file);
         } catch (RuntimeException e) {
-            LOG.warn("cannot draw {}: {}", file, e.toString());
+            String why = e.getMessage() == null ? "drawing failed" : e.getMessage();
+            LOG.warn("cannot draw {}: {}", file, why);
             LOG.debug("plot failure", e);
-            failed.put(name, e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage());
+            failed.put(name, why);
         }
     }
 
