@@ -61,11 +61,12 @@ public final class GreedyDrive {
      * The agent on the table of the checkpoint in {@code checkpointDir}.
      *
      * @param params the parameters the checkpoint was made with (its {@link Checkpoint#configJson()})
-     * @throws IllegalArgumentException when there is no checkpoint, or its table does not fit
+     * @throws IllegalArgumentException when there is no checkpoint, it is another run's, or its table does not fit
      */
     public static GreedyDrive fromCheckpoint(Configuration configuration, ExperimentConfig params, Scene scene,
             long seed, Path checkpointDir) {
-        Checkpoint c = Checkpoint.read(checkpointDir);
+        Checkpoint c = Checkpoint.read(checkpointDir, Checkpoint.Identity.of(seed, configuration,
+                ExperimentRun.withCyclePeriod(scene, params))); // only the run's own table
         if (c == null) {
             throw new IllegalArgumentException(checkpointDir + ": no checkpoint (" + Checkpoint.MARKER + ") there");
         }

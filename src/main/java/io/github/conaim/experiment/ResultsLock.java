@@ -166,7 +166,7 @@ public final class ResultsLock implements AutoCloseable {
         String since = f.length > 2 ? " since " + f[2] : "";
         if (!theirHost.equals(host())) {
             throw new IllegalArgumentException(file.getParent() + ": locked by a run on host " + theirHost + " (pid " + pid
-                    + since + "); if that run is dead, remove " + file);
+                    + since + "); wait for it to finish or use another --out; if that run is dead, remove " + file);
         }
         Optional<ProcessHandle> process = ProcessHandle.of(pid).filter(ProcessHandle::isAlive);
         if (process.isEmpty()) {

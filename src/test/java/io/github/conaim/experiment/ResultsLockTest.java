@@ -40,8 +40,8 @@ class ResultsLockTest {
             assertTrue(Files.readString(lock).startsWith(ProcessHandle.current().pid() + " "));
         }
         Files.writeString(lock, "1 elsewhere.example 2020-01-01T00:00:00Z\n");
-        assertEquals(dir + ": locked by a run on host elsewhere.example (pid 1 since 2020-01-01T00:00:00Z); if that"
-                + " run is dead, remove " + lock,
+        assertEquals(dir + ": locked by a run on host elsewhere.example (pid 1 since 2020-01-01T00:00:00Z); wait for it"
+                + " to finish or use another --out; if that run is dead, remove " + lock,
                 assertThrows(IllegalArgumentException.class, () -> ResultsLock.acquire(dir)).getMessage());
     }
 

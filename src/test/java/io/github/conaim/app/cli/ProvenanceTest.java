@@ -239,4 +239,23 @@ class ProvenanceTest {
             assertEquals(0, s.count(), "nothing was written into the other tree");
         }
     }
+
+    @Test
+    void aHugeCheckpointIsRefusedOnResumeAndAMovedOneByTheDemo() throws IOException {
+        Path out = dir.resolve("r");
+        CliRun first = CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2", "--test-runs",
+                "0", "--config", small().toString(), "--out", out.toString(), "--no-progress");
+        assertEquals(0, first.exit(), first.err());
+        copyTree(out.resolve("EXP02-salience/seed-3/checkpoint"), out.resolve("EXP02-salience/seed-5/checkpoint"));
+        assertOneLine(CliRun.of("demo", "EXP02", "--mode", "salience", "--seed", "5", "--results", out.toString(),
+                "--frames", "2", "--png", dir.resolve("d.png").toString(), "--no-progress"),
+                "the checkpoint belongs to another run (field 'seed': checkpoint 3, this run 5)");
+        Path marker = out.resolve("EXP02-salience/seed-3/checkpoint/checkpoint.json");
+        Files.delete(out.resolve("EXP02-salience/seed-3/summary.json"));
+        Files.delete(marker);
+        Files.move(sparse("checkpoint.json", 3L << 30), marker);
+        assertOneLine(CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2", "--test-runs",
+                "0", "--config", small().toString(), "--out", out.toString(), "--no-progress", "--resume"),
+                marker.toString(), "3.0 GiB, more than the 4.0 MiB a checkpoint file may have");
+    }
 }
