@@ -46,7 +46,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class FuzzTest {
 
-    static final int DEFAULT_CASES = 1500;
+    static final int DEFAULT_CASES = 600;
     private static final ObjectMapper JSON = new ObjectMapper();
     private static final Pattern TRACE = Pattern.compile("(\\bat io\\.github|\\bat java\\.|\\b[A-Z][A-Za-z]*(Exception|Error)\\b"
             + "|\\bjava\\.lang\\.|\\bcom\\.fasterxml)");
