@@ -258,7 +258,8 @@ public final class Sweep {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         io.github.conaim.core.io.AtomicFiles.removeLeftovers(trainCheckpoints);
-        Checkpoint c = Checkpoint.read(trainCheckpoints);
+        Checkpoint c = Checkpoint.read(trainCheckpoints, Checkpoint.Identity.of(j.seed(), j.configuration(),
+                ExperimentRun.withCyclePeriod(scene, j.training())));
         if (c == null || c.nextEpisode() < j.training().episodes()) {
             new ExperimentRun(j.configuration(), j.training(), scene, j.seed(), trainCheckpoints).run();
         }
