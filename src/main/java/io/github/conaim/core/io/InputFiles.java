@@ -21,6 +21,8 @@ public final class InputFiles {
 
     /** A whole text file costs about this many times its size while it is decoded and parsed. */
     static final int TEXT_COST = 8;
+    /** A whole binary file costs about this many times its size: its bytes and what they decode to. */
+    static final int BINARY_COST = 2;
 
     private InputFiles() {
     }
@@ -42,14 +44,20 @@ public final class InputFiles {
         /** A sensor log, read line by line. */
         LOG("a sensor log", 4L << 30),
         /** A binary Q table. */
-        QTABLE("a Q-table file", 8L << 30);
+        QTABLE("a Q-table file", 8L << 30, BINARY_COST);
 
         private final String what;
         private final long limit;
+        private final int cost;
 
         Kind(String what, long limit) {
+            this(what, limit, TEXT_COST);
+        }
+
+        Kind(String what, long limit, int cost) {
             this.what = what;
             this.limit = limit;
+            this.cost = cost;
         }
 
         /** @return its name for people, with an article: {@code a scene} */
@@ -97,7 +105,8 @@ public final class InputFiles {
 
     /** @return the most bytes of {@code kind} this JVM may read into memory at once */
     static long wholeLimit(Kind kind) {
-        return Math.min(kind.limit, MemoryBudget.available() / TEXT_COST);
+        // a Java array holds at most about 2^31 bytes
+        return Math.min(Math.min(kind.limit, MemoryBudget.available() / kind.cost), Integer.MAX_VALUE - 16);
     }
 
     /**
