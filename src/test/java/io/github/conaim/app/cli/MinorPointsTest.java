@@ -64,6 +64,13 @@ class MinorPointsTest {
                 small().toString(), "--out", loop.resolve("r").toString(), "--no-progress");
         assertEquals(2, looped.exit(), looped.err());
         assertFalse(looped.err().strip().contains("\n"), looped.err());
+        if (Files.isDirectory(Path.of("/sys"))) {
+            CliRun sys = CliRun.of("run", "EXP01", "--episodes", "1", "--test-runs", "0", "--config", small().toString(),
+                    "--out", "/sys/conaim-results", "--no-progress");
+            assertEquals(2, sys.exit(), sys.err());
+            assertFalse(sys.err().strip().contains("\n"), sys.err());
+            assertFalse(Files.exists(Path.of("/sys/conaim-results")));
+        }
     }
 
     @Test
