@@ -127,4 +127,29 @@ class MinorPointsTest {
         assertTrue(r.err().contains("X.csv: is a file, expected a folder"), r.err());
         assertEquals("mine", Files.readString(dir.resolve("X.csv")));
     }
+
+    @Test
+    void aRunStoppedByCtrlCSaysHowToResume() throws Exception {
+        Path out = dir.resolve("o");
+        String jvm = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        Process p = new ProcessBuilder(jvm, "-cp", System.getProperty("java.class.path"),
+                "io.github.conaim.app.cli.ConaimCli", "run", "EXP01", "--episodes", "100000", "--config",
+                small().toString(), "--out", out.toString(), "--no-progress")
+                .redirectErrorStream(false).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        try {
+            Path marker = out.resolve("EXP01-sonar/seed-1/checkpoint/checkpoint.json");
+            for (int i = 0; i < 1200 && !Files.exists(marker) && p.isAlive(); i++) {
+                Thread.sleep(100); // a bounded wait for the run to be under way, not a measure of time
+            }
+            assertTrue(Files.exists(marker), "the run started");
+            assertEquals(0, new ProcessBuilder("kill", "-INT", Long.toString(p.pid())).start().waitFor());
+            assertTrue(p.waitFor(120, java.util.concurrent.TimeUnit.SECONDS), "the run stopped");
+            String err = new String(p.getErrorStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).strip();
+            assertEquals(130, p.exitValue(), err);
+            assertTrue(err.endsWith("conaim: interrupted; the checkpoints are kept; resume with: scripts/conaim run EXP01"
+                    + " --episodes 100000 --config " + small() + " --out " + out + " --no-progress --resume"), err);
+        } finally {
+            p.destroyForcibly();
+        }
+    }
 }
