@@ -316,6 +316,7 @@ public final class LearningAgent implements EpisodicAgent {
         TabularLearner q = null;
         LearnerCodelet learner = null;
         if (learn) {
+            TableSize.require(ls.tau(), encoder.stateCount(), spec.actions().size(), ls.semantics());
             q = TabularLearner.create(ls.semantics(), ls.cst(), encoder.stateCount(), spec.actions(), b.seed);
             q.setAlpha(ls.alpha());
             q.setGamma(ls.gamma());

@@ -41,6 +41,7 @@ public final class ExperimentRun {
     private final Path checkpointDir;
     private RunProgress progress = RunProgress.NONE;
     private Function<? super Scene, ? extends SimulatedBody> bodies = SimOutsideCommunication::of;
+    private Checkpoint.Identity identity;
 
     /**
      * @param configuration the experiment and state mode
@@ -236,14 +237,22 @@ public final class ExperimentRun {
             List<EpisodeMetrics> train) {
         try {
             Checkpoint.write(checkpointDir, next, agent.q().getRandomState(), clock.millis(), cycles,
-                    params.toJson(), f -> agent.q().storeQ(f), MetricsCsv.format(names, train));
+                    params.toJson(), identity(), f -> agent.q().storeQ(f), MetricsCsv.format(names, train));
         } catch (IOException e) {
             throw new UncheckedIOException("cannot write a checkpoint in " + checkpointDir + ": " + e.getMessage(), e);
         }
     }
 
+    /** @return whose checkpoints this run writes and resumes: its seed, configuration and scene */
+    private Checkpoint.Identity identity() {
+        if (identity == null) {
+            identity = Checkpoint.Identity.of(seed, configuration, scene);
+        }
+        return identity;
+    }
+
     private int resume(LearningAgent agent, SimulatedClock clock, List<EpisodeMetrics> train, long[] cycles) {
-        Checkpoint c = Checkpoint.read(checkpointDir);
+        Checkpoint c = Checkpoint.read(checkpointDir, identity());
         if (c == null) {
             return 0;
         }

@@ -139,20 +139,25 @@ final class SweepCommand implements Callable<Integer> {
                 if (k < 0 || k >= all.size()) {
                     throw new IllegalArgumentException("--job " + k + ": the design has jobs 0 to " + (all.size() - 1));
                 }
-                chosen.add(all.get(k));
+                if (!chosen.contains(all.get(k))) {
+                    chosen.add(all.get(k)); // a job listed twice runs once
+                }
             }
         }
         int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
-        PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out);
+        PathGuard guard = new PathGuard().inputFile("DESIGN", designFile).outputFolder("--out", out,
+                rel -> PathGuard.inRunFolder(rel) || rel.getName(0).toString().equals("train")
+                        || rel.toString().equals(Sweep.DESIGN_FILE));
         if (report != null) {
             guard.outputFile("--report", report);
             if (analysis == Analysis.LEARNING_STUDY) {
-                guard.outputFolder("--report (its plots)", SensitivityReport.plotDir(report));
+                guard.plotFolder("--report (its plots)", SensitivityReport.plotDir(report));
             }
         }
+        sweep.checkStored(chosen); // a folder of other parameters is refused before anything is written
         if (report != null && chosen.stream().allMatch(sweep::isComplete)) {
             return writeReport(sweep, stdout);
         }
@@ -183,6 +188,13 @@ final class SweepCommand implements Callable<Integer> {
                         : p.id() + " " + p.training().levels() + " " + p.test().levels()));
             }
             stdout.println("wrote " + report);
+            stdout.flush();
+            return ConaimCli.EXIT_OK;
+        }
+        if (!io.github.conaim.app.report.PartialStudyReport.missing(sweep.design()).isEmpty()) {
+            String cannot = io.github.conaim.app.report.PartialStudyReport.write(sweep, report,
+                    designFile + " --out " + out + " --report " + report);
+            stdout.println("wrote " + report + " (each setting's test results; not scored: " + cannot + ")");
             stdout.flush();
             return ConaimCli.EXIT_OK;
         }

@@ -85,16 +85,17 @@ public final class SceneLoader {
      * @throws SceneException if the file is missing, unreadable or invalid
      */
     public Scene load(Path file) {
+        java.util.Objects.requireNonNull(file, "file");
         String source = file.toString();
         String text;
         if (Files.isDirectory(file)) {
             throw new SceneException(source, "$", "is a directory, expected a scene file (JSON)");
         }
         try {
-            text = TextFiles.readUtf8(file);
+            text = io.github.conaim.core.io.InputFiles.read(file, io.github.conaim.core.io.InputFiles.Kind.SCENE);
         } catch (NoSuchFileException e) {
             throw new SceneException(source, "$", "file not found");
-        } catch (TextFiles.NotTextException e) {
+        } catch (TextFiles.NotTextException | io.github.conaim.core.io.InputFiles.RefusedException e) {
             throw new SceneException(source, "$", e.getMessage());
         } catch (IOException e) {
             throw new SceneException(source, "$", "cannot read file: " + e.getMessage());
@@ -109,6 +110,7 @@ public final class SceneLoader {
      * @throws SceneException if there is no such scene
      */
     public Scene loadStandard(String name) {
+        java.util.Objects.requireNonNull(name, "name");
         String base = name.endsWith(".json") ? name.substring(0, name.length() - 5) : name;
         String resource = "scenes/" + base + ".json";
         String source = "classpath:" + resource;
@@ -133,6 +135,7 @@ public final class SceneLoader {
      * @throws SceneException if neither exists or the scene is invalid
      */
     public Scene resolve(String nameOrPath) {
+        java.util.Objects.requireNonNull(nameOrPath, "nameOrPath");
         Path p = Path.of(nameOrPath);
         if (Files.exists(p)) {
             return load(p);
@@ -199,12 +202,14 @@ public final class SceneLoader {
 
             List<Wall> walls = new ArrayList<>();
             JsonNode wallsNode = array(root.get("walls"), "$.walls");
+            countAtMost(wallsNode, "$.walls", "walls");
             for (int i = 0; i < wallsNode.size(); i++) {
                 walls.add(wall(wallsNode.get(i), "$.walls[" + i + "]"));
             }
             List<Obstacle> obstacles = new ArrayList<>();
             if (root.has("obstacles")) {
                 JsonNode obs = array(root.get("obstacles"), "$.obstacles");
+                countAtMost(obs, "$.obstacles", "obstacles");
                 for (int i = 0; i < obs.size(); i++) {
                     obstacles.add(obstacle(obs.get(i), "$.obstacles[" + i + "]"));
                 }
@@ -240,6 +245,7 @@ public final class SceneLoader {
             }
             checkRegionsClearOfWalls(walls, regions);
             checkRobotsClear(walls, obstacles, robots);
+            checkFixedRobotsInside(walls, robots);
             Stimuli stimuli = stimuli(root);
             return new Scene(name, description, source, world, walls, obstacles, robots, regions, stimuli);
         }
@@ -399,6 +405,44 @@ public final class SceneLoader {
             }
             within(v, Range.SCHEDULE_MS, path);
             return v;
+        }
+
+        /** Scenes of more shapes than this are refused: every ray of every cycle is cast against them. */
+        private static final int MAX_SHAPES = 4096;
+
+        private void countAtMost(JsonNode array, String path, String what) {
+            if (array.size() > MAX_SHAPES) {
+                throw error(path, array.size() + " " + what + ", more than the " + MAX_SHAPES + " a scene may have");
+            }
+        }
+
+        /** A fixed robot stays where it is put: inside the walls' extent, or it is nowhere a run can meet it. */
+        private void checkFixedRobotsInside(List<Wall> walls, List<RobotSpec> robots) {
+            if (walls.isEmpty()) {
+                return;
+            }
+            double minX = Double.POSITIVE_INFINITY;
+            double minY = Double.POSITIVE_INFINITY;
+            double maxX = Double.NEGATIVE_INFINITY;
+            double maxY = Double.NEGATIVE_INFINITY;
+            for (Wall w : walls) {
+                minX = Math.min(minX, Math.min(w.x1(), w.x2()));
+                maxX = Math.max(maxX, Math.max(w.x1(), w.x2()));
+                minY = Math.min(minY, Math.min(w.y1(), w.y2()));
+                maxY = Math.max(maxY, Math.max(w.y1(), w.y2()));
+            }
+            for (int i = 0; i < robots.size(); i++) {
+                RobotSpec r = robots.get(i);
+                if (r.fixed() && r.pose().isPresent()) {
+                    double x = r.pose().get().x();
+                    double y = r.pose().get().y();
+                    if (x < minX || x > maxX || y < minY || y > maxY) {
+                        throw error("$.robots[" + i + "].pose", "robot \"" + r.name() + "\" is fixed at (" + x + ", "
+                                + y + "), outside the arena (the walls span x " + minX + " to " + maxX + ", y " + minY
+                                + " to " + maxY + ")");
+                    }
+                }
+            }
         }
 
         private void checkRegionsClearOfWalls(List<Wall> walls, List<StartRegion> regions) {
