@@ -42,7 +42,7 @@ class ConfigurationTest {
         assertEquals(StateMode.SALIENCE_SONAR, Configuration.parseMode("SALIENCE_SONAR"));
         assertEquals(StateMode.SALIENCE_SONAR, Configuration.parseMode("Salience+Sonar"));
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> Configuration.parseMode("sal"));
-        assertEquals("unknown mode 'sal'; known: salience, sonar, salience-sonar", e.getMessage());
+        assertEquals("unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience (beyond the thesis)", e.getMessage());
     }
 
     @Test

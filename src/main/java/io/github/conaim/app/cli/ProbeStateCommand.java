@@ -49,7 +49,8 @@ final class ProbeStateCommand implements Callable<Integer> {
     StateProbe.Policy policy;
 
     @Option(names = "--profile", paramLabel = "PROFILE", defaultValue = "spec", converter = RunOptions.ProfileConverter.class,
-            description = "The parameters (wheels, rotations, levels, action limit) (default ${DEFAULT-VALUE}).")
+            description = "The parameters (wheels, rotations, levels, action limit): ${COMPLETION-CANDIDATES}"
+                    + " (default ${DEFAULT-VALUE}).")
     Profile profile;
 
     @Option(names = "--seeds", paramLabel = "N", defaultValue = "3", description = "How many seeds (default ${DEFAULT-VALUE}).")

@@ -69,10 +69,11 @@ final class SweepCommand implements Callable<Integer> {
         CONFIRMATORY
     }
 
-    @Option(names = "--analysis", paramLabel = "KIND", defaultValue = "LEARNING_STUDY",
+    @Option(names = "--analysis", paramLabel = "MODE", defaultValue = "LEARNING_STUDY",
             converter = AnalysisConverter.class,
-            description = "The analysis --report writes: learning-study (docs/study-protocol.md, with plots) or"
-                    + " confirmatory (docs/study-2-protocol.md, text only) (default learning-study).")
+            description = "The analysis --report writes: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the first"
+                    + " learning study's (docs/study-protocol.md, with plots) or the confirmatory study's"
+                    + " (docs/study-2-protocol.md, text only) (default ${DEFAULT-VALUE}).")
     Analysis analysis;
 
     /** Reads {@code learning-study} or {@code confirmatory}, any case. */

@@ -77,7 +77,7 @@ class RunCommandTest {
         Path bad = dir.resolve("bad.json");
         Files.writeString(bad, "{\"alpha\": 0}");
         String[][] cases = {
-            {"conaim: unknown mode 'sal'; known: salience, sonar, salience-sonar", "run", "EXP02", "--mode", "sal"},
+            {"conaim: unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience (beyond the thesis)", "run", "EXP02", "--mode", "sal"},
             {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR]", "run", "EXP01", "--mode", "salience"},
             {"conaim: unknown experiment 'EXP7'; known: EXP01..EXP06", "run", "EXP7"},
             {"conaim: --episodes must be positive, got 0", "run", "EXP01", "--episodes", "0"},
