@@ -53,11 +53,24 @@
     <picocli.version>4.7.7</picocli.version>
     <progressbar.version>0.10.2</progressbar.version>
     <xchart.version>3.8.8</xchart.version>
+    <elk.version>0.10.0</elk.version>
+    <!-- ELK asks for guava [15.0,): pinned, so that the build does not change when a new one appears -->
+    <guava.version>33.8.0-jre</guava.version>
     <jmh.version>1.37</jmh.version>
     <!-- The JPMS name of the library jar (an automatic module: no module-info, because the
          optional CLI and plotting dependencies are not all modules). -->
     <module.name>io.github.conaim.cst</module.name>
   </properties>
+
+  <dependencyManagement>
+    <dependencies>
+      <dependency>
+        <groupId>com.google.guava</groupId>
+        <artifactId>guava</artifactId>
+        <version>${guava.version}</version>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -94,6 +107,19 @@
       <groupId>org.knowm.xchart</groupId>
       <artifactId>xchart</artifactId>
       <version>${xchart.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <!-- Eclipse ELK's layered algorithm lays out the design graphs (app.designdoc only). -->
+    <dependency>
+      <groupId>org.eclipse.elk</groupId>
+      <artifactId>org.eclipse.elk.alg.layered</artifactId>
+      <version>${elk.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <dependency>
+      <groupId>org.eclipse.elk</groupId>
+      <artifactId>org.eclipse.elk.core</artifactId>
+      <version>${elk.version}</version>
       <optional>true</optional>
     </dependency>
     <!-- The binding the CLI chooses; the library itself only speaks the SLF4J API. -->

@@ -8,7 +8,6 @@ import java.awt.Color;
 import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
-import java.awt.Polygon;
 import java.awt.RenderingHints;
 import java.awt.Shape;
 import java.awt.geom.Ellipse2D;
@@ -16,16 +15,17 @@ import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
+import java.awt.geom.RoundRectangle2D;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.List;
 
 /**
  * Draws a {@link MindGraph} as a PNG, and the same drawing as an SVG beside it, with Java2D alone
- * (no Graphviz): the {@link GraphLayout} columns, wrapped into rows of whole phases when the graph
- * is long, on shaded cycle-phase bands, codelets as boxes, memory objects as ellipses, memory
- * containers as double octagons; inputs grey, outputs blue, reads of the previous cycle's value
- * dashed red running right to left, broadcasts dotted; a title and a legend.
+ * (no Graphviz): the {@link GraphLayout} that Eclipse ELK makes, one shaded cluster per cycle
+ * phase, codelets as boxes, memory objects as rounded boxes, memory containers as double
+ * octagons; orthogonal wires, reads grey, writes blue, reads of the previous cycle's value dashed
+ * red, broadcasts dotted, a dot where wires sharing a port split; a title and a legend.
  */
 public final class MindGraphPng {
 
@@ -40,6 +40,7 @@ public final class MindGraphPng {
     private static final Color CONTAINER_FILL = new Color(0xfc, 0xe4, 0xd6);
     private static final Color BORDER = new Color(0x33, 0x33, 0x33);
     private static final Color[] BANDS = {new Color(0xf3, 0xf6, 0xfa), new Color(0xf7, 0xf7, 0xf2)};
+    private static final Color BAND_EDGE = new Color(0xd0, 0xd4, 0xda);
     private static final double LEGEND_H = 40;
 
     private MindGraphPng() {
@@ -100,7 +101,7 @@ public final class MindGraphPng {
             });
             this.title = title;
             int titleW = metrics(TITLE).stringWidth(title) + (int) (2 * GraphLayout.MARGIN);
-            this.width = (int) Math.ceil(Math.max(Math.max(layout.width, titleW), 720));
+            this.width = (int) Math.ceil(Math.max(Math.max(layout.width, titleW), legendWidth()));
             this.height = (int) Math.ceil(layout.height + LEGEND_H);
         }
 
@@ -116,6 +117,10 @@ public final class MindGraphPng {
             g.drawString(title, (float) GraphLayout.MARGIN, 22f);
             for (GraphLayout.Route r : layout.routes) {
                 drawRoute(g, r);
+            }
+            g.setColor(INPUT);
+            for (Point2D.Double j : layout.junctions) {
+                g.fill(new Ellipse2D.Double(j.x - 2.5, j.y - 2.5, 5, 5));
             }
             for (GraphLayout.Placed p : layout.nodes.values()) {
                 drawNode(g, p);
@@ -140,12 +145,14 @@ public final class MindGraphPng {
         FontMetrics fm = g.getFontMetrics();
         int i = 0;
         for (GraphLayout.Band b : layout.bands) {
-            g.setColor(BANDS[i++ % BANDS.length]);
             Shape band = new Rectangle2D.Double(b.x0(), b.y0(), b.x1() - b.x0(), b.y1() - b.y0());
+            g.setColor(BANDS[i++ % BANDS.length]);
             g.fill(band);
-            g.setColor(new Color(0x88, 0x88, 0x88));
-            int tw = fm.stringWidth(b.label());
-            g.drawString(b.label(), (float) ((b.x0() + b.x1()) / 2 - tw / 2.0), (float) (b.y0() + 16));
+            g.setColor(BAND_EDGE);
+            g.setStroke(new BasicStroke(1f));
+            g.draw(band);
+            g.setColor(new Color(0x77, 0x77, 0x77));
+            g.drawString(b.label(), (float) (b.x0() + 8), (float) (b.y0() + 4 + fm.getAscent()));
         }
     }
 
@@ -154,40 +161,32 @@ public final class MindGraphPng {
         float[] dash = r.feedback() ? new float[] {6f, 4f}
                 : r.edge().kind() == MindGraph.EdgeKind.BROADCAST ? new float[] {2f, 3f} : null;
         g.setColor(c);
-        g.setStroke(new BasicStroke(1.3f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10f, dash, 0f));
-        Path2D.Double path = new Path2D.Double();
+        g.setStroke(new BasicStroke(1.3f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, dash, 0f));
         List<Point2D.Double> pts = r.points();
-        path.moveTo(pts.get(0).x, pts.get(0).y);
-        boolean same = pts.size() == 2 && Math.abs(pts.get(0).x - pts.get(1).x) < 1e-9;
-        if (same) {
-            // same column: a loop out to the right
-            Point2D.Double a = pts.get(0);
-            Point2D.Double b = pts.get(1);
-            path.curveTo(a.x + 40, a.y, b.x + 40, b.y, b.x, b.y);
-        }
-        for (int i = 0; !same && i + 1 < pts.size(); i++) {
-            Point2D.Double a = pts.get(i);
-            Point2D.Double b = pts.get(i + 1);
-            if (r.straight().get(i)) { // through a slot, or around the end of a row
-                path.lineTo(b.x, b.y);
-            } else {
-                double dx = (b.x - a.x) / 2;
-                path.curveTo(a.x + dx, a.y, b.x - dx, b.y, b.x, b.y);
-            }
-        }
-        g.draw(path);
         Point2D.Double end = pts.get(pts.size() - 1);
-        // the arrow points the way the last segment runs
-        boolean pointsLeft = same || pts.get(pts.size() - 2).x > end.x;
-        arrow(g, end, pointsLeft);
+        Point2D.Double before = pts.get(pts.size() - 2);
+        double len = Math.max(1e-9, before.distance(end));
+        double ux = (end.x - before.x) / len;
+        double uy = (end.y - before.y) / len;
+        // the line stops at the arrow's base, so that the tip stays sharp
+        double cut = Math.min(7, len);
+        Path2D.Double path = new Path2D.Double();
+        path.moveTo(pts.get(0).x, pts.get(0).y);
+        for (int i = 1; i < pts.size() - 1; i++) {
+            path.lineTo(pts.get(i).x, pts.get(i).y);
+        }
+        path.lineTo(end.x - ux * cut, end.y - uy * cut);
+        g.draw(path);
+        arrow(g, end, ux, uy);
     }
 
-    private static void arrow(Graphics2D g, Point2D.Double tip, boolean pointsLeft) {
-        double d = pointsLeft ? 1 : -1; // arrow body lies on this side of the tip
-        Polygon p = new Polygon();
-        p.addPoint((int) Math.round(tip.x), (int) Math.round(tip.y));
-        p.addPoint((int) Math.round(tip.x + d * 8), (int) Math.round(tip.y - 3.5));
-        p.addPoint((int) Math.round(tip.x + d * 8), (int) Math.round(tip.y + 3.5));
+    /** A filled arrow head with its tip at {@code tip}, pointing along the unit vector (ux, uy). */
+    private static void arrow(Graphics2D g, Point2D.Double tip, double ux, double uy) {
+        Path2D.Double p = new Path2D.Double();
+        p.moveTo(tip.x, tip.y);
+        p.lineTo(tip.x - 8 * ux - 3.5 * uy, tip.y - 8 * uy + 3.5 * ux);
+        p.lineTo(tip.x - 8 * ux + 3.5 * uy, tip.y - 8 * uy - 3.5 * ux);
+        p.closePath();
         g.setStroke(new BasicStroke(1f));
         g.fill(p);
     }
@@ -199,7 +198,8 @@ public final class MindGraphPng {
                 Shape s = new Rectangle2D.Double(p.x(), p.y(), p.w(), p.h());
                 fillAndDraw(g, s, CODELET_FILL);
             }
-            case MEMORY_OBJECT -> fillAndDraw(g, new Ellipse2D.Double(p.x(), p.y(), p.w(), p.h()), MEMORY_FILL);
+            case MEMORY_OBJECT -> fillAndDraw(g, new RoundRectangle2D.Double(p.x(), p.y(), p.w(), p.h(), 14, 14),
+                    MEMORY_FILL);
             case MEMORY_CONTAINER -> {
                 fillAndDraw(g, octagon(p.x(), p.y(), p.w(), p.h()), CONTAINER_FILL);
                 g.setColor(BORDER);
@@ -240,7 +240,20 @@ public final class MindGraphPng {
         return o;
     }
 
-    private static void drawLegend(Graphics2D g, double y) {
+    /** @return the width the legend needs, its margins included */
+    private static int legendWidth() {
+        BufferedImage scratch = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = scratch.createGraphics();
+        try {
+            g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            return (int) Math.ceil(drawLegend(g, 0) - 22 + GraphLayout.MARGIN);
+        } finally {
+            g.dispose();
+        }
+    }
+
+    /** @return the x where the legend ends */
+    private static double drawLegend(Graphics2D g, double y) {
         g.setFont(LABEL);
         FontMetrics fm = g.getFontMetrics();
         double x = GraphLayout.MARGIN;
@@ -248,21 +261,21 @@ public final class MindGraphPng {
         g.setStroke(new BasicStroke(1.2f));
         fillAndDraw(g, new Rectangle2D.Double(x, cy - 8, 26, 16), CODELET_FILL);
         x = legendText(g, fm, "codelet", x + 32, cy);
-        fillAndDraw(g, new Ellipse2D.Double(x, cy - 8, 30, 16), MEMORY_FILL);
+        fillAndDraw(g, new RoundRectangle2D.Double(x, cy - 8, 30, 16, 10, 10), MEMORY_FILL);
         x = legendText(g, fm, "memory object", x + 36, cy);
         fillAndDraw(g, octagon(x, cy - 9, 32, 18), CONTAINER_FILL);
         x = legendText(g, fm, "memory container", x + 38, cy);
-        x = legendLine(g, fm, x, cy, INPUT, null, "reads", false);
-        x = legendLine(g, fm, x, cy, OUTPUT, null, "writes", false);
-        legendLine(g, fm, x, cy, FEEDBACK, new float[] {6f, 4f}, "reads the previous cycle's value", true);
+        x = legendLine(g, fm, x, cy, INPUT, null, "reads");
+        x = legendLine(g, fm, x, cy, OUTPUT, null, "writes");
+        return legendLine(g, fm, x, cy, FEEDBACK, new float[] {6f, 4f}, "reads the previous cycle's value");
     }
 
     private static double legendLine(Graphics2D g, FontMetrics fm, double x, double cy, Color c, float[] dash,
-            String text, boolean left) {
+            String text) {
         g.setColor(c);
         g.setStroke(new BasicStroke(1.3f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10f, dash, 0f));
-        g.draw(new Line2D.Double(x, cy, x + 34, cy));
-        arrow(g, new Point2D.Double(left ? x : x + 34, cy), left);
+        g.draw(new Line2D.Double(x, cy, x + 28, cy));
+        arrow(g, new Point2D.Double(x + 34, cy), 1, 0);
         return legendText(g, fm, text, x + 40, cy);
     }
 

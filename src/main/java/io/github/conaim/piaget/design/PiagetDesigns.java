@@ -24,6 +24,7 @@ import static io.github.conaim.piaget.design.ConaimModule.SENSORS;
 import static io.github.conaim.piaget.design.ConaimModule.SENSORY_MEMORY;
 import static io.github.conaim.piaget.design.ConaimModule.WORKING_MEMORY;
 
+import io.github.conaim.attention.pioneer.TouchHearingAttention;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -53,14 +54,15 @@ public final class PiagetDesigns {
     /** The catalog's vision sensor. */
     public static final String VISION = "Vision";
 
-    private static final String BUMPER_MO = "BumperMO";
-    private static final String MICROPHONES_MO = "MicrophonesMO";
-    private static final String TOUCH_FM_MO = "TouchFMMO";
-    private static final String HEARING_FM_MO = "HearingFMMO";
-    private static final String GET_BUMPER = "Get Bumper Codelet";
-    private static final String GET_MICROPHONES = "Get Microphones Codelet";
-    private static final String TOUCH_FM = "Touch FM Generator Codelet";
-    private static final String HEARING_FM = "Hearing FM Generator Codelet";
+    // the names the running agent gives them (TouchHearingAttention), as the thesis designs use theirs
+    private static final String BUMPER_MO = TouchHearingAttention.BUMPER;
+    private static final String MICROPHONES_MO = TouchHearingAttention.MICROPHONES;
+    private static final String TOUCH_FM_MO = TouchHearingAttention.TOUCH_FEATURE_MAP;
+    private static final String HEARING_FM_MO = TouchHearingAttention.HEARING_FEATURE_MAP;
+    private static final String GET_BUMPER = "GetBumperCodelet";
+    private static final String GET_MICROPHONES = "GetMicrophonesCodelet";
+    private static final String TOUCH_FM = "TouchFeatureMap";
+    private static final String HEARING_FM = "HearingFeatureMap";
 
     private PiagetDesigns() {
     }
@@ -269,12 +271,12 @@ public final class PiagetDesigns {
         b.module(SENSORS, "sensor codelets and ground truth")
                 .module(SENSORY_MEMORY, "sonar and laser buffers")
                 .module(FEATURE_MAPS, maps)
-                .module(FEATURE_WEIGHTS, "WeightsMO")
+                .module(FEATURE_WEIGHTS, "FEATURE_WEIGHTS (WeightsMO)")
                 .module(COMBINED_FEATURE_MAP, "the weighted sum of the maps")
                 .module(SALIENCE_MAP, "the learner's state (SALIENCE mode)")
                 .module(ATTENTIONAL_MAP, "excitation then inhibition of return around each winner")
                 .module(DECISION_MAKING, "winner-takes-all; the winner gives the rotation target")
-                .module(WORKING_MEMORY, "ActionListMO")
+                .module(WORKING_MEMORY, "ACTION (ActionListMO)")
                 .module(PROCEDURAL_MEMORY, "the Q table")
                 .module(LEARNER, "Q-learning over the attentional space")
                 .module(BEHAVIOURS, "rotate towards the winner, turn left, turn right, do nothing")

@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.app.report.Figures;
-import io.github.conaim.core.CyclePhase;
 import java.awt.geom.Point2D;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -44,9 +43,9 @@ class MindGraphPngTest {
         assertNotNull(read, "not a decodable image");
         assertEquals(written.getWidth(), read.getWidth());
         assertEquals(written.getHeight(), read.getHeight());
-        // 15 codelets and 14 memories over about 18 columns, wrapped into rows: a page's shape, not a strip
+        // 15 codelets and 14 memories, phases stacked top to bottom: a page's shape, not a strip
         double aspect = (double) read.getWidth() / read.getHeight();
-        assertTrue(aspect > 0.8 && aspect < 2.2, read.getWidth() + "×" + read.getHeight());
+        assertTrue(aspect > 0.7 && aspect < 2.2, read.getWidth() + "×" + read.getHeight());
         assertTrue(read.getWidth() > 700 && read.getWidth() < 2000, "width " + read.getWidth());
         Path svg = Figures.svgOf(file);
         String text = Files.readString(svg);
@@ -83,18 +82,23 @@ class MindGraphPngTest {
     }
 
     @Test
-    void layoutPutsPhasesInColumnOrderAndNothingOverlaps() {
-        for (ExperimentDesign d : ThesisDesigns.all()) {
+    void phasesAreStackedInCycleOrderAndNothingOverlaps() {
+        for (ExperimentDesign d : designs()) {
             MindGraph g = d.graph();
             GraphLayout l = GraphLayout.of(g, FIXED);
             assertEquals(g.codelets().size() + g.memories().size(), l.nodes.size(), d.id());
-            // a codelet of a later phase is never left of one of an earlier phase
-            for (MindGraph.Node a : g.codelets()) {
-                for (MindGraph.Node b : g.codelets()) {
-                    if (a.phase().compareTo(b.phase()) < 0) {
-                        assertTrue(l.nodes.get(a.id()).column() < l.nodes.get(b.id()).column(), d.id() + ": " + a.id() + " / " + b.id());
-                    }
-                }
+            // each phase's cluster lies below the one before it, and holds its nodes
+            for (int i = 0; i + 1 < l.bands.size(); i++) {
+                assertTrue(l.bands.get(i).y1() <= l.bands.get(i + 1).y0(), d.id() + ": " + l.bands.get(i));
+            }
+            for (MindGraph.Node c : g.codelets()) {
+                GraphLayout.Placed p = l.nodes.get(c.id());
+                assertEquals(MindGraphDot.phaseName(c.phase()), l.bands.get(p.band()).label(), d.id() + ": " + c.id());
+            }
+            for (GraphLayout.Placed p : l.nodes.values()) {
+                GraphLayout.Band b = l.bands.get(p.band());
+                assertTrue(p.x() >= b.x0() && p.x() + p.w() <= b.x1() && p.y() >= b.y0() && p.y() + p.h() <= b.y1(),
+                        d.id() + ": " + p.node().id() + " is outside its band " + b);
             }
             List<GraphLayout.Placed> all = new ArrayList<>(l.nodes.values());
             for (int i = 0; i < all.size(); i++) {
@@ -114,58 +118,45 @@ class MindGraphPngTest {
     }
 
     @Test
-    void edgesRunLeftToRightExceptReadsOfThePreviousCycleAndWrapBelowTheirRow() {
-        MindGraph g = ThesisDesigns.exp02().graph();
-        GraphLayout l = GraphLayout.of(g, FIXED);
-        assertTrue(l.rowStarts.length >= 2, "the long EXP02 graph is wrapped into rows");
-        assertEquals(0, l.rowStarts[0]);
-        int backward = 0;
-        for (GraphLayout.Route r : l.routes) {
-            List<Point2D.Double> p = r.points();
-            assertEquals(p.size() - 1, r.straight().size(), r.edge().toString());
-            GraphLayout.Placed from = l.nodes.get(r.edge().from());
-            GraphLayout.Placed to = l.nodes.get(r.edge().to());
-            if (r.feedback()) {
-                backward++;
-                assertTrue(to.column() < from.column(), r.edge().toString());
-            } else {
-                assertTrue(to.column() > from.column(), r.edge().toString());
-            }
-            for (int i = 0; i + 1 < p.size(); i++) {
-                boolean forward = r.backward() ? p.get(i + 1).x <= p.get(i).x : p.get(i + 1).x >= p.get(i).x;
-                if (!forward) {
-                    // the way back runs straight and level in the lane below a row, clear of every node
+    void everyWireIsOrthogonalRunsFromItsSourceToItsTargetAndPassesThroughNoNode() {
+        for (ExperimentDesign d : designs()) {
+            MindGraph g = d.graph();
+            GraphLayout l = GraphLayout.of(g, FIXED);
+            assertEquals(g.edges().size(), l.routes.size(), d.id());
+            int feedback = 0;
+            for (GraphLayout.Route r : l.routes) {
+                List<Point2D.Double> p = r.points();
+                GraphLayout.Placed from = l.nodes.get(r.edge().from());
+                GraphLayout.Placed to = l.nodes.get(r.edge().to());
+                assertTrue(onBorder(p.get(0), from), d.id() + ": " + r.edge() + " starts off " + from.node().id());
+                assertTrue(onBorder(p.get(p.size() - 1), to), d.id() + ": " + r.edge() + " ends off " + to.node().id());
+                for (int i = 0; i + 1 < p.size(); i++) {
                     Point2D.Double a = p.get(i);
                     Point2D.Double b = p.get(i + 1);
-                    assertTrue(r.straight().get(i) && Math.abs(a.y - b.y) < 1e-9, "a route doubles back: " + r.edge());
+                    assertTrue(Math.abs(a.x - b.x) < 1e-6 || Math.abs(a.y - b.y) < 1e-6,
+                            d.id() + ": " + r.edge() + " has a slanted segment " + a + " " + b);
                     for (GraphLayout.Placed n : l.nodes.values()) {
-                        boolean crosses = a.y > n.y() && a.y < n.y() + n.h() && Math.max(a.x, b.x) > n.x()
-                                && Math.min(a.x, b.x) < n.x() + n.w();
-                        assertTrue(!crosses, r.edge() + " runs back through " + n.node().id());
+                        boolean crosses = Math.max(a.x, b.x) > n.x() + 0.5 && Math.min(a.x, b.x) < n.x() + n.w() - 0.5
+                                && Math.max(a.y, b.y) > n.y() + 0.5 && Math.min(a.y, b.y) < n.y() + n.h() - 0.5;
+                        assertTrue(!crosses, d.id() + ": " + r.edge() + " runs through " + n.node().id());
                     }
                 }
+                feedback += r.feedback() ? 1 : 0;
+            }
+            if (d.id().equals("EXP02")) {
+                assertEquals(1, feedback, "only the attentional map is read from the previous cycle");
             }
         }
-        assertEquals(1, backward, "only the attentional map is read from the previous cycle");
-        // every memory sits right of every codelet that writes it
-        for (MindGraph.Edge e : g.edges()) {
-            if (e.kind() == MindGraph.EdgeKind.OUTPUT) {
-                assertTrue(l.nodes.get(e.to()).column() > l.nodes.get(e.from()).column(), e.toString());
-            }
-        }
-        assertEquals(List.of("SENSING", "PERCEPTION", "ATTENTION", "LEARNING", "BEHAVIOR", "MOTOR"),
-                l.bands.stream().map(GraphLayout.Band::label).toList());
-        for (int i = 0; i + 1 < l.bands.size(); i++) {
-            GraphLayout.Band a = l.bands.get(i);
-            GraphLayout.Band b = l.bands.get(i + 1);
-            boolean sameRow = Math.abs(a.y0() - b.y0()) < 1e-9;
-            assertTrue(sameRow ? a.x1() <= b.x0() : a.y1() <= b.y0(), "phase bands overlap: " + a + ", " + b);
-        }
-        // every node lies inside its phase band's rows
-        for (GraphLayout.Placed n : l.nodes.values()) {
-            assertTrue(l.bands.stream().anyMatch(b -> n.y() >= b.y0() && n.y() + n.h() <= b.y1())
-                    || n.node().kind() != MindGraph.NodeKind.CODELET, n.node().id() + " is outside every band");
-        }
+    }
+
+    @Test
+    void theSameGraphGivesTheSameLayout() {
+        MindGraph g = ThesisDesigns.exp02().graph();
+        GraphLayout a = GraphLayout.of(g, FIXED);
+        GraphLayout b = GraphLayout.of(g, FIXED);
+        assertEquals(a.nodes, b.nodes);
+        assertEquals(a.routes, b.routes);
+        assertEquals(a.bands, b.bands);
     }
 
     @Test
@@ -173,7 +164,7 @@ class MindGraphPngTest {
         for (ExperimentDesign d : ThesisDesigns.all()) {
             GraphLayout l = GraphLayout.of(d.graph(), FIXED);
             double aspect = l.width / l.height;
-            assertTrue(aspect > 0.7 && aspect < 2.5, d.id() + ": " + l.width + " × " + l.height);
+            assertTrue(aspect > 0.6 && aspect < 3.5, d.id() + ": " + l.width + " × " + l.height);
         }
     }
 
@@ -186,21 +177,34 @@ class MindGraphPngTest {
     }
 
     @Test
-    void crossingsAreCountedPairwise() {
-        // links (0->1) and (1->0) cross; (0->0) and (1->1) do not
-        assertEquals(1, GraphLayout.crossingsOf(List.of(new int[] {0, 1}, new int[] {1, 0})));
-        assertEquals(0, GraphLayout.crossingsOf(List.of(new int[] {0, 0}, new int[] {1, 1})));
-        assertEquals(3, GraphLayout.crossingsOf(List.of(new int[] {0, 2}, new int[] {1, 1}, new int[] {2, 0})));
+    void theTouchLearnerReadsTheSalienceMapAndMemoriesAreNamedAlike() {
+        MindGraph g = PiagetDesigns.touch().graph();
+        assertEquals(List.of("SALIENCE_MAP"), g.inputsOf("Learner"));
+        GraphLayout l = GraphLayout.of(g, FIXED);
+        assertTrue(l.routes.stream().anyMatch(r -> r.edge().to().equals("Learner")), "the Learner's input is drawn");
+        for (ExperimentDesign d : designs()) {
+            for (MindGraph.Node m : d.graph().memories()) {
+                if (!m.name().equals("WheelsContainer")) {
+                    assertTrue(m.name().matches("[A-Z][A-Z0-9_]*"), d.id() + ": memory " + m.name()
+                            + " is not named as the others (UPPER_SNAKE)");
+                }
+            }
+        }
     }
 
-    @Test
-    void aPhaseColumnHasNoCodeletOfAnotherPhase() {
-        MindGraph g = ThesisDesigns.validation().graph();
-        GraphLayout l = GraphLayout.of(g, FIXED);
-        java.util.Map<Integer, CyclePhase> phaseOfColumn = new java.util.HashMap<>();
-        for (MindGraph.Node c : g.codelets()) {
-            CyclePhase prev = phaseOfColumn.put(l.nodes.get(c.id()).column(), c.phase());
-            assertTrue(prev == null || prev == c.phase(), c.id());
-        }
+    private static List<ExperimentDesign> designs() {
+        List<ExperimentDesign> out = new ArrayList<>(ThesisDesigns.all());
+        out.addAll(PiagetDesigns.all());
+        return out;
+    }
+
+    /** Whether a point lies on the border of a node's box (ports are on the sides). */
+    private static boolean onBorder(Point2D.Double p, GraphLayout.Placed n) {
+        double e = 1.0;
+        boolean inX = p.x >= n.x() - e && p.x <= n.x() + n.w() + e;
+        boolean inY = p.y >= n.y() - e && p.y <= n.y() + n.h() + e;
+        boolean side = Math.abs(p.x - n.x()) < e || Math.abs(p.x - n.x() - n.w()) < e
+                || Math.abs(p.y - n.y()) < e || Math.abs(p.y - n.y() - n.h()) < e;
+        return inX && inY && side;
     }
 }
