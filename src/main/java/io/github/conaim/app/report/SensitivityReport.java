@@ -7,7 +7,6 @@ import io.github.conaim.experiment.StudyAnalysis;
 import io.github.conaim.experiment.StudyAnalysis.Scores;
 import io.github.conaim.experiment.StudyAnalysis.SettingResult;
 import io.github.conaim.experiment.SweepDesign;
-import java.awt.Color;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
@@ -16,9 +15,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.function.Function;
-import org.knowm.xchart.CategoryChart;
-import org.knowm.xchart.CategoryChartBuilder;
-import org.knowm.xchart.style.Styler;
 
 /**
  * The learning study's report, docs/sensitivity.md: the claims across the settings, the pick of
@@ -28,17 +24,24 @@ import org.knowm.xchart.style.Styler;
 public final class SensitivityReport {
 
     /** A score of a configuration's test runs. */
-    record Score(String name, String description, Function<Scores, double[]> values) {
+    record Score(String name, String description, String axis, Function<Scores, double[]> values) {
     }
 
     static final List<Score> SCORES = List.of(
-            new Score("testSurvival", "actions per test run (3000 at most)", Scores::survival),
-            new Score("testReward", "reward per test run", Scores::reward),
+            new Score("testSurvival", "actions per test run (3000 at most)",
+                    "effect on survival, actions per test run", Scores::survival),
+            new Score("testReward", "reward per test run", "effect on the reward per test run (reward units)",
+                    Scores::reward),
             new Score("thesisCount", "the thesis's count: rotations towards the winner (EXP02), turns (EXP01)",
+                    "effect on the thesis's count, rotations (EXP02) or turns (EXP01) per test run",
                     Scores::thesisCount),
-            new Score("forwardShare", "share of forward moves among the test actions", Scores::forwardShare),
-            new Score("testCollisionRate", "share of test runs that collide", Scores::collided),
-            new Score("trainGain", "training reward, last 100 episodes minus first 100", Scores::trainGain));
+            new Score("forwardShare", "share of forward moves among the test actions",
+                    "effect on the share of forward moves among the test actions (0 to 1)", Scores::forwardShare),
+            new Score("testCollisionRate", "share of test runs that collide",
+                    "effect on the share of test runs that collide (0 to 1)", Scores::collided),
+            new Score("trainGain", "training reward, last 100 episodes minus first 100",
+                    "effect on the training gain, reward of the last 100 episodes minus the first 100",
+                    Scores::trainGain));
 
     private SensitivityReport() {
     }
@@ -374,39 +377,29 @@ public final class SensitivityReport {
     }
 
     private static void writePlot(List<SettingResult> all, SweepDesign d, Relevance relevant, Score sc, Path base) {
+        List<EffectPlot.Factor> factors = new ArrayList<>();
         List<SweepDesign.Factor> fs = allFactors(d);
-        CategoryChart chart = new CategoryChartBuilder().width(1100).height(520)
-                .title("Main effects on " + sc.name() + " (second level minus first, 95% interval)")
-                .xAxisTitle("factor").yAxisTitle(sc.name()).build();
-        chart.getStyler().setLegendPosition(Styler.LegendPosition.OutsideS); // clear of the bars
-        chart.getStyler().setLegendLayout(Styler.LegendLayout.Horizontal);
-        chart.getStyler().setChartBackgroundColor(Color.WHITE);
-        chart.getStyler().setPlotBackgroundColor(Color.WHITE);
-        chart.getStyler().setChartTitleBoxVisible(false);
-        chart.getStyler().setChartTitleFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.BOLD, 15));
-        chart.getStyler().setAxisTitleFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 13));
-        chart.getStyler().setAxisTickLabelsFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12));
-        chart.getStyler().setLegendFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12));
-        chart.getStyler().setPlotGridVerticalLinesVisible(false);
-        chart.getStyler().setPlotGridLinesColor(new Color(0xe6e6e6));
-        chart.getStyler().setPlotGridLinesStroke(new java.awt.BasicStroke(1f)); // solid: smaller SVG
-        chart.getStyler().setXAxisLabelRotation(30);
-        List<String> names = new ArrayList<>();
         for (SweepDesign.Factor f : fs) {
-            names.add(f.name());
+            List<String> l = f.levelNames();
+            factors.add(new EffectPlot.Factor(f.name(), l.get(0), l.size() > 1 ? l.get(1) : l.get(0)));
         }
+        List<String> panels = new ArrayList<>();
+        List<List<EffectPlot.Cell>> cells = new ArrayList<>();
         for (Configuration c : d.configurations()) {
-            List<Double> y = new ArrayList<>();
-            List<Double> err = new ArrayList<>();
+            panels.add(c.slug());
+            List<EffectPlot.Cell> row = new ArrayList<>();
             for (SweepDesign.Factor f : fs) {
-                Statistics.Estimate e = relevant.test(f, c) ? mainEffect(all, f, c, sc)
-                        : new Statistics.Estimate(Double.NaN, Double.NaN, Double.NaN, 0);
-                y.add(Double.isNaN(e.value()) ? 0.0 : e.value());
-                err.add(Double.isNaN(e.halfWidth()) ? 0.0 : e.halfWidth());
+                if (!relevant.test(f, c)) {
+                    row.add(new EffectPlot.NotRead());
+                    continue;
+                }
+                Statistics.Estimate e = mainEffect(all, f, c, sc);
+                row.add(Double.isNaN(e.value()) ? new EffectPlot.Undefined() : new EffectPlot.Effect(e));
             }
-            chart.addSeries(c.slug(), names, y, err);
+            cells.add(row);
         }
-        Plots.write(chart, base.resolveSibling(base.getFileName() + ".png"));
+        EffectPlot.write(base.resolveSibling(base.getFileName() + ".png"), "Main effects on " + sc.description(),
+                sc.axis() + ", second level minus first", factors, panels, cells);
     }
 
     private static double[] arr(List<Double> v) {
