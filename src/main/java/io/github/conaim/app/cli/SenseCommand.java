@@ -72,6 +72,7 @@ final class SenseCommand implements Callable<Integer> {
                     + sized.height() + " image", io.github.conaim.core.io.MemoryBudget.times(sized.width(),
                     sized.height(), 4 * 2));
         }
+        requireInsideWalls(s, p);
         PioneerWorld world = new PioneerWorld(s, PioneerModel.P3DX, reference ? SensingMode.DYN4J : SensingMode.CACHED, seed);
         try {
             world.reset(p, seed);
@@ -102,6 +103,35 @@ final class SenseCommand implements Callable<Integer> {
     }
 
     /** {@code X,Y,YAW}: three finite comma-separated numbers. */
+    /**
+     * Refuses a pose outside the box the scene's walls enclose (a scene without walls is an open
+     * floor: any pose is in it); one inside an obstacle or a wall is refused by the world itself.
+     */
+    static void requireInsideWalls(Scene s, Pose p) {
+        if (s.walls().isEmpty()) {
+            return;
+        }
+        double minX = Double.POSITIVE_INFINITY;
+        double minY = Double.POSITIVE_INFINITY;
+        double maxX = Double.NEGATIVE_INFINITY;
+        double maxY = Double.NEGATIVE_INFINITY;
+        for (io.github.conaim.sim.scene.Wall w : s.walls()) {
+            minX = Math.min(minX, Math.min(w.x1(), w.x2()));
+            maxX = Math.max(maxX, Math.max(w.x1(), w.x2()));
+            minY = Math.min(minY, Math.min(w.y1(), w.y2()));
+            maxY = Math.max(maxY, Math.max(w.y1(), w.y2()));
+        }
+        if (p.x() < minX || p.x() > maxX || p.y() < minY || p.y() > maxY) {
+            throw new InputException(String.format(java.util.Locale.ROOT, "--pose %s,%s,%s: outside the scene %s,"
+                    + " whose walls enclose x in [%s, %s] m, y in [%s, %s] m", num(p.x()), num(p.y()), num(p.yaw()),
+                    s.name(), num(minX), num(maxX), num(minY), num(maxY)));
+        }
+    }
+
+    private static String num(double v) {
+        return v == Math.rint(v) && Math.abs(v) < 1e9 ? Long.toString((long) v) : Double.toString(v);
+    }
+
     static final class PoseConverter implements ITypeConverter<Pose> {
         @Override
         public Pose convert(String text) {

@@ -25,6 +25,20 @@ public final class SceneException extends IllegalArgumentException {
         this.problem = problem;
     }
 
+    /**
+     * A problem with the file as a whole (missing, unreadable, a directory): the message names the
+     * file and the problem, with no JSON path.
+     *
+     * @param source  the file (or classpath resource), or the name asked for
+     * @param problem what is wrong
+     */
+    public SceneException(String source, String problem) {
+        super(source + ": " + problem);
+        this.source = source;
+        this.path = "$";
+        this.problem = problem;
+    }
+
     /** @return the file or resource the scene came from */
     public String source() {
         return source;

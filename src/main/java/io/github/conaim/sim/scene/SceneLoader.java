@@ -88,16 +88,16 @@ public final class SceneLoader {
         String source = file.toString();
         String text;
         if (Files.isDirectory(file)) {
-            throw new SceneException(source, "$", "is a directory, expected a scene file (JSON)");
+            throw new SceneException(source, "is a directory, expected a scene file (JSON)");
         }
         try {
             text = TextFiles.readUtf8(file);
         } catch (NoSuchFileException e) {
-            throw new SceneException(source, "$", "file not found");
+            throw new SceneException(source, "file not found");
         } catch (TextFiles.NotTextException e) {
             throw new SceneException(source, "$", e.getMessage());
         } catch (IOException e) {
-            throw new SceneException(source, "$", "cannot read file: " + e.getMessage());
+            throw new SceneException(source, "cannot read file: " + e.getMessage());
         }
         return parse(text, source);
     }
@@ -144,8 +144,8 @@ public final class SceneLoader {
         if (plainName && STANDARD.contains(base)) {
             return loadStandard(base);
         }
-        throw new SceneException(nameOrPath, "$", "file not found (standard scenes by name: "
-                + STANDARD_NAMES + ")");
+        throw new SceneException(nameOrPath, "no such scene: neither a file nor a standard scene (file not"
+                + " found; standard scenes by name: " + STANDARD_NAMES + ")");
     }
 
     /**

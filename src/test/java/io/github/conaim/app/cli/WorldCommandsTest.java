@@ -80,6 +80,23 @@ class WorldCommandsTest {
         CliRun missing = run("sense", dir.resolve("none.json").toString(), "--pose", "0,0,0");
         assertEquals(2, missing.exit());
         assertTrue(missing.err().contains("file not found"), missing.err());
+        assertTrue(!missing.err().contains("$"), "no JSON path for a missing file: " + missing.err());
+
+        CliRun outside = run("sense", "static", "--pose", "100,100,0");
+        assertEquals(2, outside.exit(), outside.out());
+        assertTrue(outside.err().startsWith("conaim: --pose 100,100,0: outside the scene static, whose walls enclose x in ["),
+                outside.err());
+        assertEquals(1, outside.err().trim().lines().count());
+
+        CliRun inBox = run("sense", "static", "--pose", "1.6,1.4,0");
+        assertEquals(2, inBox.exit(), inBox.out());
+        assertTrue(inBox.err().contains("overlaps obstacle $.obstacles[0] \"red box\""), inBox.err());
+
+        CliRun view = run("view", "nosuch");
+        assertEquals(2, view.exit());
+        assertEquals("conaim: nosuch: no such scene: neither a file nor a standard scene (file not found; standard"
+                + " scenes by name: " + io.github.conaim.sim.scene.SceneLoader.STANDARD_NAMES
+                + ")", view.err().trim());
     }
 
     @Test
