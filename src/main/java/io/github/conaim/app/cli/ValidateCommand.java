@@ -97,10 +97,10 @@ final class ValidateCommand implements Callable<Integer> {
             var m = res.metrics();
             stdout.println(String.format(Locale.ROOT,
                     "%-16s %d cycles, %d winners recorded, %d switches (%.1f/min), %d indices, at the robot %.1f%%"
-                            + " (chance %.1f%%), M peak %.3f trough %.3f, design criteria %s",
+                            + " (chance %.1f%%), %s, design criteria %s",
                     res.settings().slug(), m.cycles(), m.recordedWinners(), m.switches(), m.switchesPerMinute(),
-                    m.distinctIndices(), 100 * m.atRobotShare(), 100 * m.chanceAtRobot(), m.excitationPeak(),
-                    m.inhibitionTrough(), ValidationReport.evaluate(res).passed() ? "pass" : "not all pass"));
+                    m.distinctIndices(), 100 * m.atRobotShare(), 100 * m.chanceAtRobot(), peakAndTrough(m),
+                    ValidationReport.evaluate(res).passed() ? "pass" : "not all pass"));
         }
         stdout.println("wrote " + out + " (traces, " + ValidationReport.SUMMARY + ", " + pngs.size() + " plots)");
         if (report != null) {
@@ -109,6 +109,17 @@ final class ValidateCommand implements Callable<Integer> {
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /** "M peak 1.627 trough 0.329", or why they are undefined: never NaN. */
+    static String peakAndTrough(io.github.conaim.experiment.ValidationMetrics m) {
+        double peak = m.excitationPeak();
+        double trough = m.inhibitionTrough();
+        if (Double.isNaN(peak) || Double.isNaN(trough)) {
+            return "M peak and trough undefined (no winner's attentional course fits in the run: "
+                    + m.courseWinners() + " winners with a full course)";
+        }
+        return String.format(Locale.ROOT, "M peak %.3f trough %.3f", peak, trough);
     }
 
     /** The command as the report quotes it: only what shapes the numbers, in a fixed form. */

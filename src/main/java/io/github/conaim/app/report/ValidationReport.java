@@ -530,7 +530,7 @@ public final class ValidationReport {
 
     private static String num(double v, int decimals) {
         if (Double.isNaN(v)) {
-            return "n/a";
+            return "undefined";
         }
         return String.format(Locale.ROOT, "%." + decimals + "f", v);
     }

@@ -63,6 +63,14 @@ class ValidateCommandTest {
     }
 
     @Test
+    void aRunTooShortForACourseSaysWhyItsPeakIsUndefinedInsteadOfPrintingNaN(@TempDir Path dir) {
+        CliRun r = run("validate", "--seconds", "5", "--direction-score", "RARITY", "--out", dir.resolve("o").toString());
+        assertEquals(0, r.exit(), r.err());
+        assertTrue(!r.out().contains("NaN"), r.out());
+        assertTrue(r.out().contains("M peak and trough undefined (no winner's attentional course fits in the run"), r.out());
+    }
+
+    @Test
     void badArgumentsExitWithTwoAndOneMessage(@TempDir Path dir) {
         CliRun seconds = run("validate", "--seconds", "-3", "--out", dir.toString());
         assertEquals(2, seconds.exit());
