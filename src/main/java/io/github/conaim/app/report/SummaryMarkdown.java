@@ -195,8 +195,8 @@ final class SummaryMarkdown {
 
     private static String cellTable(List<Scored> scored) {
         StringBuilder md = new StringBuilder("## The thesis's table, side by side\n\n");
-        md.append("Per profile: the mean across seeds with its 95% Student-t interval [low, high] (none with one"
-                + " seed), then each seed's value (its mean count over its test runs), in seed order. The attentive"
+        md.append("Per profile: the mean across seeds with its " + Intervals.BOOTSTRAP + " [low, high], which"
+                + " stays within the seeds' range, so never below 0 (none with one seed), then each seed's value (its mean count over its test runs), in seed order. The attentive"
                 + " rows count the row's rotate action; the non-attentive column counts TURN_LEFT + TURN_RIGHT of the"
                 + " scene's non-attentive agent (EXP01 static, EXP04 dynamic), the same runs in both rows of a scene,"
                 + " as in the thesis.\n\n");
@@ -218,7 +218,7 @@ final class SummaryMarkdown {
                 md.append(" | ").append(ReportMarkdown.thesisNumber(first.thesis())).append(" |");
                 for (Scored s : scored) {
                     Cell c = s.cell(row, column);
-                    md.append(' ').append(c.measured() ? ci(c.ci()) : "not run").append(" | ")
+                    md.append(' ').append(c.measured() ? ci(Intervals.bootstrapMean(c.perSeed())) : "not run").append(" | ")
                             .append(c.measured() ? values(c.perSeed()) : "—").append(" |");
                 }
                 md.append('\n');
@@ -232,9 +232,9 @@ final class SummaryMarkdown {
         StringBuilder md = new StringBuilder("## Test survival, collisions and reward\n\n");
         md.append("Per profile and configuration, over the test runs of every seed: the median actions per test run"
                 + " (the values are two-peaked: a run lasts to its limit or ends at an early collision) with how many"
-                + " runs reached the limit without colliding, the share of test runs that collided, and the test"
-                + " reward: the mean across seeds of each seed's mean reward per test run, with its 95% Student-t"
-                + " interval.\n\n");
+                + " runs reached the limit without colliding, the share of test runs that collided with its "
+                + Intervals.WILSON + ", and the test reward (which a collision penalty can make negative): the mean"
+                + " across seeds of each seed's mean reward per test run, with its 95% Student-t interval.\n\n");
         StringBuilder head = new StringBuilder("| configuration |");
         StringBuilder rule = new StringBuilder("|---|");
         for (Scored s : scored) {
@@ -254,8 +254,9 @@ final class SummaryMarkdown {
                 }
                 Survival x = v.get();
                 md.append(' ').append(ReportMarkdown.f0(x.medianActions())).append(" (").append(x.fullLength())
-                        .append(" of ").append(x.testRuns()).append(") | ").append(ReportMarkdown.f2(x.collisionRate()))
-                        .append(" | ").append(x.reward().n() == 0 ? "n/a" : ci(x.reward())).append(" |");
+                        .append(" of ").append(x.testRuns()).append(") | ").append(ci(Intervals.wilson(
+                                (int) Math.round(x.collisionRate() * x.testRuns()), x.testRuns())))
+                        .append(" | ").append(x.reward().n() == 0 ? "none (no test run)" : ci(x.reward())).append(" |");
             }
             md.append('\n');
         }

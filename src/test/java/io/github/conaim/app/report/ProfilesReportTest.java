@@ -193,14 +193,16 @@ class ProfilesReportTest {
         assertTrue(lineWith(md, "- **good**").contains("parameters: no profile's"), md);
         assertEquals("| spec | 2 | 24 | 16 | 3.285 | does not hold | holds |", lineWith(md, "| spec |"));
         assertEquals("| good | 24 | 24 | 16 | 2.033 | holds | holds |", lineWith(md, "| good |"));
-        // side by side: thesis, then each profile's mean [95% CI] and its seeds
+        // side by side: thesis, then each profile's mean [95% bootstrap interval, inside the seeds' range] and its
+        // seeds (a t interval would be [65.48, 214.52], and reach below 0 for counts with a wider spread)
         assertEquals("| EXP02 | Salience | 1692.66 | 10.00 [10.00, 10.00] | 10.00, 10.00, 10.00 "
-                + "| 140.00 [65.48, 214.52] | 110.00, 140.00, 170.00 |", lineWith(md, "| EXP02 | Salience |"));
+                + "| 140.00 [110.00, 170.00] | 110.00, 140.00, 170.00 |", lineWith(md, "| EXP02 | Salience |"));
         assertEquals("| EXP03 | non-attentive (EXP01) | 261.66 | 10.00 [10.00, 10.00] | 10.00, 10.00, 10.00 "
                 + "| 40.00 [40.00, 40.00] | 40.00, 40.00, 40.00 |", lineWith(md, "| EXP03 | non-attentive"));
         // survival: spec's EXP01 runs last 112 actions (0.7 reward each: 78.4); good's 3000, half of them full
-        assertEquals("| EXP01-sonar | 112 (0 of 6) | 0.50 | 78.40 [78.40, 78.40] | 3000 (3 of 6) | 0.50 "
-                + "| 2100.00 [2100.00, 2100.00] |", lineWith(md, "| EXP01-sonar |"));
+        // the collided share with its Wilson interval: 3 of 6
+        assertEquals("| EXP01-sonar | 112 (0 of 6) | 0.50 [0.19, 0.81] | 78.40 [78.40, 78.40] | 3000 (3 of 6) | 0.50"
+                + " [0.19, 0.81] | 2100.00 [2100.00, 2100.00] |", lineWith(md, "| EXP01-sonar |"));
         assertEquals(14, md.lines().filter(l -> l.matches("\\| EXP0\\d-[a-z-]+ \\|.*")).count());
     }
 
