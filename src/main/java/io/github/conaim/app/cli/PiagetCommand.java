@@ -113,7 +113,7 @@ final class PiagetCommand implements Callable<Integer> {
                     }
                 }
             }
-            stdout.println("wrote " + out + " (" + written + " runs)");
+            stdout.println("wrote " + out + " (" + Words.count(written, "run") + ")");
             stdout.flush();
             return ConaimCli.EXIT_OK;
         }

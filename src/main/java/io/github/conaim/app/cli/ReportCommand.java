@@ -120,8 +120,9 @@ final class ReportCommand implements Callable<Integer> {
                 spec.commandLine().getParseResult().originalArgs()), out, TrajectoryRenderer.discover());
         PrintWriter o = spec.commandLine().getOut();
         for (ReproductionReport.Written d : w.details()) {
-            o.printf("wrote %s and %d plots in %s (%d complete runs of %d configurations, %d incomplete)%n",
-                    d.markdown(), d.plots().size(), d.plotDir(), d.runs(), d.configurations(), d.incomplete());
+            o.printf("wrote %s and %s in %s (from %s of %s, %d incomplete)%n", d.markdown(),
+                    Words.count(d.plots().size(), "plot"), d.plotDir(), Words.count(d.runs(), "complete run"),
+                    Words.count(d.configurations(), "configuration"), d.incomplete());
         }
         if (w.details().size() != 1) {
             o.printf("wrote %s (the summary of %d profiles: %s)%n", w.summary(), sets.size(),

@@ -168,9 +168,11 @@ final class ReproduceCommand implements Callable<Integer> {
                 stdout.println(RunCommand.summary(r));
                 cycles += r.cyclesRun(); // a resumed run's earlier cycles took other processes' time
             }
-            stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
-                    all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));
-            stdout.println("wrote " + dir + " (" + results.size() + " runs)");
+            stdout.printf(Locale.ROOT, "%s (%d already complete) in %.1f s with %s: %d cycles, %.0f cycles/s%n",
+                    Words.count(all.size(), "run"), all.size() - results.size(), wall, Words.count(threads, "job"), cycles,
+                    cycles / Math.max(1e-9, wall));
+            stdout.println(results.isEmpty() ? "nothing new to write in " + dir + ": "
+                    + (all.size() == 1 ? "its 1 run was" : "all its " + all.size() + " runs were") + " already complete" : "wrote " + dir + " (" + Words.count(results.size(), "new run") + ")");
             stdout.flush();
         }
         if (!noReport) {

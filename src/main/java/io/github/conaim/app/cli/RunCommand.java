@@ -84,7 +84,7 @@ final class RunCommand implements Callable<Integer> {
                 .append(" cycles in ").append(String.format("%.1f s", r.wallSeconds())).append(" (")
                 .append(String.format("%.0f", r.cyclesRun() / Math.max(1e-9, r.wallSeconds())))
                 .append(" cycles/s").append(r.cyclesRun() != r.totalCycles() ? " over the " + r.cyclesRun()
-                        + " cycles run since the resume" : "").append("); test action counts (mean of ").append(r.test().size()).append(" runs):");
+                        + " cycles run since the resume" : "").append("); test action counts (mean of ").append(Words.count(r.test().size(), "test run")).append("):");
         for (int a = 0; a < r.actionNames().size(); a++) {
             double s = 0;
             for (EpisodeMetrics m : r.test()) {

@@ -93,9 +93,13 @@ final class SweepCommand implements Callable<Integer> {
                         + Shell.quote(out.toString()) + " --job " + ks + " --jobs 1");
             }
             if (status) {
-                stdout.printf(Locale.ROOT, "%s: %d of %d jobs complete (%d settings x %d test variants, %d configurations,"
-                        + " %d seeds)%n", out, complete, all.size(), design.settings().size(), design.tests().size(),
-                        design.configurations().size(), design.seeds().size());
+                stdout.printf(Locale.ROOT, "%s: %d of %s complete; a job trains one configuration at one seed under"
+                        + " one training setting and tests it under every test variant (%s x %s, %s, %s; settings"
+                        + " that differ only in what a configuration does not read share its jobs)%n", out, complete,
+                        Words.count(all.size(), "training job"), Words.count(design.settings().size(), "training setting"),
+                        Words.count(design.tests().size(), "test variant"),
+                        Words.count(design.configurations().size(), "configuration"),
+                        Words.count(design.seeds().size(), "seed"));
             }
             stdout.flush();
             return ConaimCli.EXIT_OK;
@@ -127,12 +131,16 @@ final class SweepCommand implements Callable<Integer> {
         long t0 = System.nanoTime();
         sweep.runAll(chosen, threads, (j, ran, wall) -> {
             synchronized (stdout) {
-                stdout.printf(Locale.ROOT, "%d/%d %s: %d runs made in %.1f s%n", done.incrementAndGet(), chosen.size(),
-                        j, ran, wall);
+                int of = j.targets().size();
+                stdout.printf(Locale.ROOT, "%d/%d job %d (%s, seed %d): %s%s in %.1f s%n", done.incrementAndGet(),
+                        chosen.size(), j.index(), j.configuration().slug(), j.seed(),
+                        ran == of ? "made its " + Words.count(of, "run") : "made " + ran + " of its " + Words.count(of, "run"),
+                        ran == of ? "" : " (" + (of - ran) + " already complete)", wall);
                 stdout.flush();
             }
         });
-        stdout.printf(Locale.ROOT, "wrote %s: %d jobs in %.1f s%n", out, chosen.size(), (System.nanoTime() - t0) / 1e9);
+        stdout.printf(Locale.ROOT, "wrote %s: %s in %.1f s%n", out, Words.count(chosen.size(), "job"),
+                (System.nanoTime() - t0) / 1e9);
         stdout.flush();
         return report != null ? writeReport(sweep, stdout) : ConaimCli.EXIT_OK;
     }

@@ -24,7 +24,7 @@ class PiagetCommandTest {
         assertTrue(r.out().startsWith("SOUND sound seed 1: random "), r.out());
         assertTrue(Files.exists(results.resolve("SOUND").resolve("sound-seed-1.json")));
         Path doc = dir.resolve("doc.md");
-        assertTrue(r.out().trim().endsWith("wrote " + results + " (1 runs)"), r.out());
+        assertTrue(r.out().trim().endsWith("wrote " + results + " (1 run)"), r.out());
         CliRun rep = run("piaget", "report", results.toString(), "--report", doc.toString());
         assertEquals(0, rep.exit(), rep.err());
         assertEquals("wrote " + doc + " (from 1 runs in " + results + ")", rep.out().trim());

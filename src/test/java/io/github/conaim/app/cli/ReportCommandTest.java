@@ -52,7 +52,7 @@ class ReportCommandTest {
         CliRun r = run("report", "--report", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("wrote " + md + " and "), r.out());
-        assertTrue(r.out().contains("(2 complete runs of 1 configurations, 0 incomplete)"), r.out());
+        assertTrue(r.out().contains("(from 2 complete runs of 1 configuration, 0 incomplete)"), r.out());
         String text = Files.readString(md);
         // both seeds turned 4 + 3 = 7 times in their test run
         assertTrue(text.contains("| EXP02 | non-attentive | EXP01-sonar | TURN_LEFT+TURN_RIGHT | 2 | 7.00 ± 0.00 "

@@ -105,7 +105,7 @@ class ReproduceCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(ResultsStore.isComplete(out.resolve("spec").resolve("EXP01-sonar").resolve("seed-1")));
         assertTrue(ResultsStore.isComplete(out.resolve("cst-thesis").resolve("EXP01-sonar").resolve("seed-1")));
-        assertTrue(r.out().contains("wrote " + out.resolve("spec") + " (1 runs)"), r.out());
+        assertTrue(r.out().contains("wrote " + out.resolve("spec") + " (1 new run)"), r.out());
         assertTrue(r.out().contains("wrote " + dir.resolve("rep").resolve("summary-spec.md") + " and 3 plots in "
                 + dir.resolve("rep").resolve("summary-spec")), r.out());
         assertTrue(r.out().contains("wrote " + md + " (the summary of 2 profiles)"), r.out());
@@ -155,8 +155,8 @@ class ReproduceCommandTest {
         assertEquals(0, r.exit(), r.err());
         List<String> lines = lines(r.out());
         assertTrue(lines.get(0).startsWith("EXP01-sonar seed 1: "), r.out());
-        assertTrue(lines.get(1).startsWith("1 runs (0 already complete) in "), r.out());
-        assertEquals("wrote " + out.resolve("calibrated") + " (1 runs)", lines.get(2));
+        assertTrue(lines.get(1).startsWith("1 run (0 already complete) in "), r.out());
+        assertEquals("wrote " + out.resolve("calibrated") + " (1 new run)", lines.get(2));
         assertEquals("wrote " + md + " and 3 plots in " + dir.resolve("r"), lines.get(3));
         String report = Files.readString(md);
         assertTrue(report.contains("EXP01-sonar"), report);
@@ -171,7 +171,8 @@ class ReproduceCommandTest {
                 "--out", out.toString(), "--no-progress", "--report", md.toString(), "--config",
                 RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
         assertEquals(0, again.exit(), again.err());
-        assertTrue(lines(again.out()).get(0).startsWith("1 runs (1 already complete) in "), again.out());
+        assertTrue(lines(again.out()).get(0).startsWith("1 run (1 already complete) in "), again.out());
+        assertTrue(again.out().contains("nothing new to write in " + out.resolve("calibrated") + ": its 1 run was already complete"), again.out());
     }
 
     @Test

@@ -34,7 +34,7 @@ class RunCommandTest {
         CliRun r = CliRun.of(args);
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("EXP01-sonar seed 1: "), r.out());
-        assertTrue(r.out().contains("test action counts (mean of 1 runs): MOVE_FORWARD="), r.out());
+        assertTrue(r.out().contains("test action counts (mean of 1 test run): MOVE_FORWARD="), r.out());
 
         Path run = out.resolve("EXP01-sonar").resolve("seed-1");
         for (String f : new String[] {"summary.json", "config.json", "train.csv", "test.csv", "test-trajectory-0.csv"}) {
