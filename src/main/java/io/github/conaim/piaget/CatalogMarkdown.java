@@ -40,7 +40,7 @@ public final class CatalogMarkdown {
         sb.append("# Piagetian sensorimotor experiments: the catalog\n\n");
         sb.append("<!-- Generated from src/main/resources/io/github/conaim/piaget/catalog.json by ")
           .append("io.github.conaim.piaget.CatalogMarkdown; do not edit by hand. Regenerate with\n")
-          .append("     scripts/conaim catalog --write-doc ").append(DOC_PATH).append(" -->\n\n");
+          .append("     scripts/conaim catalog --update-docs ").append(DOC_PATH).append(" -->\n\n");
         sb.append("Every activity row of Tables 5.1-5.11 of Berto (2020), Chapter 5 \"Proposed Sensorimotor ")
           .append("Experiments\", as the library holds it (`io.github.conaim.piaget.PiagetCatalog`). ")
           .append("Query it with `scripts/conaim catalog [--ability A] [--substage N] [--sensor S] ")

@@ -21,7 +21,7 @@ class CatalogMarkdownTest {
         Path doc = Path.of(CatalogMarkdown.DOC_PATH);
         assertTrue(Files.exists(doc), "run from the project root; missing " + doc.toAbsolutePath());
         assertEquals(CatalogMarkdown.render(catalog), Files.readString(doc, StandardCharsets.UTF_8),
-                "docs/piaget-catalog.md is stale: run scripts/conaim catalog --write-doc docs/piaget-catalog.md");
+                "docs/piaget-catalog.md is stale: run scripts/conaim catalog --update-docs docs/piaget-catalog.md");
     }
 
     @Test

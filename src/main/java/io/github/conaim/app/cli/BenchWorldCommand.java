@@ -44,7 +44,7 @@ final class BenchWorldCommand implements Callable<Integer> {
     @Option(names = "--rounds", defaultValue = "5", paramLabel = "N", description = "Alternating rounds per path (default ${DEFAULT-VALUE}).")
     int rounds;
 
-    @Option(names = "--seed", defaultValue = "7", paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", defaultValue = ConaimCli.DEFAULT_SEED, paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Override

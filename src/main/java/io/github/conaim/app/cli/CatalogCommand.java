@@ -57,10 +57,13 @@ final class CatalogCommand implements Callable<Integer> {
             description = "Read this catalog JSON file instead of the bundled one.")
     Path catalogFile;
 
-    @Option(names = "--write-doc", paramLabel = "FILE",
-            description = "Write the whole catalog as Markdown to FILE (atomically), e.g. "
-                    + CatalogMarkdown.DOC_PATH + "; takes no filters.")
+    @Option(names = "--update-docs", paramLabel = "FILE", arity = "0..1", fallbackValue = CatalogMarkdown.DOC_PATH,
+            description = "Write the whole catalog as Markdown to the committed " + CatalogMarkdown.DOC_PATH
+                    + " (or to FILE), atomically; takes no filters.")
     Path writeDoc;
+
+    @Option(names = "--write-doc", hidden = true, paramLabel = "FILE", description = "Deprecated: --update-docs FILE.")
+    Path legacyWriteDoc;
 
     /** Output formats. */
     enum Format { TABLE, JSON, MARKDOWN }
@@ -88,10 +91,17 @@ final class CatalogCommand implements Callable<Integer> {
         PiagetCatalog catalog = catalogFile == null ? PiagetCatalog.loadDefault() : PiagetCatalog.load(catalogFile);
         PrintWriter out = spec.commandLine().getOut();
 
+        if (legacyWriteDoc != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "--write-doc FILE", "--update-docs [FILE]");
+            if (writeDoc != null) {
+                throw new InputException("give --update-docs [FILE] or the deprecated --write-doc FILE, not both");
+            }
+            writeDoc = legacyWriteDoc;
+        }
         if (writeDoc != null) {
             if (ability != null || substage != null || sensor != null
                     || spec.commandLine().getParseResult().hasMatchedOption("--format")) {
-                throw new InputException("--write-doc writes the whole catalog as Markdown;"
+                throw new InputException("--update-docs writes the whole catalog as Markdown;"
                         + " do not combine it with --ability, --substage, --sensor or --format");
             }
             CatalogMarkdown.write(catalog, writeDoc);

@@ -52,6 +52,8 @@ public final class ConaimCli implements Callable<Integer> {
 
     /** Width in pixels of every window and rendered frame unless {@code --width} says otherwise. */
     static final String DEFAULT_WIDTH = "900";
+    /** The one default seed of every command that takes --seed or --first-seed. */
+    static final String DEFAULT_SEED = "1";
 
     /** The exit codes every {@code --help} lists unless its command lists its own. */
     static final Map<String, String> EXIT_CODES = exitCodes("done", "failure", "bad arguments or input");

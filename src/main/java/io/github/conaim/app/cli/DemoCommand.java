@@ -60,7 +60,7 @@ final class DemoCommand implements Callable<Integer> {
                     + " EXP04, which have no other, salience for the others).")
     String mode;
 
-    @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "Seed (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Option(names = "--episodes", paramLabel = "N", defaultValue = "300",

@@ -58,10 +58,13 @@ final class DesignCommand implements Callable<Integer> {
             + " SVG of it beside it.")
     Path png;
 
-    @Option(names = "--write-doc", paramLabel = "FILE",
-            description = "Regenerate the list of designs in FILE (e.g. " + MethodologyDoc.DOC_PATH + ") between its"
-                    + " generated-section markers; takes no other option.")
+    @Option(names = "--update-docs", paramLabel = "FILE", arity = "0..1", fallbackValue = MethodologyDoc.DOC_PATH,
+            description = "Regenerate the list of designs in the committed " + MethodologyDoc.DOC_PATH + " (or in"
+                    + " FILE) between its generated-section markers; takes no other option.")
     Path writeDoc;
+
+    @Option(names = "--write-doc", hidden = true, paramLabel = "FILE", description = "Deprecated: --update-docs FILE.")
+    Path legacyWriteDoc;
 
     /** Output formats. */
     enum Format { TEXT, DOT, JSON }
@@ -73,9 +76,16 @@ final class DesignCommand implements Callable<Integer> {
         DesignRegistry registry = ThesisDeployments.registry();
         PiagetCatalog catalog = PiagetCatalog.loadDefault();
 
+        if (legacyWriteDoc != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "--write-doc FILE", "--update-docs [FILE]");
+            if (writeDoc != null) {
+                throw new InputException("give --update-docs [FILE] or the deprecated --write-doc FILE, not both");
+            }
+            writeDoc = legacyWriteDoc;
+        }
         if (writeDoc != null) {
             if (id != null || list || png != null || spec.commandLine().getParseResult().hasMatchedOption("--format")) {
-                throw new InputException("--write-doc regenerates the whole list of designs; do not combine it with"
+                throw new InputException("--update-docs regenerates the whole list of designs; do not combine it with"
                         + " an ID, --list, --png or --format");
             }
             MethodologyDoc.update(writeDoc, registry, catalog);

@@ -12,9 +12,13 @@ import io.github.conaim.piaget.design.DesignRegistry;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -56,64 +60,149 @@ final class PiagetCommand implements Callable<Integer> {
     /** Runs one experiment's conditions for several seeds. */
     @Command(name = "run", mixinStandardHelpOptions = true,
             description = {"Run TOUCH, SOUND or TRACK (or ALL): every condition, random, reflex and learned agents, for"
-                + " each seed; results go to OUT/<EXPERIMENT>/<condition>-seed-<n>.json.",
+                + " each seed; results go to OUT/<EXPERIMENT>/<condition>-seed-<n>.json. A result that is already"
+                + " there is not overwritten: give --resume to keep it and run only the missing ones, or --force to"
+                + " run everything again.",
                 "Example: conaim piaget run TOUCH --quick"})
     static final class Run implements Callable<Integer> {
+
+        /** Where results go by default; --quick runs go under results/quick/. */
+        static final String DEFAULT_OUT = "results/piaget";
+        /** Where --quick results go by default. */
+        static final String QUICK_OUT = "results/quick/piaget";
 
         @Parameters(index = "0", paramLabel = "EXPERIMENT", completionCandidates = Experiments.class,
                 description = "${COMPLETION-CANDIDATES}.")
         String experiment;
 
         @Option(names = "--seeds", paramLabel = "N", defaultValue = "3",
-                description = "Seeds 1..N (default ${DEFAULT-VALUE}).")
+                description = "Seeds per condition (default ${DEFAULT-VALUE}), from --first-seed on.")
         int seeds;
+
+        @Option(names = "--first-seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED,
+                description = "The first seed (default ${DEFAULT-VALUE}).")
+        long firstSeed;
 
         @Option(names = "--episodes", paramLabel = "N", description = "Training episodes (default: TOUCH/SOUND 1000, TRACK 500; --quick 60/30).")
         Integer episodes;
 
-        @Option(names = "--test-episodes", paramLabel = "N", description = "Test episodes (default 20; --quick 5).")
-        Integer testEpisodes;
+        @Option(names = "--test-runs", paramLabel = "N", description = "Test runs (default 20; --quick 5).")
+        Integer testRuns;
 
-        @Option(names = "--quick", description = "Reduced scale, for a first look.")
+        @Option(names = "--test-episodes", hidden = true, paramLabel = "N", description = "Deprecated: --test-runs N.")
+        Integer legacyTestEpisodes;
+
+        @Option(names = "--quick", description = "Reduced scale, for a first look; results go to " + QUICK_OUT
+                + " unless --out says otherwise.")
         boolean quick;
 
-        @Option(names = "--out", paramLabel = "DIR", defaultValue = "results/piaget",
-                description = "Results folder (default ${DEFAULT-VALUE}).")
+        @Option(names = "--out", paramLabel = "DIR",
+                description = "Results folder (default " + DEFAULT_OUT + "; with --quick " + QUICK_OUT + ").")
         Path out;
+
+        @Option(names = "--jobs", paramLabel = "N", description = "Runs in parallel (default: the number of cores).")
+        Integer jobs;
+
+        @Option(names = "--no-progress", description = "No progress lines on stderr.")
+        boolean noProgress;
+
+        @Option(names = "--resume", description = "Keep the results already in OUT and run only the missing ones.")
+        boolean resume;
+
+        @Option(names = "--force", description = "Run everything again, overwriting the results already in OUT.")
+        boolean force;
 
         @Spec
         CommandSpec spec;
 
+        /** One run to make. */
+        private record Task(PiagetExperiment experiment, PiagetExperiment.Condition condition, PiagetParameters p,
+                long seed, Path file) {
+        }
+
         @Override
-        public Integer call() {
+        public Integer call() throws Exception {
+            if (legacyTestEpisodes != null) {
+                CliExceptionHandler.deprecated(spec.commandLine(), "--test-episodes N", "--test-runs N");
+                if (testRuns != null) {
+                    throw new InputException("give --test-runs N or the deprecated --test-episodes N, not both");
+                }
+                testRuns = legacyTestEpisodes;
+            }
             if (seeds < 1) {
-                throw new IllegalArgumentException("--seeds must be at least 1, got " + seeds);
+                throw new InputException("--seeds must be at least 1, got " + seeds);
             }
-            if ((episodes != null && episodes < 1) || (testEpisodes != null && testEpisodes < 1)) {
-                throw new IllegalArgumentException("--episodes and --test-episodes must be at least 1");
+            if ((episodes != null && episodes < 1) || (testRuns != null && testRuns < 1)) {
+                throw new InputException("--episodes and --test-runs must be at least 1");
             }
-            new PathGuard().outputFolder("--out", out);
+            if (resume && force) {
+                throw new InputException("--resume and --force: give one of them");
+            }
+            int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
+            if (threads <= 0) {
+                throw new InputException("--jobs must be positive, got " + threads);
+            }
+            Path dir = out != null ? out : Path.of(quick ? QUICK_OUT : DEFAULT_OUT);
+            new PathGuard().outputFolder("--out", dir);
             List<PiagetExperiment> which = experiment.trim().equalsIgnoreCase("ALL")
                     ? List.of(PiagetExperiment.values()) : List.of(PiagetExperiment.parse(experiment));
-            PrintWriter stdout = spec.commandLine().getOut();
-            int written = 0;
+            List<Task> tasks = new ArrayList<>();
+            int kept = 0;
             for (PiagetExperiment e : which) {
                 PiagetParameters p = e.defaults(quick);
                 p = p.withEpisodes(episodes == null ? p.trainEpisodes() : episodes,
-                        testEpisodes == null ? p.testEpisodes() : testEpisodes);
+                        testRuns == null ? p.testEpisodes() : testRuns);
                 for (PiagetExperiment.Condition c : e.conditions()) {
-                    for (long seed = 1; seed <= seeds; seed++) {
-                        PiagetRun.Output o = new PiagetRun(e, c, p, seed).run();
-                        Path f = PiagetResults.write(out, o);
-                        stdout.println(String.format(Locale.ROOT, "%s %s seed %d: random %s, reflex %s, learned %s"
-                                + " (%d cycles) -> %s", e, c.id(), seed, v(e, o.random()), v(e, o.reflex()),
-                                v(e, o.learned()), o.cycles(), f));
-                        stdout.flush();
-                        written++;
+                    for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
+                        Path f = PiagetResults.file(dir, e, c.id(), seed);
+                        if (Files.exists(f) && !force) {
+                            if (!resume) {
+                                throw new InputException(f + ": already holds a result; give --resume to keep it and"
+                                        + " run only the missing ones, or --force to overwrite it");
+                            }
+                            kept++;
+                            continue;
+                        }
+                        tasks.add(new Task(e, c, p, seed, f));
                     }
                 }
             }
-            stdout.println("wrote " + out + " (" + Words.count(written, "run") + ")");
+            PrintWriter stdout = spec.commandLine().getOut();
+            PrintWriter stderr = spec.commandLine().getErr();
+            ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, tasks.size())));
+            long t0 = System.nanoTime();
+            try {
+                List<Future<PiagetRun.Output>> running = new ArrayList<>();
+                for (Task t : tasks) {
+                    running.add(pool.submit(() -> new PiagetRun(t.experiment(), t.condition(), t.p(), t.seed()).run()));
+                }
+                // written and printed in a fixed order, whatever order the runs finish in
+                for (int i = 0; i < tasks.size(); i++) {
+                    Task t = tasks.get(i);
+                    PiagetRun.Output o = running.get(i).get();
+                    Path f = PiagetResults.write(dir, o);
+                    stdout.println(String.format(Locale.ROOT, "%s %s seed %d: random %s, reflex %s, learned %s"
+                            + " (%d cycles) -> %s", t.experiment(), t.condition().id(), t.seed(), v(t.experiment(),
+                            o.random()), v(t.experiment(), o.reflex()), v(t.experiment(), o.learned()), o.cycles(), f));
+                    stdout.flush();
+                    if (!noProgress) {
+                        double el = (System.nanoTime() - t0) / 1e9;
+                        stderr.println(String.format(Locale.ROOT, "piaget run: %d/%d runs in %s", i + 1, tasks.size(),
+                                ProgressReporter.duration(el)));
+                        stderr.flush();
+                    }
+                }
+            } catch (java.util.concurrent.ExecutionException e) {
+                Throwable c = e.getCause();
+                if (c instanceof RuntimeException r) {
+                    throw r;
+                }
+                throw e;
+            } finally {
+                pool.shutdownNow();
+            }
+            stdout.println("wrote " + dir + " (" + Words.count(tasks.size(), "run")
+                    + (kept > 0 ? ", " + kept + " already there kept" : "") + ")");
             stdout.flush();
             return ConaimCli.EXIT_OK;
         }

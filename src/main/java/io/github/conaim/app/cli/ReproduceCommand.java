@@ -60,7 +60,7 @@ final class ReproduceCommand implements Callable<Integer> {
     @Option(names = "--seeds", paramLabel = "N", description = "Seeds per configuration (default 5; 1 with --quick).")
     Integer seeds;
 
-    @Option(names = "--first-seed", paramLabel = "N", defaultValue = "1",
+    @Option(names = "--first-seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED,
             description = "First seed (default ${DEFAULT-VALUE}); seeds are consecutive.")
     long firstSeed;
 
@@ -68,7 +68,8 @@ final class ReproduceCommand implements Callable<Integer> {
     Integer jobs;
 
     @Option(names = "--out", paramLabel = "DIR",
-            description = "Results root (default results, or results/quick with --quick).")
+            description = "Results root (default results, or results/quick with --quick): each profile's runs go to"
+                    + " OUT/<profile>, or to OUT itself when its last name is the profile's.")
     Path out;
 
     @Option(names = "--report", paramLabel = "FILE",
@@ -212,7 +213,9 @@ final class ReproduceCommand implements Callable<Integer> {
 
     /** @return where the runs of {@code p} go: {@code OUT/<label>} */
     static Path profileDir(Path root, Profile p) {
-        return root.resolve(p.label());
+        // an --out that already names the profile's folder is that folder, not its parent
+        Path name = root.getFileName();
+        return name != null && name.toString().equals(p.label()) ? root : root.resolve(p.label());
     }
 
     /** @return this command as typed, for the report's header */

@@ -38,7 +38,7 @@ final class SenseCommand implements Callable<Integer> {
             description = "The attentive robot's pose: metres, metres, radians (counter-clockwise from +x).")
     Pose pose;
 
-    @Option(names = "--seed", defaultValue = "0", paramLabel = "N", description = "Seed for other robots' random poses and noise (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", defaultValue = ConaimCli.DEFAULT_SEED, paramLabel = "N", description = "Seed for other robots' random poses and noise (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Option(names = "--reference", description = "Cast every ray with dyn4j's World.raycastClosest instead of the cached path.")

@@ -29,7 +29,7 @@ import picocli.CommandLine.Spec;
                 + " objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is run"
                 + " with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json and"
                 + " plots (PNG and SVG) into --out, and with --report the markdown report (its figures go next to it).",
-            "Example: conaim validate --direction-score AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
+            "Example: conaim validate --direction-scores AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
 final class ValidateCommand implements Callable<Integer> {
 
     /** The fewest cycles a validation run may have: its plots and windows need samples. */
@@ -42,16 +42,21 @@ final class ValidateCommand implements Callable<Integer> {
             description = "Simulated seconds per run (default ${DEFAULT-VALUE}).")
     double seconds;
 
-    @Option(names = "--direction-score", paramLabel = "SCORE", defaultValue = "AGREEMENT,RARITY", split = ",",
-            description = "How F1 scores a direction: ${COMPLETION-CANDIDATES}, or both comma-separated"
-                    + " (default ${DEFAULT-VALUE}; SPEC §4 reports both).")
+    @Option(names = "--direction-scores", paramLabel = "SCORE", defaultValue = "AGREEMENT,RARITY", split = ",",
+            description = "How F1 scores a direction, one run (and its no-IOR control) each: ${COMPLETION-CANDIDATES},"
+                    + " comma-separated (default ${DEFAULT-VALUE}; SPEC §4 reports both). The plural takes a list;"
+                    + " attention's --direction-score takes one.")
     List<DirectionScore> directionScores;
+
+    @Option(names = "--direction-score", hidden = true, paramLabel = "SCORE", split = ",",
+            description = "Deprecated: --direction-scores SCORE[,SCORE].")
+    List<DirectionScore> legacyDirectionScores;
 
     @Option(names = "--scene", paramLabel = "SCENE", defaultValue = "validation",
             description = "A scene file or standard name (default ${DEFAULT-VALUE}).")
     String scene;
 
-    @Option(names = "--seed", paramLabel = "N", defaultValue = "0",
+    @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED,
             description = "The world's seed (only sensor noise uses it; default ${DEFAULT-VALUE}).")
     long seed;
 
@@ -70,6 +75,13 @@ final class ValidateCommand implements Callable<Integer> {
         }
         if (seconds > 24 * 3600) {
             throw new InputException("--seconds: at most 86400 (one simulated day), got " + seconds);
+        }
+        if (legacyDirectionScores != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "validate --direction-score", "--direction-scores");
+            if (spec.commandLine().getParseResult().hasMatchedOption("--direction-scores")) {
+                throw new InputException("give --direction-scores or the deprecated --direction-score, not both");
+            }
+            directionScores = legacyDirectionScores;
         }
         List<DirectionScore> scores = directionScores.stream().distinct().sorted().toList();
         if (report != null && !report.getFileName().toString().endsWith(".md")) {
@@ -126,11 +138,11 @@ final class ValidateCommand implements Callable<Integer> {
     private String command(List<DirectionScore> scores) {
         StringBuilder sb = new StringBuilder("scripts/conaim validate --seconds ");
         sb.append(seconds == Math.rint(seconds) ? Long.toString((long) seconds) : Double.toString(seconds));
-        sb.append(" --direction-score ").append(String.join(",", scores.stream().map(Enum::name).toList()));
+        sb.append(" --direction-scores ").append(String.join(",", scores.stream().map(Enum::name).toList()));
         if (!scene.equals("validation")) {
             sb.append(" --scene ").append(scene);
         }
-        if (seed != 0) {
+        if (seed != Long.parseLong(ConaimCli.DEFAULT_SEED)) {
             sb.append(" --seed ").append(seed);
         }
         sb.append(" --out ").append(out).append(" --report ").append(report);

@@ -37,7 +37,7 @@ final class ViewCommand implements Callable<Integer> {
     @Option(names = "--width", defaultValue = ConaimCli.DEFAULT_WIDTH, paramLabel = "PX", description = "Window width in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
-    @Option(names = "--seed", defaultValue = "0", paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", defaultValue = ConaimCli.DEFAULT_SEED, paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")
     long seed;
 
     @Override

@@ -26,7 +26,7 @@ public final class MethodologyDoc {
     public static final String DOC_PATH = "docs/methodology.md";
     /** The line that opens the generated section. */
     public static final String BEGIN = "<!-- BEGIN GENERATED: designs (io.github.conaim.app.designdoc.MethodologyDoc;"
-            + " regenerate with scripts/conaim design --write-doc " + DOC_PATH + ") -->";
+            + " regenerate with scripts/conaim design --update-docs " + DOC_PATH + ") -->";
     /** The line that closes it. */
     public static final String END = "<!-- END GENERATED: designs -->";
 

@@ -58,7 +58,7 @@ public final class PiagetReport {
         long seeds = runs.stream().mapToLong(PiagetRun.Output::seed).distinct().count();
         if (!runs.isEmpty()) {
             PiagetParameters p0 = runs.get(0).params();
-            sb.append("Reproduce: `scripts/conaim piaget run ALL --seeds ").append(seeds).append(" --test-episodes ")
+            sb.append("Reproduce: `scripts/conaim piaget run ALL --seeds ").append(seeds).append(" --test-runs ")
                     .append(p0.testEpisodes()).append(" --out DIR` (training episodes at their defaults, listed per"
                             + " experiment below), then `scripts/conaim piaget report DIR --update-docs`. Runs are"
                             + " deterministic: the same seed gives the same numbers.\n\n");

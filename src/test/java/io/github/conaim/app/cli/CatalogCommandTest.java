@@ -130,14 +130,14 @@ class CatalogCommandTest {
     @Test
     void writeDocWritesTheGeneratedMarkdown(@TempDir Path dir) throws IOException {
         Path target = dir.resolve("piaget-catalog.md");
-        CliRun r = run("catalog", "--write-doc", target.toString());
+        CliRun r = run("catalog", "--update-docs", target.toString());
         assertEquals(0, r.exit(), r.err());
         assertEquals(CatalogMarkdown.render(PiagetCatalog.loadDefault()), Files.readString(target));
         assertTrue(r.out().contains("67 rows"), r.out());
 
-        CliRun withFilter = run("catalog", "--write-doc", target.toString(), "--substage", "2");
+        CliRun withFilter = run("catalog", "--update-docs", target.toString(), "--substage", "2");
         assertEquals(2, withFilter.exit());
-        assertTrue(withFilter.err().contains("--write-doc"), withFilter.err());
+        assertTrue(withFilter.err().contains("--update-docs"), withFilter.err());
     }
 
     @Test

@@ -116,7 +116,7 @@ class DesignCommandTest {
         assertEquals("conaim: --format: expected one of [TEXT, DOT, JSON] (case-insensitive) but was 'svg'",
                 format.err().trim());
         assertEquals(2, run("design", "--list", "EXP02").exit());
-        assertEquals(2, run("design", "EXP02", "--write-doc", "x.md").exit());
+        assertEquals(2, run("design", "EXP02", "--update-docs", "x.md").exit());
     }
 
     @Test
@@ -126,11 +126,11 @@ class DesignCommandTest {
         String stale = original.replace("\n### EXP02\n", "\n### STALE\n");
         assertTrue(!stale.equals(original));
         Files.writeString(copy, stale);
-        CliRun r = run("design", "--write-doc", copy.toString());
+        CliRun r = run("design", "--update-docs", copy.toString());
         assertEquals(0, r.exit(), r.err());
         assertEquals("wrote " + copy + " (its designs section, 10 designs)", r.out().trim());
         assertEquals(original, Files.readString(copy));
-        CliRun missing = run("design", "--write-doc", dir.resolve("none.md").toString());
+        CliRun missing = run("design", "--update-docs", dir.resolve("none.md").toString());
         assertEquals(2, missing.exit());
         assertTrue(missing.err().contains("does not exist"), missing.err());
     }

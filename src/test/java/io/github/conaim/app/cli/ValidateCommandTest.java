@@ -23,7 +23,7 @@ class ValidateCommandTest {
     void writesTracesSummaryPlotsAndAReportThatIsTheSameEveryTime(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("out");
         Path report = dir.resolve("docs").resolve("validation.md");
-        CliRun r = run("validate", "--seconds", "12", "--direction-score", "RARITY", "--out", out.toString(),
+        CliRun r = run("validate", "--seconds", "12", "--direction-scores", "RARITY", "--out", out.toString(),
                 "--report", report.toString());
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().contains("rarity-ior"), r.out());
@@ -46,7 +46,7 @@ class ValidateCommandTest {
         assertTrue(Files.exists(dir.resolve("docs/validation/course.png")));
         assertTrue(Files.exists(dir.resolve("docs/validation/course.svg")), "the SVGs are copied too");
         assertTrue(md.contains("[![attentional course](validation/course.png)](validation/course.svg)"), md);
-        assertTrue(md.contains("scripts/conaim validate --seconds 12 --direction-score RARITY"), md);
+        assertTrue(md.contains("scripts/conaim validate --seconds 12 --direction-scores RARITY"), md);
         int switches = summary.get("runs").get(0).get("switches").asInt();
         assertTrue(md.contains("| winner switches | " + switches + " |"), md);
 
@@ -54,7 +54,7 @@ class ValidateCommandTest {
         byte[] trace = Files.readAllBytes(out.resolve("trace-rarity-ior.csv"));
         byte[] png = Files.readAllBytes(out.resolve("salience-rarity-ior.png"));
         byte[] svg = Files.readAllBytes(out.resolve("frame-rarity-ior.svg"));
-        assertEquals(0, run("validate", "--seconds", "12", "--direction-score", "rarity", "--out", out.toString(),
+        assertEquals(0, run("validate", "--seconds", "12", "--direction-scores", "rarity", "--out", out.toString(),
                 "--report", report.toString()).exit());
         assertArrayEquals(first, Files.readAllBytes(report));
         assertArrayEquals(trace, Files.readAllBytes(out.resolve("trace-rarity-ior.csv")));
@@ -68,6 +68,7 @@ class ValidateCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(!r.out().contains("NaN"), r.out());
         assertTrue(r.out().contains("M peak and trough undefined (no winner's attentional course fits in the run"), r.out());
+        assertEquals("conaim: warning: validate --direction-score is deprecated; use --direction-scores", r.err().trim());
     }
 
     @Test
@@ -75,9 +76,9 @@ class ValidateCommandTest {
         CliRun seconds = run("validate", "--seconds", "-3", "--out", dir.toString());
         assertEquals(2, seconds.exit());
         assertTrue(seconds.err().contains("--seconds: must be a positive number, got -3.0"), seconds.err());
-        CliRun score = run("validate", "--direction-score", "SOMETIMES", "--out", dir.toString());
+        CliRun score = run("validate", "--direction-scores", "SOMETIMES", "--out", dir.toString());
         assertEquals(2, score.exit());
-        assertEquals("conaim: --direction-score: expected one of [AGREEMENT, RARITY] (case-insensitive) but was"
+        assertEquals("conaim: --direction-scores: expected one of [AGREEMENT, RARITY] (case-insensitive) but was"
                 + " 'SOMETIMES'", score.err().trim());
         CliRun report = run("validate", "--seconds", "1", "--out", dir.toString(), "--report", dir.resolve("r.txt").toString());
         assertEquals(2, report.exit());

@@ -26,7 +26,7 @@ class MethodologyDocTest {
         assertTrue(Files.exists(doc), "run from the project root; missing " + doc.toAbsolutePath());
         assertEquals(MethodologyDoc.section(ThesisDeployments.registry(), catalog),
                 MethodologyDoc.extract(Files.readString(doc, StandardCharsets.UTF_8)),
-                "docs/methodology.md is stale: run scripts/conaim design --write-doc docs/methodology.md");
+                "docs/methodology.md is stale: run scripts/conaim design --update-docs docs/methodology.md");
     }
 
     @Test
