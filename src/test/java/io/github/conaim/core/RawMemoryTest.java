@@ -107,7 +107,10 @@ class RawMemoryTest {
         rm.setAllMemoryObjects(List.of(x, y));
         assertEquals(List.of(x, y), rm.getAllMemoryObjects());
         assertEquals(2L, x.getId(), "ids keep counting: they are never reused");
-        rm.printContent(); // logs, never prints
+        java.io.ByteArrayOutputStream printed = new java.io.ByteArrayOutputStream();
+        rm.printContent(new java.io.PrintStream(printed, true, java.nio.charset.StandardCharsets.UTF_8));
+        assertEquals(2, printed.toString(java.nio.charset.StandardCharsets.UTF_8).lines()
+                .filter(l -> l.startsWith("MemoryObject [idmemoryobject=")).count(), "one line per memory, as CST");
         rm.shutDown();
         assertEquals(0, rm.size());
         assertThrows(NullPointerException.class, () -> rm.addMemory(null));

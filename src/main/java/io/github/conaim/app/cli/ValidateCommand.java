@@ -60,6 +60,9 @@ final class ValidateCommand implements Callable<Integer> {
             description = "The world's seed (only sensor noise uses it; default ${DEFAULT-VALUE}).")
     long seed;
 
+    @Option(names = "--no-progress", description = "No progress lines on stderr.")
+    boolean noProgress;
+
     @Option(names = "--out", paramLabel = "DIR", defaultValue = "results/validation",
             description = "Output folder (default ${DEFAULT-VALUE}).")
     Path out;
@@ -102,7 +105,16 @@ final class ValidateCommand implements Callable<Integer> {
             throw new InputException("--seconds: must cover at least " + MIN_CYCLES + " cycles of the scene's " + period
                     + " ms (" + MIN_CYCLES * period / 1000.0 + " s), got " + seconds);
         }
-        ValidationReport r = ValidationReport.run(s, seconds, scores, seed);
+        PrintWriter stderr = spec.commandLine().getErr();
+        long t0 = System.nanoTime();
+        ValidationReport r = ValidationReport.run(s, seconds, scores, seed, (index, total, slug) -> {
+            if (!noProgress) {
+                stderr.println(String.format(Locale.ROOT, "validate: runs %d-%d of %d (%s, then its no-IOR control),"
+                        + " %s so far", 2 * index + 1, 2 * index + 2, 2 * total, slug,
+                        ProgressReporter.duration((System.nanoTime() - t0) / 1e9)));
+                stderr.flush();
+            }
+        });
         List<Path> pngs = r.write(out);
         PrintWriter stdout = spec.commandLine().getOut();
         for (Result res : r.results()) {

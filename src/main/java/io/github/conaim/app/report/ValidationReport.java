@@ -83,8 +83,32 @@ public final class ValidationReport {
      * @return the runs
      */
     public static ValidationReport run(Scene scene, double seconds, List<DirectionScore> scores, long seed) {
+        return run(scene, seconds, scores, seed, (index, total, slug) -> { });
+    }
+
+    /** Told when each direction score's pair of runs starts, for a command's progress line. */
+    @FunctionalInterface
+    public interface Progress {
+        /**
+         * @param index the pair about to start, from 0
+         * @param total the pairs: one per direction score (its run with IOR, then its no-IOR control)
+         * @param slug  the run with IOR, e.g. {@code rarity-ior}
+         */
+        void starting(int index, int total, String slug);
+    }
+
+    /**
+     * {@link #run(Scene, double, List, long)}, telling {@code progress} as each score's pair of runs starts.
+     *
+     * @param progress told before each run
+     * @return the report
+     */
+    public static ValidationReport run(Scene scene, double seconds, List<DirectionScore> scores, long seed,
+            Progress progress) {
         Map<String, FrameCapture> captures = new LinkedHashMap<>();
+        int total = scores.size();
         List<Result> results = ValidationExperiment.runProtocol(scene, seconds, scores, seed, on -> {
+            progress.starting(captures.size(), total, on.slug());
             FrameCapture capture = new FrameCapture(scene, frameTimeMs(seconds), on.score());
             captures.put(on.slug(), capture);
             return capture;

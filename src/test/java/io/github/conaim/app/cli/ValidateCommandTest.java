@@ -9,6 +9,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -68,7 +69,9 @@ class ValidateCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(!r.out().contains("NaN"), r.out());
         assertTrue(r.out().contains("M peak and trough undefined (no winner's attentional course fits in the run"), r.out());
-        assertEquals("conaim: warning: validate --direction-score is deprecated; use --direction-scores", r.err().trim());
+        List<String> err = r.err().lines().toList();
+        assertEquals("conaim: warning: validate --direction-score is deprecated; use --direction-scores", err.get(0));
+        assertTrue(err.get(1).startsWith("validate: runs 1-2 of 2 (rarity-ior, then its no-IOR control), "), r.err());
     }
 
     @Test
