@@ -67,6 +67,9 @@ final class ReportCommand implements Callable<Integer> {
             description = "Write the committed " + ReproduceCommand.DOCS_REPORT + " (and its plots) instead.")
     boolean updateDocs;
 
+    @Option(names = "--no-progress", description = "No progress lines on stderr.")
+    boolean noProgress;
+
     @Option(names = "--out", hidden = true, paramLabel = "FILE", description = "Deprecated: the report, as --report.")
     Path legacyOut;
 
@@ -116,8 +119,19 @@ final class ReportCommand implements Callable<Integer> {
             throw new InputException("no run folders (<slug>/seed-<n>, e.g. EXP02-salience/seed-1) under "
                     + String.join(", ", resultDirs.stream().map(Path::toString).toList()));
         }
-        ProfilesReport.Written w = ProfilesReport.write(sets, ReproduceCommand.command("report",
-                spec.commandLine().getParseResult().originalArgs()), out, TrajectoryRenderer.discover());
+        List<String> args = new ArrayList<>(spec.commandLine().getParseResult().originalArgs());
+        args.remove("--no-progress"); // how it was shown does not change what the report says
+        PrintWriter err = spec.commandLine().getErr();
+        long t0 = System.nanoTime();
+        ProfilesReport.Written w = ProfilesReport.write(sets, ReproduceCommand.command("report", args), out,
+                TrajectoryRenderer.discover(), (name, index, total, what) -> {
+                    if (!noProgress) {
+                        err.println(String.format(java.util.Locale.ROOT, "report: %s: figures of %s (%d/%d), %s so far",
+                                name, what, Math.min(index + 1, total), total,
+                                ProgressReporter.duration((System.nanoTime() - t0) / 1e9)));
+                        err.flush();
+                    }
+                });
         PrintWriter o = spec.commandLine().getOut();
         for (ReproductionReport.Written d : w.details()) {
             o.printf("wrote %s and %s in %s (from %s of %s, %d incomplete)%n", d.markdown(),

@@ -63,6 +63,18 @@ public final class ProfilesReport {
      * @throws IllegalArgumentException if there is no set, or two share a label
      */
     public static Written write(List<RunSet> sets, String command, Path summary, TrajectoryRenderer renderer) {
+        return write(sets, command, summary, renderer, ReportProgress.NONE);
+    }
+
+    /**
+     * {@link #write(List, String, Path, TrajectoryRenderer)}, telling {@code progress} as the figures
+     * are drawn.
+     *
+     * @param progress told before each configuration's figures
+     * @return what was written
+     */
+    public static Written write(List<RunSet> sets, String command, Path summary, TrajectoryRenderer renderer,
+            ReportProgress progress) {
         Plotting.require();
         Objects.requireNonNull(renderer, "renderer");
         if (sets.isEmpty()) {
@@ -82,7 +94,7 @@ public final class ProfilesReport {
             Scored only = scored.get(0);
             ReproductionReport.Written w = ReproductionReport.write(only.set().scan(), only.set().sources(), summary,
                     renderer, new ReportMarkdown.Header(ReportMarkdown.TITLE, command, SummaryMarkdown.verdict(scored),
-                            SummaryMarkdown.oneSet(only)));
+                            SummaryMarkdown.oneSet(only)), progress);
             return new Written(summary, List.of(w));
         }
         Map<String, String> links = new LinkedHashMap<>();
@@ -95,7 +107,7 @@ public final class ProfilesReport {
                     + "; here the runs of **" + s.set().label() + "** alone.";
             details.add(ReproductionReport.write(s.set().scan(), s.set().sources(), detail, renderer,
                     new ReportMarkdown.Header(ReportMarkdown.TITLE + ": " + s.set().label(), command, back,
-                            SummaryMarkdown.oneSet(s))));
+                            SummaryMarkdown.oneSet(s)), progress));
             links.put(s.set().label(), detail.getFileName().toString());
         }
         ReproductionReport.removeStalePlots(ReproductionReport.plotDir(summary), Set.of());

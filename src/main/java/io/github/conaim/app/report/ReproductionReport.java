@@ -112,12 +112,12 @@ public final class ReproductionReport {
     public static Written write(ResultsScan scan, List<String> sourceNames, Path markdown,
             TrajectoryRenderer renderer) {
         Plotting.require();
-        return write(scan, sourceNames, markdown, renderer, ReportMarkdown.Header.DEFAULT);
+        return write(scan, sourceNames, markdown, renderer, ReportMarkdown.Header.DEFAULT, ReportProgress.NONE);
     }
 
     /** Writes the report of runs already scanned, under {@code head}. */
     static Written write(ResultsScan scan, List<String> sourceNames, Path markdown, TrajectoryRenderer renderer,
-            ReportMarkdown.Header head) {
+            ReportMarkdown.Header head, ReportProgress progress) {
         Objects.requireNonNull(renderer, "renderer");
         Path plotDir = plotDir(markdown);
         String linkPrefix = plotDir.getFileName().toString() + "/";
@@ -135,8 +135,11 @@ public final class ReproductionReport {
             }
         }, head);
         Map<Configuration, ConfigurationSummary> summaries = text.summaries();
+        String report = markdown.getFileName().toString();
+        int index = 0;
         for (ConfigurationSummary s : summaries.values()) {
             Configuration c = s.configuration();
+            progress.drawing(report, index++, summaries.size(), c.slug());
             String title = c.slug() + " (" + s.runs().size() + (s.runs().size() == 1 ? " seed)" : " seeds)");
             draw(plotDir, rewardPlot(c), written, failed,
                     p -> Plots.rewardCurve(title + ": training reward", s.results(), s.window(), p));
@@ -152,6 +155,7 @@ public final class ReproductionReport {
                         + first.seed() + ": salience map and winner, test run 0", first.attention(), p));
             }
         }
+        progress.drawing(report, summaries.size(), summaries.size(), "the comparisons of state modes");
         for (ExperimentId e : ExperimentId.values()) {
             if (!e.attentive()) {
                 continue;

@@ -53,6 +53,10 @@ class ReportCommandTest {
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().startsWith("wrote " + md + " and "), r.out());
         assertTrue(r.out().contains("(from 2 complete runs of 1 configuration, 0 incomplete)"), r.out());
+        // progress on stderr: one line per configuration's figures, then the comparisons
+        assertEquals(List.of("report: reproduction.md: figures of EXP01-sonar (1/1)",
+                "report: reproduction.md: figures of the comparisons of state modes (1/1)"),
+                r.err().lines().map(l -> l.replaceAll(", \\S+ so far$", "")).toList(), r.err());
         String text = Files.readString(md);
         // both seeds turned 4 + 3 = 7 times in their test run
         assertTrue(text.contains("| EXP02 | non-attentive | EXP01-sonar | TURN_LEFT+TURN_RIGHT | 2 | 7.00 ± 0.00 "
@@ -90,7 +94,7 @@ class ReportCommandTest {
     void theDeprecatedOutStillNamesTheReportAndUpdateDocsExcludesReport() throws IOException {
         ResultsStore.write(dir.resolve("a"), exp01(1));
         Path md = dir.resolve("old.md");
-        CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString());
+        CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString(), "--no-progress");
         assertEquals(0, r.exit(), r.err());
         assertTrue(Files.isRegularFile(md));
         assertEquals("conaim: warning: report --out FILE is deprecated; use --report FILE", r.err().trim());
