@@ -136,8 +136,10 @@ class PlottingTest {
         Class<?> trajectories = hidden("TrajectoryRenderer");
         assertMissing("ReproductionReport.write", () -> reproduction.getMethod("write", List.class, Path.class,
                 trajectories).invoke(null, List.of(dir), md, null));
-        assertMissing("ProfilesReport.write", () -> method(hidden("ProfilesReport"), "write").invoke(null, List.of(),
-                "report", md, null));
+        assertMissing("ProfilesReport.write", () -> hidden("ProfilesReport").getMethod("write", List.class,
+                String.class, Path.class, trajectories).invoke(null, List.of(), "report", md, null));
+        assertMissing("EffectPlot.write", () -> method(hidden("EffectPlot"), "write").invoke(null, png, "t", "a",
+                List.of(), List.of(), List.of()));
         assertMissing("SensitivityReport.write", () -> method(hidden("SensitivityReport"), "write").invoke(null, null,
                 md, "sweep"));
         try (var files = Files.list(dir)) {
