@@ -51,7 +51,6 @@
     <slf4j.version>2.0.17</slf4j.version>
     <junit.version>5.14.2</junit.version>
     <picocli.version>4.7.7</picocli.version>
-    <progressbar.version>0.10.2</progressbar.version>
     <xchart.version>3.8.8</xchart.version>
     <elk.version>0.10.0</elk.version>
     <!-- ELK asks for guava [15.0,): pinned, so that the build does not change when a new one appears -->
@@ -89,18 +88,12 @@
       <version>${slf4j.version}</version>
     </dependency>
 
-    <!-- Command line, progress and plotting: used by the cli and report code only, so library
+    <!-- Command line and plotting: used by the cli and report code only, so library
          users do not inherit them. -->
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
       <version>${picocli.version}</version>
-      <optional>true</optional>
-    </dependency>
-    <dependency>
-      <groupId>me.tongfei</groupId>
-      <artifactId>progressbar</artifactId>
-      <version>${progressbar.version}</version>
       <optional>true</optional>
     </dependency>
     <dependency>
