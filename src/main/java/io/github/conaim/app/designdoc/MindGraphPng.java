@@ -52,6 +52,7 @@ public final class MindGraphPng {
      * @return the image
      */
     public static BufferedImage render(MindGraph graph, String title) {
+        Elk.require();
         Drawing d = new Drawing(graph, title);
         BufferedImage img = new BufferedImage(d.width, d.height, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
@@ -73,6 +74,8 @@ public final class MindGraphPng {
      * @return the image written
      */
     public static BufferedImage write(MindGraph graph, String title, Path target) {
+        Elk.require();
+        io.github.conaim.app.report.Plotting.require(); // the SVG is drawn by XChart's VectorGraphics2D
         Drawing d = new Drawing(graph, title);
         BufferedImage img = render(graph, title);
         Figures.write(target, d.width, d.height, d::paint);

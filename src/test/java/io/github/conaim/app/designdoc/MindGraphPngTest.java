@@ -192,6 +192,15 @@ class MindGraphPngTest {
         }
     }
 
+    @Test
+    void withoutElkTheDrawingSaysWhatIsMissing() throws IOException {
+        assertTrue(Elk.available());
+        try (java.net.URLClassLoader bare = new java.net.URLClassLoader(new java.net.URL[0], null)) {
+            assertTrue(!Elk.present(bare), "a class loader without ELK");
+        }
+        assertTrue(Elk.MISSING.contains("org.eclipse.elk:org.eclipse.elk.alg.layered"));
+    }
+
     private static List<ExperimentDesign> designs() {
         List<ExperimentDesign> out = new ArrayList<>(ThesisDesigns.all());
         out.addAll(PiagetDesigns.all());
