@@ -17,6 +17,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.databind.type.LogicalType;
 import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.attention.pioneer.TopDownParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.core.Mind;
@@ -96,7 +97,7 @@ public final class ExperimentConfig {
      */
     private static final List<String> LATER_FIELDS = List.of("rotateMaxAngularSpeed", "learner", "cstEMeaning",
             "cstRewardAlignment", "cstPrefill", "cstTieOrder", "cstStickiness", "salienceScaling", "testEpsilon",
-            "testLearning");
+            "testLearning", "rewardNovelty", "topDownWeight");
 
     /** The fields that only the test runs read: a training checkpoint holds nothing of them. */
     public static final List<String> TEST_FIELDS = List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning");
@@ -107,6 +108,9 @@ public final class ExperimentConfig {
      * wheels at 12 rad/s anyway).
      */
     public static final double MAX_ANGULAR_SPEED = 7.07;
+
+    /** The largest {@link #topDownWeight()}: the bottom-up maps' weights are 1 each. */
+    public static final double MAX_TOP_DOWN_WEIGHT = 100.0;
 
     /** Names the parameters in errors when no file or option gave them. */
     private static final String PARAMETERS = "parameters";
@@ -145,6 +149,8 @@ public final class ExperimentConfig {
     private final StateDiscretiser.SalienceScaling salienceScaling;
     private final double testEpsilon;
     private final boolean testLearning;
+    private final double rewardNovelty;
+    private final double topDownWeight;
 
     private static final ExperimentConfig DEFAULTS = new Builder().build("the defaults");
 
@@ -182,6 +188,8 @@ public final class ExperimentConfig {
         this.salienceScaling = b.salienceScaling;
         this.testEpsilon = b.testEpsilon;
         this.testLearning = b.testLearning;
+        this.rewardNovelty = b.rewardNovelty;
+        this.topDownWeight = b.topDownWeight;
         validate(source);
     }
 
@@ -386,6 +394,23 @@ public final class ExperimentConfig {
     public boolean testLearning() {
         return testLearning;
     }
+
+    /**
+     * Beyond the thesis: the reward added for each step that enters a 0.25 m cell not yet visited in
+     * the episode (default 0: none; never part of the spec or thesis profiles).
+     */
+    public double rewardNovelty() {
+        return rewardNovelty;
+    }
+
+    /**
+     * Beyond the thesis: the weight of a top-down feature map towards the direction of most free
+     * space in the combined map (default 0: no top-down map, the thesis's pathway).
+     */
+    public double topDownWeight() {
+        return topDownWeight;
+    }
+
     /** @return the CST learner's options ({@code cst…} fields), read only when {@link #learner()} is CST */
     public CstOptions cstOptions() {
         return new CstOptions(cstEMeaning, cstRewardAlignment, cstPrefill, cstTieOrder, cstStickiness);
@@ -570,6 +595,11 @@ public final class ExperimentConfig {
         reward(source, "rewardTurn", rewardTurn);
         reward(source, "rewardDoNothing", rewardDoNothing);
         reward(source, "rewardCollision", rewardCollision);
+        reward(source, "rewardNovelty", rewardNovelty);
+        if (!(topDownWeight >= 0) || !(topDownWeight <= MAX_TOP_DOWN_WEIGHT)) {
+            throw bad(source, "topDownWeight", topDownWeight, "must be in [0, " + MAX_TOP_DOWN_WEIGHT
+                    + "] (0: no top-down map)");
+        }
         positive(source, "cyclePeriodMs", cyclePeriodMs);
         range(source, "cyclePeriodMs", cyclePeriodMs, Range.CYCLE_PERIOD_MS);
         positive(source, "checkpointEvery", checkpointEvery);
@@ -606,7 +636,7 @@ public final class ExperimentConfig {
      * @return the count, {@link Long#MAX_VALUE} when it overflows
      */
     public long tableBytes(Configuration configuration) {
-        long states = StateDiscretiser.stateCount(configuration.mode(), tau);
+        long states = configuration.mode().stateCount(tau, StateDiscretiser.DEFAULT_DIMENSION);
         long cells = MemoryBudget.times(states, configuration.experiment().actions().size(), Double.BYTES);
         long extra = learner == LearnerSemantics.CST ? MemoryBudget.times(states, Long.BYTES) : 0;
         return cells == Long.MAX_VALUE || extra == Long.MAX_VALUE ? Long.MAX_VALUE : cells + extra;
@@ -632,7 +662,7 @@ public final class ExperimentConfig {
         if (worst == null) {
             return;
         }
-        long states = StateDiscretiser.stateCount(worst.mode(), tau);
+        long states = worst.mode().stateCount(tau, StateDiscretiser.DEFAULT_DIMENSION);
         MemoryBudget.require("field 'tau' = " + tau + ": " + worst.slug() + "'s Q table of "
                 + (states == Long.MAX_VALUE ? "more than 9e18" : Long.toString(states)) + " states × "
                 + worst.experiment().actions().size() + " actions" + (parallel > 1 ? " × " + parallel
@@ -771,9 +801,9 @@ public final class ExperimentConfig {
             c.turnRightWheels(d.turnRightWheels());
         }
         if (!configuration.experiment().attentive()) {
-            c.directionScore(d.directionScore);
+            c.directionScore(d.directionScore).topDownWeight(d.topDownWeight);
         }
-        if (configuration.mode() == StateMode.SONAR) {
+        if (configuration.mode() != StateMode.SALIENCE && configuration.mode() != StateMode.SALIENCE_SONAR) {
             c.salienceScaling(d.salienceScaling);
         }
         if (learner == LearnerSemantics.STANDARD) {
@@ -793,10 +823,11 @@ public final class ExperimentConfig {
         ExperimentId exp = configuration.experiment();
         return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
                 new AgentSpec.Learner(learner, cstOptions(), alpha, gamma, tau, lambda, salienceScaling),
-                new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision),
+                new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision, rewardNovelty),
                 new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
                 new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
-                AttentionParameters.DEFAULTS.withDirectionScore(directionScore),
+                AttentionParameters.DEFAULTS.withDirectionScore(directionScore).withTopDown(topDownWeight > 0
+                        ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF),
                 cyclePeriodMs);
     }
 
@@ -824,7 +855,7 @@ public final class ExperimentConfig {
                 epsilonEnd, tau, lambda, rewardForward, rewardTurn, rewardDoNothing, rewardCollision, cyclePeriodMs, checkpointEvery,
                 windowSize, directionScore, minStartClearance, forwardWheels, turnLeftWheels, turnRightWheels,
                 rotateLatch, rotateMaxAngularSpeed, learner, cstEMeaning, cstRewardAlignment, cstPrefill,
-                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning};
+                cstTieOrder, cstStickiness, salienceScaling, testEpsilon, testLearning, rewardNovelty, topDownWeight};
     }
 
     /** @return whether {@code o} holds the same parameters (doubles compared as {@link Double#equals}) */
@@ -891,6 +922,8 @@ public final class ExperimentConfig {
         private StateDiscretiser.SalienceScaling salienceScaling = AgentSpec.Learner.THESIS.salienceScaling();
         private double testEpsilon = 0.0;
         private boolean testLearning = false;
+        private double rewardNovelty = AgentSpec.Rewards.THESIS.novelty();
+        private double topDownWeight = 0.0;
 
         private Builder() {
         }
@@ -929,6 +962,8 @@ public final class ExperimentConfig {
             salienceScaling = c.salienceScaling;
             testEpsilon = c.testEpsilon;
             testLearning = c.testLearning;
+            rewardNovelty = c.rewardNovelty;
+            topDownWeight = c.topDownWeight;
         }
 
         /** @see ExperimentConfig#episodes() */
@@ -1141,6 +1176,18 @@ public final class ExperimentConfig {
         /** @see ExperimentConfig#testLearning() */
         public Builder testLearning(boolean v) {
             testLearning = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#rewardNovelty() */
+        public Builder rewardNovelty(double v) {
+            rewardNovelty = v;
+            return this;
+        }
+
+        /** @see ExperimentConfig#topDownWeight() */
+        public Builder topDownWeight(double v) {
+            topDownWeight = v;
             return this;
         }
         /**

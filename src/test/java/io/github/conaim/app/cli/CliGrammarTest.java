@@ -61,7 +61,7 @@ class CliGrammarTest {
         labels.putAll(Map.of("--direction-scores", "SCORE", "--first-seed", "N", "--test-runs", "N", "--jobs", "N",
                 "--update-docs", "FILE"));
         Set<String> placeholders = Set.of("N", "DIR", "FILE", "PX", "S", "X", "SCENE", "SCORE", "MODE", "FORMAT",
-                "ABILITY", "SENSOR", "DRIVE", "EXP", "X,Y,YAW", "EXPERIMENT", "ID", "RESULTS_DIR", "COMMAND", "PROFILE", "DESIGN", "K");
+                "ABILITY", "SENSOR", "DRIVE", "EXP", "X,Y,YAW", "EXPERIMENT", "ID", "RESULTS_DIR", "COMMAND", "PROFILE", "DESIGN", "K", "KIND", "POLICY");
         for (CommandLine cl : allCommands()) {
             String name = cl.getCommandSpec().qualifiedName();
             for (OptionSpec o : cl.getCommandSpec().options()) {
@@ -94,7 +94,10 @@ class CliGrammarTest {
                 if (a.type().isEnum() && !a.hidden()) {
                     String help = cl.getUsageMessage(CommandLine.Help.Ansi.OFF);
                     for (Object constant : a.type().getEnumConstants()) {
-                        assertTrue(help.contains(((Enum<?>) constant).name()), name + " " + a + ": " + constant);
+                        // its name, or the kebab-case form a converter reads (learning-study for LEARNING_STUDY)
+                        String n = ((Enum<?>) constant).name();
+                        assertTrue(help.contains(n) || help.contains(n.toLowerCase(Locale.ROOT).replace('_', '-')),
+                                name + " " + a + ": " + constant);
                     }
                 }
             }
