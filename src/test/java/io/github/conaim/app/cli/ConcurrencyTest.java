@@ -87,7 +87,7 @@ class ConcurrencyTest {
         CliRun last = CliRun.of("sweep", d.toString(), "--out", out, "--jobs", "1");
         assertEquals(0, last.exit(), last.err());
         CliRun status = CliRun.of("sweep", d.toString(), "--out", out, "--status");
-        assertTrue(status.out().contains("2 of 2 jobs complete"), status.out());
+        assertTrue(status.out().contains("2 of 2 training jobs complete"), status.out());
         allReadable(Path.of(out));
     }
 

@@ -282,7 +282,7 @@ class FuzzTest {
         assertUnchanged(before, dir, r);
         assertTrue(!Files.exists(out), "--status writes nothing");
         if (r.exit() == 0) {
-            assertTrue(r.out().contains(" jobs complete ("), r.out());
+            assertTrue(r.out().contains(" complete; a job trains one configuration "), r.out());
             return "exit 0";
         }
         return exit2(r, f.getFileName().toString());

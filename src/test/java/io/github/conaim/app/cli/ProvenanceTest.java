@@ -99,7 +99,7 @@ class ProvenanceTest {
         // the same design again is complete
         CliRun again = CliRun.of("sweep", d1.toString(), "--out", out.toString(), "--status");
         assertEquals(0, again.exit(), again.err());
-        assertTrue(again.out().contains("2 of 2 jobs complete"), again.out());
+        assertTrue(again.out().contains("2 of 2 training jobs complete"), again.out());
     }
 
     @Test
@@ -110,7 +110,7 @@ class ProvenanceTest {
         CliRun r = CliRun.of("sweep", d.toString(), "--out", out.toString(), "--job", "0,0", "--jobs", "2");
         assertEquals(0, r.exit(), r.err());
         assertTrue(r.out().contains("1/1 job 0"), r.out());
-        assertTrue(r.out().contains(": 1 jobs in"), r.out());
+        assertTrue(r.out().contains(": 1 job in"), r.out());
     }
 
     @Test
