@@ -49,14 +49,14 @@ final class ProbeStateCommand implements Callable<Integer> {
     StateProbe.Policy policy;
 
     @Option(names = "--profile", paramLabel = "PROFILE", defaultValue = "spec", converter = RunOptions.ProfileConverter.class,
-            description = "The parameters (wheels, rotations, levels, action limit): ${COMPLETION-CANDIDATES}"
-                    + " (default ${DEFAULT-VALUE}).")
+            description = "The parameters (wheels, rotations, levels, action limit): ${COMPLETION-CANDIDATES} (any case,"
+                    + " '-' for '_'; default ${DEFAULT-VALUE}).")
     Profile profile;
 
     @Option(names = "--seeds", paramLabel = "N", defaultValue = "3", description = "How many seeds (default ${DEFAULT-VALUE}).")
     int seeds;
 
-    @Option(names = "--first-seed", paramLabel = "N", defaultValue = "1", description = "The first seed (default ${DEFAULT-VALUE}).")
+    @Option(names = "--first-seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "The first seed (default ${DEFAULT-VALUE}).")
     long firstSeed;
 
     @Option(names = "--episodes", paramLabel = "N", defaultValue = "300",

@@ -60,7 +60,7 @@ final class ReproduceCommand implements Callable<Integer> {
     @Option(names = "--seeds", paramLabel = "N", description = "Seeds per configuration (default 5; 1 with --quick).")
     Integer seeds;
 
-    @Option(names = "--first-seed", paramLabel = "N", defaultValue = "1",
+    @Option(names = "--first-seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED,
             description = "First seed (default ${DEFAULT-VALUE}); seeds are consecutive.")
     long firstSeed;
 
@@ -68,7 +68,8 @@ final class ReproduceCommand implements Callable<Integer> {
     Integer jobs;
 
     @Option(names = "--out", paramLabel = "DIR",
-            description = "Results root (default results, or results/quick with --quick).")
+            description = "Results root (default results, or results/quick with --quick): each profile's runs go to"
+                    + " OUT/<profile>, or to OUT itself when its last name is the profile's.")
     Path out;
 
     @Option(names = "--report", paramLabel = "FILE",
@@ -168,9 +169,11 @@ final class ReproduceCommand implements Callable<Integer> {
                 stdout.println(RunCommand.summary(r));
                 cycles += r.cyclesRun(); // a resumed run's earlier cycles took other processes' time
             }
-            stdout.printf(Locale.ROOT, "%d runs (%d already complete) in %.1f s with %d jobs: %d cycles, %.0f cycles/s%n",
-                    all.size(), all.size() - results.size(), wall, threads, cycles, cycles / Math.max(1e-9, wall));
-            stdout.println("wrote " + dir + " (" + results.size() + " runs)");
+            stdout.printf(Locale.ROOT, "%s (%d already complete) in %.1f s with %s: %d cycles, %.0f cycles/s%n",
+                    Words.count(all.size(), "run"), all.size() - results.size(), wall, Words.count(threads, "job"), cycles,
+                    cycles / Math.max(1e-9, wall));
+            stdout.println(results.isEmpty() ? "nothing new to write in " + dir + ": "
+                    + (all.size() == 1 ? "its 1 run was" : "all its " + all.size() + " runs were") + " already complete" : "wrote " + dir + " (" + Words.count(results.size(), "new run") + ")");
             stdout.flush();
         }
         if (!noReport) {
@@ -210,7 +213,9 @@ final class ReproduceCommand implements Callable<Integer> {
 
     /** @return where the runs of {@code p} go: {@code OUT/<label>} */
     static Path profileDir(Path root, Profile p) {
-        return root.resolve(p.label());
+        // an --out that already names the profile's folder is that folder, not its parent
+        Path name = root.getFileName();
+        return name != null && name.toString().equals(p.label()) ? root : root.resolve(p.label());
     }
 
     /** @return this command as typed, for the report's header */

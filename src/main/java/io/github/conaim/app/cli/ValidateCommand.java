@@ -29,7 +29,7 @@ import picocli.CommandLine.Spec;
                 + " objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is run"
                 + " with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json and"
                 + " plots (PNG and SVG) into --out, and with --report the markdown report (its figures go next to it).",
-            "Example: conaim validate --direction-score AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
+            "Example: conaim validate --direction-scores AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
 final class ValidateCommand implements Callable<Integer> {
 
     /** The fewest cycles a validation run may have: its plots and windows need samples. */
@@ -42,18 +42,26 @@ final class ValidateCommand implements Callable<Integer> {
             description = "Simulated seconds per run (default ${DEFAULT-VALUE}).")
     double seconds;
 
-    @Option(names = "--direction-score", paramLabel = "SCORE", defaultValue = "AGREEMENT,RARITY", split = ",",
-            description = "How F1 scores a direction: ${COMPLETION-CANDIDATES}, or both comma-separated"
-                    + " (default ${DEFAULT-VALUE}; SPEC §4 reports both).")
+    @Option(names = "--direction-scores", paramLabel = "SCORE", defaultValue = "AGREEMENT,RARITY", split = ",",
+            description = "How F1 scores a direction, one run (and its no-IOR control) each: ${COMPLETION-CANDIDATES},"
+                    + " comma-separated (default ${DEFAULT-VALUE}; SPEC §4 reports both). The plural takes a list;"
+                    + " attention's --direction-score takes one.")
     List<DirectionScore> directionScores;
+
+    @Option(names = "--direction-score", hidden = true, paramLabel = "SCORE", split = ",",
+            description = "Deprecated: --direction-scores SCORE[,SCORE].")
+    List<DirectionScore> legacyDirectionScores;
 
     @Option(names = "--scene", paramLabel = "SCENE", defaultValue = "validation",
             description = "A scene file or standard name (default ${DEFAULT-VALUE}).")
     String scene;
 
-    @Option(names = "--seed", paramLabel = "N", defaultValue = "0",
+    @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED,
             description = "The world's seed (only sensor noise uses it; default ${DEFAULT-VALUE}).")
     long seed;
+
+    @Option(names = "--no-progress", description = "No progress lines on stderr.")
+    boolean noProgress;
 
     @Option(names = "--out", paramLabel = "DIR", defaultValue = "results/validation",
             description = "Output folder (default ${DEFAULT-VALUE}).")
@@ -70,6 +78,13 @@ final class ValidateCommand implements Callable<Integer> {
         }
         if (seconds > 24 * 3600) {
             throw new InputException("--seconds: at most 86400 (one simulated day), got " + seconds);
+        }
+        if (legacyDirectionScores != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "validate --direction-score", "--direction-scores");
+            if (spec.commandLine().getParseResult().hasMatchedOption("--direction-scores")) {
+                throw new InputException("give --direction-scores or the deprecated --direction-score, not both");
+            }
+            directionScores = legacyDirectionScores;
         }
         List<DirectionScore> scores = directionScores.stream().distinct().sorted().toList();
         if (report != null && !report.getFileName().toString().endsWith(".md")) {
@@ -91,17 +106,26 @@ final class ValidateCommand implements Callable<Integer> {
             throw new InputException("--seconds: must cover at least " + MIN_CYCLES + " cycles of the scene's " + period
                     + " ms (" + MIN_CYCLES * period / 1000.0 + " s), got " + seconds);
         }
-        ValidationReport r = ValidationReport.run(s, seconds, scores, seed);
+        PrintWriter stderr = spec.commandLine().getErr();
+        long t0 = System.nanoTime();
+        ValidationReport r = ValidationReport.run(s, seconds, scores, seed, (index, total, slug) -> {
+            if (!noProgress) {
+                stderr.println(String.format(Locale.ROOT, "validate: runs %d-%d of %d (%s, then its no-IOR control),"
+                        + " %s so far", 2 * index + 1, 2 * index + 2, 2 * total, slug,
+                        ProgressReporter.duration((System.nanoTime() - t0) / 1e9)));
+                stderr.flush();
+            }
+        });
         List<Path> pngs = r.write(out);
         PrintWriter stdout = spec.commandLine().getOut();
         for (Result res : r.results()) {
             var m = res.metrics();
             stdout.println(String.format(Locale.ROOT,
                     "%-16s %d cycles, %d winners recorded, %d switches (%.1f/min), %d indices, at the robot %.1f%%"
-                            + " (chance %.1f%%), M peak %.3f trough %.3f, design criteria %s",
+                            + " (chance %.1f%%), %s, design criteria %s",
                     res.settings().slug(), m.cycles(), m.recordedWinners(), m.switches(), m.switchesPerMinute(),
-                    m.distinctIndices(), 100 * m.atRobotShare(), 100 * m.chanceAtRobot(), m.excitationPeak(),
-                    m.inhibitionTrough(), ValidationReport.evaluate(res).passed() ? "pass" : "not all pass"));
+                    m.distinctIndices(), 100 * m.atRobotShare(), 100 * m.chanceAtRobot(), peakAndTrough(m),
+                    ValidationReport.evaluate(res).passed() ? "pass" : "not all pass"));
         }
         stdout.println("wrote " + out + " (traces, " + ValidationReport.SUMMARY + ", " + pngs.size() + " plots)");
         if (report != null) {
@@ -112,15 +136,26 @@ final class ValidateCommand implements Callable<Integer> {
         return ConaimCli.EXIT_OK;
     }
 
+    /** "M peak 1.627 trough 0.329", or why they are undefined: never NaN. */
+    static String peakAndTrough(io.github.conaim.experiment.ValidationMetrics m) {
+        double peak = m.excitationPeak();
+        double trough = m.inhibitionTrough();
+        if (Double.isNaN(peak) || Double.isNaN(trough)) {
+            return "M peak and trough undefined (no winner's attentional course fits in the run: "
+                    + m.courseWinners() + " winners with a full course)";
+        }
+        return String.format(Locale.ROOT, "M peak %.3f trough %.3f", peak, trough);
+    }
+
     /** The command as the report quotes it: only what shapes the numbers, in a fixed form. */
     private String command(List<DirectionScore> scores) {
         StringBuilder sb = new StringBuilder("scripts/conaim validate --seconds ");
         sb.append(seconds == Math.rint(seconds) ? Long.toString((long) seconds) : Double.toString(seconds));
-        sb.append(" --direction-score ").append(String.join(",", scores.stream().map(Enum::name).toList()));
+        sb.append(" --direction-scores ").append(String.join(",", scores.stream().map(Enum::name).toList()));
         if (!scene.equals("validation")) {
             sb.append(" --scene ").append(scene);
         }
-        if (seed != 0) {
+        if (seed != Long.parseLong(ConaimCli.DEFAULT_SEED)) {
             sb.append(" --seed ").append(seed);
         }
         sb.append(" --out ").append(out).append(" --report ").append(report);
