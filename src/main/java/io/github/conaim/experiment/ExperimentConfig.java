@@ -218,7 +218,7 @@ public final class ExperimentConfig {
         return maxActions;
     }
 
-    /** Greedy test runs after training (SPEC §6: 3). */
+    /** Test runs after training (SPEC §6: 3). */
     public int testRuns() {
         return testRuns;
     }
@@ -385,7 +385,7 @@ public final class ExperimentConfig {
         return salienceScaling;
     }
 
-    /** ε during the greedy test runs (SPEC §6 resolution: 0). */
+    /** ε, the probability of a random action, during the test runs, under every learner (SPEC §6 resolution: 0, greedy). */
     public double testEpsilon() {
         return testEpsilon;
     }

@@ -26,7 +26,8 @@ import org.slf4j.LoggerFactory;
 
 /**
  * One run of one configuration with one seed (SPEC §6): training episodes from random
- * collision-free start poses with a linearly decaying ε, then greedy test runs on a frozen table.
+ * collision-free start poses with a linearly decaying ε, then test runs with the parameters' test ε
+ * (the probability of a random action; 0, greedy, by default) on a frozen or learning table.
  * Deterministic: the same configuration, parameters, scene and seed give bit-identical metrics,
  * whether the run goes straight through or resumes from a checkpoint.
  */

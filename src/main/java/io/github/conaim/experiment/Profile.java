@@ -12,22 +12,55 @@ import java.util.Optional;
  * <ul>
  *   <li>{@link #SPEC}: the SPEC's resolutions, kept reproducible: the standard learner, turns at
  *       (0, 2) rad/s, |ω| ≤ 2 rad/s, collision reward 0;</li>
- *   <li>{@link #CST_THESIS}: CST 1.6's {@code QLearning}, which the thesis used, with its options at
- *       CST's code and the thesis text's meaning of ε; every other value as {@code SPEC};</li>
- *   <li>{@link #CALIBRATED}: the setting the learning study's pre-registered rule picked
- *       (docs/study-protocol.md, docs/sensitivity.md).</li>
+ *   <li>{@link #THESIS}: the confirmatory study's pick among the settings without a factor beyond
+ *       the thesis (docs/study-2-protocol.md, docs/sensitivity-2.md): CST 1.6's {@code QLearning},
+ *       which the thesis used, with turns in place and the wheels' own rotation limit;</li>
+ *   <li>{@link #ATTENTIVE}: the same study's pick with the factors beyond the thesis allowed, for
+ *       the attentional encoders: γ 0.99 and a novelty term, rewards that pay only for driving
+ *       forward, collision −50;</li>
+ *   <li>{@link #CST_THESIS} and {@link #CALIBRATED}: the profiles of the first learning study,
+ *       deprecated in favour of {@link #THESIS}; they keep their values so that their runs
+ *       reproduce ({@link #deprecation()}).</li>
  * </ul>
+ * Every profile tests the learned policy: greedy ({@code testEpsilon} 0) on a frozen table, except
+ * the deprecated {@link #CALIBRATED}, which tests with ε 0.05 on a learning table.
  */
 public enum Profile {
 
     /** The SPEC's values. */
-    SPEC(Map.of()),
-    /** CST's learner, otherwise the thesis's stated values (and the SPEC's where it states none). */
-    CST_THESIS(Map.of("learner", LearnerSemantics.CST.name())),
+    SPEC(Map.of(), null),
     /**
-     * Setting t55-p3 of the learning study, the first by its pre-registered rule (docs/sensitivity.md):
-     * the CST learner with e = ε, turns in place at ±4 rad/s, |ω| ≤ 7.07 rad/s, collision reward −10,
-     * 200 ms cycles, and tests with ε = 0.05 on a table that keeps learning.
+     * Setting t4 of the confirmatory study, its rule's first among the thesis's settings: the CST
+     * learner (e = 1 − ε), turns in place at ±4 rad/s, |ω| ≤ 7.07 rad/s, the thesis's rewards and
+     * γ, no collision reward.
+     */
+    THESIS(Map.of("learner", LearnerSemantics.CST.name(),
+            "turnLeftWheels", new double[] {-4, 4},
+            "turnRightWheels", new double[] {4, -4},
+            "rotateMaxAngularSpeed", 7.07), null),
+    /**
+     * Setting t7 of the confirmatory study, its rule's first for the attentional encoders (beyond
+     * the thesis): the CST learner, turns in place at ±4 rad/s, |ω| ≤ 7.07 rad/s, γ 0.99, rewards
+     * forward 1, turn 0, do nothing −0.1, collision −50, and 2 for each new 0.25 m cell.
+     */
+    ATTENTIVE(Map.of("learner", LearnerSemantics.CST.name(),
+            "turnLeftWheels", new double[] {-4, 4},
+            "turnRightWheels", new double[] {4, -4},
+            "rotateMaxAngularSpeed", 7.07,
+            "gamma", 0.99,
+            "rewardTurn", 0.0,
+            "rewardDoNothing", -0.1,
+            "rewardCollision", -50.0,
+            "rewardNovelty", 2.0), null),
+    /** CST's learner, otherwise the thesis's stated values (and the SPEC's where it states none). */
+    CST_THESIS(Map.of("learner", LearnerSemantics.CST.name()),
+            "profile 'cst-thesis' is deprecated: use 'thesis' (the confirmatory study's pick); 'cst-thesis' keeps"
+                    + " its values so that its runs reproduce"),
+    /**
+     * Setting t55-p3 of the first learning study, the first by its pre-registered rule
+     * (docs/sensitivity.md): the CST learner with e = ε, turns in place at ±4 rad/s, |ω| ≤ 7.07
+     * rad/s, collision reward −10, 200 ms cycles, and tests with ε = 0.05 on a table that keeps
+     * learning.
      */
     CALIBRATED(Map.of("learner", LearnerSemantics.CST.name(),
             "cstEMeaning", "GREEDY_IS_EPSILON",
@@ -37,12 +70,27 @@ public enum Profile {
             "rewardCollision", -10.0,
             "cyclePeriodMs", 200,
             "testEpsilon", 0.05,
-            "testLearning", true));
+            "testLearning", true),
+            "profile 'calibrated' is deprecated: use 'thesis' (the confirmatory study's pick); 'calibrated' keeps"
+                    + " the first study's pick so that its runs reproduce, and tests with ε 0.05 on a learning table");
+
+    /** The profile every command that trains or drives uses when none is given. */
+    public static final Profile DEFAULT = ATTENTIVE;
+
+    /** The profiles a plain {@code reproduce} runs, side by side: the default, the thesis's, the SPEC's. */
+    public static final List<Profile> MAIN_JOB = List.of(ATTENTIVE, THESIS, SPEC);
 
     private final Map<String, Object> overrides;
+    private final String deprecation;
 
-    Profile(Map<String, Object> overrides) {
+    Profile(Map<String, Object> overrides, String deprecation) {
         this.overrides = overrides;
+        this.deprecation = deprecation;
+    }
+
+    /** @return the line to show when the profile is chosen, if it is deprecated */
+    public Optional<String> deprecation() {
+        return Optional.ofNullable(deprecation);
     }
 
     /** @return the fields this profile changes from the SPEC's defaults */
@@ -55,7 +103,7 @@ public enum Profile {
         return ExperimentConfig.defaults().with(overrides, "profile " + label());
     }
 
-    /** @return the command-line name: {@code spec}, {@code cst-thesis}, {@code calibrated} */
+    /** @return the command-line name: {@code spec}, {@code thesis}, {@code attentive}, {@code cst-thesis}, {@code calibrated} */
     public String label() {
         return name().toLowerCase(Locale.ROOT).replace('_', '-');
     }
@@ -69,8 +117,8 @@ public enum Profile {
 
     /**
      * @param name a folder's name
-     * @return the profile whose {@link #label()} it is exactly ({@code spec}, {@code cst-thesis},
-     *         {@code calibrated}), if any
+     * @return the profile whose {@link #label()} it is exactly ({@code spec}, {@code thesis},
+     *         {@code attentive}, {@code cst-thesis}, {@code calibrated}), if any
      */
     public static Optional<Profile> ofLabel(String name) {
         for (Profile p : values()) {
@@ -112,6 +160,7 @@ public enum Profile {
                 return p;
             }
         }
-        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, cst-thesis, calibrated");
+        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, thesis, attentive (and the"
+                + " deprecated cst-thesis, calibrated)");
     }
 }

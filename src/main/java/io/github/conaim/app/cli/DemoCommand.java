@@ -37,13 +37,15 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code conaim demo}: a trained agent driving in a live window, greedily, with its salience map
+ * {@code conaim demo}: a trained agent driving in a live window by its learned policy (the profile's
+ * test ε, 0 but for the deprecated calibrated profile), with its salience map
  * and attention winner drawn. The table comes from a stored run ({@code --results}) or from a short
  * training in process. {@code --frames N --png FILE} renders N cycles offscreen instead.
  */
 @Command(name = "demo",
-        header = "Watch a trained agent drive greedily in a live window (or render frames to PNG).", mixinStandardHelpOptions = true,
-        description = {"Train an agent (or load a stored run's table) and watch it drive greedily in real time,"
+        header = "Watch a trained agent drive by its learned policy in a live window (or render frames to PNG).", mixinStandardHelpOptions = true,
+        description = {"Train an agent (or load a stored run's table) and watch it drive in real time by its learned"
+                + " policy (the profile's test epsilon: greedy under every profile but the deprecated calibrated),"
                 + " with the salience strip and the winner's arrow.",
             "Keys: P pauses, R starts the next episode, Esc closes.",
             "Headless: --frames N --png FILE renders N cycles to a PNG instead.",
@@ -72,8 +74,8 @@ final class DemoCommand implements Callable<Integer> {
     Path config;
 
     @Option(names = "--profile", paramLabel = "PROFILE", converter = RunOptions.ProfileConverter.class,
-            description = "Parameter profile of the training: ${COMPLETION-CANDIDATES} (default spec; see "
-                    + "docs/resolutions.md); not with --results.")
+            description = "Parameter profile of the training: ${COMPLETION-CANDIDATES} (default attentive, as run and"
+                    + " reproduce; see docs/resolutions.md); not with --results.")
     Profile profile;
 
     @Option(names = "--results", paramLabel = "DIR",
@@ -192,7 +194,7 @@ final class DemoCommand implements Callable<Integer> {
 
     /** Trains in process, into a temporary checkpoint folder, and drives with the final table. */
     private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out) throws IOException {
-        ExperimentConfig base = profile == null ? ExperimentConfig.defaults() : profile.config();
+        ExperimentConfig base = (profile == null ? Profile.DEFAULT : profile).config();
         ExperimentConfig p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder()
                 .episodes(episodes)
                 .testRuns(0)

@@ -200,7 +200,7 @@ final class ReproduceCommand implements Callable<Integer> {
         }
     }
 
-    /** @return the profiles to run: --profiles, else --profile, else the calibrated one */
+    /** @return the profiles to run: --profiles, else --profile, else the main job's (attentive, thesis, spec) */
     private List<Profile> profiles() {
         if (profiles != null && options.profile != null) {
             throw new InputException("--profile " + options.profile.label() + " and --profiles: give one of them");
@@ -208,7 +208,7 @@ final class ReproduceCommand implements Callable<Integer> {
         if (profiles != null && !profiles.isEmpty()) {
             return List.copyOf(new LinkedHashSet<>(profiles));
         }
-        return List.of(options.profile != null ? options.profile : Profile.CALIBRATED);
+        return options.profile != null ? List.of(options.profile) : Profile.MAIN_JOB;
     }
 
     /** @return where the runs of {@code p} go: {@code OUT/<label>} */

@@ -13,18 +13,22 @@ final class RunOptions {
     static final class ProfileConverter implements CommandLine.ITypeConverter<Profile> {
         @Override
         public Profile convert(String value) {
+            Profile p;
             try {
-                return Profile.parse(value);
+                p = Profile.parse(value);
             } catch (IllegalArgumentException e) {
                 throw new CommandLine.TypeConversionException(e.getMessage());
             }
+            p.deprecation().ifPresent(line -> System.err.println("conaim: " + line));
+            return p;
         }
     }
 
     @Option(names = "--profile", paramLabel = "PROFILE", converter = ProfileConverter.class,
-            description = "Parameter profile: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the SPEC's resolutions "
-                    + "(run's default), CST's learner with the thesis's values, or the learning study's pick "
-                    + "(reproduce's default); see docs/resolutions.md.")
+            description = "Parameter profile: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the SPEC's resolutions,"
+                    + " the confirmatory study's pick among the thesis's settings, or its pick for the attentional"
+                    + " encoders (the default of run, demo and reproduce); cst-thesis and calibrated are deprecated;"
+                    + " see docs/resolutions.md.")
     Profile profile;
 
     @Option(names = "--config", paramLabel = "FILE",
@@ -34,7 +38,8 @@ final class RunOptions {
     @Option(names = "--episodes", paramLabel = "N", description = "Training episodes (default 1000, or the config's).")
     Integer episodes;
 
-    @Option(names = "--test-runs", paramLabel = "N", description = "Greedy test runs (default 3).")
+    @Option(names = "--test-runs", paramLabel = "N", description = "Test runs after training (default 3; greedy on a frozen table under every profile but the"
+            + " deprecated calibrated).")
     Integer testRuns;
 
     @Option(names = "--resume", description = "Continue interrupted runs from their last checkpoint.")
@@ -46,7 +51,7 @@ final class RunOptions {
 
     /** @return the parameters: the file's (or the defaults), then the command-line overrides */
     ExperimentConfig parameters(Integer defaultEpisodes) {
-        return parameters(profile, defaultEpisodes);
+        return parameters(profile != null ? profile : Profile.DEFAULT, defaultEpisodes);
     }
 
     /**

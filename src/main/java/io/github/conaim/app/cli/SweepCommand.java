@@ -171,7 +171,7 @@ final class SweepCommand implements Callable<Integer> {
         long t0 = System.nanoTime();
         sweep.runAll(chosen, threads, (j, ran, wall) -> {
             synchronized (stdout) {
-                int of = j.targets().size();
+                int of = j.targets().size() * (design.untrainedTwins() ? 2 : 1); // a run and its twin
                 stdout.printf(Locale.ROOT, "%d/%d job %d (%s, seed %d): %s%s in %.1f s%n", done.incrementAndGet(),
                         chosen.size(), j.index(), j.configuration().slug(), j.seed(),
                         ran == of ? "made its " + Words.count(of, "run") : "made " + ran + " of its " + Words.count(of, "run"),
