@@ -47,8 +47,8 @@ class DemoCommandTest {
     void thePngShowsTheAgentTheCommandTrained() throws IOException {
         Path cfg = RunCommandTest.smallConfig(dir);
         Path png = dir.resolve("demo.png");
-        CliRun r = CliRun.of("demo", "EXP02", "--episodes", "2", "--config", cfg.toString(), "--seed", "4", "--frames",
-                "40", "--png", png.toString(), "--no-progress");
+        CliRun r = CliRun.of("demo", "EXP02", "--episodes", "2", "--profile", "spec", "--config", cfg.toString(), "--seed",
+                "4", "--frames", "40", "--png", png.toString(), "--no-progress");
         assertEquals(0, r.exit(), r.err());
         String[] lines = r.out().split("\n");
         assertTrue(lines[0].startsWith("demo: trained EXP02-salience seed 4 for 2 episodes in "), r.out());

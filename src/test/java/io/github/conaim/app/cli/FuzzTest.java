@@ -165,7 +165,7 @@ class FuzzTest {
         Path f = dir.resolve("config.json");
         Files.write(f, mutateJson(rnd, base));
         Map<Path, String> before = hashes(dir);
-        CliRun r = CliRun.of("reproduce", "--list-jobs", "--only", "EXP02", "--seeds", "1", "--config", f.toString(), "--out",
+        CliRun r = CliRun.of("reproduce", "--list-jobs", "--profile", "spec", "--only", "EXP02", "--seeds", "1", "--config", f.toString(), "--out",
                 dir.resolve("out").toString());
         assertUnchanged(before, dir, r);
         if (r.exit() == 0) {

@@ -41,36 +41,39 @@ class ReproduceCommandTest {
                 "--episodes", "2", "--test-runs", "1");
         assertEquals(0, r.exit(), r.err());
         List<String> lines = lines(r.out());
-        assertEquals(14 * 5, lines.size());
+        assertEquals(14 * 5 * Profile.MAIN_JOB.size(), lines.size());
         Set<String> jobs = new HashSet<>();
         for (String line : lines) {
             List<String> w = CliRun.words(line);
             assertEquals(List.of("scripts/conaim", "run"), w.subList(0, 2), line);
-            // plain reproduce runs the calibrated profile into OUT/calibrated
-            assertEquals("calibrated", w.get(w.indexOf("--profile") + 1), line);
-            assertEquals(out.resolve("calibrated").toString(), w.get(w.indexOf("--out") + 1), line);
+            // plain reproduce runs the main job's profiles (attentive, thesis, spec), each into OUT/<profile>
+            String profile = w.get(w.indexOf("--profile") + 1);
+            assertEquals(out.resolve(profile).toString(), w.get(w.indexOf("--out") + 1), line);
             assertEquals(cfg.toString(), w.get(w.indexOf("--config") + 1), line);
             assertTrue(w.contains("--no-progress"), line);
-            jobs.add(w.get(2) + "-" + w.get(w.indexOf("--mode") + 1) + "/seed-" + w.get(w.indexOf("--seed") + 1));
+            jobs.add(profile + ":" + w.get(2) + "-" + w.get(w.indexOf("--mode") + 1) + "/seed-"
+                    + w.get(w.indexOf("--seed") + 1));
         }
         Set<String> expected = new HashSet<>();
-        for (int s = 1; s <= 5; s++) {
-            for (Configuration c : Configuration.all()) {
-                expected.add(c.slug() + "/seed-" + s);
+        for (Profile p : Profile.MAIN_JOB) {
+            for (int s = 1; s <= 5; s++) {
+                for (Configuration c : Configuration.all()) {
+                    expected.add(p.label() + ":" + c.slug() + "/seed-" + s);
+                }
             }
         }
         assertEquals(expected, jobs);
 
         // a printed line runs as it is
-        String line = lines.stream().filter(l -> l.contains("run EXP02 --mode salience-sonar --seed 2")).findFirst()
-                .orElseThrow();
+        String line = lines.stream().filter(l -> l.contains("run EXP02 --mode salience-sonar --seed 2 --profile attentive"))
+                .findFirst().orElseThrow();
         List<String> w = CliRun.words(line);
         CliRun job = CliRun.of(w.subList(1, w.size()).toArray(new String[0]));
         assertEquals(0, job.exit(), line + ": " + job.err());
-        Path run = out.resolve("calibrated").resolve("EXP02-salience-sonar").resolve("seed-2");
+        Path run = out.resolve("attentive").resolve("EXP02-salience-sonar").resolve("seed-2");
         assertTrue(ResultsStore.isComplete(run));
         assertEquals(2, ResultsStore.read(run).train().size());
-        assertEquals(List.of(), Profile.CALIBRATED.differences(ResultsStore.read(run).config(),
+        assertEquals(List.of(), Profile.ATTENTIVE.differences(ResultsStore.read(run).config(),
                 ResultsStore.read(run).configuration()).stream().filter(d -> !d.startsWith("maxActions")
                         && !d.startsWith("testMaxActions")).toList(), "the job ran with the profile's parameters");
     }
@@ -134,9 +137,10 @@ class ReproduceCommandTest {
 
     @Test
     void listJobsOfAQuickRunCarryItsEpisodes() {
-        CliRun r = CliRun.of("reproduce", "--quick", "--list-jobs", "--only", "EXP01,exp4", "--seeds", "2");
+        CliRun r = CliRun.of("reproduce", "--quick", "--list-jobs", "--only", "EXP01,exp4", "--seeds", "2", "--profile",
+                "thesis");
         assertEquals(0, r.exit(), r.err());
-        String q = " --profile calibrated --out results/quick/calibrated --episodes 100 --no-progress";
+        String q = " --profile thesis --out results/quick/thesis --episodes 100 --no-progress";
         assertEquals(List.of(
                 "scripts/conaim run EXP01 --mode sonar --seed 1" + q,
                 "scripts/conaim run EXP04 --mode sonar --seed 1" + q,
@@ -150,7 +154,7 @@ class ReproduceCommandTest {
         Path out = dir.resolve("quick");
         Path md = dir.resolve("r.md");
         CliRun r = CliRun.of("reproduce", "--quick", "--only", "EXP01", "--episodes", "3", "--test-runs", "1", "--out",
-                out.toString(), "--no-progress", "--report", md.toString(), "--config",
+                out.toString(), "--no-progress", "--report", md.toString(), "--profile", "calibrated", "--config",
                 RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
         assertEquals(0, r.exit(), r.err());
         List<String> lines = lines(r.out());
@@ -168,7 +172,7 @@ class ReproduceCommandTest {
 
         // again: nothing to run, the report is rewritten
         CliRun again = CliRun.of("reproduce", "--quick", "--only", "EXP01", "--episodes", "3", "--test-runs", "1",
-                "--out", out.toString(), "--no-progress", "--report", md.toString(), "--config",
+                "--out", out.toString(), "--no-progress", "--report", md.toString(), "--profile", "calibrated", "--config",
                 RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
         assertEquals(0, again.exit(), again.err());
         assertTrue(lines(again.out()).get(0).startsWith("1 run (1 already complete) in "), again.out());
@@ -181,7 +185,7 @@ class ReproduceCommandTest {
         byte[] committed = Files.readAllBytes(Path.of(ReproduceCommand.DOCS_REPORT));
         CliRun r = CliRun.of("reproduce", "--only", "EXP01", "--seeds", "1", "--episodes", "3", "--test-runs", "1",
                 "--out", out.toString(), "--no-progress", "--config", RunCommandTest.smallConfig(dir).toString(),
-                "--jobs", "1");
+                "--jobs", "1", "--profile", "thesis");
         assertEquals(0, r.exit(), r.err());
         assertTrue(Files.isRegularFile(out.resolve("reproduction.md")));
         assertTrue(Files.isRegularFile(out.resolve("reproduction").resolve("EXP01-sonar-reward.png")));
