@@ -188,7 +188,7 @@ final class SweepCommand implements Callable<Integer> {
     private int writeReport(Sweep sweep, PrintWriter stdout) {
         if (analysis == Analysis.CONFIRMATORY) {
             List<ConfirmatoryAnalysis.SettingResult> picks = ConfirmatoryReport.write(new ConfirmatoryAnalysis(sweep),
-                    report, "The confirmatory learning study: " + sweep.design().name(), "scripts/conaim sweep "
+                    report, "Study " + sweep.design().name() + ": trained agents against their untrained twins", "scripts/conaim sweep "
                     + designFile + " --out " + out + " --analysis confirmatory --report " + report);
             String[] names = {"thesis", "attentive"};
             for (int i = 0; i < 2; i++) {
