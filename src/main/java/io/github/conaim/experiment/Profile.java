@@ -18,6 +18,8 @@ import java.util.Optional;
  *   <li>{@link #ATTENTIVE}: the same study's pick with the factors beyond the thesis allowed, for
  *       the attentional encoders: γ 0.99 and a novelty term, rewards that pay only for driving
  *       forward, collision −50;</li>
+ *   <li>{@link #ATTENTIVE_TOP_DOWN}: {@link #ATTENTIVE} with a top-down map towards the most free
+ *       space (beyond the thesis, an exploratory follow-up);</li>
  *   <li>{@link #CST_THESIS} and {@link #CALIBRATED}: the profiles of the first learning study,
  *       deprecated in favour of {@link #THESIS}; they keep their values so that their runs
  *       reproduce ({@link #deprecation()}).</li>
@@ -52,6 +54,21 @@ public enum Profile {
             "rewardDoNothing", -0.1,
             "rewardCollision", -50.0,
             "rewardNovelty", 2.0), null),
+    /**
+     * {@link #ATTENTIVE} with the top-down map towards the most free space at weight 1 (beyond the
+     * thesis; an exploratory follow-up of the confirmatory study, selected on seeds 1–5 in
+     * docs/study-topdown.md and run on the held-out seeds 101–110 in docs/study-topdown-heldout.md).
+     */
+    ATTENTIVE_TOP_DOWN(Map.of("learner", LearnerSemantics.CST.name(),
+            "turnLeftWheels", new double[] {-4, 4},
+            "turnRightWheels", new double[] {4, -4},
+            "rotateMaxAngularSpeed", 7.07,
+            "gamma", 0.99,
+            "rewardTurn", 0.0,
+            "rewardDoNothing", -0.1,
+            "rewardCollision", -50.0,
+            "rewardNovelty", 2.0,
+            "topDownWeight", 1.0), null),
     /** CST's learner, otherwise the thesis's stated values (and the SPEC's where it states none). */
     CST_THESIS(Map.of("learner", LearnerSemantics.CST.name()),
             "profile 'cst-thesis' is deprecated: use 'thesis' (the confirmatory study's pick); 'cst-thesis' keeps"
@@ -103,7 +120,7 @@ public enum Profile {
         return ExperimentConfig.defaults().with(overrides, "profile " + label());
     }
 
-    /** @return the command-line name: {@code spec}, {@code thesis}, {@code attentive}, {@code cst-thesis}, {@code calibrated} */
+    /** @return the command-line name: {@code spec}, {@code thesis}, {@code attentive}, {@code attentive-top-down}, … */
     public String label() {
         return name().toLowerCase(Locale.ROOT).replace('_', '-');
     }
@@ -160,7 +177,7 @@ public enum Profile {
                 return p;
             }
         }
-        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, thesis, attentive (and the"
+        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, thesis, attentive, attentive-top-down (and the"
                 + " deprecated cst-thesis, calibrated)");
     }
 }
