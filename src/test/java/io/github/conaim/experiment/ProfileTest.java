@@ -26,6 +26,35 @@ class ProfileTest {
         assertEquals(LearnerSemantics.CST, pick.learner());
     }
 
+    /**
+     * The confirmatory study's picks (docs/sensitivity-2.md): t4 among the thesis's settings, t7 for
+     * the attentional encoders; and the exploratory follow-up's held-out setting.
+     */
+    @Test
+    void thesisAndAttentiveAreTheConfirmatoryStudysPicks() {
+        SweepDesign d = SweepDesign.load(Path.of("docs", "study-2", "design.json"));
+        ExperimentConfig t4 = d.params(d.settings().get(4), d.tests().get(0));
+        ExperimentConfig t7 = d.params(d.settings().get(7), d.tests().get(0));
+        assertEquals(List.of(), Profile.THESIS.config().differences(t4));
+        assertEquals(List.of(), Profile.ATTENTIVE.config().differences(t7));
+        assertEquals(List.of(), ConfirmatoryAnalysis.beyondThesis(t4));
+        assertEquals(List.of("gamma 0.99", "rewardNovelty 2.0"), ConfirmatoryAnalysis.beyondThesis(t7));
+        SweepDesign h = SweepDesign.load(Path.of("docs", "study-topdown", "heldout-attentive.json"));
+        assertEquals(List.of(), Profile.ATTENTIVE_TOP_DOWN.config().differences(h.params(h.settings().get(0),
+                h.tests().get(0))));
+        assertEquals(Profile.ATTENTIVE, Profile.DEFAULT);
+        assertEquals(List.of(Profile.ATTENTIVE, Profile.THESIS, Profile.SPEC), Profile.MAIN_JOB);
+    }
+
+    @Test
+    void onlyTheFirstStudysProfilesAreDeprecated() {
+        for (Profile p : Profile.values()) {
+            boolean old = p == Profile.CST_THESIS || p == Profile.CALIBRATED;
+            assertEquals(old, p.deprecation().isPresent(), p.label());
+        }
+        assertEquals(true, Profile.CALIBRATED.deprecation().orElseThrow().contains("use 'thesis'"));
+    }
+
     @Test
     void labelsParseBack() {
         for (Profile p : Profile.values()) {
