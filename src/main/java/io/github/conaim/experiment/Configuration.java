@@ -39,6 +39,28 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
         return out;
     }
 
+    /**
+     * @return every configuration an experiment can run: per experiment, its thesis modes in SPEC
+     *         order and then, for an attentive one, the encoders beyond the thesis; the thesis's 14
+     *         keep the order of {@link #all()}
+     */
+    public static List<Configuration> allWithBeyondThesis() {
+        List<Configuration> out = new ArrayList<>();
+        for (ExperimentId e : ExperimentId.values()) {
+            for (StateMode m : e.modes()) {
+                out.add(new Configuration(e, m));
+            }
+            if (e.attentive()) {
+                for (StateMode m : StateMode.values()) {
+                    if (m.beyondThesis()) {
+                        out.add(new Configuration(e, m));
+                    }
+                }
+            }
+        }
+        return out;
+    }
+
     /** @return e.g. {@code EXP02-salience} */
     public String slug() {
         return experiment.name() + "-" + mode.name().toLowerCase(Locale.ROOT).replace('_', '-');

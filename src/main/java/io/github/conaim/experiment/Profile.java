@@ -1,6 +1,7 @@
 package io.github.conaim.experiment;
 
 import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StateMode;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -103,6 +104,32 @@ public enum Profile {
     Profile(Map<String, Object> overrides, String deprecation) {
         this.overrides = overrides;
         this.deprecation = deprecation;
+    }
+
+    /**
+     * @return the encoders beyond the thesis that a reproduction of this profile runs beside the
+     *         thesis's three, for every attentive experiment: {@link StateMode#FOCUS} for the
+     *         attentive profiles, none for the others
+     */
+    public List<StateMode> encodersBeyondThesis() {
+        return this == ATTENTIVE || this == ATTENTIVE_TOP_DOWN ? List.of(StateMode.FOCUS) : List.of();
+    }
+
+    /**
+     * @param base the configurations chosen (the thesis's 14, or those of some experiments)
+     * @return {@code base}, then for each attentive experiment among them the configurations of
+     *         {@link #encodersBeyondThesis()}
+     */
+    public List<Configuration> configurations(List<Configuration> base) {
+        List<Configuration> out = new java.util.ArrayList<>(base);
+        for (StateMode m : encodersBeyondThesis()) {
+            for (ExperimentId e : base.stream().map(Configuration::experiment).distinct().toList()) {
+                if (e.attentive()) {
+                    out.add(new Configuration(e, m));
+                }
+            }
+        }
+        return List.copyOf(out);
     }
 
     /** @return the line to show when the profile is chosen, if it is deprecated */

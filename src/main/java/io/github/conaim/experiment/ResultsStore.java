@@ -621,7 +621,7 @@ public final class ResultsStore {
                         describeIncomplete(e.getValue())));
             }
         }
-        List<Configuration> order = Configuration.all();
+        List<Configuration> order = Configuration.allWithBeyondThesis();
         runs.sort(Comparator.comparingInt((StoredRun r) -> order.indexOf(r.result().configuration()))
                 .thenComparingLong(r -> r.result().seed()));
         incomplete.sort(Comparator.comparingInt((IncompleteRun r) -> order.indexOf(r.configuration()))

@@ -121,12 +121,15 @@ final class ReproduceCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--first-seed must not be negative, got " + firstSeed);
         }
         Job.checkSeeds(firstSeed, n);
-        List<Job> all = Job.sweep(configurations(), n, firstSeed);
+        List<List<Job>> perProfile = new ArrayList<>();
+        for (Profile pr : chosen) {
+            perProfile.add(Job.sweep(pr.configurations(configurations()), n, firstSeed));
+        }
         PrintWriter stdout = spec.commandLine().getOut();
         if (listJobs) {
             for (int i = 0; i < chosen.size(); i++) {
                 Profile pr = chosen.get(i);
-                for (Job j : all) {
+                for (Job j : perProfile.get(i)) {
                     stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
                             + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
                             + j.seed() + " --profile " + pr.label() + " --out "
@@ -150,12 +153,13 @@ final class ReproduceCommand implements Callable<Integer> {
         List<Reproduction> reproductions = new ArrayList<>();
         for (int i = 0; i < chosen.size(); i++) {
             Reproduction r = new Reproduction(params.get(i), profileDir(root, chosen.get(i)), options.resume);
-            r.checkStored(all); // refuse a conflicting folder before any profile runs
+            r.checkStored(perProfile.get(i)); // refuse a conflicting folder before any profile runs
             reproductions.add(r);
         }
         for (int i = 0; i < chosen.size(); i++) {
             Path dir = profileDir(root, chosen.get(i));
             ExperimentConfig p = params.get(i);
+            List<Job> all = perProfile.get(i);
             long t0 = System.nanoTime();
             List<RunResult> results;
             String task = chosen.size() == 1 ? "reproduce" : "reproduce " + chosen.get(i).label();

@@ -124,6 +124,14 @@ public final class ProfilesReport {
                 out.add(c);
             }
         }
+        // then the configurations beyond the thesis's 14 (attentional encoders), in the order first met
+        for (Scored s : scored) {
+            for (ProfileComparison.Survival v : s.survival()) {
+                if (!out.contains(v.configuration())) {
+                    out.add(v.configuration());
+                }
+            }
+        }
         return out;
     }
 }

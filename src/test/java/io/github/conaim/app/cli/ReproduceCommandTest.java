@@ -41,7 +41,12 @@ class ReproduceCommandTest {
                 "--episodes", "2", "--test-runs", "1");
         assertEquals(0, r.exit(), r.err());
         List<String> lines = lines(r.out());
-        assertEquals(14 * 5 * Profile.MAIN_JOB.size(), lines.size());
+        int runs = 0;
+        for (Profile p : Profile.MAIN_JOB) {
+            runs += 5 * p.configurations(Configuration.all()).size(); // attentive adds EXP02/03/05/06 over FOCUS
+        }
+        assertEquals(14 * 5 * 3 + 4 * 5, runs);
+        assertEquals(runs, lines.size());
         Set<String> jobs = new HashSet<>();
         for (String line : lines) {
             List<String> w = CliRun.words(line);
@@ -57,7 +62,7 @@ class ReproduceCommandTest {
         Set<String> expected = new HashSet<>();
         for (Profile p : Profile.MAIN_JOB) {
             for (int s = 1; s <= 5; s++) {
-                for (Configuration c : Configuration.all()) {
+                for (Configuration c : p.configurations(Configuration.all())) {
                     expected.add(p.label() + ":" + c.slug() + "/seed-" + s);
                 }
             }
