@@ -34,6 +34,28 @@ final class SummaryMarkdown {
      * ({@link ProfileComparison#closest}), then every set's scores; with one, its scores.
      */
     static String verdict(List<Scored> scored) {
+        return thesisVerdict(scored) + beyond(scored);
+    }
+
+    /**
+     * What the runs beyond the thesis's 14 configurations show, after the verdict: for each set and
+     * each such configuration (an attentional encoder), the median test actions and the collision
+     * rate; empty when there are none.
+     */
+    private static String beyond(List<Scored> scored) {
+        List<String> parts = new ArrayList<>();
+        for (Scored s : scored) {
+            for (ProfileComparison.Survival v : s.survival()) {
+                if (!v.configuration().thesis()) {
+                    parts.add(String.format(java.util.Locale.ROOT, "%s %s median %.0f actions, collision rate %.2f",
+                            s.set().label(), v.configuration().slug(), v.medianActions(), v.collisionRate()));
+                }
+            }
+        }
+        return parts.isEmpty() ? "" : " Beyond the thesis (attentional encoders): " + String.join("; ", parts) + ".";
+    }
+
+    private static String thesisVerdict(List<Scored> scored) {
         StringBuilder sb = new StringBuilder("**Verdict:** ");
         if (scored.size() == 1) {
             Scored s = scored.get(0);
