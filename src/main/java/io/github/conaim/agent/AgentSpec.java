@@ -12,7 +12,11 @@ import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
 import java.util.Objects;
+import java.util.Set;
 
 /**
  * Everything that makes one learning agent of thesis Fig. 7.2, as an immutable value: whether it
@@ -33,9 +37,13 @@ import java.util.Objects;
  * @param rotation      the rotate behaviours' controller and latch
  * @param attention     the attention pathway's parameters (used when {@code attentive})
  * @param cyclePeriodMs simulated milliseconds per cognitive cycle (one action per cycle), positive
+ * @param senses        the senses, installed in this order: always sonar (the learner's state reads
+ *                      it), and laser when {@code attentive}; names unique
+ *                      ({@link Sense#defaults(boolean)}: the thesis's)
  */
 public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
-        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs) {
+        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs,
+        List<Sense> senses) {
 
     /** SPEC §1: one cognitive cycle is 100 ms of simulated time ({@link Mind#DEFAULT_CYCLE_PERIOD_MS}). */
     public static final int DEFAULT_CYCLE_PERIOD_MS = Mind.DEFAULT_CYCLE_PERIOD_MS;
@@ -48,6 +56,19 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
         Objects.requireNonNull(wheels, "wheels");
         Objects.requireNonNull(rotation, "rotation");
         Objects.requireNonNull(attention, "attention");
+        senses = List.copyOf(senses);
+        Set<String> names = new HashSet<>();
+        for (Sense sense : senses) {
+            if (!names.add(sense.name())) {
+                throw new IllegalArgumentException("the sense " + sense.name() + " is listed twice");
+            }
+        }
+        if (!names.contains("sonar")) {
+            throw new IllegalArgumentException("the senses " + names + " lack sonar, which the learner's state reads");
+        }
+        if (attentive && !names.contains("laser")) {
+            throw new IllegalArgumentException("the senses " + names + " lack laser, which the attention pathway reads");
+        }
         if (cyclePeriodMs <= 0) {
             throw new IllegalArgumentException("cyclePeriodMs must be positive, got " + cyclePeriodMs);
         }
@@ -61,6 +82,15 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
     }
 
     /**
+     * The agent with the thesis's senses ({@link Sense#defaults(boolean)}).
+     */
+    public AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
+            Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs) {
+        this(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs,
+                Sense.defaults(attentive));
+    }
+
+    /**
      * @return the SPEC §6 agent with these senses, state and actions
      */
     public static AgentSpec thesis(boolean attentive, StateEncoder.Factory encoder, ActionSet actions) {
@@ -70,37 +100,62 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
 
     /** @return a copy with another state encoder */
     public AgentSpec withEncoder(StateEncoder.Factory e) {
-        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs,
+                senses);
     }
 
     /** @return a copy with another learner */
     public AgentSpec withLearner(Learner l) {
-        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, cyclePeriodMs,
+                senses);
     }
 
     /** @return a copy with other rewards */
     public AgentSpec withRewards(Rewards r) {
-        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, cyclePeriodMs,
+                senses);
     }
 
     /** @return a copy with other wheel speeds */
     public AgentSpec withWheels(Wheels w) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, cyclePeriodMs,
+                senses);
     }
 
     /** @return a copy with another rotate controller or latch */
     public AgentSpec withRotation(Rotation r) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, cyclePeriodMs,
+                senses);
     }
 
     /** @return a copy with other attention parameters */
     public AgentSpec withAttention(AttentionParameters a) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, cyclePeriodMs);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, cyclePeriodMs,
+                senses);
+    }
+
+    /**
+     * @param list the senses, in installation order
+     * @return a copy with these senses
+     */
+    public AgentSpec withSenses(List<Sense> list) {
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs,
+                list);
+    }
+
+    /**
+     * @param more senses to install after the listed ones
+     * @return a copy with these senses added
+     */
+    public AgentSpec withSenses(Sense... more) {
+        List<Sense> all = new ArrayList<>(senses);
+        all.addAll(List.of(more));
+        return withSenses(all);
     }
 
     /** @return a copy with another cycle period */
     public AgentSpec withCyclePeriodMs(int ms) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, ms);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, ms, senses);
     }
 
     /**

@@ -1,5 +1,6 @@
 package io.github.conaim.agent;
 
+import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.InhibitionOfReturn;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.attention.pioneer.TouchHearingAttention;
@@ -27,15 +28,13 @@ import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.TabularLearner;
 import io.github.conaim.learning.ThesisAction;
 import io.github.conaim.robot.DifferentialDrive;
-import io.github.conaim.robot.LaserScanner;
 import io.github.conaim.robot.PoseSensor;
 import io.github.conaim.robot.SonarArray;
-import io.github.conaim.robot.TouchAndHearing;
-import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.robot.codelets.MotorCodelet;
 import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
@@ -46,11 +45,12 @@ import java.util.Set;
  * the one place a mind is assembled (the EXP01–06 agents, the Piagetian agents and the
  * validation robot are configurations of its {@link Builder}); read it top to bottom:
  * <ol>
- *   <li>SENSING: the pose, when the body has one ({@link PoseSensor}); for a non-attentive agent
- *       the range sensors ({@link SonarArray}); an attentive agent gets the whole CONAIM
- *       bottom-up pathway ({@link AttentionPathway}: sonar and laser buffers, feature maps,
- *       combined and salience maps, winner-takes-all with inhibition of return), with touch and
- *       hearing maps when asked ({@link TouchHearingAttention});</li>
+ *   <li>SENSING: the pose, when the body has one ({@link PoseSensor}), then the spec's
+ *       {@link AgentSpec#senses()} in their order ({@link Sense}: sonar, laser, touch, hearing or
+ *       one's own); an attentive agent gets the whole CONAIM bottom-up pathway
+ *       ({@link AttentionPathway}: sonar and laser buffers, feature maps, combined and salience
+ *       maps, winner-takes-all with inhibition of return), every sense's feature map joining the
+ *       combined map;</li>
  *   <li>LEARNING: the state encoder (eq. 7.1 over the salience map, the range readings or both,
  *       an attentional encoder, or one's own: {@link AgentSpec#encoder()}), then the learner codelet, which rewards the last action, updates Q and chooses the
  *       next one;</li>
@@ -60,8 +60,8 @@ import java.util.Set;
  * </ol>
  *
  * <p>A body offers the capabilities it has; {@link Builder#build()} asks for those the spec
- * needs (range sensors for the state, a laser for attention, a pose for the rotations) and names
- * what is missing. An {@link Episode} runs the agent: {@code Episode.run(agent, body, …)}.
+ * needs (range sensors for the state, each sense's capability, a pose for the rotations) and
+ * names what is missing. An {@link Episode} runs the agent: {@code Episode.run(agent, body, …)}.
  *
  * <pre>{@code
  * SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
@@ -83,12 +83,29 @@ public final class LearningAgent implements EpisodicAgent {
      * @param attention     the attention pathway (salience map, winner…), or null for a
      *                      non-attentive agent
      * @param sonarBearings the range sensors' bearings in the robot frame, radians (a copy)
+     * @param installed     what each sense installed, by its name, in the spec's order
      */
-    public record Senses(Memory groundTruth, Memory sonar, AttentionPathway attention, double[] sonarBearings) {
+    public record Senses(Memory groundTruth, Memory sonar, AttentionPathway attention, double[] sonarBearings,
+            Map<String, Sense.Installed> installed) {
 
-        /** Copies the bearings. */
+        /** Copies the bearings and the map. */
         public Senses {
             sonarBearings = sonarBearings == null ? new double[0] : sonarBearings.clone();
+            installed = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(installed));
+        }
+
+        /**
+         * @param sense a sense's name, e.g. {@code "touch"}
+         * @return the memories it installed
+         * @throws IllegalArgumentException if the agent has no such sense
+         */
+        public Sense.Installed of(String sense) {
+            Sense.Installed i = installed.get(sense);
+            if (i == null) {
+                throw new IllegalArgumentException("the agent has no sense " + sense + "; it has "
+                        + installed.keySet());
+            }
+            return i;
         }
 
         /** @return a copy of the bearings */
@@ -116,16 +133,15 @@ public final class LearningAgent implements EpisodicAgent {
 
     /**
      * Assembles an agent from its spec and the body it lives in. Every setting has a default:
-     * seed 0, the spec's rewards, the thesis's behaviours, no touch or hearing, SPEC §5's
-     * inhibition of return.
+     * seed 0, the spec's rewards and senses, the thesis's behaviours, SPEC §5's inhibition of
+     * return.
      */
     public static final class Builder {
-        private final AgentSpec spec;
+        private AgentSpec spec;
         private final DifferentialDrive body;
         private long seed;
         private RewardFunction rewards;
         private final Map<String, BehaviourFactory> behaviours = new HashMap<>();
-        private TouchHearingAttention.Options touchHearing = TouchHearingAttention.Options.OFF;
         private InhibitionOfReturn ior;
 
         private Builder(AgentSpec spec, DifferentialDrive body) {
@@ -163,12 +179,29 @@ public final class LearningAgent implements EpisodicAgent {
         }
 
         /**
-         * @param options which of touch and hearing join the salience map (the body must then
-         *                implement {@link TouchAndHearing})
+         * Replaces the spec's touch and hearing senses with those the options enable: a
+         * {@link Sense.Touch} and a {@link Sense.Hearing} with the options' weights and
+         * parameters, after the other senses ({@link #build()} then needs the body's
+         * {@link io.github.conaim.robot.Bumpers} and {@link io.github.conaim.robot.Microphones}).
+         *
+         * @param options which of touch and hearing join the salience map
          * @return this builder
          */
         public Builder touchAndHearing(TouchHearingAttention.Options options) {
-            this.touchHearing = Objects.requireNonNull(options, "options");
+            Objects.requireNonNull(options, "options");
+            List<Sense> senses = new ArrayList<>();
+            for (Sense s : spec.senses()) {
+                if (!(s instanceof Sense.Touch) && !(s instanceof Sense.Hearing)) {
+                    senses.add(s);
+                }
+            }
+            if (options.touch()) {
+                senses.add(new Sense.Touch(options.touchWeight(), options.features()));
+            }
+            if (options.hearing()) {
+                senses.add(new Sense.Hearing(options.hearingWeight(), options.features()));
+            }
+            spec = spec.withSenses(senses);
             return this;
         }
 
@@ -243,6 +276,7 @@ public final class LearningAgent implements EpisodicAgent {
     private final LearnerCodelet learner;
     private final AttentionPathway attention;
     private final TouchHearingAttention touchHearing;
+    private final Senses senses;
 
     private LearningAgent(Builder b) {
         Wiring w = wire(b, true);
@@ -252,6 +286,7 @@ public final class LearningAgent implements EpisodicAgent {
         this.learner = w.learner();
         this.attention = w.senses().attention();
         this.touchHearing = w.touchHearing();
+        this.senses = w.senses();
     }
 
     /**
@@ -383,39 +418,46 @@ public final class LearningAgent implements EpisodicAgent {
         }
         SonarArray ranges = require(body, SonarArray.class, "range sensors (SonarArray)", "the learner's state");
         double[] bearings = ranges.getSonarBearings();
-        if (!spec.attentive()) {
-            if (b.touchHearing.touch() || b.touchHearing.hearing() || b.ior != null) {
-                throw new IllegalArgumentException("touch, hearing and inhibition of return need an attentive spec");
-            }
-            MemoryObject sonarMemory = mind.createMemoryObject(GetSonarCodelet.OUTPUT);
-            GetSonarCodelet getSonar = new GetSonarCodelet(ranges, GetSonarCodelet.OUTPUT);
-            getSonar.addOutput(sonarMemory);
-            mind.insertCodelet(getSonar, CyclePhase.SENSING);
-            return new Installed(new Senses(groundTruth, sonarMemory, null, bearings), null);
+        if (!spec.attentive() && b.ior != null) {
+            throw new IllegalArgumentException("inhibition of return needs an attentive spec");
         }
-        LaserScanner laser = require(body, LaserScanner.class, "a laser (LaserScanner)", "the attention pathway");
-        if (spec.attention().features().sonarCount() != bearings.length) {
+        for (Sense sense : spec.senses()) {
+            if (!sense.capability().isInstance(body)) {
+                throw missing(body, sense.name() + " (" + sense.capability().getSimpleName() + ")",
+                        "the sense " + sense.name());
+            }
+        }
+        if (spec.attentive() && spec.attention().features().sonarCount() != bearings.length) {
             throw new IllegalArgumentException("the body " + body.getClass().getName() + " has " + bearings.length
                     + " range sensors but the attention parameters expect " + spec.attention().features().sonarCount());
         }
-        AttentionPathway pathway;
-        TouchHearingAttention touchHearing = null;
-        if (b.ior == null) {
-            TouchAndHearing th = null;
-            if (b.touchHearing.touch() || b.touchHearing.hearing()) {
-                th = require(body, TouchAndHearing.class, "touch or hearing (TouchAndHearing)",
-                        "the touch and hearing maps");
-            }
-            touchHearing = TouchHearingAttention.install(mind, ranges, laser, th, spec.attention(), b.touchHearing);
-            pathway = touchHearing.pathway();
-        } else {
-            if (b.touchHearing.touch() || b.touchHearing.hearing()) {
-                throw new IllegalArgumentException("another inhibition of return with touch or hearing is not supported");
-            }
-            AttentionPathway.Readings r = AttentionPathway.installSensing(mind, ranges, laser);
-            pathway = AttentionPathway.install(mind, r.sonar(), r.laser(), spec.attention(), b.ior);
+        Map<String, Sense.Installed> installed = new LinkedHashMap<>();
+        for (Sense sense : spec.senses()) {
+            installed.put(sense.name(), sense.install(mind, body));
         }
-        return new Installed(new Senses(groundTruth, pathway.getSonarMemory(), pathway, bearings), touchHearing);
+        Memory sonar = installed.get("sonar").reading();
+        if (!spec.attentive()) {
+            return new Installed(new Senses(groundTruth, sonar, null, bearings, installed), null);
+        }
+        List<Memory> maps = new ArrayList<>();
+        List<Double> weights = new ArrayList<>();
+        for (Sense.Installed i : installed.values()) {
+            if (i.featureMap() != null) {
+                maps.add(i.featureMap());
+                weights.add(i.weight());
+            }
+        }
+        InhibitionOfReturn ior = b.ior != null ? b.ior : new ExponentialInhibitionOfReturn(spec.attention().ior());
+        AttentionPathway pathway = AttentionPathway.install(mind, sonar, installed.get("laser").reading(),
+                spec.attention(), ior, maps, weights.stream().mapToDouble(Double::doubleValue).toArray());
+        TouchHearingAttention touchHearing = TouchHearingAttention.of(pathway, featureMap(installed, "touch"),
+                featureMap(installed, "hearing"));
+        return new Installed(new Senses(groundTruth, sonar, pathway, bearings, installed), touchHearing);
+    }
+
+    private static MemoryObject featureMap(Map<String, Sense.Installed> installed, String sense) {
+        Sense.Installed i = installed.get(sense);
+        return i == null ? null : i.featureMap();
     }
 
     private static <T> T require(Object body, Class<T> capability, String what, String forWhat) {
@@ -528,14 +570,19 @@ public final class LearningAgent implements EpisodicAgent {
         return learner;
     }
 
+    /** @return the memories the agent's senses fill, as its behaviours see them */
+    public Senses senses() {
+        return senses;
+    }
+
     /** @return the attention pathway, or null for a non-attentive agent */
     public AttentionPathway attention() {
         return attention;
     }
 
     /**
-     * @return the pathway with its touch and hearing maps (none unless the builder asked for
-     *         them), or null for a non-attentive agent or one with another inhibition of return
+     * @return the pathway with the touch and hearing senses' feature maps (null maps for a sense
+     *         the spec does not list), or null for a non-attentive agent
      */
     public TouchHearingAttention touchAndHearing() {
         return touchHearing;

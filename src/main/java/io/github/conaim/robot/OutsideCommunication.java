@@ -7,7 +7,7 @@ package io.github.conaim.robot;
  * same interface.
  *
  * <p>A body that has less implements only the capabilities it has ({@link SonarArray},
- * {@link LaserScanner}, {@link PoseSensor}, {@link DifferentialDrive}, {@link TouchAndHearing});
+ * {@link LaserScanner}, {@link PoseSensor}, {@link DifferentialDrive}, {@link Bumpers}, {@link Microphones});
  * the agent builder asks for what a configuration needs and names what is missing.
  */
 public interface OutsideCommunication extends SonarArray, LaserScanner, PoseSensor, DifferentialDrive {

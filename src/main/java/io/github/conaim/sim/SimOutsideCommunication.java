@@ -1,13 +1,14 @@
 package io.github.conaim.sim;
 
 import io.github.conaim.robot.BumperReading;
+import io.github.conaim.robot.Bumpers;
+import io.github.conaim.robot.Microphones;
 import io.github.conaim.robot.Motor;
 import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.SimulatedBody;
-import io.github.conaim.robot.TouchAndHearing;
 import io.github.conaim.sim.scene.Scene;
 
 /**
@@ -15,9 +16,9 @@ import io.github.conaim.sim.scene.Scene;
  * 8 sonars, 180-ray laser, ground truth and wheels, plus the simulation side (reset, step,
  * collision). Readings are the ones sensed at the end of the last {@link #step()} or reset, so
  * reading a sensor twice within a cycle gives the same values (and never draws new noise).
- * It also has the simulated bumper ring and microphone pair ({@link TouchAndHearing}).
+ * It also has the simulated bumper ring and microphone pair ({@link Bumpers}, {@link Microphones}).
  */
-public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, TouchAndHearing {
+public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, Bumpers, Microphones {
 
     private final PioneerWorld world;
     private final Sensor<double[]> sonar;

@@ -5,10 +5,11 @@ import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
+import io.github.conaim.robot.Bumpers;
 import io.github.conaim.robot.LaserScanner;
+import io.github.conaim.robot.Microphones;
 import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.SonarArray;
-import io.github.conaim.robot.TouchAndHearing;
 import io.github.conaim.robot.codelets.GetLaserCodelet;
 import io.github.conaim.robot.codelets.GetSensorCodelet;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
@@ -88,7 +89,8 @@ public final class TouchHearingAttention {
      * Installs the pathway with the chosen senses.
      *
      * @param mind    the mind
-     * @param body    the body; must implement {@link TouchAndHearing} when a map is enabled
+     * @param body    the body; must implement {@link Bumpers} for the touch map and
+     *                {@link Microphones} for the hearing map
      * @param params  the pathway's parameters (F1, F2, IOR)
      * @param options which maps, and their weights
      * @return the pathway and the new memories
@@ -97,7 +99,8 @@ public final class TouchHearingAttention {
     public static TouchHearingAttention install(Mind mind, OutsideCommunication body, AttentionParameters params,
             Options options) {
         Objects.requireNonNull(body, "body");
-        return install(mind, body, body, body instanceof TouchAndHearing th ? th : null, params, options);
+        return install(mind, body, body, body instanceof Bumpers b ? b : null,
+                body instanceof Microphones m ? m : null, params, options);
     }
 
     /**
@@ -107,18 +110,23 @@ public final class TouchHearingAttention {
      * @param mind    the mind
      * @param ranges  the body's range sensors
      * @param scanner the body's laser
-     * @param th      the body's touch and hearing; may be null when the options enable neither
+     * @param touch   the body's bumpers; may be null when the options do not enable touch
+     * @param hearing the body's microphones; may be null when the options do not enable hearing
      * @param params  the pathway's parameters (F1, F2, IOR)
      * @param options which maps, and their weights
      * @return the pathway and the new memories
-     * @throws IllegalArgumentException if a map is enabled and {@code th} is null
+     * @throws IllegalArgumentException if a map is enabled and the body has not its capability
      */
-    public static TouchHearingAttention install(Mind mind, SonarArray ranges, LaserScanner scanner, TouchAndHearing th,
-            AttentionParameters params, Options options) {
+    public static TouchHearingAttention install(Mind mind, SonarArray ranges, LaserScanner scanner, Bumpers touch,
+            Microphones hearing, AttentionParameters params, Options options) {
         Objects.requireNonNull(options, "options");
-        if ((options.touch() || options.hearing()) && th == null) {
-            throw new IllegalArgumentException("the body " + ranges.getClass().getName() + " has no touch or hearing"
-                    + " (it does not implement TouchAndHearing)");
+        if (options.touch() && touch == null) {
+            throw new IllegalArgumentException("the body " + ranges.getClass().getName() + " has no touch"
+                    + " (it does not implement Bumpers)");
+        }
+        if (options.hearing() && hearing == null) {
+            throw new IllegalArgumentException("the body " + ranges.getClass().getName() + " has no hearing"
+                    + " (it does not implement Microphones)");
         }
         AttentionPathway.Readings readings = AttentionPathway.installSensing(mind, ranges, scanner);
         if (!options.touch() && !options.hearing()) {
@@ -134,11 +142,11 @@ public final class TouchHearingAttention {
         TouchHearingFeatureParameters f = options.features();
         if (options.touch()) {
             MemoryObject bumper = mind.createMemoryObject(BUMPER);
-            mind.insertCodelet(new GetSensorCodelet<>(th.getBumper(), bumper), CyclePhase.SENSING);
+            mind.insertCodelet(new GetSensorCodelet<>(touch.getBumper(), bumper), CyclePhase.SENSING);
             touchMap = mind.createMemoryObject(TOUCH_FEATURE_MAP);
-            double[] bearings = new double[th.getBumperSegments()];
+            double[] bearings = new double[touch.getBumperSegments()];
             for (int k = 0; k < bearings.length; k++) {
-                bearings[k] = th.getBumperSegmentBearing(k);
+                bearings[k] = touch.getBumperSegmentBearing(k);
             }
             mind.insertCodelet(new TouchFeatureMapCodelet(bumper, touchMap, bearings, f), CyclePhase.PERCEPTION);
             maps.add(touchMap);
@@ -146,7 +154,7 @@ public final class TouchHearingAttention {
         }
         if (options.hearing()) {
             MemoryObject mics = mind.createMemoryObject(MICROPHONES);
-            mind.insertCodelet(new GetSensorCodelet<>(th.getMicrophones(), mics), CyclePhase.SENSING);
+            mind.insertCodelet(new GetSensorCodelet<>(hearing.getMicrophones(), mics), CyclePhase.SENSING);
             hearingMap = mind.createMemoryObject(HEARING_FEATURE_MAP);
             mind.insertCodelet(new HearingFeatureMapCodelet(mics, hearingMap, f), CyclePhase.PERCEPTION);
             maps.add(hearingMap);
@@ -156,6 +164,19 @@ public final class TouchHearingAttention {
         AttentionPathway p = AttentionPathway.install(mind, sonar, laser, params,
                 new ExponentialInhibitionOfReturn(params.ior()), maps, w);
         return new TouchHearingAttention(p, touchMap, hearingMap);
+    }
+
+    /**
+     * Wraps a pathway whose touch and hearing maps were installed elsewhere (by an agent's
+     * senses).
+     *
+     * @param pathway the attentional pathway
+     * @param touch   the touch map's memory, or null
+     * @param hearing the hearing map's memory, or null
+     * @return the handles
+     */
+    public static TouchHearingAttention of(AttentionPathway pathway, MemoryObject touch, MemoryObject hearing) {
+        return new TouchHearingAttention(Objects.requireNonNull(pathway, "pathway"), touch, hearing);
     }
 
     /** @return the attentional pathway (maps, winners) */
