@@ -35,7 +35,7 @@ import java.util.Objects;
  * SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
  * Environment env = LearningAgent.builder(AgentSpec.thesis(true, StateMode.SALIENCE, ActionSet.GO_TO_SALIENCE), body)
  *         .buildEnvironment(700);
- * Environment.Observation o = env.reset(1L);
+ * Environment.Observation o = env.reset(1L).observation();
  * Environment.StepResult r = env.step(Action.MOVE_FORWARD);
  * }</pre>
  */
@@ -120,14 +120,14 @@ public final class Environment {
 
     private final AgentSpec spec;
     private final SimulatedBody body;
-    private final LearningAgent.Wiring w;
+    private final MindWiring.Wiring w;
     private final int maxActions;
     private int episode = -1;
     private int actions;
     private int state;
     private boolean open;
 
-    Environment(LearningAgent.Builder b, int maxActions) {
+    Environment(MindWiring.Assembly b, int maxActions) {
         if (maxActions <= 0) {
             throw new IllegalArgumentException("maxActions must be positive, got " + maxActions);
         }
@@ -137,7 +137,7 @@ public final class Environment {
         }
         this.body = sb;
         this.maxActions = maxActions;
-        this.w = LearningAgent.wire(b, false);
+        this.w = MindWiring.wire(b, false);
         this.spec = b.spec();
     }
 

@@ -20,7 +20,7 @@ import java.util.Objects;
 
 /**
  * One sense of an agent: the capability it needs from the body, what it installs in the mind,
- * and the memories it offers to state encoders and behaviours ({@link LearningAgent.Senses#of}).
+ * and the memories it offers to state encoders and behaviours ({@link Senses#of}).
  * An {@link AgentSpec} lists its senses; {@link LearningAgent.Builder#build()} refuses, by the
  * sense's name, one whose capability the body lacks, then installs each in the listed order.
  *

@@ -182,4 +182,16 @@ class EnvironmentTest {
         }
         return out;
     }
+
+    /** The class comment's example, as written there: it type-checks and starts an episode. */
+    @Test
+    void theClassCommentsExampleRuns() {
+        SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
+        Environment env = LearningAgent.builder(AgentSpec.thesis(true, StateMode.SALIENCE, ActionSet.GO_TO_SALIENCE), body)
+                .buildEnvironment(700);
+        Environment.Observation o = env.reset(1L).observation();
+        Environment.StepResult r = env.step(Action.MOVE_FORWARD);
+        assertEquals(8, o.sonar().length);
+        assertEquals(1, r.info().actions());
+    }
 }
