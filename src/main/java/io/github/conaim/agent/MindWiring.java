@@ -106,6 +106,8 @@ final class MindWiring {
         }
         StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
                 ((SonarArray) b.body()).getSonarRange());
+        stateCodelet.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
+        stateCodelet.setWinnerMemoryName(AttentionPathway.WINNER);
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         if (reads.contains(StateEncoder.Input.SALIENCE)) {
             stateCodelet.addInput(attention.getSalienceMemory());
@@ -270,6 +272,7 @@ final class MindWiring {
 
     private static RotateBehaviorCodelet rotate(RotateBehaviorCodelet c, Senses senses) {
         c.setHeadings(senses.sonarBearings());
+        c.setWinnerMemoryName(AttentionPathway.WINNER);
         c.addInput(senses.attention().getWinnerMemory());
         c.addInput(senses.groundTruth());
         return c;

@@ -1,6 +1,5 @@
 package io.github.conaim.behavior;
 
-import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.robot.SonarHeadings;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import io.github.conaim.core.Memory;
@@ -27,25 +26,19 @@ import java.util.OptionalInt;
  *
  * <p>When not chosen it writes (with evaluation 0) the command it would give if chosen now.
  *
- * <p>Inputs, besides the action: {@value AttentionPathway#WINNER}, the winner (an Integer index by default,
- * see {@link #setWinnerReader(WinnerReader)}), and {@value GroundTruthCodelet#OUTPUT}, the robot's
+ * <p>Inputs, besides the action: the winner, under the name whoever wires the codelet passes in
+ * ({@link #setWinnerMemoryName}; the agent's wiring gives the attention pathway's), an Integer
+ * index by default (see {@link #setWinnerReader(WinnerReader)}), and {@value GroundTruthCodelet#OUTPUT}, the robot's
  * {@link Pose}. A missing pose stops the wheels.
  */
 public class RotateBehaviorCodelet extends BehaviorCodelet implements EpisodeListener {
-
-    /** @deprecated the name belongs to its writer: use {@link AttentionPathway#WINNER} */
-    @Deprecated
-    public static final String WINNER_MEMORY = AttentionPathway.WINNER;
-    /** @deprecated the name belongs to its writer: use {@link GroundTruthCodelet#OUTPUT} */
-    @Deprecated
-    public static final String GROUND_TRUTH_MEMORY = GroundTruthCodelet.OUTPUT;
 
     private final HeadingController controller;
     private final TargetLatch latch;
     private final double offset;
     private WinnerReader winnerReader = WinnerReader.INDEX;
     private double[] headings = SonarHeadings.radians();
-    private String winnerName = AttentionPathway.WINNER;
+    private String winnerName;
     private String poseName = GroundTruthCodelet.OUTPUT;
     private Memory winnerMemory;
     private Memory poseMemory;
@@ -99,6 +92,10 @@ public class RotateBehaviorCodelet extends BehaviorCodelet implements EpisodeLis
 
     @Override
     protected void accessMoreMemoryObjects() {
+        if (winnerName == null) {
+            throw new IllegalStateException("codelet '" + getName() + "' reads the winner but was given no memory"
+                    + " name for it: call setWinnerMemoryName");
+        }
         winnerMemory = requireInput(winnerName);
         poseMemory = requireInput(poseName);
     }

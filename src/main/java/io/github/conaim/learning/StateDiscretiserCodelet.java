@@ -1,6 +1,5 @@
 package io.github.conaim.learning;
 
-import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
@@ -17,28 +16,23 @@ import java.util.function.Function;
  * {@value LearnerCodelet#STATE_MEMORY} memory. Run it in the LEARNING phase before the
  * {@link LearnerCodelet}, after attention.
  *
- * <p>Inputs, by name: {@value AttentionPathway#SALIENCE_MAP} (the pathway's {@link TimedMap}, or a
- * {@code double[]}, of 8 values, for {@link StateEncoder.Input#SALIENCE}),
- * {@value GetSonarCodelet#OUTPUT} (a {@code double[]} of 8 readings in metres, divided here by the
- * sonar range, for {@link StateEncoder.Input#SONAR}) and {@value AttentionPathway#WINNER} (an
- * {@link Integer}, −1 for none, for {@link StateEncoder.Input#WINNER}). Memories holding another
+ * <p>Inputs, by name: the salience map (a {@link TimedMap}, or a {@code double[]}, of 8 values,
+ * for {@link StateEncoder.Input#SALIENCE}), the range readings (a {@code double[]} of 8 readings
+ * in metres, divided here by the sonar range, for {@link StateEncoder.Input#SONAR}; by default
+ * {@value GetSonarCodelet#OUTPUT}) and the winner (an {@link Integer}, −1 for none, for
+ * {@link StateEncoder.Input#WINNER}). The salience map's and the winner's names are the
+ * pathway's, so whoever wires the codelet passes them in ({@link #setSalienceMemoryName},
+ * {@link #setWinnerMemoryName}); the agent's wiring does. Memories holding another
  * type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
  */
 public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Readings {
 
-    /** @deprecated the name belongs to its writer: use {@link AttentionPathway#SALIENCE_MAP} */
-    @Deprecated
-    public static final String SALIENCE_MAP_MEMORY = AttentionPathway.SALIENCE_MAP;
-    /** @deprecated the name belongs to its writer: use {@link GetSonarCodelet#OUTPUT} */
-    @Deprecated
-    public static final String SONAR_MEMORY = GetSonarCodelet.OUTPUT;
-
     private final StateEncoder encoder;
     private final Set<StateEncoder.Input> inputs;
     private final double sonarRange;
-    private String salienceName = AttentionPathway.SALIENCE_MAP;
+    private String salienceName;
     private String sonarName = GetSonarCodelet.OUTPUT;
-    private String winnerName = AttentionPathway.WINNER;
+    private String winnerName;
     private Function<Object, double[]> salienceReader = StateDiscretiserCodelet::asDoubles;
     private Function<Object, double[]> sonarReader = StateDiscretiserCodelet::asDoubles;
     private Memory salience;
@@ -115,16 +109,24 @@ public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Rea
         return encoder;
     }
 
+    private String named(String name, String what, String setter) {
+        if (name == null) {
+            throw new IllegalStateException("codelet '" + getName() + "' reads the " + what
+                    + " but was given no memory name for it: call " + setter);
+        }
+        return name;
+    }
+
     @Override
     public void accessMemoryObjects() {
         if (inputs.contains(StateEncoder.Input.SALIENCE)) {
-            salience = requireInput(salienceName);
+            salience = requireInput(named(salienceName, "salience map", "setSalienceMemoryName"));
         }
         if (inputs.contains(StateEncoder.Input.SONAR)) {
             sonar = requireInput(sonarName);
         }
         if (inputs.contains(StateEncoder.Input.WINNER)) {
-            winner = requireInput(winnerName);
+            winner = requireInput(named(winnerName, "winner", "setWinnerMemoryName"));
         }
         state = requireOutput(LearnerCodelet.STATE_MEMORY);
     }

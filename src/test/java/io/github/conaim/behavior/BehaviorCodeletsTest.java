@@ -74,7 +74,8 @@ class BehaviorCodeletsTest {
 
     private <T extends BehaviorCodelet> T add(T b) {
         b.addInput(action);
-        if (b instanceof RotateBehaviorCodelet) {
+        if (b instanceof RotateBehaviorCodelet r) {
+            r.setWinnerMemoryName(AttentionPathway.WINNER);
             b.addInput(winner);
             b.addInput(pose);
         }

@@ -24,6 +24,7 @@ class StateDiscretiserCodeletTest {
                 new double[] {2, 2, 1.0, 0.6, 1.1, 0.2, 2, 2});
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE_SONAR), 2.0);
+        c.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
         c.addInput(salience);
         c.addInput(sonar);
         c.addOutput(state);
@@ -53,6 +54,7 @@ class StateDiscretiserCodeletTest {
                 java.util.List.of(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0));
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE), 1.0);
+        c.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
         c.setSalienceReader(info -> ((java.util.List<?>) info).stream().mapToDouble(x -> (Double) x).toArray());
         c.addInput(salience);
         c.addOutput(state);
@@ -67,6 +69,7 @@ class StateDiscretiserCodeletTest {
         MemoryObject salience = mind.createMemoryObject(AttentionPathway.SALIENCE_MAP, "not a map");
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
         StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE), 1.0);
+        c.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
         c.addInput(salience);
         c.addOutput(state);
         mind.insertCodelet(c, CyclePhase.LEARNING);
@@ -83,5 +86,18 @@ class StateDiscretiserCodeletTest {
         e = assertThrows(CodeletFailedException.class, m2::step);
         assertTrue(e.getCause().getMessage().contains("'SONAR'"), e.getCause().getMessage());
         assertThrows(IllegalArgumentException.class, () -> new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SONAR), 0));
+    }
+
+    /** The salience map's name is the pathway's: a codelet not given it says which setter to call. */
+    @Test
+    void theSalienceMapsNameIsPassedIn() {
+        Mind mind = Mind.stepped(100);
+        mind.createMemoryObject(AttentionPathway.SALIENCE_MAP, new double[8]);
+        StateDiscretiserCodelet c = new StateDiscretiserCodelet(new StateDiscretiser(StateMode.SALIENCE), 1.0);
+        c.addOutput(mind.createMemoryObject(LearnerCodelet.STATE_MEMORY));
+        mind.insertCodelet(c, CyclePhase.LEARNING);
+        CodeletFailedException e = assertThrows(CodeletFailedException.class, mind::step);
+        assertTrue(e.getCause().getMessage().contains("no memory name for it: call setSalienceMemoryName"),
+                e.getCause().getMessage());
     }
 }

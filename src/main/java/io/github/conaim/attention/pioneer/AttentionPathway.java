@@ -63,20 +63,6 @@ import java.util.Objects;
  */
 public final class AttentionPathway {
 
-    /**
-     * Memory name: sonar readings, {@code double[8]} in metres.
-     *
-     * @deprecated the name belongs to its writer: use {@link GetSonarCodelet#OUTPUT}
-     */
-    @Deprecated
-    public static final String SONAR = GetSonarCodelet.OUTPUT;
-    /**
-     * Memory name: laser readings, {@code double[180]} in metres.
-     *
-     * @deprecated the name belongs to its writer: use {@link GetLaserCodelet#OUTPUT}
-     */
-    @Deprecated
-    public static final String LASER = GetLaserCodelet.OUTPUT;
     /** Memory name: the sonar's sensor buffer. */
     public static final String SONAR_BUFFER = "SONAR_BUFFER";
     /** Memory name: the laser's sensor buffer. */
@@ -239,7 +225,7 @@ public final class AttentionPathway {
 
     /**
      * Installs the pathway and, in the SENSING phase, the codelets that read the body's sonar and
-     * laser into memories {@value #SONAR} and {@value #LASER}.
+     * laser into memories {@value GetSonarCodelet#OUTPUT} and {@value GetLaserCodelet#OUTPUT}.
      *
      * @param mind   the mind
      * @param body   the body whose sensors are read every cycle
@@ -255,15 +241,15 @@ public final class AttentionPathway {
     /**
      * The memories the sensing codelets of {@link #installSensing} fill.
      *
-     * @param sonar memory {@value #SONAR}, the range readings in metres
-     * @param laser memory {@value #LASER}, the laser readings in metres
+     * @param sonar memory {@value GetSonarCodelet#OUTPUT}, the range readings in metres
+     * @param laser memory {@value GetLaserCodelet#OUTPUT}, the laser readings in metres
      */
     public record Readings(MemoryObject sonar, MemoryObject laser) {
     }
 
     /**
      * Installs, in the SENSING phase, the codelets that read a body's range sensors and laser into
-     * memories {@value #SONAR} and {@value #LASER}: the pathway's inputs.
+     * memories {@value GetSonarCodelet#OUTPUT} and {@value GetLaserCodelet#OUTPUT}: the pathway's inputs.
      *
      * @param mind  the mind
      * @param sonar the body's range sensors
