@@ -1,6 +1,6 @@
 package io.github.conaim.attention;
 
-import io.github.conaim.core.Codelet;
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.sensory.TimedMap;
@@ -24,7 +24,7 @@ import java.util.Objects;
  * </ol>
  * A run with no salience map yet writes nothing.
  */
-public class DecisionMakingCodelet extends Codelet {
+public class DecisionMakingCodelet extends BoundCodelet {
 
     private final Memory salience;
     private final MemoryObject attentional;
@@ -59,16 +59,6 @@ public class DecisionMakingCodelet extends Codelet {
         addOutput(attentional);
         addOutput(winners);
         addOutput(winner);
-    }
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts
     }
 
     @Override

@@ -1,6 +1,6 @@
 package io.github.conaim.attention;
 
-import io.github.conaim.core.Codelet;
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.sensory.TimedMap;
@@ -15,7 +15,7 @@ import java.util.Objects;
  * An attentional memory that is still empty counts as all ones (M before the first cycle).
  * A run with no combined map yet writes nothing.
  */
-public class SalienceMapCodelet extends Codelet {
+public class SalienceMapCodelet extends BoundCodelet {
 
     private final Memory combined;
     private final Memory attentional;
@@ -40,16 +40,6 @@ public class SalienceMapCodelet extends Codelet {
         addInput(combined);
         addInput(attentional);
         addOutput(salience);
-    }
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts
     }
 
     @Override

@@ -1,5 +1,6 @@
 package io.github.conaim.sensory;
 
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
@@ -14,7 +15,7 @@ import java.util.Objects;
  *
  * <p>A run in which some feature map memory is still empty writes nothing.
  */
-public abstract class CombinedFeatureMapCodelet extends Codelet {
+public abstract class CombinedFeatureMapCodelet extends BoundCodelet {
 
     private final Memory[] featureMaps;
     private final TimedMap[] current;
@@ -51,16 +52,6 @@ public abstract class CombinedFeatureMapCodelet extends Codelet {
      * @param out  the combined map to fill
      */
     protected abstract void combine(TimedMap[] maps, double[] out);
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts
-    }
 
     @Override
     public void proc() {

@@ -1,5 +1,6 @@
 package io.github.conaim.sensory;
 
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
@@ -15,7 +16,7 @@ import java.util.Objects;
  * <p>The output array handed to {@code computeFeatures} is reused from run to run; the map
  * written to memory is a copy, so readers never see a half-computed map.
  */
-public abstract class FeatureMapCodelet extends Codelet {
+public abstract class FeatureMapCodelet extends BoundCodelet {
 
     private final MemoryObject featureMap;
     private final double[] scratch;
@@ -45,16 +46,6 @@ public abstract class FeatureMapCodelet extends Codelet {
      * @return true to publish {@code out}, false when the inputs hold nothing yet
      */
     protected abstract boolean computeFeatures(double[] out);
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts: the threshold stays at 0
-    }
 
     @Override
     public void proc() {

@@ -1,5 +1,6 @@
 package io.github.conaim.sensory;
 
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
@@ -18,7 +19,7 @@ import java.util.Objects;
  *
  * @param <T> the reading's type
  */
-public class SensorBufferCodelet<T> extends Codelet {
+public class SensorBufferCodelet<T> extends BoundCodelet {
 
     /** SPEC §5: snapshots kept by default. */
     public static final int DEFAULT_CAPACITY = 50;
@@ -59,16 +60,6 @@ public class SensorBufferCodelet<T> extends Codelet {
      */
     public static SensorBufferCodelet<double[]> ofRanges(Memory sensor, MemoryObject bufferMemory, int capacity) {
         return new SensorBufferCodelet<>(sensor, bufferMemory, double[].class, SnapshotCopier.DOUBLE_ARRAY, capacity);
-    }
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts: the threshold stays at 0
     }
 
     @Override

@@ -1,6 +1,6 @@
 package io.github.conaim.attention.pioneer;
 
-import io.github.conaim.core.Codelet;
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import java.util.Objects;
@@ -10,7 +10,7 @@ import java.util.Objects;
  * every run, weight 1 towards the sonar with the longest reading, 0 elsewhere. A run whose sonar
  * memory holds nothing writes nothing.
  */
-final class FreeSpaceGoalCodelet extends Codelet {
+final class FreeSpaceGoalCodelet extends BoundCodelet {
 
     private final Memory sonar;
     private final MemoryObject goal;
@@ -23,16 +23,6 @@ final class FreeSpaceGoalCodelet extends Codelet {
         setName("FreeSpaceGoal");
         addInput(sonar);
         addOutput(goal);
-    }
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts
     }
 
     /** @throws IllegalStateException naming the sonar memory when it holds no {@code double[count]} */

@@ -1,6 +1,6 @@
 package io.github.conaim.cst.attention;
 
-import io.github.conaim.core.Codelet;
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Memory;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.sensory.TimedMap;
@@ -13,7 +13,7 @@ import java.util.Objects;
  * {@link io.github.conaim.attention.SalienceMapCodelet} can read as its combined map. A run in
  * which the map memory holds nothing writes nothing.
  */
-public class RowToTimedMapCodelet extends Codelet {
+public class RowToTimedMapCodelet extends BoundCodelet {
 
     private final Memory row;
     private final MemoryObject out;
@@ -35,16 +35,6 @@ public class RowToTimedMapCodelet extends Codelet {
         setName("RowToTimedMap[" + row.getName() + "]");
         addInput(row);
         addOutput(out);
-    }
-
-    @Override
-    public void accessMemoryObjects() {
-        // bound at construction
-    }
-
-    @Override
-    public void calculateActivation() {
-        // always acts
     }
 
     /**

@@ -1,5 +1,6 @@
 package io.github.conaim.piaget.design;
 
+import io.github.conaim.core.BoundCodelet;
 import io.github.conaim.core.Codelet;
 import io.github.conaim.core.CyclePhase;
 import java.util.Objects;
@@ -11,7 +12,7 @@ import java.util.Objects;
  * and 7.2) before the real codelets are wired; a {@link DeclaredDeployment} is made of these.
  * It is a real {@link Codelet}: a stepped mind runs it, and it counts its runs.
  */
-public final class DeclaredCodelet extends Codelet {
+public final class DeclaredCodelet extends BoundCodelet {
 
     private final CyclePhase phase;
     private final ConaimModule module;
@@ -44,16 +45,8 @@ public final class DeclaredCodelet extends Codelet {
     }
 
     /** Nothing to bind: the memories were wired when it was declared. */
-    @Override
-    public void accessMemoryObjects() {
-        // the declared structure has no behaviour
-    }
 
     /** Leaves the activation at 0, which meets the default threshold 0, so it runs every cycle. */
-    @Override
-    public void calculateActivation() {
-        // the declared structure has no behaviour
-    }
 
     /** Does nothing but count the run. */
     @Override
