@@ -46,6 +46,108 @@ class ArchitectureTest {
             Map.entry("app", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
                     "agent", "piaget", "experiment")));
 
+    /**
+     * The finer rules, between subpackages: a package (with its subpackages) → packages it must
+     * not use (with theirs), the forbidden package's own files excepted. The generic layers do not
+     * know their Pioneer instances, the learner and the behaviours get the pathway's memory names
+     * from the wiring, the robot's capabilities know neither their codelets nor the replay, the
+     * reports do not know the command line.
+     */
+    static final Map<String, Set<String>> FORBIDDEN = Map.ofEntries(
+            Map.entry("core", Set.of("core.io")),
+            Map.entry("robot", Set.of("robot.codelets", "robot.replay")),
+            Map.entry("sensory", Set.of("sensory.pioneer")),
+            Map.entry("attention", Set.of("attention.pioneer")),
+            Map.entry("learning", Set.of("attention.pioneer")),
+            Map.entry("behavior", Set.of("attention.pioneer")),
+            Map.entry("agent", Set.of("experiment", "app")),
+            Map.entry("piaget", Set.of("piaget.design")),
+            Map.entry("app.report", Set.of("app.cli")),
+            Map.entry("app.designdoc", Set.of("app.cli")));
+
+    private static final Pattern QUALIFIED = Pattern.compile(
+            "\\bio\\.github\\.conaim\\.((?:[a-z][a-z0-9_]*\\.)*[a-z][a-z0-9_]*)\\.(?:[A-Z]|\\*)");
+
+    @Test
+    void noSubpackageUsesWhatTheFinerRulesForbid() throws IOException {
+        List<String> violations = new ArrayList<>();
+        try (Stream<Path> files = Files.walk(SOURCES)) {
+            for (Path file : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java"))::iterator) {
+                Path dir = SOURCES.relativize(file).getParent();
+                if (dir == null) {
+                    continue;
+                }
+                String pkg = dir.toString().replace(java.io.File.separatorChar, '.');
+                for (String used : packagesReferenced(read(file))) {
+                    String rule = forbiddenBy(pkg, used);
+                    if (rule != null) {
+                        violations.add(file + ": " + rule);
+                    }
+                }
+            }
+        }
+        assertEquals(List.of(), violations, "subpackage dependencies");
+    }
+
+    /** @return the rule a use breaks, or null when it breaks none */
+    static String forbiddenBy(String pkg, String used) {
+        for (Map.Entry<String, Set<String>> e : FORBIDDEN.entrySet()) {
+            if (!within(pkg, e.getKey())) {
+                continue;
+            }
+            for (String no : e.getValue()) {
+                if (within(used, no) && !within(pkg, no)) {
+                    return e.getKey() + " must not use " + no + " (" + pkg + " uses " + used + ")";
+                }
+            }
+        }
+        return null;
+    }
+
+    private static boolean within(String pkg, String prefix) {
+        return pkg.equals(prefix) || pkg.startsWith(prefix + ".");
+    }
+
+    /** The full packages of the classes a source file's code names, its own package line excluded. */
+    static Set<String> packagesReferenced(String source) {
+        String code = stripCommentsAndStrings(source).replaceFirst("(?m)^\\s*package\\s+[\\w.]+\\s*;", "");
+        Set<String> used = new TreeSet<>();
+        Matcher m = QUALIFIED.matcher(code);
+        while (m.find()) {
+            used.add(m.group(1));
+        }
+        return used;
+    }
+
+    /** The agent builds environments; the environment and the wiring they share know no agent. */
+    @Test
+    void theEnvironmentAndTheWiringDoNotUseTheLearningAgent() {
+        for (String f : List.of("Environment.java", "MindWiring.java")) {
+            String code = stripCommentsAndStrings(read(SOURCES.resolve("agent").resolve(f)));
+            assertTrue(!code.matches("(?s).*\\bLearningAgent\\b.*"), f + " uses LearningAgent");
+        }
+        assertTrue(stripCommentsAndStrings(read(SOURCES.resolve("agent").resolve("LearningAgent.java")))
+                .contains("new Environment("), "the check looks at the right files");
+    }
+
+    @Test
+    void theFinerRulesSeeSubpackages() {
+        String src = "package io.github.conaim.learning;\n"
+                + "import io.github.conaim.attention.pioneer.AttentionPathway;\n"
+                + "import io.github.conaim.core.io.*;\n"
+                + "/** {@link io.github.conaim.sim.World} */\n"
+                + "class X { Object o = io.github.conaim.robot.codelets.GetSonarCodelet.OUTPUT; }\n";
+        assertEquals(Set.of("attention.pioneer", "core.io", "robot.codelets"), packagesReferenced(src));
+        assertEquals("learning must not use attention.pioneer (learning uses attention.pioneer)",
+                forbiddenBy("learning", "attention.pioneer"));
+        assertEquals(null, forbiddenBy("attention.pioneer", "attention.pioneer"), "a package uses itself");
+        assertEquals(null, forbiddenBy("attention.pioneer", "attention"), "the instance uses the generic layer");
+        assertTrue(forbiddenBy("attention", "attention.pioneer") != null, "but not the other way");
+        assertTrue(forbiddenBy("agent", "experiment.piaget") != null, "a subpackage of a forbidden one is forbidden");
+        assertTrue(forbiddenBy("robot.replay", "robot.codelets") != null, "a rule covers the subpackages too");
+        assertEquals(null, forbiddenBy("sim", "robot.codelets"), "and only them");
+    }
+
     private static final Pattern REFERENCE = Pattern.compile("\\bio\\.github\\.conaim\\.([a-z][a-z0-9_]*)\\b");
 
     @Test
