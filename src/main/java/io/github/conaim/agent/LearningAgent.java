@@ -24,9 +24,10 @@ import java.util.Map;
 import java.util.Objects;
 
 /**
- * The learning agent of thesis Fig. 7.2, wired in a stepped {@link Mind} around one body. This is
- * the one place a mind is assembled (the EXP01–06 agents, the Piagetian agents and the
- * validation robot are configurations of its {@link Builder}); read it top to bottom:
+ * The learning agent of thesis Fig. 7.2, wired in a stepped {@link Mind} around one body. Its
+ * {@link Builder} assembles every agent's mind (the EXP01–06 agents, the Piagetian agents, the
+ * validation robot and the {@link Environment} are configurations of it; the package's
+ * {@code MindWiring} does the wiring, top to bottom):
  * <ol>
  *   <li>SENSING: the pose, when the body has one ({@link PoseSensor}), then the spec's
  *       {@link AgentSpec#senses()} in their order ({@link Sense}: sonar, laser, touch, hearing or

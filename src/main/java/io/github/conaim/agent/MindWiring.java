@@ -28,6 +28,7 @@ import io.github.conaim.learning.TabularLearner;
 import io.github.conaim.learning.ThesisAction;
 import io.github.conaim.robot.DifferentialDrive;
 import io.github.conaim.robot.PoseSensor;
+import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.robot.SonarArray;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import java.util.ArrayList;
@@ -179,6 +180,11 @@ final class MindWiring {
     static Installed installSenses(Mind mind, Assembly b, boolean readPose, boolean needsPose) {
         AgentSpec spec = b.spec();
         DifferentialDrive body = b.body();
+        if (body instanceof SimulatedBody sb && sb.cyclePeriodMs().isPresent()
+                && sb.cyclePeriodMs().getAsInt() != spec.cyclePeriodMs()) {
+            throw new IllegalArgumentException("the body steps " + sb.cyclePeriodMs().getAsInt()
+                    + " ms per cycle but the spec's cycle period is " + spec.cyclePeriodMs() + " ms");
+        }
         Memory groundTruth = null;
         if (readPose && body instanceof PoseSensor pose) {
             MemoryObject m = mind.createMemoryObject(GroundTruthCodelet.OUTPUT);

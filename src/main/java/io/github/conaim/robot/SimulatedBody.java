@@ -1,5 +1,7 @@
 package io.github.conaim.robot;
 
+import java.util.OptionalInt;
+
 /**
  * The simulation-control side of a simulated body: reset to a pose, step, and collision. It
  * drives at least two wheels; its senses are the other capabilities it implements.
@@ -22,4 +24,14 @@ public interface SimulatedBody extends DifferentialDrive, Steppable {
 
     /** @return true once the attentive robot has collided since the last reset (SPEC §3) */
     boolean isCollided();
+
+    /**
+     * The simulated time one {@link #step()} advances: one cognitive cycle of the mind that drives
+     * the body. An agent built on a body that reports it must have the same cycle period.
+     *
+     * @return the period in ms, or empty when the body does not fix it (the default)
+     */
+    default OptionalInt cyclePeriodMs() {
+        return OptionalInt.empty();
+    }
 }

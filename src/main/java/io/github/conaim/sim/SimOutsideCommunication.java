@@ -10,6 +10,7 @@ import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.sim.scene.Scene;
+import java.util.OptionalInt;
 
 /**
  * The dyn4j world as the mind's {@code OutsideCommunication} (thesis §6.5): the attentive Pioneer's
@@ -131,6 +132,12 @@ public final class SimOutsideCommunication implements OutsideCommunication, Simu
     public boolean step() {
         world.step();
         return true;
+    }
+
+    /** @return the world's step, its scene's {@code cyclePeriodMs} */
+    @Override
+    public OptionalInt cyclePeriodMs() {
+        return OptionalInt.of(world.scene().world().cyclePeriodMs());
     }
 
     @Override

@@ -187,4 +187,23 @@ class SenseTest {
                 () -> LearningAgent.build(spec, new LearningAgentBuilderTest.FiveRangeBody(), 1L));
         assertTrue(cold.getMessage().contains("warmth (Thermometer)"), cold.getMessage());
     }
+
+    /** The simulated world reports its step; an agent with another cycle period is refused in one line. */
+    @Test
+    void theBodysCyclePeriodMustBeTheSpecs() {
+        io.github.conaim.sim.scene.Scene scene = new SceneLoader().loadStandard("static");
+        io.github.conaim.sim.scene.WorldSettings w = scene.world();
+        SimOutsideCommunication fifty = SimOutsideCommunication.of(scene.withWorld(
+                new io.github.conaim.sim.scene.WorldSettings(50, w.subSteps(), w.sonarNoiseStd(), w.laserNoiseStd())));
+        assertEquals(java.util.OptionalInt.of(50), fifty.cyclePeriodMs());
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> LearningAgent.build(SALIENCE_AGENT, fifty, 1L));
+        assertEquals("the body steps 50 ms per cycle but the spec's cycle period is 100 ms", e.getMessage());
+        LearningAgent agreeing = LearningAgent.build(SALIENCE_AGENT.withCyclePeriodMs(50), fifty, 1L);
+        long before = agreeing.mind().getClock().millis();
+        agreeing.mind().step();
+        assertEquals(50, agreeing.mind().getClock().millis() - before, "one cycle is the body's 50 ms");
+        assertEquals(java.util.OptionalInt.empty(), new LearningAgentBuilderTest.FiveRangeBody().cyclePeriodMs(),
+                "a body of one's own need not fix it");
+    }
 }
