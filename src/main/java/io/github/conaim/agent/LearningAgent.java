@@ -58,7 +58,6 @@ public final class LearningAgent implements EpisodicAgent {
     /** Memory the ground-truth codelet writes. */
     public static final String GROUND_TRUTH = GroundTruthCodelet.OUTPUT;
 
-
     /**
      * Assembles an agent from its spec and the body it lives in. Every setting has a default:
      * seed 0, the spec's rewards and senses, the thesis's behaviours, SPEC §5's inhibition of

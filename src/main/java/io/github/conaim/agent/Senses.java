@@ -11,8 +11,8 @@ import java.util.Map;
  * What a behaviour of one's own can read: the memories the agent's senses fill.
  *
  * @param groundTruth   the pose memory, or null when the body has no {@link PoseSensor}
- * @param sonar         the range readings memory ({@code double[]}, metres), or null when the
- *                      agent reads no range sensors
+ * @param sonar         the range readings memory ({@code double[]}, metres): the sonar sense's
+ *                      reading
  * @param attention     the attention pathway (salience map, winner…), or null for a
  *                      non-attentive agent
  * @param sonarBearings the range sensors' bearings in the robot frame, radians (a copy)
