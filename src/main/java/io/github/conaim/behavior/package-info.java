@@ -5,11 +5,13 @@
  * evaluation 1 when the learner chose it; the {@link io.github.conaim.behavior.WheelsCommandCodelet}
  * applies the container's MAX choice to the body's {@link io.github.conaim.robot.Motor}s.
  *
- * <p>Wiring in a stepped mind (memory names are the classes' constants):
+ * <p>Wiring in a stepped mind (memory names are the classes' constants; the winner's is the
+ * attention pathway's, which this package does not know, so the wiring passes it in):
  * <pre>{@code
  * MemoryObject action = mind.createMemoryObject(LearnerCodelet.ACTION_MEMORY);
  * WheelsContainer wheels = WheelsContainer.create(mind);
  * RotateTowardsWinnerCodelet rotate = new RotateTowardsWinnerCodelet();
+ * rotate.setWinnerMemoryName(winner.getName());
  * rotate.addInput(action); rotate.addInput(winner); rotate.addInput(groundTruth); rotate.addOutput(wheels);
  * learner.addEpisodeListener(rotate);
  * mind.insertCodelet(rotate, CyclePhase.BEHAVIOR);
