@@ -1,23 +1,25 @@
 package io.github.conaim.sim;
 
 import io.github.conaim.robot.BumperReading;
+import io.github.conaim.robot.Bumpers;
+import io.github.conaim.robot.Microphones;
 import io.github.conaim.robot.Motor;
 import io.github.conaim.robot.OutsideCommunication;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.SimulatedBody;
-import io.github.conaim.robot.TouchAndHearing;
 import io.github.conaim.sim.scene.Scene;
+import java.util.OptionalInt;
 
 /**
  * The dyn4j world as the mind's {@code OutsideCommunication} (thesis §6.5): the attentive Pioneer's
  * 8 sonars, 180-ray laser, ground truth and wheels, plus the simulation side (reset, step,
  * collision). Readings are the ones sensed at the end of the last {@link #step()} or reset, so
  * reading a sensor twice within a cycle gives the same values (and never draws new noise).
- * It also has the simulated bumper ring and microphone pair ({@link TouchAndHearing}).
+ * It also has the simulated bumper ring and microphone pair ({@link Bumpers}, {@link Microphones}).
  */
-public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, TouchAndHearing {
+public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, Bumpers, Microphones {
 
     private final PioneerWorld world;
     private final Sensor<double[]> sonar;
@@ -130,6 +132,12 @@ public final class SimOutsideCommunication implements OutsideCommunication, Simu
     public boolean step() {
         world.step();
         return true;
+    }
+
+    /** @return the world's step, its scene's {@code cyclePeriodMs} */
+    @Override
+    public OptionalInt cyclePeriodMs() {
+        return OptionalInt.of(world.scene().world().cyclePeriodMs());
     }
 
     @Override
