@@ -373,6 +373,21 @@ public class MemoryContainer implements Memory {
     }
 
     /**
+     * Under the container's monitor: forgets a kept random choice and picks the memory at
+     * {@code index} as the last one written.
+     *
+     * @return the memory, or null for an index past the end (not strict)
+     */
+    private synchronized Memory target(int index) {
+        kept = null;
+        Memory m = at(index);
+        if (m != null) {
+            last = m;
+        }
+        return m;
+    }
+
+    /**
      * Sets the information of the memory at {@code index}. When that memory is itself a
      * container, the same index is used inside it, as CST does. A kept random choice is forgotten.
      * An index past the end is ignored as in CST (logged at WARN), or throws when
@@ -383,14 +398,9 @@ public class MemoryContainer implements Memory {
      * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
     public void setI(Object info, int index) {
-        Memory m;
-        synchronized (this) {
-            kept = null;
-            m = at(index);
-            if (m == null) {
-                return;
-            }
-            last = m;
+        Memory m = target(index);
+        if (m == null) {
+            return;
         }
         // observers are told outside the container's monitor
         if (m instanceof MemoryContainer) {
@@ -410,14 +420,9 @@ public class MemoryContainer implements Memory {
      * @throws IndexOutOfBoundsException if {@code index} is negative, or past the end when strict
      */
     public void setI(Object info, Double evaluation, int index) {
-        Memory m;
-        synchronized (this) {
-            kept = null;
-            m = at(index);
-            if (m == null) {
-                return;
-            }
-            last = m;
+        Memory m = target(index);
+        if (m == null) {
+            return;
         }
         // observers are told outside the container's monitor
         if (m instanceof MemoryContainer) {

@@ -37,39 +37,19 @@ public enum Profile {
      * learner (e = 1 − ε), turns in place at ±4 rad/s, |ω| ≤ 7.07 rad/s, the thesis's rewards and
      * γ, no collision reward.
      */
-    THESIS(Map.of("learner", LearnerSemantics.CST.name(),
-            "turnLeftWheels", new double[] {-4, 4},
-            "turnRightWheels", new double[] {4, -4},
-            "rotateMaxAngularSpeed", 7.07), null),
+    THESIS(thesisPick(), null),
     /**
      * Setting t7 of the confirmatory study, its rule's first for the attentional encoders (beyond
      * the thesis): the CST learner, turns in place at ±4 rad/s, |ω| ≤ 7.07 rad/s, γ 0.99, rewards
      * forward 1, turn 0, do nothing −0.1, collision −50, and 2 for each new 0.25 m cell.
      */
-    ATTENTIVE(Map.of("learner", LearnerSemantics.CST.name(),
-            "turnLeftWheels", new double[] {-4, 4},
-            "turnRightWheels", new double[] {4, -4},
-            "rotateMaxAngularSpeed", 7.07,
-            "gamma", 0.99,
-            "rewardTurn", 0.0,
-            "rewardDoNothing", -0.1,
-            "rewardCollision", -50.0,
-            "rewardNovelty", 2.0), null),
+    ATTENTIVE(attentivePick(), null),
     /**
      * {@link #ATTENTIVE} with the top-down map towards the most free space at weight 1 (beyond the
      * thesis; an exploratory follow-up of the confirmatory study, selected on seeds 1–5 in
      * docs/study-topdown.md and run on the held-out seeds 101–110 in docs/study-topdown-heldout.md).
      */
-    ATTENTIVE_TOP_DOWN(Map.of("learner", LearnerSemantics.CST.name(),
-            "turnLeftWheels", new double[] {-4, 4},
-            "turnRightWheels", new double[] {4, -4},
-            "rotateMaxAngularSpeed", 7.07,
-            "gamma", 0.99,
-            "rewardTurn", 0.0,
-            "rewardDoNothing", -0.1,
-            "rewardCollision", -50.0,
-            "rewardNovelty", 2.0,
-            "topDownWeight", 1.0), null),
+    ATTENTIVE_TOP_DOWN(plus(attentivePick(), Map.of("topDownWeight", 1.0)), null),
     /** CST's learner, otherwise the thesis's stated values (and the SPEC's where it states none). */
     CST_THESIS(Map.of("learner", LearnerSemantics.CST.name()),
             "profile 'cst-thesis' is deprecated: use 'thesis' (the confirmatory study's pick); 'cst-thesis' keeps"
@@ -97,6 +77,29 @@ public enum Profile {
 
     /** The profiles a plain {@code reproduce} runs, side by side: the default, the thesis's, the SPEC's. */
     public static final List<Profile> MAIN_JOB = List.of(ATTENTIVE, THESIS, SPEC);
+
+    /** Setting t4 of the confirmatory study: the CST learner, turns in place, the wheels' rotation limit. */
+    private static Map<String, Object> thesisPick() {
+        return Map.of("learner", LearnerSemantics.CST.name(),
+                "turnLeftWheels", new double[] {-4, 4},
+                "turnRightWheels", new double[] {4, -4},
+                "rotateMaxAngularSpeed", 7.07);
+    }
+
+    /** Setting t7: t4's values, γ 0.99, forward-only rewards, collision −50 and the novelty term. */
+    private static Map<String, Object> attentivePick() {
+        return plus(thesisPick(), Map.of("gamma", 0.99,
+                "rewardTurn", 0.0,
+                "rewardDoNothing", -0.1,
+                "rewardCollision", -50.0,
+                "rewardNovelty", 2.0));
+    }
+
+    private static Map<String, Object> plus(Map<String, Object> a, Map<String, Object> b) {
+        Map<String, Object> out = new java.util.LinkedHashMap<>(a);
+        out.putAll(b);
+        return java.util.Collections.unmodifiableMap(out);
+    }
 
     private final Map<String, Object> overrides;
     private final String deprecation;
