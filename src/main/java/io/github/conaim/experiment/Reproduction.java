@@ -76,6 +76,11 @@ public final class Reproduction {
         RunResult r;
         double wall;
         try (ResultsLock lock = ResultsLock.acquire(dir)) {
+            if (ResultsStore.isComplete(dir)) { // another run finished it while this one waited for the lock
+                requireSameParameters(job, dir);
+                listener.skipped(job);
+                return null;
+            }
             int left = io.github.conaim.core.io.AtomicFiles.removeLeftovers(dir)
                     + io.github.conaim.core.io.AtomicFiles.removeLeftovers(checkpoints);
             if (left > 0) {
@@ -109,7 +114,12 @@ public final class Reproduction {
             if (ResultsStore.isComplete(dir)) {
                 requireSameParameters(job, dir);
             } else if (!resume && Files.exists(dir.resolve(CHECKPOINT_DIR).resolve(Checkpoint.MARKER))) {
-                throw interrupted(dir, true);
+                IllegalArgumentException e = interrupted(dir, true);
+                if (ResultsStore.isComplete(dir)) {
+                    requireSameParameters(job, dir); // a live run finished between the two looks
+                } else {
+                    throw e;
+                }
             }
         }
     }

@@ -68,6 +68,22 @@ class ConcurrencyTest {
         assertFalse(e.contains("remove the folder"), "never advises removing a live run: " + e);
     }
 
+    /**
+     * Runs the command once the refused runs' other workers are done. The runs here share this JVM:
+     * a refused run returns while a worker it had started still finishes its job and holds that
+     * job's lock (a separate process would end with its workers), so the command is retried while it
+     * is told busy, for at most 120 s.
+     */
+    private static CliRun afterTheirWorkers(String... args) throws InterruptedException {
+        long end = System.nanoTime() + 120_000_000_000L;
+        CliRun r = CliRun.of(args);
+        while (r.exit() == 2 && r.err().contains("is writing into this folder") && System.nanoTime() < end) {
+            Thread.sleep(200);
+            r = CliRun.of(args);
+        }
+        return r;
+    }
+
     private static void allReadable(Path root) throws IOException {
         try (Stream<Path> s = Files.walk(root)) {
             for (Path summary : s.filter(p -> p.getFileName().toString().equals(ResultsStore.SUMMARY)).toList()) {
@@ -84,7 +100,7 @@ class ConcurrencyTest {
         List<CliRun> rs = together(List.of(new String[] {"sweep", d.toString(), "--out", out, "--jobs", "1"},
                 new String[] {"sweep", d.toString(), "--out", out, "--jobs", "1"}));
         rs.forEach(ConcurrencyTest::finishedOrToldBusy);
-        CliRun last = CliRun.of("sweep", d.toString(), "--out", out, "--jobs", "1");
+        CliRun last = afterTheirWorkers("sweep", d.toString(), "--out", out, "--jobs", "1");
         assertEquals(0, last.exit(), last.err());
         CliRun status = CliRun.of("sweep", d.toString(), "--out", out, "--status");
         assertTrue(status.out().contains("2 of 2 training jobs complete"), status.out());
@@ -111,7 +127,7 @@ class ConcurrencyTest {
             "--config", cfg.toString(), "--out", out, "--no-report", "--jobs", "2", "--no-progress"};
         List<CliRun> rs = together(List.of(reproduce, reproduce.clone()));
         rs.forEach(ConcurrencyTest::finishedOrToldBusy);
-        CliRun last = CliRun.of(reproduce);
+        CliRun last = afterTheirWorkers(reproduce);
         assertEquals(0, last.exit(), last.err());
         allReadable(Path.of(out));
         assertTrue(ResultsStore.isComplete(Path.of(out, "calibrated", "EXP01-sonar", "seed-1")));
