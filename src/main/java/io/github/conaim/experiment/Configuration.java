@@ -6,21 +6,35 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * An experiment and a state mode: one of the 14 configurations of SPEC §7, or an attentive
- * experiment with an encoder beyond the thesis ({@link StateMode#beyondThesis()}).
+ * An experiment and a state mode: one of the 14 configurations of SPEC §7, or an experiment with an
+ * encoder beyond the thesis ({@link StateMode#beyondThesis()}) that it can run: any for an attentive
+ * experiment, the sonar-only ones for EXP01 and EXP04.
  *
  * @param experiment the experiment
- * @param mode       one of its state modes, or for an attentive experiment an encoder beyond the thesis
+ * @param mode       one of its state modes, or an encoder beyond the thesis it can run
  */
 public record Configuration(ExperimentId experiment, StateMode mode) {
 
     /** @throws IllegalArgumentException if the experiment is not run with that mode */
     public Configuration {
-        if (!experiment.modes().contains(mode) && !(experiment.attentive() && mode.beyondThesis())) {
+        if (!experiment.modes().contains(mode) && !beyondThesisFor(experiment, mode)) {
+            List<StateMode> beyond = new ArrayList<>();
+            for (StateMode m : StateMode.values()) {
+                if (beyondThesisFor(experiment, m)) {
+                    beyond.add(m);
+                }
+            }
             throw new IllegalArgumentException(experiment + " is not run with mode " + mode
-                    + "; its modes are " + experiment.modes()
-                    + (experiment.attentive() ? " and the encoders beyond the thesis" : ""));
+                    + "; its modes are " + experiment.modes() + " and, beyond the thesis, " + beyond);
         }
+    }
+
+    /**
+     * @return whether {@code mode} is an encoder beyond the thesis that {@code experiment} can run:
+     *         every such encoder for an attentive experiment, those that need no attention for the others
+     */
+    public static boolean beyondThesisFor(ExperimentId experiment, StateMode mode) {
+        return mode.beyondThesis() && (experiment.attentive() || !mode.needsAttention());
     }
 
     /** @return whether the configuration is one of the thesis's 14 */
@@ -41,8 +55,8 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
 
     /**
      * @return every configuration an experiment can run: per experiment, its thesis modes in SPEC
-     *         order and then, for an attentive one, the encoders beyond the thesis; the thesis's 14
-     *         keep the order of {@link #all()}
+     *         order and then the encoders beyond the thesis it can run ({@link #beyondThesisFor});
+     *         the thesis's 14 keep the order of {@link #all()}
      */
     public static List<Configuration> allWithBeyondThesis() {
         List<Configuration> out = new ArrayList<>();
@@ -50,11 +64,9 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
             for (StateMode m : e.modes()) {
                 out.add(new Configuration(e, m));
             }
-            if (e.attentive()) {
-                for (StateMode m : StateMode.values()) {
-                    if (m.beyondThesis()) {
-                        out.add(new Configuration(e, m));
-                    }
+            for (StateMode m : StateMode.values()) {
+                if (beyondThesisFor(e, m)) {
+                    out.add(new Configuration(e, m));
                 }
             }
         }
@@ -80,7 +92,8 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
             }
         }
         throw new IllegalArgumentException("unknown mode '" + text + "'; known: salience, sonar, salience-sonar"
-                + " (the thesis's), focus, focus-winner-clearance, focus-salience (beyond the thesis)");
+                + " (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest"
+                + " (beyond the thesis)");
     }
 
     @Override

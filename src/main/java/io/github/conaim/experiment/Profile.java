@@ -120,14 +120,14 @@ public enum Profile {
 
     /**
      * @param base the configurations chosen (the thesis's 14, or those of some experiments)
-     * @return {@code base}, then for each attentive experiment among them the configurations of
-     *         {@link #encodersBeyondThesis()}
+     * @return {@code base}, then for each experiment among them the configurations of
+     *         {@link #encodersBeyondThesis()} it can run ({@link Configuration#beyondThesisFor})
      */
     public List<Configuration> configurations(List<Configuration> base) {
         List<Configuration> out = new java.util.ArrayList<>(base);
         for (StateMode m : encodersBeyondThesis()) {
             for (ExperimentId e : base.stream().map(Configuration::experiment).distinct().toList()) {
-                if (e.attentive()) {
+                if (Configuration.beyondThesisFor(e, m)) {
                     out.add(new Configuration(e, m));
                 }
             }

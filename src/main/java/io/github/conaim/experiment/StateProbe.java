@@ -117,6 +117,8 @@ public final class StateProbe {
                 "winner x clearance ahead x the winner's sonar level"));
         out.add(new Probed("focus x winner salience", StateMode.FOCUS_SALIENCE, mm, false,
                 "winner x clearance ahead x the winner's salience level"));
+        out.add(new Probed("sonar sectors", StateMode.SONAR_SECTORS, mm, false, "clearance left, ahead, right"));
+        out.add(new Probed("nearest sonar", StateMode.SONAR_NEAREST, mm, false, "nearest sonar x its clearance"));
         out.add(new Probed("winner alone", shape -> new Diagnostic(shape, true), mm, false, "diagnostic"));
         out.add(new Probed("clearance ahead alone", shape -> new Diagnostic(shape, false), mm, false, "diagnostic"));
         return out;

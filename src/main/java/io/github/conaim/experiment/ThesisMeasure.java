@@ -72,6 +72,8 @@ public record ThesisMeasure(Configuration configuration, String column, List<Act
             case FOCUS -> "Focus (beyond the thesis)";
             case FOCUS_WINNER_CLEARANCE -> "Focus × winner clearance (beyond the thesis)";
             case FOCUS_SALIENCE -> "Focus × winner salience (beyond the thesis)";
+            case SONAR_SECTORS -> "Sonar sectors (beyond the thesis)";
+            case SONAR_NEAREST -> "Nearest sonar (beyond the thesis)";
         };
     }
 

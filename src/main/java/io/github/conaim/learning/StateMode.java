@@ -6,7 +6,7 @@ import java.util.Set;
 /**
  * The built-in state encoders: the thesis's three modes (§7.5, SPEC §6) and attentional encoders
  * beyond the thesis, each a {@link StateEncoder.Factory}. {@link #beyondThesis()} tells them apart.
- * With the Pioneer's 8 sonars and τ = 5 the state counts are 5^8, 5^8, 5^9, 45, 225 and 225.
+ * With the Pioneer's 8 sonars and τ = 5 the state counts are 5^8, 5^8, 5^9, 45, 225, 225, 125 and 41.
  */
 public enum StateMode implements StateEncoder.Factory {
     /** The 8 salience values, min–max normalised (eq. 7.1): 5^8 states. */
@@ -24,7 +24,18 @@ public enum StateMode implements StateEncoder.Factory {
     FOCUS_WINNER_CLEARANCE(true, EnumSet.of(StateEncoder.Input.WINNER, StateEncoder.Input.SONAR)),
     /** Beyond the thesis: {@link #FOCUS} crossed with the absolute level of the winner's salience: 225 states. */
     FOCUS_SALIENCE(true, EnumSet.of(StateEncoder.Input.WINNER, StateEncoder.Input.SONAR,
-            StateEncoder.Input.SALIENCE));
+            StateEncoder.Input.SALIENCE)),
+    /**
+     * Beyond the thesis, for any agent: the clearance levels left, ahead and right
+     * ({@link CompactSonarEncoder.Layout#SECTORS}): τ³ = 125 states.
+     */
+    SONAR_SECTORS(true, EnumSet.of(StateEncoder.Input.SONAR)),
+    /**
+     * Beyond the thesis, for any agent: the nearest sonar's index × its clearance level, or nothing
+     * in range ({@link CompactSonarEncoder.Layout#NEAREST}), the sonar's counterpart of {@link #FOCUS}:
+     * 8 × 5 + 1 = 41 states.
+     */
+    SONAR_NEAREST(true, EnumSet.of(StateEncoder.Input.SONAR));
 
     private final boolean beyondThesis;
     private final Set<StateEncoder.Input> inputs;
@@ -63,6 +74,10 @@ public enum StateMode implements StateEncoder.Factory {
                 return FocusEncoder.stateCount(FocusEncoder.Detail.WINNER_CLEARANCE, sonarCount, tau);
             case FOCUS_SALIENCE:
                 return FocusEncoder.stateCount(FocusEncoder.Detail.WINNER_SALIENCE, sonarCount, tau);
+            case SONAR_SECTORS:
+                return CompactSonarEncoder.stateCount(CompactSonarEncoder.Layout.SECTORS, sonarCount, tau);
+            case SONAR_NEAREST:
+                return CompactSonarEncoder.stateCount(CompactSonarEncoder.Layout.NEAREST, sonarCount, tau);
             default:
                 return StateDiscretiser.stateCount(this, tau, sonarCount);
         }
@@ -77,6 +92,10 @@ public enum StateMode implements StateEncoder.Factory {
                 return new FocusEncoder(FocusEncoder.Detail.WINNER_CLEARANCE, shape);
             case FOCUS_SALIENCE:
                 return new FocusEncoder(FocusEncoder.Detail.WINNER_SALIENCE, shape);
+            case SONAR_SECTORS:
+                return new CompactSonarEncoder(CompactSonarEncoder.Layout.SECTORS, shape);
+            case SONAR_NEAREST:
+                return new CompactSonarEncoder(CompactSonarEncoder.Layout.NEAREST, shape);
             default:
                 int n = shape.sonarCount();
                 StateDiscretiser d = n == StateDiscretiser.DEFAULT_DIMENSION

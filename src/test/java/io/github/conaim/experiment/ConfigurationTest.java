@@ -31,7 +31,7 @@ class ConfigurationTest {
     void aModeTheExperimentDoesNotUseIsRefused() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> new Configuration(ExperimentId.EXP01, StateMode.SALIENCE));
-        assertEquals("EXP01 is not run with mode SALIENCE; its modes are [SONAR]", e.getMessage());
+        assertEquals("EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", e.getMessage());
     }
 
     @Test
@@ -42,7 +42,7 @@ class ConfigurationTest {
         assertEquals(StateMode.SALIENCE_SONAR, Configuration.parseMode("SALIENCE_SONAR"));
         assertEquals(StateMode.SALIENCE_SONAR, Configuration.parseMode("Salience+Sonar"));
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> Configuration.parseMode("sal"));
-        assertEquals("unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience (beyond the thesis)", e.getMessage());
+        assertEquals("unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest (beyond the thesis)", e.getMessage());
     }
 
     @Test

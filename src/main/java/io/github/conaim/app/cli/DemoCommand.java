@@ -59,7 +59,7 @@ final class DemoCommand implements Callable<Integer> {
 
     @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
             description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
-                    + " EXP04, which have no other, salience for the others).")
+                    + " EXP04, salience for the others).")
     String mode;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "Seed (default ${DEFAULT-VALUE}).")
