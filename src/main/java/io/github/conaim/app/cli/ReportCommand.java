@@ -124,14 +124,7 @@ final class ReportCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         long t0 = System.nanoTime();
         ProfilesReport.Written w = ProfilesReport.write(sets, ReproduceCommand.command("report", args), out,
-                TrajectoryRenderer.discover(), (name, index, total, what) -> {
-                    if (!noProgress) {
-                        err.println(String.format(java.util.Locale.ROOT, "report: %s: figures of %s (%d/%d), %s so far",
-                                name, what, Math.min(index + 1, total), total,
-                                ProgressReporter.duration((System.nanoTime() - t0) / 1e9)));
-                        err.flush();
-                    }
-                });
+                TrajectoryRenderer.discover(), progress("report", !noProgress, err, t0));
         PrintWriter o = spec.commandLine().getOut();
         for (ReproductionReport.Written d : w.details()) {
             o.printf("wrote %s and %s in %s (from %s of %s, %d incomplete)%n", d.markdown(),
@@ -214,5 +207,24 @@ final class ReportCommand implements Callable<Integer> {
     private static String fileName(Path d) {
         Path n = d.toAbsolutePath().normalize().getFileName();
         return n == null ? "" : n.toString();
+    }
+
+    /**
+     * @param command the command's name, the lines' prefix
+     * @param show    whether to print at all
+     * @param err     where the lines go
+     * @param t0      {@link System#nanoTime()} when the command began
+     * @return a progress that prints one line per configuration whose figures are drawn
+     */
+    static io.github.conaim.app.report.ReportProgress progress(String command, boolean show, PrintWriter err, long t0) {
+        if (!show) {
+            return io.github.conaim.app.report.ReportProgress.NONE;
+        }
+        return (name, index, total, what) -> {
+            err.println(String.format(java.util.Locale.ROOT, "%s: %s: figures of %s (%d/%d), %s so far",
+                    command, name, what, Math.min(index + 1, total), total,
+                    ProgressReporter.duration((System.nanoTime() - t0) / 1e9)));
+            err.flush();
+        };
     }
 }

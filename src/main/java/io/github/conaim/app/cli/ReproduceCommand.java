@@ -187,7 +187,8 @@ final class ReproduceCommand implements Callable<Integer> {
                 sets.add(new ProfileComparison.RunSet(pr.label(), Optional.of(pr), List.of(dir.toString()),
                         ResultsStore.scan(List.of(dir))));
             }
-            ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover());
+            ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover(),
+                    ReportCommand.progress("reproduce", !options.noProgress, spec.commandLine().getErr(), System.nanoTime()));
             printWritten(stdout, w);
         }
         stdout.flush();

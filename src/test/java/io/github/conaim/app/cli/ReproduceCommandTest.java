@@ -182,6 +182,17 @@ class ReproduceCommandTest {
         assertEquals(0, again.exit(), again.err());
         assertTrue(lines(again.out()).get(0).startsWith("1 run (1 already complete) in "), again.out());
         assertTrue(again.out().contains("nothing new to write in " + out.resolve("calibrated") + ": its 1 run was already complete"), again.out());
+        assertEquals("", again.err(), "--no-progress: nothing on stderr");
+
+        // with progress: the report step tells which configuration's figures it draws, as 'report' does
+        CliRun shown = CliRun.of("reproduce", "--quick", "--only", "EXP01", "--episodes", "3", "--test-runs", "1",
+                "--out", out.toString(), "--report", md.toString(), "--profile", "calibrated", "--config",
+                RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
+        assertEquals(0, shown.exit(), shown.err());
+        List<String> drawing = shown.err().lines().filter(l -> l.startsWith("reproduce: "))
+                .map(l -> l.replaceAll(", \\S+ so far$", "")).toList();
+        assertEquals(List.of("reproduce: r.md: figures of EXP01-sonar (1/1)",
+                "reproduce: r.md: figures of the comparisons of state modes (1/1)"), drawing, shown.err());
     }
 
     @Test
