@@ -29,10 +29,6 @@ import org.knowm.xchart.style.markers.SeriesMarkers;
  */
 public final class Plots {
 
-    /** Width of the attention plot, px. */
-    public static final int WIDTH = 900;
-    /** Height of the attention plot, px. */
-    public static final int HEIGHT = 560;
     /** With this many seeds or fewer, each seed's curve is drawn beside the mean and its interval. */
     public static final int SEED_LINES_UP_TO = 5;
 
@@ -337,170 +333,54 @@ public final class Plots {
         line.setMarkerColor(colour);
     }
 
+    /** The most seconds of a test run an attention plot draws. */
+    static final double ATTENTION_SECONDS = 120;
+
     /**
-     * The salience map and the winner over a test run: the 8 salience values as 8 stacked rows
-     * (row i drawn between i − 0.45 and i + 0.45, scaled by the run's largest salience) and the
-     * winner's index as a step line across them (absent where there is no winner).
+     * The salience map and the winner over a test run, as a raster ({@link MapRaster}): one row per
+     * sonar direction, each cell coloured by its salience from white at 0 to dark at the run's
+     * largest value (negative values white), the winner of each cycle marked by a black bar in its
+     * row; the first {@value #ATTENTION_SECONDS} s of the run, in strips of 30 s.
      *
      * @param title the chart's title
      * @param trace the samples of the run, in time order (at least one)
-     * @param png   the file to write
+     * @param png   the file to write (and its SVG beside it)
      */
     public static void attention(String title, List<AttentionSample> trace, Path png) {
-        Plotting.require();
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("an attention plot needs at least one sample");
         }
-        int n = trace.size();
-        double max = 0;
-        for (AttentionSample s : trace) {
-            for (int i = 0; i < AttentionSample.SIZE; i++) {
-                max = Math.max(max, s.salience(i));
+        MapRaster.draw(title, new MapRaster.Trace() {
+            @Override
+            public int samples() {
+                return trace.size();
             }
-        }
-        double scale = max > 0 ? 0.9 / max : 0;
-        double[] t = new double[n];
-        for (int k = 0; k < n; k++) {
-            t[k] = trace.get(k).tMs() / 1000.0;
-        }
-        XYChart chart = new XYChartBuilder().width(WIDTH).height(HEIGHT).title(title)
-                .xAxisTitle(String.format(java.util.Locale.ROOT,
-                        "simulated time, s (row height: salience, full row = %.3g)", max))
-                .yAxisTitle("sonar index (0 = +90° left ... 7 = -90° right)").build();
-        style(chart.getStyler());
-        chart.getStyler().setLegendPosition(Styler.LegendPosition.OutsideS);
-        chart.getStyler().setLegendLayout(Styler.LegendLayout.Horizontal);
-        chart.getStyler().setYAxisMin(-0.6);
-        chart.getStyler().setYAxisMax(AttentionSample.SIZE - 0.4);
-        chart.getStyler().setYAxisDecimalPattern("0");
-        chart.getStyler().setYAxisTickMarkSpacingHint(20);
-        for (int i = 0; i < AttentionSample.SIZE; i++) {
-            double[] top = new double[n];
-            for (int k = 0; k < n; k++) {
-                top[k] = i - 0.45 + scale * trace.get(k).salience(i);
-            }
-            row(chart, "salience " + i, t, top, i - 0.45, PALETTE[i % PALETTE.length], 150, 0.8f);
-            chart.getSeriesMap().get("salience " + i).setShowInLegend(false); // the y axis names the rows
-        }
-        addWinner(chart, trace, t);
-        write(chart, png);
-    }
 
-    /** Most points of a row drawn: longer traces keep each stretch's least and greatest value. */
-    static final int ROW_POINTS = 1600;
-
-    /**
-     * Adds one row of a map plot: the area between {@code base} and {@code top} over {@code t},
-     * filled and outlined in {@code c}. A trace of more than {@value #ROW_POINTS} samples (more
-     * than the plot has pixels across) is drawn as its envelope: each of {@code ROW_POINTS / 2}
-     * stretches by its least and greatest value, in time order.
-     */
-    static void row(XYChart chart, String name, double[] t, double[] top, double base, Color c, int alpha,
-            float width) {
-        double[][] e = envelope(t, top, ROW_POINTS);
-        int m = e[0].length;
-        double[] px = new double[m + 2];
-        double[] py = new double[m + 2];
-        System.arraycopy(e[0], 0, px, 0, m);
-        System.arraycopy(e[1], 0, py, 0, m);
-        px[m] = e[0][m - 1];
-        py[m] = base;
-        px[m + 1] = e[0][0];
-        py[m + 1] = base;
-        XYSeries row = chart.addSeries(name, px, py);
-        row.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.PolygonArea);
-        row.setFillColor(translucent(c, alpha));
-        row.setLineColor(c);
-        row.setLineStyle(new BasicStroke(width));
-        row.setMarker(SeriesMarkers.NONE);
-    }
-
-    /** @return {x, y} of at most {@code max} points: the series itself, or each stretch's extremes */
-    static double[][] envelope(double[] x, double[] y, int max) {
-        int n = x.length;
-        if (n <= max) {
-            return new double[][] {x.clone(), y.clone()};
-        }
-        int buckets = max / 2;
-        double[] ox = new double[2 * buckets];
-        double[] oy = new double[2 * buckets];
-        int o = 0;
-        for (int b = 0; b < buckets; b++) {
-            int from = (int) ((long) b * n / buckets);
-            int to = (int) ((long) (b + 1) * n / buckets);
-            int lo = from;
-            int hi = from;
-            for (int k = from; k < to; k++) {
-                if (y[k] < y[lo]) {
-                    lo = k;
-                }
-                if (y[k] > y[hi]) {
-                    hi = k;
-                }
+            @Override
+            public int size() {
+                return AttentionSample.SIZE;
             }
-            int first = Math.min(lo, hi);
-            int second = Math.max(lo, hi);
-            ox[o] = x[first];
-            oy[o++] = y[first];
-            ox[o] = x[second];
-            oy[o++] = y[second];
-        }
-        return new double[][] {ox, oy};
-    }
 
-    /** The winner as a step line; each stretch without a winner breaks it into a new segment. */
-    private static void addWinner(XYChart chart, List<AttentionSample> trace, double[] t) {
-        int[] winners = new int[trace.size()];
-        for (int k = 0; k < winners.length; k++) {
-            winners[k] = trace.get(k).winner();
-        }
-        addWinnerLine(chart, winners, t, 1.6f);
-    }
+            @Override
+            public long tMs(int k) {
+                return trace.get(k).tMs();
+            }
 
-    /**
-     * Adds the winner index over time as a black step line, broken where a cycle has no winner
-     * (index −1); the last winner is held until the cycle that lost it.
-     *
-     * @param winners the winner of each cycle, −1 for none
-     * @param t       the time of each cycle
-     * @param width   the line's width
-     */
-    static void addWinnerLine(XYChart chart, int[] winners, double[] t, float width) {
-        List<double[]> xs = new ArrayList<>();
-        List<double[]> ys = new ArrayList<>();
-        List<Double> x = new ArrayList<>();
-        List<Double> y = new ArrayList<>();
-        for (int k = 0; k <= winners.length; k++) {
-            boolean has = k < winners.length && winners[k] >= 0;
-            if (has) {
-                x.add(t[k]);
-                y.add((double) winners[k]);
+            @Override
+            public double value(int k, int i) {
+                return trace.get(k).salience(i);
             }
-            if (!has && !x.isEmpty()) {
-                if (k < winners.length) {
-                    x.add(t[k]);
-                    y.add(y.get(y.size() - 1));
-                }
-                xs.add(x.stream().mapToDouble(Double::doubleValue).toArray());
-                ys.add(y.stream().mapToDouble(Double::doubleValue).toArray());
-                x.clear();
-                y.clear();
+
+            @Override
+            public int winner(int k) {
+                return trace.get(k).winner();
             }
-        }
-        for (int s = 0; s < xs.size(); s++) {
-            double[] sx = xs.get(s);
-            double[] sy = ys.get(s);
-            if (sx.length == 1) {
-                sx = new double[] {sx[0], sx[0]};
-                sy = new double[] {sy[0], sy[0]};
+
+            @Override
+            public int marked(int k) {
+                return -1;
             }
-            XYSeries w = chart.addSeries(s == 0 ? "winner" : "winner " + s, sx, sy);
-            w.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Step);
-            w.setLineColor(Color.BLACK);
-            w.setLineStyle(new BasicStroke(width));
-            w.setMarker(SeriesMarkers.NONE);
-            w.setShowInLegend(s == 0);
-        }
+        }, new MapRaster.Style(false, "salience map L", null, ATTENTION_SECONDS), png);
     }
 
     /**

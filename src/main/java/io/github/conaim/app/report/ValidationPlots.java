@@ -10,9 +10,6 @@ import io.github.conaim.experiment.ValidationSample;
 import io.github.conaim.experiment.ValidationSample.MapKind;
 import java.awt.BasicStroke;
 import java.awt.Color;
-import java.awt.RenderingHints;
-import java.awt.geom.Line2D;
-import java.awt.geom.Rectangle2D;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -40,13 +37,6 @@ public final class ValidationPlots {
     private ValidationPlots() {
     }
 
-    /** Seconds of the run in one strip of a map raster. */
-    static final double STRIP_S = 30;
-    private static final int ROW_H = 13;
-    private static final int PX_PER_S = 36;
-    private static final int LEFT = 64;
-    private static final int STRIP_GAP = 34;
-
     /**
      * One map over the run as a raster: time left to right in strips of {@link #STRIP_S} s stacked
      * top to bottom, one row per index (0 at the top), each cell coloured by the map's value (the
@@ -61,187 +51,58 @@ public final class ValidationPlots {
      * @param png    the file to write (and its SVG beside it)
      */
     public static void map(String title, ValidationExperiment.Result result, MapKind kind, Path png) {
-        Plotting.require();
         List<ValidationSample> trace = result.trace();
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("a map plot needs at least one sample");
         }
         int size = result.initialM().length;
         boolean centred = kind == MapKind.ATTENTIONAL;
-        // the scale: the attentional map from its lowest value through 1 to its highest, each side on
-        // its own extent; the salience map from 0 to its highest
-        double lowest = 1;
-        double highest = centred ? 1 : 0;
-        for (ValidationSample s : trace) {
-            for (int i = 0; i < size; i++) {
-                double v = s.value(kind, i);
-                if (!Double.isNaN(v)) {
-                    lowest = Math.min(lowest, v);
-                    highest = Math.max(highest, v);
-                }
+        MapRaster.draw(title, new MapRaster.Trace() {
+            @Override
+            public int samples() {
+                return trace.size();
             }
-        }
-        double below = 1 - lowest > 1e-12 ? 1 - lowest : 1;
-        double above = centred ? (highest - 1 > 1e-12 ? highest - 1 : 1) : (highest > 0 ? highest : 1);
-        long step = trace.size() > 1 ? Math.max(1, trace.get(1).tMs() - trace.get(0).tMs()) : 100;
-        double endS = (trace.get(trace.size() - 1).tMs() + step) / 1000.0;
-        int strips = Math.max(1, (int) Math.ceil(endS / STRIP_S - 1e-9));
-        double stripS = Math.min(STRIP_S, endS);
-        int plotW = (int) Math.ceil(stripS * PX_PER_S);
-        int stripH = size * ROW_H;
-        int top = 58;
-        int width = LEFT + plotW + 30;
-        int legendTop = top + strips * (stripH + STRIP_GAP) + 6;
-        int height = legendTop + 64;
-        String what = centred ? "attentional map M" : "salience map L";
-        Figures.write(png, width, height, g -> {
-            g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-            g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-            g.setColor(Color.WHITE);
-            g.fillRect(0, 0, width, height);
-            g.setColor(INK);
-            g.setFont(TITLE_FONT);
-            g.drawString(title, 16, 22);
-            g.setFont(SMALL_FONT);
-            g.setColor(GREY);
-            g.drawString("rows: sonar index, 0 = +90° (left) at the top ... " + (size - 1) + " = -90° (right);"
-                    + " time runs left to right, " + fmt(stripS) + " s per strip", 16, 40);
-            for (int st = 0; st < strips; st++) {
-                int y0 = top + st * (stripH + STRIP_GAP);
-                double t0 = st * stripS;
-                for (int k = 0; k < trace.size(); k++) {
-                    ValidationSample s = trace.get(k);
-                    double ts = s.tMs() / 1000.0;
-                    if (ts < t0 - 1e-9 || ts >= t0 + stripS - 1e-9) {
-                        continue;
-                    }
-                    double x = LEFT + (ts - t0) * PX_PER_S;
-                    double w = step / 1000.0 * PX_PER_S;
-                    for (int i = 0; i < size; i++) {
-                        double v = s.value(kind, i);
-                        g.setColor(Double.isNaN(v) ? MISSING : centred
-                                ? diverging(v < 1 ? (v - 1.0) / below : (v - 1.0) / above) : sequential(v / above));
-                        g.fill(new Rectangle2D.Double(x, y0 + i * ROW_H, w + 0.02, ROW_H));
-                    }
-                }
-                // the marks, each run of cycles with the same index as one bar
-                for (int mark = 0; mark < 2; mark++) {
-                    boolean robot = mark == 0;
-                    int runIndex = -1;
-                    double runStart = 0;
-                    double runEnd = 0;
-                    for (int k = 0; k <= trace.size(); k++) {
-                        ValidationSample s = k < trace.size() ? trace.get(k) : null;
-                        double ts = s == null ? Double.NaN : s.tMs() / 1000.0;
-                        boolean inStrip = s != null && ts >= t0 - 1e-9 && ts < t0 + stripS - 1e-9;
-                        int index = !inStrip ? -1 : robot ? s.robotIndex() : s.winner();
-                        double x = inStrip ? LEFT + (ts - t0) * PX_PER_S : 0;
-                        if (index >= 0 && index == runIndex && Math.abs(x - runEnd) < 1e-6) {
-                            runEnd = x + step / 1000.0 * PX_PER_S;
-                            continue;
-                        }
-                        if (runIndex >= 0) {
-                            g.setColor(robot ? ROBOT : Color.BLACK);
-                            g.fill(robot ? new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H, runEnd - runStart, 2.5)
-                                    : new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H + ROW_H / 2.0 - 2,
-                                            runEnd - runStart, 4));
-                        }
-                        runIndex = index;
-                        runStart = x;
-                        runEnd = x + step / 1000.0 * PX_PER_S;
-                    }
-                }
-                g.setColor(GREY);
-                g.setStroke(new BasicStroke(1f));
-                g.draw(new Rectangle2D.Double(LEFT, y0, plotW, stripH));
-                g.setFont(SMALL_FONT);
-                java.awt.FontMetrics fm = g.getFontMetrics();
-                for (int i = 0; i < size; i++) {
-                    String lab = Integer.toString(i);
-                    g.setColor(INK);
-                    g.drawString(lab, LEFT - 6 - fm.stringWidth(lab), y0 + i * ROW_H + ROW_H / 2 + fm.getAscent() / 2 - 1);
-                }
-                for (int sec = 0; sec <= (int) Math.round(stripS); sec += 5) {
-                    double x = LEFT + sec * PX_PER_S;
-                    g.setColor(INK);
-                    g.draw(new Line2D.Double(x, y0 + stripH, x, y0 + stripH + 4));
-                    String lab = fmt(t0 + sec);
-                    g.drawString(lab, (float) (x - fm.stringWidth(lab) / 2.0), y0 + stripH + 16);
-                }
+
+            @Override
+            public int size() {
+                return size;
             }
-            g.setFont(TEXT_FONT);
-            g.setColor(INK);
-            java.awt.FontMetrics fm = g.getFontMetrics();
-            String axis = "simulated time, s";
-            g.drawString(axis, LEFT + plotW / 2 - fm.stringWidth(axis) / 2, legendTop + 8);
-            // the colour bar and the marks
-            int bx = LEFT;
-            int by = legendTop + 24;
-            int bw = 220;
-            for (int k = 0; k < bw; k++) {
-                double f = (double) k / (bw - 1);
-                g.setColor(centred ? diverging(2 * f - 1) : sequential(f));
-                g.fill(new Rectangle2D.Double(bx + k, by, 1.02, 12));
+
+            @Override
+            public long tMs(int k) {
+                return trace.get(k).tMs();
             }
-            g.setColor(GREY);
-            g.draw(new Rectangle2D.Double(bx, by, bw, 12));
-            g.setFont(SMALL_FONT);
-            java.awt.FontMetrics sm = g.getFontMetrics();
-            String lo = centred ? fmt(1 - below) : "0";
-            String hi = fmt(centred ? 1 + above : above);
-            g.setColor(INK);
-            g.drawString(lo, bx, by + 26);
-            g.drawString(hi, bx + bw - sm.stringWidth(hi), by + 26);
-            if (centred) {
-                g.drawString("1", bx + bw / 2 - sm.stringWidth("1") / 2, by + 26);
+
+            @Override
+            public double value(int k, int i) {
+                return trace.get(k).value(kind, i);
             }
-            String scaleText = what + (centred ? " (blue inhibited, red excited)" : "");
-            g.drawString(scaleText, bx + bw + 10, by + 10);
-            int mx = bx + bw + 20 + sm.stringWidth(scaleText);
-            g.setColor(Color.BLACK);
-            g.fill(new Rectangle2D.Double(mx, by + 4, 22, 4));
-            g.setColor(INK);
-            g.drawString("winner", mx + 28, by + 10);
-            int rx = mx + 40 + sm.stringWidth("winner");
-            g.setColor(ROBOT);
-            g.fill(new Rectangle2D.Double(rx, by + 4, 22, 2.5));
-            g.setColor(INK);
-            g.drawString("the Braitenberg robot's direction (ground truth)", rx + 28, by + 10);
-        });
+
+            @Override
+            public int winner(int k) {
+                return trace.get(k).winner();
+            }
+
+            @Override
+            public int marked(int k) {
+                return trace.get(k).robotIndex();
+            }
+        }, new MapRaster.Style(centred, centred ? "attentional map M" : "salience map L",
+                "the Braitenberg robot's direction (ground truth)", Double.POSITIVE_INFINITY), png);
     }
 
-    private static String fmt(double v) {
-        return v == Math.rint(v) ? String.format(Locale.ROOT, "%d", (long) v) : String.format(Locale.ROOT, "%.3g", v);
-    }
+    /** Seconds of the run in one strip of a map raster. */
+    static final double STRIP_S = MapRaster.STRIP_S;
 
     /** f in [-1, 1]: blue, white at 0, red. */
     static Color diverging(double f) {
-        double x = Math.max(-1, Math.min(1, f));
-        Color end = x < 0 ? new Color(0x21, 0x66, 0xac) : new Color(0xb2, 0x18, 0x2b);
-        double a = Math.abs(x);
-        return mix(Color.WHITE, end, a);
+        return MapRaster.diverging(f);
     }
 
     /** f in [0, 1]: white to dark blue-green. */
     static Color sequential(double f) {
-        double x = Math.max(0, Math.min(1, f));
-        return x < 0.5 ? mix(Color.WHITE, new Color(0x41, 0xb6, 0xc4), x * 2)
-                : mix(new Color(0x41, 0xb6, 0xc4), new Color(0x0c, 0x2c, 0x84), (x - 0.5) * 2);
+        return MapRaster.sequential(f);
     }
-
-    private static Color mix(Color a, Color b, double f) {
-        return new Color((int) Math.round(a.getRed() + (b.getRed() - a.getRed()) * f),
-                (int) Math.round(a.getGreen() + (b.getGreen() - a.getGreen()) * f),
-                (int) Math.round(a.getBlue() + (b.getBlue() - a.getBlue()) * f));
-    }
-
-    private static final Color INK = new Color(0x22, 0x22, 0x22);
-    private static final Color GREY = new Color(0x77, 0x77, 0x77);
-    private static final Color MISSING = new Color(0xdd, 0xdd, 0xdd);
-    private static final Color ROBOT = new Color(255, 140, 0);
-    private static final java.awt.Font TITLE_FONT = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.BOLD, 15);
-    private static final java.awt.Font TEXT_FONT = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12);
-    private static final java.awt.Font SMALL_FONT = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 11);
 
     /** δ(Δ) of SPEC §5 at a real-valued Δ (the course's own method takes whole milliseconds). */
     private static double amplitude(ExponentialInhibitionOfReturn course, IorParameters ior, double d) {

@@ -20,6 +20,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import javax.imageio.ImageIO;
@@ -134,22 +135,39 @@ class PlotsTest {
     }
 
     @Test
-    void theAttentionPlotDrawsTheWinner() throws IOException {
+    void theAttentionPlotIsARasterWithTheWinnerMarked() throws IOException {
         RunResult r = SyntheticRuns.run(EXP02, 1, 3, new int[][] {{1, 2, 3}}, 300);
         Path png = dir.resolve("attention.png");
         Plots.attention("salience", r.attention(), png);
         BufferedImage img = decode(png);
-        assertEquals(Plots.WIDTH, img.getWidth());
-        assertEquals(Plots.HEIGHT, img.getHeight());
         int withWinner = pixels(img, Color.BLACK);
 
-        // the same trace without winners: the winner's black step line is gone
+        // the same trace without winners: the winner's black bars are gone
         List<AttentionSample> none = r.attention().stream()
                 .map(s -> new AttentionSample(s.tMs(), s.salience(), AttentionSample.NO_WINNER)).toList();
         Path png2 = dir.resolve("none.png");
         Plots.attention("salience", none, png2);
         int without = pixels(decode(png2), Color.BLACK);
         assertTrue(withWinner > without + 300, withWinner + " black pixels with winners, " + without + " without");
+
+        // one direction always the most salient: its row is drawn in the scale's darkest colour
+        List<AttentionSample> one = new ArrayList<>();
+        for (int k = 0; k < 300; k++) {
+            double[] m = new double[8];
+            m[5] = 2.0;
+            one.add(new AttentionSample(100L * k, m, -1));
+        }
+        Path dark = dir.resolve("dark.png");
+        Plots.attention("one", one, dark);
+        assertTrue(pixels(decode(dark), MapRaster.sequential(1)) > 500, "row 5 at the run's largest salience");
+
+        // 300 s of samples: only the first 120 s are drawn, four strips of 30 s, as 120 s of samples
+        Path longPng = dir.resolve("long.png");
+        Path twoMin = dir.resolve("two-minutes.png");
+        Plots.attention("long", trace(3000), longPng);
+        Plots.attention("two minutes", trace(1200), twoMin);
+        assertEquals(decode(twoMin).getHeight(), decode(longPng).getHeight());
+        assertTrue(decode(longPng).getHeight() > decode(png).getHeight() + 300, "four strips, not one");
 
         Path zero = dir.resolve("zero.png");
         Plots.attention("flat", List.of(new AttentionSample(0, new double[8], -1),
@@ -158,24 +176,14 @@ class PlotsTest {
         assertThrows(IllegalArgumentException.class, () -> Plots.attention("empty", List.of(), zero));
     }
 
-    @Test
-    void aLongTraceIsDrawnAsItsEnvelope() {
-        double[] x = new double[4000];
-        double[] y = new double[4000];
-        for (int i = 0; i < x.length; i++) {
-            x[i] = i;
-            y[i] = i == 1234 ? 9 : i == 2345 ? -9 : Math.sin(i);
+    private static List<AttentionSample> trace(int n) {
+        List<AttentionSample> out = new ArrayList<>();
+        for (int k = 0; k < n; k++) {
+            double[] m = new double[8];
+            m[k % 8] = 1.0;
+            out.add(new AttentionSample(100L * k, m, k % 8));
         }
-        double[][] e = Plots.envelope(x, y, 1600);
-        assertEquals(1600, e[0].length);
-        double max = java.util.Arrays.stream(e[1]).max().orElseThrow();
-        double min = java.util.Arrays.stream(e[1]).min().orElseThrow();
-        assertEquals(9, max, "the peak is kept");
-        assertEquals(-9, min, "and the trough");
-        for (int i = 1; i < e[0].length; i++) {
-            assertTrue(e[0][i] > e[0][i - 1], "in time order");
-        }
-        assertEquals(3, Plots.envelope(new double[] {0, 1, 2}, new double[] {5, 6, 7}, 1600)[0].length);
+        return out;
     }
 
     @Test
