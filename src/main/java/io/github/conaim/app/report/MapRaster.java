@@ -92,7 +92,7 @@ final class MapRaster {
         double below = 1 - lowest > 1e-12 ? 1 - lowest : 1;
         double above = centred ? (highest - 1 > 1e-12 ? highest - 1 : 1) : (highest > 0 ? highest : 1);
         int strips = Math.max(1, (int) Math.ceil(endS / STRIP_S - 1e-9));
-        double stripS = Math.min(STRIP_S, endS);
+        double stripS = STRIP_S; // a shorter run leaves the rest of its strip blank, so every figure reads alike
         int plotW = (int) Math.ceil(stripS * PX_PER_S);
         int stripH = size * ROW_H;
         int top = 58;
