@@ -9,7 +9,11 @@ import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.SimulatedBody;
+import io.github.conaim.robot.WorldView;
+import io.github.conaim.sim.render.Overlay;
+import io.github.conaim.sim.render.WorldRenderer;
 import io.github.conaim.sim.scene.Scene;
+import java.awt.image.BufferedImage;
 import java.util.OptionalInt;
 
 /**
@@ -17,9 +21,15 @@ import java.util.OptionalInt;
  * 8 sonars, 180-ray laser, ground truth and wheels, plus the simulation side (reset, step,
  * collision). Readings are the ones sensed at the end of the last {@link #step()} or reset, so
  * reading a sensor twice within a cycle gives the same values (and never draws new noise).
- * It also has the simulated bumper ring and microphone pair ({@link Bumpers}, {@link Microphones}).
+ * It also has the simulated bumper ring and microphone pair ({@link Bumpers}, {@link Microphones}),
+ * and draws itself ({@link WorldView}: {@link WorldRenderer} with the sensors overlaid, a
+ * {@value #VIEW_WIDTH} px wide picture).
  */
-public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, Bumpers, Microphones {
+public final class SimOutsideCommunication implements OutsideCommunication, SimulatedBody, Bumpers, Microphones,
+        WorldView {
+
+    /** The width in pixels of the pictures {@link #drawView} draws; the height follows the scene. */
+    public static final int VIEW_WIDTH = 640;
 
     private final PioneerWorld world;
     private final Sensor<double[]> sonar;
@@ -29,6 +39,7 @@ public final class SimOutsideCommunication implements OutsideCommunication, Simu
     private final Sensor<double[]> microphones;
     private final Motor left;
     private final Motor right;
+    private WorldRenderer renderer;
 
     /** @param world the world whose attentive robot this door opens onto */
     public SimOutsideCommunication(PioneerWorld world) {
@@ -143,6 +154,34 @@ public final class SimOutsideCommunication implements OutsideCommunication, Simu
     @Override
     public long getTimeMs() {
         return world.timeMs();
+    }
+
+    @Override
+    public int viewWidth() {
+        return renderer().width();
+    }
+
+    @Override
+    public int viewHeight() {
+        return renderer().height();
+    }
+
+    /**
+     * The world drawn by {@link WorldRenderer}: the attentive robot's laser rays and every robot's
+     * sonar cones, the winner's direction and the salience bar strip; the default caption is the
+     * scene's name, the simulated time and whether the robot collided.
+     */
+    @Override
+    public BufferedImage drawView(int winner, double[] salience, String caption) {
+        Overlay overlay = Overlay.SENSORS.withWinner(winner).withSalience(salience).withCaption(caption);
+        return renderer().render(world, overlay);
+    }
+
+    private WorldRenderer renderer() {
+        if (renderer == null) {
+            renderer = new WorldRenderer(world.scene(), VIEW_WIDTH);
+        }
+        return renderer;
     }
 
     private final class Wheel implements Motor {
