@@ -1,17 +1,31 @@
 package io.github.conaim.agent;
 
+import io.github.conaim.attention.ExponentialInhibitionOfReturn;
+import io.github.conaim.attention.InhibitionOfReturn;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.Mind;
+import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.EpisodeListener;
 import io.github.conaim.learning.RewardFunction;
+import io.github.conaim.robot.LaserScanner;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.PoseSensor;
 import io.github.conaim.robot.SimulatedBody;
+import io.github.conaim.robot.SonarArray;
+import io.github.conaim.robot.WorldView;
 import io.github.conaim.sensory.TimedMap;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 import java.util.Objects;
+import java.util.SplittableRandom;
+import javax.imageio.ImageIO;
 
 /**
  * A Gym-style environment for a learner of one's own: the agent's mind (senses, attention
@@ -22,14 +36,23 @@ import java.util.Objects;
  *   <li>{@link #reset(long)}: the body is put at a start drawn with the seed
  *       ({@link SimulatedBody#resetRandom}), perception is forgotten, and the mind senses:
  *       the first observation;</li>
+ *   <li>{@link #reset()}: the same with the environment's next seed (see there): a sequence of
+ *       seedless resets continues deterministically from the last seeded one;</li>
  *   <li>{@link #step(Action)}: the behaviours and the motor carry out the action, the body
  *       steps, the mind senses again; the reward is the spec's (or the builder's)
  *       {@link RewardFunction} of that step; a collision terminates the episode, the action
- *       limit truncates it.</li>
+ *       limit truncates it;</li>
+ *   <li>{@link #observationSpace()} and {@link #actionSpace()}: what each observation field and
+ *       action index is, its shape and range;</li>
+ *   <li>{@link #render()}, {@link #render(Path)}: a picture of the world, for a body that has a
+ *       {@link WorldView} (the simulated world does);</li>
+ *   <li>{@link #close()}: the environment is done with; it refuses to reset, step or render
+ *       after it.</li>
  * </ul>
  * Each cycle is one {@link Mind} cycle split in two ({@link Mind#stepUntil}, {@link Mind#finishStep}):
  * exactly the codelets and order of a learning agent's cycle, with the decision between them.
- * Deterministic: the same spec, body, seeds and actions give the same observations.
+ * Deterministic: the same spec, body, seeds and actions give the same observations. Not
+ * thread-safe: one thread at a time (a {@link VectorEnvironment} steps several, each on its own body).
  *
  * <pre>{@code
  * SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
@@ -39,7 +62,7 @@ import java.util.Objects;
  * Environment.StepResult r = env.step(Action.MOVE_FORWARD);
  * }</pre>
  */
-public final class Environment {
+public final class Environment implements AutoCloseable {
 
     /**
      * What the agent perceives after a cycle's sensing, as copies.
@@ -77,18 +100,40 @@ public final class Environment {
         private static double[] copy(double[] a) {
             return a == null ? null : a.clone();
         }
+
+        /** @return whether {@code o} is an observation with equal arrays (element by element), winner and state */
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof Observation b && Arrays.equals(sonar, b.sonar) && Arrays.equals(laser, b.laser)
+                    && Arrays.equals(salience, b.salience) && winner == b.winner && state == b.state;
+        }
+
+        @Override
+        public int hashCode() {
+            return Objects.hash(Arrays.hashCode(sonar), Arrays.hashCode(laser), Arrays.hashCode(salience), winner,
+                    state);
+        }
+
+        @Override
+        public String toString() {
+            return "Observation[sonar=" + Arrays.toString(sonar) + ", laser=" + (laser == null ? "null"
+                    : laser.length + " rays") + ", salience=" + Arrays.toString(salience) + ", winner=" + winner
+                    + ", state=" + state + "]";
+        }
     }
 
     /**
      * What came with an observation.
      *
      * @param episode  the episode's number, counted from 0 by the resets
+     * @param seed     the seed the episode started with ({@link #reset(long)}'s, or the one
+     *                 {@link #reset()} drew)
      * @param actions  the actions executed in the episode so far
      * @param timeMs   the body's simulated time
      * @param pose     the body's pose, or null when it has no {@link PoseSensor}
      * @param collided whether the body has collided
      */
-    public record Info(int episode, int actions, long timeMs, Pose pose, boolean collided) {
+    public record Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided) {
     }
 
     /**
@@ -118,14 +163,22 @@ public final class Environment {
     public record Reset(Observation observation, Info info) {
     }
 
+    /** The seed of the generator {@link #reset()} draws from until the first {@link #reset(long)}. */
+    public static final long DEFAULT_SEED = 0L;
+
     private final AgentSpec spec;
     private final SimulatedBody body;
     private final MindWiring.Wiring w;
     private final int maxActions;
+    private final ObservationSpace observationSpace;
+    private final ActionSpace actionSpace;
+    private SplittableRandom seeds = new SplittableRandom(DEFAULT_SEED);
+    private long seed;
     private int episode = -1;
     private int actions;
     private int state;
     private boolean open;
+    private boolean closed;
 
     Environment(MindWiring.Assembly b, int maxActions) {
         if (maxActions <= 0) {
@@ -139,23 +192,52 @@ public final class Environment {
         this.maxActions = maxActions;
         this.w = MindWiring.wire(b, false);
         this.spec = b.spec();
+        this.observationSpace = observationSpace(b, w);
+        this.actionSpace = actionSpace(spec.actions());
     }
 
     /**
      * Starts an episode: the body at a start drawn with {@code seed}, perception forgotten, the
      * first observation sensed. An open cycle of the last episode is finished first, with no
-     * action chosen (the body is not stepped).
+     * action chosen (the body is not stepped). It also reseeds the generator of the seedless
+     * {@link #reset()}s that follow: {@code new SplittableRandom(seed)}.
      *
      * @param seed the seed of the start and of the body's random choices
      * @return the first observation and its information
+     * @throws IllegalStateException after {@link #close()}
      */
     public Reset reset(long seed) {
+        requireNotClosed("reset");
+        seeds = new SplittableRandom(seed);
+        return start(seed);
+    }
+
+    /**
+     * Starts an episode as {@link #reset(long)} does, with the next seed of the environment's
+     * generator: {@code seeds.nextLong()}, where {@code seeds} is the {@code SplittableRandom}
+     * the last {@code reset(s)} created, {@code new SplittableRandom(s)} (or
+     * {@code new SplittableRandom(}{@value #DEFAULT_SEED}{@code )} before any). So
+     * {@code reset(7); reset(); reset()} start with the seeds 7, {@code r.nextLong()} and then
+     * {@code r.nextLong()} again, where {@code r = new SplittableRandom(7)}: the same calls give
+     * the same episodes. {@link Info#seed()} tells the seed drawn; {@code reset(thatSeed)} replays
+     * the episode's start.
+     *
+     * @return the first observation and its information
+     * @throws IllegalStateException after {@link #close()}
+     */
+    public Reset reset() {
+        requireNotClosed("reset");
+        return start(seeds.nextLong());
+    }
+
+    private Reset start(long episodeSeed) {
         Mind mind = w.mind();
         if (mind.isCycleOpen()) {
             w.action().setI(null);
             mind.finishStep();
         }
-        body.resetRandom(seed);
+        body.resetRandom(episodeSeed);
+        seed = episodeSeed;
         if (w.senses().attention() != null) {
             w.senses().attention().reset();
         }
@@ -176,14 +258,16 @@ public final class Environment {
      *
      * @param action an action of the spec's set
      * @return the observation, the reward and whether the episode ended
-     * @throws IllegalStateException    before {@link #reset} or after the episode ended
+     * @throws IllegalStateException    before {@link #reset}, after the episode ended, or after
+     *                                  {@link #close()}
      * @throws IllegalArgumentException if the action is not in the spec's set
      */
     public StepResult step(Action action) {
         Objects.requireNonNull(action, "action");
+        requireNotClosed("step");
         if (!open) {
-            throw new IllegalStateException(episode < 0 ? "call reset(seed) before step"
-                    : "episode " + episode + " is over: call reset(seed)");
+            throw new IllegalStateException(episode < 0 ? "call reset(seed) or reset() before step"
+                    : "episode " + episode + " is over: call reset(seed) or reset()");
         }
         if (spec.actions().indexOf(action) < 0) {
             throw new IllegalArgumentException("action " + action.name() + " is not one of " + spec.actions());
@@ -207,10 +291,17 @@ public final class Environment {
     }
 
     /**
-     * @param index a Q-table index of the spec's action set
+     * @param index a Q-table index of the spec's action set, in {@link #actionSpace()}
      * @return as {@link #step(Action)}
+     * @throws IllegalArgumentException if the index is not in {@link #actionSpace()}
+     * @throws IllegalStateException    as {@link #step(Action)}
      */
     public StepResult step(int index) {
+        if (!actionSpace.contains(index)) {
+            requireNotClosed("step");
+            throw new IllegalArgumentException("action index " + index + " is outside 0 … " + (actionSpace.size() - 1)
+                    + " " + actionSpace.names());
+        }
         return step(spec.actions().get(index));
     }
 
@@ -224,6 +315,129 @@ public final class Environment {
         return w.encoder().stateCount();
     }
 
+    /**
+     * The action indices {@link #step(int)} takes: {@code Discrete(actions().size())}, index i
+     * the spec's i-th action.
+     *
+     * @return the action space
+     */
+    public ActionSpace actionSpace() {
+        return actionSpace;
+    }
+
+    /**
+     * What each field of an {@link Observation} is, its shape and range, for this spec and body:
+     * <ul>
+     *   <li>{@code sonar}: a box of the body's range sensor count (the Pioneer: 8), in metres,
+     *       {@code [0, R]} with R the body's {@link SonarArray#getSonarRange()} (the Pioneer: 1 m;
+     *       the simulated world clamps its noisy readings to that range; a body of one's own is
+     *       trusted to);</li>
+     *   <li>{@code laser}: attentive, a box of the attention parameters' laser ray count (180), in
+     *       metres, {@code [0, R]} with R the body's {@link LaserScanner#getLaserRange()} (10 m);
+     *       non-attentive, {@link Space.Absent} (the observation holds null);</li>
+     *   <li>{@code salience}: attentive, a box of the range sensor count, {@code L = C ⊙ M}. Its
+     *       bounds are derived for the thesis's pathway (the feature maps F1, F2 ∈ [0, 1] only, no
+     *       top-down map, SPEC §5's {@link ExponentialInhibitionOfReturn}): C lies in
+     *       {@code [Σ min(0, w), Σ max(0, w)]} over the spec's feature weights, and M in
+     *       {@code [1 + Σ min(0, δ(kP)), 1 + Σ max(0, δ(kP))]}, δ the course's amplitude at k
+     *       cycles of P ms after a firing (at most one winner fires per cycle); the box is the
+     *       products' hull (SPEC defaults, weights 1 and 1: about [−15.5, 17.3]; the values seen lie far inside it).
+     *       Any other pathway (a sense's own feature map, a top-down map, another inhibition of
+     *       return) is unbounded, {@code (−∞, ∞)}. Weights rewritten in the memory
+     *       {@value AttentionPathway#FEATURE_WEIGHTS} while the mind runs are not covered.
+     *       Non-attentive: absent;</li>
+     *   <li>{@code winner}: attentive, {@code −1 … n − 1} (n the range sensor count; −1 when no
+     *       value of L is positive); non-attentive, the one value −1;</li>
+     *   <li>{@code state}: {@code 0 … stateCount() − 1}.</li>
+     * </ul>
+     *
+     * @return the observation space
+     */
+    public ObservationSpace observationSpace() {
+        return observationSpace;
+    }
+
+    /**
+     * @return the width in pixels of {@link #render()}'s pictures
+     * @throws UnsupportedOperationException if the body has no {@link WorldView}
+     */
+    public int renderWidth() {
+        return view().viewWidth();
+    }
+
+    /**
+     * @return the height in pixels of {@link #render()}'s pictures
+     * @throws UnsupportedOperationException if the body has no {@link WorldView}
+     */
+    public int renderHeight() {
+        return view().viewHeight();
+    }
+
+    /** @return whether {@link #render()} can draw this environment's body (it has a {@link WorldView}) */
+    public boolean canRender() {
+        return body instanceof WorldView;
+    }
+
+    /**
+     * Draws the world as it is now, with the mind's current winner and salience map overlaid
+     * (for the simulated world: walls, obstacles, robots, laser rays, sonar cones, the winner's
+     * direction and a salience bar strip, by {@code sim.render.WorldRenderer}).
+     *
+     * @return a new RGB picture of {@link #renderWidth()} × {@link #renderHeight()} pixels
+     * @throws UnsupportedOperationException if the body has no {@link WorldView}
+     * @throws IllegalStateException         after {@link #close()}
+     */
+    public BufferedImage render() {
+        WorldView v = view();
+        requireNotClosed("render");
+        AttentionPathway a = w.senses().attention();
+        TimedMap salience = a == null ? null : a.salience();
+        return v.drawView(a == null ? -1 : a.winner(), salience == null ? null : salience.toArray(), "");
+    }
+
+    /**
+     * Writes {@link #render()}'s picture to {@code file} as PNG, atomically (a temporary file,
+     * then a rename), creating the parent folders. PNG only: no vector format (the library has no
+     * SVG writer among its dependencies), whatever the file's name ends with.
+     *
+     * @param file where to write
+     * @return {@code file}
+     * @throws java.io.UncheckedIOException naming the file if it cannot be written
+     * @throws UnsupportedOperationException if the body has no {@link WorldView}
+     * @throws IllegalStateException         after {@link #close()}
+     */
+    public Path render(Path file) {
+        Objects.requireNonNull(file, "file");
+        BufferedImage image = render();
+        AtomicFiles.write(file, out -> {
+            if (!ImageIO.write(image, "png", out)) {
+                throw new IOException("no PNG writer available");
+            }
+        });
+        return file;
+    }
+
+    /**
+     * Closes the environment: {@link #reset}, {@link #step} and {@link #render} throw an
+     * {@link IllegalStateException} after it; the spaces, the spec and the mind's memories can
+     * still be read. Idempotent.
+     */
+    @Override
+    public void close() {
+        closed = true;
+        open = false;
+    }
+
+    /** @return whether {@link #close()} has been called */
+    public boolean isClosed() {
+        return closed;
+    }
+
+    /** @return the action limit: the step that reaches it is truncated */
+    public int maxActions() {
+        return maxActions;
+    }
+
     /** @return the spec the environment's mind was built from */
     public AgentSpec spec() {
         return spec;
@@ -232,6 +446,101 @@ public final class Environment {
     /** @return the mind, for reading its memories */
     public Mind mind() {
         return w.mind();
+    }
+
+    /** @return the body, for {@link VectorEnvironment}'s check that no two environments share one */
+    SimulatedBody body() {
+        return body;
+    }
+
+    private void requireNotClosed(String what) {
+        if (closed) {
+            throw new IllegalStateException("cannot " + what + ": the environment is closed");
+        }
+    }
+
+    private WorldView view() {
+        if (!(body instanceof WorldView v)) {
+            throw new UnsupportedOperationException("the body " + body.getClass().getName()
+                    + " cannot be drawn: it has no WorldView");
+        }
+        return v;
+    }
+
+    private static ActionSpace actionSpace(ActionSet set) {
+        List<String> names = new ArrayList<>();
+        StringBuilder meaning = new StringBuilder("the index of the action to carry out:");
+        for (int i = 0; i < set.size(); i++) {
+            Action a = set.get(i);
+            names.add(a.name());
+            meaning.append(i == 0 ? " " : ", ").append(i).append(' ').append(a.name())
+                    .append(" (").append(a.motion()).append(')');
+        }
+        return new ActionSpace(new Space.Discrete("action", 0, set.size(), meaning.toString()), names);
+    }
+
+    private static ObservationSpace observationSpace(MindWiring.Assembly b, MindWiring.Wiring w) {
+        AgentSpec spec = b.spec();
+        int n = w.senses().sonarBearings().length;
+        double sonarRange = ((SonarArray) b.body()).getSonarRange();
+        Space.Box sonar = new Space.Box("sonar", List.of(n), 0.0, sonarRange,
+                "the range readings in metres, index 0 the first bearing (the Pioneer: +90°, leftmost), up to the"
+                        + " range " + sonarRange + " m");
+        Space.Discrete state = new Space.Discrete("state", 0, w.encoder().stateCount(),
+                "the discretised state of the spec's encoder, the row a tabular learner uses");
+        AttentionPathway a = w.senses().attention();
+        if (a == null) {
+            String why = "a non-attentive agent has no ";
+            return new ObservationSpace(sonar, new Space.Absent("laser", why + "laser sense: null"),
+                    new Space.Absent("salience", why + "salience map: null"),
+                    new Space.Discrete("winner", -1, 1, why + "attention: always -1"), state);
+        }
+        int rays = spec.attention().features().laserCount();
+        double laserRange = ((LaserScanner) b.body()).getLaserRange();
+        Space.Box laser = new Space.Box("laser", List.of(rays), 0.0, laserRange,
+                "the laser readings in metres, index 0 leftmost, up to the range " + laserRange + " m");
+        double[] bounds = salienceBounds(b, w);
+        Space.Box salience = new Space.Box("salience", List.of(n), bounds[0], bounds[1],
+                "the salience map L = C ⊙ M, one value per range sensor"
+                        + (Double.isFinite(bounds[0]) ? ": the thesis's pathway, bounded by the feature weights and the"
+                                + " inhibition of return" : ": unbounded, the pathway has maps or an inhibition of"
+                                        + " return beyond the thesis's"));
+        Space.Discrete winner = new Space.Discrete("winner", -1, n + 1,
+                "the index of the range sensor whose direction attention chose (argmax of L), -1 when no value"
+                        + " of L is positive");
+        return new ObservationSpace(sonar, laser, salience, winner, state);
+    }
+
+    /** {low, high} of L for the thesis's pathway, or (−∞, ∞) when it is not derivable. */
+    static double[] salienceBounds(MindWiring.Assembly b, MindWiring.Wiring w) {
+        double[] none = {Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY};
+        AgentSpec spec = b.spec();
+        InhibitionOfReturn ior = b.ior();
+        boolean extraMaps = w.senses().installed().values().stream().anyMatch(i -> i.featureMap() != null);
+        if (spec.attention().topDown().enabled() || extraMaps
+                || !(ior == null || ior instanceof ExponentialInhibitionOfReturn)) {
+            return none;
+        }
+        ExponentialInhibitionOfReturn course = ior == null
+                ? new ExponentialInhibitionOfReturn(spec.attention().ior()) : (ExponentialInhibitionOfReturn) ior;
+        double cLow = 0;
+        double cHigh = 0;
+        for (double weight : spec.attention().featureWeights()) {
+            cLow += Math.min(0, weight);
+            cHigh += Math.max(0, weight);
+        }
+        long period = spec.cyclePeriodMs();
+        double mLow = 1;
+        double mHigh = 1;
+        for (long elapsed = 0; elapsed <= course.getParameters().courseMs(); elapsed += period) {
+            double d = course.amplitude(elapsed);
+            mLow += Math.min(0, d);
+            mHigh += Math.max(0, d);
+        }
+        double[] p = {cLow * mLow, cLow * mHigh, cHigh * mLow, cHigh * mHigh};
+        double low = Math.min(Math.min(p[0], p[1]), Math.min(p[2], p[3]));
+        double high = Math.max(Math.max(p[0], p[1]), Math.max(p[2], p[3]));
+        return new double[] {low, high};
     }
 
     private Observation observe() {
@@ -245,6 +554,6 @@ public final class Environment {
 
     private Info info() {
         Pose pose = body instanceof PoseSensor p ? p.getGroundTruth().getData() : null;
-        return new Info(episode, actions, body.getTimeMs(), pose, body.isCollided());
+        return new Info(episode, seed, actions, body.getTimeMs(), pose, body.isCollided());
     }
 }
