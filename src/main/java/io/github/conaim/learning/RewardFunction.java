@@ -24,14 +24,37 @@ public interface RewardFunction {
     double reward(Step step);
 
     /**
-     * One executed action as the learner saw it.
+     * One executed action, as the reward function sees it: the value a {@link RewardFunction} is
+     * asked to reward. Each executed action is rewarded once, by one {@code Step}, built by whoever
+     * credits the reward:
+     * <ul>
+     *   <li>{@link LearnerCodelet}, STANDARD semantics: in the cycle after the action, when the
+     *       state it led to has been perceived ({@code nextState} that state, {@code collided}
+     *       false); for the action that collided, by {@link LearnerCodelet#endEpisodeTerminal()},
+     *       before any state after it is perceived ({@code nextState} {@link #NONE},
+     *       {@code collided} true); a truncated episode's last action in the final cycle, with the
+     *       state after it;</li>
+     *   <li>{@link LearnerCodelet}, CST semantics: ALIGNED alignment as STANDARD, except that the
+     *       colliding action too is rewarded in the final cycle, with the post-collision state;
+     *       SHIFTED alignment rewards each action in the cycle that chooses it, before it is
+     *       executed ({@code state} the state it is chosen in, {@code nextState} {@link #NONE},
+     *       {@code collided} false), and the colliding action once more in the final cycle, with
+     *       the post-collision state and {@code collided} true (a truncated episode's last action
+     *       earns nothing more);</li>
+     *   <li>{@code agent.Environment.step}: after the body has carried out the action and the mind
+     *       has sensed again, with the state observed after it, for every step, the colliding one
+     *       included (a state is always observed there).</li>
+     * </ul>
      *
-     * @param action    the action that was executed
-     * @param state     the discretised state it was chosen in
+     * @param action    the action that was executed (or, CST SHIFTED, is about to be), one of the
+     *                  agent's {@link ActionSet}; never null
+     * @param state     the discretised state (the {@link StateEncoder}'s index) the action was
+     *                  chosen in
      * @param nextState the discretised state observed after it, or {@link #NONE} when the
      *                  learner rewards the action before observing it (the terminal step of
-     *                  STANDARD semantics, and CST's SHIFTED alignment)
-     * @param collided  whether the step ended in a collision (the terminal step)
+     *                  STANDARD semantics, and CST's SHIFTED alignment); see {@link #hasNextState()}
+     * @param collided  whether the step ended in a collision: true only for the episode's terminal
+     *                  step, the body's collision flag after the action
      */
     record Step(Action action, int state, int nextState, boolean collided) {
 
