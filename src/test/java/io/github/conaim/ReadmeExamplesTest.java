@@ -58,7 +58,8 @@ class ReadmeExamplesTest {
             Files.writeString(file, code);
             args.add(file.toString());
         }
-        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer", "OwnLearner"), List.copyOf(EXAMPLES.keySet()));
+        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer", "OwnLearner", "VectorLearner"),
+                List.copyOf(EXAMPLES.keySet()));
         JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         int rc = javac.run(null, null, err, args.toArray(new String[0]));
@@ -118,6 +119,35 @@ class ReadmeExamplesTest {
         assertEquals(out, run("OwnLearner"), "the environment is deterministic");
         assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
                 "the README quotes what the example prints: " + out);
+    }
+
+    @Test
+    void aLearnerOfOnesOwnLearnsOnTheVectorEnvironment() throws Exception {
+        String code = EXAMPLES.get("VectorLearner");
+        assertTrue(code.contains("VectorEnvironment.of(4, 2,"), "four environments on two threads");
+        String out = run("VectorLearner");
+        Matcher m = Pattern.compile("(\\d+) episodes, actions per episode: first 50 (\\d+), last 50 (\\d+) \\(of 300\\)")
+                .matcher(out);
+        assertTrue(m.matches(), out);
+        assertTrue(Integer.parseInt(m.group(1)) >= 400, out);
+        int first = Integer.parseInt(m.group(2));
+        int last = Integer.parseInt(m.group(3));
+        assertTrue(last > 2 * first, "the learner survives longer after training: " + out);
+        assertEquals(out, run("VectorLearner"), "the vector environment is deterministic");
+        assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
+                "the README quotes what the example prints: " + out);
+    }
+
+    @Test
+    void theDependencySnippetCarriesTheCompilerSettingsAConsumerNeeds() throws IOException {
+        String readme = Files.readString(Path.of("README.md"));
+        String consumer = Files.readString(Path.of("src/it/consumer/pom.xml"));
+        for (String setting : List.of("<maven.compiler.release>17</maven.compiler.release>",
+                "<artifactId>maven-compiler-plugin</artifactId>\n      <version>3.13.0</version>")) {
+            assertTrue(readme.contains(setting), "the README's snippet has " + setting);
+            assertTrue(consumer.contains(setting.replace("\n      ", "\n        ")),
+                    "the consumer project, which CI builds, has " + setting);
+        }
     }
 
     @Test
