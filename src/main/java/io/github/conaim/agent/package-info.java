@@ -5,7 +5,8 @@
  * {@link io.github.conaim.agent.LearningAgent.Builder} (the mind of thesis Fig. 7.2 wired from a
  * spec; the Piagetian agents, the validation robot's
  * {@link io.github.conaim.agent.LookingAgent} and the Gym-style
- * {@link io.github.conaim.agent.Environment} are configurations of the same builder) and
+ * {@link io.github.conaim.agent.Environment} are configurations of the same builder;
+ * {@link io.github.conaim.agent.VectorEnvironment} steps several environments on a thread pool) and
  * {@link io.github.conaim.agent.Episode} (the one protocol that runs a mind and a body through an
  * episode, handling collisions, the action limit and the learner's final cycle).
  */
