@@ -16,6 +16,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.ThreadFactory;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntFunction;
 
@@ -421,6 +422,16 @@ public final class VectorEnvironment implements AutoCloseable {
         for (Environment e : environments) {
             e.close();
         }
+        try { // no task runs between calls: the idle threads end at once
+            pool.awaitTermination(1, TimeUnit.SECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** @return whether the pool's threads have all ended (after {@link #close()}) */
+    boolean poolTerminated() {
+        return pool.isTerminated();
     }
 
     /** @return whether {@link #close()} has been called */

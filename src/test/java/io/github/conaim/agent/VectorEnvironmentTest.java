@@ -182,7 +182,9 @@ class VectorEnvironmentTest {
                 () -> v.step(new int[] {0, 3, 0}));
         assertTrue(range.getMessage().contains("environment 1's action 3"), range.getMessage());
         assertEquals(3, v.step(new int[] {0, 1, 2}).size(), "a refused step stepped nothing and spoiled nothing");
+        assertFalse(v.poolTerminated());
         v.close();
+        assertTrue(v.poolTerminated(), "close shuts the pool down");
         v.close();
         assertTrue(v.isClosed());
         IllegalStateException closed = assertThrows(IllegalStateException.class, () -> v.step(new int[3]));
