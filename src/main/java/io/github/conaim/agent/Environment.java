@@ -388,8 +388,8 @@ public final class Environment implements AutoCloseable {
      * @throws IllegalStateException         after {@link #close()}
      */
     public BufferedImage render() {
-        WorldView v = view();
         requireNotClosed("render");
+        WorldView v = view();
         AttentionPathway a = w.senses().attention();
         TimedMap salience = a == null ? null : a.salience();
         return v.drawView(a == null ? -1 : a.winner(), salience == null ? null : salience.toArray(), "");

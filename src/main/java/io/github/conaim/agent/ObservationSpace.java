@@ -78,7 +78,7 @@ public record ObservationSpace(Space.Box sonar, Space laser, Space salience, Spa
                         + " values");
             }
         } else if (space instanceof Space.Box b && !b.contains(value)) {
-            out.add(b.name() + " " + (value == null ? "is missing" : Arrays.toString(value)) + " is not "
+            out.add(b.name() + " " + (value == null ? "is null" : Arrays.toString(value)) + ": expected "
                     + b.size() + " values in [" + b.low() + ", " + b.high() + "]");
         }
     }
