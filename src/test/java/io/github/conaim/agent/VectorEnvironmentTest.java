@@ -148,6 +148,16 @@ class VectorEnvironmentTest {
             assertEquals(0, s.infos().get(0).actions());
             long first = VectorEnvironment.seeds(3, 1)[0];
             assertEquals(new SplittableRandom(3).nextLong(), first);
+            Environment alone = exp02(5000);
+            alone.reset(first);
+            Environment.StepResult last;
+            do {
+                last = alone.step(0);
+            } while (!last.done());
+            assertEquals(last.observation(), s.finalObservations().get(0), "the colliding step's observation");
+            assertEquals(last.info(), s.finalInfos().get(0));
+            assertEquals(last.reward(), s.reward(0));
+            assertEquals(alone.reset().observation(), s.observations().get(0), "the next episode's first");
             assertEquals(first, s.finalInfos().get(0).seed());
             assertEquals(new SplittableRandom(first).nextLong(), s.infos().get(0).seed(),
                     "the new episode's seed is the next of the generator the environment's seeded reset made");
