@@ -381,7 +381,7 @@ public final class Environment implements AutoCloseable {
     /**
      * Draws the world as it is now, with the mind's current winner and salience map overlaid
      * (for the simulated world: walls, obstacles, robots, laser rays, sonar cones, the winner's
-     * direction and a salience bar strip, by {@code sim.render.WorldRenderer}).
+     * direction and a salience bar strip, by {@code sim.WorldRenderer}).
      *
      * @return a new RGB picture of {@link #renderWidth()} × {@link #renderHeight()} pixels
      * @throws UnsupportedOperationException if the body has no {@link WorldView}

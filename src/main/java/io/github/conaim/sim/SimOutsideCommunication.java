@@ -10,8 +10,6 @@ import io.github.conaim.robot.Sensor;
 import io.github.conaim.robot.Sensors;
 import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.robot.WorldView;
-import io.github.conaim.sim.render.Overlay;
-import io.github.conaim.sim.render.WorldRenderer;
 import io.github.conaim.sim.scene.Scene;
 import java.awt.image.BufferedImage;
 import java.util.OptionalInt;

@@ -3,8 +3,8 @@ package io.github.conaim.sim.view;
 import io.github.conaim.sim.BraitenbergController;
 import io.github.conaim.sim.Pioneer;
 import io.github.conaim.sim.PioneerWorld;
-import io.github.conaim.sim.render.Overlay;
-import io.github.conaim.sim.render.WorldRenderer;
+import io.github.conaim.sim.Overlay;
+import io.github.conaim.sim.WorldRenderer;
 import java.awt.event.KeyEvent;
 
 /**

@@ -1,11 +1,7 @@
-package io.github.conaim.sim.render;
+package io.github.conaim.sim;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.robot.Pose;
-import io.github.conaim.sim.Pioneer;
-import io.github.conaim.sim.PioneerModel;
-import io.github.conaim.sim.PioneerWorld;
-import io.github.conaim.sim.RayFan;
 import io.github.conaim.sim.scene.Obstacle;
 import io.github.conaim.sim.scene.RobotSpec;
 import io.github.conaim.sim.scene.Scene;

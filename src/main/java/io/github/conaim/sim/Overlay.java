@@ -1,4 +1,4 @@
-package io.github.conaim.sim.render;
+package io.github.conaim.sim;
 
 import io.github.conaim.robot.Pose;
 import java.util.List;

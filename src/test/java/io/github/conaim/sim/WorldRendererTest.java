@@ -1,11 +1,10 @@
-package io.github.conaim.sim.render;
+package io.github.conaim.sim;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.robot.Pose;
-import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
 import java.awt.image.BufferedImage;
