@@ -30,11 +30,9 @@ public final class CompactSonarEncoder implements StateEncoder {
     }
 
     private final Layout layout;
+    private final Shape shape;
     private final int n;
     private final int tau;
-    private final double lambda;
-    private final int from;
-    private final int to;
     private final int stateCount;
 
     /**
@@ -44,15 +42,12 @@ public final class CompactSonarEncoder implements StateEncoder {
      */
     public CompactSonarEncoder(Layout layout, Shape shape) {
         this.layout = Objects.requireNonNull(layout, "layout");
-        Objects.requireNonNull(shape, "shape");
+        this.shape = Objects.requireNonNull(shape, "shape");
         this.n = shape.sonarCount();
         this.tau = shape.tau();
-        this.lambda = shape.lambda();
-        this.from = shape.centralFrom();
-        this.to = shape.centralTo();
-        if (layout == Layout.SECTORS && (from < 1 || to > n - 2)) {
+        if (layout == Layout.SECTORS && (shape.centralFrom() < 1 || shape.centralTo() > n - 2)) {
             throw new IllegalArgumentException("sectors need sensors left and right of the central "
-                    + from + ".." + to + ", and there are " + n);
+                    + shape.centralFrom() + ".." + shape.centralTo() + ", and there are " + n);
         }
         long count = stateCount(layout, n, tau);
         if (count > Integer.MAX_VALUE) {
@@ -91,6 +86,8 @@ public final class CompactSonarEncoder implements StateEncoder {
         double[] sonar = r.sonar();
         check(sonar);
         if (layout == Layout.SECTORS) {
+            int from = shape.centralFrom();
+            int to = shape.centralTo();
             int left = level(min(sonar, 0, from - 1));
             int ahead = level(min(sonar, from, to));
             int right = level(min(sonar, to + 1, n - 1));
@@ -109,7 +106,7 @@ public final class CompactSonarEncoder implements StateEncoder {
     }
 
     private int level(double v) {
-        return StateDiscretiser.level(Math.min(1.0, v), tau, lambda);
+        return StateDiscretiser.level(Math.min(1.0, v), tau, shape.lambda());
     }
 
     private static double min(double[] v, int a, int b) {
@@ -121,22 +118,12 @@ public final class CompactSonarEncoder implements StateEncoder {
     }
 
     private void check(double[] v) {
-        if (v == null) {
-            throw new IllegalArgumentException("the " + layout + " sonar encoder needs the sonar values, got none");
-        }
-        if (v.length != n) {
-            throw new IllegalArgumentException("sonar has " + v.length + " values, expected " + n);
-        }
-        for (int i = 0; i < v.length; i++) {
-            if (!Double.isFinite(v[i])) {
-                throw new IllegalArgumentException("sonar[" + i + "] is " + v[i] + ", not a finite number");
-            }
-        }
+        StateDiscretiser.requireReadings(v, n, "sonar", "the " + layout + " sonar encoder");
     }
 
     @Override
     public String toString() {
-        return "CompactSonarEncoder[" + layout + ", sensors=" + n + ", tau=" + tau + ", lambda=" + lambda
+        return "CompactSonarEncoder[" + layout + ", sensors=" + n + ", tau=" + tau + ", lambda=" + shape.lambda()
                 + ", states=" + stateCount + "]";
     }
 }

@@ -117,17 +117,7 @@ public final class FocusEncoder implements StateEncoder {
     }
 
     private void check(double[] v, String what) {
-        if (v == null) {
-            throw new IllegalArgumentException("the focus encoder needs the " + what + " values, got none");
-        }
-        if (v.length != n) {
-            throw new IllegalArgumentException(what + " has " + v.length + " values, expected " + n);
-        }
-        for (int i = 0; i < v.length; i++) {
-            if (!Double.isFinite(v[i])) {
-                throw new IllegalArgumentException(what + "[" + i + "] is " + v[i] + ", not a finite number");
-            }
-        }
+        StateDiscretiser.requireReadings(v, n, what, "the focus encoder");
     }
 
     @Override

@@ -314,11 +314,24 @@ public final class StateDiscretiser implements StateEncoder {
     }
 
     private void check(double[] v, String what) {
+        requireReadings(v, dimension, what, "mode " + mode);
+    }
+
+    /**
+     * The check every encoder makes of the readings it reads.
+     *
+     * @param v      the readings
+     * @param n      how many there must be
+     * @param what   their name, e.g. {@code sonar}
+     * @param reader who reads them, for the message, e.g. {@code mode SONAR}
+     * @throws IllegalArgumentException when they are missing, of another length, or not finite
+     */
+    static void requireReadings(double[] v, int n, String what, String reader) {
         if (v == null) {
-            throw new IllegalArgumentException("mode " + mode + " needs the " + what + " values, got none");
+            throw new IllegalArgumentException(reader + " needs the " + what + " values, got none");
         }
-        if (v.length != dimension) {
-            throw new IllegalArgumentException(what + " has " + v.length + " values, expected " + dimension);
+        if (v.length != n) {
+            throw new IllegalArgumentException(what + " has " + v.length + " values, expected " + n);
         }
         for (int i = 0; i < v.length; i++) {
             if (!Double.isFinite(v[i])) {

@@ -27,25 +27,39 @@ final class MapRaster {
     private MapRaster() {
     }
 
-    /** The samples to draw, in time order, evenly spaced. */
-    interface Trace {
-        /** @return the number of samples, at least 1 */
-        int samples();
+    /** Value i of sample k's map. */
+    @FunctionalInterface
+    interface Values {
+        double at(int k, int i);
+    }
 
-        /** @return the number of directions (rows) */
-        int size();
+    /**
+     * The samples to draw, in time order, evenly spaced.
+     *
+     * @param samples the number of samples, at least 1
+     * @param size    the number of directions (rows)
+     * @param tMs     simulated time of sample k, ms
+     * @param value   value i of sample k's map, NaN if absent
+     * @param winner  the winner's index at sample k, or −1
+     * @param marked  the marked index at sample k (a ground truth), or −1
+     */
+    record Trace(int samples, int size, java.util.function.IntToLongFunction tMs, Values value,
+            java.util.function.IntUnaryOperator winner, java.util.function.IntUnaryOperator marked) {
+        long tMs(int k) {
+            return tMs.applyAsLong(k);
+        }
 
-        /** @return simulated time of sample k, ms */
-        long tMs(int k);
+        double value(int k, int i) {
+            return value.at(k, i);
+        }
 
-        /** @return value i of sample k's map, NaN if absent */
-        double value(int k, int i);
+        int winner(int k) {
+            return winner.applyAsInt(k);
+        }
 
-        /** @return the winner's index at sample k, or −1 */
-        int winner(int k);
-
-        /** @return the marked index at sample k (a ground truth), or −1 */
-        int marked(int k);
+        int marked(int k) {
+            return marked.applyAsInt(k);
+        }
     }
 
     /**

@@ -350,37 +350,9 @@ public final class Plots {
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("an attention plot needs at least one sample");
         }
-        MapRaster.draw(title, new MapRaster.Trace() {
-            @Override
-            public int samples() {
-                return trace.size();
-            }
-
-            @Override
-            public int size() {
-                return AttentionSample.SIZE;
-            }
-
-            @Override
-            public long tMs(int k) {
-                return trace.get(k).tMs();
-            }
-
-            @Override
-            public double value(int k, int i) {
-                return trace.get(k).salience(i);
-            }
-
-            @Override
-            public int winner(int k) {
-                return trace.get(k).winner();
-            }
-
-            @Override
-            public int marked(int k) {
-                return -1;
-            }
-        }, new MapRaster.Style(false, "salience map L", null, ATTENTION_SECONDS), png);
+        MapRaster.draw(title, new MapRaster.Trace(trace.size(), AttentionSample.SIZE, k -> trace.get(k).tMs(),
+                (k, i) -> trace.get(k).salience(i), k -> trace.get(k).winner(), k -> -1),
+                new MapRaster.Style(false, "salience map L", null, ATTENTION_SECONDS), png);
     }
 
     /**

@@ -57,38 +57,10 @@ public final class ValidationPlots {
         }
         int size = result.initialM().length;
         boolean centred = kind == MapKind.ATTENTIONAL;
-        MapRaster.draw(title, new MapRaster.Trace() {
-            @Override
-            public int samples() {
-                return trace.size();
-            }
-
-            @Override
-            public int size() {
-                return size;
-            }
-
-            @Override
-            public long tMs(int k) {
-                return trace.get(k).tMs();
-            }
-
-            @Override
-            public double value(int k, int i) {
-                return trace.get(k).value(kind, i);
-            }
-
-            @Override
-            public int winner(int k) {
-                return trace.get(k).winner();
-            }
-
-            @Override
-            public int marked(int k) {
-                return trace.get(k).robotIndex();
-            }
-        }, new MapRaster.Style(centred, centred ? "attentional map M" : "salience map L",
-                "the Braitenberg robot's direction (ground truth)", Double.POSITIVE_INFINITY), png);
+        MapRaster.draw(title, new MapRaster.Trace(trace.size(), size, k -> trace.get(k).tMs(),
+                (k, i) -> trace.get(k).value(kind, i), k -> trace.get(k).winner(), k -> trace.get(k).robotIndex()),
+                new MapRaster.Style(centred, centred ? "attentional map M" : "salience map L",
+                        "the Braitenberg robot's direction (ground truth)", Double.POSITIVE_INFINITY), png);
     }
 
     /** Seconds of the run in one strip of a map raster. */
