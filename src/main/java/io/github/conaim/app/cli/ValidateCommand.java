@@ -28,7 +28,9 @@ import picocli.CommandLine.Spec;
             "Run the attentional modules validation (thesis §6.6): the attentive robot stands still among walls,"
                 + " objects and a Braitenberg robot while the bottom-up pathway runs; each direction score is run"
                 + " with inhibition of return and with a no-IOR control. Writes trace-<run>.csv, summary.json and"
-                + " plots (PNG and SVG) into --out, and with --report the markdown report (its figures go next to it).",
+                + " plots (PNG and SVG) into --out, and with --report the markdown report (its figures go next to it)."
+                + " The same runs validate the top-down map (beyond the thesis): the winner against a moving goal"
+                + " without a salient stimulus, and who wins against one by the top-down weight.",
             "Example: conaim validate --direction-scores AGREEMENT,RARITY --out results/validation --report docs/validation.md"})
 final class ValidateCommand implements Callable<Integer> {
 

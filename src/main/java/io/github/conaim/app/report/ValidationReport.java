@@ -57,6 +57,7 @@ public final class ValidationReport {
     private final double seconds;
     private final List<Result> results;
     private final Map<String, Frame> frames;
+    private final TopDownValidation topDown;
 
     /** A scene frame drawn twice: the image for the PNG and the SVG of the same drawing. */
     private record Frame(BufferedImage image, byte[] svg) {
@@ -64,8 +65,9 @@ public final class ValidationReport {
     private final Map<String, String> frameCaptions;
 
     private ValidationReport(Scene scene, double seconds, List<Result> results, Map<String, Frame> frames,
-            Map<String, String> frameCaptions) {
+            Map<String, String> frameCaptions, TopDownValidation topDown) {
         this.scene = scene;
+        this.topDown = topDown;
         this.seconds = seconds;
         this.results = List.copyOf(results);
         this.frames = frames;
@@ -121,7 +123,8 @@ public final class ValidationReport {
                 captions.put(slug, capture.caption);
             }
         });
-        return new ValidationReport(scene, seconds, results, frames, captions);
+        return new ValidationReport(scene, seconds, results, frames, captions,
+                TopDownValidation.run(scene, seconds, seed));
     }
 
     /** The frame shows the first cycle from a quarter of the run (at most 30 s) whose winner points at the robot. */
@@ -170,6 +173,11 @@ public final class ValidationReport {
         return results;
     }
 
+    /** @return the top-down map's validation (beyond the thesis), run with the protocol */
+    public TopDownValidation topDown() {
+        return topDown;
+    }
+
     /** @return the validation design's criteria evaluated on a run */
     public static Evaluation evaluate(Result r) {
         return ThesisDesigns.validation().evaluate(r.metrics().designMetrics());
@@ -192,6 +200,14 @@ public final class ValidationReport {
 
     static String courseFile() {
         return "course.png";
+    }
+
+    static String topDownGoalFile() {
+        return "topdown-goal.png";
+    }
+
+    static String topDownWeightFile() {
+        return "topdown-weight.png";
     }
 
     static String traceFile(Settings s) {
@@ -230,6 +246,13 @@ public final class ValidationReport {
         Path course = dir.resolve(courseFile());
         ValidationPlots.course("Attentional map at the winner's index after it fires", results, ior(), course);
         pngs.add(course);
+        Path goal = dir.resolve(topDownGoalFile());
+        TopDownPlots.goal("Top-down map, no salient stimulus: the winner against the goal", topDown, goal);
+        pngs.add(goal);
+        Path weight = dir.resolve(topDownWeightFile());
+        TopDownPlots.weight("Top-down map against a salient stimulus: who wins, by the top-down weight", topDown,
+                weight);
+        pngs.add(weight);
         AtomicFiles.writeString(dir.resolve(SUMMARY), summaryJson());
         return pngs;
     }
@@ -350,6 +373,7 @@ public final class ValidationReport {
             runs.add(o);
         }
         root.put("runs", runs);
+        root.put("topDown", topDownJson());
         try {
             return JSON.writeValueAsString(root) + "\n";
         } catch (JsonProcessingException e) {
@@ -517,6 +541,7 @@ public final class ValidationReport {
         }
         md.append("### Attentional course around winners\n\n");
         md.append(image("attentional course", figures + courseFile()));
+        md.append(topDownMarkdown(figures));
         md.append("## Files\n\n");
         md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
                 + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
@@ -537,6 +562,15 @@ public final class ValidationReport {
             md.append(' ').append(cell.of(r)).append(" |");
         }
         md.append('\n');
+    }
+
+    private Map<String, Object> topDownJson() {
+        return TopDownMarkdown.json(topDown);
+    }
+
+    private String topDownMarkdown(String figures) {
+        return TopDownMarkdown.section(topDown, image("winner against the goal, no stimulus",
+                figures + topDownGoalFile()), image("who wins by the top-down weight", figures + topDownWeightFile()));
     }
 
     private static String label(Settings s) {
