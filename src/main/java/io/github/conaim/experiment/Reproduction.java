@@ -95,7 +95,7 @@ public final class Reproduction {
                     .run();
             wall = (System.nanoTime() - t0) / 1e9;
             r = RunResult.of(o, wall);
-            ResultsStore.write(out, r);
+            ResultsStore.write(out, r, RunIdentity.of(job.configuration(), job.seed(), scene(job)));
         }
         listener.finished(job, r);
         LOG.info("{}: {} cycles in {} s", job, r.totalCycles(), String.format("%.1f", wall));
@@ -174,7 +174,7 @@ public final class Reproduction {
 
     /** A complete run counts as this job's only if it was made with these parameters. */
     private void requireSameParameters(Job job, Path dir) {
-        StoredIdentity.requireSame(dir, job.configuration(), job.seed(), params);
+        StoredIdentity.requireSame(dir, job.configuration(), job.seed(), params, scene(job));
     }
 
     /**

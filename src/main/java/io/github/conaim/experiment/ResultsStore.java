@@ -107,12 +107,32 @@ public final class ResultsStore {
      * @throws UncheckedIOException naming the file that could not be written
      */
     public static Path write(Path out, RunResult run) {
+        return write(out, run, null);
+    }
+
+    /**
+     * Writes {@code run} as {@link #write(Path, RunResult)} does, with its {@link RunIdentity} (the
+     * scene it simulated) in {@value RunIdentity#FILE}, written before {@code summary.json}; with
+     * a null identity the folder gets none (and loses an earlier run's).
+     *
+     * @return the run's folder
+     * @throws UncheckedIOException naming the file that could not be written
+     */
+    public static Path write(Path out, RunResult run, RunIdentity identity) {
         Path dir = runDir(out, run.configuration(), run.seed());
         try {
             Files.createDirectories(dir);
             Files.deleteIfExists(dir.resolve(SUMMARY));
+            Files.deleteIfExists(dir.resolve(RunIdentity.FILE));
         } catch (IOException e) {
             throw new UncheckedIOException("cannot prepare " + dir + ": " + e.getMessage(), e);
+        }
+        if (identity != null) {
+            if (!identity.slug().equals(run.slug()) || identity.seed() != run.seed()) {
+                throw new IllegalArgumentException("the identity of " + identity.slug() + " seed " + identity.seed()
+                        + " for a run of " + run.slug() + " seed " + run.seed());
+            }
+            identity.write(dir);
         }
         AtomicFiles.writeString(dir.resolve(CONFIG), run.config().toJson() + "\n");
         MetricsCsv.write(dir.resolve(TRAIN), run.actionNames(), run.train());
@@ -279,6 +299,7 @@ public final class ResultsStore {
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(configFile, stripSource(e.getMessage(), configFile), e);
         }
+        crossCheck(dir, s, config);
         List<EpisodeMetrics> train = readMetrics(dir.resolve(TRAIN), EpisodeMetrics.TRAIN, s.actions, s.episodes,
                 summaryFile, "episodes");
         List<EpisodeMetrics> test = readMetrics(dir.resolve(TEST), EpisodeMetrics.TEST, s.actions, s.testRuns,
@@ -302,6 +323,38 @@ public final class ResultsStore {
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(dir, "inconsistent run: " + e.getMessage(), e);
         }
+    }
+
+    /**
+     * What {@code config.json} and {@code identity.json} state that {@code summary.json} states too
+     * must agree with it: the episodes and test runs of the parameters, the configuration and the
+     * seed of the identity (a folder without {@code identity.json} has nothing to compare).
+     *
+     * @throws ResultsFormatException naming the file, the field and both values
+     */
+    private static void crossCheck(Path dir, Summary s, ExperimentConfig config) {
+        Path configFile = dir.resolve(CONFIG);
+        if (config.episodes() != s.episodes) {
+            throw disagree(configFile, "episodes", Integer.toString(config.episodes()), Integer.toString(s.episodes));
+        }
+        if (config.testRuns() != s.testRuns) {
+            throw disagree(configFile, "testRuns", Integer.toString(config.testRuns()), Integer.toString(s.testRuns));
+        }
+        Optional<RunIdentity> identity = RunIdentity.read(dir);
+        if (identity.isPresent()) {
+            Path file = dir.resolve(RunIdentity.FILE);
+            if (!identity.get().slug().equals(s.configuration.slug())) {
+                throw disagree(file, "slug", "\"" + identity.get().slug() + "\"", "\"" + s.configuration.slug() + "\"");
+            }
+            if (identity.get().seed() != s.seed) {
+                throw disagree(file, "seed", Long.toString(identity.get().seed()), Long.toString(s.seed));
+            }
+        }
+    }
+
+    private static ResultsFormatException disagree(Path file, String field, String there, String summary) {
+        return new ResultsFormatException(file, "field '" + field + "' is " + there + ", but " + SUMMARY
+                + " field '" + field + "' says " + summary + ": the files are of different runs");
     }
 
     private static String stripSource(String message, Path file) {

@@ -41,6 +41,34 @@ public final class StoredIdentity {
      * @throws IllegalArgumentException in one line naming the folder and the first field that differs
      */
     public static void requireSame(Path dir, Configuration configuration, long seed, ExperimentConfig params) {
+        requireSame(dir, configuration, seed, params, null);
+    }
+
+    /**
+     * {@link #isCompleteWith(Path, Configuration, long, ExperimentConfig)}, and made on {@code scene}
+     * when the folder records its scene ({@link RunIdentity}; one of an earlier version does not).
+     *
+     * @param scene the scene the job simulates, or null not to compare scenes
+     * @throws IllegalArgumentException in one line naming the file and the first field that differs
+     */
+    public static boolean isCompleteWith(Path dir, Configuration configuration, long seed, ExperimentConfig params,
+            io.github.conaim.sim.scene.Scene scene) {
+        if (!ResultsStore.isComplete(dir)) {
+            return false;
+        }
+        requireSame(dir, configuration, seed, params, scene);
+        return true;
+    }
+
+    /**
+     * {@link #requireSame(Path, Configuration, long, ExperimentConfig)}, and made on {@code scene}
+     * when the folder records its scene ({@link RunIdentity}).
+     *
+     * @param scene the scene the job simulates, or null not to compare scenes
+     * @throws IllegalArgumentException in one line naming the file and the first field that differs
+     */
+    public static void requireSame(Path dir, Configuration configuration, long seed, ExperimentConfig params,
+            io.github.conaim.sim.scene.Scene scene) {
         Path summary = dir.resolve(ResultsStore.SUMMARY);
         JsonNode s;
         try {
@@ -68,6 +96,9 @@ public final class StoredIdentity {
         if (!diff.isEmpty()) {
             throw new IllegalArgumentException(dir + ": holds a complete run made with other parameters (stored vs now: "
                     + String.join("; ", diff) + "); use another output folder, or remove this one to run again");
+        }
+        if (scene != null) {
+            RunIdentity.requireScene(dir, scene.name(), SceneDigest.of(scene));
         }
     }
 }

@@ -182,8 +182,8 @@ public final class Sweep {
         return all;
     }
 
-    private static boolean done(Path dir, TrainingJob j, ExperimentConfig params) {
-        return StoredIdentity.isCompleteWith(dir, j.configuration(), j.seed(), params);
+    private boolean done(Path dir, TrainingJob j, ExperimentConfig params) {
+        return StoredIdentity.isCompleteWith(dir, j.configuration(), j.seed(), params, scene(j.configuration()));
     }
 
     private static ExperimentConfig untrained(ExperimentConfig params) {
@@ -289,7 +289,8 @@ public final class Sweep {
                         copyRun(same, twin);
                     } else {
                         ExperimentRun.Output o = new ExperimentRun(j.configuration(), u, scene, j.seed(), null).run();
-                        ResultsStore.write(out.resolve("untrained").resolve(t.setting()), RunResult.of(o, 0.0));
+                        ResultsStore.write(out.resolve("untrained").resolve(t.setting()), RunResult.of(o, 0.0),
+                                RunIdentity.of(j.configuration(), j.seed(), scene));
                         ran++;
                     }
                 }
@@ -312,7 +313,8 @@ public final class Sweep {
             }
             long t0 = System.nanoTime();
             ExperimentRun.Output o = new ExperimentRun(j.configuration(), params, scene, j.seed(), cp).run();
-            ResultsStore.write(root, RunResult.of(o, (System.nanoTime() - t0) / 1e9));
+            ResultsStore.write(root, RunResult.of(o, (System.nanoTime() - t0) / 1e9),
+                    RunIdentity.of(j.configuration(), j.seed(), scene));
             deleteTree(cp);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot test in " + dir + ": " + e.getMessage(), e);

@@ -115,6 +115,7 @@ final class ReportCommand implements Callable<Integer> {
             runs += s.scan().runs().size();
             incomplete += s.scan().incomplete().size();
         }
+        requireTodaysScenes(sets);
         if (runs == 0 && incomplete == 0) {
             throw new InputException("no run folders (<slug>/seed-<n>, e.g. EXP02-salience/seed-1) under "
                     + String.join(", ", resultDirs.stream().map(Path::toString).toList()));
@@ -150,6 +151,29 @@ final class ReportCommand implements Callable<Integer> {
         }
         e.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /**
+     * A run whose folder records another scene than the one its configuration simulates now is
+     * refused: the report draws today's scene under its trajectories. A folder without
+     * {@code identity.json} (an earlier version's) has no scene to compare.
+     *
+     * @throws InputException in one line naming the file, the field and both digests
+     */
+    static void requireTodaysScenes(List<ProfileComparison.RunSet> sets) {
+        Map<String, String> digests = new LinkedHashMap<>();
+        for (ProfileComparison.RunSet s : sets) {
+            for (io.github.conaim.experiment.StoredRun r : s.scan().runs()) {
+                String scene = r.result().configuration().experiment().scene();
+                String digest = digests.computeIfAbsent(scene, n -> io.github.conaim.experiment.SceneDigest.of(
+                        new io.github.conaim.sim.scene.SceneLoader().loadStandard(n)));
+                Optional<String> m = io.github.conaim.experiment.RunIdentity.sceneMismatch(r.dir(), scene, digest);
+                if (m.isPresent()) {
+                    throw new InputException(m.get() + "; the report draws today's scene, so report this run with"
+                            + " the version that made it");
+                }
+            }
+        }
     }
 
     /**

@@ -40,7 +40,8 @@ class ReportCommandTest {
                 new int[] {30, 4, 3, 3}));
         List<TimedPose> path = List.of(TimedPose.of(0, 1, 1, 0), TimedPose.of(100, 1.2, 1.1, 0.3),
                 TimedPose.of(200, 1.5, 1.4, 0.6));
-        return new RunResult(EXP01, seed, ExperimentConfig.defaults(), RunResult.actionNames(EXP01.experiment()
+        return new RunResult(EXP01, seed, ExperimentConfig.defaults().toBuilder().episodes(12).testRuns(1).build(),
+                RunResult.actionNames(EXP01.experiment()
                 .actions()), train, test, List.of(path), List.of(), 3.0, 4000);
     }
 
