@@ -284,7 +284,7 @@
     <!-- JMH micro-benchmarks live in src/jmh/java and never run in `mvn test`:
          mvn -Pbench -DskipTests package && java -jar target/benchmarks.jar -->
     <profile>
-      <!-- mvn test -Pfuzz: the fuzz harness alone, with 20000 generated cases instead of the default 600 (conaim.fuzz.cases to change it) -->
+      <!-- mvn test -Pfuzz: the fuzz harness alone, with 20000 generated cases instead of the default 2000 (conaim.fuzz.cases to change it) -->
       <id>fuzz</id>
       <build>
         <plugins>

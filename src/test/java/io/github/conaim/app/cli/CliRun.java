@@ -10,7 +10,22 @@ import picocli.CommandLine;
 record CliRun(int exit, String out, String err) {
 
     static CliRun of(String... args) {
-        CommandLine cl = ConaimCli.commandLine();
+        return on(ConaimCli.commandLine(), args);
+    }
+
+    /** The command line {@link #reusing} runs, one per thread: building one is most of a small run's time. */
+    private static final ThreadLocal<CommandLine> REUSED = ThreadLocal.withInitial(ConaimCli::commandLine);
+
+    /**
+     * {@link #of}, on this thread's one command line instead of a new one: picocli resets every
+     * option and parameter to its initial value before it parses, so a run sees only its own
+     * arguments (FuzzTest checks the outcomes equal those of fresh command lines).
+     */
+    static CliRun reusing(String... args) {
+        return on(REUSED.get(), args);
+    }
+
+    private static CliRun on(CommandLine cl, String... args) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         cl.setOut(new PrintWriter(out, true));

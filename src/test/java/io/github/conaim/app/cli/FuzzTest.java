@@ -46,7 +46,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class FuzzTest {
 
-    static final int DEFAULT_CASES = 600;
+    static final int DEFAULT_CASES = 2000;
     private static final ObjectMapper JSON = new ObjectMapper();
     private static final Pattern TRACE = Pattern.compile("(\\bat io\\.github|\\bat java\\.|\\b[A-Z][A-Za-z]*(Exception|Error)\\b"
             + "|\\bjava\\.lang\\.|\\bcom\\.fasterxml)");
@@ -124,26 +124,54 @@ class FuzzTest {
         }
     }
 
-    /** Cheap readers more often than the ones that run something. */
+    /**
+     * Runs the command line in process: on this thread's one command line ({@link CliRun#reusing}),
+     * or with {@code -Dconaim.fuzz.fresh=true} on a new one per case, as a user's process would
+     * (the same seed gives the same outcomes either way).
+     */
+    private static CliRun cli(String... args) {
+        return FRESH ? CliRun.of(args) : CliRun.reusing(args);
+    }
+
+    private static final boolean FRESH = Boolean.getBoolean("conaim.fuzz.fresh");
+
+    /**
+     * Cheap readers more often than the ones that run something (per mille): at the default count
+     * the kinds that train, resume or draw a report's figures (checkpoint, results, Piagetian,
+     * demo, scenarios; 50 to 500 ms a case) get about as many cases as at 600 cases with the
+     * earlier shares, and the readers that parse and refuse (scenes, configurations, logs, designs;
+     * 10 to 30 ms a case) the rest.
+     */
     private static Kind pick(SplittableRandom rnd, int i) {
-        int r = rnd.nextInt(100);
-        return r < 26 ? Kind.SCENE : r < 46 ? Kind.CONFIG : r < 62 ? Kind.LOG : r < 67 ? Kind.CHECKPOINT
-                : r < 72 ? Kind.RESULTS : r < 87 ? Kind.DESIGN : r < 92 ? Kind.PIAGET : r < 95 ? Kind.DEMO
+        int r = rnd.nextInt(1000);
+        return r < 300 ? Kind.SCENE : r < 540 ? Kind.CONFIG : r < 740 ? Kind.LOG : r < 758 ? Kind.CHECKPOINT
+                : r < 772 ? Kind.RESULTS : r < 962 ? Kind.DESIGN : r < 974 ? Kind.PIAGET : r < 982 ? Kind.DEMO
                 : Kind.SCENARIO;
     }
+
+    /** The scenes of {@code scenes/}, read once: each case mutates a copy. */
+    private static List<Map.Entry<String, byte[]>> scenes() throws IOException {
+        if (SCENES.isEmpty()) {
+            try (Stream<Path> s = Files.list(Path.of("scenes"))) {
+                for (Path p : s.filter(p -> p.toString().endsWith(".json")).sorted().toList()) {
+                    SCENES.add(Map.entry(p.getFileName().toString(), Files.readAllBytes(p)));
+                }
+            }
+        }
+        return SCENES;
+    }
+
+    private static final List<Map.Entry<String, byte[]>> SCENES = new ArrayList<>();
 
     // ------------------------------------------------------------------ the kinds
 
     private static String scene(SplittableRandom rnd, Path dir) throws IOException {
-        List<Path> scenes;
-        try (Stream<Path> s = Files.list(Path.of("scenes"))) {
-            scenes = s.filter(p -> p.toString().endsWith(".json")).sorted().toList();
-        }
-        Path src = scenes.get(rnd.nextInt(scenes.size()));
-        Path f = dir.resolve(src.getFileName());
-        Files.write(f, mutateJson(rnd, Files.readAllBytes(src)));
+        List<Map.Entry<String, byte[]>> scenes = scenes();
+        Map.Entry<String, byte[]> src = scenes.get(rnd.nextInt(scenes.size()));
+        Path f = dir.resolve(src.getKey());
+        Files.write(f, mutateJson(rnd, src.getValue()));
         Map<Path, String> before = hashes(dir);
-        CliRun r = CliRun.of("sense", f.toString(), "--pose", "0,0,0");
+        CliRun r = cli("sense", f.toString(), "--pose", "0,0,0");
         assertUnchanged(before, dir, r);
         if (r.exit() == 0) {
             JsonNode out = JSON.readTree(r.out());
@@ -165,7 +193,7 @@ class FuzzTest {
         Path f = dir.resolve("config.json");
         Files.write(f, mutateJson(rnd, base));
         Map<Path, String> before = hashes(dir);
-        CliRun r = CliRun.of("reproduce", "--list-jobs", "--profile", "spec", "--only", "EXP02", "--seeds", "1", "--config", f.toString(), "--out",
+        CliRun r = cli("reproduce", "--list-jobs", "--profile", "spec", "--only", "EXP02", "--seeds", "1", "--config", f.toString(), "--out",
                 dir.resolve("out").toString());
         assertUnchanged(before, dir, r);
         if (r.exit() == 0) {
@@ -197,7 +225,7 @@ class FuzzTest {
         Files.write(f, bytes);
         Map<Path, String> before = hashes(dir);
         Path out = dir.resolve("out");
-        CliRun r = CliRun.of("attention", f.toString(), "--out", out.toString());
+        CliRun r = cli("attention", f.toString(), "--out", out.toString());
         assertUnchanged(before, dir, r);
         if (r.exit() == 0) {
             long in = new String(bytes, StandardCharsets.UTF_8).lines().filter(l -> !l.isBlank()).count();
@@ -228,7 +256,7 @@ class FuzzTest {
         Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
                 : mutateBytes(rnd, b));
         Map<Path, String> before = hashes(cp);
-        CliRun r = CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2", "--test-runs", "1",
+        CliRun r = cli("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2", "--test-runs", "1",
                 "--config", smallConfig.toString(), "--out", out.toString(), "--resume", "--no-progress");
         if (r.exit() == 0) {
             assertEquals(baseTrain, Files.readString(run.resolve("train.csv")), "a resumed run must equal the straight one");
@@ -252,7 +280,7 @@ class FuzzTest {
         Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : mutateCsv(rnd, b));
         Map<Path, String> before = hashes(in);
         Path md = dir.resolve("report/r.md");
-        CliRun r = CliRun.of("report", in.toString(), "--report", md.toString());
+        CliRun r = cli("report", in.toString(), "--report", md.toString());
         assertUnchanged(before, in, r);
         if (r.exit() == 0) {
             assertTrue(Files.readString(md).contains("EXP02"), "the report names the run");
@@ -278,7 +306,7 @@ class FuzzTest {
         Files.write(f, mutateJson(rnd, DESIGN.getBytes(StandardCharsets.UTF_8)));
         Map<Path, String> before = hashes(dir);
         Path out = dir.resolve("out");
-        CliRun r = CliRun.of("sweep", f.toString(), "--out", out.toString(), "--status");
+        CliRun r = cli("sweep", f.toString(), "--out", out.toString(), "--status");
         assertUnchanged(before, dir, r);
         assertTrue(!Files.exists(out), "--status writes nothing");
         if (r.exit() == 0) {
@@ -303,7 +331,7 @@ class FuzzTest {
                 : mutateBytes(rnd, b));
         Map<Path, String> before = hashes(in);
         Path md = dir.resolve("piaget.md");
-        CliRun r = CliRun.of("piaget", "report", in.toString(), "--report", md.toString());
+        CliRun r = cli("piaget", "report", in.toString(), "--report", md.toString());
         assertUnchanged(before, in, r);
         if (r.exit() == 0) {
             assertTrue(Files.readString(md).contains("SOUND"), "the report names the experiment");
@@ -328,7 +356,7 @@ class FuzzTest {
                 : mutateBytes(rnd, b));
         Map<Path, String> before = hashes(in);
         Path png = dir.resolve("d.png");
-        CliRun r = CliRun.of("demo", "EXP02", "--mode", "salience", "--seed", "3", "--results", in.toString(),
+        CliRun r = cli("demo", "EXP02", "--mode", "salience", "--seed", "3", "--results", in.toString(),
                 "--frames", "3", "--width", "200", "--png", png.toString(), "--no-progress");
         assertUnchanged(before, in, r);
         if (r.exit() == 0) {
@@ -354,7 +382,7 @@ class FuzzTest {
                 Path to = out.resolve(mode ? "EXP02-sonar/seed-3" : "EXP02-salience/seed-" + (4 + rnd.nextInt(5)));
                 copyTree(run.resolve("checkpoint"), to.resolve("checkpoint"));
                 Map<Path, String> before = hashes(out);
-                CliRun r = CliRun.of("run", "EXP02", "--mode", mode ? "sonar" : "salience", "--seed",
+                CliRun r = cli("run", "EXP02", "--mode", mode ? "sonar" : "salience", "--seed",
                         to.getFileName().toString().substring(5), "--episodes", "2", "--test-runs", "1", "--config",
                         config, "--out", out.toString(), "--resume", "--no-progress");
                 assertUnchanged(before, out, r);
@@ -367,7 +395,7 @@ class FuzzTest {
                 Path other = dir.resolve("other.json");
                 Files.writeString(other, "{\"maxActions\": 31, \"testMaxActions\": 30, \"checkpointEvery\": 1}");
                 Map<Path, String> before = hashes(out);
-                CliRun r = CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2",
+                CliRun r = cli("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2",
                         "--test-runs", "1", "--config", other.toString(), "--out", out.toString(), "--resume",
                         "--no-progress");
                 assertUnchanged(before, out, r);
@@ -382,14 +410,14 @@ class FuzzTest {
                     ch.write(java.nio.ByteBuffer.wrap(new byte[] {'}'}));
                 }
                 CliRun r = big.getFileName().toString().equals("scene.json")
-                        ? CliRun.of("sense", big.toString(), "--pose", "0,0,0")
-                        : CliRun.of("run", "EXP02", "--config", big.toString(), "--out", dir.resolve("o").toString(),
+                        ? cli("sense", big.toString(), "--pose", "0,0,0")
+                        : cli("run", "EXP02", "--config", big.toString(), "--out", dir.resolve("o").toString(),
                                 "--no-progress");
                 return exit2(r, big.getFileName().toString());
             }
             case 4 -> { // a device where a file goes
-                CliRun r = rnd.nextBoolean() ? CliRun.of("sweep", "/dev/zero", "--out", dir.resolve("o").toString(),
-                        "--status") : CliRun.of("run", "EXP01", "--config", "/dev/null", "--out",
+                CliRun r = rnd.nextBoolean() ? cli("sweep", "/dev/zero", "--out", dir.resolve("o").toString(),
+                        "--status") : cli("run", "EXP01", "--config", "/dev/null", "--out",
                                 dir.resolve("o").toString(), "--no-progress");
                 return exit2(r, "/dev/");
             }
@@ -400,7 +428,7 @@ class FuzzTest {
                 Path link = dir.resolve("link");
                 Files.createSymbolicLink(link, out);
                 Map<Path, String> before = hashes(out);
-                CliRun r = CliRun.of("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "1",
+                CliRun r = cli("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "1",
                         "--test-runs", "0", "--config", input.toString(), "--out", link.toString(), "--no-progress");
                 assertUnchanged(before, out, r);
                 return exit2(r, "--out");
