@@ -190,8 +190,15 @@ class ResultsStoreTest {
         s.put("episodes", 6);
         Files.writeString(file, s.toString());
         String m = error(dir);
+        assertTrue(m.startsWith(dir.resolve("config.json") + ": field 'episodes' is 5, but summary.json field"
+                + " 'episodes' says 6: the files are of different runs"), m);
+        Path config = dir.resolve("config.json");
+        String stored = Files.readString(config);
+        Files.writeString(config, stored.replace("\"episodes\" : 5,", "\"episodes\" : 6,"));
+        m = error(dir);
         assertTrue(m.startsWith(dir.resolve("train.csv") + ": 5 episodes, but summary.json field 'episodes' says 6"),
                 m);
+        Files.writeString(config, stored);
 
         s = good.deepCopy();
         s.put("seed", 4);

@@ -79,9 +79,9 @@ class SweepTest {
         }
         sweep.runAll(sweep.jobs(), 2, (j, ran, wall) -> { });
         Map<Path, byte[]> first = snapshot(out.resolve("runs"));
-        // 4 settings × 2 variants × 2 configurations = 16 folders of 6 files (config, summary, train, test,
-        // 2 trajectories), and the attentive EXP02-sonar's 8 also hold their attention trace
-        assertEquals(16 * 6 + 8, first.size());
+        // 4 settings × 2 variants × 2 configurations = 16 folders of 7 files (config, identity, summary, train,
+        // test, 2 trajectories), and the attentive EXP02-sonar's 8 also hold their attention trace
+        assertEquals(16 * 7 + 8, first.size());
         for (Sweep.TrainingJob j : sweep.jobs()) {
             assertTrue(sweep.isComplete(j));
             assertEquals(0, sweep.run(j), "complete jobs make no run");
