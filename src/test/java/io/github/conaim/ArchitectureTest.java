@@ -65,6 +65,119 @@ class ArchitectureTest {
             Map.entry("app.report", Set.of("app.cli")),
             Map.entry("app.designdoc", Set.of("app.cli")));
 
+    /**
+     * The experiment layer's packages → the packages of that layer each may use (besides itself).
+     * Dependencies point one way: the shared {@code experiment} package (configurations,
+     * parameters, profiles, seeds) uses none of its subpackages; a single run knows neither where
+     * it is stored nor the studies made of it; the thesis's figures know no stored result (the
+     * stored summary reports the thesis measure, not the other way); the studies are on top.
+     * None of them uses {@code app} (the rule above, checked again per subpackage below).
+     */
+    static final Map<String, Set<String>> EXPERIMENT_ALLOWED = Map.ofEntries(
+            Map.entry("experiment", Set.of()),
+            Map.entry("experiment.stats", Set.of()),
+            Map.entry("experiment.run", Set.of("experiment")),
+            Map.entry("experiment.validation", Set.of("experiment", "experiment.run")),
+            Map.entry("experiment.thesis", Set.of("experiment", "experiment.validation")),
+            Map.entry("experiment.results", Set.of("experiment", "experiment.run", "experiment.thesis")),
+            Map.entry("experiment.study", Set.of("experiment", "experiment.run", "experiment.results",
+                    "experiment.thesis", "experiment.stats")),
+            Map.entry("experiment.piaget", Set.of("experiment")));
+
+    @Test
+    void everyExperimentPackageUsesOnlyTheOnesItIsAllowed() throws IOException {
+        List<String> violations = new ArrayList<>();
+        int scanned = 0;
+        try (Stream<Path> files = Files.walk(SOURCES.resolve("experiment"))) {
+            for (Path file : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java"))::iterator) {
+                String pkg = SOURCES.relativize(file).getParent().toString().replace(java.io.File.separatorChar, '.');
+                scanned++;
+                for (String used : packagesReferenced(read(file))) {
+                    String rule = experimentRuleBrokenBy(pkg, used);
+                    if (rule != null) {
+                        violations.add(file + ": " + rule);
+                    }
+                }
+            }
+        }
+        assertTrue(scanned > 40, "found only " + scanned + " source files under experiment");
+        assertEquals(List.of(), violations, "experiment subpackage dependencies");
+    }
+
+    /** @return the experiment-layer rule a use breaks, or null when it breaks none */
+    static String experimentRuleBrokenBy(String pkg, String used) {
+        if (within(used, "app")) {
+            return pkg + " must not use app (uses " + used + ")";
+        }
+        if (!within(used, "experiment")) {
+            return null; // the library below: the top-level rules decide
+        }
+        String layer = experimentLayer(used);
+        String own = experimentLayer(pkg);
+        if (layer.equals(own)) {
+            return null;
+        }
+        Set<String> ok = EXPERIMENT_ALLOWED.get(own);
+        if (ok == null) {
+            return own + " is not in ArchitectureTest.EXPERIMENT_ALLOWED";
+        }
+        return ok.contains(layer) ? null : own + " must not use " + layer + " (" + pkg + " uses " + used + ")";
+    }
+
+    /** @return {@code experiment} or the subpackage of it that {@code pkg} is in ({@code experiment.run}, ...) */
+    private static String experimentLayer(String pkg) {
+        String[] parts = pkg.split("\\.");
+        return parts.length == 1 ? parts[0] : parts[0] + "." + parts[1];
+    }
+
+    @Test
+    void theExperimentRulesFormNoCycleAndCoverEverySubpackage() throws IOException {
+        for (String pkg : EXPERIMENT_ALLOWED.keySet()) {
+            assertEquals(List.of(), cycleFrom(pkg, new ArrayList<>()), "a cycle through " + pkg);
+            assertTrue(EXPERIMENT_ALLOWED.get(pkg).stream().allMatch(EXPERIMENT_ALLOWED::containsKey),
+                    pkg + " may use only mapped packages");
+        }
+        Set<String> found = new TreeSet<>();
+        found.add("experiment");
+        try (Stream<Path> dirs = Files.list(SOURCES.resolve("experiment"))) {
+            dirs.filter(Files::isDirectory).forEach(d -> found.add("experiment." + d.getFileName()));
+        }
+        assertEquals(new TreeSet<>(EXPERIMENT_ALLOWED.keySet()), found, "experiment subpackages against the map");
+    }
+
+    /** @return the packages of a cycle through the last of {@code path} and {@code pkg}, or an empty list */
+    private static List<String> cycleFrom(String pkg, List<String> path) {
+        if (path.contains(pkg)) {
+            List<String> cycle = new ArrayList<>(path.subList(path.indexOf(pkg), path.size()));
+            cycle.add(pkg);
+            return cycle;
+        }
+        path.add(pkg);
+        for (String next : EXPERIMENT_ALLOWED.getOrDefault(pkg, Set.of())) {
+            List<String> cycle = cycleFrom(next, path);
+            if (!cycle.isEmpty()) {
+                return cycle;
+            }
+        }
+        path.remove(path.size() - 1);
+        return List.of();
+    }
+
+    @Test
+    void theExperimentRulesFollowTheLayering() {
+        assertEquals(null, experimentRuleBrokenBy("experiment.study", "experiment.results"));
+        assertEquals(null, experimentRuleBrokenBy("experiment.run", "experiment.run"), "a package uses itself");
+        assertEquals(null, experimentRuleBrokenBy("experiment.run", "agent"), "the library below is the top-level rules'");
+        assertTrue(experimentRuleBrokenBy("experiment", "experiment.run") != null, "the shared package uses no subpackage");
+        assertTrue(experimentRuleBrokenBy("experiment.run", "experiment.results") != null, "a run does not know its store");
+        assertTrue(experimentRuleBrokenBy("experiment.thesis", "experiment.results") != null, "the store uses the thesis");
+        assertTrue(experimentRuleBrokenBy("experiment.results", "experiment.study") != null, "studies are on top");
+        assertTrue(experimentRuleBrokenBy("experiment.stats", "experiment") != null, "statistics know no experiment");
+        assertTrue(experimentRuleBrokenBy("experiment.study", "app.report") != null, "no experiment package uses app");
+        assertTrue(experimentRuleBrokenBy("experiment.piaget", "experiment.run") != null);
+        assertTrue(experimentRuleBrokenBy("experiment.somenew", "experiment") != null, "a new subpackage must be mapped");
+    }
+
     private static final Pattern QUALIFIED = Pattern.compile(
             "\\bio\\.github\\.conaim\\.((?:[a-z][a-z0-9_]*\\.)*[a-z][a-z0-9_]*)\\.(?:[A-Z]|\\*)");
 

@@ -21,7 +21,10 @@ import java.util.Set;
 /**
  * Everything that makes one learning agent of thesis Fig. 7.2, as an immutable value: whether it
  * attends, the state it learns over, its actions and their wheel speeds, the rotate controller,
- * the rewards, the learner and the cycle period. {@link LearningAgent#build} turns it into a mind.
+ * the rewards and the learner. {@link LearningAgent#build} turns it into a mind. The cycle period is
+ * not the spec's: the mind steps the period of the body it is built on
+ * ({@link io.github.conaim.robot.SimulatedBody#cyclePeriodMs()}, {@link #DEFAULT_CYCLE_PERIOD_MS} for a
+ * body that does not fix one).
  *
  * <p>{@link #thesis(boolean, StateEncoder.Factory, ActionSet)} gives the SPEC §6 values; the {@code with…}
  * methods return modified copies. Every component validates itself, so an {@code AgentSpec} that
@@ -36,16 +39,17 @@ import java.util.Set;
  * @param wheels        the wheel speeds of the fixed-wheel actions
  * @param rotation      the rotate behaviours' controller and latch
  * @param attention     the attention pathway's parameters (used when {@code attentive})
- * @param cyclePeriodMs simulated milliseconds per cognitive cycle (one action per cycle), positive
  * @param senses        the senses, installed in this order: always sonar (the learner's state reads
  *                      it), and laser when {@code attentive}; names unique
  *                      ({@link Sense#defaults(boolean)}: the thesis's)
  */
 public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
-        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs,
-        List<Sense> senses) {
+        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, List<Sense> senses) {
 
-    /** SPEC §1: one cognitive cycle is 100 ms of simulated time ({@link Mind#DEFAULT_CYCLE_PERIOD_MS}). */
+    /**
+     * SPEC §1: one cognitive cycle is 100 ms of simulated time ({@link Mind#DEFAULT_CYCLE_PERIOD_MS}):
+     * the period of a mind built on a body that does not fix its own.
+     */
     public static final int DEFAULT_CYCLE_PERIOD_MS = Mind.DEFAULT_CYCLE_PERIOD_MS;
 
     public AgentSpec {
@@ -69,9 +73,6 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
         if (attentive && !names.contains("laser")) {
             throw new IllegalArgumentException("the senses " + names + " lack laser, which the attention pathway reads");
         }
-        if (cyclePeriodMs <= 0) {
-            throw new IllegalArgumentException("cyclePeriodMs must be positive, got " + cyclePeriodMs);
-        }
         if (!attentive && encoder instanceof StateMode m && m.needsAttention()) {
             throw new IllegalArgumentException("a non-attentive agent has no salience map or winner: state mode " + m
                     + " needs attentive = true");
@@ -85,9 +86,8 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      * The agent with the thesis's senses ({@link Sense#defaults(boolean)}).
      */
     public AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
-            Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, int cyclePeriodMs) {
-        this(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs,
-                Sense.defaults(attentive));
+            Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention) {
+        this(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, Sense.defaults(attentive));
     }
 
     /**
@@ -95,43 +95,37 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      */
     public static AgentSpec thesis(boolean attentive, StateEncoder.Factory encoder, ActionSet actions) {
         return new AgentSpec(attentive, encoder, actions, Learner.THESIS, Rewards.THESIS, Wheels.THESIS,
-                Rotation.THESIS, AttentionParameters.DEFAULTS, DEFAULT_CYCLE_PERIOD_MS);
+                Rotation.THESIS, AttentionParameters.DEFAULTS);
     }
 
     /** @return a copy with another state encoder */
     public AgentSpec withEncoder(StateEncoder.Factory e) {
-        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs,
-                senses);
+        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, senses);
     }
 
     /** @return a copy with another learner */
     public AgentSpec withLearner(Learner l) {
-        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, cyclePeriodMs,
-                senses);
+        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, senses);
     }
 
     /** @return a copy with other rewards */
     public AgentSpec withRewards(Rewards r) {
-        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, cyclePeriodMs,
-                senses);
+        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, senses);
     }
 
     /** @return a copy with other wheel speeds */
     public AgentSpec withWheels(Wheels w) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, cyclePeriodMs,
-                senses);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, senses);
     }
 
     /** @return a copy with another rotate controller or latch */
     public AgentSpec withRotation(Rotation r) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, cyclePeriodMs,
-                senses);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, senses);
     }
 
     /** @return a copy with other attention parameters */
     public AgentSpec withAttention(AttentionParameters a) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, cyclePeriodMs,
-                senses);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, senses);
     }
 
     /**
@@ -139,8 +133,7 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      * @return a copy with these senses
      */
     public AgentSpec withSenses(List<Sense> list) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, cyclePeriodMs,
-                list);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, list);
     }
 
     /**
@@ -151,11 +144,6 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
         List<Sense> all = new ArrayList<>(senses);
         all.addAll(List.of(more));
         return withSenses(all);
-    }
-
-    /** @return a copy with another cycle period */
-    public AgentSpec withCyclePeriodMs(int ms) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, ms, senses);
     }
 
     /**

@@ -183,7 +183,7 @@ public final class LearningAgent implements EpisodicAgent {
             if (!spec.attentive()) {
                 throw new IllegalArgumentException("a looking agent needs an attentive spec");
             }
-            Mind mind = Mind.stepped(spec.cyclePeriodMs());
+            Mind mind = Mind.stepped(MindWiring.cyclePeriodMs(body));
             Senses senses = MindWiring.installSenses(mind, assembly(), false, false).senses();
             MemoryObject fixed = mind.createMemoryObject(MotorCodelet.INPUT, new double[] {wheels.left(), wheels.right()});
             MotorCodelet motor = new MotorCodelet(body, MotorCodelet.INPUT);

@@ -78,7 +78,7 @@ final class MindWiring {
      */
     static Wiring wire(Assembly b, boolean learn) {
         AgentSpec spec = b.spec();
-        Mind mind = Mind.stepped(spec.cyclePeriodMs());
+        Mind mind = Mind.stepped(cyclePeriodMs(b.body()));
 
         // SENSING, PERCEPTION, ATTENTION
         double novelty = spec.rewards().novelty();
@@ -173,6 +173,16 @@ final class MindWiring {
     }
 
     /**
+     * @return the simulated milliseconds one step of {@code body} advances, which the mind's cycle
+     *         takes: the body's own period ({@link SimulatedBody#cyclePeriodMs()}), or
+     *         {@link AgentSpec#DEFAULT_CYCLE_PERIOD_MS} for a body that does not fix one
+     */
+    static int cyclePeriodMs(DifferentialDrive body) {
+        return body instanceof SimulatedBody sb ? sb.cyclePeriodMs().orElse(AgentSpec.DEFAULT_CYCLE_PERIOD_MS)
+                : AgentSpec.DEFAULT_CYCLE_PERIOD_MS;
+    }
+
+    /**
      * The SENSING phase and, for an attentive spec, the attention pathway: installed once, here.
      * The pose is read when {@code readPose} and the body has one; {@code needsPose} makes it a
      * requirement.
@@ -180,11 +190,6 @@ final class MindWiring {
     static Installed installSenses(Mind mind, Assembly b, boolean readPose, boolean needsPose) {
         AgentSpec spec = b.spec();
         DifferentialDrive body = b.body();
-        if (body instanceof SimulatedBody sb && sb.cyclePeriodMs().isPresent()
-                && sb.cyclePeriodMs().getAsInt() != spec.cyclePeriodMs()) {
-            throw new IllegalArgumentException("the body steps " + sb.cyclePeriodMs().getAsInt()
-                    + " ms per cycle but the spec's cycle period is " + spec.cyclePeriodMs() + " ms");
-        }
         Memory groundTruth = null;
         if (readPose && body instanceof PoseSensor pose) {
             MemoryObject m = mind.createMemoryObject(GroundTruthCodelet.OUTPUT);

@@ -33,6 +33,8 @@ import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sim.PioneerWorld;
+import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.WorldSettings;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -45,6 +47,8 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.stream.Collectors;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * Every parameter of a learning run, with the defaults of SPEC §6–§7, as an immutable value.
@@ -67,6 +71,8 @@ import java.util.stream.Collectors;
         creatorVisibility = JsonAutoDetect.Visibility.NONE)
 @JsonPropertyOrder(alphabetic = false)
 public final class ExperimentConfig {
+
+    private static final Logger LOG = LoggerFactory.getLogger(ExperimentConfig.class);
 
     private static final ObjectMapper JSON = strict(new ObjectMapper()
             .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
@@ -278,9 +284,36 @@ public final class ExperimentConfig {
         return rewardCollision;
     }
 
-    /** Simulated milliseconds per cognitive cycle (one action per cycle; SPEC §1: 100). */
+    /**
+     * Simulated milliseconds per cognitive cycle (one action per cycle; SPEC §1: 100). A run sets
+     * it on its scene's world ({@link #runScene}); the body that world simulates steps that period,
+     * and the agent's mind takes it from the body.
+     */
     public int cyclePeriodMs() {
         return cyclePeriodMs;
+    }
+
+    /**
+     * The scene as a run with these parameters simulates it: one cycle of the world is
+     * {@link #cyclePeriodMs()} (the scene's sub-step count and noise are kept). Without this the
+     * mind's clock, which times the attentional course, and the physics would disagree.
+     *
+     * @return {@code scene}, or a copy with this cycle period
+     * @throws IllegalArgumentException naming this field if the scene's sub-steps would be too long
+     */
+    public Scene runScene(Scene scene) {
+        WorldSettings w = scene.world();
+        if (w.cyclePeriodMs() == cyclePeriodMs) {
+            return scene;
+        }
+        LOG.info("{}: a cycle of the world is {} ms, as in the parameters (the scene says {} ms)", scene.name(),
+                cyclePeriodMs, w.cyclePeriodMs());
+        String steps = WorldSettings.subStepProblem(cyclePeriodMs, w.subSteps());
+        if (steps != null) {
+            throw new IllegalArgumentException("parameters: field 'cyclePeriodMs' with scene " + scene.name() + ": "
+                    + steps);
+        }
+        return scene.withCyclePeriodMs(cyclePeriodMs);
     }
 
     /** Episodes between checkpoints. */
@@ -814,7 +847,8 @@ public final class ExperimentConfig {
     }
 
     /**
-     * The agent these parameters describe for a configuration.
+     * The agent these parameters describe for a configuration. Its mind steps the period of the
+     * body it is built on: for a run, the world of {@link #runScene}, {@link #cyclePeriodMs()}.
      *
      * @return the typed, validated spec
      * @throws IllegalArgumentException if a value is out of range
@@ -827,8 +861,7 @@ public final class ExperimentConfig {
                 new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
                 new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
                 AttentionParameters.DEFAULTS.withDirectionScore(directionScore).withTopDown(topDownWeight > 0
-                        ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF),
-                cyclePeriodMs);
+                        ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF));
     }
 
     /**

@@ -1,15 +1,27 @@
 /**
- * The thesis's experiments, runnable and stored (SPEC §6–§7): the six learning experiments
- * ({@link io.github.conaim.experiment.ExperimentId}, 14 {@link io.github.conaim.experiment.Configuration}s)
- * with their parameters ({@link io.github.conaim.experiment.ExperimentConfig}), one run of one
- * configuration and seed ({@link io.github.conaim.experiment.ExperimentRun}, with checkpoints and
- * resume), sweeps in parallel ({@link io.github.conaim.experiment.Reproduction},
- * {@link io.github.conaim.experiment.Job}), the stored results
- * ({@link io.github.conaim.experiment.ResultsStore}, {@link io.github.conaim.experiment.RunResult}),
- * the §6.6 attention validation ({@link io.github.conaim.experiment.ValidationExperiment}) and the
- * thesis's reference figures.
+ * The thesis's experiments (SPEC §6–§7): what every part of a run shares. The six learning
+ * experiments ({@link io.github.conaim.experiment.ExperimentId}, 14
+ * {@link io.github.conaim.experiment.Configuration}s), their parameters
+ * ({@link io.github.conaim.experiment.ExperimentConfig}), the parameter profiles
+ * ({@link io.github.conaim.experiment.Profile}) and the seed derivation
+ * ({@link io.github.conaim.experiment.Seeds}).
  *
- * <p>Start with {@link io.github.conaim.experiment.ExperimentRun}: it trains and tests the
+ * <p>The subpackages, each using only those before it (and this one):
+ * <ul>
+ *   <li>{@link io.github.conaim.experiment.stats}: statistics over arrays (no other dependency);</li>
+ *   <li>{@link io.github.conaim.experiment.run}: one run of one configuration and seed
+ *       ({@link io.github.conaim.experiment.run.ExperimentRun}, with checkpoints and resume) and its
+ *       per-episode metrics;</li>
+ *   <li>{@link io.github.conaim.experiment.validation}: the §6.6 attention validation;</li>
+ *   <li>{@link io.github.conaim.experiment.thesis}: the thesis's reference figures, what its table
+ *       counts, and the real minds of its designs;</li>
+ *   <li>{@link io.github.conaim.experiment.results}: finished runs, stored and read back;</li>
+ *   <li>{@link io.github.conaim.experiment.study}: many runs: the reproduction, sweeps over designs
+ *       of settings, the learning studies' analyses, the profile comparison, the state probe;</li>
+ *   <li>{@link io.github.conaim.experiment.piaget}: the Piagetian TOUCH / SOUND / TRACK runs.</li>
+ * </ul>
+ *
+ * <p>Start with {@link io.github.conaim.experiment.run.ExperimentRun}: it trains and tests the
  * {@link io.github.conaim.agent.LearningAgent} of a configuration, episode by episode through
  * {@link io.github.conaim.agent.Episode} (the mind steps, then the body). Reports and plots are
  * drawn by the application ({@code io.github.conaim.app.report}).

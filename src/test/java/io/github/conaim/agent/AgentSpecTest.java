@@ -17,7 +17,7 @@ class AgentSpecTest {
     @Test
     void theThesisSpecHasTheSpecValues() {
         AgentSpec s = AgentSpec.thesis(true, StateMode.SALIENCE, ActionSet.GO_TO_SALIENCE);
-        assertEquals(100, s.cyclePeriodMs());
+        assertEquals(100, AgentSpec.DEFAULT_CYCLE_PERIOD_MS);
         assertEquals(new WheelCommand(4, 4), s.wheels().forward());
         assertEquals(new WheelCommand(0, 2), s.wheels().turnLeft());
         assertEquals(new WheelCommand(2, 0), s.wheels().turnRight());
@@ -43,7 +43,6 @@ class AgentSpecTest {
         assertThrows(IllegalArgumentException.class,
                 () -> AgentSpec.thesis(false, StateMode.SONAR, ActionSet.GO_TO_SALIENCE));
         AgentSpec ok = AgentSpec.thesis(false, StateMode.SONAR, ActionSet.NON_ATTENTIVE);
-        assertThrows(IllegalArgumentException.class, () -> ok.withCyclePeriodMs(0));
         assertThrows(NullPointerException.class, () -> AgentSpec.Learner.THESIS.withSemantics(null, CstOptions.DEFAULTS));
         assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Learner(LearnerSemantics.STANDARD,
                 CstOptions.DEFAULTS, 1.5, 0.9, 5, 0.2, StateDiscretiser.SalienceScaling.MIN_MAX));

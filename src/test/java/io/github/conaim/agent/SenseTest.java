@@ -188,22 +188,29 @@ class SenseTest {
         assertTrue(cold.getMessage().contains("warmth (Thermometer)"), cold.getMessage());
     }
 
-    /** The simulated world reports its step; an agent with another cycle period is refused in one line. */
+    /** The simulated world reports its step, and the mind built on it steps the same period. */
     @Test
-    void theBodysCyclePeriodMustBeTheSpecs() {
+    void theMindStepsTheBodysCyclePeriod() {
         io.github.conaim.sim.scene.Scene scene = new SceneLoader().loadStandard("static");
         io.github.conaim.sim.scene.WorldSettings w = scene.world();
         SimOutsideCommunication fifty = SimOutsideCommunication.of(scene.withWorld(
                 new io.github.conaim.sim.scene.WorldSettings(50, w.subSteps(), w.sonarNoiseStd(), w.laserNoiseStd())));
         assertEquals(java.util.OptionalInt.of(50), fifty.cyclePeriodMs());
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> LearningAgent.build(SALIENCE_AGENT, fifty, 1L));
-        assertEquals("the body steps 50 ms per cycle but the spec's cycle period is 100 ms", e.getMessage());
-        LearningAgent agreeing = LearningAgent.build(SALIENCE_AGENT.withCyclePeriodMs(50), fifty, 1L);
-        long before = agreeing.mind().getClock().millis();
-        agreeing.mind().step();
-        assertEquals(50, agreeing.mind().getClock().millis() - before, "one cycle is the body's 50 ms");
+        LearningAgent agent = LearningAgent.build(SALIENCE_AGENT, fifty, 1L);
+        long before = agent.mind().getClock().millis();
+        agent.mind().step();
+        assertEquals(50, agent.mind().getClock().millis() - before, "one cycle is the body's 50 ms");
+        LookingAgent looking = LearningAgent.builder(SALIENCE_AGENT, fifty).buildLooking(new WheelCommand(0, 0));
+        before = looking.mind().getClock().millis();
+        looking.mind().step();
+        assertEquals(50, looking.mind().getClock().millis() - before, "the looking agent's too");
         assertEquals(java.util.OptionalInt.empty(), new LearningAgentBuilderTest.FiveRangeBody().cyclePeriodMs(),
                 "a body of one's own need not fix it");
+        LearningAgent own = LearningAgent.build(AgentSpec.thesis(false, StateMode.SONAR, ActionSet.of(
+                Action.DO_NOTHING)), new LearningAgentBuilderTest.FiveRangeBody(), 1L);
+        before = own.mind().getClock().millis();
+        own.mind().step();
+        assertEquals(AgentSpec.DEFAULT_CYCLE_PERIOD_MS, own.mind().getClock().millis() - before,
+                "then the mind steps SPEC §1's 100 ms");
     }
 }

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.conaim.experiment.study.Job;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.StateMode;
 import java.nio.file.Path;

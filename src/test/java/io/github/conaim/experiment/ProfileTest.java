@@ -3,6 +3,8 @@ package io.github.conaim.experiment;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
+import io.github.conaim.experiment.study.ConfirmatoryAnalysis;
+import io.github.conaim.experiment.study.SweepDesign;
 import io.github.conaim.learning.LearnerSemantics;
 import java.nio.file.Path;
 import java.util.List;

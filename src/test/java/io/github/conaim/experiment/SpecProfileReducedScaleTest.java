@@ -3,6 +3,9 @@ package io.github.conaim.experiment;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.run.ExperimentRun;
+import io.github.conaim.experiment.run.GreedyTestRuns;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sim.scene.Scene;

@@ -1,16 +1,16 @@
 package io.github.conaim.app.cli;
 
 import io.github.conaim.core.io.MemoryBudget;
-import io.github.conaim.experiment.Checkpoint;
+import io.github.conaim.experiment.run.Checkpoint;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.ExperimentRun;
-import io.github.conaim.experiment.GreedyDrive;
-import io.github.conaim.experiment.Job;
-import io.github.conaim.experiment.Reproduction;
-import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.experiment.run.ExperimentRun;
+import io.github.conaim.experiment.run.GreedyDrive;
+import io.github.conaim.experiment.study.Job;
+import io.github.conaim.experiment.study.Reproduction;
+import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.learning.Action;
 import io.github.conaim.sim.render.Overlay;
 import io.github.conaim.app.report.Figures;

@@ -133,7 +133,7 @@ final class PathGuard {
     static boolean inRunFolder(Path rel) {
         for (int i = 1; i + 1 < rel.getNameCount(); i++) {
             if (rel.getName(i).toString().matches("seed-\\d{1,18}")
-                    && io.github.conaim.experiment.ResultsStore.parseSlug(rel.getName(i - 1).toString()).isPresent()) {
+                    && io.github.conaim.experiment.results.ResultsStore.parseSlug(rel.getName(i - 1).toString()).isPresent()) {
                 return true;
             }
         }

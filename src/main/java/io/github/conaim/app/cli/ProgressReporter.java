@@ -1,8 +1,8 @@
 package io.github.conaim.app.cli;
 
-import io.github.conaim.experiment.EpisodeMetrics;
-import io.github.conaim.experiment.Job;
-import io.github.conaim.experiment.Reproduction;
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.study.Job;
+import io.github.conaim.experiment.study.Reproduction;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -4,9 +4,9 @@ import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.ProfilesReport;
 import io.github.conaim.app.report.ReproductionReport;
 import io.github.conaim.experiment.Profile;
-import io.github.conaim.experiment.ProfileComparison;
-import io.github.conaim.experiment.ResultsScan;
-import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.experiment.study.ProfileComparison;
+import io.github.conaim.experiment.results.ResultsScan;
+import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.app.report.TrajectoryRenderer;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -29,7 +29,7 @@ import picocli.CommandLine.Spec;
  * ({@code results/reproduction.md} by default; {@code --update-docs} refreshes the committed
  * {@code docs/reproduction.md} instead). A folder's profile is the one its name is the label of
  * ({@code OUT/spec}, {@code OUT/calibrated}), else the one profile whose parameters every run under
- * it has, with the scale fields ignored ({@link io.github.conaim.experiment.ProfileComparison#recognise});
+ * it has, with the scale fields ignored ({@link io.github.conaim.experiment.study.ProfileComparison#recognise});
  * a folder of no profile is a set of its own, named after it; folders of the same profile or name
  * merge (a sweep's copies from several machines). A folder holding profile folders stands for them.
  * One set gives one report with its plots in a folder beside it; several give a summary comparing

@@ -1,12 +1,12 @@
 package io.github.conaim.app.cli;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.EpisodeMetrics;
+import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.Job;
-import io.github.conaim.experiment.Reproduction;
-import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.study.Job;
+import io.github.conaim.experiment.study.Reproduction;
+import io.github.conaim.experiment.results.RunResult;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;

@@ -1,7 +1,7 @@
 package io.github.conaim.app.cli;
 
-import io.github.conaim.experiment.ValidationExperiment;
-import io.github.conaim.experiment.ValidationExperiment.Result;
+import io.github.conaim.experiment.validation.ValidationExperiment;
+import io.github.conaim.experiment.validation.ValidationExperiment.Result;
 import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.ValidationReport;
 import io.github.conaim.sensory.pioneer.DirectionScore;
@@ -137,7 +137,7 @@ final class ValidateCommand implements Callable<Integer> {
     }
 
     /** "M peak 1.627 trough 0.329", or why they are undefined: never NaN. */
-    static String peakAndTrough(io.github.conaim.experiment.ValidationMetrics m) {
+    static String peakAndTrough(io.github.conaim.experiment.validation.ValidationMetrics m) {
         double peak = m.excitationPeak();
         double trough = m.inhibitionTrough();
         if (Double.isNaN(peak) || Double.isNaN(trough)) {

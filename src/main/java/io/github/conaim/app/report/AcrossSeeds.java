@@ -1,7 +1,6 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
+import io.github.conaim.experiment.stats.Statistics;
 import java.util.ArrayList;
 import java.util.List;
 

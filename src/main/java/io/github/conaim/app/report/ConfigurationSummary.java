@@ -1,12 +1,12 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
-import io.github.conaim.experiment.AttentionSample;
-import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.WindowStatistics;
 import io.github.conaim.app.report.AcrossSeeds.Estimate;
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.StoredRun;
+import io.github.conaim.experiment.run.AttentionSample;
+import io.github.conaim.experiment.stats.WindowStatistics;
+import io.github.conaim.experiment.thesis.ThesisMeasure;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;

@@ -2,12 +2,12 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ConfirmatoryAnalysis;
-import io.github.conaim.experiment.ConfirmatoryAnalysis.Cell;
-import io.github.conaim.experiment.ConfirmatoryAnalysis.Group;
-import io.github.conaim.experiment.ConfirmatoryAnalysis.SettingResult;
-import io.github.conaim.experiment.Statistics;
-import io.github.conaim.experiment.SweepDesign;
+import io.github.conaim.experiment.study.ConfirmatoryAnalysis;
+import io.github.conaim.experiment.study.ConfirmatoryAnalysis.Cell;
+import io.github.conaim.experiment.study.ConfirmatoryAnalysis.Group;
+import io.github.conaim.experiment.study.ConfirmatoryAnalysis.SettingResult;
+import io.github.conaim.experiment.stats.Statistics;
+import io.github.conaim.experiment.study.SweepDesign;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;

@@ -1,6 +1,6 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.Statistics;
+import io.github.conaim.experiment.stats.Statistics;
 import java.util.Arrays;
 import java.util.SplittableRandom;
 

@@ -2,12 +2,12 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.EpisodeMetrics;
-import io.github.conaim.experiment.MetricsCsv;
-import io.github.conaim.experiment.ResultsStore;
-import io.github.conaim.experiment.StudyAnalysis;
-import io.github.conaim.experiment.Sweep;
-import io.github.conaim.experiment.SweepDesign;
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.run.MetricsCsv;
+import io.github.conaim.experiment.results.ResultsStore;
+import io.github.conaim.experiment.study.StudyAnalysis;
+import io.github.conaim.experiment.study.Sweep;
+import io.github.conaim.experiment.study.SweepDesign;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;

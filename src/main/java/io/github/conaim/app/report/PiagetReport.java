@@ -2,8 +2,6 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.experiment.piaget.*;
 
-import io.github.conaim.experiment.*;
-
 import io.github.conaim.piaget.design.CriterionResult;
 import io.github.conaim.piaget.design.DesignRegistry;
 import io.github.conaim.piaget.design.Evaluation;

@@ -1,8 +1,8 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.AttentionSample;
-import io.github.conaim.experiment.EpisodeMetrics;
-import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.run.AttentionSample;
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.results.RunResult;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Font;

@@ -2,9 +2,9 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ProfileComparison;
-import io.github.conaim.experiment.ProfileComparison.RunSet;
-import io.github.conaim.experiment.ProfileComparison.Scored;
+import io.github.conaim.experiment.study.ProfileComparison;
+import io.github.conaim.experiment.study.ProfileComparison.RunSet;
+import io.github.conaim.experiment.study.ProfileComparison.Scored;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;

@@ -1,15 +1,17 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.RunResult;
 import io.github.conaim.app.report.AcrossSeeds.Estimate;
 import io.github.conaim.app.report.ThesisTable.Cell;
 import io.github.conaim.app.report.ThesisTable.Row;
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.results.IncompleteRun;
+import io.github.conaim.experiment.results.ResultsScan;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.StoredRun;
+import io.github.conaim.experiment.thesis.ThesisMeasure;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -29,7 +31,7 @@ import java.util.stream.Collectors;
 
 /**
  * The text of {@code docs/reproduction.md}. Every statement is computed from the stored runs and
- * the thesis's numbers ({@link io.github.conaim.experiment.ThesisReference}); nothing is decided in
+ * the thesis's numbers ({@link io.github.conaim.experiment.thesis.ThesisReference}); nothing is decided in
  * advance. The text holds no dates or absolute paths of its own, so the same runs give the same file.
  */
 final class ReportMarkdown {

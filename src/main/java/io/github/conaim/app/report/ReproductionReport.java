@@ -1,11 +1,11 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.results.ResultsScan;
+import io.github.conaim.experiment.results.ResultsStore;
+import io.github.conaim.experiment.results.RunResult;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
 import java.io.UncheckedIOException;

@@ -1,6 +1,6 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.results.RunResult;
 import io.github.conaim.sim.scene.SceneLoader;
 import java.nio.file.Path;
 

@@ -2,11 +2,11 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.Statistics;
-import io.github.conaim.experiment.StudyAnalysis;
-import io.github.conaim.experiment.StudyAnalysis.Scores;
-import io.github.conaim.experiment.StudyAnalysis.SettingResult;
-import io.github.conaim.experiment.SweepDesign;
+import io.github.conaim.experiment.stats.Statistics;
+import io.github.conaim.experiment.study.StudyAnalysis;
+import io.github.conaim.experiment.study.StudyAnalysis.Scores;
+import io.github.conaim.experiment.study.StudyAnalysis.SettingResult;
+import io.github.conaim.experiment.study.SweepDesign;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;

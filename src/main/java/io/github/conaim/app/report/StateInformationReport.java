@@ -1,9 +1,9 @@
 package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
-import io.github.conaim.experiment.StateInformation;
-import io.github.conaim.experiment.StateProbe;
-import io.github.conaim.experiment.Statistics;
+import io.github.conaim.experiment.study.StateInformation;
+import io.github.conaim.experiment.study.StateProbe;
+import io.github.conaim.experiment.stats.Statistics;
 import java.awt.Color;
 import java.nio.file.Path;
 import java.util.ArrayList;

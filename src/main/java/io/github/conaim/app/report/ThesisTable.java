@@ -1,11 +1,10 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
+import io.github.conaim.app.report.AcrossSeeds.Estimate;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.ThesisReference;
-import io.github.conaim.app.report.AcrossSeeds.Estimate;
+import io.github.conaim.experiment.thesis.ThesisMeasure;
+import io.github.conaim.experiment.thesis.ThesisReference;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.StateMode;
 import java.util.ArrayList;

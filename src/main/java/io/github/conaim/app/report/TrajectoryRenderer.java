@@ -1,6 +1,6 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.results.RunResult;
 import java.nio.file.Path;
 
 /**

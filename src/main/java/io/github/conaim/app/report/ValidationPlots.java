@@ -1,13 +1,11 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.IorParameters;
-import io.github.conaim.experiment.ValidationExperiment;
-import io.github.conaim.experiment.ValidationMetrics;
-import io.github.conaim.experiment.ValidationSample;
-import io.github.conaim.experiment.ValidationSample.MapKind;
+import io.github.conaim.experiment.validation.ValidationExperiment;
+import io.github.conaim.experiment.validation.ValidationMetrics;
+import io.github.conaim.experiment.validation.ValidationSample;
+import io.github.conaim.experiment.validation.ValidationSample.MapKind;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.RenderingHints;

@@ -1,7 +1,5 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -9,12 +7,12 @@ import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.IorParameters;
 import io.github.conaim.robot.SonarHeadings;
 import io.github.conaim.core.io.AtomicFiles;
-import io.github.conaim.experiment.ValidationExperiment;
-import io.github.conaim.experiment.ValidationExperiment.Result;
-import io.github.conaim.experiment.ValidationExperiment.Settings;
-import io.github.conaim.experiment.ValidationMetrics;
-import io.github.conaim.experiment.ValidationSample;
-import io.github.conaim.experiment.ValidationSample.MapKind;
+import io.github.conaim.experiment.validation.ValidationExperiment;
+import io.github.conaim.experiment.validation.ValidationExperiment.Result;
+import io.github.conaim.experiment.validation.ValidationExperiment.Settings;
+import io.github.conaim.experiment.validation.ValidationMetrics;
+import io.github.conaim.experiment.validation.ValidationSample;
+import io.github.conaim.experiment.validation.ValidationSample.MapKind;
 import io.github.conaim.piaget.design.CriterionResult;
 import io.github.conaim.piaget.design.Evaluation;
 import io.github.conaim.piaget.design.ExperimentDesign;
@@ -383,7 +381,7 @@ public final class ValidationReport {
                 + " sonars and laser stands among static walls and coloured objects while a second Pioneer runs the"
                 + " Braitenberg controller around it; the bottom-up pathway (laser + sonars → F1, F2 → combined map"
                 + " → salience map → decision making with inhibition of return) must produce the maps and winners,"
-                + " and attention must move with IOR. Class `io.github.conaim.experiment.ValidationExperiment`,"
+                + " and attention must move with IOR. Class `io.github.conaim.experiment.validation.ValidationExperiment`,"
                 + " mind `ValidationAgent` (the deployment of design `VALIDATION`, see [methodology](methodology.md)).\n\n");
         md.append("## Setup\n\n");
         md.append("| | |\n|---|---|\n");

@@ -1,8 +1,8 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.EpisodeMetrics;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.TimedPose;
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.run.TimedPose;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.sim.PioneerModel;
 import io.github.conaim.sim.scene.Obstacle;

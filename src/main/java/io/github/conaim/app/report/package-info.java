@@ -8,7 +8,7 @@
  * figure is written as PNG and SVG by {@link io.github.conaim.app.report.Figures}),
  * the §6.6 validation report ({@link io.github.conaim.app.report.ValidationReport}) and the
  * Piagetian report ({@link io.github.conaim.app.report.PiagetReport}). The runs themselves are read
- * with {@code io.github.conaim.experiment.ResultsStore}.
+ * with {@code io.github.conaim.experiment.results.ResultsStore}.
  *
  * <p>XChart is an optional dependency of the library: a build that uses these classes adds
  * {@code org.knowm.xchart:xchart}. Without it, every entry point that draws throws

@@ -110,7 +110,7 @@ public final class PiagetAgent implements EpisodicAgent {
                 p.gamma(), p.tau(), p.lambda(), StateDiscretiser.SalienceScaling.MIN_MAX);
         return new AgentSpec(true, StateMode.SALIENCE, ACTIONS, learner, AgentSpec.Rewards.THESIS,
                 AgentSpec.Wheels.THESIS, new AgentSpec.Rotation(HeadingController.DEFAULT_MAX_ANGULAR_SPEED, latch),
-                AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE), p.cyclePeriodMs());
+                AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE));
     }
 
     /** Sets up training: learning on, ε decaying linearly over {@code episodes}. */

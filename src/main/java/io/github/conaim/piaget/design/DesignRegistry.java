@@ -15,7 +15,7 @@ import java.util.Optional;
  * with their declared structures. {@link #withProviders} puts in the deployments of
  * {@link DeploymentProvider}s, in the order given; two providers giving the same design a
  * deployment is an error. The thesis's real minds are put in by
- * {@code io.github.conaim.experiment.ThesisDeployments.registry()}.
+ * {@code io.github.conaim.experiment.thesis.ThesisDeployments.registry()}.
  * Ids are looked up ignoring case ("exp02" finds EXP02).
  */
 public final class DesignRegistry {

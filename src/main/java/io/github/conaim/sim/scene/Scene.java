@@ -45,6 +45,23 @@ public record Scene(String name, String description, String source, WorldSetting
         return new Scene(name, description, source, settings, walls, obstacles, robots, startRegions, stimuli);
     }
 
+    /**
+     * The scene whose world steps {@code ms} per cycle, its sub-step count and noise kept: the
+     * world sets the period of the body it simulates ({@code SimulatedBody.cyclePeriodMs()}), and so
+     * of the mind built on it.
+     *
+     * @param ms simulated milliseconds per cycle
+     * @return this scene when its world already steps {@code ms}, else a copy that does
+     * @throws IllegalArgumentException if {@code ms} is out of {@link WorldSettings}' range, or its
+     *         sub-steps would be too long
+     */
+    public Scene withCyclePeriodMs(int ms) {
+        if (world.cyclePeriodMs() == ms) {
+            return this;
+        }
+        return withWorld(new WorldSettings(ms, world.subSteps(), world.sonarNoiseStd(), world.laserNoiseStd()));
+    }
+
     /** @return the axis-aligned bounds of walls, obstacles and start regions: {minX, minY, maxX, maxY} */
     public double[] bounds() {
         double[] b = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY,

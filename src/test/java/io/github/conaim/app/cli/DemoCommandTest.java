@@ -5,13 +5,13 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.EpisodeMetrics;
+import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.ExperimentRun;
-import io.github.conaim.experiment.GreedyDrive;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.experiment.run.ExperimentRun;
+import io.github.conaim.experiment.run.GreedyDrive;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sim.render.Overlay;
 import io.github.conaim.sim.render.WorldRenderer;

@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.study.Job;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.learning.StateMode;
 import java.io.ByteArrayOutputStream;

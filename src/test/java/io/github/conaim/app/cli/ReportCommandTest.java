@@ -4,12 +4,12 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.EpisodeMetrics;
+import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.TimedPose;
-import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.run.TimedPose;
+import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
 import java.nio.file.Files;

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.Profile;
-import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.experiment.results.ResultsStore;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -3,11 +3,11 @@ package io.github.conaim.app.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.experiment.Checkpoint;
+import io.github.conaim.experiment.run.Checkpoint;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.Reproduction;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.ResultsStore;
+import io.github.conaim.experiment.study.Reproduction;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.ResultsStore;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

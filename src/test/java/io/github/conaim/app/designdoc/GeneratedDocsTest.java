@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.app.report.Figures;
-import io.github.conaim.experiment.ThesisDeployments;
+import io.github.conaim.experiment.thesis.ThesisDeployments;
 import io.github.conaim.piaget.design.DesignRegistry;
 import io.github.conaim.piaget.design.ExperimentDesign;
 import java.io.IOException;

@@ -1,6 +1,6 @@
 package io.github.conaim.app.designdoc;
 
-import io.github.conaim.experiment.ThesisDeployments;
+import io.github.conaim.experiment.thesis.ThesisDeployments;
 
 import io.github.conaim.piaget.design.*;
 

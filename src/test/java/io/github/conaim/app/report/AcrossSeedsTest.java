@@ -1,7 +1,5 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;

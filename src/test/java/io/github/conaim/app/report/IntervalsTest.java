@@ -3,7 +3,7 @@ package io.github.conaim.app.report;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.experiment.Statistics;
+import io.github.conaim.experiment.stats.Statistics;
 import org.junit.jupiter.api.Test;
 
 class IntervalsTest {

@@ -2,8 +2,6 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.experiment.piaget.*;
 
-import io.github.conaim.experiment.*;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;

@@ -1,18 +1,17 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.experiment.AttentionSample;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.TimedPose;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.SyntheticRuns;
+import io.github.conaim.experiment.run.AttentionSample;
+import io.github.conaim.experiment.run.TimedPose;
 import io.github.conaim.learning.StateMode;
 import java.awt.Color;
 import java.awt.image.BufferedImage;

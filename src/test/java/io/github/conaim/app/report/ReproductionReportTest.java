@@ -1,7 +1,5 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -10,8 +8,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.RunResult;
-import io.github.conaim.experiment.TimedPose;
+import io.github.conaim.experiment.results.ResultsScan;
+import io.github.conaim.experiment.results.ResultsStore;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.StoredRun;
+import io.github.conaim.experiment.results.SyntheticRuns;
+import io.github.conaim.experiment.run.TimedPose;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
 import java.nio.file.Files;

@@ -1,6 +1,6 @@
 package io.github.conaim.piaget.design;
 
-import io.github.conaim.experiment.ThesisDeployments;
+import io.github.conaim.experiment.thesis.ThesisDeployments;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

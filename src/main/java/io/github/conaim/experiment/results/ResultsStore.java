@@ -1,0 +1,659 @@
+package io.github.conaim.experiment.results;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.github.conaim.core.io.AtomicFiles;
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.run.AttentionSample;
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.run.MetricsCsv;
+import io.github.conaim.experiment.run.TimedPose;
+import io.github.conaim.experiment.thesis.ThesisMeasure;
+import io.github.conaim.learning.StateMode;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.TreeMap;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Collectors;
+import java.util.stream.Stream;
+
+/**
+ * Stores finished runs, one folder each, and reads them back.
+ *
+ * <h2>Layout of {@code <out>/<slug>/seed-<n>/} (format version {@value #FORMAT_VERSION})</h2>
+ * <ul>
+ * <li>{@code config.json}: {@link ExperimentConfig#toJson()};</li>
+ * <li>{@code train.csv}, {@code test.csv}: {@link MetricsCsv}, one line per episode;</li>
+ * <li>{@code test-trajectory-<k>.csv}, one per test run: {@code t_ms,x,y,yaw};</li>
+ * <li>{@code test-attention-0.csv}, attentive agents only: {@code t_ms,salience0..salience7,winner}
+ *     of every cycle of test run 0 (winner −1 = none);</li>
+ * <li>{@code summary.json}: identity, cost and the means of both phases (see {@link #summaryJson}).</li>
+ * </ul>
+ * Every file is written atomically and {@code summary.json} last: a folder with it holds a complete
+ * run; without it the run did not finish. Rewriting a run first deletes its summary, so an
+ * interrupted rewrite reads as incomplete, never as a mix of two runs. Doubles are written with
+ * {@link Double#toString(double)} and read back bit for bit. Other files in the folder (a runner's
+ * checkpoints) are left alone.
+ *
+ * <p>Reading checks every file and that they agree (the folder's name, the summary's identity and
+ * counts, the CSV headers); a problem is a {@link ResultsFormatException} naming the file. The means
+ * in {@code summary.json} are for people and other tools: readers recompute them from the CSVs.
+ */
+public final class ResultsStore {
+
+    /** Version of the folder layout, written as {@code formatVersion} in {@code summary.json}. */
+    public static final int FORMAT_VERSION = 1;
+    /** The file that marks a run complete. */
+    public static final String SUMMARY = "summary.json";
+    /** The run's parameters. */
+    public static final String CONFIG = "config.json";
+    /** Training metrics. */
+    public static final String TRAIN = "train.csv";
+    /** Test metrics. */
+    public static final String TEST = "test.csv";
+    /** The attention trace of test run 0. */
+    public static final String ATTENTION = "test-attention-0.csv";
+
+    private static final String TRAJECTORY_HEADER = "t_ms,x,y,yaw";
+    private static final Pattern TRAJECTORY_FILE = Pattern.compile("test-trajectory-(\\d+)\\.csv");
+    private static final Pattern SEED_DIR = Pattern.compile("seed-(\\d{1,18})");
+    private static final Pattern SLUG = Pattern.compile("(EXP\\d\\d)-([a-z-]+)");
+    private static final int SCAN_DEPTH = 8;
+    private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(ResultsStore.class);
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    private ResultsStore() {
+    }
+
+    /** @return {@code out/<slug>/seed-<seed>} */
+    public static Path runDir(Path out, Configuration configuration, long seed) {
+        return out.resolve(configuration.slug()).resolve("seed-" + seed);
+    }
+
+    /** @return whether {@code runDir} holds a complete run (its {@code summary.json} exists) */
+    public static boolean isComplete(Path runDir) {
+        return Files.isRegularFile(runDir.resolve(SUMMARY));
+    }
+
+    /** @return the name of test run {@code k}'s trajectory file */
+    public static String trajectoryFile(int k) {
+        return "test-trajectory-" + k + ".csv";
+    }
+
+    // ------------------------------------------------------------------ writing
+
+    /**
+     * Writes {@code run} to {@code out/<slug>/seed-<n>/}, replacing a previous run of the same
+     * configuration and seed.
+     *
+     * @return the run's folder
+     * @throws UncheckedIOException naming the file that could not be written
+     */
+    public static Path write(Path out, RunResult run) {
+        Path dir = runDir(out, run.configuration(), run.seed());
+        try {
+            Files.createDirectories(dir);
+            Files.deleteIfExists(dir.resolve(SUMMARY));
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot prepare " + dir + ": " + e.getMessage(), e);
+        }
+        AtomicFiles.writeString(dir.resolve(CONFIG), run.config().toJson() + "\n");
+        MetricsCsv.write(dir.resolve(TRAIN), run.actionNames(), run.train());
+        MetricsCsv.write(dir.resolve(TEST), run.actionNames(), run.test());
+        for (int k = 0; k < run.testTrajectories().size(); k++) {
+            AtomicFiles.writeString(dir.resolve(trajectoryFile(k)), formatTrajectory(run.testTrajectories().get(k)));
+        }
+        if (!run.attention().isEmpty()) {
+            AtomicFiles.writeString(dir.resolve(ATTENTION), formatAttention(run.attention()));
+        }
+        removeStale(dir, run);
+        AtomicFiles.writeString(dir.resolve(SUMMARY), summaryJson(run));
+        LOG.debug("stored {} in {}", run, dir);
+        return dir;
+    }
+
+    /** Deletes trajectory and attention files an earlier run of this folder left and this one has not. */
+    private static void removeStale(Path dir, RunResult run) {
+        try (Stream<Path> files = Files.list(dir)) {
+            for (Path f : files.collect(Collectors.toList())) {
+                Matcher m = TRAJECTORY_FILE.matcher(f.getFileName().toString());
+                boolean staleTrajectory = m.matches() && parseIndex(m.group(1)) >= run.testTrajectories().size();
+                boolean staleAttention = f.getFileName().toString().equals(ATTENTION) && run.attention().isEmpty();
+                if (staleTrajectory || staleAttention) {
+                    Files.deleteIfExists(f);
+                }
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot clean " + dir + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static long parseIndex(String digits) {
+        try {
+            return Long.parseLong(digits);
+        } catch (NumberFormatException e) {
+            return Long.MAX_VALUE;
+        }
+    }
+
+    /** @return the CSV of one trajectory */
+    static String formatTrajectory(List<TimedPose> poses) {
+        StringBuilder sb = new StringBuilder(TRAJECTORY_HEADER).append('\n');
+        for (TimedPose p : poses) {
+            sb.append(p.tMs()).append(',').append(p.pose().x()).append(',').append(p.pose().y()).append(',')
+                    .append(p.pose().yaw()).append('\n');
+        }
+        return sb.toString();
+    }
+
+    private static String attentionHeader() {
+        StringBuilder sb = new StringBuilder("t_ms");
+        for (int i = 0; i < AttentionSample.SIZE; i++) {
+            sb.append(",salience").append(i);
+        }
+        return sb.append(",winner").toString();
+    }
+
+    /** @return the CSV of an attention trace */
+    static String formatAttention(List<AttentionSample> samples) {
+        StringBuilder sb = new StringBuilder(attentionHeader()).append('\n');
+        for (AttentionSample s : samples) {
+            sb.append(s.tMs());
+            for (int i = 0; i < AttentionSample.SIZE; i++) {
+                sb.append(',').append(s.salience(i));
+            }
+            sb.append(',').append(s.winner()).append('\n');
+        }
+        return sb.toString();
+    }
+
+    /**
+     * The summary of a run: {@code formatVersion, slug, experiment, mode, seed, episodes, testRuns,
+     * attentionSamples, wallSeconds, totalCycles, cyclesPerSecond, resumedFromEpisode, actions,
+     * testActionCountsMean}
+     * (action name → mean count over the test runs), {@code train} and {@code test} ({@code episodes,
+     * meanReward, meanSteps, collisions, collisionRate}) and, when the thesis table has the
+     * configuration, {@code thesis} ({@code column, measure, thesisValue, measured}; see
+     * {@link ThesisMeasure}). Numbers that are undefined (a mean over no episodes) are null.
+     *
+     * @return the JSON text
+     */
+    public static String summaryJson(RunResult run) {
+        ObjectNode root = JSON.createObjectNode();
+        root.put("formatVersion", FORMAT_VERSION);
+        root.put("slug", run.slug());
+        root.put("experiment", run.configuration().experiment().name());
+        root.put("mode", run.configuration().mode().name());
+        root.put("seed", run.seed());
+        root.put("episodes", run.train().size());
+        root.put("testRuns", run.test().size());
+        root.put("attentionSamples", run.attention().size());
+        number(root, "wallSeconds", run.wallSeconds());
+        root.put("totalCycles", run.totalCycles());
+        number(root, "cyclesPerSecond", run.cyclesPerSecond());
+        root.put("resumedFromEpisode", run.resumedFromEpisode());
+        if (run.cyclesRun() != run.totalCycles()) {
+            // a resumed run: cyclesPerSecond is over the cycles this process ran, which this says
+            root.put("cyclesRun", run.cyclesRun());
+        }
+        ArrayNode actions = root.putArray("actions");
+        run.actionNames().forEach(actions::add);
+        PhaseStats test = run.testStats();
+        ObjectNode counts = root.putObject("testActionCountsMean");
+        for (int a = 0; a < run.actionNames().size(); a++) {
+            number(counts, run.actionNames().get(a), test.meanActionCount(a));
+        }
+        phase(root.putObject("train"), run.trainStats());
+        phase(root.putObject("test"), test);
+        Optional<ThesisMeasure> measure = ThesisMeasure.of(run.configuration());
+        if (measure.isPresent()) {
+            ObjectNode t = root.putObject("thesis");
+            t.put("column", measure.get().column());
+            t.put("measure", measure.get().label());
+            t.put("thesisValue", measure.get().thesisValue());
+            number(t, "measured", measure.get().measured(run));
+        }
+        try {
+            return JSON.writeValueAsString(root) + "\n";
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException("cannot serialise the summary of " + run, e);
+        }
+    }
+
+    private static void phase(ObjectNode node, PhaseStats s) {
+        node.put("episodes", s.episodes());
+        number(node, "meanReward", s.meanReward());
+        number(node, "meanSteps", s.meanSteps());
+        node.put("collisions", s.collisions());
+        number(node, "collisionRate", s.collisionRate());
+    }
+
+    private static void number(ObjectNode node, String field, double v) {
+        if (Double.isFinite(v)) {
+            node.put(field, v);
+        } else {
+            node.putNull(field);
+        }
+    }
+
+    // ------------------------------------------------------------------ reading
+
+    /**
+     * Reads the complete run in {@code dir}.
+     *
+     * @throws ResultsFormatException naming the file when one is missing, malformed or disagrees
+     *                                with the others (a folder without {@code summary.json} is
+     *                                an incomplete run)
+     */
+    public static RunResult read(Path dir) {
+        Path summaryFile = dir.resolve(SUMMARY);
+        if (Files.isDirectory(summaryFile)) {
+            throw new ResultsFormatException(summaryFile, "is a directory, expected the run's summary file");
+        }
+        if (!Files.isRegularFile(summaryFile)) {
+            throw new ResultsFormatException(summaryFile, "no such file: the run is incomplete");
+        }
+        Summary s = parseSummary(summaryFile);
+        checkFolderName(dir, s);
+        Path configFile = dir.resolve(CONFIG);
+        ExperimentConfig config;
+        try {
+            config = ExperimentConfig.load(configFile);
+        } catch (IllegalArgumentException e) {
+            throw new ResultsFormatException(configFile, stripSource(e.getMessage(), configFile), e);
+        }
+        List<EpisodeMetrics> train = readMetrics(dir.resolve(TRAIN), EpisodeMetrics.TRAIN, s.actions, s.episodes,
+                summaryFile, "episodes");
+        List<EpisodeMetrics> test = readMetrics(dir.resolve(TEST), EpisodeMetrics.TEST, s.actions, s.testRuns,
+                summaryFile, "testRuns");
+        List<List<TimedPose>> trajectories = new ArrayList<>();
+        for (int k = 0; k < s.testRuns; k++) {
+            trajectories.add(readTrajectory(dir.resolve(trajectoryFile(k))));
+        }
+        List<AttentionSample> attention = List.of();
+        if (s.attentionSamples > 0) {
+            Path f = dir.resolve(ATTENTION);
+            attention = readAttention(f);
+            if (attention.size() != s.attentionSamples) {
+                throw new ResultsFormatException(f, attention.size() + " samples, but " + summaryFile.getFileName()
+                        + " field 'attentionSamples' says " + s.attentionSamples);
+            }
+        }
+        try {
+            return new RunResult(s.configuration, s.seed, config, s.actions, train, test, trajectories, attention,
+                    s.wallSeconds, s.totalCycles, s.resumedFromEpisode, s.cyclesRun);
+        } catch (IllegalArgumentException e) {
+            throw new ResultsFormatException(dir, "inconsistent run: " + e.getMessage(), e);
+        }
+    }
+
+    private static String stripSource(String message, Path file) {
+        String prefix = file + ": ";
+        return message.startsWith(prefix) ? message.substring(prefix.length()) : message;
+    }
+
+    /** The identity and counts {@code summary.json} states. */
+    private record Summary(Configuration configuration, long seed, List<String> actions, int episodes,
+            int testRuns, int attentionSamples, double wallSeconds, long totalCycles, int resumedFromEpisode,
+            long cyclesRun) {
+    }
+
+    private static Summary parseSummary(Path file) {
+        JsonNode root;
+        try {
+            root = JSON.readTree(io.github.conaim.core.io.InputFiles.read(file,
+                    io.github.conaim.core.io.InputFiles.Kind.RESULTS));
+        } catch (JsonProcessingException e) {
+            throw new ResultsFormatException(file, "not valid JSON" + (e.getLocation() == null ? ""
+                    : " at line " + e.getLocation().getLineNr()) + ": "
+                    + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()), e);
+        } catch (io.github.conaim.core.io.TextFiles.NotTextException
+                | io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new ResultsFormatException(file, e.getMessage(), e);
+        } catch (IOException e) {
+            throw new ResultsFormatException(file, "cannot read: " + e.getMessage(), e);
+        }
+        if (root == null || !root.isObject()) {
+            throw new ResultsFormatException(file, "expected a JSON object");
+        }
+        long version = integer(file, root, "formatVersion", 1, Integer.MAX_VALUE);
+        if (version != FORMAT_VERSION) {
+            throw new ResultsFormatException(file, "field 'formatVersion': this reader knows version "
+                    + FORMAT_VERSION + ", got " + version);
+        }
+        String experimentText = text(file, root, "experiment");
+        ExperimentId experiment;
+        try {
+            experiment = ExperimentId.valueOf(experimentText);
+        } catch (IllegalArgumentException e) {
+            throw new ResultsFormatException(file, "field 'experiment': unknown experiment \"" + experimentText
+                    + "\"; known: EXP01..EXP06");
+        }
+        String modeText = text(file, root, "mode");
+        StateMode mode;
+        try {
+            mode = StateMode.valueOf(modeText);
+        } catch (IllegalArgumentException e) {
+            throw new ResultsFormatException(file, "field 'mode': unknown mode \"" + modeText
+                    + "\"; known: SALIENCE, SONAR, SALIENCE_SONAR");
+        }
+        Configuration configuration;
+        try {
+            configuration = new Configuration(experiment, mode);
+        } catch (IllegalArgumentException e) {
+            throw new ResultsFormatException(file, "fields 'experiment', 'mode': " + e.getMessage());
+        }
+        String slug = text(file, root, "slug");
+        if (!slug.equals(configuration.slug())) {
+            throw new ResultsFormatException(file, "field 'slug' is \"" + slug + "\", but experiment " + experiment
+                    + " in mode " + mode + " is \"" + configuration.slug() + "\"");
+        }
+        long seed = integer(file, root, "seed", 0, Long.MAX_VALUE);
+        int episodes = (int) integer(file, root, "episodes", 0, Integer.MAX_VALUE);
+        int testRuns = (int) integer(file, root, "testRuns", 0, Integer.MAX_VALUE);
+        int attentionSamples = (int) integer(file, root, "attentionSamples", 0, Integer.MAX_VALUE);
+        JsonNode wall = root.get("wallSeconds");
+        if (wall == null || !wall.isNumber() || !(wall.asDouble() >= 0) || !Double.isFinite(wall.asDouble())) {
+            throw new ResultsFormatException(file, "field 'wallSeconds' must be a non-negative number, got " + wall);
+        }
+        long totalCycles = integer(file, root, "totalCycles", 0, Long.MAX_VALUE);
+        int resumed = root.has("resumedFromEpisode")
+                ? (int) integer(file, root, "resumedFromEpisode", 0, episodes) : 0;
+        long cyclesRun = root.has("cyclesRun") ? integer(file, root, "cyclesRun", 0, totalCycles) : totalCycles;
+        JsonNode actionsNode = root.get("actions");
+        if (actionsNode == null || !actionsNode.isArray()) {
+            throw new ResultsFormatException(file, "field 'actions' must be an array of action names, got "
+                    + actionsNode);
+        }
+        List<String> actions = new ArrayList<>();
+        for (JsonNode a : actionsNode) {
+            if (!a.isTextual()) {
+                throw new ResultsFormatException(file, "field 'actions': expected names, got " + a);
+            }
+            actions.add(a.asText());
+        }
+        List<String> expected = RunResult.actionNames(experiment.actions());
+        if (!actions.equals(expected)) {
+            throw new ResultsFormatException(file, "field 'actions' is " + actions + ", but " + experiment
+                    + "'s actions are " + expected);
+        }
+        return new Summary(configuration, seed, List.copyOf(actions), episodes, testRuns, attentionSamples,
+                wall.asDouble(), totalCycles, resumed, cyclesRun);
+    }
+
+    private static String text(Path file, JsonNode root, String field) {
+        JsonNode n = root.get(field);
+        if (n == null || !n.isTextual()) {
+            throw new ResultsFormatException(file, "field '" + field + "' must be a string, got "
+                    + (n == null ? "nothing" : n.toString()));
+        }
+        return n.asText();
+    }
+
+    private static long integer(Path file, JsonNode root, String field, long min, long max) {
+        JsonNode n = root.get(field);
+        if (n == null || !n.isIntegralNumber() || !n.canConvertToLong() || n.asLong() < min || n.asLong() > max) {
+            throw new ResultsFormatException(file, "field '" + field + "' must be an integer in [" + min + ", " + max
+                    + "], got " + (n == null ? "nothing" : n.toString()));
+        }
+        return n.asLong();
+    }
+
+    private static void checkFolderName(Path dir, Summary s) {
+        Path abs = dir.toAbsolutePath().normalize();
+        String name = abs.getFileName() == null ? "" : abs.getFileName().toString();
+        String parent = abs.getParent() == null || abs.getParent().getFileName() == null ? ""
+                : abs.getParent().getFileName().toString();
+        String expected = s.configuration.slug() + "/seed-" + s.seed;
+        if (!name.equals("seed-" + s.seed) || !parent.equals(s.configuration.slug())) {
+            throw new ResultsFormatException(dir.resolve(SUMMARY), "describes " + expected
+                    + ", but the folder is " + parent + "/" + name);
+        }
+    }
+
+    private static List<EpisodeMetrics> readMetrics(Path file, String phase, List<String> actions, int expectedRows,
+            Path summaryFile, String summaryField) {
+        if (!Files.isRegularFile(file)) {
+            throw new ResultsFormatException(file, "no such file");
+        }
+        MetricsCsv.Table table;
+        try {
+            table = MetricsCsv.read(file);
+        } catch (IllegalArgumentException e) {
+            throw new ResultsFormatException(file, stripSource(e.getMessage(), file), e);
+        }
+        if (!table.actionNames().equals(actions)) {
+            throw new ResultsFormatException(file, "line 1: action columns " + table.actionNames() + ", expected "
+                    + actions);
+        }
+        List<EpisodeMetrics> rows = table.rows();
+        for (int i = 0; i < rows.size(); i++) {
+            if (!rows.get(i).phase().equals(phase)) {
+                throw new ResultsFormatException(file, "episode " + rows.get(i).episode() + ": column 'phase' is '"
+                        + rows.get(i).phase() + "', expected '" + phase + "'");
+            }
+        }
+        if (rows.size() != expectedRows) {
+            throw new ResultsFormatException(file, rows.size() + " episodes, but " + summaryFile.getFileName()
+                    + " field '" + summaryField + "' says " + expectedRows);
+        }
+        return rows;
+    }
+
+    private static List<String> lines(Path file) {
+        try {
+            return MetricsCsv.readLines(file);
+        } catch (io.github.conaim.core.io.TextFiles.NotTextException
+                | io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new ResultsFormatException(file, e.getMessage());
+        } catch (NoSuchFileException e) {
+            throw new ResultsFormatException(file, "no such file");
+        } catch (IOException e) {
+            throw new ResultsFormatException(file, "cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    private static String[] header(Path file, List<String> lines, String expected) {
+        if (lines.isEmpty() || !lines.get(0).equals(expected)) {
+            throw new ResultsFormatException(file, "line 1: expected the header '" + expected + "', got '"
+                    + (lines.isEmpty() ? "" : lines.get(0)) + "'");
+        }
+        return expected.split(",");
+    }
+
+    static List<TimedPose> readTrajectory(Path file) {
+        List<String> lines = lines(file);
+        String[] header = header(file, lines, TRAJECTORY_HEADER);
+        List<TimedPose> out = new ArrayList<>();
+        for (int ln = 1; ln < lines.size(); ln++) {
+            if (lines.get(ln).isBlank()) {
+                continue;
+            }
+            String[] f = fields(file, lines.get(ln), ln, header);
+            long t = parseLong(file, ln, header[0], f[0]);
+            double x = parseDouble(file, ln, header[1], f[1]);
+            double y = parseDouble(file, ln, header[2], f[2]);
+            double yaw = parseDouble(file, ln, header[3], f[3]);
+            out.add(TimedPose.of(t, x, y, yaw));
+        }
+        return out;
+    }
+
+    static List<AttentionSample> readAttention(Path file) {
+        List<String> lines = lines(file);
+        String[] header = header(file, lines, attentionHeader());
+        List<AttentionSample> out = new ArrayList<>();
+        for (int ln = 1; ln < lines.size(); ln++) {
+            if (lines.get(ln).isBlank()) {
+                continue;
+            }
+            String[] f = fields(file, lines.get(ln), ln, header);
+            long t = parseLong(file, ln, header[0], f[0]);
+            double[] s = new double[AttentionSample.SIZE];
+            for (int i = 0; i < s.length; i++) {
+                s[i] = parseDouble(file, ln, header[i + 1], f[i + 1]);
+            }
+            long w = parseLong(file, ln, "winner", f[f.length - 1]);
+            if (w < AttentionSample.NO_WINNER || w >= AttentionSample.SIZE) {
+                throw new ResultsFormatException(file, "line " + (ln + 1) + ", column 'winner': " + w
+                        + " is neither -1 (none) nor in [0, " + AttentionSample.SIZE + ")");
+            }
+            out.add(new AttentionSample(t, s, (int) w));
+        }
+        return out;
+    }
+
+    private static String[] fields(Path file, String line, int ln, String[] header) {
+        String[] f = line.split(",", -1);
+        if (f.length != header.length) {
+            throw new ResultsFormatException(file, "line " + (ln + 1) + ": " + f.length + " columns, the header has "
+                    + header.length);
+        }
+        return f;
+    }
+
+    private static long parseLong(Path file, int ln, String column, String text) {
+        try {
+            return Long.parseLong(text);
+        } catch (NumberFormatException e) {
+            throw new ResultsFormatException(file, "line " + (ln + 1) + ", column '" + column + "': '" + text
+                    + "' is not an integer");
+        }
+    }
+
+    private static double parseDouble(Path file, int ln, String column, String text) {
+        double v;
+        try {
+            v = Double.parseDouble(text);
+        } catch (NumberFormatException e) {
+            throw new ResultsFormatException(file, "line " + (ln + 1) + ", column '" + column + "': '" + text
+                    + "' is not a number");
+        }
+        if (!Double.isFinite(v)) {
+            throw new ResultsFormatException(file, "line " + (ln + 1) + ", column '" + column + "': " + text
+                    + " is not finite");
+        }
+        return v;
+    }
+
+    // ------------------------------------------------------------------ scanning
+
+    /**
+     * Finds every run folder ({@code <slug>/seed-<n>}) under {@code roots} (each may be a batch's
+     * output folder, a slug folder or a run folder), reads the complete ones and lists the others.
+     * The same configuration and seed complete in two places is an error: merging is for folders of
+     * different runs. A complete copy wins over incomplete ones.
+     *
+     * @throws IllegalArgumentException    if a root is not a directory
+     * @throws ResultsFormatException      naming the file of a complete run that cannot be read
+     */
+    public static ResultsScan scan(List<Path> roots) {
+        Map<String, List<Path>> found = new TreeMap<>();
+        Map<String, Configuration> configurations = new LinkedHashMap<>();
+        Map<String, Long> seeds = new LinkedHashMap<>();
+        for (Path root : roots) {
+            if (!Files.isDirectory(root)) {
+                throw new IllegalArgumentException("results folder " + root + ": no such directory");
+            }
+            List<Path> dirs;
+            try (Stream<Path> walk = Files.walk(root, SCAN_DEPTH)) {
+                dirs = walk.filter(Files::isDirectory).sorted().collect(Collectors.toList());
+            } catch (IOException | UncheckedIOException e) {
+                throw new IllegalArgumentException("results folder " + root + ": cannot list: " + e.getMessage(), e);
+            }
+            for (Path d : dirs) {
+                Path abs = d.toAbsolutePath().normalize();
+                if (abs.getFileName() == null || abs.getParent() == null || abs.getParent().getFileName() == null) {
+                    continue;
+                }
+                Matcher seed = SEED_DIR.matcher(abs.getFileName().toString());
+                Optional<Configuration> c = parseSlug(abs.getParent().getFileName().toString());
+                if (!seed.matches() || c.isEmpty()) {
+                    continue;
+                }
+                String key = c.get().slug() + "/seed-" + Long.parseLong(seed.group(1));
+                List<Path> at = found.computeIfAbsent(key, k -> new ArrayList<>());
+                // the same folder reached through two roots is one run; keep the path as the user gave it
+                if (at.stream().noneMatch(p -> p.toAbsolutePath().normalize().equals(abs))) {
+                    at.add(d);
+                }
+                configurations.put(key, c.get());
+                seeds.put(key, Long.parseLong(seed.group(1)));
+            }
+        }
+        List<StoredRun> runs = new ArrayList<>();
+        List<IncompleteRun> incomplete = new ArrayList<>();
+        for (Map.Entry<String, List<Path>> e : found.entrySet()) {
+            for (Path d : e.getValue()) {
+                Path summary = d.resolve(SUMMARY);
+                if (Files.exists(summary) && !Files.isRegularFile(summary)) {
+                    throw new ResultsFormatException(summary, "is not a regular file (a directory?), expected the run's"
+                            + " summary");
+                }
+            }
+            List<Path> complete = e.getValue().stream().filter(ResultsStore::isComplete).collect(Collectors.toList());
+            if (complete.size() > 1) {
+                throw new ResultsFormatException(complete.get(1), "run " + e.getKey() + " is also complete in "
+                        + complete.get(0) + "; merge result folders of different runs only");
+            }
+            if (complete.size() == 1) {
+                runs.add(new StoredRun(complete.get(0), read(complete.get(0))));
+            } else {
+                Path dir = e.getValue().get(0);
+                incomplete.add(new IncompleteRun(dir, configurations.get(e.getKey()), seeds.get(e.getKey()),
+                        describeIncomplete(e.getValue())));
+            }
+        }
+        List<Configuration> order = Configuration.allWithBeyondThesis();
+        runs.sort(Comparator.comparingInt((StoredRun r) -> order.indexOf(r.result().configuration()))
+                .thenComparingLong(r -> r.result().seed()));
+        incomplete.sort(Comparator.comparingInt((IncompleteRun r) -> order.indexOf(r.configuration()))
+                .thenComparingLong(IncompleteRun::seed));
+        return new ResultsScan(runs, incomplete);
+    }
+
+    private static String describeIncomplete(List<Path> dirs) {
+        List<String> parts = new ArrayList<>();
+        for (Path d : dirs) {
+            List<String> names;
+            try (Stream<Path> files = Files.list(d)) {
+                names = files.map(p -> p.getFileName().toString()).sorted().collect(Collectors.toList());
+            } catch (IOException e) {
+                names = List.of("(cannot list: " + e.getMessage() + ")");
+            }
+            String files = names.isEmpty() ? "no files" : "files: " + String.join(", ", names);
+            parts.add(dirs.size() == 1 ? files : d + " has " + files);
+        }
+        return "no " + SUMMARY + " (the run did not finish); " + String.join("; ", parts);
+    }
+
+    /** @return the configuration a folder name such as {@code EXP02-salience-sonar} names, if any */
+    public static Optional<Configuration> parseSlug(String name) {
+        Matcher m = SLUG.matcher(name);
+        if (!m.matches()) {
+            return Optional.empty();
+        }
+        try {
+            Configuration c = new Configuration(ExperimentId.valueOf(m.group(1)), Configuration.parseMode(m.group(2)));
+            return c.slug().equals(name) ? Optional.of(c) : Optional.empty();
+        } catch (IllegalArgumentException e) {
+            return Optional.empty();
+        }
+    }
+}

@@ -1,0 +1,205 @@
+package io.github.conaim.experiment.study;
+
+import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.ExperimentConfig;
+import io.github.conaim.experiment.results.ResultsLock;
+import io.github.conaim.experiment.results.ResultsStore;
+import io.github.conaim.experiment.results.RunResult;
+import io.github.conaim.experiment.results.StoredIdentity;
+import io.github.conaim.experiment.run.Checkpoint;
+import io.github.conaim.experiment.run.ExperimentRun;
+import io.github.conaim.sim.scene.Scene;
+import io.github.conaim.sim.scene.SceneLoader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Runs the jobs of a sweep, in parallel across worker threads, each job independent and
+ * deterministic, and stores each finished run under {@code <out>/<slug>/seed-<n>/}. Runs that
+ * are already complete are skipped; interrupted ones resume from their checkpoint when asked to.
+ */
+public final class Reproduction {
+
+    private static final Logger LOG = LoggerFactory.getLogger(Reproduction.class);
+    /** Name of the checkpoint folder inside a run's folder. */
+    public static final String CHECKPOINT_DIR = "checkpoint";
+
+    /** Told as jobs advance, from the worker threads. */
+    public interface Listener {
+        /** A job's episode or test run finished. */
+        void progress(Job job, String phase, int done, int total, double recentMeanReward);
+
+        /** A job finished and its results are stored. */
+        default void finished(Job job, RunResult result) {
+        }
+
+        /** A job was skipped because its results were already complete. */
+        default void skipped(Job job) {
+        }
+    }
+
+    private final ExperimentConfig params;
+    private final Path out;
+    private final boolean resume;
+    private final Map<String, Scene> scenes = new HashMap<>();
+
+    /**
+     * @param params the parameters of every job
+     * @param out    the results root
+     * @param resume whether an interrupted run may continue from its checkpoint
+     */
+    public Reproduction(ExperimentConfig params, Path out, boolean resume) {
+        this.params = Objects.requireNonNull(params, "params");
+        this.out = out;
+        this.resume = resume;
+    }
+
+    /**
+     * Runs one job in the calling thread and stores its results.
+     *
+     * @return its results, or null when they were already complete
+     * @throws IllegalArgumentException if the job has a checkpoint and resuming was not asked for, or
+     *                                  its folder holds a complete run made with other parameters
+     */
+    public RunResult runJob(Job job, Listener listener) {
+        Path dir = job.dir(out);
+        if (ResultsStore.isComplete(dir)) {
+            requireSameParameters(job, dir);
+            listener.skipped(job);
+            return null;
+        }
+        Path checkpoints = dir.resolve(CHECKPOINT_DIR);
+        RunResult r;
+        double wall;
+        try (ResultsLock lock = ResultsLock.acquire(dir)) {
+            if (ResultsStore.isComplete(dir)) { // another run finished it while this one waited for the lock
+                requireSameParameters(job, dir);
+                listener.skipped(job);
+                return null;
+            }
+            int left = io.github.conaim.core.io.AtomicFiles.removeLeftovers(dir)
+                    + io.github.conaim.core.io.AtomicFiles.removeLeftovers(checkpoints);
+            if (left > 0) {
+                LOG.info("{}: removed {} temporary files an interrupted run left", dir, left);
+            }
+            if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
+                throw interrupted(dir, false);
+            }
+            long t0 = System.nanoTime();
+            ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
+                    .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
+                    .run();
+            wall = (System.nanoTime() - t0) / 1e9;
+            r = RunResult.of(o, wall);
+            ResultsStore.write(out, r);
+        }
+        listener.finished(job, r);
+        LOG.info("{}: {} cycles in {} s", job, r.totalCycles(), String.format("%.1f", wall));
+        return r;
+    }
+
+    /**
+     * Checks, before anything runs, what {@link #runJob} would refuse: a complete run made with other
+     * parameters, or an interrupted run when resuming was not asked for.
+     *
+     * @throws IllegalArgumentException naming the first such folder
+     */
+    public void checkStored(List<Job> jobs) {
+        for (Job job : jobs) {
+            Path dir = job.dir(out);
+            if (ResultsStore.isComplete(dir)) {
+                requireSameParameters(job, dir);
+            } else if (!resume && Files.exists(dir.resolve(CHECKPOINT_DIR).resolve(Checkpoint.MARKER))) {
+                IllegalArgumentException e = interrupted(dir, true);
+                if (ResultsStore.isComplete(dir)) {
+                    requireSameParameters(job, dir); // a live run finished between the two looks
+                } else {
+                    throw e;
+                }
+            }
+        }
+    }
+
+    /**
+     * Runs the jobs on {@code threads} workers; the first failure stops the others.
+     *
+     * @return the results of the jobs that ran (skipped ones are absent)
+     */
+    public List<RunResult> runAll(List<Job> jobs, int threads, Listener listener) throws InterruptedException {
+        if (threads <= 0) {
+            throw new IllegalArgumentException("--jobs must be positive, got " + threads);
+        }
+        List<Configuration> configurations = new ArrayList<>();
+        for (Job j : jobs) {
+            scene(j); // load (and validate) every scene before any work starts
+            params.runScene(scene(j));
+            configurations.add(j.configuration());
+        }
+        params.requireMemory(configurations, Math.min(threads, Math.max(1, jobs.size())));
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
+            Thread t = new Thread(r, "conaim-job");
+            t.setDaemon(true);
+            return t;
+        });
+        try {
+            List<Future<RunResult>> futures = new ArrayList<>();
+            for (Job j : jobs) {
+                futures.add(pool.submit(() -> runJob(j, listener)));
+            }
+            List<RunResult> results = new ArrayList<>();
+            for (Future<RunResult> f : futures) {
+                try {
+                    RunResult r = f.get();
+                    if (r != null) {
+                        results.add(r);
+                    }
+                } catch (ExecutionException e) {
+                    pool.shutdownNow();
+                    Throwable c = e.getCause();
+                    if (c instanceof RuntimeException re) {
+                        throw re;
+                    }
+                    throw new IllegalStateException(c);
+                }
+            }
+            return results;
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** A complete run counts as this job's only if it was made with these parameters. */
+    private void requireSameParameters(Job job, Path dir) {
+        StoredIdentity.requireSame(dir, job.configuration(), job.seed(), params);
+    }
+
+    /**
+     * An interrupted run, or a live one: only the first may be resumed or removed.
+     *
+     * @param checkLive whether another process may hold the folder (false once this one holds its lock)
+     */
+    private static IllegalArgumentException interrupted(Path dir, boolean checkLive) {
+        String live = checkLive ? ResultsLock.liveHolder(dir) : null;
+        if (live != null) {
+            return new IllegalArgumentException(live);
+        }
+        return new IllegalArgumentException(dir + ": an interrupted run is there; pass --resume"
+                + " to continue it, or remove the folder to start again");
+    }
+
+    private synchronized Scene scene(Job job) {
+        return scenes.computeIfAbsent(job.configuration().experiment().scene(),
+                name -> new SceneLoader().loadStandard(name));
+    }
+}
