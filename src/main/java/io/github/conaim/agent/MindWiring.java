@@ -85,7 +85,6 @@ final class MindWiring {
         boolean needsPose = novelty != 0 || spec.actions().asList().stream().anyMatch(Action::needsWinner);
         Installed installed = installSenses(mind, b, true, needsPose);
         Senses senses = installed.senses();
-        AttentionPathway attention = senses.attention();
         RewardFunction rewards = b.rewards() != null ? b.rewards() : spec.rewards().function();
         List<EpisodeListener> listeners = new ArrayList<>();
         if (novelty != 0) {
@@ -99,28 +98,7 @@ final class MindWiring {
         int dimension = senses.sonarBearings().length;
         StateEncoder encoder = spec.encoder().create(new StateEncoder.Shape(dimension, ls.tau(), ls.lambda(),
                 ls.salienceScaling()));
-        Set<StateEncoder.Input> reads = encoder.inputs();
-        if (attention == null && (reads.contains(StateEncoder.Input.SALIENCE)
-                || reads.contains(StateEncoder.Input.WINNER))) {
-            throw new IllegalArgumentException("the encoder " + encoder + " reads " + reads
-                    + ", but a non-attentive agent has no salience map or winner");
-        }
-        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
-                ((SonarArray) b.body()).getSonarRange());
-        stateCodelet.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
-        stateCodelet.setWinnerMemoryName(AttentionPathway.WINNER);
-        MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
-        if (reads.contains(StateEncoder.Input.SALIENCE)) {
-            stateCodelet.addInput(attention.getSalienceMemory());
-        }
-        if (reads.contains(StateEncoder.Input.SONAR)) {
-            stateCodelet.addInput(senses.sonar());
-        }
-        if (reads.contains(StateEncoder.Input.WINNER)) {
-            stateCodelet.addInput(attention.getWinnerMemory());
-        }
-        stateCodelet.addOutput(state);
-        mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
+        MemoryObject state = installState(mind, b, senses, encoder);
 
         TabularLearner q = null;
         LearnerCodelet learner = null;
@@ -167,6 +145,38 @@ final class MindWiring {
         mind.insertCodelet(motor, CyclePhase.MOTOR);
         return new Wiring(mind, senses, installed.touchHearing(), state, action, encoder, q, learner, rewards,
                 List.copyOf(listeners));
+    }
+
+    /**
+     * Installs the state discretiser in LEARNING, reading what the encoder reads.
+     *
+     * @return the memory of the state it writes
+     */
+    private static MemoryObject installState(Mind mind, Assembly b, Senses senses, StateEncoder encoder) {
+        AttentionPathway attention = senses.attention();
+        Set<StateEncoder.Input> reads = encoder.inputs();
+        if (attention == null && (reads.contains(StateEncoder.Input.SALIENCE)
+                || reads.contains(StateEncoder.Input.WINNER))) {
+            throw new IllegalArgumentException("the encoder " + encoder + " reads " + reads
+                    + ", but a non-attentive agent has no salience map or winner");
+        }
+        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
+                ((SonarArray) b.body()).getSonarRange());
+        stateCodelet.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
+        stateCodelet.setWinnerMemoryName(AttentionPathway.WINNER);
+        MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
+        if (reads.contains(StateEncoder.Input.SALIENCE)) {
+            stateCodelet.addInput(attention.getSalienceMemory());
+        }
+        if (reads.contains(StateEncoder.Input.SONAR)) {
+            stateCodelet.addInput(senses.sonar());
+        }
+        if (reads.contains(StateEncoder.Input.WINNER)) {
+            stateCodelet.addInput(attention.getWinnerMemory());
+        }
+        stateCodelet.addOutput(state);
+        mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
+        return state;
     }
 
     record Installed(Senses senses, TouchHearingAttention touchHearing) {

@@ -1,3 +1,8 @@
+/*
+ * size-limit exemption: this class mirrors CST 1.6's Codelet API one to one (its fields, accessors,
+ * thresholds, timing and the threaded loop, with CST's names), so that CST code ports by changing
+ * imports; split over classes it would no longer read as CST's.
+ */
 package io.github.conaim.core;
 
 import java.util.AbstractList;

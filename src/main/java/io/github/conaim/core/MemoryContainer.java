@@ -1,3 +1,8 @@
+/*
+ * size-limit exemption: this class mirrors CST 1.6's MemoryContainer API one to one (every
+ * overload of its indexed and evaluated setters and getters, and all seven policies, with CST's
+ * names), so that CST code ports by changing imports.
+ */
 package io.github.conaim.core;
 
 import java.util.ArrayList;

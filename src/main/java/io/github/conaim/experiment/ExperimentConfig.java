@@ -1,20 +1,25 @@
+/*
+ * size-limit exemption: a flat, immutable value of the ~36 parameters of config.json, each with its
+ * field, documented accessor and builder setter in the order the JSON writes them; its JSON
+ * reading and its checks live in ExperimentConfigJson and ExperimentConfigChecks.
+ */
 package io.github.conaim.experiment;
+
+import static io.github.conaim.experiment.ExperimentConfigChecks.bad;
+import static io.github.conaim.experiment.ExperimentConfigChecks.nonNegative;
+import static io.github.conaim.experiment.ExperimentConfigChecks.notNull;
+import static io.github.conaim.experiment.ExperimentConfigChecks.positive;
+import static io.github.conaim.experiment.ExperimentConfigChecks.range;
+import static io.github.conaim.experiment.ExperimentConfigChecks.reward;
+import static io.github.conaim.experiment.ExperimentConfigChecks.unit;
+import static io.github.conaim.experiment.ExperimentConfigChecks.wheels;
 
 import com.fasterxml.jackson.annotation.JsonAutoDetect;
 import com.fasterxml.jackson.annotation.JsonPropertyOrder;
-import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
-import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.cfg.CoercionAction;
-import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
-import com.fasterxml.jackson.databind.exc.MismatchedInputException;
-import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import com.fasterxml.jackson.databind.type.LogicalType;
 import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TopDownParameters;
@@ -24,7 +29,6 @@ import io.github.conaim.core.Mind;
 import io.github.conaim.core.io.JsonMessages;
 import io.github.conaim.core.io.MemoryBudget;
 import io.github.conaim.core.io.Range;
-import io.github.conaim.core.io.TextFiles;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
@@ -36,17 +40,13 @@ import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.WorldSettings;
 import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
-import java.util.stream.Collectors;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -72,29 +72,9 @@ import org.slf4j.LoggerFactory;
 @JsonPropertyOrder(alphabetic = false)
 public final class ExperimentConfig {
 
+    private static final ObjectMapper JSON = ExperimentConfigJson.JSON;
+
     private static final Logger LOG = LoggerFactory.getLogger(ExperimentConfig.class);
-
-    private static final ObjectMapper JSON = strict(new ObjectMapper()
-            .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
-            .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
-            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-            .enable(DeserializationFeature.FAIL_ON_NUMBERS_FOR_ENUMS)
-            .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
-            .enable(SerializationFeature.INDENT_OUTPUT));
-
-    /**
-     * Numbers must be JSON numbers and booleans JSON booleans: Jackson would otherwise read "0.9" as
-     * 0.9, 2.5 episodes as 2 and 1 as true.
-     */
-    private static ObjectMapper strict(ObjectMapper m) {
-        for (LogicalType t : new LogicalType[] {LogicalType.Integer, LogicalType.Float, LogicalType.Boolean}) {
-            m.coercionConfigFor(t).setCoercion(CoercionInputShape.String, CoercionAction.Fail)
-                    .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail)
-                    .setCoercion(CoercionInputShape.EmptyString, CoercionAction.Fail);
-        }
-        m.coercionConfigFor(LogicalType.Boolean).setCoercion(CoercionInputShape.Integer, CoercionAction.Fail);
-        return m;
-    }
 
     /**
      * Fields added after the first results format. {@link #toJson()} writes each only when it
@@ -455,23 +435,7 @@ public final class ExperimentConfig {
      * @throws IllegalArgumentException naming the file, the field and the value
      */
     public static ExperimentConfig load(Path file) {
-        return parse(read(file), file.toString());
-    }
-
-    /** @return the file's text, strictly UTF-8; @throws IllegalArgumentException naming the file */
-    private static String read(Path file) {
-        if (Files.isDirectory(file)) {
-            throw new IllegalArgumentException(file + ": is a directory, expected a JSON file of parameters");
-        }
-        try {
-            return TextFiles.readUtf8(file);
-        } catch (NoSuchFileException e) {
-            throw new IllegalArgumentException(file + ": no such file");
-        } catch (TextFiles.NotTextException e) {
-            throw new IllegalArgumentException(file + ": " + e.getMessage());
-        } catch (IOException e) {
-            throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
-        }
+        return parse(ExperimentConfigJson.read(file), file.toString());
     }
 
     /**
@@ -484,7 +448,7 @@ public final class ExperimentConfig {
         JsonNode mine = JSON.valueToTree(onDefaults);
         JsonNode tree;
         try {
-            tree = JSON.readTree(read(file));
+            tree = JSON.readTree(ExperimentConfigJson.read(file));
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + JsonMessages.clean(e.getMessage()));
         }
@@ -503,100 +467,7 @@ public final class ExperimentConfig {
      * @throws IllegalArgumentException naming the source, the field and the value
      */
     public static ExperimentConfig parse(String text, String source) {
-        JsonNode tree;
-        try {
-            tree = JSON.readTree(text);
-        } catch (JsonProcessingException e) {
-            String where = e.getLocation() == null ? "" : " at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr();
-            throw new IllegalArgumentException(source + ": not valid JSON" + where + ": "
-                    + JsonMessages.clean(e.getOriginalMessage()));
-        }
-        if (tree == null || tree.isMissingNode() || tree.isNull()) {
-            throw new IllegalArgumentException(source + ": empty configuration");
-        }
-        if (!tree.isObject()) {
-            throw new IllegalArgumentException(source + ": expected a JSON object of parameters, e.g. "
-                    + "{\"episodes\": 100}, got " + tree.getNodeType().name().toLowerCase(Locale.ROOT));
-        }
-        Builder b;
-        try {
-            b = JSON.treeToValue(tree, Builder.class);
-        } catch (UnrecognizedPropertyException e) {
-            throw new IllegalArgumentException(source + ": unknown field '" + e.getPropertyName()
-                    + "'; known fields: " + e.getKnownPropertyIds().stream().map(Object::toString)
-                    .sorted().collect(Collectors.joining(", ")));
-        } catch (MismatchedInputException e) { // also InvalidFormatException: 2.5 episodes, "0.9" for a number
-            String field = path(e);
-            JsonNode value = valueAt(tree, e);
-            Class<?> type = e.getTargetType();
-            if (enumType(type) != null) {
-                throw bad(source, field, value, "must be " + alternatives(enumType(type).getEnumConstants()));
-            }
-            boolean element = !e.getPath().isEmpty() && e.getPath().get(e.getPath().size() - 1).getFieldName() == null;
-            String what = type != null && type.isArray() && !element ? "an array of numbers"
-                    : expected(type != null && type.isArray() ? type.getComponentType() : type);
-            throw new IllegalArgumentException(source + ": field '" + field + "': expected " + what + ", got " + value);
-        } catch (JsonProcessingException e) { // e.g. a number out of the int range
-            String field = e.getProcessor() instanceof JsonParser p ? p.getParsingContext().getCurrentName() : null;
-            throw new IllegalArgumentException(source + ": field '" + field + "': expected an integer, got "
-                    + (field == null ? "a value out of range" : tree.path(field)) + " ("
-                    + JsonMessages.clean(e.getOriginalMessage()) + ")");
-        }
-        return b.build(source);
-    }
-
-    private static String expected(Class<?> type) {
-        if (type == int.class || type == Integer.class || type == long.class || type == Long.class) {
-            return "an integer";
-        }
-        if (type == double.class || type == Double.class || type == float.class || type == Float.class) {
-            return "a number";
-        }
-        if (type == boolean.class || type == Boolean.class) {
-            return "true or false";
-        }
-        return type == String.class ? "a string" : type == null ? "another value" : type.getSimpleName();
-    }
-
-    /** @return the enum {@code type} is (or whose constant's body it is), null if none */
-    private static Class<?> enumType(Class<?> type) {
-        if (type == null) {
-            return null;
-        }
-        if (type.isEnum()) {
-            return type;
-        }
-        return type.getSuperclass() != null && type.getSuperclass().isEnum() ? type.getSuperclass() : null;
-    }
-
-    /** @return {@code "A, B or C"} */
-    private static String alternatives(Object[] values) {
-        List<String> names = Arrays.stream(values).map(v -> ((Enum<?>) v).name()).toList();
-        return names.size() == 1 ? names.get(0)
-                : String.join(", ", names.subList(0, names.size() - 1)) + " or " + names.get(names.size() - 1);
-    }
-
-    /** @return e.g. {@code forwardWheels[1]} */
-    private static String path(MismatchedInputException e) {
-        StringBuilder sb = new StringBuilder();
-        for (JsonMappingException.Reference r : e.getPath()) {
-            if (r.getFieldName() != null) {
-                sb.append(sb.length() == 0 ? "" : ".").append(r.getFieldName());
-            } else {
-                sb.append('[').append(r.getIndex()).append(']');
-            }
-        }
-        return sb.toString();
-    }
-
-    /** @return the JSON value the error's path points at, as written (a missing node prints as "") */
-    private static JsonNode valueAt(JsonNode tree, MismatchedInputException e) {
-        JsonNode n = tree;
-        for (JsonMappingException.Reference r : e.getPath()) {
-            n = r.getFieldName() != null ? n.path(r.getFieldName()) : n.path(r.getIndex());
-        }
-        return n;
+        return ExperimentConfigJson.parse(text, source);
     }
 
     /**
@@ -733,66 +604,6 @@ public final class ExperimentConfig {
             }
         }
         return out;
-    }
-
-    private static void wheels(String source, String field, double[] v) {
-        if (v == null || v.length != 2 || !Double.isFinite(v[0]) || !Double.isFinite(v[1])) {
-            throw bad(source, field, v == null ? "null" : Arrays.toString(v),
-                    "must be two finite wheel speeds [left, right] in rad/s");
-        }
-        for (int i = 0; i < 2; i++) {
-            String p = Range.WHEEL_SPEED.problem(v[i]);
-            if (p != null) {
-                throw new IllegalArgumentException(source + ": field '" + field + "[" + i + "]' " + p
-                        + " (the wheels' limit)");
-            }
-        }
-    }
-
-    private static void reward(String source, String field, double v) {
-        finite(source, field, v);
-        range(source, field, v, Range.REWARD);
-    }
-
-    private static void range(String source, String field, double v, Range r) {
-        String p = r.problem(v);
-        if (p != null) {
-            throw new IllegalArgumentException(source + ": field '" + field + "' " + p);
-        }
-    }
-
-    private static void notNull(String source, String field, Object v, Enum<?>[] values) {
-        if (v == null) {
-            throw bad(source, field, "null", "must be " + alternatives(values));
-        }
-    }
-
-    private static void positive(String source, String field, long v) {
-        if (v <= 0) {
-            throw bad(source, field, v, "must be positive");
-        }
-    }
-
-    private static void nonNegative(String source, String field, long v) {
-        if (v < 0) {
-            throw bad(source, field, v, "must not be negative");
-        }
-    }
-
-    private static void finite(String source, String field, double v) {
-        if (!Double.isFinite(v)) {
-            throw bad(source, field, v, "must be a finite number");
-        }
-    }
-
-    private static void unit(String source, String field, double v, boolean zeroAllowed) {
-        if (!(v <= 1.0) || !(zeroAllowed ? v >= 0.0 : v > 0.0)) {
-            throw bad(source, field, v, zeroAllowed ? "must be in [0, 1]" : "must be in (0, 1]");
-        }
-    }
-
-    private static IllegalArgumentException bad(String source, String field, Object value, String rule) {
-        return new IllegalArgumentException(source + ": field '" + field + "' " + rule + ", got " + value);
     }
 
     /**

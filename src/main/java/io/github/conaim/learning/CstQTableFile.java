@@ -211,6 +211,13 @@ public final class CstQTableFile {
         long[] recorded = new long[states];
         Arrays.fill(recorded, defaultMask);
         buf.position(HEADER_BYTES);
+        readRows(file, buf, rows, states, actions, full, values, recorded);
+        return new Table(states, actions, values, recorded, pendingState, pendingAction, stickyAction);
+    }
+
+    /** Reads the payload's rows into {@code values} and {@code recorded}, every index, mask and value checked. */
+    private static void readRows(Path file, ByteBuffer buf, int rows, int states, int actions, long full,
+            double[] values, long[] recorded) throws QTableFileException {
         int previous = -1;
         for (int r = 0; r < rows; r++) {
             int s = buf.getInt();
@@ -236,6 +243,5 @@ public final class CstQTableFile {
                 values[s * actions + a] = v;
             }
         }
-        return new Table(states, actions, values, recorded, pendingState, pendingAction, stickyAction);
     }
 }

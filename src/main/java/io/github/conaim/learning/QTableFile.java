@@ -179,22 +179,7 @@ public final class QTableFile {
             if (states <= 0 || actions <= 0 || (long) states * actions > Integer.MAX_VALUE - 8) {
                 throw new QTableFileException(file, "header is corrupt: " + states + " states × " + actions + " actions");
             }
-            long expectedPayload;
-            if (encoding == DENSE) {
-                if (rows != states) {
-                    throw new QTableFileException(file, "header is corrupt: dense table with " + rows
-                            + " rows for " + states + " states");
-                }
-                expectedPayload = (long) states * actions * Double.BYTES;
-            } else if (encoding == SPARSE) {
-                if (rows < 0 || rows > states) {
-                    throw new QTableFileException(file, "header is corrupt: sparse table with " + rows
-                            + " rows for " + states + " states");
-                }
-                expectedPayload = (long) rows * (Integer.BYTES + (long) actions * Double.BYTES);
-            } else {
-                throw new QTableFileException(file, "header is corrupt: unknown encoding " + encoding);
-            }
+            long expectedPayload = expectedPayload(file, encoding, states, actions, rows);
             if (payloadBytes != expectedPayload) {
                 throw new QTableFileException(file, "header is corrupt: payload length " + payloadBytes
                         + " bytes, the dimensions need " + expectedPayload);
@@ -217,33 +202,60 @@ public final class QTableFile {
                         "checksum mismatch (stored %08x, computed %08x): the file is corrupt", storedCrc, crc.getValue()));
             }
             payload.flip();
-            double[] values = new double[states * actions];
-            if (encoding == DENSE) {
-                payload.asDoubleBuffer().get(values);
-            } else {
-                int previous = -1;
-                for (int r = 0; r < rows; r++) {
-                    int s = payload.getInt();
-                    if (s <= previous || s >= states) {
-                        throw new QTableFileException(file, "row " + r + " has state index " + s
-                                + (s >= states ? ", outside [0, " + states + ")" : ", not after the previous row's " + previous));
-                    }
-                    previous = s;
-                    for (int a = 0; a < actions; a++) {
-                        values[s * actions + a] = payload.getDouble();
-                    }
-                }
-            }
-            for (int i = 0; i < values.length; i++) {
-                if (!Double.isFinite(values[i])) {
-                    throw new QTableFileException(file, "Q(state " + (i / actions) + ", action " + (i % actions)
-                            + ") is " + values[i] + ", not a finite number");
-                }
-            }
+            double[] values = values(file, payload, encoding, states, actions, rows);
             return new Table(states, actions, values);
         } catch (NoSuchFileException e) {
             throw new QTableFileException(file, "does not exist", e);
         }
+    }
+
+    /** @return the payload's length the header's dimensions need; @throws QTableFileException if they disagree */
+    private static long expectedPayload(Path file, int encoding, int states, int actions, int rows)
+            throws QTableFileException {
+        if (encoding == DENSE) {
+            if (rows != states) {
+                throw new QTableFileException(file, "header is corrupt: dense table with " + rows
+                        + " rows for " + states + " states");
+            }
+            return (long) states * actions * Double.BYTES;
+        } else if (encoding == SPARSE) {
+            if (rows < 0 || rows > states) {
+                throw new QTableFileException(file, "header is corrupt: sparse table with " + rows
+                        + " rows for " + states + " states");
+            }
+            return (long) rows * (Integer.BYTES + (long) actions * Double.BYTES);
+        } else {
+            throw new QTableFileException(file, "header is corrupt: unknown encoding " + encoding);
+        }
+    }
+
+    /** @return the Q values the payload holds, every row index and value checked */
+    private static double[] values(Path file, ByteBuffer payload, int encoding, int states, int actions, int rows)
+            throws QTableFileException {
+        double[] values = new double[states * actions];
+        if (encoding == DENSE) {
+            payload.asDoubleBuffer().get(values);
+        } else {
+            int previous = -1;
+            for (int r = 0; r < rows; r++) {
+                int s = payload.getInt();
+                if (s <= previous || s >= states) {
+                    throw new QTableFileException(file, "row " + r + " has state index " + s
+                            + (s >= states ? ", outside [0, " + states + ")" : ", not after the previous row's " + previous));
+                }
+                previous = s;
+                for (int a = 0; a < actions; a++) {
+                    values[s * actions + a] = payload.getDouble();
+                }
+            }
+        }
+        for (int i = 0; i < values.length; i++) {
+            if (!Double.isFinite(values[i])) {
+                throw new QTableFileException(file, "Q(state " + (i / actions) + ", action " + (i % actions)
+                        + ") is " + values[i] + ", not a finite number");
+            }
+        }
+        return values;
     }
 
     private static void readFully(FileChannel ch, ByteBuffer buf, Path file) throws IOException {

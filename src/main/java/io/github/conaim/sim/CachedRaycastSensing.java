@@ -1,3 +1,8 @@
+/*
+ * size-limit exemption: one geometry cache whose flat arrays every per-ray test reads directly, in
+ * the hot loops of the sonar and laser readings; their results are pinned to dyn4j's bit for bit,
+ * and splitting the cache from its tests would pass those arrays through every call.
+ */
 package io.github.conaim.sim;
 
 import java.util.List;

@@ -122,22 +122,7 @@ final class PiagetCommand implements Callable<Integer> {
 
         @Override
         public Integer call() throws Exception {
-            if (legacyTestEpisodes != null) {
-                CliExceptionHandler.deprecated(spec.commandLine(), "--test-episodes N", "--test-runs N");
-                if (testRuns != null) {
-                    throw new InputException("give --test-runs N or the deprecated --test-episodes N, not both");
-                }
-                testRuns = legacyTestEpisodes;
-            }
-            if (seeds < 1) {
-                throw new InputException("--seeds must be at least 1, got " + seeds);
-            }
-            if ((episodes != null && episodes < 1) || (testRuns != null && testRuns < 1)) {
-                throw new InputException("--episodes and --test-runs must be at least 1");
-            }
-            if (resume && force) {
-                throw new InputException("--resume and --force: give one of them");
-            }
+            checkOptions();
             int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
             if (threads <= 0) {
                 throw new InputException("--jobs must be positive, got " + threads);
@@ -205,6 +190,26 @@ final class PiagetCommand implements Callable<Integer> {
                     + (kept > 0 ? ", " + kept + " already there kept" : "") + ")");
             stdout.flush();
             return ConaimCli.EXIT_OK;
+        }
+
+        /** Refuses options that contradict each other or are out of range (the deprecated one taken over). */
+        private void checkOptions() {
+            if (legacyTestEpisodes != null) {
+                CliExceptionHandler.deprecated(spec.commandLine(), "--test-episodes N", "--test-runs N");
+                if (testRuns != null) {
+                    throw new InputException("give --test-runs N or the deprecated --test-episodes N, not both");
+                }
+                testRuns = legacyTestEpisodes;
+            }
+            if (seeds < 1) {
+                throw new InputException("--seeds must be at least 1, got " + seeds);
+            }
+            if ((episodes != null && episodes < 1) || (testRuns != null && testRuns < 1)) {
+                throw new InputException("--episodes and --test-runs must be at least 1");
+            }
+            if (resume && force) {
+                throw new InputException("--resume and --force: give one of them");
+            }
         }
 
         private static String v(PiagetExperiment e, double x) {

@@ -127,17 +127,7 @@ final class ReproduceCommand implements Callable<Integer> {
         }
         PrintWriter stdout = spec.commandLine().getOut();
         if (listJobs) {
-            for (int i = 0; i < chosen.size(); i++) {
-                Profile pr = chosen.get(i);
-                for (Job j : perProfile.get(i)) {
-                    stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
-                            + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
-                            + j.seed() + " --profile " + pr.label() + " --out "
-                            + Shell.quote(profileDir(root, pr).toString()) + passEpisodes(params.get(i))
-                            + options.passThroughWithoutProfile() + " --no-progress");
-                }
-            }
-            stdout.flush();
+            listJobs(stdout, root, chosen, params, perProfile);
             return ConaimCli.EXIT_OK;
         }
         int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
@@ -181,17 +171,38 @@ final class ReproduceCommand implements Callable<Integer> {
             stdout.flush();
         }
         if (!noReport) {
-            List<ProfileComparison.RunSet> sets = new ArrayList<>();
-            for (Profile pr : chosen) {
-                Path dir = profileDir(root, pr);
-                sets.add(new ProfileComparison.RunSet(pr.label(), Optional.of(pr), List.of(dir.toString()),
-                        ResultsStore.scan(List.of(dir))));
-            }
-            ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover());
-            printWritten(stdout, w);
+            writeReport(stdout, root, chosen, md);
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /** Prints one {@code run} command per job, for a batch scheduler. */
+    private void listJobs(PrintWriter stdout, Path root, List<Profile> chosen, List<ExperimentConfig> params,
+            List<List<Job>> perProfile) {
+        for (int i = 0; i < chosen.size(); i++) {
+            Profile pr = chosen.get(i);
+            for (Job j : perProfile.get(i)) {
+                stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
+                        + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
+                        + j.seed() + " --profile " + pr.label() + " --out "
+                        + Shell.quote(profileDir(root, pr).toString()) + passEpisodes(params.get(i))
+                        + options.passThroughWithoutProfile() + " --no-progress");
+            }
+        }
+        stdout.flush();
+    }
+
+    /** Writes the report over the chosen profiles' folders. */
+    private void writeReport(PrintWriter stdout, Path root, List<Profile> chosen, Path md) {
+        List<ProfileComparison.RunSet> sets = new ArrayList<>();
+        for (Profile pr : chosen) {
+            Path dir = profileDir(root, pr);
+            sets.add(new ProfileComparison.RunSet(pr.label(), Optional.of(pr), List.of(dir.toString()),
+                    ResultsStore.scan(List.of(dir))));
+        }
+        ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover());
+        printWritten(stdout, w);
     }
 
     /** Prints what a report wrote: each detailed report with its plots, then a summary of several. */

@@ -107,48 +107,9 @@ final class SweepCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--batch must be positive, got " + batch);
         }
         if (listJobs || status) {
-            int complete = 0;
-            List<Integer> pending = new ArrayList<>();
-            for (Sweep.TrainingJob j : all) {
-                if (sweep.isComplete(j)) {
-                    complete++;
-                } else {
-                    pending.add(j.index());
-                }
-            }
-            for (int i = 0; listJobs && i < pending.size(); i += batch) {
-                StringBuilder ks = new StringBuilder();
-                for (int k = i; k < Math.min(pending.size(), i + batch); k++) {
-                    ks.append(k > i ? "," : "").append(pending.get(k));
-                }
-                stdout.println("scripts/conaim sweep " + Shell.quote(designFile.toString()) + " --out "
-                        + Shell.quote(out.toString()) + " --job " + ks + " --jobs 1");
-            }
-            if (status) {
-                stdout.printf(Locale.ROOT, "%s: %d of %s complete; a job trains one configuration at one seed under"
-                        + " one training setting and tests it under every test variant (%s x %s, %s, %s; settings"
-                        + " that differ only in what a configuration does not read share its jobs)%n", out, complete,
-                        Words.count(all.size(), "training job"), Words.count(design.settings().size(), "training setting"),
-                        Words.count(design.tests().size(), "test variant"),
-                        Words.count(design.configurations().size(), "configuration"),
-                        Words.count(design.seeds().size(), "seed"));
-            }
-            stdout.flush();
-            return ConaimCli.EXIT_OK;
+            return listOrStatus(sweep, design, all, stdout);
         }
-        List<Sweep.TrainingJob> chosen = new ArrayList<>();
-        if (only == null) {
-            chosen.addAll(all);
-        } else {
-            for (int k : only) {
-                if (k < 0 || k >= all.size()) {
-                    throw new IllegalArgumentException("--job " + k + ": the design has jobs 0 to " + (all.size() - 1));
-                }
-                if (!chosen.contains(all.get(k))) {
-                    chosen.add(all.get(k)); // a job listed twice runs once
-                }
-            }
-        }
+        List<Sweep.TrainingJob> chosen = chosen(all);
         int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
@@ -183,6 +144,56 @@ final class SweepCommand implements Callable<Integer> {
                 (System.nanoTime() - t0) / 1e9);
         stdout.flush();
         return report != null ? writeReport(sweep, stdout) : ConaimCli.EXIT_OK;
+    }
+
+    /** Prints the pending jobs' commands (--list-jobs) and the folder's progress (--status). */
+    private int listOrStatus(Sweep sweep, SweepDesign design, List<Sweep.TrainingJob> all, PrintWriter stdout) {
+        int complete = 0;
+        List<Integer> pending = new ArrayList<>();
+        for (Sweep.TrainingJob j : all) {
+            if (sweep.isComplete(j)) {
+                complete++;
+            } else {
+                pending.add(j.index());
+            }
+        }
+        for (int i = 0; listJobs && i < pending.size(); i += batch) {
+            StringBuilder ks = new StringBuilder();
+            for (int k = i; k < Math.min(pending.size(), i + batch); k++) {
+                ks.append(k > i ? "," : "").append(pending.get(k));
+            }
+            stdout.println("scripts/conaim sweep " + Shell.quote(designFile.toString()) + " --out "
+                    + Shell.quote(out.toString()) + " --job " + ks + " --jobs 1");
+        }
+        if (status) {
+            stdout.printf(Locale.ROOT, "%s: %d of %s complete; a job trains one configuration at one seed under"
+                    + " one training setting and tests it under every test variant (%s x %s, %s, %s; settings"
+                    + " that differ only in what a configuration does not read share its jobs)%n", out, complete,
+                    Words.count(all.size(), "training job"), Words.count(design.settings().size(), "training setting"),
+                    Words.count(design.tests().size(), "test variant"),
+                    Words.count(design.configurations().size(), "configuration"),
+                    Words.count(design.seeds().size(), "seed"));
+        }
+        stdout.flush();
+        return ConaimCli.EXIT_OK;
+    }
+
+    /** @return the jobs --job names, each once, or all of them */
+    private List<Sweep.TrainingJob> chosen(List<Sweep.TrainingJob> all) {
+        List<Sweep.TrainingJob> chosen = new ArrayList<>();
+        if (only == null) {
+            chosen.addAll(all);
+        } else {
+            for (int k : only) {
+                if (k < 0 || k >= all.size()) {
+                    throw new IllegalArgumentException("--job " + k + ": the design has jobs 0 to " + (all.size() - 1));
+                }
+                if (!chosen.contains(all.get(k))) {
+                    chosen.add(all.get(k)); // a job listed twice runs once
+                }
+            }
+        }
+        return chosen;
     }
 
     private int writeReport(Sweep sweep, PrintWriter stdout) {

@@ -29,62 +29,10 @@ public final class DesignText {
             sb.append("Sources: ").append(d.sources()).append('\n');
         }
 
-        sb.append("\n1. Purpose\n");
-        para(sb, "   ", d.purpose().proposition());
-        sb.append("   Catalog activities:\n");
-        for (int i = 0; i < d.purpose().activities().size(); i++) {
-            CatalogLink link = d.purpose().activities().get(i);
-            CatalogEntry row = find(check, link);
-            if (row == null) {
-                para(sb, "   - ", link + " (does not resolve)");
-                continue;
-            }
-            para(sb, "   - ", "Table " + row.table() + " (" + row.ability().thesisName() + "), substage " + row.substage()
-                    + ": " + row.activity());
-            para(sb, "     ", "expected: " + row.expectedResult());
-            para(sb, "     ", "sensors: " + String.join(", ", row.sensors()));
-        }
-
-        RoboticsEquivalent r = d.robotics();
-        sb.append("\n2. Robotics equivalent\n");
-        para(sb, "   ", "Environment: " + r.environment());
-        sb.append("   Sensors:\n");
-        r.sensors().forEach(dev -> para(sb, "   - ", dev.name() + ": " + dev.description()));
-        sb.append("   Actuators:\n");
-        r.actuators().forEach(dev -> para(sb, "   - ", dev.name() + ": " + dev.description()));
-        if (!r.substitutions().isEmpty()) {
-            sb.append("   Catalog sensors stood in for:\n");
-            for (SensorSubstitution s : r.substitutions()) {
-                para(sb, "   - ", s.catalogSensor() + " -> " + s.standIn().orElse("not provided") + ": " + s.reason());
-            }
-        }
-
-        sb.append("\n3. CONAIM modules\n");
-        for (ModuleUse m : d.modules()) {
-            para(sb, "   - ", m.module().thesisName() + " [" + m.module().subsystem().name().toLowerCase() + "]: " + m.role());
-        }
-        List<ConaimModule> without = check.modulesWithoutNode();
-        if (!without.isEmpty()) {
-            para(sb, "   ", "(no codelet or memory of their own: " + without.stream().map(ConaimModule::thesisName)
-                    .collect(Collectors.joining(", ")) + ")");
-        }
-
-        sb.append("\n4. Temporal course (one cognitive cycle, in this order)\n");
-        int n = 1;
-        for (Map.Entry<CyclePhase, List<CourseStep>> e : d.course().byPhase().entrySet()) {
-            sb.append("   ").append(e.getKey()).append('\n');
-            for (CourseStep s : e.getValue()) {
-                String devices = s.devices().isEmpty() ? "" : " [" + String.join(", ", s.devices()) + "]";
-                para(sb, String.format("   %2d. ", n++), s.sentence() + devices + (s.note().isBlank() ? "" : "; " + s.note()));
-            }
-        }
-        List<String> mems = new ArrayList<>();
-        for (DeclaredMemory m : d.course().memories()) {
-            mems.add(m.name() + " (" + (m.kind() == MemoryKind.CONTAINER ? "container" : "object")
-                    + (m.given() ? ", given" : "") + ")");
-        }
-        para(sb, "   ", "Memories: " + String.join(", ", mems));
-
+        purpose(sb, d, check);
+        robotics(sb, d);
+        modules(sb, d, check);
+        course(sb, d);
         sb.append("\n5. Deployment\n");
         para(sb, "   ", d.deployment().description());
         CourseComparison cmp = check.deployment();
@@ -108,6 +56,70 @@ public final class DesignText {
             check.problems().forEach(p -> para(sb, "   - ", p));
         }
         return sb.toString();
+    }
+
+    private static void purpose(StringBuilder sb, ExperimentDesign d, DesignCheck check) {
+        sb.append("\n1. Purpose\n");
+        para(sb, "   ", d.purpose().proposition());
+        sb.append("   Catalog activities:\n");
+        for (int i = 0; i < d.purpose().activities().size(); i++) {
+            CatalogLink link = d.purpose().activities().get(i);
+            CatalogEntry row = find(check, link);
+            if (row == null) {
+                para(sb, "   - ", link + " (does not resolve)");
+                continue;
+            }
+            para(sb, "   - ", "Table " + row.table() + " (" + row.ability().thesisName() + "), substage " + row.substage()
+                    + ": " + row.activity());
+            para(sb, "     ", "expected: " + row.expectedResult());
+            para(sb, "     ", "sensors: " + String.join(", ", row.sensors()));
+        }
+    }
+
+    private static void robotics(StringBuilder sb, ExperimentDesign d) {
+        RoboticsEquivalent r = d.robotics();
+        sb.append("\n2. Robotics equivalent\n");
+        para(sb, "   ", "Environment: " + r.environment());
+        sb.append("   Sensors:\n");
+        r.sensors().forEach(dev -> para(sb, "   - ", dev.name() + ": " + dev.description()));
+        sb.append("   Actuators:\n");
+        r.actuators().forEach(dev -> para(sb, "   - ", dev.name() + ": " + dev.description()));
+        if (!r.substitutions().isEmpty()) {
+            sb.append("   Catalog sensors stood in for:\n");
+            for (SensorSubstitution s : r.substitutions()) {
+                para(sb, "   - ", s.catalogSensor() + " -> " + s.standIn().orElse("not provided") + ": " + s.reason());
+            }
+        }
+    }
+
+    private static void modules(StringBuilder sb, ExperimentDesign d, DesignCheck check) {
+        sb.append("\n3. CONAIM modules\n");
+        for (ModuleUse m : d.modules()) {
+            para(sb, "   - ", m.module().thesisName() + " [" + m.module().subsystem().name().toLowerCase() + "]: " + m.role());
+        }
+        List<ConaimModule> without = check.modulesWithoutNode();
+        if (!without.isEmpty()) {
+            para(sb, "   ", "(no codelet or memory of their own: " + without.stream().map(ConaimModule::thesisName)
+                    .collect(Collectors.joining(", ")) + ")");
+        }
+    }
+
+    private static void course(StringBuilder sb, ExperimentDesign d) {
+        sb.append("\n4. Temporal course (one cognitive cycle, in this order)\n");
+        int n = 1;
+        for (Map.Entry<CyclePhase, List<CourseStep>> e : d.course().byPhase().entrySet()) {
+            sb.append("   ").append(e.getKey()).append('\n');
+            for (CourseStep s : e.getValue()) {
+                String devices = s.devices().isEmpty() ? "" : " [" + String.join(", ", s.devices()) + "]";
+                para(sb, String.format("   %2d. ", n++), s.sentence() + devices + (s.note().isBlank() ? "" : "; " + s.note()));
+            }
+        }
+        List<String> mems = new ArrayList<>();
+        for (DeclaredMemory m : d.course().memories()) {
+            mems.add(m.name() + " (" + (m.kind() == MemoryKind.CONTAINER ? "container" : "object")
+                    + (m.given() ? ", given" : "") + ")");
+        }
+        para(sb, "   ", "Memories: " + String.join(", ", mems));
     }
 
     private static CatalogEntry find(DesignCheck check, CatalogLink link) {

@@ -143,18 +143,7 @@ final class GraphLayout {
         if (clusters.isEmpty()) {
             clusters.add(new Cluster(MindGraphDot.phaseName(null)));
         }
-        Map<String, Cluster> clusterOf = new HashMap<>();
-        for (MindGraph.Node c : g.codelets()) {
-            clusterOf.put(c.id(), byPhase.get(c.phase()));
-        }
-        for (MindGraph.Node m : g.memories()) {
-            String writer = g.edges().stream().filter(e -> e.kind() != MindGraph.EdgeKind.INPUT && e.to().equals(m.id()))
-                    .map(MindGraph.Edge::from).findFirst().orElse(null);
-            String reader = g.edges().stream().filter(e -> e.kind() == MindGraph.EdgeKind.INPUT && e.from().equals(m.id()))
-                    .map(MindGraph.Edge::to).findFirst().orElse(null);
-            String at = writer != null ? writer : reader;
-            clusterOf.put(m.id(), at == null ? clusters.get(0) : clusterOf.get(at));
-        }
+        Map<String, Cluster> clusterOf = clusterOf(g, byPhase, clusters);
 
         // the nodes, in stepped order: each codelet followed by the memories it is the first to write
         Map<String, ElkNode> elk = new HashMap<>();
@@ -170,101 +159,21 @@ final class GraphLayout {
             elk.put(n.id(), e);
         }
 
-        // ports: a memory's one out and one in, a codelet's one per edge
-        Map<String, ElkPort> memoryOut = new HashMap<>();
-        Map<String, ElkPort> memoryIn = new HashMap<>();
         List<MindGraph.Edge> edges = g.edges();
-        List<List<Piece>> pieces = new ArrayList<>();
-        for (MindGraph.Edge e : edges) {
-            boolean read = e.kind() == MindGraph.EdgeKind.INPUT;
-            String memory = read ? e.from() : e.to();
-            String codelet = read ? e.to() : e.from();
-            ElkPort codeletPort = port(elk.get(codelet), read ? PortSide.WEST : PortSide.EAST);
-            ElkPort memoryPort = read ? memoryOut.computeIfAbsent(memory, k -> port(elk.get(k), PortSide.EAST))
-                    : memoryIn.computeIfAbsent(memory, k -> port(elk.get(k), PortSide.WEST));
-            ElkPort from = read ? memoryPort : codeletPort;
-            ElkPort to = read ? codeletPort : memoryPort;
-            Cluster a = clusterOf.get(e.from());
-            Cluster b = clusterOf.get(e.to());
-            List<Piece> ps = new ArrayList<>();
-            if (a == b) {
-                ps.add(new Piece(edge(from, to), a));
-            } else {
-                ElkPort exit = a.out.get(from);
-                if (exit == null) {
-                    exit = port(a.node, PortSide.EAST);
-                    a.out.put(from, exit);
-                    ps.add(new Piece(edge(from, exit), a));
-                } else {
-                    ps.add(new Piece(existing(from, exit), a));
-                }
-                ElkPort entry = b.in.get(from);
-                boolean fresh = entry == null;
-                if (fresh) {
-                    entry = port(b.node, PortSide.WEST);
-                    b.in.put(from, entry);
-                }
-                ps.add(new Piece(null, null)); // the top-level piece, made in pass 2
-                ps.add(new Piece(fresh ? edge(entry, to) : existingOrNew(entry, to), b));
-            }
-            pieces.add(ps);
-        }
+        List<List<Piece>> pieces = pieces(edges, elk, clusterOf);
 
         // pass 1: each cluster on its own, left to right
         LayeredLayoutProvider layered = new LayeredLayoutProvider();
-        for (Cluster c : clusters) {
-            configure(c.node, Direction.RIGHT);
-            c.node.setProperty(CoreOptions.PORT_CONSTRAINTS, PortConstraints.FIXED_SIDE);
-            c.node.setProperty(CoreOptions.PADDING, new ElkPadding(BAND_LABEL + 8, 14, 12, 14));
-            layered.layout(c.node, new BasicProgressMonitor());
-        }
+        layoutEach(layered, clusters);
 
         // pass 2: the clusters with their ports fixed, top to bottom
         ElkNode top = ElkGraphUtil.createGraph();
         configure(top, Direction.DOWN);
         top.setProperty(LayeredOptions.SPACING_NODE_NODE_BETWEEN_LAYERS, 34.0);
         top.setProperty(LayeredOptions.NODE_PLACEMENT_STRATEGY, NodePlacementStrategy.SIMPLE);
-        Map<ElkPort, ElkPort> topPort = new HashMap<>();
-        for (Cluster c : clusters) {
-            c.top = ElkGraphUtil.createNode(top);
-            c.top.setIdentifier(c.label);
-            c.top.setDimensions(c.node.getWidth(), c.node.getHeight());
-            c.top.setProperty(CoreOptions.PORT_CONSTRAINTS, PortConstraints.FIXED_POS);
-            for (ElkPort p : concat(c.out.values(), c.in.values())) {
-                ElkPort q = ElkGraphUtil.createPort(c.top);
-                q.setDimensions(p.getWidth(), p.getHeight());
-                q.setLocation(p.getX(), p.getY());
-                q.setProperty(CoreOptions.PORT_SIDE, p.getProperty(CoreOptions.PORT_SIDE));
-                topPort.put(p, q);
-            }
-        }
-        Map<List<ElkPort>, ElkEdge> made = new LinkedHashMap<>();
-        for (int i = 0; i < edges.size(); i++) {
-            List<Piece> ps = pieces.get(i);
-            if (ps.size() == 1) {
-                continue;
-            }
-            ElkPort exit = (ElkPort) ps.get(0).edge().getTargets().get(0);
-            ElkPort entry = (ElkPort) ps.get(2).edge().getSources().get(0);
-            ElkEdge t = made.computeIfAbsent(List.of(exit, entry), k -> ElkGraphUtil.createSimpleEdge(topPort.get(exit), topPort.get(entry)));
-            ps.set(1, new Piece(t, null));
-        }
-        // phases in cycle order even where no wire joins one to the next: an edge that is not drawn
-        for (int k = 0; k + 1 < clusters.size(); k++) {
-            Cluster a = clusters.get(k);
-            Cluster b = clusters.get(k + 1);
-            boolean joined = made.keySet().stream().anyMatch(ends -> a.out.containsValue(ends.get(0))
-                    && b.in.containsValue(ends.get(1)));
-            if (!joined) {
-                ElkPort below = ElkGraphUtil.createPort(a.top);
-                below.setLocation(a.top.getWidth() / 2, a.top.getHeight());
-                below.setProperty(CoreOptions.PORT_SIDE, PortSide.SOUTH);
-                ElkPort above = ElkGraphUtil.createPort(b.top);
-                above.setLocation(b.top.getWidth() / 2, 0);
-                above.setProperty(CoreOptions.PORT_SIDE, PortSide.NORTH);
-                ElkGraphUtil.createSimpleEdge(below, above);
-            }
-        }
+        Map<ElkPort, ElkPort> topPort = topLevel(top, clusters);
+        Map<List<ElkPort>, ElkEdge> made = topEdges(pieces, topPort);
+        orderPhases(clusters, made);
         layered.layout(top, new BasicProgressMonitor());
 
         // absolute coordinates
@@ -301,6 +210,133 @@ final class GraphLayout {
         }
         width = Math.ceil(ox + top.getWidth() + MARGIN);
         height = Math.ceil(oy + top.getHeight() + MARGIN / 2);
+    }
+
+    /** @return each node's cluster: a codelet's phase, a memory's first writer's (else its first reader's) */
+    private static Map<String, Cluster> clusterOf(MindGraph g, Map<CyclePhase, Cluster> byPhase, List<Cluster> clusters) {
+        Map<String, Cluster> clusterOf = new HashMap<>();
+        for (MindGraph.Node c : g.codelets()) {
+            clusterOf.put(c.id(), byPhase.get(c.phase()));
+        }
+        for (MindGraph.Node m : g.memories()) {
+            String writer = g.edges().stream().filter(e -> e.kind() != MindGraph.EdgeKind.INPUT && e.to().equals(m.id()))
+                    .map(MindGraph.Edge::from).findFirst().orElse(null);
+            String reader = g.edges().stream().filter(e -> e.kind() == MindGraph.EdgeKind.INPUT && e.from().equals(m.id()))
+                    .map(MindGraph.Edge::to).findFirst().orElse(null);
+            String at = writer != null ? writer : reader;
+            clusterOf.put(m.id(), at == null ? clusters.get(0) : clusterOf.get(at));
+        }
+        return clusterOf;
+    }
+
+    /**
+     * The ports (a memory's one out and one in, a codelet's one per edge) and each edge's pieces:
+     * one within a cluster, or three across clusters (out of one, the top-level piece made in pass 2, into the other).
+     */
+    private static List<List<Piece>> pieces(List<MindGraph.Edge> edges, Map<String, ElkNode> elk,
+            Map<String, Cluster> clusterOf) {
+        Map<String, ElkPort> memoryOut = new HashMap<>();
+        Map<String, ElkPort> memoryIn = new HashMap<>();
+        List<List<Piece>> pieces = new ArrayList<>();
+        for (MindGraph.Edge e : edges) {
+            boolean read = e.kind() == MindGraph.EdgeKind.INPUT;
+            String memory = read ? e.from() : e.to();
+            String codelet = read ? e.to() : e.from();
+            ElkPort codeletPort = port(elk.get(codelet), read ? PortSide.WEST : PortSide.EAST);
+            ElkPort memoryPort = read ? memoryOut.computeIfAbsent(memory, k -> port(elk.get(k), PortSide.EAST))
+                    : memoryIn.computeIfAbsent(memory, k -> port(elk.get(k), PortSide.WEST));
+            ElkPort from = read ? memoryPort : codeletPort;
+            ElkPort to = read ? codeletPort : memoryPort;
+            Cluster a = clusterOf.get(e.from());
+            Cluster b = clusterOf.get(e.to());
+            List<Piece> ps = new ArrayList<>();
+            if (a == b) {
+                ps.add(new Piece(edge(from, to), a));
+            } else {
+                ElkPort exit = a.out.get(from);
+                if (exit == null) {
+                    exit = port(a.node, PortSide.EAST);
+                    a.out.put(from, exit);
+                    ps.add(new Piece(edge(from, exit), a));
+                } else {
+                    ps.add(new Piece(existing(from, exit), a));
+                }
+                ElkPort entry = b.in.get(from);
+                boolean fresh = entry == null;
+                if (fresh) {
+                    entry = port(b.node, PortSide.WEST);
+                    b.in.put(from, entry);
+                }
+                ps.add(new Piece(null, null)); // the top-level piece, made in pass 2
+                ps.add(new Piece(fresh ? edge(entry, to) : existingOrNew(entry, to), b));
+            }
+            pieces.add(ps);
+        }
+        return pieces;
+    }
+
+    /** Pass 1: lays out each cluster on its own, left to right. */
+    private static void layoutEach(LayeredLayoutProvider layered, List<Cluster> clusters) {
+        for (Cluster c : clusters) {
+            configure(c.node, Direction.RIGHT);
+            c.node.setProperty(CoreOptions.PORT_CONSTRAINTS, PortConstraints.FIXED_SIDE);
+            c.node.setProperty(CoreOptions.PADDING, new ElkPadding(BAND_LABEL + 8, 14, 12, 14));
+            layered.layout(c.node, new BasicProgressMonitor());
+        }
+    }
+
+    /** @return for each cluster's port, its copy on the cluster's node in the top-level graph */
+    private static Map<ElkPort, ElkPort> topLevel(ElkNode top, List<Cluster> clusters) {
+        Map<ElkPort, ElkPort> topPort = new HashMap<>();
+        for (Cluster c : clusters) {
+            c.top = ElkGraphUtil.createNode(top);
+            c.top.setIdentifier(c.label);
+            c.top.setDimensions(c.node.getWidth(), c.node.getHeight());
+            c.top.setProperty(CoreOptions.PORT_CONSTRAINTS, PortConstraints.FIXED_POS);
+            for (ElkPort p : concat(c.out.values(), c.in.values())) {
+                ElkPort q = ElkGraphUtil.createPort(c.top);
+                q.setDimensions(p.getWidth(), p.getHeight());
+                q.setLocation(p.getX(), p.getY());
+                q.setProperty(CoreOptions.PORT_SIDE, p.getProperty(CoreOptions.PORT_SIDE));
+                topPort.put(p, q);
+            }
+        }
+        return topPort;
+    }
+
+    /** @return the top-level edges, one per pair of cluster ports, each set as its edges' middle piece */
+    private static Map<List<ElkPort>, ElkEdge> topEdges(List<List<Piece>> pieces, Map<ElkPort, ElkPort> topPort) {
+        Map<List<ElkPort>, ElkEdge> made = new LinkedHashMap<>();
+        for (int i = 0; i < pieces.size(); i++) {
+            List<Piece> ps = pieces.get(i);
+            if (ps.size() == 1) {
+                continue;
+            }
+            ElkPort exit = (ElkPort) ps.get(0).edge().getTargets().get(0);
+            ElkPort entry = (ElkPort) ps.get(2).edge().getSources().get(0);
+            ElkEdge t = made.computeIfAbsent(List.of(exit, entry), k -> ElkGraphUtil.createSimpleEdge(topPort.get(exit), topPort.get(entry)));
+            ps.set(1, new Piece(t, null));
+        }
+        return made;
+    }
+
+    /** Keeps the phases in cycle order even where no wire joins one to the next: an edge that is not drawn. */
+    private static void orderPhases(List<Cluster> clusters, Map<List<ElkPort>, ElkEdge> made) {
+        for (int k = 0; k + 1 < clusters.size(); k++) {
+            Cluster a = clusters.get(k);
+            Cluster b = clusters.get(k + 1);
+            boolean joined = made.keySet().stream().anyMatch(ends -> a.out.containsValue(ends.get(0))
+                    && b.in.containsValue(ends.get(1)));
+            if (!joined) {
+                ElkPort below = ElkGraphUtil.createPort(a.top);
+                below.setLocation(a.top.getWidth() / 2, a.top.getHeight());
+                below.setProperty(CoreOptions.PORT_SIDE, PortSide.SOUTH);
+                ElkPort above = ElkGraphUtil.createPort(b.top);
+                above.setLocation(b.top.getWidth() / 2, 0);
+                above.setProperty(CoreOptions.PORT_SIDE, PortSide.NORTH);
+                ElkGraphUtil.createSimpleEdge(below, above);
+            }
+        }
     }
 
     private static <T> List<T> concat(java.util.Collection<T> a, java.util.Collection<T> b) {

@@ -73,6 +73,17 @@ public final class SensitivityReport {
                 .append("; each with an untrained twin). The protocol, written before the runs, is ")
                 .append("[study-protocol.md](study-protocol.md).\n\n");
 
+        verdict(md, d, all, ranked, pick, factors);
+        topSettings(md, d, ranked, factors);
+        pickAgainstItsTwin(md, d, pick);
+        mainEffects(md, d, all, relevant, plots);
+        interactions(md, d, all, relevant);
+        everySetting(md, all, factors);
+        AtomicFiles.writeString(markdown, md.toString());
+        return pick;
+    }
+
+    private static void verdict(StringBuilder md, SweepDesign d, List<SettingResult> all, List<SettingResult> ranked, SettingResult pick, List<String> factors) {
         md.append("## Verdict\n\n");
         Map<String, Integer> holding = new LinkedHashMap<>();
         for (String c : List.of("C1", "C2", "C3", "C4")) {
@@ -102,7 +113,9 @@ public final class SensitivityReport {
                 && r.taskCheck())).count();
         md.append("- The analytic task check passes for ").append(taskOk).append(" of the ").append(d.settings().size())
                 .append(" training settings (`experiment.TaskValue`).\n\n");
+    }
 
+    private static void topSettings(StringBuilder md, SweepDesign d, List<SettingResult> ranked, List<String> factors) {
         md.append("## Top settings by the rule\n\n");
         md.append("Candidates only (no beyond-thesis level, task check passing). Survival and reward: mean over the ")
                 .append("9 test runs; per seed in brackets.\n\n");
@@ -132,7 +145,9 @@ public final class SensitivityReport {
             md.append('\n');
         }
         md.append('\n');
+    }
 
+    private static void pickAgainstItsTwin(StringBuilder md, SweepDesign d, SettingResult pick) {
         md.append("## The pick against its untrained twin\n\n");
         md.append("| configuration | trained survival | untrained survival | p (survival) | trained reward | untrained "
                 + "reward | p (reward) | thesis count (trained) |\n|---|---|---|---|---|---|---|---|\n");
@@ -149,7 +164,9 @@ public final class SensitivityReport {
                 pick.trained().get(StudyAnalysis.SONAR).reward(), 4000, 1);
         md.append("\nC3's ratio of EXP02 test rewards, salience over sonar: ").append(f(ratio.value())).append(" (95% ")
                 .append("bootstrap interval ").append(f(ratio.low())).append(" – ").append(f(ratio.high())).append(").\n\n");
+    }
 
+    private static void mainEffects(StringBuilder md, SweepDesign d, List<SettingResult> all, Relevance relevant, Path plots) {
         md.append("## Main effects\n\n");
         md.append("Effect of a factor = mean over the settings at its second level minus the mean at its first ")
                 .append("(each setting's value is its mean over the 9 test runs), with a 95% Welch interval. ")
@@ -183,7 +200,9 @@ public final class SensitivityReport {
                     .append(".svg)\n\n");
             writePlot(all, d, relevant, sc, plots.resolve(sc.name()));
         }
+    }
 
+    private static void interactions(StringBuilder md, SweepDesign d, List<SettingResult> all, Relevance relevant) {
         md.append("## Strongest two-factor interactions\n\n");
         md.append("Interaction of A and B = half of (A's effect at B's second level minus A's effect at B's first), ")
                 .append("95% interval from the four cells' variances. The five largest in size per score and ")
@@ -212,7 +231,9 @@ public final class SensitivityReport {
             }
             md.append('\n');
         }
+    }
 
+    private static void everySetting(StringBuilder md, List<SettingResult> all, List<String> factors) {
         md.append("## Every setting\n\n| setting | levels | task check | claims | C5 | RMS | median survival |\n")
                 .append("|---|---|---|---|---|---|---|\n");
         for (SettingResult r : all) {
@@ -221,8 +242,6 @@ public final class SensitivityReport {
                     .append(r.c5()).append(" | ").append(f(r.rms())).append(" | ").append(f(r.medianSurvival()))
                     .append(" |\n");
         }
-        AtomicFiles.writeString(markdown, md.toString());
-        return pick;
     }
 
     /** @return the folder of a report's plots: its name without {@code .md}, beside it */

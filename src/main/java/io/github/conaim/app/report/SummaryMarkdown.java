@@ -85,7 +85,7 @@ final class SummaryMarkdown {
         if (v.pairsMeasured() < ProfileComparison.PAIRS) {
             sb.append(" (").append(v.pairsMeasured()).append(" measurable)");
         }
-        sb.append(", RMS ").append(ReportMarkdown.f2(v.rms())).append(" over ");
+        sb.append(", RMS ").append(ReportFormat.f2(v.rms())).append(" over ");
         if (v.cellsMeasured() < ProfileComparison.CELLS) {
             sb.append(v.cellsMeasured()).append(" of ");
         }
@@ -208,7 +208,7 @@ final class SummaryMarkdown {
             Verdict v = s.verdict();
             md.append("| ").append(s.set().label()).append(" | ").append(v.pairsInOrder()).append(" | ")
                     .append(v.pairsMeasured()).append(" | ").append(v.cellsMeasured()).append(" | ")
-                    .append(ReportMarkdown.f3(v.rms())).append(" | ").append(claim(v.c2())).append(" | ")
+                    .append(ReportFormat.f3(v.rms())).append(" | ").append(claim(v.c2())).append(" | ")
                     .append(claim(v.c3())).append(" |\n");
         }
         md.append('\n');
@@ -237,7 +237,7 @@ final class SummaryMarkdown {
                 if (column.equals(ThesisReference.NON_ATTENTIVE)) {
                     md.append(" (").append(first.configuration().experiment()).append(')');
                 }
-                md.append(" | ").append(ReportMarkdown.thesisNumber(first.thesis())).append(" |");
+                md.append(" | ").append(ReportFormat.thesisNumber(first.thesis())).append(" |");
                 for (Scored s : scored) {
                     Cell c = s.cell(row, column);
                     md.append(' ').append(c.measured() ? ci(Intervals.bootstrapMean(c.perSeed())) : "not run").append(" | ")
@@ -275,7 +275,7 @@ final class SummaryMarkdown {
                     continue;
                 }
                 Survival x = v.get();
-                md.append(' ').append(ReportMarkdown.f0(x.medianActions())).append(" (").append(x.fullLength())
+                md.append(' ').append(ReportFormat.f0(x.medianActions())).append(" (").append(x.fullLength())
                         .append(" of ").append(x.testRuns()).append(") | ").append(ci(Intervals.wilson(
                                 (int) Math.round(x.collisionRate() * x.testRuns()), x.testRuns())))
                         .append(" | ").append(x.reward().n() == 0 ? "none (no test run)" : ci(x.reward())).append(" |");
@@ -288,8 +288,8 @@ final class SummaryMarkdown {
 
     /** {@code 60.00 [-67.06, 187.06]}, or {@code 60.00} without an interval. */
     static String ci(Statistics.Estimate e) {
-        String m = ReportMarkdown.f2(e.value());
-        return Double.isNaN(e.low()) ? m : m + " [" + ReportMarkdown.f2(e.low()) + ", " + ReportMarkdown.f2(e.high())
+        String m = ReportFormat.f2(e.value());
+        return Double.isNaN(e.low()) ? m : m + " [" + ReportFormat.f2(e.low()) + ", " + ReportFormat.f2(e.high())
                 + "]";
     }
 
@@ -297,7 +297,7 @@ final class SummaryMarkdown {
     static String values(double[] v) {
         List<String> out = new ArrayList<>();
         for (double x : v) {
-            out.add(ReportMarkdown.f2(x));
+            out.add(ReportFormat.f2(x));
         }
         return String.join(", ", out);
     }

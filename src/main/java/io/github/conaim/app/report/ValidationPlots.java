@@ -107,105 +107,119 @@ public final class ValidationPlots {
             for (int st = 0; st < strips; st++) {
                 int y0 = top + st * (stripH + STRIP_GAP);
                 double t0 = st * stripS;
-                for (int k = 0; k < trace.size(); k++) {
-                    ValidationSample s = trace.get(k);
-                    double ts = s.tMs() / 1000.0;
-                    if (ts < t0 - 1e-9 || ts >= t0 + stripS - 1e-9) {
-                        continue;
-                    }
-                    double x = LEFT + (ts - t0) * PX_PER_S;
-                    double w = step / 1000.0 * PX_PER_S;
-                    for (int i = 0; i < size; i++) {
-                        double v = s.value(kind, i);
-                        g.setColor(Double.isNaN(v) ? MISSING : centred
-                                ? diverging(v < 1 ? (v - 1.0) / below : (v - 1.0) / above) : sequential(v / above));
-                        g.fill(new Rectangle2D.Double(x, y0 + i * ROW_H, w + 0.02, ROW_H));
-                    }
-                }
-                // the marks, each run of cycles with the same index as one bar
-                for (int mark = 0; mark < 2; mark++) {
-                    boolean robot = mark == 0;
-                    int runIndex = -1;
-                    double runStart = 0;
-                    double runEnd = 0;
-                    for (int k = 0; k <= trace.size(); k++) {
-                        ValidationSample s = k < trace.size() ? trace.get(k) : null;
-                        double ts = s == null ? Double.NaN : s.tMs() / 1000.0;
-                        boolean inStrip = s != null && ts >= t0 - 1e-9 && ts < t0 + stripS - 1e-9;
-                        int index = !inStrip ? -1 : robot ? s.robotIndex() : s.winner();
-                        double x = inStrip ? LEFT + (ts - t0) * PX_PER_S : 0;
-                        if (index >= 0 && index == runIndex && Math.abs(x - runEnd) < 1e-6) {
-                            runEnd = x + step / 1000.0 * PX_PER_S;
-                            continue;
-                        }
-                        if (runIndex >= 0) {
-                            g.setColor(robot ? ROBOT : Color.BLACK);
-                            g.fill(robot ? new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H, runEnd - runStart, 2.5)
-                                    : new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H + ROW_H / 2.0 - 2,
-                                            runEnd - runStart, 4));
-                        }
-                        runIndex = index;
-                        runStart = x;
-                        runEnd = x + step / 1000.0 * PX_PER_S;
-                    }
-                }
-                g.setColor(GREY);
-                g.setStroke(new BasicStroke(1f));
-                g.draw(new Rectangle2D.Double(LEFT, y0, plotW, stripH));
-                g.setFont(SMALL_FONT);
-                java.awt.FontMetrics fm = g.getFontMetrics();
-                for (int i = 0; i < size; i++) {
-                    String lab = Integer.toString(i);
-                    g.setColor(INK);
-                    g.drawString(lab, LEFT - 6 - fm.stringWidth(lab), y0 + i * ROW_H + ROW_H / 2 + fm.getAscent() / 2 - 1);
-                }
-                for (int sec = 0; sec <= (int) Math.round(stripS); sec += 5) {
-                    double x = LEFT + sec * PX_PER_S;
-                    g.setColor(INK);
-                    g.draw(new Line2D.Double(x, y0 + stripH, x, y0 + stripH + 4));
-                    String lab = fmt(t0 + sec);
-                    g.drawString(lab, (float) (x - fm.stringWidth(lab) / 2.0), y0 + stripH + 16);
-                }
+                drawStrip(g, trace, kind, size, y0, t0, stripS, step, plotW, below, above);
             }
-            g.setFont(TEXT_FONT);
-            g.setColor(INK);
-            java.awt.FontMetrics fm = g.getFontMetrics();
-            String axis = "simulated time, s";
-            g.drawString(axis, LEFT + plotW / 2 - fm.stringWidth(axis) / 2, legendTop + 8);
-            // the colour bar and the marks
-            int bx = LEFT;
-            int by = legendTop + 24;
-            int bw = 220;
-            for (int k = 0; k < bw; k++) {
-                double f = (double) k / (bw - 1);
-                g.setColor(centred ? diverging(2 * f - 1) : sequential(f));
-                g.fill(new Rectangle2D.Double(bx + k, by, 1.02, 12));
-            }
-            g.setColor(GREY);
-            g.draw(new Rectangle2D.Double(bx, by, bw, 12));
-            g.setFont(SMALL_FONT);
-            java.awt.FontMetrics sm = g.getFontMetrics();
-            String lo = centred ? fmt(1 - below) : "0";
-            String hi = fmt(centred ? 1 + above : above);
-            g.setColor(INK);
-            g.drawString(lo, bx, by + 26);
-            g.drawString(hi, bx + bw - sm.stringWidth(hi), by + 26);
-            if (centred) {
-                g.drawString("1", bx + bw / 2 - sm.stringWidth("1") / 2, by + 26);
-            }
-            String scaleText = what + (centred ? " (blue inhibited, red excited)" : "");
-            g.drawString(scaleText, bx + bw + 10, by + 10);
-            int mx = bx + bw + 20 + sm.stringWidth(scaleText);
-            g.setColor(Color.BLACK);
-            g.fill(new Rectangle2D.Double(mx, by + 4, 22, 4));
-            g.setColor(INK);
-            g.drawString("winner", mx + 28, by + 10);
-            int rx = mx + 40 + sm.stringWidth("winner");
-            g.setColor(ROBOT);
-            g.fill(new Rectangle2D.Double(rx, by + 4, 22, 2.5));
-            g.setColor(INK);
-            g.drawString("the Braitenberg robot's direction (ground truth)", rx + 28, by + 10);
+            drawLegend(g, plotW, legendTop, centred, below, above, what);
         });
+    }
+
+    /** Draws one strip of a map plot: the cells, the winner and robot marks, the frame and the axes. */
+    private static void drawStrip(java.awt.Graphics2D g, List<ValidationSample> trace, MapKind kind, int size, int y0,
+            double t0, double stripS, long step, int plotW, double below, double above) {
+        int stripH = size * ROW_H;
+        boolean centred = kind == MapKind.ATTENTIONAL;
+        for (int k = 0; k < trace.size(); k++) {
+            ValidationSample s = trace.get(k);
+            double ts = s.tMs() / 1000.0;
+            if (ts < t0 - 1e-9 || ts >= t0 + stripS - 1e-9) {
+                continue;
+            }
+            double x = LEFT + (ts - t0) * PX_PER_S;
+            double w = step / 1000.0 * PX_PER_S;
+            for (int i = 0; i < size; i++) {
+                double v = s.value(kind, i);
+                g.setColor(Double.isNaN(v) ? MISSING : centred
+                        ? diverging(v < 1 ? (v - 1.0) / below : (v - 1.0) / above) : sequential(v / above));
+                g.fill(new Rectangle2D.Double(x, y0 + i * ROW_H, w + 0.02, ROW_H));
+            }
+        }
+        // the marks, each run of cycles with the same index as one bar
+        for (int mark = 0; mark < 2; mark++) {
+            boolean robot = mark == 0;
+            int runIndex = -1;
+            double runStart = 0;
+            double runEnd = 0;
+            for (int k = 0; k <= trace.size(); k++) {
+                ValidationSample s = k < trace.size() ? trace.get(k) : null;
+                double ts = s == null ? Double.NaN : s.tMs() / 1000.0;
+                boolean inStrip = s != null && ts >= t0 - 1e-9 && ts < t0 + stripS - 1e-9;
+                int index = !inStrip ? -1 : robot ? s.robotIndex() : s.winner();
+                double x = inStrip ? LEFT + (ts - t0) * PX_PER_S : 0;
+                if (index >= 0 && index == runIndex && Math.abs(x - runEnd) < 1e-6) {
+                    runEnd = x + step / 1000.0 * PX_PER_S;
+                    continue;
+                }
+                if (runIndex >= 0) {
+                    g.setColor(robot ? ROBOT : Color.BLACK);
+                    g.fill(robot ? new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H, runEnd - runStart, 2.5)
+                            : new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H + ROW_H / 2.0 - 2,
+                                    runEnd - runStart, 4));
+                }
+                runIndex = index;
+                runStart = x;
+                runEnd = x + step / 1000.0 * PX_PER_S;
+            }
+        }
+        g.setColor(GREY);
+        g.setStroke(new BasicStroke(1f));
+        g.draw(new Rectangle2D.Double(LEFT, y0, plotW, stripH));
+        g.setFont(SMALL_FONT);
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        for (int i = 0; i < size; i++) {
+            String lab = Integer.toString(i);
+            g.setColor(INK);
+            g.drawString(lab, LEFT - 6 - fm.stringWidth(lab), y0 + i * ROW_H + ROW_H / 2 + fm.getAscent() / 2 - 1);
+        }
+        for (int sec = 0; sec <= (int) Math.round(stripS); sec += 5) {
+            double x = LEFT + sec * PX_PER_S;
+            g.setColor(INK);
+            g.draw(new Line2D.Double(x, y0 + stripH, x, y0 + stripH + 4));
+            String lab = fmt(t0 + sec);
+            g.drawString(lab, (float) (x - fm.stringWidth(lab) / 2.0), y0 + stripH + 16);
+        }
+    }
+
+    /** Draws a map plot's time axis title, colour bar and marks legend. */
+    private static void drawLegend(java.awt.Graphics2D g, int plotW, int legendTop, boolean centred, double below,
+            double above, String what) {
+        g.setFont(TEXT_FONT);
+        g.setColor(INK);
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        String axis = "simulated time, s";
+        g.drawString(axis, LEFT + plotW / 2 - fm.stringWidth(axis) / 2, legendTop + 8);
+        // the colour bar and the marks
+        int bx = LEFT;
+        int by = legendTop + 24;
+        int bw = 220;
+        for (int k = 0; k < bw; k++) {
+            double f = (double) k / (bw - 1);
+            g.setColor(centred ? diverging(2 * f - 1) : sequential(f));
+            g.fill(new Rectangle2D.Double(bx + k, by, 1.02, 12));
+        }
+        g.setColor(GREY);
+        g.draw(new Rectangle2D.Double(bx, by, bw, 12));
+        g.setFont(SMALL_FONT);
+        java.awt.FontMetrics sm = g.getFontMetrics();
+        String lo = centred ? fmt(1 - below) : "0";
+        String hi = fmt(centred ? 1 + above : above);
+        g.setColor(INK);
+        g.drawString(lo, bx, by + 26);
+        g.drawString(hi, bx + bw - sm.stringWidth(hi), by + 26);
+        if (centred) {
+            g.drawString("1", bx + bw / 2 - sm.stringWidth("1") / 2, by + 26);
+        }
+        String scaleText = what + (centred ? " (blue inhibited, red excited)" : "");
+        g.drawString(scaleText, bx + bw + 10, by + 10);
+        int mx = bx + bw + 20 + sm.stringWidth(scaleText);
+        g.setColor(Color.BLACK);
+        g.fill(new Rectangle2D.Double(mx, by + 4, 22, 4));
+        g.setColor(INK);
+        g.drawString("winner", mx + 28, by + 10);
+        int rx = mx + 40 + sm.stringWidth("winner");
+        g.setColor(ROBOT);
+        g.fill(new Rectangle2D.Double(rx, by + 4, 22, 2.5));
+        g.setColor(INK);
+        g.drawString("the Braitenberg robot's direction (ground truth)", rx + 28, by + 10);
     }
 
     private static String fmt(double v) {
@@ -316,34 +330,7 @@ public final class ValidationPlots {
             chart.getStyler().setXAxisDecimalPattern("0.#");
             chart.getStyler().setMarkerSize(5);
             for (ValidationExperiment.Result run : e.getValue()) {
-                ValidationMetrics m = run.metrics();
-                if (m.courseWinners() == 0) {
-                    continue;
-                }
-                double[] mean = m.courseMean();
-                double[] rx = new double[mean.length];
-                for (int j = 0; j < mean.length; j++) {
-                    rx[j] = j * m.periodMs() / 1000.0;
-                }
-                boolean on = run.settings().ior();
-                XYSeries s = chart.addSeries("IOR " + (on ? "on" : "off"), rx, mean);
-                s.setLineColor(on ? IOR_ON : IOR_OFF);
-                s.setLineStyle(new BasicStroke(on ? 2.2f : 1.6f));
-                s.setMarker(SeriesMarkers.NONE);
-                if (!on) { // a marker every half second, so that the reference line shows between them
-                    int every = (int) Math.max(1, Math.round(500.0 / m.periodMs()));
-                    int k = (mean.length + every - 1) / every;
-                    double[] mx = new double[k];
-                    double[] my = new double[k];
-                    for (int j = 0; j < k; j++) {
-                        mx[j] = rx[j * every];
-                        my[j] = mean[j * every];
-                    }
-                    XYSeries marks = chart.addSeries("IOR off, markers", mx, my);
-                    marks.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
-                    marks.setMarker(SeriesMarkers.SQUARE);
-                    marks.setMarkerColor(IOR_OFF);
-                }
+                addRun(chart, run);
             }
             // the reference last and thin, so that it never hides a run's line
             XYSeries lone = chart.addSeries("a lone winner", x, y);
@@ -360,6 +347,38 @@ public final class ValidationPlots {
         // (a dash pattern would not show: the reference is drawn in 10 ms segments of about a pixel)
         new PanelFigure(title, panels, columns, "time since the winner fired, s",
                 "attentional map M at the winner's index", List.of(legend), 6).write(png);
+    }
+
+    /** Adds a run's mean course to a panel: a line, and for the control a marker every half second. */
+    private static void addRun(XYChart chart, ValidationExperiment.Result run) {
+        ValidationMetrics m = run.metrics();
+        if (m.courseWinners() == 0) {
+            return;
+        }
+        double[] mean = m.courseMean();
+        double[] rx = new double[mean.length];
+        for (int j = 0; j < mean.length; j++) {
+            rx[j] = j * m.periodMs() / 1000.0;
+        }
+        boolean on = run.settings().ior();
+        XYSeries s = chart.addSeries("IOR " + (on ? "on" : "off"), rx, mean);
+        s.setLineColor(on ? IOR_ON : IOR_OFF);
+        s.setLineStyle(new BasicStroke(on ? 2.2f : 1.6f));
+        s.setMarker(SeriesMarkers.NONE);
+        if (!on) { // a marker every half second, so that the reference line shows between them
+            int every = (int) Math.max(1, Math.round(500.0 / m.periodMs()));
+            int k = (mean.length + every - 1) / every;
+            double[] mx = new double[k];
+            double[] my = new double[k];
+            for (int j = 0; j < k; j++) {
+                mx[j] = rx[j * every];
+                my[j] = mean[j * every];
+            }
+            XYSeries marks = chart.addSeries("IOR off, markers", mx, my);
+            marks.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
+            marks.setMarker(SeriesMarkers.SQUARE);
+            marks.setMarkerColor(IOR_OFF);
+        }
     }
 
     private static final Color IOR_ON = Plots.PALETTE[0];

@@ -383,6 +383,22 @@ public final class ValidationReport {
                 + " → salience map → decision making with inhibition of return) must produce the maps and winners,"
                 + " and attention must move with IOR. Class `io.github.conaim.experiment.validation.ValidationExperiment`,"
                 + " mind `ValidationAgent` (the deployment of design `VALIDATION`, see [methodology](methodology.md)).\n\n");
+        setup(md, first, m0, ior, lonePeak, loneTrough);
+        results(md, first, m0, ior, lonePeak, loneTrough);
+        iorMovesAttention(md, first, m0, ior, lonePeak, loneTrough);
+        criteria(md);
+        figures(md, figures);
+        md.append("## Files\n\n");
+        md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
+                + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
+                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots"
+                + " (PNG, and SVG for print); with `--report` it also copies the plots and the summary next to the report. The traces are not"
+                + " committed: rerun the command to get them (the runs are deterministic).\n\n");
+        md.append("Reproduce:\n\n```\n").append(command).append("\n```\n");
+        return md.toString();
+    }
+
+    private void setup(StringBuilder md, Result first, ValidationMetrics m0, IorParameters ior, double lonePeak, double loneTrough) {
         md.append("## Setup\n\n");
         md.append("| | |\n|---|---|\n");
         md.append("| scene | `").append(scene.name()).append("` (").append(scene.source()).append(") |\n");
@@ -401,7 +417,9 @@ public final class ValidationReport {
                 + " it is in the front half-plane (|bearing| ≤ 90°), the field the laser and the salience map cover."
                 + " A winner *points at the robot* when it is that index; every other winner points at static scenery."
                 + " Chance = Σ P(winner = i)·P(robot at i) over the same cycles |\n\n");
+    }
 
+    private void results(StringBuilder md, Result first, ValidationMetrics m0, IorParameters ior, double lonePeak, double loneTrough) {
         md.append("## Results\n\n");
         md.append("| measure |");
         for (Result r : results) {
@@ -449,7 +467,9 @@ public final class ValidationReport {
             md.append('\n');
         }
         md.append('\n');
+    }
 
+    private void iorMovesAttention(StringBuilder md, Result first, ValidationMetrics m0, IorParameters ior, double lonePeak, double loneTrough) {
         md.append("## Does IOR move attention?\n\n");
         for (int k = 0; k + 1 < results.size(); k += 2) {
             Result on = results.get(k);
@@ -477,7 +497,9 @@ public final class ValidationReport {
                     .append(" and ").append(pct(b.chanceAtRobot())).append(").\n");
         }
         md.append('\n');
+    }
 
+    private void criteria(StringBuilder md) {
         md.append("## The design's criteria\n\n");
         ExperimentDesign design = ThesisDesigns.validation();
         md.append("Design `").append(design.id()).append("` (step 6 of the methodology) evaluated on each run:\n\n");
@@ -497,7 +519,9 @@ public final class ValidationReport {
             md.append('\n');
         }
         md.append("\nThe IOR-off control is expected to fail the inhibition criterion: that is what it removes.\n\n");
+    }
 
+    private void figures(StringBuilder md, String figures) {
         md.append("## Figures\n\n");
         for (Result r : results) {
             if (!r.settings().ior()) {
@@ -515,14 +539,6 @@ public final class ValidationReport {
         }
         md.append("### Attentional course around winners\n\n");
         md.append(image("attentional course", figures + courseFile()));
-        md.append("## Files\n\n");
-        md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
-                + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
-                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots"
-                + " (PNG, and SVG for print); with `--report` it also copies the plots and the summary next to the report. The traces are not"
-                + " committed: rerun the command to get them (the runs are deterministic).\n\n");
-        md.append("Reproduce:\n\n```\n").append(command).append("\n```\n");
-        return md.toString();
     }
 
     private interface Cell {

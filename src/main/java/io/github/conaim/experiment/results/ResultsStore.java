@@ -1,11 +1,5 @@
 package io.github.conaim.experiment.results;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.node.ArrayNode;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
@@ -15,7 +9,6 @@ import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.run.MetricsCsv;
 import io.github.conaim.experiment.run.TimedPose;
 import io.github.conaim.experiment.thesis.ThesisMeasure;
-import io.github.conaim.learning.StateMode;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
@@ -76,7 +69,6 @@ public final class ResultsStore {
     private static final Pattern SLUG = Pattern.compile("(EXP\\d\\d)-([a-z-]+)");
     private static final int SCAN_DEPTH = 8;
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(ResultsStore.class);
-    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
 
     private ResultsStore() {
     }
@@ -195,61 +187,7 @@ public final class ResultsStore {
      * @return the JSON text
      */
     public static String summaryJson(RunResult run) {
-        ObjectNode root = JSON.createObjectNode();
-        root.put("formatVersion", FORMAT_VERSION);
-        root.put("slug", run.slug());
-        root.put("experiment", run.configuration().experiment().name());
-        root.put("mode", run.configuration().mode().name());
-        root.put("seed", run.seed());
-        root.put("episodes", run.train().size());
-        root.put("testRuns", run.test().size());
-        root.put("attentionSamples", run.attention().size());
-        number(root, "wallSeconds", run.wallSeconds());
-        root.put("totalCycles", run.totalCycles());
-        number(root, "cyclesPerSecond", run.cyclesPerSecond());
-        root.put("resumedFromEpisode", run.resumedFromEpisode());
-        if (run.cyclesRun() != run.totalCycles()) {
-            // a resumed run: cyclesPerSecond is over the cycles this process ran, which this says
-            root.put("cyclesRun", run.cyclesRun());
-        }
-        ArrayNode actions = root.putArray("actions");
-        run.actionNames().forEach(actions::add);
-        PhaseStats test = run.testStats();
-        ObjectNode counts = root.putObject("testActionCountsMean");
-        for (int a = 0; a < run.actionNames().size(); a++) {
-            number(counts, run.actionNames().get(a), test.meanActionCount(a));
-        }
-        phase(root.putObject("train"), run.trainStats());
-        phase(root.putObject("test"), test);
-        Optional<ThesisMeasure> measure = ThesisMeasure.of(run.configuration());
-        if (measure.isPresent()) {
-            ObjectNode t = root.putObject("thesis");
-            t.put("column", measure.get().column());
-            t.put("measure", measure.get().label());
-            t.put("thesisValue", measure.get().thesisValue());
-            number(t, "measured", measure.get().measured(run));
-        }
-        try {
-            return JSON.writeValueAsString(root) + "\n";
-        } catch (JsonProcessingException e) {
-            throw new IllegalStateException("cannot serialise the summary of " + run, e);
-        }
-    }
-
-    private static void phase(ObjectNode node, PhaseStats s) {
-        node.put("episodes", s.episodes());
-        number(node, "meanReward", s.meanReward());
-        number(node, "meanSteps", s.meanSteps());
-        node.put("collisions", s.collisions());
-        number(node, "collisionRate", s.collisionRate());
-    }
-
-    private static void number(ObjectNode node, String field, double v) {
-        if (Double.isFinite(v)) {
-            node.put(field, v);
-        } else {
-            node.putNull(field);
-        }
+        return SummaryJson.write(run);
     }
 
     // ------------------------------------------------------------------ reading
@@ -269,7 +207,7 @@ public final class ResultsStore {
         if (!Files.isRegularFile(summaryFile)) {
             throw new ResultsFormatException(summaryFile, "no such file: the run is incomplete");
         }
-        Summary s = parseSummary(summaryFile);
+        SummaryJson.Summary s = SummaryJson.read(summaryFile);
         checkFolderName(dir, s);
         Path configFile = dir.resolve(CONFIG);
         ExperimentConfig config;
@@ -278,26 +216,26 @@ public final class ResultsStore {
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(configFile, stripSource(e.getMessage(), configFile), e);
         }
-        List<EpisodeMetrics> train = readMetrics(dir.resolve(TRAIN), EpisodeMetrics.TRAIN, s.actions, s.episodes,
+        List<EpisodeMetrics> train = readMetrics(dir.resolve(TRAIN), EpisodeMetrics.TRAIN, s.actions(), s.episodes(),
                 summaryFile, "episodes");
-        List<EpisodeMetrics> test = readMetrics(dir.resolve(TEST), EpisodeMetrics.TEST, s.actions, s.testRuns,
+        List<EpisodeMetrics> test = readMetrics(dir.resolve(TEST), EpisodeMetrics.TEST, s.actions(), s.testRuns(),
                 summaryFile, "testRuns");
         List<List<TimedPose>> trajectories = new ArrayList<>();
-        for (int k = 0; k < s.testRuns; k++) {
+        for (int k = 0; k < s.testRuns(); k++) {
             trajectories.add(readTrajectory(dir.resolve(trajectoryFile(k))));
         }
         List<AttentionSample> attention = List.of();
-        if (s.attentionSamples > 0) {
+        if (s.attentionSamples() > 0) {
             Path f = dir.resolve(ATTENTION);
             attention = readAttention(f);
-            if (attention.size() != s.attentionSamples) {
+            if (attention.size() != s.attentionSamples()) {
                 throw new ResultsFormatException(f, attention.size() + " samples, but " + summaryFile.getFileName()
-                        + " field 'attentionSamples' says " + s.attentionSamples);
+                        + " field 'attentionSamples' says " + s.attentionSamples());
             }
         }
         try {
-            return new RunResult(s.configuration, s.seed, config, s.actions, train, test, trajectories, attention,
-                    s.wallSeconds, s.totalCycles, s.resumedFromEpisode, s.cyclesRun);
+            return new RunResult(s.configuration(), s.seed(), config, s.actions(), train, test, trajectories, attention,
+                    s.wallSeconds(), s.totalCycles(), s.resumedFromEpisode(), s.cyclesRun());
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(dir, "inconsistent run: " + e.getMessage(), e);
         }
@@ -308,120 +246,13 @@ public final class ResultsStore {
         return message.startsWith(prefix) ? message.substring(prefix.length()) : message;
     }
 
-    /** The identity and counts {@code summary.json} states. */
-    private record Summary(Configuration configuration, long seed, List<String> actions, int episodes,
-            int testRuns, int attentionSamples, double wallSeconds, long totalCycles, int resumedFromEpisode,
-            long cyclesRun) {
-    }
-
-    private static Summary parseSummary(Path file) {
-        JsonNode root;
-        try {
-            root = JSON.readTree(io.github.conaim.core.io.InputFiles.read(file,
-                    io.github.conaim.core.io.InputFiles.Kind.RESULTS));
-        } catch (JsonProcessingException e) {
-            throw new ResultsFormatException(file, "not valid JSON" + (e.getLocation() == null ? ""
-                    : " at line " + e.getLocation().getLineNr()) + ": "
-                    + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()), e);
-        } catch (io.github.conaim.core.io.TextFiles.NotTextException
-                | io.github.conaim.core.io.InputFiles.RefusedException e) {
-            throw new ResultsFormatException(file, e.getMessage(), e);
-        } catch (IOException e) {
-            throw new ResultsFormatException(file, "cannot read: " + e.getMessage(), e);
-        }
-        if (root == null || !root.isObject()) {
-            throw new ResultsFormatException(file, "expected a JSON object");
-        }
-        long version = integer(file, root, "formatVersion", 1, Integer.MAX_VALUE);
-        if (version != FORMAT_VERSION) {
-            throw new ResultsFormatException(file, "field 'formatVersion': this reader knows version "
-                    + FORMAT_VERSION + ", got " + version);
-        }
-        String experimentText = text(file, root, "experiment");
-        ExperimentId experiment;
-        try {
-            experiment = ExperimentId.valueOf(experimentText);
-        } catch (IllegalArgumentException e) {
-            throw new ResultsFormatException(file, "field 'experiment': unknown experiment \"" + experimentText
-                    + "\"; known: EXP01..EXP06");
-        }
-        String modeText = text(file, root, "mode");
-        StateMode mode;
-        try {
-            mode = StateMode.valueOf(modeText);
-        } catch (IllegalArgumentException e) {
-            throw new ResultsFormatException(file, "field 'mode': unknown mode \"" + modeText
-                    + "\"; known: SALIENCE, SONAR, SALIENCE_SONAR");
-        }
-        Configuration configuration;
-        try {
-            configuration = new Configuration(experiment, mode);
-        } catch (IllegalArgumentException e) {
-            throw new ResultsFormatException(file, "fields 'experiment', 'mode': " + e.getMessage());
-        }
-        String slug = text(file, root, "slug");
-        if (!slug.equals(configuration.slug())) {
-            throw new ResultsFormatException(file, "field 'slug' is \"" + slug + "\", but experiment " + experiment
-                    + " in mode " + mode + " is \"" + configuration.slug() + "\"");
-        }
-        long seed = integer(file, root, "seed", 0, Long.MAX_VALUE);
-        int episodes = (int) integer(file, root, "episodes", 0, Integer.MAX_VALUE);
-        int testRuns = (int) integer(file, root, "testRuns", 0, Integer.MAX_VALUE);
-        int attentionSamples = (int) integer(file, root, "attentionSamples", 0, Integer.MAX_VALUE);
-        JsonNode wall = root.get("wallSeconds");
-        if (wall == null || !wall.isNumber() || !(wall.asDouble() >= 0) || !Double.isFinite(wall.asDouble())) {
-            throw new ResultsFormatException(file, "field 'wallSeconds' must be a non-negative number, got " + wall);
-        }
-        long totalCycles = integer(file, root, "totalCycles", 0, Long.MAX_VALUE);
-        int resumed = root.has("resumedFromEpisode")
-                ? (int) integer(file, root, "resumedFromEpisode", 0, episodes) : 0;
-        long cyclesRun = root.has("cyclesRun") ? integer(file, root, "cyclesRun", 0, totalCycles) : totalCycles;
-        JsonNode actionsNode = root.get("actions");
-        if (actionsNode == null || !actionsNode.isArray()) {
-            throw new ResultsFormatException(file, "field 'actions' must be an array of action names, got "
-                    + actionsNode);
-        }
-        List<String> actions = new ArrayList<>();
-        for (JsonNode a : actionsNode) {
-            if (!a.isTextual()) {
-                throw new ResultsFormatException(file, "field 'actions': expected names, got " + a);
-            }
-            actions.add(a.asText());
-        }
-        List<String> expected = RunResult.actionNames(experiment.actions());
-        if (!actions.equals(expected)) {
-            throw new ResultsFormatException(file, "field 'actions' is " + actions + ", but " + experiment
-                    + "'s actions are " + expected);
-        }
-        return new Summary(configuration, seed, List.copyOf(actions), episodes, testRuns, attentionSamples,
-                wall.asDouble(), totalCycles, resumed, cyclesRun);
-    }
-
-    private static String text(Path file, JsonNode root, String field) {
-        JsonNode n = root.get(field);
-        if (n == null || !n.isTextual()) {
-            throw new ResultsFormatException(file, "field '" + field + "' must be a string, got "
-                    + (n == null ? "nothing" : n.toString()));
-        }
-        return n.asText();
-    }
-
-    private static long integer(Path file, JsonNode root, String field, long min, long max) {
-        JsonNode n = root.get(field);
-        if (n == null || !n.isIntegralNumber() || !n.canConvertToLong() || n.asLong() < min || n.asLong() > max) {
-            throw new ResultsFormatException(file, "field '" + field + "' must be an integer in [" + min + ", " + max
-                    + "], got " + (n == null ? "nothing" : n.toString()));
-        }
-        return n.asLong();
-    }
-
-    private static void checkFolderName(Path dir, Summary s) {
+    private static void checkFolderName(Path dir, SummaryJson.Summary s) {
         Path abs = dir.toAbsolutePath().normalize();
         String name = abs.getFileName() == null ? "" : abs.getFileName().toString();
         String parent = abs.getParent() == null || abs.getParent().getFileName() == null ? ""
                 : abs.getParent().getFileName().toString();
-        String expected = s.configuration.slug() + "/seed-" + s.seed;
-        if (!name.equals("seed-" + s.seed) || !parent.equals(s.configuration.slug())) {
+        String expected = s.configuration().slug() + "/seed-" + s.seed();
+        if (!name.equals("seed-" + s.seed()) || !parent.equals(s.configuration().slug())) {
             throw new ResultsFormatException(dir.resolve(SUMMARY), "describes " + expected
                     + ", but the folder is " + parent + "/" + name);
         }

@@ -177,31 +177,8 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         if (root.has("base")) {
             base = base.with(fields(root.get("base"), source, "base"), source + " (base)");
         }
-        List<Configuration> configurations = new ArrayList<>();
-        JsonNode cs = require(root, "configurations", source);
-        if (!cs.isArray() || cs.isEmpty()) {
-            throw new IllegalArgumentException(source + ": field 'configurations' must be a non-empty array of"
-                    + " configurations such as \"EXP02-salience\", got " + cs);
-        }
-        for (JsonNode c : cs) {
-            requireText(c, source, "configurations");
-            configurations.add(parseConfiguration(c.asText(), source));
-        }
-        List<Long> seeds = new ArrayList<>();
-        Set<Long> seen = new java.util.HashSet<>();
-        JsonNode ss = require(root, "seeds", source);
-        if (!ss.isArray() || ss.isEmpty()) {
-            throw new IllegalArgumentException(source + ": field 'seeds' must be a non-empty array of integers, got " + ss);
-        }
-        for (JsonNode s : ss) {
-            if (!s.isIntegralNumber() || !s.canConvertToLong() || s.asLong() < 0) {
-                throw new IllegalArgumentException(source + ": field 'seeds': expected non-negative integers, got " + s);
-            }
-            if (!seen.add(s.asLong())) {
-                throw new IllegalArgumentException(source + ": field 'seeds': seed " + s + " is listed twice");
-            }
-            seeds.add(s.asLong());
-        }
+        List<Configuration> configurations = configurations(root, source);
+        List<Long> seeds = seeds(root, source);
         List<Factor> factors = factors(root.path("factors"), source, "factors", false);
         List<Factor> testFactors = root.has("testFactors") ? factors(root.get("testFactors"), source, "testFactors", true)
                 : List.of();
@@ -231,6 +208,41 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
             }
         }
         return d;
+    }
+
+    /** @return the design's configurations, at least one */
+    private static List<Configuration> configurations(JsonNode root, String source) {
+        List<Configuration> configurations = new ArrayList<>();
+        JsonNode cs = require(root, "configurations", source);
+        if (!cs.isArray() || cs.isEmpty()) {
+            throw new IllegalArgumentException(source + ": field 'configurations' must be a non-empty array of"
+                    + " configurations such as \"EXP02-salience\", got " + cs);
+        }
+        for (JsonNode c : cs) {
+            requireText(c, source, "configurations");
+            configurations.add(parseConfiguration(c.asText(), source));
+        }
+        return configurations;
+    }
+
+    /** @return the design's seeds, at least one, each non-negative and listed once */
+    private static List<Long> seeds(JsonNode root, String source) {
+        List<Long> seeds = new ArrayList<>();
+        Set<Long> seen = new java.util.HashSet<>();
+        JsonNode ss = require(root, "seeds", source);
+        if (!ss.isArray() || ss.isEmpty()) {
+            throw new IllegalArgumentException(source + ": field 'seeds' must be a non-empty array of integers, got " + ss);
+        }
+        for (JsonNode s : ss) {
+            if (!s.isIntegralNumber() || !s.canConvertToLong() || s.asLong() < 0) {
+                throw new IllegalArgumentException(source + ": field 'seeds': expected non-negative integers, got " + s);
+            }
+            if (!seen.add(s.asLong())) {
+                throw new IllegalArgumentException(source + ": field 'seeds': seed " + s + " is listed twice");
+            }
+            seeds.add(s.asLong());
+        }
+        return seeds;
     }
 
     static Configuration parseConfiguration(String text, String source) {

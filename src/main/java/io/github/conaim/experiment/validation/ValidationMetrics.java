@@ -137,12 +137,7 @@ public record ValidationMetrics(int cycles, long periodMs, int cyclesWithWinner,
                 previousM = m;
             }
         }
-        double chance = 0;
-        if (winnerAndRobot > 0) {
-            for (int i = 0; i < size; i++) {
-                chance += (double) winnerWithRobot[i] / winnerAndRobot * robotPerIndex[i] / winnerAndRobot;
-            }
-        }
+        double chance = chance(winnerWithRobot, robotPerIndex, winnerAndRobot);
         int[] recordedPer = new int[size];
         int recordedAt = 0;
         long t0 = n == 0 ? 0 : trace.get(0).tMs();
@@ -157,6 +152,36 @@ public record ValidationMetrics(int cycles, long periodMs, int cyclesWithWinner,
         long excEnd = pre + ior.excitationMs();
         long end = ior.courseMs();
         int steps = (int) (end / periodMs);
+        Course course = course(trace, recorded, t0, periodMs, steps);
+        int inhibited = inhibitedCycles(trace, recorded, excEnd, end);
+        double initialDeviation = 0;
+        for (double v : initialM) {
+            initialDeviation = Math.max(initialDeviation, Math.abs(v - 1.0));
+        }
+        return new ValidationMetrics(n, periodMs, withWinner, recorded.size(), switches, perIndex, recordedPer, inView,
+                winnerAndRobot, atRobot, recordedAt, chance, course.mean(), course.averaged(), new long[] {pre, excEnd, end},
+                n <= 1 ? 1.0 : (double) allMaps / (n - 1), productError, initialDeviation, inhibited);
+    }
+
+    /** @return the chance that the winner points at the robot, from the two indices' frequencies */
+    private static double chance(int[] winnerWithRobot, int[] robotPerIndex, int winnerAndRobot) {
+        int size = winnerWithRobot.length;
+        double chance = 0;
+        if (winnerAndRobot > 0) {
+            for (int i = 0; i < size; i++) {
+                chance += (double) winnerWithRobot[i] / winnerAndRobot * robotPerIndex[i] / winnerAndRobot;
+            }
+        }
+        return chance;
+    }
+
+    /** The attentional course around recorded winners: its mean per cycle, over how many winners. */
+    private record Course(double[] mean, int averaged) {
+    }
+
+    private static Course course(List<ValidationSample> trace, List<Winner> recorded, long t0, long periodMs,
+            int steps) {
+        int n = trace.size();
         double[] course = new double[steps + 1];
         int averaged = 0;
         for (Winner w : recorded) {
@@ -172,6 +197,11 @@ public record ValidationMetrics(int cycles, long periodMs, int cyclesWithWinner,
         for (int j = 0; j <= steps; j++) {
             course[j] = averaged == 0 ? Double.NaN : course[j] / averaged;
         }
+        return new Course(course, averaged);
+    }
+
+    /** @return the cycles with M &lt; 1 at a recorded winner in its inhibition period */
+    private static int inhibitedCycles(List<ValidationSample> trace, List<Winner> recorded, long excEnd, long end) {
         int inhibited = 0;
         int from = 0; // recorded winners are in firing order: skip those whose course is over
         for (ValidationSample s : trace) {
@@ -188,13 +218,7 @@ public record ValidationMetrics(int cycles, long periodMs, int cyclesWithWinner,
                 }
             }
         }
-        double initialDeviation = 0;
-        for (double v : initialM) {
-            initialDeviation = Math.max(initialDeviation, Math.abs(v - 1.0));
-        }
-        return new ValidationMetrics(n, periodMs, withWinner, recorded.size(), switches, perIndex, recordedPer, inView,
-                winnerAndRobot, atRobot, recordedAt, chance, course, averaged, new long[] {pre, excEnd, end},
-                n <= 1 ? 1.0 : (double) allMaps / (n - 1), productError, initialDeviation, inhibited);
+        return inhibited;
     }
 
     /** @return the sample index of time t, or −1 outside the trace */

@@ -30,6 +30,18 @@ public final class DesignJson {
         root.put("title", d.title());
         root.put("sources", d.sources());
 
+        purpose(root, d, check);
+        robotics(root, d);
+        modulesAndCourse(root, d);
+        deployment(root, d, check, graph);
+        criteria(root, d);
+        ObjectNode ch = root.putObject("check");
+        ch.put("ok", check.ok());
+        check.problems().forEach(ch.putArray("problems")::add);
+        return root;
+    }
+
+    private static void purpose(ObjectNode root, ExperimentDesign d, DesignCheck check) {
         ObjectNode purpose = root.putObject("purpose");
         purpose.put("proposition", d.purpose().proposition());
         ArrayNode acts = purpose.putArray("activities");
@@ -43,7 +55,9 @@ public final class DesignJson {
             ArrayNode sensors = a.putArray("sensors");
             e.sensors().forEach(sensors::add);
         }
+    }
 
+    private static void robotics(ObjectNode root, ExperimentDesign d) {
         ObjectNode robotics = root.putObject("robotics");
         robotics.put("environment", d.robotics().environment());
         ArrayNode devices = robotics.putArray("devices");
@@ -60,7 +74,9 @@ public final class DesignJson {
             }
             o.put("reason", s.reason());
         }
+    }
 
+    private static void modulesAndCourse(ObjectNode root, ExperimentDesign d) {
         ArrayNode modules = root.putArray("modules");
         for (ModuleUse m : d.modules()) {
             modules.addObject().put("module", m.module().name()).put("thesisName", m.module().thesisName())
@@ -83,7 +99,9 @@ public final class DesignJson {
             s.devices().forEach(o.putArray("devices")::add);
             o.put("note", s.note());
         }
+    }
 
+    private static void deployment(ObjectNode root, ExperimentDesign d, DesignCheck check, MindGraph graph) {
         ObjectNode deployment = root.putObject("deployment");
         deployment.put("description", d.deployment().description());
         deployment.put("declaredStructure", d.isDeclaredStructure());
@@ -108,7 +126,9 @@ public final class DesignJson {
             edges.addObject().put("from", e.from()).put("to", e.to()).put("kind", e.kind().name())
                     .put("previousCycle", graph.readsPreviousCycle(e));
         }
+    }
 
+    private static void criteria(ObjectNode root, ExperimentDesign d) {
         ArrayNode criteria = root.putArray("criteria");
         for (EvaluationCriterion c : d.criteria()) {
             ObjectNode o = criteria.addObject().put("name", c.name()).put("metric", c.metric())
@@ -122,11 +142,6 @@ public final class DesignJson {
             }
             o.put("condition", c.condition()).put("description", c.description());
         }
-
-        ObjectNode ch = root.putObject("check");
-        ch.put("ok", check.ok());
-        check.problems().forEach(ch.putArray("problems")::add);
-        return root;
     }
 
     /** @return {@link #tree} as indented JSON text */

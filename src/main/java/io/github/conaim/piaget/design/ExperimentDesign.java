@@ -329,31 +329,7 @@ public final class ExperimentDesign {
                 }
             }
             if (robotics != null) {
-                for (SensorSubstitution s : robotics.substitutions()) {
-                    s.standIn().ifPresent(d -> {
-                        var dev = robotics.device(d);
-                        if (dev.isEmpty()) {
-                            p.add("step 2 (robotics equivalent): '" + s.catalogSensor() + "' is substituted by device '"
-                                    + d + "', which is not declared");
-                        } else if (dev.get().kind() != Device.Kind.SENSOR) {
-                            p.add("step 2 (robotics equivalent): '" + s.catalogSensor() + "' is substituted by '" + d
-                                    + "', which is an actuator");
-                        }
-                    });
-                }
-                if (course != null) {
-                    Set<String> used = course.devices();
-                    for (String d : used) {
-                        if (robotics.device(d).isEmpty()) {
-                            p.add("step 4 (temporal course): a step uses device '" + d + "', which step 2 does not declare");
-                        }
-                    }
-                    for (Device d : robotics.devices()) {
-                        if (!used.contains(d.name())) {
-                            p.add("step 2 (robotics equivalent): device '" + d.name() + "' is declared but no step uses it");
-                        }
-                    }
-                }
+                checkDevices(p);
             }
             Set<String> names = new HashSet<>();
             for (EvaluationCriterion c : criteria) {
@@ -368,6 +344,35 @@ public final class ExperimentDesign {
                 deployment = new DeclaredDeployment(course, "its temporal course");
             }
             return new ExperimentDesign(this);
+        }
+
+        /** Adds to {@code p} the problems of step 2's devices: stand-ins that are not sensors, devices no step uses. */
+        private void checkDevices(List<String> p) {
+            for (SensorSubstitution s : robotics.substitutions()) {
+                s.standIn().ifPresent(d -> {
+                    var dev = robotics.device(d);
+                    if (dev.isEmpty()) {
+                        p.add("step 2 (robotics equivalent): '" + s.catalogSensor() + "' is substituted by device '"
+                                + d + "', which is not declared");
+                    } else if (dev.get().kind() != Device.Kind.SENSOR) {
+                        p.add("step 2 (robotics equivalent): '" + s.catalogSensor() + "' is substituted by '" + d
+                                + "', which is an actuator");
+                    }
+                });
+            }
+            if (course != null) {
+                Set<String> used = course.devices();
+                for (String d : used) {
+                    if (robotics.device(d).isEmpty()) {
+                        p.add("step 4 (temporal course): a step uses device '" + d + "', which step 2 does not declare");
+                    }
+                }
+                for (Device d : robotics.devices()) {
+                    if (!used.contains(d.name())) {
+                        p.add("step 2 (robotics equivalent): device '" + d.name() + "' is declared but no step uses it");
+                    }
+                }
+            }
         }
     }
 }
