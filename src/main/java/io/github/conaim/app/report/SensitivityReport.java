@@ -112,7 +112,7 @@ public final class SensitivityReport {
         long taskOk = d.settings().stream().filter(s -> all.stream().anyMatch(r -> r.training().equals(s)
                 && r.taskCheck())).count();
         md.append("- The analytic task check passes for ").append(taskOk).append(" of the ").append(d.settings().size())
-                .append(" training settings (`experiment.TaskValue`).\n\n");
+                .append(" training settings (`experiment.study.TaskValue`).\n\n");
     }
 
     private static void topSettings(StringBuilder md, SweepDesign d, List<SettingResult> ranked, List<String> factors) {

@@ -44,7 +44,7 @@ public final class StateInformationReport {
         s.append(setting).append("\n\n");
         s.append("Each seed drives the body with the behaviour policy for its training episodes, fits a per-state rate of")
                 .append(" \"a collision within k actions\" on them, and scores it on held-out episodes from other starts")
-                .append(" (`experiment.StateInformation`): the ROC area (0.5 is no information), the share of the event's")
+                .append(" (`experiment.study.StateInformation`): the ROC area (0.5 is no information), the share of the event's")
                 .append(" entropy explained (0 is none; negative when the model does worse than the base rate on new data),")
                 .append(" the distinct states visited in training and the share of held-out steps in a state never seen in")
                 .append(" training. Every encoder reads the same recorded cycles. Means over seeds with 95% t intervals;")
