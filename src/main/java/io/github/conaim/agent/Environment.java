@@ -529,7 +529,7 @@ public final class Environment implements AutoCloseable {
             cLow += Math.min(0, weight);
             cHigh += Math.max(0, weight);
         }
-        long period = spec.cyclePeriodMs();
+        long period = MindWiring.cyclePeriodMs(b.body()); // the mind steps the body's period
         double mLow = 1;
         double mHigh = 1;
         for (long elapsed = 0; elapsed <= course.getParameters().courseMs(); elapsed += period) {

@@ -78,14 +78,13 @@ final class MindWiring {
      */
     static Wiring wire(Assembly b, boolean learn) {
         AgentSpec spec = b.spec();
-        Mind mind = Mind.stepped(spec.cyclePeriodMs());
+        Mind mind = Mind.stepped(cyclePeriodMs(b.body()));
 
         // SENSING, PERCEPTION, ATTENTION
         double novelty = spec.rewards().novelty();
         boolean needsPose = novelty != 0 || spec.actions().asList().stream().anyMatch(Action::needsWinner);
         Installed installed = installSenses(mind, b, true, needsPose);
         Senses senses = installed.senses();
-        AttentionPathway attention = senses.attention();
         RewardFunction rewards = b.rewards() != null ? b.rewards() : spec.rewards().function();
         List<EpisodeListener> listeners = new ArrayList<>();
         if (novelty != 0) {
@@ -99,28 +98,7 @@ final class MindWiring {
         int dimension = senses.sonarBearings().length;
         StateEncoder encoder = spec.encoder().create(new StateEncoder.Shape(dimension, ls.tau(), ls.lambda(),
                 ls.salienceScaling()));
-        Set<StateEncoder.Input> reads = encoder.inputs();
-        if (attention == null && (reads.contains(StateEncoder.Input.SALIENCE)
-                || reads.contains(StateEncoder.Input.WINNER))) {
-            throw new IllegalArgumentException("the encoder " + encoder + " reads " + reads
-                    + ", but a non-attentive agent has no salience map or winner");
-        }
-        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
-                ((SonarArray) b.body()).getSonarRange());
-        stateCodelet.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
-        stateCodelet.setWinnerMemoryName(AttentionPathway.WINNER);
-        MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
-        if (reads.contains(StateEncoder.Input.SALIENCE)) {
-            stateCodelet.addInput(attention.getSalienceMemory());
-        }
-        if (reads.contains(StateEncoder.Input.SONAR)) {
-            stateCodelet.addInput(senses.sonar());
-        }
-        if (reads.contains(StateEncoder.Input.WINNER)) {
-            stateCodelet.addInput(attention.getWinnerMemory());
-        }
-        stateCodelet.addOutput(state);
-        mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
+        MemoryObject state = installState(mind, b, senses, encoder);
 
         TabularLearner q = null;
         LearnerCodelet learner = null;
@@ -169,7 +147,49 @@ final class MindWiring {
                 List.copyOf(listeners));
     }
 
+    /**
+     * Installs the state discretiser in LEARNING, reading what the encoder reads.
+     *
+     * @return the memory of the state it writes
+     */
+    private static MemoryObject installState(Mind mind, Assembly b, Senses senses, StateEncoder encoder) {
+        AttentionPathway attention = senses.attention();
+        Set<StateEncoder.Input> reads = encoder.inputs();
+        if (attention == null && (reads.contains(StateEncoder.Input.SALIENCE)
+                || reads.contains(StateEncoder.Input.WINNER))) {
+            throw new IllegalArgumentException("the encoder " + encoder + " reads " + reads
+                    + ", but a non-attentive agent has no salience map or winner");
+        }
+        StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
+                ((SonarArray) b.body()).getSonarRange());
+        stateCodelet.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
+        stateCodelet.setWinnerMemoryName(AttentionPathway.WINNER);
+        MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);
+        if (reads.contains(StateEncoder.Input.SALIENCE)) {
+            stateCodelet.addInput(attention.getSalienceMemory());
+        }
+        if (reads.contains(StateEncoder.Input.SONAR)) {
+            stateCodelet.addInput(senses.sonar());
+        }
+        if (reads.contains(StateEncoder.Input.WINNER)) {
+            stateCodelet.addInput(attention.getWinnerMemory());
+        }
+        stateCodelet.addOutput(state);
+        mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
+        return state;
+    }
+
     record Installed(Senses senses, TouchHearingAttention touchHearing) {
+    }
+
+    /**
+     * @return the simulated milliseconds one step of {@code body} advances, which the mind's cycle
+     *         takes: the body's own period ({@link SimulatedBody#cyclePeriodMs()}), or
+     *         {@link AgentSpec#DEFAULT_CYCLE_PERIOD_MS} for a body that does not fix one
+     */
+    static int cyclePeriodMs(DifferentialDrive body) {
+        return body instanceof SimulatedBody sb ? sb.cyclePeriodMs().orElse(AgentSpec.DEFAULT_CYCLE_PERIOD_MS)
+                : AgentSpec.DEFAULT_CYCLE_PERIOD_MS;
     }
 
     /**
@@ -180,11 +200,6 @@ final class MindWiring {
     static Installed installSenses(Mind mind, Assembly b, boolean readPose, boolean needsPose) {
         AgentSpec spec = b.spec();
         DifferentialDrive body = b.body();
-        if (body instanceof SimulatedBody sb && sb.cyclePeriodMs().isPresent()
-                && sb.cyclePeriodMs().getAsInt() != spec.cyclePeriodMs()) {
-            throw new IllegalArgumentException("the body steps " + sb.cyclePeriodMs().getAsInt()
-                    + " ms per cycle but the spec's cycle period is " + spec.cyclePeriodMs() + " ms");
-        }
         Memory groundTruth = null;
         if (readPose && body instanceof PoseSensor pose) {
             MemoryObject m = mind.createMemoryObject(GroundTruthCodelet.OUTPUT);

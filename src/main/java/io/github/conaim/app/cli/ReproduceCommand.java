@@ -3,12 +3,12 @@ package io.github.conaim.app.cli;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.Job;
+import io.github.conaim.experiment.study.Job;
 import io.github.conaim.experiment.Profile;
-import io.github.conaim.experiment.ProfileComparison;
-import io.github.conaim.experiment.Reproduction;
-import io.github.conaim.experiment.ResultsStore;
-import io.github.conaim.experiment.RunResult;
+import io.github.conaim.experiment.study.ProfileComparison;
+import io.github.conaim.experiment.study.Reproduction;
+import io.github.conaim.experiment.results.ResultsStore;
+import io.github.conaim.experiment.results.RunResult;
 import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.ProfilesReport;
 import io.github.conaim.app.report.ReproductionReport;
@@ -127,17 +127,7 @@ final class ReproduceCommand implements Callable<Integer> {
         }
         PrintWriter stdout = spec.commandLine().getOut();
         if (listJobs) {
-            for (int i = 0; i < chosen.size(); i++) {
-                Profile pr = chosen.get(i);
-                for (Job j : perProfile.get(i)) {
-                    stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
-                            + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
-                            + j.seed() + " --profile " + pr.label() + " --out "
-                            + Shell.quote(profileDir(root, pr).toString()) + passEpisodes(params.get(i))
-                            + options.passThroughWithoutProfile() + " --no-progress");
-                }
-            }
-            stdout.flush();
+            listJobs(stdout, root, chosen, params, perProfile);
             return ConaimCli.EXIT_OK;
         }
         int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
@@ -181,18 +171,39 @@ final class ReproduceCommand implements Callable<Integer> {
             stdout.flush();
         }
         if (!noReport) {
-            List<ProfileComparison.RunSet> sets = new ArrayList<>();
-            for (Profile pr : chosen) {
-                Path dir = profileDir(root, pr);
-                sets.add(new ProfileComparison.RunSet(pr.label(), Optional.of(pr), List.of(dir.toString()),
-                        ResultsStore.scan(List.of(dir))));
-            }
-            ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover(),
-                    ReportCommand.progress("reproduce", !options.noProgress, spec.commandLine().getErr(), System.nanoTime()));
-            printWritten(stdout, w);
+            writeReport(stdout, root, chosen, md);
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /** Prints one {@code run} command per job, for a batch scheduler. */
+    private void listJobs(PrintWriter stdout, Path root, List<Profile> chosen, List<ExperimentConfig> params,
+            List<List<Job>> perProfile) {
+        for (int i = 0; i < chosen.size(); i++) {
+            Profile pr = chosen.get(i);
+            for (Job j : perProfile.get(i)) {
+                stdout.println("scripts/conaim run " + j.configuration().experiment() + " --mode "
+                        + j.configuration().mode().name().toLowerCase(Locale.ROOT).replace('_', '-') + " --seed "
+                        + j.seed() + " --profile " + pr.label() + " --out "
+                        + Shell.quote(profileDir(root, pr).toString()) + passEpisodes(params.get(i))
+                        + options.passThroughWithoutProfile() + " --no-progress");
+            }
+        }
+        stdout.flush();
+    }
+
+    /** Writes the report over the chosen profiles' folders. */
+    private void writeReport(PrintWriter stdout, Path root, List<Profile> chosen, Path md) {
+        List<ProfileComparison.RunSet> sets = new ArrayList<>();
+        for (Profile pr : chosen) {
+            Path dir = profileDir(root, pr);
+            sets.add(new ProfileComparison.RunSet(pr.label(), Optional.of(pr), List.of(dir.toString()),
+                    ResultsStore.scan(List.of(dir))));
+        }
+        ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover(),
+                ReportCommand.progress("reproduce", !options.noProgress, spec.commandLine().getErr(), System.nanoTime()));
+        printWritten(stdout, w);
     }
 
     /** Prints what a report wrote: each detailed report with its plots, then a summary of several. */

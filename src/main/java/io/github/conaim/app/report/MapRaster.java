@@ -130,106 +130,122 @@ final class MapRaster {
             for (int st = 0; st < strips; st++) {
                 int y0 = top + st * (stripH + STRIP_GAP);
                 double t0 = st * stripS;
-                for (int k = 0; k < shown; k++) {
-                    double ts = trace.tMs(k) / 1000.0;
-                    if (ts < t0 - 1e-9 || ts >= t0 + stripS - 1e-9) {
-                        continue;
-                    }
-                    double x = LEFT + (ts - t0) * PX_PER_S;
-                    double w = step / 1000.0 * PX_PER_S;
-                    for (int i = 0; i < size; i++) {
-                        double v = trace.value(k, i);
-                        g.setColor(Double.isNaN(v) ? MISSING : centred
-                                ? diverging(v < 1 ? (v - 1.0) / below : (v - 1.0) / above) : sequential(v / above));
-                        g.fill(new Rectangle2D.Double(x, y0 + i * ROW_H, w + 0.02, ROW_H));
-                    }
-                }
-                // the marks, each run of cycles with the same index as one bar
-                for (int mark = style.markLabel() == null ? 1 : 0; mark < 2; mark++) {
-                    boolean robot = mark == 0;
-                    int runIndex = -1;
-                    double runStart = 0;
-                    double runEnd = 0;
-                    for (int k = 0; k <= shown; k++) {
-                        boolean present = k < shown;
-                        double ts = present ? trace.tMs(k) / 1000.0 : Double.NaN;
-                        boolean inStrip = present && ts >= t0 - 1e-9 && ts < t0 + stripS - 1e-9;
-                        int index = !inStrip ? -1 : robot ? trace.marked(k) : trace.winner(k);
-                        double x = inStrip ? LEFT + (ts - t0) * PX_PER_S : 0;
-                        if (index >= 0 && index == runIndex && Math.abs(x - runEnd) < 1e-6) {
-                            runEnd = x + step / 1000.0 * PX_PER_S;
-                            continue;
-                        }
-                        if (runIndex >= 0) {
-                            g.setColor(robot ? MARK : Color.BLACK);
-                            g.fill(robot ? new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H, runEnd - runStart, 2.5)
-                                    : new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H + ROW_H / 2.0 - 2,
-                                            runEnd - runStart, 4));
-                        }
-                        runIndex = index;
-                        runStart = x;
-                        runEnd = x + step / 1000.0 * PX_PER_S;
-                    }
-                }
-                g.setColor(GREY);
-                g.setStroke(new BasicStroke(1f));
-                g.draw(new Rectangle2D.Double(LEFT, y0, plotW, stripH));
-                g.setFont(SMALL_FONT);
-                java.awt.FontMetrics fm = g.getFontMetrics();
-                for (int i = 0; i < size; i++) {
-                    String lab = Integer.toString(i);
-                    g.setColor(INK);
-                    g.drawString(lab, LEFT - 6 - fm.stringWidth(lab), y0 + i * ROW_H + ROW_H / 2 + fm.getAscent() / 2 - 1);
-                }
-                for (int sec = 0; sec <= (int) Math.round(stripS); sec += 5) {
-                    double x = LEFT + sec * PX_PER_S;
-                    g.setColor(INK);
-                    g.draw(new Line2D.Double(x, y0 + stripH, x, y0 + stripH + 4));
-                    String lab = fmt(t0 + sec);
-                    g.drawString(lab, (float) (x - fm.stringWidth(lab) / 2.0), y0 + stripH + 16);
-                }
+                drawStrip(g, trace, style, shown, y0, t0, stripS, step, plotW, below, above);
             }
-            g.setFont(TEXT_FONT);
-            g.setColor(INK);
-            java.awt.FontMetrics fm = g.getFontMetrics();
-            String axis = "simulated time, s";
-            g.drawString(axis, LEFT + plotW / 2 - fm.stringWidth(axis) / 2, legendTop + 8);
-            // the colour bar and the marks
-            int bx = LEFT;
-            int by = legendTop + 24;
-            int bw = 220;
-            for (int k = 0; k < bw; k++) {
-                double f = (double) k / (bw - 1);
-                g.setColor(centred ? diverging(2 * f - 1) : sequential(f));
-                g.fill(new Rectangle2D.Double(bx + k, by, 1.02, 12));
-            }
-            g.setColor(GREY);
-            g.draw(new Rectangle2D.Double(bx, by, bw, 12));
-            g.setFont(SMALL_FONT);
-            java.awt.FontMetrics sm = g.getFontMetrics();
-            String lo = centred ? fmt(1 - below) : "0";
-            String hi = fmt(centred ? 1 + above : above);
-            g.setColor(INK);
-            g.drawString(lo, bx, by + 26);
-            g.drawString(hi, bx + bw - sm.stringWidth(hi), by + 26);
-            if (centred) {
-                g.drawString("1", bx + bw / 2 - sm.stringWidth("1") / 2, by + 26);
-            }
-            String scaleText = style.what() + (centred ? " (blue inhibited, red excited)" : "");
-            g.drawString(scaleText, bx + bw + 10, by + 10);
-            int mx = bx + bw + 20 + sm.stringWidth(scaleText);
-            g.setColor(Color.BLACK);
-            g.fill(new Rectangle2D.Double(mx, by + 4, 22, 4));
-            g.setColor(INK);
-            g.drawString("winner", mx + 28, by + 10);
-            if (style.markLabel() != null) {
-                int rx = mx + 40 + sm.stringWidth("winner");
-                g.setColor(MARK);
-                g.fill(new Rectangle2D.Double(rx, by + 4, 22, 2.5));
-                g.setColor(INK);
-                g.drawString(style.markLabel(), rx + 28, by + 10);
-            }
+            drawLegend(g, style, plotW, legendTop, below, above);
         });
+    }
+
+    /** Draws one strip of a map raster: the cells, the winner and mark bars, the frame and the axes. */
+    private static void drawStrip(java.awt.Graphics2D g, Trace trace, Style style, int shown, int y0, double t0,
+            double stripS, long step, int plotW, double below, double above) {
+        int size = trace.size();
+        int stripH = size * ROW_H;
+        boolean centred = style.centred();
+        for (int k = 0; k < shown; k++) {
+            double ts = trace.tMs(k) / 1000.0;
+            if (ts < t0 - 1e-9 || ts >= t0 + stripS - 1e-9) {
+                continue;
+            }
+            double x = LEFT + (ts - t0) * PX_PER_S;
+            double w = step / 1000.0 * PX_PER_S;
+            for (int i = 0; i < size; i++) {
+                double v = trace.value(k, i);
+                g.setColor(Double.isNaN(v) ? MISSING : centred
+                        ? diverging(v < 1 ? (v - 1.0) / below : (v - 1.0) / above) : sequential(v / above));
+                g.fill(new Rectangle2D.Double(x, y0 + i * ROW_H, w + 0.02, ROW_H));
+            }
+        }
+        // the marks, each run of cycles with the same index as one bar
+        for (int mark = style.markLabel() == null ? 1 : 0; mark < 2; mark++) {
+            boolean robot = mark == 0;
+            int runIndex = -1;
+            double runStart = 0;
+            double runEnd = 0;
+            for (int k = 0; k <= shown; k++) {
+                boolean present = k < shown;
+                double ts = present ? trace.tMs(k) / 1000.0 : Double.NaN;
+                boolean inStrip = present && ts >= t0 - 1e-9 && ts < t0 + stripS - 1e-9;
+                int index = !inStrip ? -1 : robot ? trace.marked(k) : trace.winner(k);
+                double x = inStrip ? LEFT + (ts - t0) * PX_PER_S : 0;
+                if (index >= 0 && index == runIndex && Math.abs(x - runEnd) < 1e-6) {
+                    runEnd = x + step / 1000.0 * PX_PER_S;
+                    continue;
+                }
+                if (runIndex >= 0) {
+                    g.setColor(robot ? MARK : Color.BLACK);
+                    g.fill(robot ? new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H, runEnd - runStart, 2.5)
+                            : new Rectangle2D.Double(runStart, y0 + runIndex * ROW_H + ROW_H / 2.0 - 2,
+                                    runEnd - runStart, 4));
+                }
+                runIndex = index;
+                runStart = x;
+                runEnd = x + step / 1000.0 * PX_PER_S;
+            }
+        }
+        g.setColor(GREY);
+        g.setStroke(new BasicStroke(1f));
+        g.draw(new Rectangle2D.Double(LEFT, y0, plotW, stripH));
+        g.setFont(SMALL_FONT);
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        for (int i = 0; i < size; i++) {
+            String lab = Integer.toString(i);
+            g.setColor(INK);
+            g.drawString(lab, LEFT - 6 - fm.stringWidth(lab), y0 + i * ROW_H + ROW_H / 2 + fm.getAscent() / 2 - 1);
+        }
+        for (int sec = 0; sec <= (int) Math.round(stripS); sec += 5) {
+            double x = LEFT + sec * PX_PER_S;
+            g.setColor(INK);
+            g.draw(new Line2D.Double(x, y0 + stripH, x, y0 + stripH + 4));
+            String lab = fmt(t0 + sec);
+            g.drawString(lab, (float) (x - fm.stringWidth(lab) / 2.0), y0 + stripH + 16);
+        }
+    }
+
+    /** Draws a map raster's time axis title, colour bar and marks legend. */
+    private static void drawLegend(java.awt.Graphics2D g, Style style, int plotW, int legendTop, double below,
+            double above) {
+        boolean centred = style.centred();
+        g.setFont(TEXT_FONT);
+        g.setColor(INK);
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        String axis = "simulated time, s";
+        g.drawString(axis, LEFT + plotW / 2 - fm.stringWidth(axis) / 2, legendTop + 8);
+        // the colour bar and the marks
+        int bx = LEFT;
+        int by = legendTop + 24;
+        int bw = 220;
+        for (int k = 0; k < bw; k++) {
+            double f = (double) k / (bw - 1);
+            g.setColor(centred ? diverging(2 * f - 1) : sequential(f));
+            g.fill(new Rectangle2D.Double(bx + k, by, 1.02, 12));
+        }
+        g.setColor(GREY);
+        g.draw(new Rectangle2D.Double(bx, by, bw, 12));
+        g.setFont(SMALL_FONT);
+        java.awt.FontMetrics sm = g.getFontMetrics();
+        String lo = centred ? fmt(1 - below) : "0";
+        String hi = fmt(centred ? 1 + above : above);
+        g.setColor(INK);
+        g.drawString(lo, bx, by + 26);
+        g.drawString(hi, bx + bw - sm.stringWidth(hi), by + 26);
+        if (centred) {
+            g.drawString("1", bx + bw / 2 - sm.stringWidth("1") / 2, by + 26);
+        }
+        String scaleText = style.what() + (centred ? " (blue inhibited, red excited)" : "");
+        g.drawString(scaleText, bx + bw + 10, by + 10);
+        int mx = bx + bw + 20 + sm.stringWidth(scaleText);
+        g.setColor(Color.BLACK);
+        g.fill(new Rectangle2D.Double(mx, by + 4, 22, 4));
+        g.setColor(INK);
+        g.drawString("winner", mx + 28, by + 10);
+        if (style.markLabel() != null) {
+            int rx = mx + 40 + sm.stringWidth("winner");
+            g.setColor(MARK);
+            g.fill(new Rectangle2D.Double(rx, by + 4, 22, 2.5));
+            g.setColor(INK);
+            g.drawString(style.markLabel(), rx + 28, by + 10);
+        }
     }
 
     static String fmt(double v) {

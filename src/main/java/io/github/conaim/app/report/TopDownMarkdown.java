@@ -96,6 +96,12 @@ final class TopDownMarkdown {
                 num(io.github.conaim.robot.SonarHeadings.degrees()[TopDownValidation.SCENE_GOAL], 0),
                 weights(TopDownValidation.sceneWeights()), num(v.sceneSeconds(), 0)));
 
+        noStimulus(md, v, goalFigure);
+        byWeight(md, v, weightFigure);
+        return md.toString();
+    }
+
+    private static void noStimulus(StringBuilder md, TopDownValidation v, String goalFigure) {
         md.append("**(a) No salient stimulus**\n\n");
         md.append("| run | cycles | winner at the goal | cycles before the winner reaches a new goal | winners recorded |"
                 + " of them caused by the goal (ENDOGENOUS) |\n|---|---:|---:|---:|---:|---:|\n");
@@ -117,7 +123,9 @@ final class TopDownMarkdown {
                 pct(off.atGoal(), off.cycles().size()), pct(on.atGoal(), on.cycles().size()),
                 AttentionParameters.DEFAULTS.ior().courseMs() / 2000.0, exogenousAt(off), exogenousAt(on)));
         md.append(goalFigure);
+    }
 
+    private static void byWeight(StringBuilder md, TopDownValidation v, String weightFigure) {
         md.append("**(b) A salient stimulus, by the top-down weight**\n\n");
         md.append("| w | first winner, IOR off | goal / stimulus cycles, IOR off | first winner, IOR on |"
                 + " ENDOGENOUS winners, IOR on | goal / stimulus cycles, IOR on |\n|---:|---|---:|---|---:|---:|\n");
@@ -175,7 +183,6 @@ final class TopDownMarkdown {
             md.append('\n');
         }
         md.append(weightFigure);
-        return md.toString();
     }
 
     /** How many recorded EXOGENOUS winners of a run were at the goal (and where) and away from it. */

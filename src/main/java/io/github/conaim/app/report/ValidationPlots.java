@@ -1,13 +1,11 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.IorParameters;
-import io.github.conaim.experiment.ValidationExperiment;
-import io.github.conaim.experiment.ValidationMetrics;
-import io.github.conaim.experiment.ValidationSample;
-import io.github.conaim.experiment.ValidationSample.MapKind;
+import io.github.conaim.experiment.validation.ValidationExperiment;
+import io.github.conaim.experiment.validation.ValidationMetrics;
+import io.github.conaim.experiment.validation.ValidationSample;
+import io.github.conaim.experiment.validation.ValidationSample.MapKind;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.nio.file.Path;
@@ -151,34 +149,7 @@ public final class ValidationPlots {
             chart.getStyler().setXAxisDecimalPattern("0.#");
             chart.getStyler().setMarkerSize(5);
             for (ValidationExperiment.Result run : e.getValue()) {
-                ValidationMetrics m = run.metrics();
-                if (m.courseWinners() == 0) {
-                    continue;
-                }
-                double[] mean = m.courseMean();
-                double[] rx = new double[mean.length];
-                for (int j = 0; j < mean.length; j++) {
-                    rx[j] = j * m.periodMs() / 1000.0;
-                }
-                boolean on = run.settings().ior();
-                XYSeries s = chart.addSeries("IOR " + (on ? "on" : "off"), rx, mean);
-                s.setLineColor(on ? IOR_ON : IOR_OFF);
-                s.setLineStyle(new BasicStroke(on ? 2.2f : 1.6f));
-                s.setMarker(SeriesMarkers.NONE);
-                if (!on) { // a marker every half second, so that the reference line shows between them
-                    int every = (int) Math.max(1, Math.round(500.0 / m.periodMs()));
-                    int k = (mean.length + every - 1) / every;
-                    double[] mx = new double[k];
-                    double[] my = new double[k];
-                    for (int j = 0; j < k; j++) {
-                        mx[j] = rx[j * every];
-                        my[j] = mean[j * every];
-                    }
-                    XYSeries marks = chart.addSeries("IOR off, markers", mx, my);
-                    marks.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
-                    marks.setMarker(SeriesMarkers.SQUARE);
-                    marks.setMarkerColor(IOR_OFF);
-                }
+                addRun(chart, run);
             }
             // the reference last and thin, so that it never hides a run's line
             XYSeries lone = chart.addSeries("a lone winner", x, y);
@@ -195,6 +166,38 @@ public final class ValidationPlots {
         // (a dash pattern would not show: the reference is drawn in 10 ms segments of about a pixel)
         new PanelFigure(title, panels, columns, "time since the winner fired, s",
                 "attentional map M at the winner's index", List.of(legend), 6).write(png);
+    }
+
+    /** Adds a run's mean course to a panel: a line, and for the control a marker every half second. */
+    private static void addRun(XYChart chart, ValidationExperiment.Result run) {
+        ValidationMetrics m = run.metrics();
+        if (m.courseWinners() == 0) {
+            return;
+        }
+        double[] mean = m.courseMean();
+        double[] rx = new double[mean.length];
+        for (int j = 0; j < mean.length; j++) {
+            rx[j] = j * m.periodMs() / 1000.0;
+        }
+        boolean on = run.settings().ior();
+        XYSeries s = chart.addSeries("IOR " + (on ? "on" : "off"), rx, mean);
+        s.setLineColor(on ? IOR_ON : IOR_OFF);
+        s.setLineStyle(new BasicStroke(on ? 2.2f : 1.6f));
+        s.setMarker(SeriesMarkers.NONE);
+        if (!on) { // a marker every half second, so that the reference line shows between them
+            int every = (int) Math.max(1, Math.round(500.0 / m.periodMs()));
+            int k = (mean.length + every - 1) / every;
+            double[] mx = new double[k];
+            double[] my = new double[k];
+            for (int j = 0; j < k; j++) {
+                mx[j] = rx[j * every];
+                my[j] = mean[j * every];
+            }
+            XYSeries marks = chart.addSeries("IOR off, markers", mx, my);
+            marks.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
+            marks.setMarker(SeriesMarkers.SQUARE);
+            marks.setMarkerColor(IOR_OFF);
+        }
     }
 
     private static final Color IOR_ON = Plots.PALETTE[0];

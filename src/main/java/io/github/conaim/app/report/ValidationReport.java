@@ -1,7 +1,5 @@
 package io.github.conaim.app.report;
 
-import io.github.conaim.experiment.*;
-
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -9,12 +7,12 @@ import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.IorParameters;
 import io.github.conaim.robot.SonarHeadings;
 import io.github.conaim.core.io.AtomicFiles;
-import io.github.conaim.experiment.ValidationExperiment;
-import io.github.conaim.experiment.ValidationExperiment.Result;
-import io.github.conaim.experiment.ValidationExperiment.Settings;
-import io.github.conaim.experiment.ValidationMetrics;
-import io.github.conaim.experiment.ValidationSample;
-import io.github.conaim.experiment.ValidationSample.MapKind;
+import io.github.conaim.experiment.validation.ValidationExperiment;
+import io.github.conaim.experiment.validation.ValidationExperiment.Result;
+import io.github.conaim.experiment.validation.ValidationExperiment.Settings;
+import io.github.conaim.experiment.validation.ValidationMetrics;
+import io.github.conaim.experiment.validation.ValidationSample;
+import io.github.conaim.experiment.validation.ValidationSample.MapKind;
 import io.github.conaim.piaget.design.CriterionResult;
 import io.github.conaim.piaget.design.Evaluation;
 import io.github.conaim.piaget.design.ExperimentDesign;
@@ -300,36 +298,7 @@ public final class ValidationReport {
 
     /** @return one row per cycle: time, winner, robot, then the five maps */
     public static String csv(Result r) {
-        StringBuilder sb = new StringBuilder("t_ms,winner,recorded,robot_x,robot_y,robot_yaw,robot_bearing_rad,"
-                + "robot_distance_m,robot_index");
-        for (MapKind k : MapKind.values()) {
-            for (int i = 0; i < r.initialM().length; i++) {
-                sb.append(',').append(k.label()).append(i);
-            }
-        }
-        sb.append('\n');
-        for (ValidationSample s : r.trace()) {
-            sb.append(s.tMs()).append(',').append(s.winner()).append(',').append(s.recorded() ? 1 : 0);
-            if (s.robot() == null) {
-                sb.append(",,,,,"); // five empty robot fields
-            } else {
-                sb.append(',').append(s.robot().x()).append(',').append(s.robot().y()).append(',')
-                        .append(s.robot().yaw()).append(',').append(s.robotBearing()).append(',')
-                        .append(s.robotDistance());
-            }
-            sb.append(',').append(s.robotIndex());
-            for (MapKind k : MapKind.values()) {
-                double[] m = s.map(k);
-                for (int i = 0; i < r.initialM().length; i++) {
-                    sb.append(',');
-                    if (m != null) {
-                        sb.append(m[i]);
-                    }
-                }
-            }
-            sb.append('\n');
-        }
-        return sb.toString();
+        return ValidationTraceCsv.format(r);
     }
 
     /** @return the settings and metrics of every run, as JSON */
@@ -407,8 +376,24 @@ public final class ValidationReport {
                 + " sonars and laser stands among static walls and coloured objects while a second Pioneer runs the"
                 + " Braitenberg controller around it; the bottom-up pathway (laser + sonars → F1, F2 → combined map"
                 + " → salience map → decision making with inhibition of return) must produce the maps and winners,"
-                + " and attention must move with IOR. Class `io.github.conaim.experiment.ValidationExperiment`,"
+                + " and attention must move with IOR. Class `io.github.conaim.experiment.validation.ValidationExperiment`,"
                 + " mind `ValidationAgent` (the deployment of design `VALIDATION`, see [methodology](methodology.md)).\n\n");
+        setup(md, first, m0, ior, lonePeak, loneTrough);
+        results(md, first, m0, ior, lonePeak, loneTrough);
+        iorMovesAttention(md, first, m0, ior, lonePeak, loneTrough);
+        criteria(md);
+        figures(md, figures);
+        md.append("## Files\n\n");
+        md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
+                + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
+                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots"
+                + " (PNG, and SVG for print); with `--report` it also copies the plots and the summary next to the report. The traces are not"
+                + " committed: rerun the command to get them (the runs are deterministic).\n\n");
+        md.append("Reproduce:\n\n```\n").append(command).append("\n```\n");
+        return md.toString();
+    }
+
+    private void setup(StringBuilder md, Result first, ValidationMetrics m0, IorParameters ior, double lonePeak, double loneTrough) {
         md.append("## Setup\n\n");
         md.append("| | |\n|---|---|\n");
         md.append("| scene | `").append(scene.name()).append("` (").append(scene.source()).append(") |\n");
@@ -427,7 +412,9 @@ public final class ValidationReport {
                 + " it is in the front half-plane (|bearing| ≤ 90°), the field the laser and the salience map cover."
                 + " A winner *points at the robot* when it is that index; every other winner points at static scenery."
                 + " Chance = Σ P(winner = i)·P(robot at i) over the same cycles |\n\n");
+    }
 
+    private void results(StringBuilder md, Result first, ValidationMetrics m0, IorParameters ior, double lonePeak, double loneTrough) {
         md.append("## Results\n\n");
         md.append("| measure |");
         for (Result r : results) {
@@ -475,7 +462,9 @@ public final class ValidationReport {
             md.append('\n');
         }
         md.append('\n');
+    }
 
+    private void iorMovesAttention(StringBuilder md, Result first, ValidationMetrics m0, IorParameters ior, double lonePeak, double loneTrough) {
         md.append("## Does IOR move attention?\n\n");
         for (int k = 0; k + 1 < results.size(); k += 2) {
             Result on = results.get(k);
@@ -503,7 +492,9 @@ public final class ValidationReport {
                     .append(" and ").append(pct(b.chanceAtRobot())).append(").\n");
         }
         md.append('\n');
+    }
 
+    private void criteria(StringBuilder md) {
         md.append("## The design's criteria\n\n");
         ExperimentDesign design = ThesisDesigns.validation();
         md.append("Design `").append(design.id()).append("` (step 6 of the methodology) evaluated on each run:\n\n");
@@ -523,7 +514,9 @@ public final class ValidationReport {
             md.append('\n');
         }
         md.append("\nThe IOR-off control is expected to fail the inhibition criterion: that is what it removes.\n\n");
+    }
 
+    private void figures(StringBuilder md, String figures) {
         md.append("## Figures\n\n");
         for (Result r : results) {
             if (!r.settings().ior()) {
@@ -542,14 +535,6 @@ public final class ValidationReport {
         md.append("### Attentional course around winners\n\n");
         md.append(image("attentional course", figures + courseFile()));
         md.append(topDownMarkdown(figures));
-        md.append("## Files\n\n");
-        md.append("The command writes, into its output folder, one CSV trace per run (`trace-<run>.csv`: time,"
-                + " winner, whether it was recorded, the Braitenberg robot's pose, bearing, distance and index, and the"
-                + " five maps of 8 values), `").append(SUMMARY).append("` with every number above, and the plots"
-                + " (PNG, and SVG for print); with `--report` it also copies the plots and the summary next to the report. The traces are not"
-                + " committed: rerun the command to get them (the runs are deterministic).\n\n");
-        md.append("Reproduce:\n\n```\n").append(command).append("\n```\n");
-        return md.toString();
     }
 
     private interface Cell {

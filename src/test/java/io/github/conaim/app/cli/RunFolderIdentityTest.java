@@ -6,10 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.ResultsFormatException;
-import io.github.conaim.experiment.ResultsStore;
-import io.github.conaim.experiment.RunIdentity;
-import io.github.conaim.experiment.SceneDigest;
+import io.github.conaim.experiment.results.ResultsFormatException;
+import io.github.conaim.experiment.results.ResultsStore;
+import io.github.conaim.experiment.results.RunIdentity;
+import io.github.conaim.experiment.run.SceneDigest;
 import io.github.conaim.sim.scene.SceneLoader;
 import java.io.IOException;
 import java.nio.file.Files;
