@@ -347,6 +347,7 @@ public final class Plots {
      * @param png   the file to write (and its SVG beside it)
      */
     public static void attention(String title, List<AttentionSample> trace, Path png) {
+        Plotting.require();
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("an attention plot needs at least one sample");
         }

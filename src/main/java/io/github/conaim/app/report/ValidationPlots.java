@@ -51,6 +51,7 @@ public final class ValidationPlots {
      * @param png    the file to write (and its SVG beside it)
      */
     public static void map(String title, ValidationExperiment.Result result, MapKind kind, Path png) {
+        Plotting.require();
         List<ValidationSample> trace = result.trace();
         if (trace.isEmpty()) {
             throw new IllegalArgumentException("a map plot needs at least one sample");
