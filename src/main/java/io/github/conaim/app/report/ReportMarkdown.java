@@ -86,6 +86,18 @@ final class ReportMarkdown {
         return summaries;
     }
 
+    /**
+     * @param present the configurations with runs
+     * @return e.g. {@code 14 of the 14 configurations}, or with encoders beyond the thesis
+     *         {@code 14 of the 14 configurations and 4 beyond the thesis}
+     */
+    static String ofConfigurations(java.util.Collection<Configuration> present) {
+        long thesis = present.stream().filter(Configuration::thesis).count();
+        long beyond = present.size() - thesis;
+        return thesis + " of the " + Configuration.all().size() + " configurations"
+                + (beyond > 0 ? " and " + beyond + " beyond the thesis" : "");
+    }
+
     String render() {
         header();
         thesisTable();
@@ -117,10 +129,9 @@ final class ReportMarkdown {
                 line();
             }
         }
-        int configurations = summaries.size();
-        line(String.format(Locale.ROOT, "%d complete %s of %d of the %d configurations; %d incomplete %s "
+        line(String.format(Locale.ROOT, "%d complete %s of %s; %d incomplete %s "
                 + "(see [Missing runs](#missing-runs)).", scan.runs().size(), plural(scan.runs().size(), "run", "runs"),
-                configurations, Configuration.all().size(), scan.incomplete().size(),
+                ofConfigurations(summaries.keySet()), scan.incomplete().size(),
                 plural(scan.incomplete().size(), "folder", "folders")));
         line();
         line("Across seeds, a number is the mean ± sample standard deviation (n − 1) of one value per seed; "

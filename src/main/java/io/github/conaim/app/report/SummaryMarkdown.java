@@ -131,8 +131,7 @@ final class SummaryMarkdown {
             md.append("- **").append(s.set().label()).append("** — ")
                     .append(s.set().sources().stream().map(x -> "`" + x + "`").collect(Collectors.joining(", ")))
                     .append(": ").append(p.runs()).append(p.runs() == 1 ? " complete run" : " complete runs")
-                    .append(" of ").append(p.configurations()).append(" of the ").append(Configuration.all().size())
-                    .append(" configurations");
+                    .append(" of ").append(ReportMarkdown.ofConfigurations(s.set().scan().byConfiguration().keySet()));
             if (p.incomplete() > 0) {
                 md.append(" (").append(p.incomplete()).append(" incomplete, left out)");
             }
