@@ -8,7 +8,9 @@ import io.github.conaim.core.Mind;
 import io.github.conaim.learning.ActionRewards;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
+import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.LinearEpsilonSchedule;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
@@ -34,7 +36,7 @@ import java.util.Set;
  * @param encoder       what the learner's state is made of: a built-in {@link StateMode} (the
  *                      thesis's eq. 7.1, or an attentional encoder beyond it) or one's own
  * @param actions       the actions, in Q-table order
- * @param learner       the Q-learner's parameters
+ * @param learner       the Q-learner's parameters and its exploration ε ({@link Exploration})
  * @param rewards       the reward of each executed action
  * @param wheels        the wheel speeds of the fixed-wheel actions
  * @param rotation      the rotate behaviours' controller and latch
@@ -236,7 +238,8 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
     }
 
     /**
-     * The Q-learner: which semantics, its parameters, and the discretisation of eq. 7.1.
+     * The Q-learner: which semantics, its parameters, the discretisation of eq. 7.1 and its
+     * exploration.
      *
      * @param semantics       the textbook learner (SPEC §6) or CST 1.6's {@code QLearning}, which
      *                        the thesis used (§7.4)
@@ -247,11 +250,15 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      * @param lambda          level width λ, positive
      * @param salienceScaling how salience values become levels: eq. 7.1's min–max (the thesis), or
      *                        absolute levels (beyond the thesis: keeps distance information)
+     * @param exploration     ε in training and in testing ({@link Exploration#THESIS}: SPEC §6's)
      */
     public record Learner(LearnerSemantics semantics, CstOptions cst, double alpha, double gamma, int tau,
-            double lambda, StateDiscretiser.SalienceScaling salienceScaling) {
+            double lambda, StateDiscretiser.SalienceScaling salienceScaling, Exploration exploration) {
 
-        /** SPEC §6: the standard learner, α = 0.5, γ = 0.9, τ = 5, λ = 0.2, min–max salience levels. */
+        /**
+         * SPEC §6: the standard learner, α = 0.5, γ = 0.9, τ = 5, λ = 0.2, min–max salience levels,
+         * ε 0.95 → 0 in training and 0 in testing.
+         */
         public static final Learner THESIS = new Learner(LearnerSemantics.STANDARD, CstOptions.DEFAULTS, 0.5, 0.9, 5,
                 0.2, StateDiscretiser.SalienceScaling.MIN_MAX);
 
@@ -259,6 +266,7 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
             Objects.requireNonNull(semantics, "semantics");
             Objects.requireNonNull(cst, "cst");
             Objects.requireNonNull(salienceScaling, "salienceScaling");
+            Objects.requireNonNull(exploration, "exploration");
             unit(alpha, "alpha");
             unit(gamma, "gamma");
             if (tau < 2) {
@@ -269,9 +277,70 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
             }
         }
 
+        /** The learner with SPEC §6's exploration ({@link Exploration#THESIS}). */
+        public Learner(LearnerSemantics semantics, CstOptions cst, double alpha, double gamma, int tau, double lambda,
+                StateDiscretiser.SalienceScaling salienceScaling) {
+            this(semantics, cst, alpha, gamma, tau, lambda, salienceScaling, Exploration.THESIS);
+        }
+
         /** @return a copy with other semantics and CST options */
         public Learner withSemantics(LearnerSemantics s, CstOptions options) {
-            return new Learner(s, options, alpha, gamma, tau, lambda, salienceScaling);
+            return new Learner(s, options, alpha, gamma, tau, lambda, salienceScaling, exploration);
+        }
+
+        /** @return a copy with another exploration */
+        public Learner withExploration(Exploration e) {
+            return new Learner(semantics, cst, alpha, gamma, tau, lambda, salienceScaling, e);
+        }
+    }
+
+    /**
+     * The exploration ε, the probability of a random action, of the learner's training and test
+     * episodes. Training episode k of N takes ε linearly from {@code epsilonStart} (k = 0) to
+     * {@code epsilonEnd} (k = N − 1), both exact ({@link LinearEpsilonSchedule}); the value goes to
+     * {@link io.github.conaim.learning.TabularLearner#setTrainingEpsilon}, which the CST learner maps
+     * by {@link CstOptions#eMeaning()}. A test episode takes {@code testEpsilon}, a probability of a
+     * random action under every learner and option. N is the run's: a built agent is told it by
+     * {@link LearningAgent#exploreForTraining(int)}, and switched to testing by
+     * {@link LearningAgent#exploreForTesting()}.
+     *
+     * @param epsilonStart ε at the first training episode, in [0, 1]
+     * @param epsilonEnd   ε at the last training episode, in [0, 1]
+     * @param testEpsilon  ε of every test episode, in [0, 1] (0: greedy)
+     */
+    public record Exploration(double epsilonStart, double epsilonEnd, double testEpsilon) {
+
+        /**
+         * SPEC §6 (thesis §7.5): 0.95 decaying linearly to 0 over the training episodes
+         * ({@link LinearEpsilonSchedule#DEFAULT_START}, {@link LinearEpsilonSchedule#DEFAULT_END}),
+         * greedy tests.
+         */
+        public static final Exploration THESIS = new Exploration(LinearEpsilonSchedule.DEFAULT_START,
+                LinearEpsilonSchedule.DEFAULT_END, 0.0);
+
+        /** @throws IllegalArgumentException naming the value outside [0, 1] (NaN included) */
+        public Exploration {
+            unit(epsilonStart, "epsilonStart");
+            unit(epsilonEnd, "epsilonEnd");
+            unit(testEpsilon, "testEpsilon");
+        }
+
+        /**
+         * @param episodes the number of training episodes, positive
+         * @return ε of training episode k, 0 ≤ k &lt; {@code episodes}
+         */
+        public EpsilonSchedule training(int episodes) {
+            return new LinearEpsilonSchedule(epsilonStart, epsilonEnd, episodes);
+        }
+
+        /** @return ε of every test episode */
+        public EpsilonSchedule test() {
+            return EpsilonSchedule.constant(testEpsilon);
+        }
+
+        /** @return a copy with another test ε */
+        public Exploration withTestEpsilon(double e) {
+            return new Exploration(epsilonStart, epsilonEnd, e);
         }
     }
 

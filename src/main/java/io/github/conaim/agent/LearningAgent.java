@@ -46,6 +46,9 @@ import java.util.Objects;
  * <p>A body offers the capabilities it has; {@link Builder#build()} asks for those the spec
  * needs (range sensors for the state, each sense's capability, a pose for the rotations) and
  * names what is missing. An {@link Episode} runs the agent: {@code Episode.run(agent, body, …)}.
+ * The learner's ε is the spec's ({@link AgentSpec.Exploration}); the runner tells the agent the
+ * number of training episodes ({@link #exploreForTraining(int)}) and when testing begins
+ * ({@link #exploreForTesting()}).
  *
  * <pre>{@code
  * SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard("static"));
@@ -247,6 +250,32 @@ public final class LearningAgent implements EpisodicAgent {
     public static LearningAgent build(AgentSpec spec, DifferentialDrive body, long learnerSeed,
             RewardFunction rewards) {
         return builder(spec, body).seed(learnerSeed).rewards(rewards).build();
+    }
+
+    /**
+     * Sets the learner's ε for training episodes 0 … {@code episodes} − 1 from the spec's
+     * {@link AgentSpec.Exploration}: linear from {@code epsilonStart} to {@code epsilonEnd}, applied
+     * at each {@link LearnerCodelet#beginEpisode(int)} through
+     * {@link LearnerCodelet#setTrainingSchedule}. With no training episode it leaves ε alone. Until
+     * this or {@link #exploreForTesting()} is called the learner keeps its initial ε
+     * ({@link io.github.conaim.learning.QLearning#DEFAULT_EPSILON}).
+     *
+     * @param episodes the run's number of training episodes, not negative
+     */
+    public void exploreForTraining(int episodes) {
+        if (episodes < 0) {
+            throw new IllegalArgumentException("the number of training episodes must not be negative, got " + episodes);
+        }
+        learner.setTrainingSchedule(episodes == 0 ? null : spec.learner().exploration().training(episodes));
+    }
+
+    /**
+     * Sets the learner's ε for test episodes: the spec's {@link AgentSpec.Exploration#testEpsilon()},
+     * the probability of a random action under every learner, applied at each
+     * {@link LearnerCodelet#beginEpisode(int)} through {@link LearnerCodelet#setEpsilonSchedule}.
+     */
+    public void exploreForTesting() {
+        learner.setEpsilonSchedule(spec.learner().exploration().test());
     }
 
     /** Forgets the attention pathway's buffers and winners: {@link Episode} calls it before an episode. */

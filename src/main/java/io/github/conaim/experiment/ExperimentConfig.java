@@ -224,7 +224,10 @@ public final class ExperimentConfig {
         return gamma;
     }
 
-    /** ε at the first training episode; it decays linearly to {@link #epsilonEnd()} at the last. */
+    /**
+     * ε at the first training episode; it decays linearly to {@link #epsilonEnd()} at the last
+     * (the spec's {@link AgentSpec.Exploration}, SPEC §6: {@link AgentSpec.Exploration#THESIS}).
+     */
     public double epsilonStart() {
         return epsilonStart;
     }
@@ -398,7 +401,10 @@ public final class ExperimentConfig {
         return salienceScaling;
     }
 
-    /** ε, the probability of a random action, during the test runs, under every learner (SPEC §6 resolution: 0, greedy). */
+    /**
+     * ε, the probability of a random action, during the test runs, under every learner (SPEC §6
+     * resolution: 0, greedy; the spec's {@link AgentSpec.Exploration#testEpsilon()}).
+     */
     public double testEpsilon() {
         return testEpsilon;
     }
@@ -659,7 +665,10 @@ public final class ExperimentConfig {
 
     /**
      * The agent these parameters describe for a configuration. Its mind steps the period of the
-     * body it is built on: for a run, the world of {@link #runScene}, {@link #cyclePeriodMs()}.
+     * body it is built on: for a run, the world of {@link #runScene}, {@link #cyclePeriodMs()}. Its
+     * learner's exploration is {@link #epsilonStart()}, {@link #epsilonEnd()} and
+     * {@link #testEpsilon()} ({@link AgentSpec.Exploration}); the number of training episodes is
+     * the run's, {@link #episodes()}.
      *
      * @return the typed, validated spec
      * @throws IllegalArgumentException if a value is out of range
@@ -667,7 +676,8 @@ public final class ExperimentConfig {
     public AgentSpec agentSpec(Configuration configuration) {
         ExperimentId exp = configuration.experiment();
         return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
-                new AgentSpec.Learner(learner, cstOptions(), alpha, gamma, tau, lambda, salienceScaling),
+                new AgentSpec.Learner(learner, cstOptions(), alpha, gamma, tau, lambda, salienceScaling,
+                        new AgentSpec.Exploration(epsilonStart, epsilonEnd, testEpsilon)),
                 new AgentSpec.Rewards(rewardForward, rewardTurn, rewardDoNothing, rewardCollision, rewardNovelty),
                 new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
                 new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
@@ -739,8 +749,8 @@ public final class ExperimentConfig {
         private int testMaxActions = 3000;
         private double alpha = AgentSpec.Learner.THESIS.alpha();
         private double gamma = AgentSpec.Learner.THESIS.gamma();
-        private double epsilonStart = 0.95;
-        private double epsilonEnd = 0.0;
+        private double epsilonStart = AgentSpec.Exploration.THESIS.epsilonStart();
+        private double epsilonEnd = AgentSpec.Exploration.THESIS.epsilonEnd();
         private int tau = AgentSpec.Learner.THESIS.tau();
         private double lambda = AgentSpec.Learner.THESIS.lambda();
         private double rewardForward = AgentSpec.Rewards.THESIS.forward();
@@ -764,7 +774,7 @@ public final class ExperimentConfig {
         private CstOptions.TieOrder cstTieOrder = CstOptions.DEFAULTS.tieOrder();
         private double cstStickiness = CstOptions.DEFAULTS.stickiness();
         private StateDiscretiser.SalienceScaling salienceScaling = AgentSpec.Learner.THESIS.salienceScaling();
-        private double testEpsilon = 0.0;
+        private double testEpsilon = AgentSpec.Exploration.THESIS.testEpsilon();
         private boolean testLearning = false;
         private double rewardNovelty = AgentSpec.Rewards.THESIS.novelty();
         private double topDownWeight = 0.0;

@@ -40,8 +40,11 @@ public final class QLearning implements TabularLearner {
     public static final double DEFAULT_ALPHA = 0.5;
     /** SPEC §6: discount factor. */
     public static final double DEFAULT_GAMMA = 0.9;
-    /** SPEC §6: exploration probability at the first episode. */
-    public static final double DEFAULT_EPSILON = 0.95;
+    /**
+     * The learner's ε until a schedule sets it: SPEC §6's exploration probability at the first
+     * episode, {@link LinearEpsilonSchedule#DEFAULT_START}.
+     */
+    public static final double DEFAULT_EPSILON = LinearEpsilonSchedule.DEFAULT_START;
 
     private final int stateCount;
     private final int actionCount;

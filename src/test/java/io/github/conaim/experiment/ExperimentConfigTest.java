@@ -227,6 +227,14 @@ class ExperimentConfigTest {
     }
 
     @Test
+    void theEpsilonsGoIntoTheSpecsExploration() {
+        Configuration c = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+        assertEquals(AgentSpec.Exploration.THESIS, ExperimentConfig.defaults().agentSpec(c).learner().exploration());
+        ExperimentConfig p = ExperimentConfig.builder().epsilonStart(0.7).epsilonEnd(0.15).testEpsilon(0.05).build();
+        assertEquals(new AgentSpec.Exploration(0.7, 0.15, 0.05), p.agentSpec(c).learner().exploration());
+    }
+
+    @Test
     void theLaterFieldsAreWrittenOnlyWhenTheyAreNotTheirDefaults() {
         String defaults = ExperimentConfig.defaults().toJson();
         for (String later : List.of("rotateMaxAngularSpeed", "learner", "cstPrefill", "testEpsilon", "testLearning")) {

@@ -11,10 +11,8 @@ import io.github.conaim.core.Mind;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
-import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.learning.LearnerSemantics;
-import io.github.conaim.learning.LinearEpsilonSchedule;
 import io.github.conaim.learning.QLearning;
 import io.github.conaim.learning.RewardFunction;
 import io.github.conaim.learning.StateDiscretiser;
@@ -34,9 +32,11 @@ import io.github.conaim.robot.OutsideCommunication;
  * salience map; the reward is never an input.
  *
  * <p><b>Substages.</b> {@link Kind#RANDOM} is substage 1 ("random moves"): the same mind with
- * ε = 1 and a frozen table, so every cycle picks one of the four actions uniformly.
- * {@link Kind#LEARNED} is substage 2: ε decays linearly from {@code epsilonStart} to 0 over the
- * training episodes, then tests greedily on the frozen table.
+ * ε = 1 (its spec's test ε) and a frozen table, so every cycle picks one of the four actions
+ * uniformly. {@link Kind#LEARNED} is substage 2: ε decays linearly from {@code epsilonStart} to 0
+ * over the training episodes, then tests greedily on the frozen table. The ε of each kind is its
+ * spec's ({@link #spec(TargetLatch, PiagetParameters, Kind)}), applied by the agent
+ * ({@link LearningAgent#exploreForTraining(int)}, {@link LearningAgent#exploreForTesting()}).
  */
 public final class PiagetAgent implements EpisodicAgent {
 
@@ -92,43 +92,43 @@ public final class PiagetAgent implements EpisodicAgent {
      * @param options  which of touch and hearing join the salience map
      * @param latch    when the rotation's target is fixed
      * @param p        the learning parameters
+     * @param kind     which agent: its exploration ({@link #spec(TargetLatch, PiagetParameters, Kind)})
      * @param seed     the learner's seed
      */
     public PiagetAgent(OutsideCommunication body, TouchHearingAttention.Options options, TargetLatch latch,
-            PiagetParameters p, long seed) {
-        agent = LearningAgent.builder(spec(latch, p), body).seed(seed).rewards(reward).touchAndHearing(options).build();
+            PiagetParameters p, Kind kind, long seed) {
+        agent = LearningAgent.builder(spec(latch, p, kind), body).seed(seed).rewards(reward).touchAndHearing(options)
+                .build();
         q = (QLearning) agent.q();
     }
 
     /**
      * @param latch when the rotation's target is fixed
      * @param p     the learning parameters
+     * @param kind  which agent: training ε from {@code p.epsilonStart()} to 0 for every kind, test ε
+     *              1 for {@link Kind#RANDOM} (random moves) and 0 (greedy) otherwise
      * @return the spec of the Piagetian agent
      */
-    public static AgentSpec spec(TargetLatch latch, PiagetParameters p) {
+    public static AgentSpec spec(TargetLatch latch, PiagetParameters p, Kind kind) {
+        AgentSpec.Exploration exploration = new AgentSpec.Exploration(p.epsilonStart(),
+                AgentSpec.Exploration.THESIS.epsilonEnd(), kind == Kind.RANDOM ? 1.0 : 0.0);
         AgentSpec.Learner learner = new AgentSpec.Learner(LearnerSemantics.STANDARD, CstOptions.DEFAULTS, p.alpha(),
-                p.gamma(), p.tau(), p.lambda(), StateDiscretiser.SalienceScaling.MIN_MAX);
+                p.gamma(), p.tau(), p.lambda(), StateDiscretiser.SalienceScaling.MIN_MAX, exploration);
         return new AgentSpec(true, StateMode.SALIENCE, ACTIONS, learner, AgentSpec.Rewards.THESIS,
                 AgentSpec.Wheels.THESIS, new AgentSpec.Rotation(HeadingController.DEFAULT_MAX_ANGULAR_SPEED, latch),
                 AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE));
     }
 
-    /** Sets up training: learning on, ε decaying linearly over {@code episodes}. */
-    public void train(int episodes, double epsilonStart) {
+    /** Sets up training: learning on, the spec's ε decaying linearly over {@code episodes}. */
+    public void train(int episodes) {
         agent.learner().setLearning(true);
-        agent.learner().setTrainingSchedule(new LinearEpsilonSchedule(epsilonStart, 0.0, episodes));
+        agent.exploreForTraining(episodes);
     }
 
-    /** Sets up testing: frozen table, greedy. */
+    /** Sets up testing: frozen table, the spec's test ε (greedy; 1 for the random agent). */
     public void test() {
         agent.learner().setLearning(false);
-        agent.learner().setEpsilonSchedule(EpsilonSchedule.constant(0.0));
-    }
-
-    /** Sets up the random agent: frozen table, ε = 1. */
-    public void random() {
-        agent.learner().setLearning(false);
-        agent.learner().setEpsilonSchedule(EpsilonSchedule.constant(1.0));
+        agent.exploreForTesting();
     }
 
     /** Sets up the reflex agent: frozen table where rotating towards the winner is best in every state. */

@@ -1,5 +1,6 @@
 package io.github.conaim.experiment.piaget;
 
+import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.attention.pioneer.TouchHearingAttention;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.core.Mind;
@@ -99,8 +100,8 @@ public enum PiagetExperiment {
             train = this == TRACK ? 30 : 60;
             test = 5;
         }
-        return new PiagetParameters(train, test, episodeCycles, 0.95, 0.5, 0.9, 5, 0.2,
-                Mind.DEFAULT_CYCLE_PERIOD_MS);
+        return new PiagetParameters(train, test, episodeCycles, AgentSpec.Exploration.THESIS.epsilonStart(), 0.5,
+                0.9, 5, 0.2, Mind.DEFAULT_CYCLE_PERIOD_MS);
     }
 
     /**

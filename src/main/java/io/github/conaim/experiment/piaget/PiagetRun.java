@@ -91,11 +91,11 @@ public final class PiagetRun {
 
     private Phase phase(PiagetAgent.Kind kind) {
         SimOutsideCommunication body = SimOutsideCommunication.of(scene);
-        PiagetAgent agent = new PiagetAgent(body, experiment.senses(), experiment.latch(), params,
+        PiagetAgent agent = new PiagetAgent(body, experiment.senses(), experiment.latch(), params, kind,
                 Seeds.derive(seed, "learner-" + kind, 0));
         Tally train = new Tally();
         if (kind == PiagetAgent.Kind.LEARNED) {
-            agent.train(params.trainEpisodes(), params.epsilonStart());
+            agent.train(params.trainEpisodes());
             for (int k = 0; k < params.trainEpisodes(); k++) {
                 episode(agent, body, k, Seeds.derive(seed, "train", k), train);
             }
@@ -103,7 +103,7 @@ public final class PiagetRun {
         } else if (kind == PiagetAgent.Kind.REFLEX) {
             agent.reflex();
         } else {
-            agent.random();
+            agent.test(); // the random agent's test ε is 1
         }
         Tally test = new Tally();
         for (int k = 0; k < params.testEpisodes(); k++) {

@@ -7,9 +7,7 @@ import io.github.conaim.core.SimulatedClock;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Seeds;
-import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
-import io.github.conaim.learning.LinearEpsilonSchedule;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.PoseSensor;
 import io.github.conaim.robot.SimulatedBody;
@@ -29,7 +27,11 @@ import org.slf4j.LoggerFactory;
 /**
  * One run of one configuration with one seed (SPEC §6): training episodes from random
  * collision-free start poses with a linearly decaying ε, then test runs with the parameters' test ε
- * (the probability of a random action; 0, greedy, by default) on a frozen or learning table.
+ * (the probability of a random action; 0, greedy, by default) on a frozen or learning table. Both
+ * are the spec's ({@link ExperimentConfig#agentSpec}: {@link io.github.conaim.agent.AgentSpec.Exploration});
+ * the run tells the agent its number of training episodes
+ * ({@link LearningAgent#exploreForTraining(int)}) and when testing begins
+ * ({@link LearningAgent#exploreForTesting()}).
  * Deterministic: the same configuration, parameters, scene and seed give bit-identical metrics,
  * whether the run goes straight through or resumes from a checkpoint.
  */
@@ -129,8 +131,7 @@ public final class ExperimentRun {
         long cyclesBefore = cycles[0];
 
         learner.setLearning(true);
-        learner.setTrainingSchedule(params.episodes() == 0 ? null
-                : new LinearEpsilonSchedule(params.epsilonStart(), params.epsilonEnd(), params.episodes()));
+        agent.exploreForTraining(params.episodes());
         for (int k = first; k < params.episodes(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "train", k));
             train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.maxActions(), cycles, null, null));
@@ -141,7 +142,7 @@ public final class ExperimentRun {
         }
 
         learner.setLearning(params.testLearning());
-        learner.setEpsilonSchedule(EpsilonSchedule.constant(params.testEpsilon()));
+        agent.exploreForTesting();
         List<EpisodeMetrics> test = new ArrayList<>();
         List<List<TimedPose>> trajectories = new ArrayList<>();
         List<AttentionSample> trace = new ArrayList<>();

@@ -8,7 +8,6 @@ import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Seeds;
 import io.github.conaim.learning.Action;
-import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.robot.SimulatedBody;
@@ -81,7 +80,7 @@ public final class GreedyDrive {
         d.agent.q().setRandomState(c.learnerState());
         ((SimulatedClock) d.agent.mind().getClock()).reset(c.clockMs());
         d.learner.setLearning(d.params.testLearning());
-        d.learner.setEpsilonSchedule(EpsilonSchedule.constant(d.params.testEpsilon()));
+        d.agent.exploreForTesting(); // the spec's test ε, params.testEpsilon()
         return d;
     }
 

@@ -3,6 +3,7 @@ package io.github.conaim.experiment.piaget;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.conaim.agent.AgentSpec;
 import java.util.HashMap;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
@@ -18,6 +19,19 @@ class PiagetExperimentsTest {
         PiagetExperiment.Condition c = e.conditions().stream().filter(x -> x.id().equals(condition)).findFirst()
                 .orElseThrow();
         return new PiagetRun(e, c, e.defaults(true).withEpisodes(train, test), 1).run();
+    }
+
+    @Test
+    void eachKindsEpsilonIsItsSpecs() {
+        PiagetExperiment e = PiagetExperiment.TOUCH;
+        PiagetParameters p = e.defaults(false);
+        assertEquals(AgentSpec.Exploration.THESIS.epsilonStart(), p.epsilonStart());
+        assertEquals(new AgentSpec.Exploration(p.epsilonStart(), 0.0, 0.0),
+                PiagetAgent.spec(e.latch(), p, PiagetAgent.Kind.LEARNED).learner().exploration());
+        assertEquals(new AgentSpec.Exploration(p.epsilonStart(), 0.0, 0.0),
+                PiagetAgent.spec(e.latch(), p, PiagetAgent.Kind.REFLEX).learner().exploration());
+        assertEquals(new AgentSpec.Exploration(p.epsilonStart(), 0.0, 1.0),
+                PiagetAgent.spec(e.latch(), p, PiagetAgent.Kind.RANDOM).learner().exploration(), "random moves");
     }
 
     @Test
