@@ -4,11 +4,10 @@ import io.github.conaim.agent.Episode;
 import io.github.conaim.agent.EpisodicAgent;
 import io.github.conaim.agent.LearningAgent;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.EpisodeMetrics;
-import io.github.conaim.experiment.EpisodeTracker;
+import io.github.conaim.experiment.run.EpisodeMetrics;
+import io.github.conaim.experiment.run.EpisodeTracker;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.ExperimentId;
-import io.github.conaim.experiment.ExperimentRun;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.Seeds;
 import io.github.conaim.learning.LearnerCodelet;
@@ -107,8 +106,7 @@ public class AgentCycleBenchmark {
     public void setUp() {
         Configuration c = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
         params = Profile.SPEC.config();
-        body = SimOutsideCommunication.of(ExperimentRun.withCyclePeriod(
-                new SceneLoader().loadStandard(c.experiment().scene()), params));
+        body = SimOutsideCommunication.of(params.runScene(new SceneLoader().loadStandard(c.experiment().scene())));
         agent = LearningAgent.build(params.agentSpec(c), body, Seeds.derive(SEED, "learner", 0));
         learner = agent.learner();
         learner.setLearning(true);
