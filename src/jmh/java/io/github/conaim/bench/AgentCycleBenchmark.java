@@ -19,7 +19,6 @@ import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.scene.SceneLoader;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
-import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -178,31 +177,10 @@ public class AgentCycleBenchmark {
         int rounds = args.length > 0 ? Integer.parseInt(args[0]) : 10;
         int perRound = args.length > 1 ? Integer.parseInt(args[1]) : 200_000;
         int warmup = args.length > 2 ? Integer.parseInt(args[2]) : 3;
-        if (!THREADS.isCurrentThreadCpuTimeSupported()) {
-            throw new IllegalStateException("this JVM cannot measure thread CPU time");
-        }
         AgentCycleBenchmark b = new AgentCycleBenchmark();
         b.setUp();
-        double[] rates = new double[rounds];
-        for (int r = -warmup; r < rounds; r++) {
-            long cpu0 = THREADS.getCurrentThreadCpuTime();
-            long wall0 = System.nanoTime();
-            for (int i = 0; i < perRound; i++) {
-                b.cycle();
-            }
-            long cpu = THREADS.getCurrentThreadCpuTime() - cpu0;
-            long wall = System.nanoTime() - wall0;
-            double rate = perRound / (cpu / 1e9);
-            System.out.printf(Locale.ROOT, "%s %d: %.0f cycles/cpu-s, %.0f cycles/wall-s%n",
-                    r < 0 ? "warm-up" : "round", r < 0 ? r + warmup : r, rate, perRound / (wall / 1e9));
-            if (r >= 0) {
-                rates[r] = rate;
-            }
-        }
-        double[] sorted = rates.clone();
-        Arrays.sort(sorted);
-        double median = rounds % 2 == 1 ? sorted[rounds / 2] : (sorted[rounds / 2 - 1] + sorted[rounds / 2]) / 2;
+        CpuTimeHarness.Rates r = CpuTimeHarness.measure(rounds, perRound, warmup, b::cycle);
         System.out.printf(Locale.ROOT, "cycles/cpu-s median %.0f (min %.0f, max %.0f; %d episodes, checksum %s)%n",
-                median, sorted[0], sorted[rounds - 1], b.episodes, b.checksum);
+                r.median(), r.min(), r.max(), b.episodes, b.checksum);
     }
 }

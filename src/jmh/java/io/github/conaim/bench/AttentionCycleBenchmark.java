@@ -6,9 +6,6 @@ import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.MemoryObject;
 import io.github.conaim.core.Mind;
-import java.lang.management.ManagementFactory;
-import java.lang.management.ThreadMXBean;
-import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -76,36 +73,14 @@ public class AttentionCycleBenchmark {
      * @param args [rounds, default 10] [cycles per round, default 500000] [warm-up rounds, default 3]
      */
     public static void main(String[] args) {
-        ThreadMXBean threads = ManagementFactory.getThreadMXBean();
         int rounds = args.length > 0 ? Integer.parseInt(args[0]) : 10;
         int perRound = args.length > 1 ? Integer.parseInt(args[1]) : 500_000;
         int warmup = args.length > 2 ? Integer.parseInt(args[2]) : 3;
-        if (!threads.isCurrentThreadCpuTimeSupported()) {
-            throw new IllegalStateException("this JVM cannot measure thread CPU time");
-        }
         AttentionCycleBenchmark b = new AttentionCycleBenchmark();
         b.setUp();
-        double[] rates = new double[rounds];
-        long checksum = 0;
-        for (int r = -warmup; r < rounds; r++) {
-            long cpu0 = threads.getCurrentThreadCpuTime();
-            long wall0 = System.nanoTime();
-            for (int i = 0; i < perRound; i++) {
-                checksum += b.cycle();
-            }
-            long cpu = threads.getCurrentThreadCpuTime() - cpu0;
-            long wall = System.nanoTime() - wall0;
-            double rate = perRound / (cpu / 1e9);
-            System.out.printf(Locale.ROOT, "%s %d: %.0f cycles/cpu-s, %.0f cycles/wall-s%n",
-                    r < 0 ? "warm-up" : "round", r < 0 ? r + warmup : r, rate, perRound / (wall / 1e9));
-            if (r >= 0) {
-                rates[r] = rate;
-            }
-        }
-        double[] sorted = rates.clone();
-        Arrays.sort(sorted);
-        double median = rounds % 2 == 1 ? sorted[rounds / 2] : (sorted[rounds / 2 - 1] + sorted[rounds / 2]) / 2;
-        System.out.printf(Locale.ROOT, "cycles/cpu-s median %.0f (min %.0f, max %.0f; checksum %d)%n", median,
-                sorted[0], sorted[rounds - 1], checksum);
+        long[] checksum = {0};
+        CpuTimeHarness.Rates r = CpuTimeHarness.measure(rounds, perRound, warmup, () -> checksum[0] += b.cycle());
+        System.out.printf(Locale.ROOT, "cycles/cpu-s median %.0f (min %.0f, max %.0f; checksum %d)%n", r.median(),
+                r.min(), r.max(), checksum[0]);
     }
 }

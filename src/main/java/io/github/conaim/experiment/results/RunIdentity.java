@@ -115,12 +115,7 @@ public record RunIdentity(String slug, long seed, String scene, String sceneDige
     }
 
     private static String text(Path file, JsonNode root, String field) {
-        JsonNode n = root.get(field);
-        if (n == null || !n.isTextual()) {
-            throw new ResultsFormatException(file, "field '" + field + "' must be a string, got "
-                    + (n == null ? "nothing" : n.toString()));
-        }
-        return n.asText();
+        return SummaryJson.text(file, root, field);
     }
 
     /**

@@ -135,7 +135,8 @@ final class SummaryJson {
                 wall.asDouble(), totalCycles, resumed, cyclesRun);
     }
 
-    private static String text(Path file, JsonNode root, String field) {
+    /** @return the text field {@code field} of {@code root}, or a format error naming the file and the field */
+    static String text(Path file, JsonNode root, String field) {
         JsonNode n = root.get(field);
         if (n == null || !n.isTextual()) {
             throw new ResultsFormatException(file, "field '" + field + "' must be a string, got "
