@@ -365,15 +365,16 @@ public class MemoryContainer implements Memory {
      * @return the new memory's index
      */
     public int setI(Object info, Double evaluation) {
-        MemoryObject mo;
+        MemoryObject mo = new MemoryObject("", clock);
+        mo.setEvaluation(evaluation);
+        mo.setI(info); // before it is published: no reader ever sees it empty, and it has no observer yet
         int index;
         synchronized (this) {
             kept = null;
-            mo = newMemoryObject("");
-            mo.setEvaluation(evaluation);
+            last = mo;
             index = addLocked(mo);
         }
-        mo.setI(info); // observers are told outside the container's monitor
+        tellObservers(); // outside the container's monitor
         return index;
     }
 
@@ -447,6 +448,7 @@ public class MemoryContainer implements Memory {
     public int setI(Object info, double evaluation, String type) {
         Memory m = null;
         int index = -1;
+        boolean added = false;
         synchronized (this) {
             kept = null;
             for (int i = 0; i < memories.size() && m == null; i++) {
@@ -458,19 +460,32 @@ public class MemoryContainer implements Memory {
                 }
             }
             if (m == null) {
-                m = newMemoryObject(type);
-                index = addLocked(m);
+                // a new memory holds its information before it is published, so that no reader
+                // ever sees it empty; it has no observer until it is added
+                MemoryObject mo = new MemoryObject(type, clock);
+                mo.setEvaluation(evaluation);
+                mo.setI(info);
+                last = mo;
+                index = addLocked(mo);
+                m = mo;
+                added = true;
+            } else {
+                m.setEvaluation(evaluation);
             }
-            m.setEvaluation(evaluation);
         }
-        m.setI(info); // observers are told outside the container's monitor
+        if (added) {
+            tellObservers(); // outside the container's monitor
+        } else {
+            m.setI(info); // observers are told outside the container's monitor
+        }
         return index;
     }
 
-    private MemoryObject newMemoryObject(String memoryName) {
-        MemoryObject mo = new MemoryObject(memoryName, clock);
-        last = mo;
-        return mo;
+    /** Tells the container's observers of a write, as a memory's own write tells its observers. */
+    private void tellObservers() {
+        for (MemoryObserver o : observers) {
+            o.notifyCodelet();
+        }
     }
 
     /** @return the memory at {@code index}, or null for an index past the end (lenient mode) */
