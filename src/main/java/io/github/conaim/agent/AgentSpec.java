@@ -149,22 +149,28 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
     }
 
     /**
-     * The rewards of eq. 7.3 and §7.5 by kind of action; the step that collides earns
-     * {@code collision} instead. {@code novelty}, beyond the thesis, is added for each step that
-     * enters a cell not yet visited in the episode ({@link NoveltyReward}); 0 leaves it out.
+     * The rewards of eq. 7.3 and §7.5 by kind of action ({@link ActionRewards}, the reward function
+     * itself: the step that collides earns its collision reward instead), and {@code novelty},
+     * beyond the thesis, added for each step that enters a cell not yet visited in the episode
+     * ({@link NoveltyReward}); 0 leaves it out.
+     *
+     * @param actions eq. 7.3's four values
+     * @param novelty the novelty term per new cell
      */
-    public record Rewards(double forward, double turn, double doNothing, double collision, double novelty) {
+    public record Rewards(ActionRewards actions, double novelty) {
 
         /** SPEC §6: forward 1, any turn or rotation 0.5, do nothing 0, collision 0, no novelty term. */
-        public static final Rewards THESIS = new Rewards(ActionRewards.DEFAULT_FORWARD, ActionRewards.DEFAULT_TURN,
-                ActionRewards.DEFAULT_DO_NOTHING, ActionRewards.DEFAULT_COLLISION, 0.0);
+        public static final Rewards THESIS = new Rewards(ActionRewards.thesis(), 0.0);
 
+        /** @throws IllegalArgumentException if the novelty term is not finite (eq. 7.3's values check themselves) */
         public Rewards {
-            finite(forward, "forward reward");
-            finite(turn, "turn reward");
-            finite(doNothing, "do-nothing reward");
-            finite(collision, "collision reward");
+            java.util.Objects.requireNonNull(actions, "actions");
             finite(novelty, "novelty reward");
+        }
+
+        /** Eq. 7.3's rewards and a novelty term; each value is checked by {@link ActionRewards}. */
+        public Rewards(double forward, double turn, double doNothing, double collision, double novelty) {
+            this(new ActionRewards(forward, turn, doNothing, collision), novelty);
         }
 
         /** The rewards of eq. 7.3 without a novelty term. */
@@ -172,19 +178,39 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
             this(forward, turn, doNothing, collision, 0.0);
         }
 
+        /** @return the reward of move forward */
+        public double forward() {
+            return actions.forward();
+        }
+
+        /** @return the reward of any turn or rotation */
+        public double turn() {
+            return actions.turn();
+        }
+
+        /** @return the reward of do nothing */
+        public double doNothing() {
+            return actions.doNothing();
+        }
+
+        /** @return the reward of the step that ends in a collision */
+        public double collision() {
+            return actions.collision();
+        }
+
         /** @return a copy with another collision reward */
         public Rewards withCollision(double c) {
-            return new Rewards(forward, turn, doNothing, c, novelty);
+            return new Rewards(actions.collisionOf(c), novelty);
         }
 
         /** @return a copy with another novelty term (beyond the thesis) */
         public Rewards withNovelty(double n) {
-            return new Rewards(forward, turn, doNothing, collision, n);
+            return new Rewards(actions, n);
         }
 
         /** @return the reward of eq. 7.3 these values define, without the novelty term */
         public ActionRewards function() {
-            return new ActionRewards(forward, turn, doNothing, collision);
+            return actions;
         }
     }
 

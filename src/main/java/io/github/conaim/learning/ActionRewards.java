@@ -6,7 +6,7 @@ package io.github.conaim.learning;
  * the motion it declares. The step that ends in a collision earns the collision reward instead of its action's
  * (0 by default, a parameter).
  */
-public final class ActionRewards implements RewardFunction {
+public record ActionRewards(double forward, double turn, double doNothing, double collision) implements RewardFunction {
 
     /** SPEC §6. */
     public static final double DEFAULT_FORWARD = 1.0;
@@ -17,23 +17,18 @@ public final class ActionRewards implements RewardFunction {
     /** SPEC §6 [resolution]. */
     public static final double DEFAULT_COLLISION = 0.0;
 
-    private final double forward;
-    private final double turn;
-    private final double doNothing;
-    private final double collision;
-
     /**
      * @param forward   reward of move forward
      * @param turn      reward of any turn or rotation
      * @param doNothing reward of do nothing
      * @param collision reward of the step that ends in a collision, whatever its action
-     * @throws IllegalArgumentException if a value is not finite
+     * @throws IllegalArgumentException if a value is not finite, naming it
      */
-    public ActionRewards(double forward, double turn, double doNothing, double collision) {
-        this.forward = finite(forward, "forward");
-        this.turn = finite(turn, "turn");
-        this.doNothing = finite(doNothing, "doNothing");
-        this.collision = finite(collision, "collision");
+    public ActionRewards {
+        finite(forward, "forward");
+        finite(turn, "turn");
+        finite(doNothing, "do-nothing");
+        finite(collision, "collision");
     }
 
     /** @return the thesis rewards: 1, 0.5, 0, collision 0 */
@@ -44,6 +39,11 @@ public final class ActionRewards implements RewardFunction {
     /** @return the thesis rewards with another collision reward */
     public static ActionRewards withCollision(double collision) {
         return new ActionRewards(DEFAULT_FORWARD, DEFAULT_TURN, DEFAULT_DO_NOTHING, collision);
+    }
+
+    /** @return a copy with another collision reward */
+    public ActionRewards collisionOf(double c) {
+        return new ActionRewards(forward, turn, doNothing, c);
     }
 
     @Override
@@ -70,16 +70,9 @@ public final class ActionRewards implements RewardFunction {
         }
     }
 
-    private static double finite(double v, String name) {
+    private static void finite(double v, String name) {
         if (!Double.isFinite(v)) {
             throw new IllegalArgumentException(name + " reward must be finite, got " + v);
         }
-        return v;
-    }
-
-    @Override
-    public String toString() {
-        return "ActionRewards[forward=" + forward + ", turn=" + turn + ", doNothing=" + doNothing
-                + ", collision=" + collision + "]";
     }
 }

@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.Action;
+import io.github.conaim.learning.ActionRewards;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerSemantics;
@@ -50,5 +52,21 @@ class AgentSpecTest {
                 StateDiscretiser.SalienceScaling.MIN_MAX));
         assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Rotation(0, TargetLatch.EVERY_CYCLE));
         assertThrows(IllegalArgumentException.class, () -> new AgentSpec.Rewards(1, Double.NaN, 0, 0));
+    }
+
+    /** Eq. 7.3's four values have one type and one check: the spec's rewards hold the reward function itself. */
+    @Test
+    void theSpecsRewardsAreTheRewardFunctionAndANoveltyTerm() {
+        assertEquals(ActionRewards.thesis(), AgentSpec.Rewards.THESIS.function());
+        AgentSpec.Rewards r = new AgentSpec.Rewards(1, 0, -0.1, -50, 2);
+        assertEquals(new ActionRewards(1, 0, -0.1, -50), r.actions());
+        assertEquals(-50, r.function().reward(Action.MOVE_FORWARD, true));
+        assertEquals(-0.1, r.function().reward(Action.DO_NOTHING, false));
+        assertEquals(-10, r.withCollision(-10).collision());
+        assertEquals(2, r.withCollision(-10).novelty());
+        assertEquals("turn reward must be finite, got NaN", assertThrows(IllegalArgumentException.class,
+                () -> new AgentSpec.Rewards(1, Double.NaN, 0, 0)).getMessage());
+        assertEquals("novelty reward must be finite, got Infinity", assertThrows(IllegalArgumentException.class,
+                () -> new AgentSpec.Rewards(ActionRewards.thesis(), Double.POSITIVE_INFINITY)).getMessage());
     }
 }
