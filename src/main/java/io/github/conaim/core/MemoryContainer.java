@@ -370,9 +370,7 @@ public class MemoryContainer implements Memory {
         mo.setI(info); // before it is published: no reader ever sees it empty, and it has no observer yet
         int index;
         synchronized (this) {
-            kept = null;
-            last = mo;
-            index = addLocked(mo);
+            index = addLocked(mo); // forgets a kept choice and makes mo the last
         }
         tellObservers(); // outside the container's monitor
         return index;
@@ -465,7 +463,6 @@ public class MemoryContainer implements Memory {
                 MemoryObject mo = new MemoryObject(type, clock);
                 mo.setEvaluation(evaluation);
                 mo.setI(info);
-                last = mo;
                 index = addLocked(mo);
                 m = mo;
                 added = true;

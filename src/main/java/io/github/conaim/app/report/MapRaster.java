@@ -75,8 +75,8 @@ final class MapRaster {
     record Style(boolean centred, String what, String markLabel, double maxSeconds) {
     }
 
+    /** Draws {@code trace}; the callers have checked that plotting is available. */
     static void draw(String title, Trace trace, Style style, Path png) {
-        Plotting.require();
         if (trace.samples() < 1) {
             throw new IllegalArgumentException("a map plot needs at least one sample");
         }

@@ -51,9 +51,6 @@ public final class ValidationPlots {
     public static void map(String title, ValidationExperiment.Result result, MapKind kind, Path png) {
         Plotting.require();
         List<ValidationSample> trace = result.trace();
-        if (trace.isEmpty()) {
-            throw new IllegalArgumentException("a map plot needs at least one sample");
-        }
         int size = result.initialM().length;
         boolean centred = kind == MapKind.ATTENTIONAL;
         MapRaster.draw(title, new MapRaster.Trace(trace.size(), size, k -> trace.get(k).tMs(),
@@ -62,18 +59,6 @@ public final class ValidationPlots {
                         "the Braitenberg robot's direction (ground truth)", Double.POSITIVE_INFINITY), png);
     }
 
-    /** Seconds of the run in one strip of a map raster. */
-    static final double STRIP_S = MapRaster.STRIP_S;
-
-    /** f in [-1, 1]: blue, white at 0, red. */
-    static Color diverging(double f) {
-        return MapRaster.diverging(f);
-    }
-
-    /** f in [0, 1]: white to dark blue-green. */
-    static Color sequential(double f) {
-        return MapRaster.sequential(f);
-    }
 
     /** δ(Δ) of SPEC §5 at a real-valued Δ (the course's own method takes whole milliseconds). */
     private static double amplitude(ExponentialInhibitionOfReturn course, IorParameters ior, double d) {

@@ -170,7 +170,7 @@ final class SummaryJson {
             mode = StateMode.valueOf(modeText);
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(file, "field 'mode': unknown mode \"" + modeText
-                    + "\"; known: SALIENCE, SONAR, SALIENCE_SONAR");
+                    + "\"; known: " + java.util.Arrays.toString(StateMode.values()));
         }
         Configuration configuration;
         try {

@@ -250,11 +250,7 @@ class FuzzTest {
         try (Stream<Path> s = Files.list(cp)) {
             files = s.sorted().toList();
         }
-        Path victim = files.get(rnd.nextInt(files.size()));
-        byte[] b = Files.readAllBytes(victim);
-        String name = victim.getFileName().toString();
-        Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
-                : mutateBytes(rnd, b));
+        String name = mutateOne(rnd, files);
         Map<Path, String> before = hashes(cp);
         CliRun r = cli("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2", "--test-runs", "1",
                 "--config", smallConfig.toString(), "--out", out.toString(), "--resume", "--no-progress");
@@ -264,6 +260,20 @@ class FuzzTest {
         }
         assertUnchanged(before, cp, r);
         return exit2(r, name, "checkpoint");
+    }
+
+    /**
+     * Mutates one of {@code files}, chosen by {@code rnd}, as its kind asks: JSON, CSV, or raw bytes.
+     *
+     * @return the mutated file's name
+     */
+    private static String mutateOne(SplittableRandom rnd, List<Path> files) throws IOException {
+        Path victim = files.get(rnd.nextInt(files.size()));
+        byte[] b = Files.readAllBytes(victim);
+        String name = victim.getFileName().toString();
+        Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
+                : mutateBytes(rnd, b));
+        return name;
     }
 
     private static String results(SplittableRandom rnd, Path dir) throws IOException {
@@ -324,11 +334,7 @@ class FuzzTest {
         try (Stream<Path> s = Files.walk(in)) {
             files = s.filter(Files::isRegularFile).sorted().toList();
         }
-        Path victim = files.get(rnd.nextInt(files.size()));
-        byte[] b = Files.readAllBytes(victim);
-        String name = victim.getFileName().toString();
-        Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
-                : mutateBytes(rnd, b));
+        String name = mutateOne(rnd, files);
         Map<Path, String> before = hashes(in);
         Path md = dir.resolve("piaget.md");
         CliRun r = cli("piaget", "report", in.toString(), "--report", md.toString());
@@ -349,11 +355,7 @@ class FuzzTest {
         try (Stream<Path> s = Files.list(cp)) {
             files = s.sorted().toList();
         }
-        Path victim = files.get(rnd.nextInt(files.size()));
-        byte[] b = Files.readAllBytes(victim);
-        String name = victim.getFileName().toString();
-        Files.write(victim, name.endsWith(".json") ? mutateJson(rnd, b) : name.endsWith(".csv") ? mutateCsv(rnd, b)
-                : mutateBytes(rnd, b));
+        String name = mutateOne(rnd, files);
         Map<Path, String> before = hashes(in);
         Path png = dir.resolve("d.png");
         CliRun r = cli("demo", "EXP02", "--mode", "salience", "--seed", "3", "--results", in.toString(),
