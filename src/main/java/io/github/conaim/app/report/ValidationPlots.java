@@ -36,7 +36,7 @@ public final class ValidationPlots {
     }
 
     /**
-     * One map over the run as a raster: time left to right in strips of {@link #STRIP_S} s stacked
+     * One map over the run as a raster: time left to right in strips of {@link MapRaster#STRIP_S} s stacked
      * top to bottom, one row per index (0 at the top), each cell coloured by the map's value (the
      * attentional map on a diverging scale around M = 1: red excited, blue inhibited; the salience
      * map from white to dark). The winner of each cycle is marked by a black bar through the
