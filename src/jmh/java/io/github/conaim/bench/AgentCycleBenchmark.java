@@ -7,7 +7,7 @@ import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.run.EpisodeTracker;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.Seeds;
 import io.github.conaim.learning.LearnerCodelet;
@@ -103,7 +103,7 @@ public class AgentCycleBenchmark {
 
     /** Builds the body and the agent as {@code ExperimentRun.run} does and opens the first episode. */
     public void setUp() {
-        Configuration c = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+        Configuration c = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
         params = Profile.SPEC.config();
         body = SimOutsideCommunication.of(params.runScene(new SceneLoader().loadStandard(c.experiment().scene())));
         agent = LearningAgent.build(params.agentSpec(c), body, Seeds.derive(SEED, "learner", 0));

@@ -5,6 +5,7 @@ import io.github.conaim.behavior.HeadingController;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.core.Mind;
+import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionRewards;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
@@ -15,8 +16,11 @@ import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 
@@ -44,9 +48,12 @@ import java.util.Set;
  * @param senses        the senses, installed in this order: always sonar (the learner's state reads
  *                      it), and laser when {@code attentive}; names unique
  *                      ({@link Sense#defaults(boolean)}: the thesis's)
+ * @param behaviours    the behaviour of each action that is not one of the thesis's six, or that
+ *                      replaces a built-in one, by action name (a copy; none for the thesis's agents)
  */
 public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
-        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, List<Sense> senses) {
+        Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, List<Sense> senses,
+        Map<String, BehaviourFactory> behaviours) {
 
     /**
      * SPEC §1: one cognitive cycle is 100 ms of simulated time ({@link Mind#DEFAULT_CYCLE_PERIOD_MS}):
@@ -82,6 +89,21 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
         if (!attentive && actions.asList().stream().anyMatch(a -> a.needsWinner())) {
             throw new IllegalArgumentException("a non-attentive agent has no winner for the actions " + actions);
         }
+        behaviours = Collections.unmodifiableMap(new LinkedHashMap<>(behaviours));
+        for (String action : behaviours.keySet()) {
+            if (actions.indexOf(action) < 0) {
+                throw new IllegalArgumentException("a behaviour is given for " + action + ", which is not one of the"
+                        + " actions " + actions);
+            }
+        }
+    }
+
+    /**
+     * The agent with the thesis's behaviours, and one's own for none of its actions.
+     */
+    public AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionSet actions, Learner learner,
+            Rewards rewards, Wheels wheels, Rotation rotation, AttentionParameters attention, List<Sense> senses) {
+        this(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, senses, Map.of());
     }
 
     /**
@@ -102,32 +124,32 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
 
     /** @return a copy with another state encoder */
     public AgentSpec withEncoder(StateEncoder.Factory e) {
-        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, senses);
+        return new AgentSpec(attentive, e, actions, learner, rewards, wheels, rotation, attention, senses, behaviours);
     }
 
     /** @return a copy with another learner */
     public AgentSpec withLearner(Learner l) {
-        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, senses);
+        return new AgentSpec(attentive, encoder, actions, l, rewards, wheels, rotation, attention, senses, behaviours);
     }
 
     /** @return a copy with other rewards */
     public AgentSpec withRewards(Rewards r) {
-        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, senses);
+        return new AgentSpec(attentive, encoder, actions, learner, r, wheels, rotation, attention, senses, behaviours);
     }
 
     /** @return a copy with other wheel speeds */
     public AgentSpec withWheels(Wheels w) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, senses);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, w, rotation, attention, senses, behaviours);
     }
 
     /** @return a copy with another rotate controller or latch */
     public AgentSpec withRotation(Rotation r) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, senses);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, r, attention, senses, behaviours);
     }
 
     /** @return a copy with other attention parameters */
     public AgentSpec withAttention(AttentionParameters a) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, senses);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, a, senses, behaviours);
     }
 
     /**
@@ -135,7 +157,27 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      * @return a copy with these senses
      */
     public AgentSpec withSenses(List<Sense> list) {
-        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, list);
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, list,
+                behaviours);
+    }
+
+    /**
+     * @param action  one of the spec's actions
+     * @param factory makes its behaviour codelet
+     * @return a copy in which that action has this behaviour
+     */
+    public AgentSpec withBehaviour(Action action, BehaviourFactory factory) {
+        Map<String, BehaviourFactory> all = new LinkedHashMap<>(behaviours);
+        all.put(Objects.requireNonNull(action, "action").name(), Objects.requireNonNull(factory, "factory"));
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, senses, all);
+    }
+
+    /**
+     * @param all behaviours by action name
+     * @return a copy with these behaviours in place of the spec's
+     */
+    public AgentSpec withBehaviours(Map<String, BehaviourFactory> all) {
+        return new AgentSpec(attentive, encoder, actions, learner, rewards, wheels, rotation, attention, senses, all);
     }
 
     /**

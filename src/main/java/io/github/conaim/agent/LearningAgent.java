@@ -63,8 +63,8 @@ public final class LearningAgent implements EpisodicAgent {
 
     /**
      * Assembles an agent from its spec and the body it lives in. Every setting has a default:
-     * seed 0, the spec's rewards and senses, the thesis's behaviours, SPEC §5's inhibition of
-     * return.
+     * seed 0, the spec's rewards, senses and behaviours (the thesis's for the actions it gives none),
+     * SPEC §5's inhibition of return.
      */
     public static final class Builder {
         private AgentSpec spec;
@@ -100,7 +100,8 @@ public final class LearningAgent implements EpisodicAgent {
 
         /**
          * @param action  an action of the spec's set
-         * @param factory makes its behaviour codelet
+         * @param factory makes its behaviour codelet, in place of the spec's
+         *                ({@link AgentSpec#behaviours()}) or the thesis's
          * @return this builder
          */
         public Builder behaviour(Action action, BehaviourFactory factory) {
@@ -168,7 +169,9 @@ public final class LearningAgent implements EpisodicAgent {
         }
 
         private MindWiring.Assembly assembly() {
-            return new MindWiring.Assembly(spec, body, seed, rewards, Map.copyOf(behaviours), ior);
+            Map<String, BehaviourFactory> all = new HashMap<>(spec.behaviours());
+            all.putAll(behaviours);
+            return new MindWiring.Assembly(spec, body, seed, rewards, Map.copyOf(all), ior);
         }
 
         /**

@@ -13,7 +13,7 @@ import java.util.Locale;
  * @param experiment the experiment
  * @param mode       one of its state modes, or an encoder beyond the thesis it can run
  */
-public record Configuration(ExperimentId experiment, StateMode mode) {
+public record Configuration(Experiment experiment, StateMode mode) {
 
     /** @throws IllegalArgumentException if the experiment is not run with that mode */
     public Configuration {
@@ -33,7 +33,7 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
      * @return whether {@code mode} is an encoder beyond the thesis that {@code experiment} can run:
      *         every such encoder for an attentive experiment, those that need no attention for the others
      */
-    public static boolean beyondThesisFor(ExperimentId experiment, StateMode mode) {
+    public static boolean beyondThesisFor(Experiment experiment, StateMode mode) {
         return mode.beyondThesis() && (experiment.attentive() || !mode.needsAttention());
     }
 
@@ -45,7 +45,7 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
     /** @return every configuration, EXP01 to EXP06, modes in SPEC order */
     public static List<Configuration> all() {
         List<Configuration> out = new ArrayList<>();
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             for (StateMode m : e.modes()) {
                 out.add(new Configuration(e, m));
             }
@@ -60,7 +60,7 @@ public record Configuration(ExperimentId experiment, StateMode mode) {
      */
     public static List<Configuration> allWithBeyondThesis() {
         List<Configuration> out = new ArrayList<>();
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             for (StateMode m : e.modes()) {
                 out.add(new Configuration(e, m));
             }

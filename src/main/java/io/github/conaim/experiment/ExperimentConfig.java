@@ -664,7 +664,8 @@ public final class ExperimentConfig {
     }
 
     /**
-     * The agent these parameters describe for a configuration. Its mind steps the period of the
+     * The agent these parameters describe for a configuration: the experiment's senses, actions and
+     * behaviours, the configuration's state mode, these numbers. Its mind steps the period of the
      * body it is built on: for a run, the world of {@link #runScene}, {@link #cyclePeriodMs()}. Its
      * learner's exploration is {@link #epsilonStart()}, {@link #epsilonEnd()} and
      * {@link #testEpsilon()} ({@link AgentSpec.Exploration}); the number of training episodes is
@@ -674,7 +675,7 @@ public final class ExperimentConfig {
      * @throws IllegalArgumentException if a value is out of range
      */
     public AgentSpec agentSpec(Configuration configuration) {
-        ExperimentId exp = configuration.experiment();
+        Experiment exp = configuration.experiment();
         return new AgentSpec(exp.attentive(), configuration.mode(), exp.actions(),
                 new AgentSpec.Learner(learner, cstOptions(), alpha, gamma, tau, lambda, salienceScaling,
                         new AgentSpec.Exploration(epsilonStart, epsilonEnd, testEpsilon)),
@@ -682,7 +683,8 @@ public final class ExperimentConfig {
                 new AgentSpec.Wheels(forwardWheels(), turnLeftWheels(), turnRightWheels()),
                 new AgentSpec.Rotation(rotateMaxAngularSpeed, rotateLatch),
                 AttentionParameters.DEFAULTS.withDirectionScore(directionScore).withTopDown(topDownWeight > 0
-                        ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF));
+                        ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF),
+                exp.senses(), exp.behaviours());
     }
 
     /**

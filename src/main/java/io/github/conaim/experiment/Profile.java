@@ -126,7 +126,7 @@ public enum Profile {
     public List<Configuration> configurations(List<Configuration> base) {
         List<Configuration> out = new java.util.ArrayList<>(base);
         for (StateMode m : encodersBeyondThesis()) {
-            for (ExperimentId e : base.stream().map(Configuration::experiment).distinct().toList()) {
+            for (Experiment e : base.stream().map(Configuration::experiment).distinct().toList()) {
                 if (Configuration.beyondThesisFor(e, m)) {
                     out.add(new Configuration(e, m));
                 }

@@ -1,6 +1,6 @@
 /**
  * The thesis's experiments (SPEC §6–§7): what every part of a run shares. The six learning
- * experiments ({@link io.github.conaim.experiment.ExperimentId}, 14
+ * experiments ({@link io.github.conaim.experiment.Experiment}, 14
  * {@link io.github.conaim.experiment.Configuration}s), their parameters
  * ({@link io.github.conaim.experiment.ExperimentConfig}), the parameter profiles
  * ({@link io.github.conaim.experiment.Profile}) and the seed derivation

@@ -25,13 +25,13 @@ class ConfigurationTest {
         assertEquals(List.of("EXP01-sonar", "EXP02-salience", "EXP02-sonar", "EXP02-salience-sonar",
                 "EXP03-salience", "EXP03-sonar", "EXP03-salience-sonar", "EXP04-sonar", "EXP05-salience", "EXP05-sonar",
                 "EXP05-salience-sonar", "EXP06-salience", "EXP06-sonar", "EXP06-salience-sonar"), slugs);
-        assertEquals("EXP02-salience-sonar", new Configuration(ExperimentId.EXP02, StateMode.SALIENCE_SONAR).toString());
+        assertEquals("EXP02-salience-sonar", new Configuration(Experiment.EXP02, StateMode.SALIENCE_SONAR).toString());
     }
 
     @Test
     void aModeTheExperimentDoesNotUseIsRefused() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> new Configuration(ExperimentId.EXP01, StateMode.SALIENCE));
+                () -> new Configuration(Experiment.EXP01, StateMode.SALIENCE));
         assertEquals("EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", e.getMessage());
     }
 
@@ -48,30 +48,30 @@ class ConfigurationTest {
 
     @Test
     void experimentIdsParseAndUnknownOnesAreNamed() {
-        assertEquals(ExperimentId.EXP02, ExperimentId.parse("EXP02"));
-        assertEquals(ExperimentId.EXP02, ExperimentId.parse("exp2"));
-        assertEquals(ExperimentId.EXP06, ExperimentId.parse(" 6 "));
+        assertEquals(Experiment.EXP02, Experiment.parse("EXP02"));
+        assertEquals(Experiment.EXP02, Experiment.parse("exp2"));
+        assertEquals(Experiment.EXP06, Experiment.parse(" 6 "));
         for (String bad : List.of("EXP07", "0", "EXP", "x", "", "EXP-1")) {
-            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ExperimentId.parse(bad));
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> Experiment.parse(bad));
             assertEquals("unknown experiment '" + bad + "'; known: EXP01..EXP06", e.getMessage());
         }
     }
 
     @Test
     void experimentsHaveTheScenesAgentsAndActionsOfSpecSection7() {
-        for (ExperimentId e : List.of(ExperimentId.EXP01, ExperimentId.EXP02, ExperimentId.EXP03)) {
+        for (Experiment e : List.of(Experiment.EXP01, Experiment.EXP02, Experiment.EXP03)) {
             assertEquals("static", e.scene());
-            assertEquals(ExperimentId.EXP01, e.baseline());
+            assertEquals(Experiment.EXP01, e.baseline());
         }
-        for (ExperimentId e : List.of(ExperimentId.EXP04, ExperimentId.EXP05, ExperimentId.EXP06)) {
+        for (Experiment e : List.of(Experiment.EXP04, Experiment.EXP05, Experiment.EXP06)) {
             assertEquals("dynamic", e.scene());
-            assertEquals(ExperimentId.EXP04, e.baseline());
+            assertEquals(Experiment.EXP04, e.baseline());
         }
-        assertFalse(ExperimentId.EXP01.attentive());
-        assertTrue(ExperimentId.EXP05.attentive());
-        assertEquals(ActionSet.NON_ATTENTIVE, ExperimentId.EXP04.actions());
-        assertEquals(ActionSet.GO_TO_SALIENCE, ExperimentId.EXP05.actions());
-        assertEquals(ActionSet.KEEP_AWAY, ExperimentId.EXP03.actions());
+        assertFalse(Experiment.EXP01.attentive());
+        assertTrue(Experiment.EXP05.attentive());
+        assertEquals(ActionSet.NON_ATTENTIVE, Experiment.EXP04.actions());
+        assertEquals(ActionSet.GO_TO_SALIENCE, Experiment.EXP05.actions());
+        assertEquals(ActionSet.KEEP_AWAY, Experiment.EXP03.actions());
     }
 
     @Test

@@ -217,7 +217,7 @@ class ExperimentConfigTest {
         assertTrue(json.contains("\"salienceScaling\" : \"ABSOLUTE\""), json);
         assertEquals(c, ExperimentConfig.parse(json, "c.json"));
         // the typed spec gets the same constants
-        AgentSpec spec = c.agentSpec(new Configuration(ExperimentId.EXP02, StateMode.SALIENCE));
+        AgentSpec spec = c.agentSpec(new Configuration(Experiment.EXP02, StateMode.SALIENCE));
         assertEquals(DirectionScore.RARITY, spec.attention().features().directionScore());
         assertEquals(TargetLatch.ON_SELECTION_OR_NEW_WINNER, spec.rotation().latch());
         // overrides may name an enum as JSON would, or give the constant
@@ -228,7 +228,7 @@ class ExperimentConfigTest {
 
     @Test
     void theEpsilonsGoIntoTheSpecsExploration() {
-        Configuration c = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+        Configuration c = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
         assertEquals(AgentSpec.Exploration.THESIS, ExperimentConfig.defaults().agentSpec(c).learner().exploration());
         ExperimentConfig p = ExperimentConfig.builder().epsilonStart(0.7).epsilonEnd(0.15).testEpsilon(0.05).build();
         assertEquals(new AgentSpec.Exploration(0.7, 0.15, 0.05), p.agentSpec(c).learner().exploration());
@@ -277,7 +277,7 @@ class ExperimentConfigTest {
 
     @Test
     void theQTableMustFitInMemory() {
-        Configuration exp02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+        Configuration exp02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
         assertEquals(390_625L * 3 * 8, ExperimentConfig.defaults().tableBytes(exp02)); // 5^8 states × 3 actions × 8 B
         ExperimentConfig c = ExperimentConfig.builder().tau(20).build();
         String m = assertThrows(IllegalArgumentException.class, () -> c.requireMemory(List.of(exp02), 2)).getMessage();

@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
 /** The agent's behaviours take their wheel speeds and latch from the run's parameters. */
 class LearningAgentTest {
 
-    private static Map<Action, Codelet> behaviours(ExperimentId e, StateMode m, ExperimentConfig p) {
+    private static Map<Action, Codelet> behaviours(Experiment e, StateMode m, ExperimentConfig p) {
         SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard(e.scene()));
         LearningAgent agent = LearningAgent.build(p.agentSpec(new Configuration(e, m)), body, 1);
         Map<Action, Codelet> out = new HashMap<>();
@@ -36,12 +36,12 @@ class LearningAgentTest {
 
     @Test
     void theDefaultsAreTheSpecResolutions() {
-        Map<Action, Codelet> b = behaviours(ExperimentId.EXP01, StateMode.SONAR, ExperimentConfig.defaults());
+        Map<Action, Codelet> b = behaviours(Experiment.EXP01, StateMode.SONAR, ExperimentConfig.defaults());
         assertEquals(new WheelCommand(4, 4), ((FixedWheelsBehaviorCodelet) b.get(Action.MOVE_FORWARD)).getWheels());
         assertEquals(new WheelCommand(0, 2), ((FixedWheelsBehaviorCodelet) b.get(Action.TURN_LEFT)).getWheels());
         assertEquals(new WheelCommand(2, 0), ((FixedWheelsBehaviorCodelet) b.get(Action.TURN_RIGHT)).getWheels());
         assertEquals(new WheelCommand(0, 0), ((FixedWheelsBehaviorCodelet) b.get(Action.DO_NOTHING)).getWheels());
-        Map<Action, Codelet> r = behaviours(ExperimentId.EXP02, StateMode.SALIENCE, ExperimentConfig.defaults());
+        Map<Action, Codelet> r = behaviours(Experiment.EXP02, StateMode.SALIENCE, ExperimentConfig.defaults());
         assertEquals(TargetLatch.ON_SELECTION,
                 ((RotateBehaviorCodelet) r.get(Action.ROTATE_TOWARDS_WINNER)).getLatch());
     }
@@ -50,11 +50,11 @@ class LearningAgentTest {
     void wheelSpeedsAndLatchComeFromTheParameters() {
         ExperimentConfig p = ExperimentConfig.parse("{\"forwardWheels\": [3, 3], \"turnLeftWheels\": [-2, 2],"
                 + " \"turnRightWheels\": [2, -2], \"rotateLatch\": \"EVERY_CYCLE\"}", "test");
-        Map<Action, Codelet> b = behaviours(ExperimentId.EXP01, StateMode.SONAR, p);
+        Map<Action, Codelet> b = behaviours(Experiment.EXP01, StateMode.SONAR, p);
         assertEquals(new WheelCommand(3, 3), ((FixedWheelsBehaviorCodelet) b.get(Action.MOVE_FORWARD)).getWheels());
         assertEquals(new WheelCommand(-2, 2), ((FixedWheelsBehaviorCodelet) b.get(Action.TURN_LEFT)).getWheels());
         assertEquals(new WheelCommand(2, -2), ((FixedWheelsBehaviorCodelet) b.get(Action.TURN_RIGHT)).getWheels());
-        Map<Action, Codelet> r = behaviours(ExperimentId.EXP03, StateMode.SALIENCE, p);
+        Map<Action, Codelet> r = behaviours(Experiment.EXP03, StateMode.SALIENCE, p);
         assertEquals(TargetLatch.EVERY_CYCLE,
                 ((RotateBehaviorCodelet) r.get(Action.ROTATE_AWAY_FROM_WINNER)).getLatch());
     }

@@ -37,8 +37,8 @@ class SpecProfileReducedScaleTest {
 
     static final int EPISODES = 60;
     static final long[] SEEDS = {1, 2, 3, 4, 5};
-    static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
-    static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+    static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
+    static final Configuration EXP02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
 
     /** The runs of one configuration and seed. */
     record Runs(ExperimentRun.Output trained, List<EpisodeMetrics> replayed, List<EpisodeMetrics> untrained) {

@@ -1,6 +1,6 @@
 package io.github.conaim.app.cli;
 
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.learning.StateMode;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -18,7 +18,7 @@ final class Candidates {
         @Override
         public Iterator<String> iterator() {
             List<String> ids = new ArrayList<>();
-            for (ExperimentId id : ExperimentId.values()) {
+            for (Experiment id : Experiment.thesis()) {
                 ids.add(id.name());
             }
             return ids.iterator();

@@ -62,6 +62,13 @@ public final class ConaimCli implements Callable<Integer> {
     @CommandLine.Spec
     CommandSpec spec;
 
+    /** The experiments {@code run} and {@code sweep} know by name besides the definition files given them. */
+    final io.github.conaim.experiment.Experiments experiments;
+
+    private ConaimCli(io.github.conaim.experiment.Experiments experiments) {
+        this.experiments = experiments;
+    }
+
     @Override
     public Integer call() {
         return usageError(spec);
@@ -86,7 +93,24 @@ public final class ConaimCli implements Callable<Integer> {
 
     /** Builds the configured command line, shared by {@link #main} and the tests. */
     public static CommandLine commandLine() {
-        CommandLine cl = new CommandLine(new ConaimCli());
+        return commandLine(io.github.conaim.experiment.Experiments.thesis());
+    }
+
+    /**
+     * Builds the command line with a catalogue of experiments, for a program of one's own that
+     * runs experiments defined in Java through {@code run} and {@code sweep}:
+     *
+     * <pre>{@code
+     * public static void main(String[] args) {
+     *     System.exit(ConaimCli.commandLine(Experiments.thesis().with(myExperiment)).execute(args));
+     * }
+     * }</pre>
+     *
+     * @param catalogue the experiments known by name
+     * @return the command line
+     */
+    public static CommandLine commandLine(io.github.conaim.experiment.Experiments catalogue) {
+        CommandLine cl = new CommandLine(new ConaimCli(java.util.Objects.requireNonNull(catalogue, "catalogue")));
         cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setExecutionExceptionHandler(new CliExceptionHandler());
         cl.setParameterExceptionHandler(new CliExceptionHandler.BadArguments());

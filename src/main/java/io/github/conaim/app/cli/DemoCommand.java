@@ -5,7 +5,7 @@ import io.github.conaim.experiment.run.Checkpoint;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Profile;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.run.ExperimentRun;
 import io.github.conaim.experiment.run.GreedyDrive;
 import io.github.conaim.experiment.study.Job;
@@ -16,7 +16,6 @@ import io.github.conaim.sim.Overlay;
 import io.github.conaim.app.report.Figures;
 import io.github.conaim.sim.WorldRenderer;
 import io.github.conaim.sim.scene.Scene;
-import io.github.conaim.sim.scene.SceneLoader;
 import io.github.conaim.sim.view.SimulationWindow;
 import java.awt.GraphicsEnvironment;
 import java.awt.event.KeyEvent;
@@ -107,7 +106,7 @@ final class DemoCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        ExperimentId id = ExperimentId.parse(experiment);
+        Experiment id = Experiment.parse(experiment);
         Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();
@@ -117,7 +116,7 @@ final class DemoCommand implements Callable<Integer> {
             spec.commandLine().getErr().flush();
             return ConaimCli.EXIT_FAILURE;
         }
-        Scene scene = new SceneLoader().loadStandard(id.scene());
+        Scene scene = id.loadScene();
         if (png != null) {
             new PathGuard().inputFile("--config", config)
                     .inputFolder("--results", results, rel -> true).outputFile("--png", png);

@@ -4,12 +4,11 @@ import io.github.conaim.app.report.Plotting;
 import io.github.conaim.app.report.StateInformationReport;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.study.StateInformation;
 import io.github.conaim.experiment.study.StateProbe;
 import io.github.conaim.learning.StateMode;
-import io.github.conaim.sim.scene.SceneLoader;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -79,9 +78,9 @@ final class ProbeStateCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        ExperimentId e;
+        Experiment e;
         try {
-            e = ExperimentId.parse(experiment);
+            e = Experiment.parse(experiment);
         } catch (IllegalArgumentException x) {
             throw new InputException("--experiment: " + x.getMessage());
         }
@@ -106,7 +105,7 @@ final class ProbeStateCommand implements Callable<Integer> {
         }
         ExperimentConfig params = profile.config();
         Configuration c = new Configuration(e, StateMode.SALIENCE);
-        StateProbe probe = new StateProbe(c, params, new SceneLoader().loadStandard(e.scene()), policy, horizon);
+        StateProbe probe = new StateProbe(c, params, e.loadScene(), policy, horizon);
         List<Long> s = new ArrayList<>();
         for (int i = 0; i < seeds; i++) {
             s.add(firstSeed + i);

@@ -157,9 +157,10 @@ final class ReportCommand implements Callable<Integer> {
         Map<String, String> digests = new LinkedHashMap<>();
         for (ProfileComparison.RunSet s : sets) {
             for (io.github.conaim.experiment.results.StoredRun r : s.scan().runs()) {
-                String scene = r.result().configuration().experiment().scene();
+                io.github.conaim.experiment.Experiment e = r.result().configuration().experiment();
+                String scene = e.scene();
                 String digest = digests.computeIfAbsent(scene, n -> io.github.conaim.experiment.run.SceneDigest.of(
-                        new io.github.conaim.sim.scene.SceneLoader().loadStandard(n)));
+                        e.loadScene()));
                 Optional<String> m = io.github.conaim.experiment.results.RunIdentity.sceneMismatch(r.dir(), scene, digest);
                 if (m.isPresent()) {
                     throw new InputException(m.get() + "; the report draws today's scene, so report this run with"

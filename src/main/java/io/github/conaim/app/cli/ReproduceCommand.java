@@ -2,7 +2,7 @@ package io.github.conaim.app.cli;
 
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.study.Job;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.study.ProfileComparison;
@@ -274,9 +274,9 @@ final class ReproduceCommand implements Callable<Integer> {
         if (only == null || only.isEmpty()) {
             return Configuration.all();
         }
-        Set<ExperimentId> wanted = new LinkedHashSet<>();
+        Set<Experiment> wanted = new LinkedHashSet<>();
         for (String s : only) {
-            wanted.add(ExperimentId.parse(s));
+            wanted.add(Experiment.parse(s));
         }
         List<Configuration> out = new ArrayList<>();
         for (Configuration c : Configuration.all()) {

@@ -3,18 +3,21 @@ package io.github.conaim.app.cli;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
+import io.github.conaim.experiment.ExperimentJson;
 import io.github.conaim.experiment.study.Job;
 import io.github.conaim.experiment.study.Reproduction;
 import io.github.conaim.experiment.results.RunResult;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ParentCommand;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
@@ -26,8 +29,17 @@ import picocli.CommandLine.Model.CommandSpec;
 final class RunCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "EXPERIMENT", completionCandidates = Candidates.Experiments.class,
-            description = "${COMPLETION-CANDIDATES}.")
+            description = "${COMPLETION-CANDIDATES}, an experiment a --definition file defines, or a definition"
+                    + " file (FILE.json) itself.")
     String experiment;
+
+    @Option(names = "--definition", paramLabel = "FILE",
+            description = "A JSON file defining an experiment of one's own (repeatable); see"
+                    + " docs/reproduction-howto.md.")
+    List<Path> definitions = new ArrayList<>();
+
+    @ParentCommand
+    ConaimCli parent;
 
     @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
             description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
@@ -49,7 +61,7 @@ final class RunCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        ExperimentId id = ExperimentId.parse(experiment);
+        Experiment id = experiment(parent, definitions, experiment);
         Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
         if (seed < 0) {
             throw new IllegalArgumentException("--seed must not be negative, got " + seed);
@@ -75,6 +87,28 @@ final class RunCommand implements Callable<Integer> {
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /**
+     * @param parent      the command line, whose catalogue is searched, or null (the thesis's)
+     * @param definitions definition files to add to it
+     * @param name        an experiment's name, or a definition file ending in {@code .json}
+     * @return the experiment
+     * @throws IllegalArgumentException naming the file, field and value, or the known experiments
+     */
+    static Experiment experiment(ConaimCli parent, List<Path> definitions, String name) {
+        io.github.conaim.experiment.Experiments catalogue = parent == null
+                ? io.github.conaim.experiment.Experiments.thesis() : parent.experiments;
+        List<Experiment> own = new ArrayList<>();
+        for (Path d : definitions) {
+            own.add(ExperimentJson.read(d));
+        }
+        if (name.endsWith(".json")) {
+            Experiment e = ExperimentJson.read(Path.of(name));
+            own.add(e);
+            name = e.name();
+        }
+        return catalogue.with(own).parse(name);
     }
 
     /** One line: cycles, time, speed and the mean test count of each action. */

@@ -94,12 +94,16 @@ final class SweepCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @picocli.CommandLine.ParentCommand
+    ConaimCli parent;
+
     @Override
     public Integer call() throws InterruptedException {
         if (report != null && !listJobs && !status && analysis == Analysis.LEARNING_STUDY) {
             Plotting.require(); // before any run, not after the last
         }
-        SweepDesign design = SweepDesign.load(designFile);
+        SweepDesign design = SweepDesign.load(designFile,
+                parent == null ? io.github.conaim.experiment.Experiments.thesis() : parent.experiments);
         Sweep sweep = new Sweep(design, out);
         PrintWriter stdout = spec.commandLine().getOut();
         List<Sweep.TrainingJob> all = sweep.jobs();

@@ -13,7 +13,7 @@ import io.github.conaim.app.report.AcrossSeeds.Estimate;
 import io.github.conaim.app.report.ThesisTable.Cell;
 import io.github.conaim.app.report.ThesisTable.Row;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.IncompleteRun;
 import io.github.conaim.experiment.results.ResultsScan;
 import io.github.conaim.experiment.results.RunResult;
@@ -221,7 +221,7 @@ final class ReportMarkdown {
         line("### The salience mode turns towards the winner most");
         line();
         for (Row r : rows) {
-            if (r.experiment().agent() == ExperimentId.Agent.GO_TO_SALIENCE) {
+            if (r.experiment().agent() == Experiment.Agent.GO_TO_SALIENCE) {
                 line("- " + AgreementStatements.salienceMost(r));
             }
         }
@@ -246,10 +246,10 @@ final class ReportMarkdown {
 
     private void staticDynamic() {
         List<Configuration[]> pairs = new ArrayList<>();
-        pairs.add(new Configuration[] {new Configuration(ExperimentId.EXP01, StateMode.SONAR),
-            new Configuration(ExperimentId.EXP04, StateMode.SONAR)});
-        for (ExperimentId[] p : new ExperimentId[][] {{ExperimentId.EXP02, ExperimentId.EXP05},
-            {ExperimentId.EXP03, ExperimentId.EXP06}}) {
+        pairs.add(new Configuration[] {new Configuration(Experiment.EXP01, StateMode.SONAR),
+            new Configuration(Experiment.EXP04, StateMode.SONAR)});
+        for (Experiment[] p : new Experiment[][] {{Experiment.EXP02, Experiment.EXP05},
+            {Experiment.EXP03, Experiment.EXP06}}) {
             for (StateMode m : p[0].modes()) {
                 pairs.add(new Configuration[] {new Configuration(p[0], m), new Configuration(p[1], m)});
             }
@@ -295,7 +295,7 @@ final class ReportMarkdown {
 
     private void salienceVersusSonar() {
         boolean any = false;
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             if (!e.attentive()) {
                 continue;
             }
@@ -360,7 +360,7 @@ final class ReportMarkdown {
         line("Per configuration: each action's mean count over the test runs, then the mean test reward, steps "
                 + "and collision rate; all across seeds.");
         line();
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             List<ConfigurationSummary> of = summaries.values().stream()
                     .filter(s -> s.configuration().experiment() == e).toList();
             if (of.isEmpty()) {
@@ -410,7 +410,7 @@ final class ReportMarkdown {
                     + estimateShort(s.trainCollisionRate()) + " |");
         }
         line();
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             image(ReproductionReport.comparisonPlot(e), e + ": training reward of each mode and of the non-attentive "
                     + "agent of the scene");
         }

@@ -2,7 +2,7 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.ResultsFormatException;
 import io.github.conaim.experiment.results.ResultsScan;
 import io.github.conaim.experiment.results.ResultsStore;
@@ -82,7 +82,7 @@ public final class ReproductionReport {
         return c.slug() + "-attention.png";
     }
 
-    static String comparisonPlot(ExperimentId e) {
+    static String comparisonPlot(Experiment e) {
         return e + "-reward-modes.png";
     }
 
@@ -158,7 +158,7 @@ public final class ReproductionReport {
             }
         }
         progress.drawing(report, summaries.size(), summaries.size(), "the comparisons of state modes");
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             if (!e.attentive()) {
                 continue;
             }

@@ -1,7 +1,6 @@
 package io.github.conaim.app.report;
 
 import io.github.conaim.experiment.results.RunResult;
-import io.github.conaim.sim.scene.SceneLoader;
 import java.nio.file.Path;
 
 /**
@@ -18,7 +17,6 @@ public final class SceneTrajectoryRenderer implements TrajectoryRenderer {
 
     @Override
     public void render(RunResult run, Path png) {
-        String scene = run.configuration().experiment().scene();
-        XChartTrajectoryRenderer.draw(run, new SceneLoader().loadStandard(scene), png);
+        XChartTrajectoryRenderer.draw(run, run.configuration().experiment().loadScene(), png);
     }
 }

@@ -1,7 +1,7 @@
 package io.github.conaim.app.report;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.study.ProfileComparison;
 import io.github.conaim.experiment.study.ProfileComparison.Cell;
 import io.github.conaim.experiment.study.ProfileComparison.Provenance;
@@ -229,7 +229,7 @@ final class SummaryMarkdown {
             rule.append("---|---|");
         }
         md.append(head).append('\n').append(rule).append('\n');
-        for (ExperimentId row : ProfileComparison.ROWS) {
+        for (Experiment row : ProfileComparison.ROWS) {
             for (String column : ProfileComparison.COLUMNS) {
                 Cell first = scored.get(0).cell(row, column);
                 md.append("| ").append(row).append(" | ").append(ThesisMeasure.columnHeading(column));

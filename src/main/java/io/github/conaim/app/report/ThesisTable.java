@@ -2,7 +2,7 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.app.report.AcrossSeeds.Estimate;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.thesis.ThesisMeasure;
 import io.github.conaim.experiment.thesis.ThesisReference;
 import io.github.conaim.learning.Action;
@@ -21,8 +21,8 @@ import java.util.Optional;
 final class ThesisTable {
 
     /** Row order of SPEC §7. */
-    static final List<ExperimentId> ROWS = List.of(ExperimentId.EXP02, ExperimentId.EXP05, ExperimentId.EXP03,
-            ExperimentId.EXP06);
+    static final List<Experiment> ROWS = List.of(Experiment.EXP02, Experiment.EXP05, Experiment.EXP03,
+            Experiment.EXP06);
     /** Column order of SPEC §7. */
     static final List<String> COLUMNS = List.of(StateMode.SALIENCE.name(), StateMode.SONAR.name(),
             StateMode.SALIENCE_SONAR.name(), ThesisReference.NON_ATTENTIVE);
@@ -60,7 +60,7 @@ final class ThesisTable {
      * @param experiment the attentive experiment
      * @param cells      its cells in column order
      */
-    record Row(ExperimentId experiment, List<Cell> cells) {
+    record Row(Experiment experiment, List<Cell> cells) {
 
         /** @return e.g. {@code rotate towards winner} */
         String actionLabel() {
@@ -87,7 +87,7 @@ final class ThesisTable {
     /** @return the rows, with our estimates where {@code summaries} has the configuration */
     static List<Row> rows(Map<Configuration, ConfigurationSummary> summaries) {
         List<Row> rows = new ArrayList<>();
-        for (ExperimentId e : ROWS) {
+        for (Experiment e : ROWS) {
             List<Cell> cells = new ArrayList<>();
             for (String column : COLUMNS) {
                 Configuration c = column.equals(ThesisReference.NON_ATTENTIVE)

@@ -3,7 +3,9 @@ package io.github.conaim.experiment.results;
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
+import io.github.conaim.experiment.ExperimentJson;
+import io.github.conaim.experiment.Experiments;
 import io.github.conaim.experiment.run.AttentionSample;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.run.MetricsCsv;
@@ -56,6 +58,8 @@ public final class ResultsStore {
     public static final String SUMMARY = "summary.json";
     /** The run's parameters. */
     public static final String CONFIG = "config.json";
+    /** The definition of an experiment that is not the thesis's ({@link ExperimentJson}), in its runs' folders. */
+    public static final String EXPERIMENT = "experiment.json";
     /** Training metrics. */
     public static final String TRAIN = "train.csv";
     /** Test metrics. */
@@ -66,7 +70,7 @@ public final class ResultsStore {
     private static final String TRAJECTORY_HEADER = "t_ms,x,y,yaw";
     private static final Pattern TRAJECTORY_FILE = Pattern.compile("test-trajectory-(\\d+)\\.csv");
     private static final Pattern SEED_DIR = Pattern.compile("seed-(\\d{1,18})");
-    private static final Pattern SLUG = Pattern.compile("(EXP\\d\\d)-([a-z-]+)");
+    private static final Pattern SLUG = Pattern.compile("([A-Za-z][A-Za-z0-9_]*)-([a-z-]+)");
     private static final int SCAN_DEPTH = 8;
     private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(ResultsStore.class);
 
@@ -124,6 +128,9 @@ public final class ResultsStore {
                         + " for a run of " + run.slug() + " seed " + run.seed());
             }
             identity.write(dir);
+        }
+        if (!run.configuration().experiment().isThesis()) {
+            AtomicFiles.writeString(dir.resolve(EXPERIMENT), ExperimentJson.toJson(run.configuration().experiment()));
         }
         AtomicFiles.writeString(dir.resolve(CONFIG), run.config().toJson() + "\n");
         MetricsCsv.write(dir.resolve(TRAIN), run.actionNames(), run.train());
@@ -467,7 +474,7 @@ public final class ResultsStore {
                     continue;
                 }
                 Matcher seed = SEED_DIR.matcher(abs.getFileName().toString());
-                Optional<Configuration> c = parseSlug(abs.getParent().getFileName().toString());
+                Optional<Configuration> c = parseSlug(abs.getParent().getFileName().toString(), abs);
                 if (!seed.matches() || c.isEmpty()) {
                     continue;
                 }
@@ -527,17 +534,55 @@ public final class ResultsStore {
         return "no " + SUMMARY + " (the run did not finish); " + String.join("; ", parts);
     }
 
-    /** @return the configuration a folder name such as {@code EXP02-salience-sonar} names, if any */
+    /** @return the configuration of the thesis's a folder name such as {@code EXP02-salience-sonar} names, if any */
     public static Optional<Configuration> parseSlug(String name) {
+        return parseSlug(name, null);
+    }
+
+    /**
+     * @param name   a folder name such as {@code EXP02-salience-sonar}
+     * @param runDir a run folder under it, whose {@value #EXPERIMENT} defines an experiment that is
+     *               not the thesis's, or null
+     * @return the configuration it names, if any
+     * @throws ResultsFormatException naming the stored definition that cannot be read
+     */
+    public static Optional<Configuration> parseSlug(String name, Path runDir) {
         Matcher m = SLUG.matcher(name);
         if (!m.matches()) {
             return Optional.empty();
         }
-        try {
-            Configuration c = new Configuration(ExperimentId.valueOf(m.group(1)), Configuration.parseMode(m.group(2)));
-            return c.slug().equals(name) ? Optional.of(c) : Optional.empty();
-        } catch (IllegalArgumentException e) {
+        Optional<Experiment> e = experimentOf(m.group(1), runDir);
+        if (e.isEmpty()) {
             return Optional.empty();
         }
+        try {
+            Configuration c = new Configuration(e.get(), Configuration.parseMode(m.group(2)));
+            return c.slug().equals(name) ? Optional.of(c) : Optional.empty();
+        } catch (IllegalArgumentException bad) {
+            return Optional.empty();
+        }
+    }
+
+    /**
+     * @param name   an experiment's name
+     * @param runDir a run folder, or null
+     * @return the thesis's experiment of that name, or the one the folder's {@value #EXPERIMENT}
+     *         defines by that name
+     * @throws ResultsFormatException naming the stored definition that cannot be read
+     */
+    static Optional<Experiment> experimentOf(String name, Path runDir) {
+        Optional<Experiment> thesis = Experiments.thesis().find(name);
+        if (thesis.isPresent() || runDir == null || !Files.isRegularFile(runDir.resolve(EXPERIMENT))) {
+            return thesis;
+        }
+        Path file = runDir.resolve(EXPERIMENT);
+        Experiment stored;
+        try {
+            stored = ExperimentJson.readStored(file);
+        } catch (IllegalArgumentException x) {
+            throw new ResultsFormatException(file, x.getMessage().startsWith(file.toString())
+                    ? x.getMessage().substring(file.toString().length() + 2) : x.getMessage());
+        }
+        return stored.name().equals(name) ? Optional.of(stored) : Optional.empty();
     }
 }

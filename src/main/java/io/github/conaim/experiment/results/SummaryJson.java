@@ -7,7 +7,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.thesis.ThesisMeasure;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
@@ -117,7 +117,7 @@ final class SummaryJson {
                     + ResultsStore.FORMAT_VERSION + ", got " + version);
         }
         Configuration configuration = configuration(file, root);
-        ExperimentId experiment = configuration.experiment();
+        Experiment experiment = configuration.experiment();
         long seed = integer(file, root, "seed", 0, Long.MAX_VALUE);
         int episodes = (int) integer(file, root, "episodes", 0, Integer.MAX_VALUE);
         int testRuns = (int) integer(file, root, "testRuns", 0, Integer.MAX_VALUE);
@@ -157,13 +157,10 @@ final class SummaryJson {
     /** @return the configuration the summary names, its slug checked */
     private static Configuration configuration(Path file, JsonNode root) {
         String experimentText = text(file, root, "experiment");
-        ExperimentId experiment;
-        try {
-            experiment = ExperimentId.valueOf(experimentText);
-        } catch (IllegalArgumentException e) {
-            throw new ResultsFormatException(file, "field 'experiment': unknown experiment \"" + experimentText
-                    + "\"; known: EXP01..EXP06");
-        }
+        Experiment experiment = ResultsStore.experimentOf(experimentText, file.toAbsolutePath().getParent())
+                .orElseThrow(() -> new ResultsFormatException(file, "field 'experiment': unknown experiment \""
+                        + experimentText + "\"; known: EXP01..EXP06, or one defined in " + ResultsStore.EXPERIMENT
+                        + " beside it"));
         String modeText = text(file, root, "mode");
         StateMode mode;
         try {
@@ -187,7 +184,7 @@ final class SummaryJson {
     }
 
     /** @return the action names the summary lists, checked against the experiment's */
-    private static List<String> actions(Path file, JsonNode root, ExperimentId experiment) {
+    private static List<String> actions(Path file, JsonNode root, Experiment experiment) {
         JsonNode actionsNode = root.get("actions");
         if (actionsNode == null || !actionsNode.isArray()) {
             throw new ResultsFormatException(file, "field 'actions' must be an array of action names, got "

@@ -2,7 +2,7 @@ package io.github.conaim.experiment.study;
 
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.run.MetricsCsv;
@@ -263,10 +263,10 @@ public final class ConfirmatoryAnalysis {
     }
 
     private static Configuration[] thesisRow() {
-        return new Configuration[] {new Configuration(ExperimentId.EXP02, StateMode.SALIENCE),
-            new Configuration(ExperimentId.EXP02, StateMode.SONAR),
-            new Configuration(ExperimentId.EXP02, StateMode.SALIENCE_SONAR),
-            new Configuration(ExperimentId.EXP01, StateMode.SONAR)};
+        return new Configuration[] {new Configuration(Experiment.EXP02, StateMode.SALIENCE),
+            new Configuration(Experiment.EXP02, StateMode.SONAR),
+            new Configuration(Experiment.EXP02, StateMode.SALIENCE_SONAR),
+            new Configuration(Experiment.EXP01, StateMode.SONAR)};
     }
 
     private SettingResult score(SweepDesign.Setting s, SweepDesign.Setting t) {

@@ -1,7 +1,7 @@
 package io.github.conaim.experiment.study;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.results.ResultsScan;
 import io.github.conaim.experiment.results.RunResult;
@@ -47,8 +47,8 @@ import java.util.TreeSet;
 public final class ProfileComparison {
 
     /** The thesis table's rows. */
-    public static final List<ExperimentId> ROWS = List.of(ExperimentId.EXP02, ExperimentId.EXP05, ExperimentId.EXP03,
-            ExperimentId.EXP06);
+    public static final List<Experiment> ROWS = List.of(Experiment.EXP02, Experiment.EXP05, Experiment.EXP03,
+            Experiment.EXP06);
     /** The thesis table's columns: state mode names, then {@link ThesisReference#NON_ATTENTIVE}. */
     public static final List<String> COLUMNS = List.of(StateMode.SALIENCE.name(), StateMode.SONAR.name(),
             StateMode.SALIENCE_SONAR.name(), ThesisReference.NON_ATTENTIVE);
@@ -88,7 +88,7 @@ public final class ProfileComparison {
      * @param perSeed each seed's mean count over its test runs, in seed order
      * @param ci      their mean with its Student-t 95% interval (NaN without runs; no interval with one)
      */
-    public record Cell(ExperimentId row, String column, ThesisMeasure measure, List<Long> seeds, double[] perSeed,
+    public record Cell(Experiment row, String column, ThesisMeasure measure, List<Long> seeds, double[] perSeed,
             Statistics.Estimate ci) {
 
         /** Copies the arrays. */
@@ -214,7 +214,7 @@ public final class ProfileComparison {
         }
 
         /** @return the cell of {@code row} and {@code column} */
-        public Cell cell(ExperimentId row, String column) {
+        public Cell cell(Experiment row, String column) {
             return cells.stream().filter(c -> c.row() == row && c.column().equals(column)).findFirst()
                     .orElseThrow(() -> new IllegalArgumentException("no cell " + row + "/" + column));
         }
@@ -229,7 +229,7 @@ public final class ProfileComparison {
     }
 
     /** @return the configuration of a cell: the row's experiment in the column's mode, or the row's baseline */
-    public static Configuration configuration(ExperimentId row, String column) {
+    public static Configuration configuration(Experiment row, String column) {
         return column.equals(ThesisReference.NON_ATTENTIVE) ? new Configuration(row.baseline(), StateMode.SONAR)
                 : new Configuration(row, StateMode.valueOf(column));
     }
@@ -273,7 +273,7 @@ public final class ProfileComparison {
     public static Scored score(RunSet set) {
         var byConfiguration = set.scan().byConfiguration();
         List<Cell> cells = new ArrayList<>();
-        for (ExperimentId row : ROWS) {
+        for (Experiment row : ROWS) {
             for (String column : COLUMNS) {
                 Configuration c = configuration(row, column);
                 ThesisMeasure m = ThesisMeasure.of(c).orElseThrow(
@@ -335,7 +335,7 @@ public final class ProfileComparison {
         int measuredPairs = 0;
         double squares = 0;
         int measuredCells = 0;
-        for (ExperimentId row : ROWS) {
+        for (Experiment row : ROWS) {
             List<Cell> of = cells.stream().filter(c -> c.row() == row).toList();
             for (int i = 0; i < of.size(); i++) {
                 Cell a = of.get(i);

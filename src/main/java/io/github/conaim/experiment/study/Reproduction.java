@@ -10,7 +10,6 @@ import io.github.conaim.experiment.results.StoredIdentity;
 import io.github.conaim.experiment.run.Checkpoint;
 import io.github.conaim.experiment.run.ExperimentRun;
 import io.github.conaim.sim.scene.Scene;
-import io.github.conaim.sim.scene.SceneLoader;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -201,6 +200,6 @@ public final class Reproduction {
 
     private synchronized Scene scene(Job job) {
         return scenes.computeIfAbsent(job.configuration().experiment().scene(),
-                name -> new SceneLoader().loadStandard(name));
+                name -> job.configuration().experiment().loadScene());
     }
 }

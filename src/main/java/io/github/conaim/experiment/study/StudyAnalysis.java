@@ -2,7 +2,7 @@ package io.github.conaim.experiment.study;
 
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.run.MetricsCsv;
@@ -30,13 +30,13 @@ public final class StudyAnalysis {
     public static final double ALPHA = 0.05;
 
     /** The study's four configurations. */
-    public static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+    public static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
     /** EXP02 over the salience map. */
-    public static final Configuration SALIENCE = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+    public static final Configuration SALIENCE = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
     /** EXP02 over the sonars. */
-    public static final Configuration SONAR = new Configuration(ExperimentId.EXP02, StateMode.SONAR);
+    public static final Configuration SONAR = new Configuration(Experiment.EXP02, StateMode.SONAR);
     /** EXP02 over both. */
-    public static final Configuration BOTH = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE_SONAR);
+    public static final Configuration BOTH = new Configuration(Experiment.EXP02, StateMode.SALIENCE_SONAR);
 
     /** Scores of the test runs of one configuration in one setting, pooled over seeds. */
     public record Scores(Configuration configuration, double[] reward, double[] survival, double[] collided,

@@ -11,7 +11,6 @@ import io.github.conaim.experiment.results.StoredIdentity;
 import io.github.conaim.experiment.run.Checkpoint;
 import io.github.conaim.experiment.run.ExperimentRun;
 import io.github.conaim.sim.scene.Scene;
-import io.github.conaim.sim.scene.SceneLoader;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
@@ -415,6 +414,6 @@ public final class Sweep {
     }
 
     private synchronized Scene scene(Configuration c) {
-        return scenes.computeIfAbsent(c.experiment().scene(), name -> new SceneLoader().loadStandard(name));
+        return scenes.computeIfAbsent(c.experiment().scene(), name -> c.experiment().loadScene());
     }
 }

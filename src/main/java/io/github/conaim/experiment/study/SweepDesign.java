@@ -6,7 +6,8 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
+import io.github.conaim.experiment.Experiments;
 import io.github.conaim.experiment.Profile;
 import java.io.IOException;
 import java.nio.charset.MalformedInputException;
@@ -117,11 +118,24 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
     }
 
     /**
-     * Reads a design file.
+     * Reads a design file whose configurations are the thesis's experiments or those its
+     * {@code experiments} field defines.
      *
      * @throws IllegalArgumentException naming the file, the field and the value
      */
     public static SweepDesign load(Path file) {
+        return load(file, Experiments.thesis());
+    }
+
+    /**
+     * Reads a design file. Its configurations name experiments of the catalogue, or of the
+     * definition files ({@link io.github.conaim.experiment.ExperimentJson}) its {@code experiments}
+     * field lists, relative to the design's folder.
+     *
+     * @param catalogue the experiments known beside the design's own
+     * @throws IllegalArgumentException naming the file, the field and the value
+     */
+    public static SweepDesign load(Path file, Experiments catalogue) {
         String text;
         try {
             text = io.github.conaim.core.io.InputFiles.read(file, io.github.conaim.core.io.InputFiles.Kind.DESIGN);
@@ -133,7 +147,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
         }
-        return parse(text, file.toString());
+        return parse(text, file.toString(), catalogue, file.toAbsolutePath().getParent());
     }
 
     /**
@@ -143,6 +157,10 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
      * @throws IllegalArgumentException naming the source, the field and the value
      */
     public static SweepDesign parse(String text, String source) {
+        return parse(text, source, Experiments.thesis(), null);
+    }
+
+    private static SweepDesign parse(String text, String source, Experiments catalogue, Path folder) {
         JsonNode root;
         try {
             root = JSON.readTree(text);
@@ -155,8 +173,8 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         if (root == null || !root.isObject()) {
             throw new IllegalArgumentException(source + ": expected a JSON object (a design)");
         }
-        Set<String> known = Set.of("name", "profile", "base", "configurations", "seeds", "factors", "design",
-                "testFactors", "untrainedTwins");
+        Set<String> known = Set.of("name", "profile", "base", "experiments", "configurations", "seeds", "factors",
+                "design", "testFactors", "untrainedTwins");
         for (Iterator<String> it = root.fieldNames(); it.hasNext();) {
             String f = it.next();
             if (!known.contains(f)) {
@@ -177,7 +195,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         if (root.has("base")) {
             base = base.with(fields(root.get("base"), source, "base"), source + " (base)");
         }
-        List<Configuration> configurations = configurations(root, source);
+        List<Configuration> configurations = configurations(root, source, definitions(root, source, catalogue, folder));
         List<Long> seeds = seeds(root, source);
         List<Factor> factors = factors(root.path("factors"), source, "factors", false);
         List<Factor> testFactors = root.has("testFactors") ? factors(root.get("testFactors"), source, "testFactors", true)
@@ -211,7 +229,30 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
     }
 
     /** @return the design's configurations, at least one */
-    private static List<Configuration> configurations(JsonNode root, String source) {
+    /** @return the catalogue with the experiments the design's {@code experiments} field defines */
+    private static Experiments definitions(JsonNode root, String source, Experiments catalogue, Path folder) {
+        if (!root.has("experiments")) {
+            return catalogue;
+        }
+        JsonNode es = root.get("experiments");
+        if (!es.isArray()) {
+            throw new IllegalArgumentException(source + ": field 'experiments' must be an array of definition files,"
+                    + " got " + es);
+        }
+        List<io.github.conaim.experiment.Experiment> own = new ArrayList<>();
+        for (JsonNode e : es) {
+            requireText(e, source, "experiments");
+            Path file = folder == null ? Path.of(e.asText()) : folder.resolve(e.asText());
+            own.add(io.github.conaim.experiment.ExperimentJson.read(file));
+        }
+        try {
+            return catalogue.with(own);
+        } catch (IllegalArgumentException x) {
+            throw new IllegalArgumentException(source + ": field 'experiments': " + x.getMessage());
+        }
+    }
+
+    private static List<Configuration> configurations(JsonNode root, String source, Experiments catalogue) {
         List<Configuration> configurations = new ArrayList<>();
         JsonNode cs = require(root, "configurations", source);
         if (!cs.isArray() || cs.isEmpty()) {
@@ -220,7 +261,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         }
         for (JsonNode c : cs) {
             requireText(c, source, "configurations");
-            configurations.add(parseConfiguration(c.asText(), source));
+            configurations.add(parseConfiguration(c.asText(), source, catalogue));
         }
         return configurations;
     }
@@ -245,11 +286,11 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         return seeds;
     }
 
-    static Configuration parseConfiguration(String text, String source) {
+    static Configuration parseConfiguration(String text, String source, Experiments catalogue) {
         String t = text.trim();
         int dash = t.indexOf('-');
         try {
-            ExperimentId e = ExperimentId.parse(dash < 0 ? t : t.substring(0, dash));
+            Experiment e = catalogue.parse(dash < 0 ? t : t.substring(0, dash));
             return dash < 0 ? new Configuration(e, e.modes().get(0))
                     : new Configuration(e, Configuration.parseMode(t.substring(dash + 1)));
         } catch (IllegalArgumentException e) {

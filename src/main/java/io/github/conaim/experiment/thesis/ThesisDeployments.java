@@ -6,7 +6,7 @@ import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.core.Mind;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.validation.ValidationAgent;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.piaget.design.Deployment;
@@ -51,7 +51,7 @@ public final class ThesisDeployments implements DeploymentProvider {
         Map<String, Deployment> out = new LinkedHashMap<>();
         out.put(ThesisDesigns.VALIDATION, named("io.github.conaim.experiment.validation.ValidationAgent in scene 'validation'",
                 ThesisDeployments::validationMind));
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             StateMode mode = designMode(e);
             out.put(e.name(), named("io.github.conaim.agent.LearningAgent (" + e.name() + ", state mode " + mode
                     + ") in scene '" + e.scene() + "'", () -> learningMind(e, mode)));
@@ -60,7 +60,7 @@ public final class ThesisDeployments implements DeploymentProvider {
     }
 
     /** @return the state mode whose mind a design's course declares: SALIENCE_SONAR when attentive, else SONAR */
-    public static StateMode designMode(ExperimentId experiment) {
+    public static StateMode designMode(Experiment experiment) {
         return experiment.attentive() ? StateMode.SALIENCE_SONAR : StateMode.SONAR;
     }
 
@@ -76,8 +76,8 @@ public final class ThesisDeployments implements DeploymentProvider {
      * @param mode       one of its state modes
      * @return a new learning mind over a fresh world of the experiment's scene, default parameters
      */
-    public static Mind learningMind(ExperimentId experiment, StateMode mode) {
-        SimOutsideCommunication body = SimOutsideCommunication.of(new SceneLoader().loadStandard(experiment.scene()));
+    public static Mind learningMind(Experiment experiment, StateMode mode) {
+        SimOutsideCommunication body = SimOutsideCommunication.of(experiment.loadScene());
         return LearningAgent.build(ExperimentConfig.defaults().agentSpec(new Configuration(experiment, mode)), body, 0L).mind();
     }
 

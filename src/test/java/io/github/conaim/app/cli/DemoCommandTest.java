@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.run.ExperimentRun;
 import io.github.conaim.experiment.run.GreedyDrive;
 import io.github.conaim.experiment.results.RunResult;
@@ -32,7 +32,7 @@ class DemoCommandTest {
     @TempDir
     Path dir;
 
-    private static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+    private static final Configuration EXP02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
 
     @Test
     void withoutADisplayItSaysHowToRenderOffscreen() {

@@ -3,7 +3,7 @@ package io.github.conaim.app.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.study.Job;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.learning.StateMode;
@@ -15,9 +15,9 @@ import org.junit.jupiter.api.Test;
 
 class ProgressReporterTest {
 
-    private static final Job A = new Job(new Configuration(ExperimentId.EXP01, StateMode.SONAR), 1);
-    private static final Job B = new Job(new Configuration(ExperimentId.EXP01, StateMode.SONAR), 2);
-    private static final Job C = new Job(new Configuration(ExperimentId.EXP01, StateMode.SONAR), 3);
+    private static final Job A = new Job(new Configuration(Experiment.EXP01, StateMode.SONAR), 1);
+    private static final Job B = new Job(new Configuration(Experiment.EXP01, StateMode.SONAR), 2);
+    private static final Job C = new Job(new Configuration(Experiment.EXP01, StateMode.SONAR), 3);
 
     @Test
     void theBarCountsEpisodesAndTestRunsApartWithTheMeanRecentTrainingRewardInEightyColumns() {

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.RunResult;
 import io.github.conaim.experiment.run.TimedPose;
 import io.github.conaim.experiment.results.ResultsStore;
@@ -21,7 +21,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 class ReportCommandTest {
 
-    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+    private static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
 
     @TempDir
     Path dir;

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.ResultsFormatException;
 import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.experiment.results.RunIdentity;
@@ -75,7 +75,7 @@ class RunFolderIdentityTest {
     @Test
     void aRunFolderRecordsTheSceneBesideItsUnchangedFiles() throws IOException {
         RunIdentity id = RunIdentity.read(run).orElseThrow();
-        String scene = ExperimentId.EXP01.scene();
+        String scene = Experiment.EXP01.scene();
         assertEquals(new RunIdentity("EXP01-sonar", 1, scene, SceneDigest.of(new SceneLoader().loadStandard(scene))),
                 id);
         assertEquals(id.toJson(), Files.readString(run.resolve(RunIdentity.FILE)));
@@ -93,7 +93,7 @@ class RunFolderIdentityTest {
         String now = RunIdentity.read(run).orElseThrow().sceneDigest();
         Files.writeString(file, Files.readString(file).replace(now, OTHER_DIGEST));
         Map<Path, byte[]> before = files();
-        String scene = ExperimentId.EXP01.scene();
+        String scene = Experiment.EXP01.scene();
         String line = file + ": the run was made on another scene (field 'sceneDigest': stored " + OTHER_DIGEST
                 + " (scene " + scene + "), now " + now + " (scene " + scene + "))";
 

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.RunResult;
 import io.github.conaim.experiment.results.SyntheticRuns;
 import io.github.conaim.experiment.run.AttentionSample;
@@ -28,8 +28,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 class PlotsTest {
 
-    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
-    private static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+    private static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
+    private static final Configuration EXP02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
 
     @TempDir
     Path dir;

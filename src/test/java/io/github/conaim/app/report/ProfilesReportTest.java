@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.experiment.study.ProfileComparison;
 import io.github.conaim.experiment.study.ProfileComparison.RunSet;
@@ -51,13 +51,13 @@ class ProfilesReportTest {
     private static final double[] GOOD = {140, 100, 60, 40, 90, 70, 50, 10, 50, 30, 20, 40, 80, 60, 4, 10};
 
     private static final Map<Configuration, Integer> GOOD_COUNT = new LinkedHashMap<>();
-    private static final Configuration SAL = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
-    private static final Configuration SON = new Configuration(ExperimentId.EXP02, StateMode.SONAR);
-    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+    private static final Configuration SAL = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
+    private static final Configuration SON = new Configuration(Experiment.EXP02, StateMode.SONAR);
+    private static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
 
     static {
         int[][] rows = {{140, 100, 60}, {90, 70, 50}, {50, 30, 20}, {80, 60, 4}};
-        ExperimentId[] ids = {ExperimentId.EXP02, ExperimentId.EXP05, ExperimentId.EXP03, ExperimentId.EXP06};
+        Experiment[] ids = {Experiment.EXP02, Experiment.EXP05, Experiment.EXP03, Experiment.EXP06};
         StateMode[] modes = {StateMode.SALIENCE, StateMode.SONAR, StateMode.SALIENCE_SONAR};
         for (int r = 0; r < 4; r++) {
             for (int m = 0; m < 3; m++) {
@@ -65,7 +65,7 @@ class ProfilesReportTest {
             }
         }
         GOOD_COUNT.put(EXP01, 40);
-        GOOD_COUNT.put(new Configuration(ExperimentId.EXP04, StateMode.SONAR), 10);
+        GOOD_COUNT.put(new Configuration(Experiment.EXP04, StateMode.SONAR), 10);
     }
 
     /** Test run k of a run: forward 100, the counted action(s) {@code measure}, do nothing 2. */
@@ -157,7 +157,7 @@ class ProfilesReportTest {
         assertEquals(List.of(g), ProfileComparison.closest(List.of(s, g)));
 
         // the cell EXP02 Salience: seeds 110, 140, 170; mean 140, sd 30, t(2) = 4.3027: ± 74.525
-        ProfileComparison.Cell cell = g.cell(ExperimentId.EXP02, StateMode.SALIENCE.name());
+        ProfileComparison.Cell cell = g.cell(Experiment.EXP02, StateMode.SALIENCE.name());
         assertEquals(List.of(1L, 2L, 3L), cell.seeds());
         assertEquals(List.of(110.0, 140.0, 170.0), java.util.Arrays.stream(cell.perSeed()).boxed().toList());
         assertEquals(140, cell.mean(), 1e-12);

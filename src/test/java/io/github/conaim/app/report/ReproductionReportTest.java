@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.ResultsScan;
 import io.github.conaim.experiment.results.ResultsStore;
 import io.github.conaim.experiment.results.RunResult;
@@ -29,11 +29,11 @@ import org.junit.jupiter.api.io.TempDir;
 
 class ReproductionReportTest {
 
-    private static final Configuration SAL = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
-    private static final Configuration SON = new Configuration(ExperimentId.EXP02, StateMode.SONAR);
-    private static final Configuration SAL_SON = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE_SONAR);
-    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
-    private static final Configuration EXP04 = new Configuration(ExperimentId.EXP04, StateMode.SONAR);
+    private static final Configuration SAL = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
+    private static final Configuration SON = new Configuration(Experiment.EXP02, StateMode.SONAR);
+    private static final Configuration SAL_SON = new Configuration(Experiment.EXP02, StateMode.SALIENCE_SONAR);
+    private static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
+    private static final Configuration EXP04 = new Configuration(Experiment.EXP04, StateMode.SONAR);
 
     @TempDir
     Path dir;

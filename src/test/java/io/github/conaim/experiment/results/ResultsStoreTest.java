@@ -9,7 +9,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.RunResult;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
@@ -27,8 +27,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 class ResultsStoreTest {
 
-    static final Configuration SALIENCE = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
-    static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+    static final Configuration SALIENCE = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
+    static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
     /** Test runs of EXP02: forward, rotate towards the winner, do nothing. */
     static final int[][] COUNTS = {{100, 50, 5}, {120, 40, 3}, {90, 60, 9}};
 
@@ -262,7 +262,7 @@ class ResultsStoreTest {
                 .map(r -> r.result().slug() + "/" + r.result().seed()).toList());
         assertEquals(1, scan.incomplete().size());
         IncompleteRun inc = scan.incomplete().get(0);
-        assertEquals(new Configuration(ExperimentId.EXP03, StateMode.SONAR), inc.configuration());
+        assertEquals(new Configuration(Experiment.EXP03, StateMode.SONAR), inc.configuration());
         assertEquals(7, inc.seed());
         assertTrue(inc.reason().contains("files: train.csv"), inc.reason());
         assertEquals(2, scan.byConfiguration().get(SALIENCE).size());

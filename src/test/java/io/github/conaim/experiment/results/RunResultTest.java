@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.run.AttentionSample;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.run.ExperimentRun;
@@ -18,8 +18,8 @@ import org.junit.jupiter.api.Test;
 
 class RunResultTest {
 
-    private static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
-    private static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
+    private static final Configuration EXP02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
+    private static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
 
     private static EpisodeMetrics row(String phase, int episode, int... counts) {
         int steps = 0;

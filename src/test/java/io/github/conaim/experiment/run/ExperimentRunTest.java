@@ -9,7 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
@@ -22,8 +22,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 public class ExperimentRunTest {
 
-    public static final Configuration EXP01 = new Configuration(ExperimentId.EXP01, StateMode.SONAR);
-    public static final Configuration EXP02 = new Configuration(ExperimentId.EXP02, StateMode.SALIENCE);
+    public static final Configuration EXP01 = new Configuration(Experiment.EXP01, StateMode.SONAR);
+    public static final Configuration EXP02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
     static final Scene STATIC = new SceneLoader().loadStandard("static");
 
     @TempDir

@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.stats.Statistics;
 import io.github.conaim.learning.StateMode;
 import java.io.IOException;
@@ -44,8 +44,8 @@ class ReducedScaleReproductionTest {
     @BeforeAll
     static void run() throws Exception {
         out = Files.createTempDirectory("conaim-reduced");
-        attentive = cell("attentive", new Configuration(ExperimentId.EXP02, StateMode.FOCUS_WINNER_CLEARANCE));
-        thesis = cell("thesis", new Configuration(ExperimentId.EXP02, StateMode.SALIENCE));
+        attentive = cell("attentive", new Configuration(Experiment.EXP02, StateMode.FOCUS_WINNER_CLEARANCE));
+        thesis = cell("thesis", new Configuration(Experiment.EXP02, StateMode.SALIENCE));
     }
 
     private static ConfirmatoryAnalysis.Cell cell(String profile, Configuration c) throws InterruptedException {

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.experiment.Configuration;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.Profile;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sim.scene.SceneLoader;
@@ -28,7 +28,7 @@ class StateProbeTest {
 
     @BeforeAll
     static void probe() {
-        StateProbe p = new StateProbe(new Configuration(ExperimentId.EXP02, StateMode.SALIENCE), Profile.SPEC.config(),
+        StateProbe p = new StateProbe(new Configuration(Experiment.EXP02, StateMode.SALIENCE), Profile.SPEC.config(),
                 new SceneLoader().loadStandard("static"), StateProbe.Policy.STICKY, 5);
         StateProbe.Report r = p.run(List.of(1L), 60, 30);
         bySeed1 = r.rows().stream().collect(Collectors.toMap(row -> row.probed().name(), row -> row.perSeed().get(0)));
@@ -65,7 +65,7 @@ class StateProbeTest {
     @Test
     void aNonAttentiveConfigurationIsRefused() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new StateProbe(
-                new Configuration(ExperimentId.EXP01, StateMode.SONAR_NEAREST), Profile.SPEC.config(),
+                new Configuration(Experiment.EXP01, StateMode.SONAR_NEAREST), Profile.SPEC.config(),
                 new SceneLoader().loadStandard("static"), StateProbe.Policy.STICKY, 5));
         assertEquals("EXP01-sonar-nearest has no attention pathway to probe", e.getMessage());
     }

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.core.Mind;
-import io.github.conaim.experiment.ExperimentId;
+import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.validation.ValidationAgent;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.piaget.PiagetCatalog;
@@ -40,7 +40,7 @@ class ThesisDeploymentsTest {
 
     @Test
     void theOtherStateModesDifferFromTheCourseByTheOneReadTheyLack() {
-        for (ExperimentId e : ExperimentId.values()) {
+        for (Experiment e : Experiment.thesis()) {
             if (!e.attentive()) {
                 continue;
             }
@@ -53,10 +53,10 @@ class ThesisDeploymentsTest {
             assertEquals(List.of("codelet 'StateDiscretiser' reads [SALIENCE_MAP] in the course but not in the mind"),
                     compare(d, e, StateMode.SONAR), e.name());
         }
-        assertEquals(StateMode.SONAR, ThesisDeployments.designMode(ExperimentId.EXP04));
+        assertEquals(StateMode.SONAR, ThesisDeployments.designMode(Experiment.EXP04));
     }
 
-    private static List<String> compare(ExperimentDesign d, ExperimentId e, StateMode mode) {
+    private static List<String> compare(ExperimentDesign d, Experiment e, StateMode mode) {
         Mind mind = ThesisDeployments.learningMind(e, mode);
         return CourseComparison.compare(d.course(), MindGraph.of(mind)).differences();
     }
