@@ -174,6 +174,9 @@ final class MindWiring {
         if (reads.contains(StateEncoder.Input.WINNER)) {
             stateCodelet.addInput(attention.getWinnerMemory());
         }
+        for (String sense : encoder.senses()) {
+            stateCodelet.addSenseInput(sense, senses.of(sense).reading());
+        }
         stateCodelet.addOutput(state);
         mind.insertCodelet(stateCodelet, CyclePhase.LEARNING);
         return state;

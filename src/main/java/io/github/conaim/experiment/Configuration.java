@@ -6,9 +6,10 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * An experiment and a state mode: one of the 14 configurations of SPEC §7, or an experiment with an
- * encoder beyond the thesis ({@link StateMode#beyondThesis()}) that it can run: any for an attentive
- * experiment, the sonar-only ones for EXP01 and EXP04.
+ * An experiment and a state mode: one of the 14 configurations of SPEC §7, an experiment with an
+ * encoder beyond the thesis ({@link StateMode#beyondThesis()}) that it can run (any for an attentive
+ * experiment, the sonar-only ones for EXP01 and EXP04), or an experiment of one's own in one of its
+ * modes or those encoders.
  *
  * @param experiment the experiment
  * @param mode       one of its state modes, or an encoder beyond the thesis it can run
@@ -30,16 +31,17 @@ public record Configuration(Experiment experiment, StateMode mode) {
     }
 
     /**
-     * @return whether {@code mode} is an encoder beyond the thesis that {@code experiment} can run:
-     *         every such encoder for an attentive experiment, those that need no attention for the others
+     * @return whether {@code mode} is an encoder beyond the thesis that {@code experiment} can run
+     *         besides its own modes: every such encoder for an attentive experiment, those that need
+     *         no attention for the others
      */
     public static boolean beyondThesisFor(Experiment experiment, StateMode mode) {
         return mode.beyondThesis() && (experiment.attentive() || !mode.needsAttention());
     }
 
-    /** @return whether the configuration is one of the thesis's 14 */
+    /** @return whether the configuration is one of the thesis's 14: a thesis experiment in one of its modes */
     public boolean thesis() {
-        return !mode.beyondThesis();
+        return experiment.isThesis() && !mode.beyondThesis();
     }
 
     /** @return every configuration, EXP01 to EXP06, modes in SPEC order */
@@ -71,6 +73,18 @@ public record Configuration(Experiment experiment, StateMode mode) {
             }
         }
         return out;
+    }
+
+    /**
+     * @return the order of results and reports: the thesis's experiments' configurations as
+     *         {@link #allWithBeyondThesis()} lists them, then those of one's own experiments by slug
+     */
+    public static java.util.Comparator<Configuration> order() {
+        List<Configuration> known = allWithBeyondThesis();
+        return java.util.Comparator.comparingInt((Configuration c) -> {
+            int i = known.indexOf(c);
+            return i < 0 ? Integer.MAX_VALUE : i;
+        }).thenComparing(Configuration::slug);
     }
 
     /** @return e.g. {@code EXP02-salience} */

@@ -137,7 +137,7 @@ public final class ExperimentJson {
         if (root.has("senses")) {
             List<Sense> senses = new ArrayList<>();
             for (String s : texts(root, "senses", source)) {
-                senses.add(sense(s, source));
+                senses.add(stored && !BUILT_IN_SENSES.contains(s) ? new StoredSense(s) : sense(s, source));
             }
             b.senses(senses);
         }
@@ -201,6 +201,27 @@ public final class ExperimentJson {
 
     /** An action of one's own as its run stored it: its name, motion and need of the winner. */
     private record StoredAction(String name, Motion motion, boolean needsWinner) implements Action {
+    }
+
+    private static final Set<String> BUILT_IN_SENSES = Set.of("sonar", "laser", "touch", "hearing");
+
+    /** A sense of one's own as its run stored it: its name alone, which cannot be installed again. */
+    private record StoredSense(String name) implements Sense {
+        @Override
+        public Class<?> capability() {
+            return Object.class;
+        }
+
+        @Override
+        public Class<?> readingType() {
+            return Object.class;
+        }
+
+        @Override
+        public Installed install(io.github.conaim.core.Mind mind, Object body) {
+            throw new UnsupportedOperationException("the sense " + name + " was read from a run's stored definition,"
+                    + " which names it only; run its experiment from its Java definition");
+        }
     }
 
     private static Sense sense(String name, String source) {

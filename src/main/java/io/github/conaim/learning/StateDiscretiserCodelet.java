@@ -5,6 +5,8 @@ import io.github.conaim.core.Memory;
 import io.github.conaim.robot.codelets.GetSonarCodelet;
 import io.github.conaim.sensory.TimedMap;
 import java.util.EnumSet;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import java.util.function.Function;
@@ -43,6 +45,7 @@ public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Rea
     private double[] salienceNow;
     private double[] sonarNow;
     private int winnerNow = -1;
+    private final Map<String, Memory> senseMemories = new LinkedHashMap<>();
 
     /**
      * @param discretiser the state function of eq. 7.1
@@ -80,6 +83,23 @@ public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Rea
     /** @param name the name of the input memory holding the winner's index */
     public void setWinnerMemoryName(String name) {
         this.winnerName = Objects.requireNonNull(name, "name");
+    }
+
+    /**
+     * Gives the encoder a sense's reading memory, which it reads through {@link #sense(String)};
+     * the memory becomes an input of this codelet.
+     *
+     * @param sense  the sense's name, one of the encoder's {@link StateEncoder#senses()}
+     * @param memory the memory the sense's SENSING codelet fills
+     * @throws IllegalArgumentException if the encoder does not read that sense
+     */
+    public void addSenseInput(String sense, Memory memory) {
+        if (!encoder.senses().contains(sense)) {
+            throw new IllegalArgumentException("the encoder " + encoder + " reads the senses " + encoder.senses()
+                    + ", not " + sense);
+        }
+        senseMemories.put(sense, Objects.requireNonNull(memory, "memory"));
+        addInput(memory);
     }
 
     /** @param reader turns the salience memory's information into the 8 salience values */
@@ -127,6 +147,12 @@ public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Rea
         }
         if (inputs.contains(StateEncoder.Input.WINNER)) {
             winner = requireInput(named(winnerName, "winner", "setWinnerMemoryName"));
+        }
+        for (String s : encoder.senses()) {
+            if (!senseMemories.containsKey(s)) {
+                throw new IllegalStateException("codelet '" + getName() + "': the encoder reads the sense " + s
+                        + " but was given no memory for it: call addSenseInput");
+            }
         }
         state = requireOutput(LearnerCodelet.STATE_MEMORY);
     }
@@ -180,6 +206,25 @@ public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Rea
     @Override
     public int winner() {
         return winnerNow;
+    }
+
+    /**
+     * @return the current value of a sense's reading memory (during {@link #proc()})
+     * @throws IllegalArgumentException if the encoder does not read that sense
+     * @throws IllegalStateException    if the memory holds no value yet
+     */
+    @Override
+    public Object sense(String name) {
+        Memory m = senseMemories.get(name);
+        if (m == null) {
+            throw new IllegalArgumentException("the encoder " + encoder + " reads the senses " + encoder.senses()
+                    + ", not " + name);
+        }
+        Object info = m.getI();
+        if (info == null) {
+            throw new IllegalStateException("codelet '" + getName() + "': memory '" + m.getName() + "' holds no value yet");
+        }
+        return info;
     }
 
     private int readWinner(Memory m) {

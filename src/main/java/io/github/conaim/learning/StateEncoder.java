@@ -11,7 +11,8 @@ import java.util.Set;
  * <p>Built in ({@link StateMode}): the thesis's encoders of eq. 7.1 ({@link StateDiscretiser}:
  * salience, min–max or absolute levels; sonar; salience + sonar) and attentional encoders beyond
  * the thesis ({@link FocusEncoder}: the focus of attention crossed with what avoiding needs). An
- * encoder of one's own implements this interface and reaches an agent through a {@link Factory}
+ * encoder of one's own implements this interface (it may read any of the agent's senses by name,
+ * {@link #senses()}) and reaches an agent through a {@link Factory}
  * given to {@code AgentSpec}:
  *
  * <pre>{@code
@@ -49,6 +50,16 @@ public interface StateEncoder {
 
         /** @return the winner's index, or −1 (only meaningful when {@link Input#WINNER} was asked for) */
         int winner();
+
+        /**
+         * @param name a sense's name the encoder asked for ({@link StateEncoder#senses()})
+         * @return the current value of the sense's reading memory (for the built-in touch sense a
+         *         {@code robot.BumperReading}, for hearing a {@code double[]}), not to be changed
+         * @throws IllegalArgumentException if the encoder did not ask for that sense
+         */
+        default Object sense(String name) {
+            throw new IllegalArgumentException("the encoder did not ask for the sense " + name);
+        }
     }
 
     /**
@@ -104,6 +115,15 @@ public interface StateEncoder {
 
     /** @return the inputs {@link #encode} reads */
     Set<Input> inputs();
+
+    /**
+     * @return the names of the agent's senses whose readings {@link #encode} reads through
+     *         {@link Readings#sense(String)} (none by default); building the agent fails, naming
+     *         the sense, when the agent lacks one
+     */
+    default Set<String> senses() {
+        return Set.of();
+    }
 
     /** @return the number of states: {@link #encode} returns values in [0, stateCount) */
     int stateCount();

@@ -9,7 +9,7 @@ import java.util.Map;
 /**
  * The runs found under one or more result folders.
  *
- * @param runs       complete runs, in {@link Configuration#allWithBeyondThesis()} order then by seed
+ * @param runs       complete runs, in {@link Configuration#order()} then by seed
  * @param incomplete folders of runs that did not finish, in the same order
  */
 public record ResultsScan(List<StoredRun> runs, List<IncompleteRun> incomplete) {
@@ -20,20 +20,14 @@ public record ResultsScan(List<StoredRun> runs, List<IncompleteRun> incomplete) 
         incomplete = List.copyOf(incomplete);
     }
 
-    /** @return the complete runs grouped by configuration, in {@link Configuration#allWithBeyondThesis()} order */
+    /** @return the complete runs grouped by configuration, in {@link Configuration#order()} */
     public Map<Configuration, List<StoredRun>> byConfiguration() {
-        Map<Configuration, List<StoredRun>> out = new LinkedHashMap<>();
-        for (Configuration c : Configuration.allWithBeyondThesis()) {
-            List<StoredRun> of = new ArrayList<>();
-            for (StoredRun r : runs) {
-                if (r.result().configuration().equals(c)) {
-                    of.add(r);
-                }
-            }
-            if (!of.isEmpty()) {
-                out.put(c, List.copyOf(of));
-            }
+        Map<Configuration, List<StoredRun>> grouped = new java.util.TreeMap<>(Configuration.order());
+        for (StoredRun r : runs) {
+            grouped.computeIfAbsent(r.result().configuration(), c -> new ArrayList<>()).add(r);
         }
+        Map<Configuration, List<StoredRun>> out = new LinkedHashMap<>();
+        grouped.forEach((c, of) -> out.put(c, List.copyOf(of)));
         return out;
     }
 }

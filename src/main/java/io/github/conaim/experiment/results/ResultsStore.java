@@ -511,10 +511,10 @@ public final class ResultsStore {
                         describeIncomplete(e.getValue())));
             }
         }
-        List<Configuration> order = Configuration.allWithBeyondThesis();
-        runs.sort(Comparator.comparingInt((StoredRun r) -> order.indexOf(r.result().configuration()))
+        Comparator<Configuration> order = Configuration.order();
+        runs.sort(Comparator.comparing((StoredRun r) -> r.result().configuration(), order)
                 .thenComparingLong(r -> r.result().seed()));
-        incomplete.sort(Comparator.comparingInt((IncompleteRun r) -> order.indexOf(r.configuration()))
+        incomplete.sort(Comparator.comparing(IncompleteRun::configuration, order)
                 .thenComparingLong(IncompleteRun::seed));
         return new ResultsScan(runs, incomplete);
     }

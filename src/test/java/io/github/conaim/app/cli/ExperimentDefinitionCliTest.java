@@ -1,0 +1,109 @@
+package io.github.conaim.app.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** A user's experiment defined in JSON runs through {@code run} and {@code sweep}, with no library edit. */
+class ExperimentDefinitionCliTest {
+
+    @TempDir
+    Path dir;
+
+    private static final String TOUCHY = """
+            {"name": "TOUCH01", "scene": "static", "modes": ["sonar-nearest"], "senses": ["sonar", "touch"],
+             "baseline": "EXP01"}
+            """;
+
+    private Path definition(String name, String text) throws IOException {
+        Path f = dir.resolve(name);
+        Files.writeString(f, text);
+        return f;
+    }
+
+    private Path small() throws IOException {
+        return definition("small.json", "{\"maxActions\": 20, \"testMaxActions\": 15}");
+    }
+
+    @Test
+    void aDefinitionFileRunsByItsPathOrByNameWithDefinition() throws IOException {
+        Path touchy = definition("touchy.json", TOUCHY);
+        String before = Files.readString(touchy);
+        Path out = dir.resolve("out");
+        CliRun byPath = CliRun.of("run", touchy.toString(), "--episodes", "2", "--test-runs", "1", "--config",
+                small().toString(), "--out", out.toString(), "--no-progress");
+        assertEquals(0, byPath.exit(), byPath.err());
+        Path run = out.resolve("TOUCH01-sonar-nearest/seed-1");
+        assertTrue(Files.isRegularFile(run.resolve("summary.json")));
+        String stored = Files.readString(run.resolve("experiment.json"));
+        assertTrue(stored.contains("\"touch\"") && stored.contains("\"baseline\" : \"EXP01\""), stored);
+        assertEquals(before, Files.readString(touchy), "the definition is never changed");
+
+        CliRun byName = CliRun.of("run", "TOUCH01", "--definition", touchy.toString(), "--mode", "sonar-sectors",
+                "--episodes", "2", "--test-runs", "1", "--config", small().toString(), "--out", out.toString(),
+                "--no-progress");
+        assertEquals(0, byName.exit(), byName.err());
+        assertTrue(Files.isRegularFile(out.resolve("TOUCH01-sonar-sectors/seed-1/summary.json")));
+
+        CliRun report = CliRun.of("report", out.toString(), "--report", dir.resolve("r.md").toString(),
+                "--no-progress");
+        assertEquals(0, report.exit(), report.err());
+        String md = Files.readString(dir.resolve("r.md"));
+        assertTrue(md.contains("TOUCH01-sonar-nearest") && md.contains("TOUCH01-sonar-sectors"), md);
+    }
+
+    @Test
+    void aSweepDesignRunsTheExperimentsItsDefinitionsDefine() throws IOException {
+        definition("touchy.json", TOUCHY);
+        Path design = definition("design.json", """
+                {"name": "own", "base": {"episodes": 2, "maxActions": 20, "testRuns": 1, "testMaxActions": 15},
+                 "experiments": ["touchy.json"], "configurations": ["TOUCH01", "EXP01-sonar"], "seeds": [1],
+                 "factors": [{"name": "collision", "levels": {"a": {"rewardCollision": 0}, "b": {"rewardCollision": -1}}}]}
+                """);
+        Path out = dir.resolve("sweep");
+        CliRun r = CliRun.of("sweep", design.toString(), "--out", out.toString(), "--jobs", "1");
+        assertEquals(0, r.exit(), r.err());
+        try (var s = Files.walk(out)) {
+            long own = s.filter(p -> p.endsWith("summary.json") && p.toString().contains("TOUCH01-sonar-nearest"))
+                    .count();
+            assertEquals(2, own, "one run per level of the factor");
+        }
+    }
+
+    @Test
+    void aBadDefinitionIsOneLineNamingTheFileAndField() throws IOException {
+        String[][] cases = {
+            {"{\"name\": \"X1\", \"sense\": [\"sonar\"]}", "unknown field 'sense'"},
+            {"{\"name\": \"X-1\"}", "field 'name'", "'X-1'"},
+            {"{\"name\": \"X1\", \"senses\": [\"sonar\", \"smell\"]}", "field 'senses'", "unknown sense 'smell'"},
+            {"{\"name\": \"X1\", \"actions\": [\"JUMP\"]}", "field 'actions'", "unknown action 'JUMP'"},
+            {"{\"name\": \"X1\", \"modes\": [\"salience\"]}", "mode SALIENCE needs the attention pathway"},
+            {"{\"name\": \"X1\", \"attentive\": \"yes\"}", "field 'attentive' must be true or false"},
+            {"{\"name\": \"EXP01\"}", "two experiments are named EXP01"},
+            {"{\"name\": \"X1\", \"baseline\": \"EXP02\"}", "the baseline EXP02 is attentive"},
+            {"{\"name\": \"X1\", \"senses\": [\"laser\"]}", "lack sonar"},
+            {"{\"name\": \"X1\", \"scene\": \"nowhere.json\"}", "nowhere.json"},
+        };
+        int k = 0;
+        for (String[] c : cases) {
+            Path f = definition("bad" + k++ + ".json", c[0]);
+            CliRun r = CliRun.of("run", f.toString(), "--episodes", "1", "--test-runs", "0", "--out",
+                    dir.resolve("never").toString(), "--no-progress");
+            assertEquals(2, r.exit(), c[0] + ": " + r.err() + r.out());
+            String e = r.err().strip();
+            assertFalse(e.contains("\n"), e);
+            assertFalse(e.matches("(?s).*(Exception|\\bat io\\.).*"), e);
+            for (int i = 1; i < c.length; i++) {
+                assertTrue(e.contains(c[i]), "'" + c[i] + "' in: " + e);
+            }
+            assertEquals(c[0], Files.readString(f), "the input is unchanged");
+        }
+        assertFalse(Files.exists(dir.resolve("never/X1-sonar/seed-1/summary.json")));
+    }
+}
