@@ -38,9 +38,14 @@ class ArchitectureExampleTest {
     void theCustomBodyAndRewardRunEpisodesOfExp02sMind() throws Exception {
         String doc = Files.readString(Path.of("docs", "architecture.md"));
         Matcher m = JAVA_BLOCK.matcher(doc);
-        assertTrue(m.find(), "docs/architecture.md has a java block");
-        String code = m.group(1);
-        assertTrue(!m.find(), "docs/architecture.md has one java block");
+        List<String> examples = new ArrayList<>();
+        while (m.find()) {
+            if (m.group(1).contains("public class PointRobotInASquare")) {
+                examples.add(m.group(1));
+            }
+        }
+        assertEquals(1, examples.size(), "docs/architecture.md has one java block of the example");
+        String code = examples.get(0);
         assertTrue(code.contains("implements SimulatedBody") && code.contains("new StateEncoder()") && code.contains("LearningAgent.builder(spec, body)") && code.contains(".behaviour(")
                 && code.contains("Episode.run("), code);
         Path src = Files.createDirectories(classes.resolve("src")).resolve("PointRobotInASquare.java");

@@ -78,7 +78,12 @@ public final class ExperimentJson {
      * @throws IllegalArgumentException one line naming the file, the field and the value
      */
     public static Experiment readStored(Path file) {
-        return parse(ExperimentConfigJson.read(file), file.toString(), null, true);
+        return parseStored(ExperimentConfigJson.read(file), file.toString());
+    }
+
+    /** @see #readStored(Path) */
+    static Experiment parseStored(String text, String source) {
+        return parse(text, source, null, true);
     }
 
     /**

@@ -2,6 +2,7 @@ package io.github.conaim.agent;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
@@ -68,5 +69,21 @@ class AgentSpecTest {
                 () -> new AgentSpec.Rewards(1, Double.NaN, 0, 0)).getMessage());
         assertEquals("novelty reward must be finite, got Infinity", assertThrows(IllegalArgumentException.class,
                 () -> new AgentSpec.Rewards(ActionRewards.thesis(), Double.POSITIVE_INFINITY)).getMessage());
+    }
+
+    @Test
+    void aBehaviourIsForOneOfTheSpecsActions() {
+        AgentSpec spec = AgentSpec.thesis(false, io.github.conaim.learning.StateMode.SONAR,
+                io.github.conaim.learning.ActionSet.NON_ATTENTIVE);
+        BehaviourFactory f = (s, senses) -> new io.github.conaim.behavior.FixedWheelsBehaviorCodelet(
+                io.github.conaim.learning.Action.MOVE_FORWARD, new io.github.conaim.behavior.WheelCommand(1, 1));
+        AgentSpec with = spec.withBehaviour(io.github.conaim.learning.Action.MOVE_FORWARD, f);
+        assertEquals(java.util.Set.of("MOVE_FORWARD"), with.behaviours().keySet());
+        assertTrue(spec.behaviours().isEmpty(), "withBehaviour returns a copy");
+        assertEquals(with.behaviours(), with.withLearner(AgentSpec.Learner.THESIS).behaviours(),
+                "every copy keeps the behaviours");
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> spec.withBehaviour(io.github.conaim.learning.Action.ROTATE_TOWARDS_WINNER, f));
+        assertTrue(e.getMessage().contains("a behaviour is given for ROTATE_TOWARDS_WINNER"), e.getMessage());
     }
 }

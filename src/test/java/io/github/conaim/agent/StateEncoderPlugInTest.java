@@ -11,6 +11,7 @@ import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.learning.RewardFunction;
 import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
+import io.github.conaim.robot.BumperReading;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.sim.SimOutsideCommunication;
 import io.github.conaim.sim.scene.Scene;
@@ -67,6 +68,58 @@ class StateEncoderPlugInTest {
         } while (!r.done());
         assertEquals(nearest(o.sonar()), o.state());
         assertTrue(steps > 5);
+    }
+
+    /** Whether any bumper segment touches: an encoder that reads a sense by name. */
+    private static final StateEncoder.Factory TOUCHING = shape -> new StateEncoder() {
+        @Override
+        public Set<Input> inputs() {
+            return Set.of();
+        }
+
+        @Override
+        public Set<String> senses() {
+            return Set.of("touch");
+        }
+
+        @Override
+        public int stateCount() {
+            return 2;
+        }
+
+        @Override
+        public int encode(Readings r) {
+            for (boolean c : ((BumperReading) r.sense("touch")).inContact()) {
+                if (c) {
+                    return 1;
+                }
+            }
+            return 0;
+        }
+    };
+
+    @Test
+    void anEncoderReadsASenseByName() {
+        AgentSpec spec = AgentSpec.thesis(false, TOUCHING, ActionSet.NON_ATTENTIVE).withSenses(new Sense.Touch());
+        Environment env = LearningAgent.builder(spec, SimOutsideCommunication.of(STATIC)).buildEnvironment(500);
+        assertEquals(2, env.stateCount());
+        assertEquals(0, env.reset(3L).observation().state(), "no contact at a start pose");
+        Environment.StepResult r;
+        int steps = 0;
+        do {
+            r = env.step(Action.MOVE_FORWARD);
+            steps++;
+            if (!r.done()) {
+                assertEquals(0, r.observation().state(), "step " + steps);
+            }
+        } while (!r.done());
+        assertTrue(r.terminated() && r.info().collided(), "driving ahead ends at a wall");
+        assertEquals(1, r.observation().state(), "the bumper touches at the collision");
+
+        AgentSpec without = AgentSpec.thesis(false, TOUCHING, ActionSet.NON_ATTENTIVE);
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> LearningAgent.build(without, SimOutsideCommunication.of(STATIC), 1L));
+        assertTrue(e.getMessage().contains("no sense touch"), e.getMessage());
     }
 
     @Test
