@@ -3,7 +3,6 @@ package io.github.conaim.learning;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Objects;
 import java.util.Set;
 
@@ -58,28 +57,6 @@ public final class ActionSet {
      */
     public static ActionSet of(List<? extends Action> actions) {
         return of(Objects.requireNonNull(actions, "actions").toArray(new Action[0]));
-    }
-
-    /**
-     * @param experimentId "EXP01" … "EXP06", case-insensitive
-     * @return the experiment's action set (SPEC §7)
-     * @throws IllegalArgumentException naming the id if it is not one of them
-     */
-    public static ActionSet forExperiment(String experimentId) {
-        String id = Objects.requireNonNull(experimentId, "experimentId").trim().toUpperCase(Locale.ROOT);
-        switch (id) {
-            case "EXP01":
-            case "EXP04":
-                return NON_ATTENTIVE;
-            case "EXP02":
-            case "EXP05":
-                return GO_TO_SALIENCE;
-            case "EXP03":
-            case "EXP06":
-                return KEEP_AWAY;
-            default:
-                throw new IllegalArgumentException("unknown experiment '" + experimentId + "': expected EXP01 … EXP06");
-        }
     }
 
     /** @return the number of actions */

@@ -2,7 +2,6 @@ package io.github.conaim.learning;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
-import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -12,17 +11,14 @@ import org.junit.jupiter.api.Test;
 class ActionSetTest {
 
     @Test
-    void experimentsHaveTheActionsOfSpecSection7() {
+    void theThreeSetsAreThoseOfSpecSection7() {
         List<Action> nonAttentive = List.of(Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT, Action.DO_NOTHING);
         List<Action> towards = List.of(Action.MOVE_FORWARD, Action.ROTATE_TOWARDS_WINNER, Action.DO_NOTHING);
         List<Action> away = List.of(Action.MOVE_FORWARD, Action.ROTATE_AWAY_FROM_WINNER, Action.DO_NOTHING);
-        assertEquals(nonAttentive, ActionSet.forExperiment("EXP01").asList());
-        assertEquals(nonAttentive, ActionSet.forExperiment("exp04").asList());
-        assertEquals(towards, ActionSet.forExperiment("EXP02").asList());
-        assertEquals(towards, ActionSet.forExperiment("EXP05").asList());
-        assertEquals(away, ActionSet.forExperiment("EXP03").asList());
-        assertEquals(away, ActionSet.forExperiment("EXP06").asList());
-        assertSame(ActionSet.GO_TO_SALIENCE, ActionSet.forExperiment("EXP02"));
+        assertEquals(nonAttentive, ActionSet.NON_ATTENTIVE.asList());
+        assertEquals(towards, ActionSet.GO_TO_SALIENCE.asList());
+        assertEquals(away, ActionSet.KEEP_AWAY.asList());
+        assertEquals(ActionSet.of(towards), ActionSet.GO_TO_SALIENCE, "sets of the same actions are equal");
     }
 
     @Test
@@ -37,11 +33,9 @@ class ActionSetTest {
     }
 
     @Test
-    void badSetsAndUnknownExperiments() {
+    void badSets() {
         assertThrows(IllegalArgumentException.class, () -> ActionSet.of());
         assertThrows(IllegalArgumentException.class, () -> ActionSet.of(Action.DO_NOTHING, Action.DO_NOTHING));
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ActionSet.forExperiment("EXP07"));
-        assertTrue(e.getMessage().contains("EXP07"));
     }
 
     @Test

@@ -53,8 +53,16 @@ final class DemoCommand implements Callable<Integer> {
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "EXPERIMENT", defaultValue = "EXP02",
             completionCandidates = Candidates.Experiments.class,
-            description = "${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}).")
+            description = "${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}), an experiment a --definition file"
+                    + " defines, or a definition file (FILE.json) itself.")
     String experiment;
+
+    @Option(names = "--definition", paramLabel = "FILE",
+            description = "A JSON file defining an experiment of one's own (repeatable).")
+    java.util.List<java.nio.file.Path> definitions = new java.util.ArrayList<>();
+
+    @picocli.CommandLine.ParentCommand
+    ConaimCli parent;
 
     @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
             description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
@@ -106,7 +114,7 @@ final class DemoCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        Experiment id = Experiment.parse(experiment);
+        Experiment id = RunCommand.experiment(parent, definitions, experiment);
         Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();

@@ -51,7 +51,7 @@ public final class ExperimentRun {
     /**
      * @param configuration the experiment and state mode
      * @param params        the parameters
-     * @param scene         the scene, usually {@code configuration.experiment().scene()} loaded; its
+     * @param scene         the scene, usually {@code configuration.experiment().loadScene()}; its
      *                      world steps {@code params.cyclePeriodMs()} per cycle
      *                      (see {@link ExperimentConfig#runScene})
      * @param seed          the run's seed

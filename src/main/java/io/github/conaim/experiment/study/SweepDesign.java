@@ -40,7 +40,12 @@ import java.util.Set;
  *  "untrainedTwins": true}
  * }</pre>
  *
- * Design types: {@code full} (every combination, the first factor varying fastest),
+ * The configurations name the thesis's experiments, or experiments of one's own that the
+ * {@code experiments} field defines: a list of definition files
+ * ({@link io.github.conaim.experiment.ExperimentJson}), relative to the design's folder, e.g.
+ * {@code "experiments": ["touch01.json"], "configurations": ["TOUCH01-sonar-nearest"]}.
+ *
+ * <p>Design types: {@code full} (every combination, the first factor varying fastest),
  * {@code fractional} (two levels each; the factors not generated form a full factorial, and a
  * generated factor is at its second level when the product of its generators' signs, −1 for a
  * first level and +1 for a second, is +1), {@code list} ({@code "settings": [{"factor": "level",
