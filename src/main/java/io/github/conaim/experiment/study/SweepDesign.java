@@ -244,17 +244,18 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
             throw new IllegalArgumentException(source + ": field 'experiments' must be an array of definition files,"
                     + " got " + es);
         }
-        List<io.github.conaim.experiment.Experiment> own = new ArrayList<>();
+        Experiments all = catalogue;
         for (JsonNode e : es) {
             requireText(e, source, "experiments");
             Path file = folder == null ? Path.of(e.asText()) : folder.resolve(e.asText());
-            own.add(io.github.conaim.experiment.ExperimentJson.read(file));
+            io.github.conaim.experiment.Experiment own = io.github.conaim.experiment.ExperimentJson.read(file);
+            try {
+                all = all.with(own);
+            } catch (IllegalArgumentException x) {
+                throw new IllegalArgumentException(source + ": field 'experiments': " + file + ": " + x.getMessage());
+            }
         }
-        try {
-            return catalogue.with(own);
-        } catch (IllegalArgumentException x) {
-            throw new IllegalArgumentException(source + ": field 'experiments': " + x.getMessage());
-        }
+        return all;
     }
 
     private static List<Configuration> configurations(JsonNode root, String source, Experiments catalogue) {

@@ -33,7 +33,7 @@ import org.junit.jupiter.api.io.TempDir;
  * Fuzzes every reader of the command line with generated bad input: mutations (truncation, byte
  * flips, type swaps, extreme numbers, nulls, deep nesting, duplicate and unknown keys, bytes that
  * are not UTF-8) of the real scenes in {@code scenes/}, of configurations, of sensor logs, and of
- * the checkpoints and result folders a small run produces, of sweep designs, of Piagetian results, of
+ * the checkpoints and result folders a small run produces, of sweep designs, of experiment definitions, of Piagetian results, of
  * the checkpoint {@code demo --results} drives, and cases built from what a hostile user tried:
  * checkpoints moved to another run's folder, resumes with changed parameters, oversized and special
  * files, and symbolic links that lead an output onto an input; each run in process through the CLI.
@@ -51,7 +51,7 @@ class FuzzTest {
     private static final Pattern TRACE = Pattern.compile("(\\bat io\\.github|\\bat java\\.|\\b[A-Z][A-Za-z]*(Exception|Error)\\b"
             + "|\\bjava\\.lang\\.|\\bcom\\.fasterxml)");
 
-    enum Kind { SCENE, CONFIG, LOG, CHECKPOINT, RESULTS, DESIGN, PIAGET, DEMO, SCENARIO }
+    enum Kind { SCENE, CONFIG, LOG, CHECKPOINT, RESULTS, DESIGN, DEFINITION, PIAGET, DEMO, SCENARIO }
 
     @TempDir
     static Path tmp;
@@ -101,6 +101,7 @@ class FuzzTest {
                     case CHECKPOINT -> checkpoint(rnd, dir);
                     case RESULTS -> results(rnd, dir);
                     case DESIGN -> design(rnd, dir);
+                    case DEFINITION -> definition(rnd, dir);
                     case PIAGET -> piaget(rnd, dir);
                     case DEMO -> demo(rnd, dir);
                     case SCENARIO -> scenario(rnd, dir);
@@ -145,7 +146,7 @@ class FuzzTest {
     private static Kind pick(SplittableRandom rnd, int i) {
         int r = rnd.nextInt(1000);
         return r < 300 ? Kind.SCENE : r < 540 ? Kind.CONFIG : r < 740 ? Kind.LOG : r < 758 ? Kind.CHECKPOINT
-                : r < 772 ? Kind.RESULTS : r < 962 ? Kind.DESIGN : r < 974 ? Kind.PIAGET : r < 982 ? Kind.DEMO
+                : r < 772 ? Kind.RESULTS : r < 902 ? Kind.DESIGN : r < 962 ? Kind.DEFINITION : r < 974 ? Kind.PIAGET : r < 982 ? Kind.DEMO
                 : Kind.SCENARIO;
     }
 
@@ -324,6 +325,32 @@ class FuzzTest {
             return "exit 0";
         }
         return exit2(r, f.getFileName().toString());
+    }
+
+    static final String DEFINITION = """
+            {"name": "TOUCH01", "scene": "static", "attentive": false, "modes": ["sonar-nearest", "sonar"],
+             "actions": ["MOVE_FORWARD", "TURN_LEFT", "TURN_RIGHT", "DO_NOTHING"], "senses": ["sonar", "touch"],
+             "baseline": "EXP01"}
+            """;
+
+    /** A mutated experiment definition, named by a design that is expanded and counted: nothing runs. */
+    private static String definition(SplittableRandom rnd, Path dir) throws IOException {
+        Path def = dir.resolve("def.json");
+        Files.write(def, mutateJson(rnd, DEFINITION.getBytes(StandardCharsets.UTF_8)));
+        Path f = dir.resolve("design.json");
+        Files.writeString(f, "{\"name\": \"own\", \"base\": {\"episodes\": 3, \"maxActions\": 30, \"testRuns\": 1,"
+                + " \"testMaxActions\": 25}, \"experiments\": [\"def.json\"], \"configurations\": [\"EXP01-sonar\"],"
+                + " \"seeds\": [1], \"factors\": [{\"name\": \"c\", \"levels\": {\"a\": {}, \"b\": {\"rewardCollision\": -1}}}]}");
+        Map<Path, String> before = hashes(dir);
+        Path out = dir.resolve("out");
+        CliRun r = cli("sweep", f.toString(), "--out", out.toString(), "--status");
+        assertUnchanged(before, dir, r);
+        assertTrue(!Files.exists(out), "--status writes nothing");
+        if (r.exit() == 0) {
+            assertTrue(r.out().contains(" complete; a job trains one configuration "), r.out());
+            return "exit 0";
+        }
+        return exit2(r, def.getFileName().toString());
     }
 
     /** A mutated file of a Piagetian results folder, then {@code piaget report}. */
