@@ -105,7 +105,7 @@ public class AgentCycleBenchmark {
     public void setUp() {
         Configuration c = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
         params = Profile.SPEC.config();
-        body = SimOutsideCommunication.of(params.runScene(new SceneLoader().loadStandard(c.experiment().scene())));
+        body = SimOutsideCommunication.of(params.protocol().runScene(new SceneLoader().loadStandard(c.experiment().scene())));
         agent = LearningAgent.build(params.agentSpec(c), body, Seeds.derive(SEED, "learner", 0));
         learner = agent.learner();
         learner.setLearning(true);

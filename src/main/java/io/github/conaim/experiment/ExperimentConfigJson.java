@@ -5,14 +5,17 @@ import static io.github.conaim.experiment.ExperimentConfigChecks.bad;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
-import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.cfg.CoercionAction;
 import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
-import com.fasterxml.jackson.databind.exc.MismatchedInputException;
-import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.BooleanNode;
+import com.fasterxml.jackson.databind.node.DoubleNode;
+import com.fasterxml.jackson.databind.node.IntNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.databind.node.TextNode;
 import com.fasterxml.jackson.databind.type.LogicalType;
 import io.github.conaim.core.io.JsonMessages;
 import io.github.conaim.core.io.TextFiles;
@@ -21,14 +24,17 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Arrays;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.stream.Collectors;
 
 /**
  * {@link ExperimentConfig}'s JSON edge: the strict mapper that reads and writes it, and the
- * reading of a file or a text into a builder, each error naming the source, the field and the
- * value.
+ * reading of a file or a text into a builder field by field ({@link ConfigField}), each error
+ * naming the source, the field and the value.
  */
 final class ExperimentConfigJson {
 
@@ -73,6 +79,23 @@ final class ExperimentConfigJson {
         }
     }
 
+    /** @see ExperimentConfig#load(Path, ExperimentConfig) */
+    static ExperimentConfig load(Path file, ExperimentConfig base) {
+        JsonNode mine = tree(ExperimentConfig.load(file)); // checks the file on its own first
+        JsonNode tree;
+        try {
+            tree = JSON.readTree(read(file));
+        } catch (IOException e) {
+            throw new IllegalArgumentException(file + ": cannot read: " + JsonMessages.clean(e.getMessage()));
+        }
+        Map<String, Object> fields = new LinkedHashMap<>();
+        for (Iterator<String> it = tree.fieldNames(); it.hasNext();) {
+            String f = it.next();
+            fields.put(f, mine.get(f));
+        }
+        return base.with(fields, file.toString());
+    }
+
     /** @see ExperimentConfig#parse(String, String) */
     static ExperimentConfig parse(String text, String source) {
         JsonNode tree;
@@ -91,55 +114,108 @@ final class ExperimentConfigJson {
             throw new IllegalArgumentException(source + ": expected a JSON object of parameters, e.g. "
                     + "{\"episodes\": 100}, got " + tree.getNodeType().name().toLowerCase(Locale.ROOT));
         }
-        ExperimentConfig.Builder b;
-        try {
-            b = JSON.treeToValue(tree, ExperimentConfig.Builder.class);
-        } catch (UnrecognizedPropertyException e) {
-            throw new IllegalArgumentException(source + ": unknown field '" + e.getPropertyName()
-                    + "'; known fields: " + e.getKnownPropertyIds().stream().map(Object::toString)
-                    .sorted().collect(Collectors.joining(", ")));
-        } catch (MismatchedInputException e) { // also InvalidFormatException: 2.5 episodes, "0.9" for a number
-            String field = path(e);
-            JsonNode value = valueAt(tree, e);
-            Class<?> type = e.getTargetType();
-            if (enumType(type) != null) {
-                throw bad(source, field, value, "must be " + alternatives(enumType(type).getEnumConstants()));
+        ExperimentConfig.Builder b = ExperimentConfig.builder();
+        for (Iterator<Map.Entry<String, JsonNode>> it = tree.fields(); it.hasNext();) {
+            Map.Entry<String, JsonNode> e = it.next();
+            ConfigField<?> f = ConfigField.named(e.getKey());
+            if (f == null) {
+                throw new IllegalArgumentException(source + ": unknown field '" + e.getKey() + "'; known fields: "
+                        + ConfigField.ALL.stream().map(ConfigField::name).sorted().collect(Collectors.joining(", ")));
             }
-            boolean element = !e.getPath().isEmpty() && e.getPath().get(e.getPath().size() - 1).getFieldName() == null;
-            String what = type != null && type.isArray() && !element ? "an array of numbers"
-                    : expected(type != null && type.isArray() ? type.getComponentType() : type);
-            throw new IllegalArgumentException(source + ": field '" + field + "': expected " + what + ", got " + value);
-        } catch (JsonProcessingException e) { // e.g. a number out of the int range
-            String field = e.getProcessor() instanceof JsonParser p ? p.getParsingContext().getCurrentName() : null;
-            throw new IllegalArgumentException(source + ": field '" + field + "': expected an integer, got "
-                    + (field == null ? "a value out of range" : tree.path(field)) + " ("
-                    + JsonMessages.clean(e.getOriginalMessage()) + ")");
+            put(b, f, e.getValue(), source);
         }
         return b.build(source);
     }
 
-    private static String expected(Class<?> type) {
-        if (type == int.class || type == Integer.class || type == long.class || type == Long.class) {
-            return "an integer";
-        }
-        if (type == double.class || type == Double.class || type == float.class || type == Float.class) {
-            return "a number";
-        }
-        if (type == boolean.class || type == Boolean.class) {
-            return "true or false";
-        }
-        return type == String.class ? "a string" : type == null ? "another value" : type.getSimpleName();
+    private static <T> void put(ExperimentConfig.Builder b, ConfigField<T> f, JsonNode n, String source) {
+        b.set(f, f.type().cast(value(f, n, source)));
     }
 
-    /** @return the enum {@code type} is (or whose constant's body it is), null if none */
-    private static Class<?> enumType(Class<?> type) {
-        if (type == null) {
+    /**
+     * @return the field's value as JSON holds it: an integer, a number, a boolean, an enum constant by
+     *         its name, an array of numbers; null for a JSON null of an enum or an array, which the
+     *         field's check then refuses
+     * @throws IllegalArgumentException naming the source, the field and the value, for a value of the wrong type
+     */
+    private static Object value(ConfigField<?> f, JsonNode n, String source) {
+        Class<?> type = f.type();
+        String field = f.name();
+        if (type == Integer.class) {
+            if (n.isIntegralNumber() && n.canConvertToInt()) {
+                return n.intValue();
+            }
+            throw expected(source, field, "an integer", n, n.isIntegralNumber() ? " (Numeric value (" + n
+                    + ") out of range of int (" + Integer.MIN_VALUE + " - " + Integer.MAX_VALUE + "))" : "");
+        }
+        if (type == Double.class) {
+            if (n.isNumber()) {
+                return n.doubleValue();
+            }
+            throw expected(source, field, "a number", n, "");
+        }
+        if (type == Boolean.class) {
+            if (n.isBoolean()) {
+                return n.booleanValue();
+            }
+            throw expected(source, field, "true or false", n, "");
+        }
+        if (n.isNull()) {
             return null;
         }
-        if (type.isEnum()) {
-            return type;
+        if (type == double[].class) {
+            if (!n.isArray()) {
+                throw expected(source, field, "an array of numbers", n, "");
+            }
+            double[] v = new double[n.size()];
+            for (int i = 0; i < v.length; i++) {
+                if (!n.get(i).isNumber()) {
+                    throw expected(source, field + "[" + i + "]", "a number", n.get(i), "");
+                }
+                v[i] = n.get(i).doubleValue();
+            }
+            return v;
         }
-        return type.getSuperclass() != null && type.getSuperclass().isEnum() ? type.getSuperclass() : null;
+        for (Object c : f.constants()) {
+            if (n.isTextual() && ((Enum<?>) c).name().equals(n.textValue())) {
+                return c;
+            }
+        }
+        throw new IllegalArgumentException(source + ": " + bad(field, n, "must be " + alternatives(f.constants())));
+    }
+
+    private static IllegalArgumentException expected(String source, String field, String what, JsonNode n,
+            String more) {
+        return new IllegalArgumentException(source + ": field '" + field + "': expected " + what + ", got " + n + more);
+    }
+
+    /** @return a field's value as {@code config.json} writes it */
+    static JsonNode node(Object v) {
+        if (v instanceof double[] pair) {
+            ArrayNode a = JSON.createArrayNode();
+            for (double d : pair) {
+                a.add(d);
+            }
+            return a;
+        }
+        if (v instanceof Integer i) {
+            return IntNode.valueOf(i);
+        }
+        if (v instanceof Double d) {
+            return DoubleNode.valueOf(d);
+        }
+        if (v instanceof Boolean b) {
+            return BooleanNode.valueOf(b);
+        }
+        return TextNode.valueOf(((Enum<?>) v).name());
+    }
+
+    /** @return every field of {@code c}, in {@link ConfigField#ALL}'s order */
+    static ObjectNode tree(ExperimentConfig c) {
+        ObjectNode o = JSON.createObjectNode();
+        for (ConfigField<?> f : ConfigField.ALL) {
+            o.set(f.name(), node(f.get(c)));
+        }
+        return o;
     }
 
     /** @return {@code "A, B or C"} */
@@ -147,27 +223,5 @@ final class ExperimentConfigJson {
         List<String> names = Arrays.stream(values).map(v -> ((Enum<?>) v).name()).toList();
         return names.size() == 1 ? names.get(0)
                 : String.join(", ", names.subList(0, names.size() - 1)) + " or " + names.get(names.size() - 1);
-    }
-
-    /** @return e.g. {@code forwardWheels[1]} */
-    private static String path(MismatchedInputException e) {
-        StringBuilder sb = new StringBuilder();
-        for (JsonMappingException.Reference r : e.getPath()) {
-            if (r.getFieldName() != null) {
-                sb.append(sb.length() == 0 ? "" : ".").append(r.getFieldName());
-            } else {
-                sb.append('[').append(r.getIndex()).append(']');
-            }
-        }
-        return sb.toString();
-    }
-
-    /** @return the JSON value the error's path points at, as written (a missing node prints as "") */
-    private static JsonNode valueAt(JsonNode tree, MismatchedInputException e) {
-        JsonNode n = tree;
-        for (JsonMappingException.Reference r : e.getPath()) {
-            n = r.getFieldName() != null ? n.path(r.getFieldName()) : n.path(r.getIndex());
-        }
-        return n;
     }
 }

@@ -190,8 +190,8 @@ public enum Profile {
         ExperimentConfig mine = config().toBuilder()
                 .episodes(stored.episodes())
                 .testRuns(stored.testRuns())
-                .checkpointEvery(stored.checkpointEvery())
-                .windowSize(stored.windowSize())
+                .checkpointEvery(stored.protocol().checkpointEvery())
+                .windowSize(stored.protocol().windowSize())
                 .build("profile " + label());
         return stored.effectiveFor(configuration).differences(mine.effectiveFor(configuration));
     }

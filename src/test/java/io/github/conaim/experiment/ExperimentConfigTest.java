@@ -35,43 +35,43 @@ class ExperimentConfigTest {
         ExperimentConfig c = ExperimentConfig.defaults();
         // SPEC §6: 1000 episodes of at most 700 actions; 3 test runs of at most 3000 actions
         assertEquals(1000, c.episodes());
-        assertEquals(700, c.maxActions());
+        assertEquals(700, c.protocol().maxActions());
         assertEquals(3, c.testRuns());
-        assertEquals(3000, c.testMaxActions());
+        assertEquals(3000, c.protocol().testMaxActions());
         // SPEC §6: α = 0.5, γ = 0.9, ε 0.95 -> 0
-        assertEquals(0.5, c.alpha());
-        assertEquals(0.9, c.gamma());
-        assertEquals(0.95, c.epsilonStart());
-        assertEquals(0.0, c.epsilonEnd());
+        assertEquals(0.5, c.learner().alpha());
+        assertEquals(0.9, c.learner().gamma());
+        assertEquals(0.95, c.learner().exploration().epsilonStart());
+        assertEquals(0.0, c.learner().exploration().epsilonEnd());
         // eq. 7.1: τ = 5, λ = 0.2
-        assertEquals(5, c.tau());
-        assertEquals(0.2, c.lambda());
+        assertEquals(5, c.learner().tau());
+        assertEquals(0.2, c.learner().lambda());
         // eq. 7.3: forward 1, turns 0.5, nothing 0, collision 0
-        assertEquals(1.0, c.rewardForward());
-        assertEquals(0.5, c.rewardTurn());
-        assertEquals(0.0, c.rewardDoNothing());
-        assertEquals(0.0, c.rewardCollision());
+        assertEquals(1.0, c.rewards().forward());
+        assertEquals(0.5, c.rewards().turn());
+        assertEquals(0.0, c.rewards().doNothing());
+        assertEquals(0.0, c.rewards().collision());
         // SPEC §1: 100 ms cycles; checkpoints every 50 episodes; windows of 50
-        assertEquals(100, c.cyclePeriodMs());
-        assertEquals(50, c.checkpointEvery());
-        assertEquals(50, c.windowSize());
+        assertEquals(100, c.protocol().cyclePeriodMs());
+        assertEquals(50, c.protocol().checkpointEvery());
+        assertEquals(50, c.protocol().windowSize());
         // SPEC §4: eq. 6.2 as printed; SPEC §6: nearest laser hit >= 0.5 m
-        assertEquals(DirectionScore.AGREEMENT, c.directionScore());
-        assertEquals(0.5, c.minStartClearance());
+        assertEquals(DirectionScore.AGREEMENT, c.attention().features().directionScore());
+        assertEquals(0.5, c.protocol().minStartClearance());
         // SPEC §6 action resolutions: forward (4, 4), turn left (0, 2), turn right (2, 0); the rotate
         // target is fixed when the rotation is chosen (docs/learning.md)
-        assertEquals(new WheelCommand(4, 4), c.forwardWheels());
-        assertEquals(new WheelCommand(0, 2), c.turnLeftWheels());
-        assertEquals(new WheelCommand(2, 0), c.turnRightWheels());
-        assertEquals(TargetLatch.ON_SELECTION, c.rotateLatch());
+        assertEquals(new WheelCommand(4, 4), c.wheels().forward());
+        assertEquals(new WheelCommand(0, 2), c.wheels().turnLeft());
+        assertEquals(new WheelCommand(2, 0), c.wheels().turnRight());
+        assertEquals(TargetLatch.ON_SELECTION, c.rotation().latch());
     }
 
     @Test
     void wheelSpeedsAndTheLatchAreParametersWithNamedErrors() {
         ExperimentConfig c = ExperimentConfig.parse("{\"turnLeftWheels\": [-2, 2], \"rotateLatch\": \"EVERY_CYCLE\"}",
                 "p.json");
-        assertEquals(new WheelCommand(-2, 2), c.turnLeftWheels());
-        assertEquals(TargetLatch.EVERY_CYCLE, c.rotateLatch());
+        assertEquals(new WheelCommand(-2, 2), c.wheels().turnLeft());
+        assertEquals(TargetLatch.EVERY_CYCLE, c.rotation().latch());
         assertEquals("p.json: field 'turnRightWheels' must be two finite wheel speeds [left, right] in rad/s, got [1.0]",
                 error("{\"turnRightWheels\": [1]}"));
         assertEquals("p.json: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
@@ -83,8 +83,8 @@ class ExperimentConfigTest {
         ExperimentConfig c = ExperimentConfig.parse("{\"episodes\": 7, \"gamma\": 0.5, \"directionScore\": \"RARITY\"}",
                 "p.json");
         assertEquals(7, c.episodes());
-        assertEquals(0.5, c.gamma());
-        assertEquals(DirectionScore.RARITY, c.directionScore());
+        assertEquals(0.5, c.learner().gamma());
+        assertEquals(DirectionScore.RARITY, c.attention().features().directionScore());
         ExperimentConfig d = ExperimentConfig.builder().episodes(7).gamma(0.5).directionScore(DirectionScore.RARITY)
                 .build();
         assertEquals(d, c);
@@ -162,8 +162,8 @@ class ExperimentConfigTest {
         assertEquals(List.of(), back.differences(c));
         assertEquals(c, back);
         assertEquals(c.hashCode(), back.hashCode());
-        assertEquals(0.1, back.rewardDoNothing());
-        assertEquals(-10.0, back.rewardCollision());
+        assertEquals(0.1, back.rewards().doNothing());
+        assertEquals(-10.0, back.rewards().collision());
         // every default differs from these values but minStartClearance, which has one valid value
         assertEquals(18, ExperimentConfig.defaults().differences(c).size());
     }
@@ -182,11 +182,11 @@ class ExperimentConfigTest {
         ExperimentConfig three = b.build();
         ExperimentConfig four = b.episodes(4).turnLeftWheels(new WheelCommand(-3, 3)).build();
         assertEquals(1000, a.episodes());
-        assertEquals(new WheelCommand(0, 2), a.turnLeftWheels());
+        assertEquals(new WheelCommand(0, 2), a.wheels().turnLeft());
         assertEquals(3, three.episodes());
-        assertEquals(new WheelCommand(-1, 1), three.turnLeftWheels());
+        assertEquals(new WheelCommand(-1, 1), three.wheels().turnLeft());
         assertEquals(4, four.episodes());
-        assertEquals(new WheelCommand(-3, 3), four.turnLeftWheels());
+        assertEquals(new WheelCommand(-3, 3), four.wheels().turnLeft());
         assertEquals(List.of("episodes: 3 vs 4", "turnLeftWheels: [-1.0,1.0] vs [-3.0,3.0]"), three.differences(four));
         assertNotEquals(three, four);
         assertEquals(a, ExperimentConfig.builder().build());

@@ -25,7 +25,7 @@ class ProfileTest {
         SweepDesign d = SweepDesign.load(Path.of("docs", "study", "design.json"));
         ExperimentConfig pick = d.params(d.settings().get(55), d.tests().get(3));
         assertEquals(List.of(), Profile.CALIBRATED.config().differences(pick));
-        assertEquals(LearnerSemantics.CST, pick.learner());
+        assertEquals(LearnerSemantics.CST, pick.learner().semantics());
     }
 
     /**

@@ -106,7 +106,7 @@ public record ConfigurationSummary(Configuration configuration, List<StoredRun> 
 
     /** @return the window of the curves: the configured window unless too few windows result */
     public int window() {
-        return AcrossSeeds.effectiveWindow(first().config().windowSize(), episodes());
+        return AcrossSeeds.effectiveWindow(first().config().protocol().windowSize(), episodes());
     }
 
     /** @return the mean training reward of the first window, across seeds */

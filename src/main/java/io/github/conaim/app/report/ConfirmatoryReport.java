@@ -49,7 +49,7 @@ public final class ConfirmatoryReport {
         s.append(String.format(Locale.ROOT, "%d training settings × %d test variants, %d configurations, seeds %s, %d"
                 + " training episodes, %d test runs of at most %d actions per run, every run with an untrained twin"
                 + " (0 episodes, the same test).%n%n", d.settings().size(), d.tests().size(), d.configurations().size(),
-                d.seeds(), d.base().episodes(), d.base().testRuns(), d.base().testMaxActions()));
+                d.seeds(), d.base().episodes(), d.base().testRuns(), d.base().protocol().testMaxActions()));
         SettingResult thesis = pickOrNull(a, Group.THESIS, false);
         SettingResult attentive = pickOrNull(a, Group.ATTENTIVE, true);
         s.append("## The picks\n\n");

@@ -195,7 +195,7 @@ final class ReportMarkdown {
         for (StoredRun r : scan.runs()) {
             var config = r.result().config();
             lengths.add(r.result().test().size() + " test " + plural(r.result().test().size(), "run", "runs")
-                    + " of at most " + config.testMaxActions() + " actions");
+                    + " of at most " + config.protocol().testMaxActions() + " actions");
         }
         if (lengths.isEmpty()) {
             return "";

@@ -177,7 +177,7 @@ public final class ReproductionReport {
                             : "non-attentive (" + c.experiment() + ")";
                     groups.put(label, s.results());
                     episodes = Math.min(episodes, s.episodes());
-                    window = Math.max(window, s.first().config().windowSize());
+                    window = Math.max(window, s.first().config().protocol().windowSize());
                 }
             }
             if (groups.size() >= 2) {

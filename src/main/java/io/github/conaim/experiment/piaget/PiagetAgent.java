@@ -10,12 +10,9 @@ import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.core.Mind;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
-import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerCodelet;
-import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.QLearning;
 import io.github.conaim.learning.RewardFunction;
-import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.OutsideCommunication;
 
@@ -105,15 +102,13 @@ public final class PiagetAgent implements EpisodicAgent {
     /**
      * @param latch when the rotation's target is fixed
      * @param p     the learning parameters
-     * @param kind  which agent: training ε from {@code p.epsilonStart()} to 0 for every kind, test ε
+     * @param kind  which agent: training ε of {@code p.learner()} for every kind, test ε
      *              1 for {@link Kind#RANDOM} (random moves) and 0 (greedy) otherwise
      * @return the spec of the Piagetian agent
      */
     public static AgentSpec spec(TargetLatch latch, PiagetParameters p, Kind kind) {
-        AgentSpec.Exploration exploration = new AgentSpec.Exploration(p.epsilonStart(),
-                AgentSpec.Exploration.THESIS.epsilonEnd(), kind == Kind.RANDOM ? 1.0 : 0.0);
-        AgentSpec.Learner learner = new AgentSpec.Learner(LearnerSemantics.STANDARD, CstOptions.DEFAULTS, p.alpha(),
-                p.gamma(), p.tau(), p.lambda(), StateDiscretiser.SalienceScaling.MIN_MAX, exploration);
+        AgentSpec.Learner learner = p.learner().withExploration(p.learner().exploration()
+                .withTestEpsilon(kind == Kind.RANDOM ? 1.0 : 0.0));
         return new AgentSpec(true, StateMode.SALIENCE, ACTIONS, learner, AgentSpec.Rewards.THESIS,
                 AgentSpec.Wheels.THESIS, new AgentSpec.Rotation(HeadingController.DEFAULT_MAX_ANGULAR_SPEED, latch),
                 AttentionParameters.DEFAULTS.withDirectionScore(DIRECTION_SCORE));

@@ -100,8 +100,7 @@ public enum PiagetExperiment {
             train = this == TRACK ? 30 : 60;
             test = 5;
         }
-        return new PiagetParameters(train, test, episodeCycles, AgentSpec.Exploration.THESIS.epsilonStart(), 0.5,
-                0.9, 5, 0.2, Mind.DEFAULT_CYCLE_PERIOD_MS);
+        return new PiagetParameters(AgentSpec.Learner.THESIS, train, test, episodeCycles, Mind.DEFAULT_CYCLE_PERIOD_MS);
     }
 
     /**

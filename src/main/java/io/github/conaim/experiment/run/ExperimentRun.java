@@ -62,7 +62,7 @@ public final class ExperimentRun {
         this.configuration = configuration;
         this.params = Objects.requireNonNull(params, "params");
         this.params.requireMemory(List.of(configuration), 1);
-        this.scene = this.params.runScene(scene);
+        this.scene = this.params.protocol().runScene(scene);
         this.seed = seed;
         this.checkpointDir = checkpointDir;
     }
@@ -134,14 +134,14 @@ public final class ExperimentRun {
         agent.exploreForTraining(params.episodes());
         for (int k = first; k < params.episodes(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "train", k));
-            train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.maxActions(), cycles, null, null));
+            train.add(episode(agent, body, EpisodeMetrics.TRAIN, k, start, params.protocol().maxActions(), cycles, null, null));
             progress.episodeDone(EpisodeMetrics.TRAIN, k + 1, params.episodes(), recentMean(train));
-            if (checkpointDir != null && ((k + 1) % params.checkpointEvery() == 0 || k + 1 == params.episodes())) {
+            if (checkpointDir != null && ((k + 1) % params.protocol().checkpointEvery() == 0 || k + 1 == params.episodes())) {
                 checkpoint(agent, clock, k + 1, cycles[0], actionNames, train);
             }
         }
 
-        learner.setLearning(params.testLearning());
+        learner.setLearning(params.protocol().testLearning());
         agent.exploreForTesting();
         List<EpisodeMetrics> test = new ArrayList<>();
         List<List<TimedPose>> trajectories = new ArrayList<>();
@@ -149,7 +149,7 @@ public final class ExperimentRun {
         for (int k = 0; k < params.testRuns(); k++) {
             Pose start = body.resetRandom(Seeds.derive(seed, "test", k));
             List<TimedPose> path = new ArrayList<>();
-            test.add(episode(agent, body, EpisodeMetrics.TEST, k, start, params.testMaxActions(), cycles, path,
+            test.add(episode(agent, body, EpisodeMetrics.TEST, k, start, params.protocol().testMaxActions(), cycles, path,
                     k == 0 && agent.attention() != null ? trace : null));
             trajectories.add(path);
             progress.episodeDone(EpisodeMetrics.TEST, k + 1, params.testRuns(), recentMean(test));
@@ -167,7 +167,7 @@ public final class ExperimentRun {
     }
 
     private double recentMean(List<EpisodeMetrics> rows) {
-        int from = Math.max(0, rows.size() - params.windowSize());
+        int from = Math.max(0, rows.size() - params.protocol().windowSize());
         double s = 0;
         for (int i = from; i < rows.size(); i++) {
             s += rows.get(i).totalReward();
@@ -192,7 +192,7 @@ public final class ExperimentRun {
                 tracker.state(learner.getLastState());
                 if (trace != null) {
                     TimedMap s = agent.attention().salience();
-                    trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.cyclePeriodMs(),
+                    trace.add(new AttentionSample(agent.mind().getClock().millis() - t0 - params.protocol().cyclePeriodMs(),
                             s == null ? new double[8] : s.toArray(), agent.attention().winner()));
                 }
             }
@@ -202,7 +202,7 @@ public final class ExperimentRun {
                 Pose p = ((PoseSensor) b).getGroundTruth().getData();
                 tracker.pose(p);
                 if (path != null) {
-                    path.add(new TimedPose((long) (t + 1) * params.cyclePeriodMs(), p));
+                    path.add(new TimedPose((long) (t + 1) * params.protocol().cyclePeriodMs(), p));
                 }
             }
         });
@@ -275,10 +275,10 @@ public final class ExperimentRun {
             throw new IllegalArgumentException(marker + ": field 'totalCycles' is " + c.totalCycles() + ", but the "
                     + steps + " steps of " + metrics.getFileName() + " make " + steps + " to " + (steps + c.nextEpisode()));
         }
-        if (c.clockMs() != c.totalCycles() * params.cyclePeriodMs()) {
+        if (c.clockMs() != c.totalCycles() * params.protocol().cyclePeriodMs()) {
             throw new IllegalArgumentException(marker + ": field 'clockMs' is " + c.clockMs() + ", but "
-                    + c.totalCycles() + " cycles of " + params.cyclePeriodMs() + " ms make " + c.totalCycles()
-                    * params.cyclePeriodMs());
+                    + c.totalCycles() + " cycles of " + params.protocol().cyclePeriodMs() + " ms make " + c.totalCycles()
+                    * params.protocol().cyclePeriodMs());
         }
         train.addAll(t.rows());
         LOG.info("{} seed {}: resuming at episode {}", configuration.slug(), seed, c.nextEpisode());

@@ -52,7 +52,7 @@ public final class GreedyDrive {
         this.configuration = configuration;
         this.params = Objects.requireNonNull(params, "params");
         this.seed = seed;
-        this.body = SimOutsideCommunication.of(this.params.runScene(scene));
+        this.body = SimOutsideCommunication.of(this.params.protocol().runScene(scene));
         this.agent = LearningAgent.build(this.params.agentSpec(configuration), body, Seeds.derive(seed, "learner", 0));
         this.learner = agent.learner();
         this.actionCounts = new int[configuration.experiment().actions().size()];
@@ -67,7 +67,7 @@ public final class GreedyDrive {
     public static GreedyDrive fromCheckpoint(Configuration configuration, ExperimentConfig params, Scene scene,
             long seed, Path checkpointDir) {
         Checkpoint c = Checkpoint.read(checkpointDir, Checkpoint.Identity.of(seed, configuration,
-                params.runScene(scene))); // only the run's own table
+                params.protocol().runScene(scene))); // only the run's own table
         if (c == null) {
             throw new IllegalArgumentException(checkpointDir + ": no checkpoint (" + Checkpoint.MARKER + ") there");
         }
@@ -79,7 +79,7 @@ public final class GreedyDrive {
         }
         d.agent.q().setRandomState(c.learnerState());
         ((SimulatedClock) d.agent.mind().getClock()).reset(c.clockMs());
-        d.learner.setLearning(d.params.testLearning());
+        d.learner.setLearning(d.params.protocol().testLearning());
         d.agent.exploreForTesting(); // the spec's test ε, params.testEpsilon()
         return d;
     }
@@ -106,7 +106,7 @@ public final class GreedyDrive {
         trajectory.clear();
         trajectory.add(start);
         lastCollided = false;
-        current = Episode.begin(agent, body, episode, params.testMaxActions(), new Episode.Observer() {
+        current = Episode.begin(agent, body, episode, params.protocol().testMaxActions(), new Episode.Observer() {
             @Override
             public void afterMind(EpisodicAgent a, int t) {
                 actionCounts[configuration.experiment().actions().indexOf(learner.getLastAction())]++;

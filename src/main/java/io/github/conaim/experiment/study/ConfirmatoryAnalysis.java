@@ -1,6 +1,7 @@
 package io.github.conaim.experiment.study;
 
 import io.github.conaim.experiment.Configuration;
+import io.github.conaim.experiment.ConfigField;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.results.ResultsStore;
@@ -247,17 +248,17 @@ public final class ConfirmatoryAnalysis {
      */
     public static List<String> beyondThesis(ExperimentConfig p) {
         List<String> out = new ArrayList<>();
-        if (p.gamma() != THESIS_GAMMA) {
-            out.add("gamma " + p.gamma());
+        if (p.learner().gamma() != THESIS_GAMMA) {
+            out.add("gamma " + p.learner().gamma());
         }
-        if (p.rewardNovelty() != 0) {
-            out.add("rewardNovelty " + p.rewardNovelty());
+        if (p.rewards().novelty() != 0) {
+            out.add("rewardNovelty " + p.rewards().novelty());
         }
-        if (p.salienceScaling() != StateDiscretiser.SalienceScaling.MIN_MAX) {
-            out.add("salienceScaling " + p.salienceScaling());
+        if (p.learner().salienceScaling() != StateDiscretiser.SalienceScaling.MIN_MAX) {
+            out.add("salienceScaling " + p.learner().salienceScaling());
         }
-        if (p.topDownWeight() != 0) {
-            out.add("topDownWeight " + p.topDownWeight());
+        if (ConfigField.TOP_DOWN_WEIGHT.get(p) != 0) {
+            out.add("topDownWeight " + ConfigField.TOP_DOWN_WEIGHT.get(p));
         }
         return out;
     }

@@ -320,7 +320,7 @@ public final class ProfileComparison {
             for (EpisodeMetrics m : r.test()) {
                 steps.add((double) m.steps());
                 collided += m.collided() ? 1 : 0;
-                full += !m.collided() && m.steps() >= r.config().testMaxActions() ? 1 : 0;
+                full += !m.collided() && m.steps() >= r.config().protocol().testMaxActions() ? 1 : 0;
             }
             reward[i] = r.testStats().meanReward();
         }
@@ -417,7 +417,7 @@ public final class ProfileComparison {
             seeds.add(x.seed());
             episodes.add(x.train().size());
             protocols.add(x.test().size() + " test " + (x.test().size() == 1 ? "run" : "runs") + " of at most "
-                    + x.config().testMaxActions() + " actions");
+                    + x.config().protocol().testMaxActions() + " actions");
             if (set.profile().isPresent()) {
                 for (String d : set.profile().get().differences(x.config(), x.configuration())) {
                     mismatch.merge(d, 1, Integer::sum);

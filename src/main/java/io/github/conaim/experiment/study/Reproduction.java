@@ -143,7 +143,7 @@ public final class Reproduction {
         List<Configuration> configurations = new ArrayList<>();
         for (Job j : jobs) {
             scene(j); // load (and validate) every scene before any work starts
-            params.runScene(scene(j));
+            params.protocol().runScene(scene(j));
             configurations.add(j.configuration());
         }
         params.requireMemory(configurations, Math.min(threads, Math.max(1, jobs.size())));

@@ -146,7 +146,7 @@ public final class StateProbe {
         for (long seed : seeds) {
             SimOutsideCommunication body = SimOutsideCommunication.of(scene);
             AgentSpec spec = params.agentSpec(new Configuration(configuration.experiment(), StateMode.SALIENCE));
-            Environment env = LearningAgent.builder(spec, body).buildEnvironment(params.maxActions());
+            Environment env = LearningAgent.builder(spec, body).buildEnvironment(params.protocol().maxActions());
             double range = body.getSonarRange();
             List<Sample> train = new ArrayList<>();
             List<Boolean> trainEvents = new ArrayList<>();
@@ -165,7 +165,7 @@ public final class StateProbe {
             rates.add((double) collided / (trainEpisodes + heldOutEpisodes));
             for (Probed p : probed) {
                 StateEncoder e = p.factory().create(new StateEncoder.Shape(body.getSonarBearings().length,
-                        params.tau(), params.lambda(), p.scaling()));
+                        params.learner().tau(), params.learner().lambda(), p.scaling()));
                 counts.put(p, e.stateCount());
                 results.computeIfAbsent(p, x -> new ArrayList<>()).add(StateInformation.estimate(encode(e, train),
                         bools(trainEvents), encode(e, held), bools(heldEvents)));

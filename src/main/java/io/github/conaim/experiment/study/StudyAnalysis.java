@@ -147,7 +147,7 @@ public final class StudyAnalysis {
         ExperimentConfig p = sweep.design().params(s, t);
         boolean task = TaskValue.of(p.effectiveFor(EXP01), ActionSet.NON_ATTENTIVE).taskIsOptimal()
                 && TaskValue.of(p.effectiveFor(SALIENCE), ActionSet.GO_TO_SALIENCE).taskIsOptimal();
-        boolean beyond = p.salienceScaling() != io.github.conaim.learning.StateDiscretiser.SalienceScaling.MIN_MAX;
+        boolean beyond = p.learner().salienceScaling() != io.github.conaim.learning.StateDiscretiser.SalienceScaling.MIN_MAX;
         List<Double> all = new ArrayList<>();
         for (Scores sc : trained.values()) {
             for (double v : sc.survival()) {

@@ -147,8 +147,8 @@ public final class Sweep {
 
     private static ExperimentConfig trainingPart(ExperimentConfig p) {
         ExperimentConfig d = ExperimentConfig.defaults();
-        return p.toBuilder().testRuns(0).testMaxActions(d.testMaxActions()).testEpsilon(d.testEpsilon())
-                .testLearning(d.testLearning()).build();
+        return p.toBuilder().testRuns(0).testMaxActions(d.protocol().testMaxActions()).testEpsilon(d.learner().exploration().testEpsilon())
+                .testLearning(d.protocol().testLearning()).build();
     }
 
     private static String digest(String text) {
@@ -267,7 +267,7 @@ public final class Sweep {
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         io.github.conaim.core.io.AtomicFiles.removeLeftovers(trainCheckpoints);
         Checkpoint c = Checkpoint.read(trainCheckpoints, Checkpoint.Identity.of(j.seed(), j.configuration(),
-                j.training().runScene(scene)));
+                j.training().protocol().runScene(scene)));
         if (c == null || c.nextEpisode() < j.training().episodes()) {
             new ExperimentRun(j.configuration(), j.training(), scene, j.seed(), trainCheckpoints).run();
         }

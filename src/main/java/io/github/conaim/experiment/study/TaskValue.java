@@ -54,18 +54,18 @@ public record TaskValue(double forwardStep, int turnSteps, int crashSteps, doubl
      */
     public static TaskValue of(ExperimentConfig p, ActionSet actions) {
         PioneerModel m = PioneerModel.P3DX;
-        double dt = p.cyclePeriodMs() / 1000.0;
+        double dt = p.protocol().cyclePeriodMs() / 1000.0;
         if (!actions.contains(Action.MOVE_FORWARD)) {
             throw new IllegalArgumentException("the action set " + actions + " cannot move forward");
         }
-        WheelCommand forward = p.forwardWheels();
+        WheelCommand forward = p.wheels().forward();
         double vForward = m.wheelRadius() * (clamp(forward.left(), m) + clamp(forward.right(), m)) / 2.0;
         double step = vForward * dt;
         double bestOmega = 0;
         double bestRoom = 0;
         WheelCommand[] turns = {
-            actions.contains(Action.TURN_LEFT) ? p.turnLeftWheels() : null,
-            actions.contains(Action.TURN_RIGHT) ? p.turnRightWheels() : null,
+            actions.contains(Action.TURN_LEFT) ? p.wheels().turnLeft() : null,
+            actions.contains(Action.TURN_RIGHT) ? p.wheels().turnRight() : null,
         };
         for (WheelCommand w : turns) {
             if (w != null) {
@@ -79,7 +79,7 @@ public record TaskValue(double forwardStep, int turnSteps, int crashSteps, doubl
             }
         }
         if (actions.contains(Action.ROTATE_TOWARDS_WINNER) || actions.contains(Action.ROTATE_AWAY_FROM_WINNER)) {
-            double wheel = Math.min(m.maxWheelSpeed(), p.rotateMaxAngularSpeed() * (m.track() / 2.0) / m.wheelRadius());
+            double wheel = Math.min(m.maxWheelSpeed(), p.rotation().maxAngularSpeed() * (m.track() / 2.0) / m.wheelRadius());
             double omega = m.wheelRadius() * 2 * wheel / m.track();
             if (omega > bestOmega) {
                 bestOmega = omega;
@@ -91,18 +91,18 @@ public record TaskValue(double forwardStep, int turnSteps, int crashSteps, doubl
                     + " these wheel speeds");
         }
         int turnSteps = (int) Math.ceil((Math.PI / 2) / (bestOmega * dt) - 1e-9);
-        double level = p.lambda() * m.sonarRange();
+        double level = p.learner().lambda() * m.sonarRange();
         double budget = level - m.collisionSonarRange();
         while (budget < bestRoom) {
             budget += level;
         }
         int crashSteps = Math.max(1, (int) Math.ceil(budget / step - 1e-9));
-        double g = p.gamma();
-        double crash = geometric(p.rewardForward(), g, crashSteps - 1)
-                + Math.pow(g, crashSteps - 1) * p.rewardCollision();
-        double avoid = geometric(p.rewardTurn(), g, turnSteps) + Math.pow(g, turnSteps) * forever(p.rewardForward(), g);
-        double spin = forever(p.rewardTurn(), g);
-        double still = actions.contains(Action.DO_NOTHING) ? forever(p.rewardDoNothing(), g) : Double.NEGATIVE_INFINITY;
+        double g = p.learner().gamma();
+        double crash = geometric(p.rewards().forward(), g, crashSteps - 1)
+                + Math.pow(g, crashSteps - 1) * p.rewards().collision();
+        double avoid = geometric(p.rewards().turn(), g, turnSteps) + Math.pow(g, turnSteps) * forever(p.rewards().forward(), g);
+        double spin = forever(p.rewards().turn(), g);
+        double still = actions.contains(Action.DO_NOTHING) ? forever(p.rewards().doNothing(), g) : Double.NEGATIVE_INFINITY;
         return new TaskValue(step, turnSteps, crashSteps, crash, avoid, spin, still);
     }
 

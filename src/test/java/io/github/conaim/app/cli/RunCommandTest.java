@@ -46,8 +46,8 @@ class RunCommandTest {
         assertTrue(stored.test().get(0).steps() <= 50);
         ExperimentConfig p = stored.config();
         assertEquals(3, p.episodes());
-        assertEquals(100, p.maxActions());
-        assertEquals(50, p.testMaxActions());
+        assertEquals(100, p.protocol().maxActions());
+        assertEquals(50, p.protocol().testMaxActions());
         // the final checkpoint holds the trained table
         assertEquals(3, Checkpoint.read(run.resolve(Reproduction.CHECKPOINT_DIR)).nextEpisode());
 

@@ -164,9 +164,9 @@ public class ExperimentRunTest {
 
     @Test
     void theWorldStepsTheCyclePeriodOfTheParameters() {
-        assertSame(STATIC, small().runScene(STATIC), "100 ms: the scene as it is");
+        assertSame(STATIC, small().protocol().runScene(STATIC), "100 ms: the scene as it is");
         ExperimentConfig p = small().toBuilder().cyclePeriodMs(50).testMaxActions(60).build();
-        Scene s = p.runScene(STATIC);
+        Scene s = p.protocol().runScene(STATIC);
         assertEquals(50, s.world().cyclePeriodMs());
         assertEquals(STATIC.world().subSteps(), s.world().subSteps());
 

@@ -33,7 +33,7 @@ public final class GreedyTestRuns {
      *                      null for an untrained agent
      */
     public static List<EpisodeMetrics> run(Configuration c, ExperimentConfig p, Scene scene, long seed, Path checkpointDir) {
-        SimOutsideCommunication body = SimOutsideCommunication.of(p.runScene(scene));
+        SimOutsideCommunication body = SimOutsideCommunication.of(p.protocol().runScene(scene));
         LearningAgent agent = LearningAgent.build(p.agentSpec(c), body, Seeds.derive(seed, "learner", 0));
         if (checkpointDir != null) {
             Checkpoint cp = Checkpoint.read(checkpointDir);
@@ -66,7 +66,7 @@ public final class GreedyTestRuns {
                     collided = true;
                     break;
                 }
-                if (t + 1 == p.testMaxActions()) {
+                if (t + 1 == p.protocol().testMaxActions()) {
                     learner.endEpisodeTruncated();
                     agent.mind().step();
                     break;

@@ -59,10 +59,10 @@ class SweepTest {
             }
         }
         ExperimentConfig p = d.params(d.settings().get(63), d.tests().get(3));
-        assertEquals(-10.0, p.rewardCollision());
-        assertEquals(200, p.cyclePeriodMs());
-        assertEquals(0.05, p.testEpsilon());
-        assertTrue(p.testLearning());
+        assertEquals(-10.0, p.rewards().collision());
+        assertEquals(200, p.protocol().cyclePeriodMs());
+        assertEquals(0.05, p.learner().exploration().testEpsilon());
+        assertTrue(p.protocol().testLearning());
     }
 
     private static int sign(SweepDesign d, SweepDesign.Setting s, String factor) {
