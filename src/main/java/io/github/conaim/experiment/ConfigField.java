@@ -376,7 +376,8 @@ public final class ConfigField<T> {
 
     /**
      * The table of docs/reproduction-howto.md: a row per field, in {@link #ALL}'s order, its
-     * default as {@code config.json} writes it.
+     * default as {@code config.json} writes it; the {@link #later()} fields say that a file has
+     * them only when they are not their defaults.
      *
      * @return the Markdown table, newline-terminated
      */
@@ -386,7 +387,7 @@ public final class ConfigField<T> {
             Object d = f.defaultValue();
             String text = d instanceof double[] w ? Arrays.toString(w) : ExperimentConfigJson.node(d).toString();
             sb.append("| `").append(f.name).append("` | `").append(text).append("` | ").append(f.range).append(" | ")
-                    .append(f.meaning).append(" |\n");
+                    .append(f.meaning).append(f.later() ? " *(written only when not the default)*" : "").append(" |\n");
         }
         return sb.toString();
     }

@@ -9,6 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.conaim.agent.AgentSpec;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
+import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
@@ -284,4 +285,163 @@ class ExperimentConfigTest {
         assertTrue(m.startsWith("field 'tau' = 20: EXP02-salience's Q table of 25600000000 states × 3 actions × 2 runs"
                 + " in parallel (--jobs): needs about 1.1 TiB"), m);
     }
+
+    /** The config.json of a stored run of the spec profile, as the first results format wrote it. */
+    private static final String STORED = """
+            {
+              "episodes" : 1000,
+              "maxActions" : 700,
+              "testRuns" : 3,
+              "testMaxActions" : 3000,
+              "alpha" : 0.5,
+              "gamma" : 0.9,
+              "epsilonStart" : 0.95,
+              "epsilonEnd" : 0.0,
+              "tau" : 5,
+              "lambda" : 0.2,
+              "rewardForward" : 1.0,
+              "rewardTurn" : 0.5,
+              "rewardDoNothing" : 0.0,
+              "rewardCollision" : 0.0,
+              "cyclePeriodMs" : 100,
+              "checkpointEvery" : 50,
+              "windowSize" : 50,
+              "directionScore" : "AGREEMENT",
+              "minStartClearance" : 0.5,
+              "forwardWheels" : [ 4.0, 4.0 ],
+              "turnLeftWheels" : [ 0.0, 2.0 ],
+              "turnRightWheels" : [ 2.0, 0.0 ],
+              "rotateLatch" : "ON_SELECTION"
+            }
+            """;
+
+    /** A config.json with every kind of field off its default, the later ones included, as the library wrote it. */
+    private static final String STORED_LATER = """
+            {
+              "episodes" : 300,
+              "maxActions" : 700,
+              "testRuns" : 3,
+              "testMaxActions" : 3000,
+              "alpha" : 0.25,
+              "gamma" : 0.9,
+              "epsilonStart" : 0.95,
+              "epsilonEnd" : 0.0,
+              "tau" : 5,
+              "lambda" : 0.2,
+              "rewardForward" : 1.0,
+              "rewardTurn" : 0.5,
+              "rewardDoNothing" : 0.0,
+              "rewardCollision" : -1.0,
+              "cyclePeriodMs" : 50,
+              "checkpointEvery" : 50,
+              "windowSize" : 50,
+              "directionScore" : "RARITY",
+              "minStartClearance" : 0.5,
+              "forwardWheels" : [ 4.0, 4.0 ],
+              "turnLeftWheels" : [ -2.0, 2.0 ],
+              "turnRightWheels" : [ 2.0, 0.0 ],
+              "rotateLatch" : "EVERY_CYCLE",
+              "rotateMaxAngularSpeed" : 3.0,
+              "learner" : "CST",
+              "cstEMeaning" : "GREEDY_IS_EPSILON",
+              "cstRewardAlignment" : "SHIFTED",
+              "cstPrefill" : true,
+              "cstTieOrder" : "ACTION_ORDER",
+              "cstStickiness" : 0.5,
+              "salienceScaling" : "ABSOLUTE",
+              "testEpsilon" : 0.1,
+              "testLearning" : true,
+              "rewardNovelty" : 0.3,
+              "topDownWeight" : 2.0
+            }
+            """;
+
+    @Test
+    void aStoredConfigReadsBackToTheSameRunAndTheSameText() {
+        ExperimentConfig spec = ExperimentConfig.parse(STORED, "config.json");
+        assertEquals(STORED, spec.toJson() + "\n");
+        assertEquals(ExperimentConfig.defaults(), spec);
+        assertEquals(Profile.SPEC.config(), spec);
+        ExperimentConfig later = ExperimentConfig.parse(STORED_LATER, "config.json");
+        assertEquals(STORED_LATER, later.toJson() + "\n");
+        assertEquals(LearnerSemantics.CST, later.learner().semantics());
+        assertEquals(new CstOptions(CstOptions.EMeaning.GREEDY_IS_EPSILON, CstOptions.RewardAlignment.SHIFTED, true,
+                CstOptions.TieOrder.ACTION_ORDER, 0.5), later.learner().cst());
+        assertEquals(new AgentSpec.Exploration(0.95, 0.0, 0.1), later.learner().exploration());
+        assertEquals(new AgentSpec.Rewards(1.0, 0.5, 0.0, -1.0, 0.3), later.rewards());
+        assertEquals(new AgentSpec.Rotation(3.0, TargetLatch.EVERY_CYCLE), later.rotation());
+        assertEquals(new WheelCommand(-2, 2), later.wheels().turnLeft());
+        assertEquals(new Protocol(300, 700, 3, 3000, true, 50, 50, 0.5, 50), later.protocol());
+        assertEquals(2.0, later.attention().topDown().weight());
+        assertEquals(DirectionScore.RARITY, later.attention().features().directionScore());
+        assertEquals(later, ExperimentConfig.parse(later.toString(), "one line"));
+    }
+
+    @Test
+    void everyProfileAndEverySweepSettingRoundTrips() {
+        List<ExperimentConfig> all = new java.util.ArrayList<>();
+        for (Profile p : Profile.values()) {
+            all.add(p.config());
+        }
+        for (String design : List.of("study", "study-2", "study-3", "study-topdown")) {
+            io.github.conaim.experiment.study.SweepDesign d = io.github.conaim.experiment.study.SweepDesign.load(
+                    Path.of("docs", design, "design.json"));
+            for (var t : d.settings()) {
+                for (var test : d.tests()) {
+                    all.add(d.params(t, test));
+                }
+            }
+        }
+        assertTrue(all.size() > 100, "configurations: " + all.size());
+        for (ExperimentConfig c : all) {
+            ExperimentConfig back = ExperimentConfig.parse(c.toJson(), "round trip");
+            assertEquals(c.toJson(), back.toJson());
+            assertEquals(c, back);
+            assertEquals(c.hashCode(), back.hashCode());
+            assertEquals(c, c.toBuilder().build());
+            assertEquals(List.of(), c.differences(back));
+        }
+    }
+
+    @Test
+    void theFieldListIsTheJsonsAndEachFieldReadsItsRecord() {
+        ExperimentConfig later = ExperimentConfig.parse(STORED_LATER, "config.json");
+        List<String> names = ConfigField.ALL.stream().map(ConfigField::name).toList();
+        List<String> written = new java.util.ArrayList<>();
+        later.with(Map.of("cstTieOrder", "NAME_HASH"), "o").toJson().lines().filter(l -> l.startsWith("  \""))
+                .forEach(l -> written.add(l.substring(3, l.indexOf('"', 3))));
+        written.add(names.indexOf("cstTieOrder"), "cstTieOrder");
+        assertEquals(names, written);
+        assertEquals(35, names.size());
+        assertEquals(List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning"), ExperimentConfig.TEST_FIELDS);
+        assertEquals(300, ConfigField.EPISODES.get(later));
+        assertEquals(0.25, ConfigField.ALPHA.get(later));
+        assertEquals(LearnerSemantics.CST, ConfigField.LEARNER.get(later));
+        assertEquals(2.0, ConfigField.TOP_DOWN_WEIGHT.get(later));
+        assertEquals(0.0, ConfigField.TOP_DOWN_WEIGHT.defaultValue());
+        assertEquals(1000, ConfigField.EPISODES.defaultValue());
+        for (ConfigField<?> f : ConfigField.ALL) {
+            assertEquals(f.name(), f.toString());
+            assertTrue(!f.meaning().isBlank() && !f.validRange().isBlank(), f.name());
+            assertEquals(f.later(), names.indexOf(f.name()) > names.indexOf("rotateLatch"), f.name());
+        }
+    }
+
+    @Test
+    void theProtocolChecksItsFieldsByTheirJsonNames() {
+        assertEquals(Protocol.THESIS, ExperimentConfig.defaults().protocol());
+        assertEquals(new Protocol(1000, 700, 3, 3000, false, 50, 50, 0.5, 100), Protocol.THESIS);
+        assertEquals("field 'episodes' must not be negative, got -1", assertThrows(IllegalArgumentException.class,
+                () -> new Protocol(-1, 700, 3, 3000, false, 50, 50, 0.5, 100)).getMessage());
+        assertEquals("field 'cyclePeriodMs' must be in [1, 10000] ms, got 10001", assertThrows(
+                IllegalArgumentException.class, () -> new Protocol(1, 1, 0, 1, false, 1, 1, 0.5, 10001)).getMessage());
+        assertEquals("field 'windowSize' must be positive, got 0", assertThrows(IllegalArgumentException.class,
+                () -> new Protocol(1, 1, 0, 1, false, 1, 0, 0.5, 100)).getMessage());
+        assertTrue(assertThrows(IllegalArgumentException.class, () -> new Protocol(1, 1, 0, 1, false, 1, 1, 0.4, 100))
+                .getMessage().startsWith("field 'minStartClearance' must be 0.5"));
+        assertEquals(new Protocol(5, 700, 2, 3000, false, 50, 50, 0.5, 100), Protocol.THESIS.withRuns(5, 2));
+        // the builder names its source in front of the protocol's message
+        assertEquals("p.json: field 'testMaxActions' must be positive, got 0", error("{\"testMaxActions\": 0}"));
+    }
+
 }

@@ -1,12 +1,18 @@
 package io.github.conaim.experiment.piaget;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.agent.AgentSpec;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 /**
  * Reduced-scale runs of the Piagetian experiments showing the substages' difference:
@@ -32,6 +38,31 @@ class PiagetExperimentsTest {
                 PiagetAgent.spec(e.latch(), p, PiagetAgent.Kind.REFLEX).learner().exploration());
         assertEquals(new AgentSpec.Exploration(p.epsilonStart(), 0.0, 1.0),
                 PiagetAgent.spec(e.latch(), p, PiagetAgent.Kind.RANDOM).learner().exploration(), "random moves");
+    }
+
+    @Test
+    void theParametersHoldTheSpecsLearnerAndAreStoredFlat(@TempDir Path dir) throws IOException {
+        PiagetParameters p = PiagetExperiment.TOUCH.defaults(true);
+        assertEquals(AgentSpec.Learner.THESIS, p.learner());
+        assertEquals(PiagetParameters.of(60, 5, p.episodeCycles(), 0.95, 0.5, 0.9, 5, 0.2, 100), p);
+        Path f = PiagetResults.write(dir, run(PiagetExperiment.TOUCH, "touch", 2, 1));
+        String text = Files.readString(f);
+        assertTrue(text.contains("""
+                  "params" : {
+                    "trainEpisodes" : 2,
+                    "testEpisodes" : 1,
+                    "episodeCycles" : %d,
+                    "epsilonStart" : 0.95,
+                    "alpha" : 0.5,
+                    "gamma" : 0.9,
+                    "tau" : 5,
+                    "lambda" : 0.2,
+                    "cyclePeriodMs" : 100
+                  },
+                """.formatted(p.episodeCycles())), text);
+        assertEquals(List.of(p.withEpisodes(2, 1)), PiagetResults.readAll(dir).stream().map(PiagetRun.Output::params)
+                .toList());
+        assertThrows(IllegalArgumentException.class, () -> PiagetParameters.of(1, 1, 1, 0.95, 0.0, 0.9, 5, 0.2, 100));
     }
 
     @Test
