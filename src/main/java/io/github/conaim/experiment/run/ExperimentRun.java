@@ -52,8 +52,8 @@ public final class ExperimentRun {
      * @param configuration the experiment and state mode
      * @param params        the parameters
      * @param scene         the scene, usually {@code configuration.experiment().scene()} loaded; its
-     *                      world steps {@code params.cyclePeriodMs()} per cycle
-     *                      (see {@link ExperimentConfig#runScene})
+     *                      world steps {@code params.protocol().cyclePeriodMs()} per cycle
+     *                      (see {@link io.github.conaim.experiment.Protocol#runScene})
      * @param seed          the run's seed
      * @param checkpointDir where checkpoints go (and are resumed from); null for none
      */
