@@ -17,7 +17,6 @@ import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Collections;
 import java.util.List;
 import java.util.function.BiFunction;
 import java.util.function.Function;
@@ -84,7 +83,8 @@ public final class ConfigField<T> {
                     + " heap: `CONAIM_JAVA_OPTS=-Xmx…`)", "levels τ of the state discretisation (eq. 7.1)");
     /** Level width λ. */
     public static final ConfigField<Double> LAMBDA = number("lambda", c -> c.learner().lambda(),
-            (f, v) -> !(v > 0) || !Double.isFinite(v) ? bad(f, v, "must be a positive number") : range(f, v, Range.LAMBDA),
+            (f, v) -> !(v > 0) || !Double.isFinite(v) ? bad(f, v, "must be a positive number")
+                    : range(f, v, Range.LAMBDA),
             Range.LAMBDA.describe(), "level width λ (eq. 7.1)");
     /** Reward of moving forward. */
     public static final ConfigField<Double> REWARD_FORWARD = reward("rewardForward", c -> c.rewards().forward(),
@@ -155,7 +155,8 @@ public final class ConfigField<T> {
     public static final ConfigField<CstOptions.RewardAlignment> CST_REWARD_ALIGNMENT = constant("cstRewardAlignment",
             CstOptions.RewardAlignment.class, CstOptions.RewardAlignment.values(),
             c -> c.learner().cst().rewardAlignment(),
-            "CST learner: which action's reward the late update credits (our resolution: the previous one)", Flag.LATER);
+            "CST learner: which action's reward the late update credits (our resolution: the previous one)",
+            Flag.LATER);
     /** CST learner: every state's actions recorded at 0 from the start. */
     public static final ConfigField<Boolean> CST_PREFILL = new ConfigField<>("cstPrefill", Boolean.class, null,
             c -> c.learner().cst().prefill(), null, "true or false", "CST learner: every state's actions recorded"
@@ -196,7 +197,7 @@ public final class ConfigField<T> {
                     + " ([attention.md](attention.md))", Flag.LATER);
 
     /** Every field, in the order {@link ExperimentConfig#toJson()} writes them. */
-    public static final List<ConfigField<?>> ALL = Collections.unmodifiableList(DECLARED);
+    public static final List<ConfigField<?>> ALL = List.copyOf(DECLARED);
 
     private final String name;
     private final Class<T> type;
@@ -359,11 +360,12 @@ public final class ConfigField<T> {
                 throw new IllegalArgumentException(source + ": " + p);
             }
         }
-        AgentSpec.Learner learner = new AgentSpec.Learner(get(values, LEARNER), new CstOptions(get(values, CST_E_MEANING),
-                get(values, CST_REWARD_ALIGNMENT), get(values, CST_PREFILL), get(values, CST_TIE_ORDER),
-                get(values, CST_STICKINESS)), get(values, ALPHA), get(values, GAMMA), get(values, TAU),
-                get(values, LAMBDA), get(values, SALIENCE_SCALING), new AgentSpec.Exploration(get(values, EPSILON_START),
-                        get(values, EPSILON_END), get(values, TEST_EPSILON)));
+        CstOptions cst = new CstOptions(get(values, CST_E_MEANING), get(values, CST_REWARD_ALIGNMENT),
+                get(values, CST_PREFILL), get(values, CST_TIE_ORDER), get(values, CST_STICKINESS));
+        AgentSpec.Exploration exploration = new AgentSpec.Exploration(get(values, EPSILON_START),
+                get(values, EPSILON_END), get(values, TEST_EPSILON));
+        AgentSpec.Learner learner = new AgentSpec.Learner(get(values, LEARNER), cst, get(values, ALPHA),
+                get(values, GAMMA), get(values, TAU), get(values, LAMBDA), get(values, SALIENCE_SCALING), exploration);
         AgentSpec.Rewards rewards = new AgentSpec.Rewards(get(values, REWARD_FORWARD), get(values, REWARD_TURN),
                 get(values, REWARD_DO_NOTHING), get(values, REWARD_COLLISION), get(values, REWARD_NOVELTY));
         AgentSpec.Wheels wheels = new AgentSpec.Wheels(wheel(values, FORWARD_WHEELS), wheel(values, TURN_LEFT_WHEELS),

@@ -287,7 +287,8 @@ public final class ExperimentConfig {
     public ExperimentConfig effectiveFor(Configuration configuration) {
         ExperimentConfig d = DEFAULTS;
         ActionSet actions = configuration.experiment().actions();
-        boolean rotates = actions.contains(Action.ROTATE_TOWARDS_WINNER) || actions.contains(Action.ROTATE_AWAY_FROM_WINNER);
+        boolean rotates = actions.contains(Action.ROTATE_TOWARDS_WINNER)
+                || actions.contains(Action.ROTATE_AWAY_FROM_WINNER);
         AgentSpec.Wheels w = new AgentSpec.Wheels(wheels.forward(),
                 actions.contains(Action.TURN_LEFT) ? wheels.turnLeft() : d.wheels.turnLeft(),
                 actions.contains(Action.TURN_RIGHT) ? wheels.turnRight() : d.wheels.turnRight());

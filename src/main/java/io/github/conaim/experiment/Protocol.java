@@ -67,12 +67,6 @@ public record Protocol(int episodes, int maxActions, int testRuns, int testMaxAc
         }
     }
 
-    /** @return a copy with other training and test run counts */
-    public Protocol withRuns(int training, int tests) {
-        return new Protocol(training, maxActions, tests, testMaxActions, testLearning, checkpointEvery, windowSize,
-                minStartClearance, cyclePeriodMs);
-    }
-
     /**
      * The scene as a run of this protocol simulates it: one cycle of the world is
      * {@link #cyclePeriodMs()} (the scene's sub-step count and noise are kept). Without this the

@@ -439,7 +439,8 @@ class ExperimentConfigTest {
                 () -> new Protocol(1, 1, 0, 1, false, 1, 0, 0.5, 100)).getMessage());
         assertTrue(assertThrows(IllegalArgumentException.class, () -> new Protocol(1, 1, 0, 1, false, 1, 1, 0.4, 100))
                 .getMessage().startsWith("field 'minStartClearance' must be 0.5"));
-        assertEquals(new Protocol(5, 700, 2, 3000, false, 50, 50, 0.5, 100), Protocol.THESIS.withRuns(5, 2));
+        assertEquals(new Protocol(5, 700, 2, 3000, false, 50, 50, 0.5, 100),
+                ExperimentConfig.builder().episodes(5).testRuns(2).build().protocol());
         // the builder names its source in front of the protocol's message
         assertEquals("p.json: field 'testMaxActions' must be positive, got 0", error("{\"testMaxActions\": 0}"));
     }

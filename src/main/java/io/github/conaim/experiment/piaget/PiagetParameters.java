@@ -36,7 +36,8 @@ public record PiagetParameters(@JsonIgnore AgentSpec.Learner learner, int trainE
         Objects.requireNonNull(learner, "learner");
         if (trainEpisodes < 1 || testEpisodes < 1 || episodeCycles < 1 || cyclePeriodMs < 1) {
             throw new IllegalArgumentException("episodes, test episodes, cycles per episode and the cycle period must be"
-                    + " positive, got " + trainEpisodes + ", " + testEpisodes + ", " + episodeCycles + ", " + cyclePeriodMs);
+                    + " positive, got " + trainEpisodes + ", " + testEpisodes + ", " + episodeCycles + ", "
+                    + cyclePeriodMs);
         }
         if (!(learner.alpha() > 0)) {
             throw new IllegalArgumentException("epsilonStart and gamma must be in [0, 1], alpha in (0, 1]");
