@@ -2,7 +2,9 @@
  * The thesis's experiments (SPEC §6–§7): what every part of a run shares. The six learning
  * experiments ({@link io.github.conaim.experiment.Experiment}, 14
  * {@link io.github.conaim.experiment.Configuration}s), their parameters
- * ({@link io.github.conaim.experiment.ExperimentConfig}), the parameter profiles
+ * ({@link io.github.conaim.experiment.ExperimentConfig}: a run's
+ * {@link io.github.conaim.experiment.Protocol} and an agent's parameter records, written flat as
+ * the fields of {@code config.json}, {@link io.github.conaim.experiment.ConfigField}), the parameter profiles
  * ({@link io.github.conaim.experiment.Profile}) and the seed derivation
  * ({@link io.github.conaim.experiment.Seeds}).
  *
