@@ -49,7 +49,7 @@ final class PiagetCommand implements Callable<Integer> {
         @Override
         public java.util.Iterator<String> iterator() {
             List<String> names = new java.util.ArrayList<>();
-            for (PiagetExperiment e : PiagetExperiment.values()) {
+            for (PiagetExperiment e : PiagetExperiment.thesis()) {
                 names.add(e.name());
             }
             names.add("ALL");
@@ -130,7 +130,7 @@ final class PiagetCommand implements Callable<Integer> {
             Path dir = out != null ? out : Path.of(quick ? QUICK_OUT : DEFAULT_OUT);
             new PathGuard().outputFolder("--out", dir);
             List<PiagetExperiment> which = experiment.trim().equalsIgnoreCase("ALL")
-                    ? List.of(PiagetExperiment.values()) : List.of(PiagetExperiment.parse(experiment));
+                    ? PiagetExperiment.thesis() : List.of(PiagetExperiment.parse(experiment));
             List<Task> tasks = new ArrayList<>();
             int kept = 0;
             for (PiagetExperiment e : which) {

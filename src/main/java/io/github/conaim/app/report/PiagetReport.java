@@ -93,9 +93,9 @@ public final class PiagetReport {
             double[] random = rs.stream().mapToDouble(PiagetRun.Output::random).toArray();
             double[] learned = rs.stream().mapToDouble(PiagetRun.Output::learned).toArray();
             double[] reflex = rs.stream().mapToDouble(PiagetRun.Output::reflex).toArray();
-            String base = e == PiagetExperiment.TRACK ? "track.inView." : e.name().toLowerCase(Locale.ROOT)
+            String base = !e.headingError() ? "track.inView." : e.name().toLowerCase(Locale.ROOT)
                     + ".headingError.";
-            String suffix = e == PiagetExperiment.TRACK ? "." + c.id() : "";
+            String suffix = !e.headingError() ? "." + c.id() : "";
             m.put(base + "random" + suffix, mean(random));
             m.put(base + "reflex" + suffix, mean(reflex));
             m.put(base + "learned" + suffix, mean(learned));

@@ -160,7 +160,7 @@ public final class PiagetRun {
      */
     private double[] measure(PioneerWorld world) {
         Pose p = world.attentive().pose();
-        if (experiment == PiagetExperiment.TRACK) {
+        if (experiment.measure() == PiagetExperiment.Measure.OBJECT_IN_VIEW) {
             double[] o = world.moverPositions().get(0);
             double e = Math.toDegrees(Math.abs(wrap(Math.atan2(o[1] - p.y(), o[0] - p.x()) - p.yaw())));
             boolean in = e <= PiagetExperiment.TOLERANCE_DEG;

@@ -1,6 +1,7 @@
 package io.github.conaim.experiment.piaget;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -105,5 +106,36 @@ class PiagetExperimentsTest {
         PiagetRun.Output a = run(PiagetExperiment.TOUCH, "touch", 5, 2);
         PiagetRun.Output b = run(PiagetExperiment.TOUCH, "touch", 5, 2);
         assertEquals(a, b);
+    }
+
+    @Test
+    void aPiagetianExperimentOfOnesOwnIsAValueThatRuns() {
+        PiagetExperiment slow = new PiagetExperiment("SLOW_TRACK", "fraction of time the slow ball is in view",
+                PiagetExperiment.Measure.OBJECT_IN_VIEW, List.of(PiagetExperiment.TRACK.conditions().get(0)),
+                io.github.conaim.attention.pioneer.TouchHearingAttention.Options.OFF,
+                io.github.conaim.behavior.TargetLatch.EVERY_CYCLE, 40, 8, 4);
+        PiagetRun.Output o = new PiagetRun(slow, slow.conditions().get(0), slow.defaults(true).withEpisodes(4, 2), 1)
+                .run();
+        assertEquals(slow, o.experiment());
+        assertEquals(2, o.learnedTest().size());
+        for (double v : new double[] {o.random(), o.reflex(), o.learned()}) {
+            assertTrue(v >= 0 && v <= 1, "a fraction in view: " + v);
+        }
+        assertFalse(slow.headingError());
+        assertEquals(4, slow.defaults(true).trainEpisodes());
+        assertEquals(8, slow.defaults(false).trainEpisodes());
+        List<PiagetExperiment> sorted = new java.util.ArrayList<>(List.of(slow, PiagetExperiment.TRACK,
+                PiagetExperiment.TOUCH, PiagetExperiment.SOUND));
+        java.util.Collections.sort(sorted);
+        assertEquals(List.of(PiagetExperiment.TOUCH, PiagetExperiment.SOUND, PiagetExperiment.TRACK, slow), sorted,
+                "the thesis's in their order, then one's own");
+        assertThrows(IllegalArgumentException.class, () -> new PiagetExperiment("bad name", "m",
+                PiagetExperiment.Measure.OBJECT_IN_VIEW, List.of(PiagetExperiment.TRACK.conditions().get(0)),
+                io.github.conaim.attention.pioneer.TouchHearingAttention.Options.OFF,
+                io.github.conaim.behavior.TargetLatch.EVERY_CYCLE, 40, 8, 4));
+        assertThrows(IllegalArgumentException.class, () -> new PiagetExperiment("NONE", "m",
+                PiagetExperiment.Measure.OBJECT_IN_VIEW, List.of(),
+                io.github.conaim.attention.pioneer.TouchHearingAttention.Options.OFF,
+                io.github.conaim.behavior.TargetLatch.EVERY_CYCLE, 40, 8, 4));
     }
 }
