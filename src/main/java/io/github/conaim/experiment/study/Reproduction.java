@@ -96,6 +96,7 @@ public final class Reproduction {
             if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
                 throw interrupted(dir, false);
             }
+            ResultsStore.writeDefinition(dir, job.configuration().experiment());
             long t0 = System.nanoTime();
             ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
                     .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))

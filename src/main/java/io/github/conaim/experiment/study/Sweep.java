@@ -266,6 +266,7 @@ public final class Sweep {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         io.github.conaim.core.io.AtomicFiles.removeLeftovers(trainCheckpoints);
+        ResultsStore.writeDefinition(trainDir(j), j.configuration().experiment());
         Checkpoint c = Checkpoint.read(trainCheckpoints, Checkpoint.Identity.of(j.seed(), j.configuration(),
                 j.training().protocol().runScene(scene)));
         if (c == null || c.nextEpisode() < j.training().episodes()) {

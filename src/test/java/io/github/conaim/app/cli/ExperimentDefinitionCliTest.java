@@ -106,4 +106,54 @@ class ExperimentDefinitionCliTest {
         }
         assertFalse(Files.exists(dir.resolve("never/X1-sonar/seed-1/summary.json")));
     }
+
+    @Test
+    void anotherDefinitionByTheSameNameIsRefusedInAFolderThatHoldsARunOfTheFirst() throws IOException {
+        Path touchy = definition("touchy.json", TOUCHY);
+        Path out = dir.resolve("out");
+        CliRun first = CliRun.of("run", touchy.toString(), "--episodes", "2", "--test-runs", "1", "--config",
+                small().toString(), "--out", out.toString(), "--no-progress");
+        assertEquals(0, first.exit(), first.err());
+        Path other = definition("other.json", TOUCHY.replace("\"static\"", "\"dynamic\""));
+        CliRun second = CliRun.of("run", other.toString(), "--episodes", "2", "--test-runs", "1", "--config",
+                small().toString(), "--out", out.toString(), "--no-progress");
+        assertEquals(2, second.exit(), second.err() + second.out());
+        String e = second.err().strip();
+        assertFalse(e.contains("\n"), e);
+        assertTrue(e.contains("experiment.json: holds a run of another definition of TOUCH01")
+                && e.contains("\"static\"") && e.contains("\"dynamic\""), e);
+    }
+
+    @Test
+    void anInterruptedRunOfOnesOwnIsListedAsIncompleteAndResumes() throws IOException {
+        io.github.conaim.experiment.Experiment touchy = io.github.conaim.experiment.ExperimentJson.parse(TOUCHY, "t");
+        io.github.conaim.experiment.ExperimentConfig p = io.github.conaim.experiment.ExperimentConfig.load(small())
+                .toBuilder().episodes(4).testRuns(1).checkpointEvery(1).build();
+        Path out = dir.resolve("out");
+        io.github.conaim.experiment.study.Job job = new io.github.conaim.experiment.study.Job(
+                new io.github.conaim.experiment.Configuration(touchy, touchy.modes().get(0)), 1);
+        RuntimeException stop = new RuntimeException("interrupted");
+        try {
+            new io.github.conaim.experiment.study.Reproduction(p, out, false).runJob(job, (j, phase, done, total, m) -> {
+                if (done == 2) {
+                    throw stop;
+                }
+            });
+        } catch (RuntimeException e) {
+            assertEquals(stop, e);
+        }
+        Path run = out.resolve("TOUCH01-sonar-nearest/seed-1");
+        assertFalse(Files.exists(run.resolve("summary.json")), "the run did not finish");
+        assertTrue(Files.isRegularFile(run.resolve("experiment.json")), "its definition is there from the start");
+        CliRun report = CliRun.of("report", out.toString(), "--report", dir.resolve("r.md").toString(),
+                "--no-progress");
+        assertEquals(0, report.exit(), report.err());
+        String md = Files.readString(dir.resolve("r.md"));
+        String missing = md.substring(md.indexOf("## Missing runs"));
+        assertTrue(missing.contains("TOUCH01-sonar-nearest"), "the incomplete run is listed: " + missing);
+
+        assertTrue(new io.github.conaim.experiment.study.Reproduction(p, out, true).runJob(job, (j, ph, d, t, m) -> {
+        }).resumedFromEpisode() > 0, "it resumes from its checkpoint");
+        assertTrue(Files.isRegularFile(run.resolve("summary.json")));
+    }
 }
