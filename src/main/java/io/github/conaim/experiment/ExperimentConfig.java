@@ -9,7 +9,6 @@ import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TopDownParameters;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
-import io.github.conaim.core.io.MemoryBudget;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.CstOptions;
@@ -85,6 +84,35 @@ public final class ExperimentConfig {
         this.wheels = wheels;
         this.rotation = rotation;
         this.attention = attention;
+    }
+
+    /**
+     * The parameters of these typed parts, checked as a {@code config.json} is ({@link ConfigField}'s
+     * ranges: e.g. τ at most 20, rewards within ±10⁶, wheel speeds within the wheels' limit).
+     *
+     * @param protocol  the run's protocol
+     * @param learner   the learner, with its exploration
+     * @param rewards   eq. 7.3's rewards and the novelty term
+     * @param wheels    the fixed-wheel actions' speeds
+     * @param rotation  the rotate behaviours' controller and latch
+     * @param attention the attention pathway's parameters: SPEC §5's, but for the direction score and
+     *                  the top-down map towards free space
+     * @return the parameters
+     * @throws IllegalArgumentException naming the field and the value out of range, or the attention
+     *                                  parameters a run does not set
+     */
+    public static ExperimentConfig of(Protocol protocol, AgentSpec.Learner learner, AgentSpec.Rewards rewards,
+            AgentSpec.Wheels wheels, AgentSpec.Rotation rotation, AttentionParameters attention) {
+        AttentionParameters kept = attention(attention.features().directionScore(), topDownWeight(attention));
+        if (!kept.equals(attention)) {
+            throw new IllegalArgumentException("a run's parameters hold only the attention pathway's direction score and"
+                    + " top-down map (fields 'directionScore', 'topDownWeight'); the rest is SPEC §5's, got " + attention);
+        }
+        ExperimentConfig parts = new ExperimentConfig(java.util.Objects.requireNonNull(protocol, "protocol"),
+                java.util.Objects.requireNonNull(learner, "learner"), java.util.Objects.requireNonNull(rewards, "rewards"),
+                java.util.Objects.requireNonNull(wheels, "wheels"), java.util.Objects.requireNonNull(rotation, "rotation"),
+                kept);
+        return parts.toBuilder().build(PARAMETERS);
     }
 
     /** @return the configuration with every default */
@@ -186,47 +214,6 @@ public final class ExperimentConfig {
      */
     public static ExperimentConfig parse(String text, String source) {
         return ExperimentConfigJson.parse(text, source);
-    }
-
-    /**
-     * The bytes of the Q table these parameters give {@code configuration}'s learner: states ×
-     * actions doubles, plus one long per state for the CST learner's bookkeeping.
-     *
-     * @return the count, {@link Long#MAX_VALUE} when it overflows
-     */
-    public long tableBytes(Configuration configuration) {
-        long states = configuration.mode().stateCount(learner.tau(), StateDiscretiser.DEFAULT_DIMENSION);
-        long cells = MemoryBudget.times(states, configuration.experiment().actions().size(), Double.BYTES);
-        long extra = learner.semantics() == LearnerSemantics.CST ? MemoryBudget.times(states, Long.BYTES) : 0;
-        return cells == Long.MAX_VALUE || extra == Long.MAX_VALUE ? Long.MAX_VALUE : cells + extra;
-    }
-
-    /**
-     * Refuses parameters whose Q tables would not fit in this JVM: the largest table among
-     * {@code configurations} times the runs held in memory at once.
-     *
-     * @param parallel runs at the same time (worker threads)
-     * @throws IllegalArgumentException naming {@code tau} and the size it would need
-     */
-    public void requireMemory(List<Configuration> configurations, int parallel) {
-        long most = 0;
-        Configuration worst = null;
-        for (Configuration c : configurations) {
-            long b = tableBytes(c);
-            if (worst == null || b > most) {
-                most = b;
-                worst = c;
-            }
-        }
-        if (worst == null) {
-            return;
-        }
-        int tau = learner.tau();
-        long states = worst.mode().stateCount(tau, StateDiscretiser.DEFAULT_DIMENSION);
-        MemoryBudget.require("field 'tau' = " + tau + ": " + worst.slug() + "'s Q table of "
-                + (states == Long.MAX_VALUE ? "more than 9e18" : Long.toString(states)) + " states × "
-                + worst.experiment().actions().size() + " actions" + (parallel > 1 ? " × " + parallel
-                + " runs in parallel (--jobs)" : ""), MemoryBudget.times(most, Math.max(1, parallel)));
     }
 
     /**

@@ -279,9 +279,9 @@ class ExperimentConfigTest {
     @Test
     void theQTableMustFitInMemory() {
         Configuration exp02 = new Configuration(Experiment.EXP02, StateMode.SALIENCE);
-        assertEquals(390_625L * 3 * 8, ExperimentConfig.defaults().tableBytes(exp02)); // 5^8 states × 3 actions × 8 B
+        assertEquals(390_625L * 3 * 8, QTableBudget.bytes(ExperimentConfig.defaults(), exp02)); // 5^8 states × 3 actions × 8 B
         ExperimentConfig c = ExperimentConfig.builder().tau(20).build();
-        String m = assertThrows(IllegalArgumentException.class, () -> c.requireMemory(List.of(exp02), 2)).getMessage();
+        String m = assertThrows(IllegalArgumentException.class, () -> QTableBudget.require(c, List.of(exp02), 2)).getMessage();
         assertTrue(m.startsWith("field 'tau' = 20: EXP02-salience's Q table of 25600000000 states × 3 actions × 2 runs"
                 + " in parallel (--jobs): needs about 1.1 TiB"), m);
     }
@@ -445,4 +445,23 @@ class ExperimentConfigTest {
         assertEquals("p.json: field 'testMaxActions' must be positive, got 0", error("{\"testMaxActions\": 0}"));
     }
 
+
+    @Test
+    void theTypedPartsMakeTheSameParametersAsTheFlatFieldsAndAreCheckedAlike() {
+        ExperimentConfig flat = ExperimentConfig.defaults().toBuilder().episodes(300).rewardCollision(-1).tau(4)
+                .testEpsilon(0.05).topDownWeight(2).build();
+        ExperimentConfig typed = ExperimentConfig.of(flat.protocol(), flat.learner(), flat.rewards(), flat.wheels(),
+                flat.rotation(), flat.attention());
+        assertEquals(flat, typed);
+        assertEquals(flat.toJson(), typed.toJson());
+        AgentSpec.Learner wide = new AgentSpec.Learner(flat.learner().semantics(), flat.learner().cst(), 0.5, 0.9, 21,
+                0.2, flat.learner().salienceScaling());
+        String m = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.of(flat.protocol(), wide,
+                flat.rewards(), flat.wheels(), flat.rotation(), flat.attention())).getMessage();
+        assertTrue(m.contains("'tau'") && m.contains("21"), m);
+        String a = assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.of(flat.protocol(),
+                flat.learner(), flat.rewards(), flat.wheels(), flat.rotation(), flat.attention().withBufferSize(3)))
+                .getMessage();
+        assertTrue(a.contains("only the attention pathway's direction score and top-down map"), a);
+    }
 }

@@ -94,7 +94,7 @@ public final class StoredIdentity {
                     + ResultsStore.SUMMARY + ": stored " + storedSeed + ", now " + seed + "); use another output"
                     + " folder, or remove this one to run again");
         }
-        ResultsStore.requireSameDefinition(dir, configuration.experiment());
+        StoredDefinition.requireSameDefinition(dir, configuration.experiment());
         ExperimentConfig there = ExperimentConfig.load(dir.resolve(ResultsStore.CONFIG));
         List<String> diff = there.differences(params);
         if (!diff.isEmpty()) {

@@ -157,7 +157,7 @@ final class SummaryJson {
     /** @return the configuration the summary names, its slug checked */
     private static Configuration configuration(Path file, JsonNode root) {
         String experimentText = text(file, root, "experiment");
-        Experiment experiment = ResultsStore.experimentOf(experimentText, file.toAbsolutePath().getParent())
+        Experiment experiment = StoredDefinition.experimentOf(experimentText, file.toAbsolutePath().getParent())
                 .orElseThrow(() -> new ResultsFormatException(file, "field 'experiment': unknown experiment \""
                         + experimentText + "\"; known: EXP01..EXP06, or one defined in " + ResultsStore.EXPERIMENT
                         + " beside it"));

@@ -61,7 +61,7 @@ public final class ExperimentRun {
             Path checkpointDir) {
         this.configuration = configuration;
         this.params = Objects.requireNonNull(params, "params");
-        this.params.requireMemory(List.of(configuration), 1);
+        io.github.conaim.experiment.QTableBudget.require(this.params, List.of(configuration), 1);
         this.scene = this.params.protocol().runScene(scene);
         this.seed = seed;
         this.checkpointDir = checkpointDir;

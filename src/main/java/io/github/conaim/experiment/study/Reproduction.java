@@ -96,7 +96,7 @@ public final class Reproduction {
             if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
                 throw interrupted(dir, false);
             }
-            ResultsStore.writeDefinition(dir, job.configuration().experiment());
+            io.github.conaim.experiment.results.StoredDefinition.writeDefinition(dir, job.configuration().experiment());
             long t0 = System.nanoTime();
             ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
                     .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
@@ -147,7 +147,7 @@ public final class Reproduction {
             params.protocol().runScene(scene(j));
             configurations.add(j.configuration());
         }
-        params.requireMemory(configurations, Math.min(threads, Math.max(1, jobs.size())));
+        io.github.conaim.experiment.QTableBudget.require(params, configurations, Math.min(threads, Math.max(1, jobs.size())));
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
             Thread t = new Thread(r, "conaim-job");
             t.setDaemon(true);

@@ -266,7 +266,7 @@ public final class Sweep {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         io.github.conaim.core.io.AtomicFiles.removeLeftovers(trainCheckpoints);
-        ResultsStore.writeDefinition(trainDir(j), j.configuration().experiment());
+        io.github.conaim.experiment.results.StoredDefinition.writeDefinition(trainDir(j), j.configuration().experiment());
         Checkpoint c = Checkpoint.read(trainCheckpoints, Checkpoint.Identity.of(j.seed(), j.configuration(),
                 j.training().protocol().runScene(scene)));
         if (c == null || c.nextEpisode() < j.training().episodes()) {
@@ -378,7 +378,7 @@ public final class Sweep {
         long most = 0;
         for (TrainingJob j : jobs) {
             scene(j.configuration());
-            most = Math.max(most, j.training().tableBytes(j.configuration()));
+            most = Math.max(most, io.github.conaim.experiment.QTableBudget.bytes(j.training(), j.configuration()));
         }
         io.github.conaim.core.io.MemoryBudget.require("the sweep's largest Q table (field 'tau') × " + parallel
                 + " jobs in parallel (--jobs)", io.github.conaim.core.io.MemoryBudget.times(most, parallel));
