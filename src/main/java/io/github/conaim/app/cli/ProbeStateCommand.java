@@ -42,6 +42,14 @@ final class ProbeStateCommand implements Callable<Integer> {
             description = "An attentive experiment whose actions, scene and agent are used (default ${DEFAULT-VALUE}).")
     String experiment;
 
+    @Option(names = "--definition", paramLabel = "FILE",
+            description = "A JSON file defining an attentive experiment of one's own, which --experiment may name"
+                    + " (repeatable).")
+    java.util.List<java.nio.file.Path> definitions = new java.util.ArrayList<>();
+
+    @picocli.CommandLine.ParentCommand
+    ConaimCli parent;
+
     @Option(names = "--policy", paramLabel = "POLICY", defaultValue = "STICKY",
             description = "The behaviour policy: ${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}: CST's sticky"
                     + " random choice, runs of about 20 cycles).")
@@ -80,13 +88,13 @@ final class ProbeStateCommand implements Callable<Integer> {
     public Integer call() {
         Experiment e;
         try {
-            e = Experiment.parse(experiment);
+            e = RunCommand.experiment(parent, definitions, experiment);
         } catch (IllegalArgumentException x) {
             throw new InputException("--experiment: " + x.getMessage());
         }
         if (!e.attentive()) {
-            throw new InputException("--experiment: " + e + " has no attention pathway to probe; use EXP02, EXP03, EXP05"
-                    + " or EXP06");
+            throw new InputException("--experiment: " + e + " has no attention pathway to probe; use EXP02, EXP03, EXP05,"
+                    + " EXP06 or an attentive experiment of one's own");
         }
         range("--seeds", seeds, 1, 100);
         range("--episodes", episodes, 1, 100_000);
