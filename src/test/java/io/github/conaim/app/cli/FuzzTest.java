@@ -315,16 +315,21 @@ class FuzzTest {
     private static String design(SplittableRandom rnd, Path dir) throws IOException {
         Path f = dir.resolve("design.json");
         Files.write(f, mutateJson(rnd, DESIGN.getBytes(StandardCharsets.UTF_8)));
+        return sweepStatus(f, dir, f);
+    }
+
+    /** {@code sweep DESIGN --status}: exit 0 counting the jobs, or exit 2 naming {@code named}; nothing written. */
+    private static String sweepStatus(Path design, Path dir, Path named) throws IOException {
         Map<Path, String> before = hashes(dir);
         Path out = dir.resolve("out");
-        CliRun r = cli("sweep", f.toString(), "--out", out.toString(), "--status");
+        CliRun r = cli("sweep", design.toString(), "--out", out.toString(), "--status");
         assertUnchanged(before, dir, r);
         assertTrue(!Files.exists(out), "--status writes nothing");
         if (r.exit() == 0) {
             assertTrue(r.out().contains(" complete; a job trains one configuration "), r.out());
             return "exit 0";
         }
-        return exit2(r, f.getFileName().toString());
+        return exit2(r, named.getFileName().toString());
     }
 
     static final String DEFINITION = """
@@ -341,16 +346,7 @@ class FuzzTest {
         Files.writeString(f, "{\"name\": \"own\", \"base\": {\"episodes\": 3, \"maxActions\": 30, \"testRuns\": 1,"
                 + " \"testMaxActions\": 25}, \"experiments\": [\"def.json\"], \"configurations\": [\"EXP01-sonar\"],"
                 + " \"seeds\": [1], \"factors\": [{\"name\": \"c\", \"levels\": {\"a\": {}, \"b\": {\"rewardCollision\": -1}}}]}");
-        Map<Path, String> before = hashes(dir);
-        Path out = dir.resolve("out");
-        CliRun r = cli("sweep", f.toString(), "--out", out.toString(), "--status");
-        assertUnchanged(before, dir, r);
-        assertTrue(!Files.exists(out), "--status writes nothing");
-        if (r.exit() == 0) {
-            assertTrue(r.out().contains(" complete; a job trains one configuration "), r.out());
-            return "exit 0";
-        }
-        return exit2(r, def.getFileName().toString());
+        return sweepStatus(f, dir, def);
     }
 
     /** A mutated file of a Piagetian results folder, then {@code piaget report}. */
