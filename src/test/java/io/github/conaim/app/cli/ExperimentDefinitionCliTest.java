@@ -156,4 +156,18 @@ class ExperimentDefinitionCliTest {
         }).resumedFromEpisode() > 0, "it resumes from its checkpoint");
         assertTrue(Files.isRegularFile(run.resolve("summary.json")));
     }
+
+    @Test
+    void aSceneFileIsFoundBesideItsDefinition() throws IOException {
+        Path folder = Files.createDirectories(dir.resolve("mine"));
+        Files.copy(Path.of("scenes", "static.json"), folder.resolve("room.json"));
+        Path def = folder.resolve("room-def.json");
+        Files.writeString(def, "{\"name\": \"ROOM01\", \"scene\": \"room.json\"}");
+        Path out = dir.resolve("out");
+        CliRun r = CliRun.of("run", def.toString(), "--episodes", "1", "--test-runs", "1", "--config",
+                small().toString(), "--out", out.toString(), "--no-progress");
+        assertEquals(0, r.exit(), r.err());
+        String stored = Files.readString(out.resolve("ROOM01-sonar/seed-1/experiment.json"));
+        assertTrue(stored.contains(folder.resolve("room.json").toAbsolutePath().normalize().toString()), stored);
+    }
 }
