@@ -124,6 +124,17 @@ public final class Experiment {
                         + " needs the attention pathway, and the agent is not attentive");
             }
         }
+        Set<String> senseNames = new HashSet<>();
+        for (Sense s : senses) {
+            if (!senseNames.add(s.name())) {
+                throw new IllegalArgumentException("experiment " + name + ": the sense " + s.name() + " is listed twice");
+            }
+        }
+        if (!senseNames.contains("sonar") || attentive && !senseNames.contains("laser")) {
+            throw new IllegalArgumentException("experiment " + name + ": the senses " + senseNames + " lack "
+                    + (senseNames.contains("sonar") ? "laser, which the attention pathway reads"
+                    : "sonar, which the learner's state reads"));
+        }
         Set<String> names = new HashSet<>();
         for (Action a : actions.asList()) {
             names.add(a.name());
@@ -157,7 +168,10 @@ public final class Experiment {
 
     /** @return a builder holding this experiment's values, to derive another one by another name */
     public Builder toBuilder(String newName) {
-        Builder b = new Builder(newName).scene(scene).attentive(attentive).actions(actions).senses(senses);
+        Builder b = new Builder(newName).scene(scene).attentive(attentive).actions(actions);
+        if (!senses.equals(Sense.defaults(attentive))) {
+            b.senses(senses); // the thesis's senses follow attentive(...) in the copy too
+        }
         b.modes = modes;
         b.behaviours.putAll(behaviours);
         b.baseline = baseline;

@@ -76,6 +76,8 @@ class ExperimentDefinitionTest {
             message(() -> Experiment.builder("A").baseline(Experiment.EXP02).build()),
             message(() -> Experiment.builder("A").modes(StateMode.SONAR, StateMode.SONAR).build()),
             message(() -> Experiment.builder("A").modes().build()),
+            message(() -> Experiment.builder("A").attentive(true).senses(new Sense.Sonar()).build()),
+            message(() -> Experiment.builder("A").senses(new Sense.Touch()).build()),
         };
         assertTrue(messages[0].contains("mode SALIENCE needs the attention pathway"), messages[0]);
         assertTrue(messages[1].contains("action ROTATE_TOWARDS_WINNER needs the attentional winner"), messages[1]);
@@ -83,6 +85,11 @@ class ExperimentDefinitionTest {
         assertTrue(messages[3].contains("the baseline EXP02 is attentive"), messages[3]);
         assertTrue(messages[4].contains("listed twice"), messages[4]);
         assertTrue(messages[5].contains("no state mode"), messages[5]);
+        assertTrue(messages[6].contains("lack laser, which the attention pathway reads"), messages[6]);
+        assertTrue(messages[7].contains("lack sonar, which the learner's state reads"), messages[7]);
+        Experiment attending = Experiment.EXP01.toBuilder("ATT01").attentive(true).modes(StateMode.SALIENCE)
+                .actions(ActionSet.GO_TO_SALIENCE).baseline(Experiment.EXP01).build();
+        assertEquals(Sense.defaults(true), attending.senses(), "a copy's default senses follow attentive");
         for (String m : messages) {
             assertTrue(m.startsWith("experiment A: "), m);
         }

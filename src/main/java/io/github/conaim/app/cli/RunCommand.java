@@ -99,16 +99,22 @@ final class RunCommand implements Callable<Integer> {
     static Experiment experiment(ConaimCli parent, List<Path> definitions, String name) {
         io.github.conaim.experiment.Experiments catalogue = parent == null
                 ? io.github.conaim.experiment.Experiments.thesis() : parent.experiments;
-        List<Experiment> own = new ArrayList<>();
-        for (Path d : definitions) {
-            own.add(ExperimentJson.read(d));
-        }
+        List<Path> files = new ArrayList<>(definitions);
         if (name.endsWith(".json")) {
-            Experiment e = ExperimentJson.read(Path.of(name));
-            own.add(e);
-            name = e.name();
+            files.add(Path.of(name));
         }
-        return catalogue.with(own).parse(name);
+        for (Path d : files) {
+            Experiment e = ExperimentJson.read(d);
+            try {
+                catalogue = catalogue.with(e);
+            } catch (IllegalArgumentException taken) {
+                throw new IllegalArgumentException(d + ": field 'name': " + taken.getMessage());
+            }
+            if (d.toString().equals(name)) {
+                name = e.name();
+            }
+        }
+        return catalogue.parse(name);
     }
 
     /** One line: cycles, time, speed and the mean test count of each action. */

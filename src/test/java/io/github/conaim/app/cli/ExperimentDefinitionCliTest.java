@@ -85,7 +85,7 @@ class ExperimentDefinitionCliTest {
             {"{\"name\": \"X1\", \"actions\": [\"JUMP\"]}", "field 'actions'", "unknown action 'JUMP'"},
             {"{\"name\": \"X1\", \"modes\": [\"salience\"]}", "mode SALIENCE needs the attention pathway"},
             {"{\"name\": \"X1\", \"attentive\": \"yes\"}", "field 'attentive' must be true or false"},
-            {"{\"name\": \"EXP01\"}", "two experiments are named EXP01"},
+            {"{\"name\": \"EXP01\"}", "field 'name': two experiments are named EXP01"},
             {"{\"name\": \"X1\", \"baseline\": \"EXP02\"}", "the baseline EXP02 is attentive"},
             {"{\"name\": \"X1\", \"senses\": [\"laser\"]}", "lack sonar"},
             {"{\"name\": \"X1\", \"scene\": \"nowhere.json\"}", "nowhere.json"},
@@ -101,6 +101,9 @@ class ExperimentDefinitionCliTest {
             assertFalse(e.matches("(?s).*(Exception|\\bat io\\.).*"), e);
             for (int i = 1; i < c.length; i++) {
                 assertTrue(e.contains(c[i]), "'" + c[i] + "' in: " + e);
+            }
+            if (!c[0].contains("nowhere.json")) { // that one names the scene file it cannot find
+                assertTrue(e.contains(f.getFileName().toString()), "names the definition: " + e);
             }
             assertEquals(c[0], Files.readString(f), "the input is unchanged");
         }
