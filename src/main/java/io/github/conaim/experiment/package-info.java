@@ -1,7 +1,9 @@
 /**
- * The thesis's experiments (SPEC §6–§7): what every part of a run shares. The six learning
- * experiments ({@link io.github.conaim.experiment.Experiment}, 14
- * {@link io.github.conaim.experiment.Configuration}s), their parameters
+ * The thesis's experiments (SPEC §6–§7): what every part of a run shares. The learning
+ * experiments as values ({@link io.github.conaim.experiment.Experiment}: the thesis's six, with 14
+ * {@link io.github.conaim.experiment.Configuration}s, and one's own, by name in an
+ * {@link io.github.conaim.experiment.Experiments} catalogue or from a JSON definition,
+ * {@link io.github.conaim.experiment.ExperimentJson}), their parameters
  * ({@link io.github.conaim.experiment.ExperimentConfig}: a run's
  * {@link io.github.conaim.experiment.Protocol} and an agent's parameter records, written flat as
  * the fields of {@code config.json}, {@link io.github.conaim.experiment.ConfigField}), the parameter profiles

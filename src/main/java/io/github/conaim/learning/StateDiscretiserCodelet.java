@@ -26,6 +26,8 @@ import java.util.function.Function;
  * pathway's, so whoever wires the codelet passes them in ({@link #setSalienceMemoryName},
  * {@link #setWinnerMemoryName}); the agent's wiring does. Memories holding another
  * type are adapted with {@link #setSalienceReader(Function)} / {@link #setSonarReader(Function)}.
+ * The reading memories of the senses the encoder names ({@link StateEncoder#senses()}) are given
+ * with {@link #addSenseInput(String, Memory)} and handed over as they are ({@link #sense(String)}).
  */
 public class StateDiscretiserCodelet extends Codelet implements StateEncoder.Readings {
 
