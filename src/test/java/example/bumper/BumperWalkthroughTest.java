@@ -21,6 +21,8 @@ import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Experiments;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.NamedEncoder;
+import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.BumperReading;
 import io.github.conaim.robot.Bumpers;
@@ -31,6 +33,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -104,9 +107,35 @@ class BumperWalkthroughTest {
     }
     // end
 
+    // walkthrough: state
+    /** The nearest sonar and its clearance (41 states), crossed with whether the ring touches: 82 states. */
+    static final NamedEncoder BUMPED_NEAREST = NamedEncoder.of("BUMPED_NEAREST", false, shape -> {
+        StateEncoder nearest = StateMode.SONAR_NEAREST.create(shape);
+        return new StateEncoder() {
+            public Set<Input> inputs() {
+                return nearest.inputs();
+            }
+
+            public Set<String> senses() {
+                return Set.of("bumper-ring");
+            }
+
+            public int stateCount() {
+                return 2 * nearest.stateCount();
+            }
+
+            public int encode(Readings r) {
+                boolean bumped = Boolean.TRUE.equals(r.sense("bumper-ring"));
+                return nearest.encode(r) + (bumped ? nearest.stateCount() : 0);
+            }
+        };
+    });
+    // end
+
     // walkthrough: experiment
-    /** EXP01 with the bumper ring and the back-up action. */
+    /** EXP01 with the bumper ring, the back-up action and a state that knows when the ring touches. */
     static final Experiment BUMP01 = Experiment.EXP01.toBuilder("BUMP01")
+            .modes(BUMPED_NEAREST)
             .actions(ActionSet.of(Action.MOVE_FORWARD, Action.TURN_LEFT, Action.TURN_RIGHT, Action.DO_NOTHING,
                     Manoeuvre.BACK_UP))
             .senses(new Sense.Sonar(), new BumperRing())
@@ -122,7 +151,7 @@ class BumperWalkthroughTest {
                 "--episodes", "20", "--test-runs", "1", "--seed", "1", "--out", dir.toString(), "--no-progress");
         // end
         assertEquals(0, exit);
-        Path run = dir.resolve("BUMP01-sonar/seed-1");
+        Path run = dir.resolve("BUMP01-bumped-nearest/seed-1");
         String summary = Files.readString(run.resolve("summary.json"));
         assertTrue(summary.contains("\"BACK_UP\""), summary);
         assertTrue(Files.readString(run.resolve("experiment.json")).contains("\"bumper-ring\""));
@@ -139,13 +168,13 @@ class BumperWalkthroughTest {
         assertEquals(0, ConaimCli.commandLine().execute("report", dir.toString(), "--report", report.toString()),
                 "the stored definition lets the plain command line report the run");
         String md = Files.readString(report);
-        assertTrue(md.contains("BUMP01-sonar"), md);
+        assertTrue(md.contains("BUMP01-bumped-nearest"), md);
         System.out.println(md);
     }
 
     @Test
-    void theBackUpActionDrivesTheRobotBackwardsAndTheRingIsRead() {
-        AgentSpec spec = ExperimentConfig.defaults().agentSpec(new Configuration(BUMP01, StateMode.SONAR));
+    void theBackUpActionDrivesTheRobotBackwardsAndTheRingReachesTheState() {
+        AgentSpec spec = ExperimentConfig.defaults().agentSpec(new Configuration(BUMP01, BUMPED_NEAREST));
         SimOutsideCommunication body = SimOutsideCommunication.of(BUMP01.loadScene());
         try (Environment env = LearningAgent.builder(spec, body).seed(1).buildEnvironment(100)) {
             Pose before = env.reset(3L).info().pose();
@@ -158,6 +187,14 @@ class BumperWalkthroughTest {
             assertTrue(ahead < -0.05, "moved " + ahead + " m along its heading");
             Object bumped = env.mind().getRawMemory().getAllOfType(BumperRing.BUMPED).get(0).getI();
             assertEquals(Boolean.FALSE, bumped, "no segment touches in open space");
+            assertEquals(82, env.stateCount());
+            Environment.StepResult r = env.step(Action.MOVE_FORWARD);
+            while (!r.done()) {
+                assertTrue(r.observation().state() < 41, "untouched: the lower half of the states");
+                r = env.step(Action.MOVE_FORWARD);
+            }
+            assertTrue(r.info().collided(), "driving ahead ends at a wall");
+            assertTrue(r.observation().state() >= 41, "the ring touches at the collision, and the state knows it");
         }
     }
 }

@@ -43,7 +43,7 @@ class WalkthroughDocTest {
     void theWalkthroughsBlocksAreTheTestsCode() throws IOException {
         String source = Files.readString(Path.of("src/test/java/example/bumper/BumperWalkthroughTest.java"));
         Map<String, String> regions = regions(source);
-        assertEquals(List.of("sense", "action", "experiment", "run"), new ArrayList<>(regions.keySet()));
+        assertEquals(List.of("sense", "action", "state", "experiment", "run"), new ArrayList<>(regions.keySet()));
         String doc = Files.readString(Path.of("docs", "architecture.md"));
         List<String> blocks = new ArrayList<>();
         Matcher m = JAVA_BLOCK.matcher(doc);

@@ -1,5 +1,6 @@
 package io.github.conaim.experiment;
 
+import io.github.conaim.learning.NamedEncoder;
 import io.github.conaim.learning.StateMode;
 import java.util.ArrayList;
 import java.util.List;
@@ -12,9 +13,10 @@ import java.util.Locale;
  * modes or those encoders.
  *
  * @param experiment the experiment
- * @param mode       one of its state modes, or an encoder beyond the thesis it can run
+ * @param mode       one of its state modes (a built-in {@link StateMode} or an encoder of one's own,
+ *                   {@link NamedEncoder}), or a built-in encoder beyond the thesis it can run
  */
-public record Configuration(Experiment experiment, StateMode mode) {
+public record Configuration(Experiment experiment, NamedEncoder mode) {
 
     /** @throws IllegalArgumentException if the experiment is not run with that mode */
     public Configuration {
@@ -35,8 +37,8 @@ public record Configuration(Experiment experiment, StateMode mode) {
      *         besides its own modes: every such encoder for an attentive experiment, those that need
      *         no attention for the others
      */
-    public static boolean beyondThesisFor(Experiment experiment, StateMode mode) {
-        return mode.beyondThesis() && (experiment.attentive() || !mode.needsAttention());
+    public static boolean beyondThesisFor(Experiment experiment, NamedEncoder mode) {
+        return mode instanceof StateMode && mode.beyondThesis() && (experiment.attentive() || !mode.needsAttention());
     }
 
     /** @return whether the configuration is one of the thesis's 14: a thesis experiment in one of its modes */
@@ -48,7 +50,7 @@ public record Configuration(Experiment experiment, StateMode mode) {
     public static List<Configuration> all() {
         List<Configuration> out = new ArrayList<>();
         for (Experiment e : Experiment.thesis()) {
-            for (StateMode m : e.modes()) {
+            for (NamedEncoder m : e.modes()) {
                 out.add(new Configuration(e, m));
             }
         }
@@ -63,7 +65,7 @@ public record Configuration(Experiment experiment, StateMode mode) {
     public static List<Configuration> allWithBeyondThesis() {
         List<Configuration> out = new ArrayList<>();
         for (Experiment e : Experiment.thesis()) {
-            for (StateMode m : e.modes()) {
+            for (NamedEncoder m : e.modes()) {
                 out.add(new Configuration(e, m));
             }
             for (StateMode m : StateMode.values()) {
@@ -89,7 +91,7 @@ public record Configuration(Experiment experiment, StateMode mode) {
 
     /** @return e.g. {@code EXP02-salience} */
     public String slug() {
-        return experiment.name() + "-" + mode.name().toLowerCase(Locale.ROOT).replace('_', '-');
+        return experiment.name() + "-" + mode.slug();
     }
 
     /**
@@ -108,6 +110,40 @@ public record Configuration(Experiment experiment, StateMode mode) {
         throw new IllegalArgumentException("unknown mode '" + text + "'; known: salience, sonar, salience-sonar"
                 + " (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest"
                 + " (beyond the thesis)");
+    }
+
+    /**
+     * Parses a mode of {@code experiment}: one of its own encoders by name (as {@link #parseMode}
+     * reads a name), else a built-in mode.
+     *
+     * @throws IllegalArgumentException naming the known modes
+     */
+    public static NamedEncoder parseMode(Experiment experiment, String text) {
+        String t = text.trim().toUpperCase(Locale.ROOT).replace('-', '_').replace('+', '_');
+        for (NamedEncoder m : experiment.modes()) {
+            if (m.name().equals(t)) {
+                return m;
+            }
+        }
+        try {
+            return parseMode(text);
+        } catch (IllegalArgumentException e) {
+            List<String> own = experiment.modes().stream().filter(m -> !(m instanceof StateMode))
+                    .map(NamedEncoder::slug).toList();
+            throw own.isEmpty() ? e : new IllegalArgumentException(e.getMessage() + "; " + experiment + "'s own: "
+                    + String.join(", ", own));
+        }
+    }
+
+    /** Equal when the experiments and the modes' names are: the slug names one configuration. */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Configuration c && c.experiment.equals(experiment) && c.mode.name().equals(mode.name());
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * experiment.hashCode() + mode.name().hashCode();
     }
 
     @Override

@@ -4,6 +4,7 @@ import io.github.conaim.agent.BehaviourFactory;
 import io.github.conaim.agent.Sense;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.NamedEncoder;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;
@@ -79,7 +80,7 @@ public final class Experiment {
     private final String name;
     private final String scene;
     private final boolean attentive;
-    private final List<StateMode> modes;
+    private final List<NamedEncoder> modes;
     private final ActionSet actions;
     private final List<Sense> senses;
     private final Map<String, BehaviourFactory> behaviours;
@@ -118,7 +119,11 @@ public final class Experiment {
         if (new HashSet<>(modes).size() != modes.size()) {
             throw new IllegalArgumentException("experiment " + name + ": a state mode is listed twice in " + modes);
         }
-        for (StateMode m : modes) {
+        Set<String> modeNames = new HashSet<>();
+        for (NamedEncoder m : modes) {
+            if (!modeNames.add(m.name())) {
+                throw new IllegalArgumentException("experiment " + name + ": two state modes are named " + m.name());
+            }
             if (!attentive && m.needsAttention()) {
                 throw new IllegalArgumentException("experiment " + name + ": mode " + m
                         + " needs the attention pathway, and the agent is not attentive");
@@ -223,8 +228,11 @@ public final class Experiment {
         return attentive;
     }
 
-    /** @return the state modes this experiment is run with, the first its default */
-    public List<StateMode> modes() {
+    /**
+     * @return the state modes this experiment is run with, the first its default: built-in
+     *         {@link StateMode}s or encoders of one's own ({@link NamedEncoder#of})
+     */
+    public List<NamedEncoder> modes() {
         return modes;
     }
 
@@ -290,7 +298,7 @@ public final class Experiment {
         private final String name;
         private String scene = "static";
         private boolean attentive;
-        private List<StateMode> modes = List.of(StateMode.SONAR);
+        private List<NamedEncoder> modes = List.of(StateMode.SONAR);
         private ActionSet actions = ActionSet.NON_ATTENTIVE;
         private List<Sense> senses;
         private final Map<String, BehaviourFactory> behaviours = new LinkedHashMap<>();
@@ -321,8 +329,12 @@ public final class Experiment {
             return this;
         }
 
-        /** @param m the state modes, the first the default; @return this builder */
-        public Builder modes(StateMode... m) {
+        /**
+         * @param m the state modes, the first the default: built-in {@link StateMode}s or encoders of
+         *          one's own ({@link NamedEncoder#of}), names unique
+         * @return this builder
+         */
+        public Builder modes(NamedEncoder... m) {
             this.modes = List.of(m);
             return this;
         }

@@ -8,6 +8,8 @@ import io.github.conaim.agent.Sense;
 import io.github.conaim.core.io.JsonMessages;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
+import io.github.conaim.learning.NamedEncoder;
+import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.learning.ThesisAction;
 import java.nio.file.Path;
@@ -126,15 +128,19 @@ public final class ExperimentJson {
         boolean attentive = bool(root, "attentive", source);
         b.scene(scene).attentive(attentive);
         if (root.has("modes")) {
-            List<StateMode> modes = new ArrayList<>();
+            List<NamedEncoder> modes = new ArrayList<>();
             for (String m : texts(root, "modes", source)) {
                 try {
                     modes.add(Configuration.parseMode(m));
                 } catch (IllegalArgumentException e) {
-                    throw new IllegalArgumentException(source + ": field 'modes': " + e.getMessage());
+                    if (!stored) {
+                        throw new IllegalArgumentException(source + ": field 'modes': " + e.getMessage()
+                                + " (an encoder of one's own needs Java)");
+                    }
+                    modes.add(storedMode(m, source));
                 }
             }
-            b.modes(modes.toArray(new StateMode[0]));
+            b.modes(modes.toArray(new NamedEncoder[0]));
         }
         if (root.has("actions")) {
             b.actions(actions(root, source, stored));
@@ -208,6 +214,63 @@ public final class ExperimentJson {
     private record StoredAction(String name, Motion motion, boolean needsWinner) implements Action {
     }
 
+    /** An encoder of one's own as its run stored it: its name, which cannot build the encoder again. */
+    private static NamedEncoder storedMode(String name, String source) {
+        String upper = name.trim().toUpperCase(Locale.ROOT).replace('-', '_');
+        StateEncoder.Factory none = shape -> {
+            throw new UnsupportedOperationException("the encoder " + upper + " was read from a run's stored"
+                    + " definition, which names it only; run its experiment from its Java definition");
+        };
+        try {
+            return new StoredMode(NamedEncoder.of(upper, false, none));
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException(source + ": field 'modes': " + e.getMessage());
+        }
+    }
+
+    /** A stored encoder of one's own: its name; its state count is unknown (0). */
+    private record StoredMode(NamedEncoder named) implements NamedEncoder {
+        @Override
+        public String name() {
+            return named.name();
+        }
+
+        @Override
+        public boolean beyondThesis() {
+            return true;
+        }
+
+        @Override
+        public boolean needsAttention() {
+            return false;
+        }
+
+        @Override
+        public long stateCount(int tau, int sonarCount) {
+            return 0;
+        }
+
+        @Override
+        public StateEncoder create(StateEncoder.Shape shape) {
+            return named.create(shape);
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof StoredMode other && other.named.equals(named);
+        }
+
+        @Override
+        public int hashCode() {
+            return named.hashCode();
+        }
+
+        @Override
+        public String toString() {
+            return named.name();
+        }
+    }
+
     private static final Set<String> BUILT_IN_SENSES = Set.of("sonar", "laser", "touch", "hearing");
 
     /** A sense of one's own as its run stored it: its name alone, which cannot be installed again. */
@@ -255,8 +318,8 @@ public final class ExperimentJson {
         o.put("scene", e.scene());
         o.put("attentive", e.attentive());
         ArrayNode modes = o.putArray("modes");
-        for (StateMode m : e.modes()) {
-            modes.add(m.name().toLowerCase(Locale.ROOT).replace('_', '-'));
+        for (NamedEncoder m : e.modes()) {
+            modes.add(m.slug());
         }
         ArrayNode actions = o.putArray("actions");
         for (Action a : e.actions().asList()) {

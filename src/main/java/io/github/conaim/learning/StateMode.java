@@ -8,7 +8,7 @@ import java.util.Set;
  * beyond the thesis, each a {@link StateEncoder.Factory}. {@link #beyondThesis()} tells them apart.
  * With the Pioneer's 8 sonars and τ = 5 the state counts are 5^8, 5^8, 5^9, 45, 225, 225, 125 and 41.
  */
-public enum StateMode implements StateEncoder.Factory {
+public enum StateMode implements NamedEncoder {
     /** The 8 salience values, min–max normalised (eq. 7.1): 5^8 states. */
     SALIENCE(false, EnumSet.of(StateEncoder.Input.SALIENCE)),
     /** The 8 normalised sonar readings: 5^8 states. */
@@ -46,6 +46,7 @@ public enum StateMode implements StateEncoder.Factory {
     }
 
     /** @return whether the encoder goes beyond the thesis (the thesis has only the first three) */
+    @Override
     public boolean beyondThesis() {
         return beyondThesis;
     }
@@ -56,6 +57,7 @@ public enum StateMode implements StateEncoder.Factory {
     }
 
     /** @return whether the encoder needs the attention pathway (the salience map or the winner) */
+    @Override
     public boolean needsAttention() {
         return inputs.contains(StateEncoder.Input.SALIENCE) || inputs.contains(StateEncoder.Input.WINNER);
     }
@@ -66,6 +68,7 @@ public enum StateMode implements StateEncoder.Factory {
      *
      * @return the count, or {@link Long#MAX_VALUE} when it overflows a long
      */
+    @Override
     public long stateCount(int tau, int sonarCount) {
         switch (this) {
             case FOCUS:

@@ -148,4 +148,55 @@ class ExperimentDefinitionTest {
         assertSame(Experiment.EXP01, e.baseline());
         assertEquals(StateMode.SONAR_NEAREST, new Configuration(e, e.modes().get(0)).mode());
     }
+
+    /** The index of the nearest sonar: 8 states. */
+    private static final io.github.conaim.learning.NamedEncoder NEAREST_INDEX = io.github.conaim.learning.NamedEncoder.of(
+            "NEAREST_INDEX", false, shape -> new io.github.conaim.learning.StateEncoder() {
+                @Override
+                public java.util.Set<Input> inputs() {
+                    return java.util.Set.of(Input.SONAR);
+                }
+
+                @Override
+                public int stateCount() {
+                    return shape.sonarCount();
+                }
+
+                @Override
+                public int encode(Readings r) {
+                    int best = 0;
+                    for (int k = 1; k < r.sonar().length; k++) {
+                        best = r.sonar()[k] < r.sonar()[best] ? k : best;
+                    }
+                    return best;
+                }
+            });
+
+    @Test
+    void anEncoderOfOnesOwnIsAModeOfAnExperimentOfOnesOwn() {
+        Experiment e = Experiment.builder("NEAR01").modes(NEAREST_INDEX, StateMode.SONAR).build();
+        Configuration c = new Configuration(e, e.modes().get(0));
+        assertEquals("NEAR01-nearest-index", c.slug());
+        assertFalse(c.thesis());
+        assertSame(NEAREST_INDEX, Configuration.parseMode(e, "nearest-index"));
+        assertSame(StateMode.SONAR_NEAREST, Configuration.parseMode(e, "sonar-nearest"));
+        assertTrue(message(() -> Configuration.parseMode(e, "farthest")).endsWith("NEAR01's own: nearest-index"));
+        assertEquals(8L * 4 * Double.BYTES, QTableBudget.bytes(ExperimentConfig.defaults(), c), "8 states × 4 actions");
+        assertThrows(IllegalArgumentException.class, () -> new Configuration(Experiment.EXP01, NEAREST_INDEX),
+                "EXP01 does not list it");
+
+        Experiment stored = ExperimentJson.parseStored(ExperimentJson.toJson(e), "experiment.json");
+        assertEquals(List.of("NEAREST_INDEX", "SONAR"), stored.modes().stream().map(m -> m.name()).toList());
+        assertEquals(c, new Configuration(stored, stored.modes().get(0)), "the same configuration read back");
+        assertTrue(message(() -> ExperimentJson.parse(ExperimentJson.toJson(e), "def.json"))
+                .contains("an encoder of one's own needs Java"));
+
+        assertTrue(message(() -> io.github.conaim.learning.NamedEncoder.of("SONAR", false, StateMode.SONAR))
+                .contains("a built-in mode's"));
+        assertThrows(IllegalArgumentException.class,
+                () -> io.github.conaim.learning.NamedEncoder.of("nearest", false, StateMode.SONAR));
+        assertTrue(message(() -> Experiment.builder("TWICE").modes(NEAREST_INDEX,
+                io.github.conaim.learning.NamedEncoder.of("NEAREST_INDEX", false, StateMode.SONAR)).build())
+                .contains("listed twice"));
+    }
 }

@@ -115,7 +115,7 @@ final class DemoCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         Experiment id = RunCommand.experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
+        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(id, mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();
         if (frames == null && GraphicsEnvironment.isHeadless()) {

@@ -62,7 +62,7 @@ final class RunCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         Experiment id = experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(mode));
+        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(id, mode));
         if (seed < 0) {
             throw new IllegalArgumentException("--seed must not be negative, got " + seed);
         }

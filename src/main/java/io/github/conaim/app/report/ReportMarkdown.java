@@ -250,7 +250,7 @@ final class ReportMarkdown {
             new Configuration(Experiment.EXP04, StateMode.SONAR)});
         for (Experiment[] p : new Experiment[][] {{Experiment.EXP02, Experiment.EXP05},
             {Experiment.EXP03, Experiment.EXP06}}) {
-            for (StateMode m : p[0].modes()) {
+            for (io.github.conaim.learning.NamedEncoder m : p[0].modes()) {
                 pairs.add(new Configuration[] {new Configuration(p[0], m), new Configuration(p[1], m)});
             }
         }
@@ -588,7 +588,7 @@ final class ReportMarkdown {
         md.append('\n');
     }
 
-    static String modeName(StateMode m) {
+    static String modeName(io.github.conaim.learning.NamedEncoder m) {
         return ThesisMeasure.columnHeading(m.name());
     }
 

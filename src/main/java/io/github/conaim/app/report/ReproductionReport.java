@@ -166,7 +166,7 @@ public final class ReproductionReport {
             int episodes = Integer.MAX_VALUE;
             int window = 0;
             List<Configuration> of = new ArrayList<>();
-            for (StateMode m : e.modes()) {
+            for (io.github.conaim.learning.NamedEncoder m : e.modes()) {
                 of.add(new Configuration(e, m));
             }
             of.add(new Configuration(e.baseline(), StateMode.SONAR));

@@ -39,20 +39,24 @@ final class SummaryMarkdown {
 
     /**
      * What the runs beyond the thesis's 14 configurations show, after the verdict: for each set and
-     * each such configuration (an attentional encoder), the median test actions and the collision
-     * rate; empty when there are none.
+     * each such configuration (an encoder beyond the thesis, or an experiment of one's own), the
+     * median test actions and the collision rate; empty when there are none.
      */
     private static String beyond(List<Scored> scored) {
         List<String> parts = new ArrayList<>();
+        boolean ownExperiments = false;
         for (Scored s : scored) {
             for (ProfileComparison.Survival v : s.survival()) {
                 if (!v.configuration().thesis()) {
+                    ownExperiments |= !v.configuration().experiment().isThesis();
                     parts.add(String.format(java.util.Locale.ROOT, "%s %s median %.0f actions, collision rate %.2f",
                             s.set().label(), v.configuration().slug(), v.medianActions(), v.collisionRate()));
                 }
             }
         }
-        return parts.isEmpty() ? "" : " Beyond the thesis (attentional encoders): " + String.join("; ", parts) + ".";
+        String what = ownExperiments ? " Beyond the thesis (other encoders, experiments of one's own): "
+                : " Beyond the thesis (attentional encoders): ";
+        return parts.isEmpty() ? "" : what + String.join("; ", parts) + ".";
     }
 
     private static String thesisVerdict(List<Scored> scored) {

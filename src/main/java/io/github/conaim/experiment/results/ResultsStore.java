@@ -555,7 +555,7 @@ public final class ResultsStore {
             return Optional.empty();
         }
         try {
-            Configuration c = new Configuration(e.get(), Configuration.parseMode(m.group(2)));
+            Configuration c = new Configuration(e.get(), Configuration.parseMode(e.get(), m.group(2)));
             return c.slug().equals(name) ? Optional.of(c) : Optional.empty();
         } catch (IllegalArgumentException bad) {
             return Optional.empty();

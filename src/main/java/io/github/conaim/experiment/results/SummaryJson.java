@@ -162,12 +162,18 @@ final class SummaryJson {
                         + experimentText + "\"; known: EXP01..EXP06, or one defined in " + ResultsStore.EXPERIMENT
                         + " beside it"));
         String modeText = text(file, root, "mode");
-        StateMode mode;
+        io.github.conaim.learning.NamedEncoder mode = null;
+        for (io.github.conaim.learning.NamedEncoder m : experiment.modes()) {
+            if (m.name().equals(modeText)) {
+                mode = m;
+            }
+        }
         try {
-            mode = StateMode.valueOf(modeText);
+            mode = mode != null ? mode : StateMode.valueOf(modeText);
         } catch (IllegalArgumentException e) {
             throw new ResultsFormatException(file, "field 'mode': unknown mode \"" + modeText
-                    + "\"; known: " + java.util.Arrays.toString(StateMode.values()));
+                    + "\"; known: " + java.util.Arrays.toString(StateMode.values())
+                    + (experiment.isThesis() ? "" : " and " + experiment + "'s " + experiment.modes()));
         }
         Configuration configuration;
         try {

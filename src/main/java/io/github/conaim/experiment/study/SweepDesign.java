@@ -298,7 +298,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         try {
             Experiment e = catalogue.parse(dash < 0 ? t : t.substring(0, dash));
             return dash < 0 ? new Configuration(e, e.modes().get(0))
-                    : new Configuration(e, Configuration.parseMode(t.substring(dash + 1)));
+                    : new Configuration(e, Configuration.parseMode(e, t.substring(dash + 1)));
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(source + ": field 'configurations': '" + text + "': " + e.getMessage());
         }
