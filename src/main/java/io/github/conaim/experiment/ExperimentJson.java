@@ -10,7 +10,6 @@ import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.NamedEncoder;
 import io.github.conaim.learning.StateEncoder;
-import io.github.conaim.learning.StateMode;
 import io.github.conaim.learning.ThesisAction;
 import java.nio.file.Path;
 import java.util.ArrayList;

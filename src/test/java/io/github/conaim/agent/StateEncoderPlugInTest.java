@@ -4,11 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.core.MemoryObject;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
-import io.github.conaim.learning.LearnerCodelet;
-import io.github.conaim.learning.RewardFunction;
 import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.robot.BumperReading;

@@ -8,7 +8,6 @@ import io.github.conaim.experiment.piaget.PiagetParameters;
 import io.github.conaim.app.report.PiagetReport;
 import io.github.conaim.experiment.piaget.PiagetResults;
 import io.github.conaim.experiment.piaget.PiagetRun;
-import io.github.conaim.piaget.design.DesignRegistry;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -1,7 +1,6 @@
 package io.github.conaim.app.report;
 
 import io.github.conaim.core.io.AtomicFiles;
-import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.study.ConfirmatoryAnalysis;
 import io.github.conaim.experiment.study.ConfirmatoryAnalysis.Cell;
 import io.github.conaim.experiment.study.ConfirmatoryAnalysis.Group;

@@ -3,7 +3,6 @@ package io.github.conaim.experiment.piaget;
 import io.github.conaim.agent.Episode;
 import io.github.conaim.experiment.Seeds;
 import io.github.conaim.robot.SimulatedBody;
-import io.github.conaim.learning.LearnerCodelet;
 import io.github.conaim.robot.Pose;
 import io.github.conaim.sim.PioneerWorld;
 import io.github.conaim.sim.SimOutsideCommunication;

@@ -10,8 +10,6 @@ import io.github.conaim.experiment.Experiment;
 import io.github.conaim.experiment.Experiments;
 import io.github.conaim.experiment.Profile;
 import java.io.IOException;
-import java.nio.charset.MalformedInputException;
-import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
