@@ -213,7 +213,10 @@ public final class ExperimentJson {
     private record StoredAction(String name, Motion motion, boolean needsWinner) implements Action {
     }
 
-    /** An encoder of one's own as its run stored it: its name, which cannot build the encoder again. */
+    /**
+     * An encoder of one's own as its run stored it: its name, good for labelling results; building
+     * it (or counting its states) throws, as the definition holds no code.
+     */
     private static NamedEncoder storedMode(String name, String source) {
         String upper = name.trim().toUpperCase(Locale.ROOT).replace('-', '_');
         StateEncoder.Factory none = shape -> {
@@ -221,52 +224,9 @@ public final class ExperimentJson {
                     + " definition, which names it only; run its experiment from its Java definition");
         };
         try {
-            return new StoredMode(NamedEncoder.of(upper, false, none));
+            return NamedEncoder.of(upper, false, none);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(source + ": field 'modes': " + e.getMessage());
-        }
-    }
-
-    /** A stored encoder of one's own: its name; its state count is unknown (0). */
-    private record StoredMode(NamedEncoder named) implements NamedEncoder {
-        @Override
-        public String name() {
-            return named.name();
-        }
-
-        @Override
-        public boolean beyondThesis() {
-            return true;
-        }
-
-        @Override
-        public boolean needsAttention() {
-            return false;
-        }
-
-        @Override
-        public long stateCount(int tau, int sonarCount) {
-            return 0;
-        }
-
-        @Override
-        public StateEncoder create(StateEncoder.Shape shape) {
-            return named.create(shape);
-        }
-
-        @Override
-        public boolean equals(Object o) {
-            return o instanceof StoredMode other && other.named.equals(named);
-        }
-
-        @Override
-        public int hashCode() {
-            return named.hashCode();
-        }
-
-        @Override
-        public String toString() {
-            return named.name();
         }
     }
 
