@@ -60,6 +60,21 @@ public final class Experiments {
         return new Experiments(all);
     }
 
+    /**
+     * @param file a definition file ({@link ExperimentJson})
+     * @return a catalogue holding the experiment it defines after this one's
+     * @throws IllegalArgumentException one line naming the file and the field: a bad definition, or
+     *                                  a name that is taken
+     */
+    public Experiments withDefinition(java.nio.file.Path file) {
+        Experiment e = ExperimentJson.read(file);
+        try {
+            return with(e);
+        } catch (IllegalArgumentException taken) {
+            throw new IllegalArgumentException(file + ": field 'name': " + taken.getMessage());
+        }
+    }
+
     /** @return every experiment, in the order added */
     public List<Experiment> all() {
         return List.copyOf(byName.values());

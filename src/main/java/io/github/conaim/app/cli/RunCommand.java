@@ -4,7 +4,6 @@ import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.run.EpisodeMetrics;
 import io.github.conaim.experiment.ExperimentConfig;
 import io.github.conaim.experiment.Experiment;
-import io.github.conaim.experiment.ExperimentJson;
 import io.github.conaim.experiment.study.Job;
 import io.github.conaim.experiment.study.Reproduction;
 import io.github.conaim.experiment.results.RunResult;
@@ -104,14 +103,9 @@ final class RunCommand implements Callable<Integer> {
             files.add(Path.of(name));
         }
         for (Path d : files) {
-            Experiment e = ExperimentJson.read(d);
-            try {
-                catalogue = catalogue.with(e);
-            } catch (IllegalArgumentException taken) {
-                throw new IllegalArgumentException(d + ": field 'name': " + taken.getMessage());
-            }
+            catalogue = catalogue.withDefinition(d);
             if (d.toString().equals(name)) {
-                name = e.name();
+                name = catalogue.all().get(catalogue.all().size() - 1).name();
             }
         }
         return catalogue.parse(name);

@@ -17,10 +17,6 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -148,36 +144,17 @@ public final class Reproduction {
             configurations.add(j.configuration());
         }
         io.github.conaim.experiment.QTableBudget.require(params, configurations, Math.min(threads, Math.max(1, jobs.size())));
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
-            Thread t = new Thread(r, "conaim-job");
-            t.setDaemon(true);
-            return t;
-        });
-        try {
-            List<Future<RunResult>> futures = new ArrayList<>();
-            for (Job j : jobs) {
-                futures.add(pool.submit(() -> runJob(j, listener)));
-            }
-            List<RunResult> results = new ArrayList<>();
-            for (Future<RunResult> f : futures) {
-                try {
-                    RunResult r = f.get();
-                    if (r != null) {
-                        results.add(r);
-                    }
-                } catch (ExecutionException e) {
-                    pool.shutdownNow();
-                    Throwable c = e.getCause();
-                    if (c instanceof RuntimeException re) {
-                        throw re;
-                    }
-                    throw new IllegalStateException(c);
-                }
-            }
-            return results;
-        } finally {
-            pool.shutdownNow();
+        List<java.util.concurrent.Callable<RunResult>> tasks = new ArrayList<>();
+        for (Job j : jobs) {
+            tasks.add(() -> runJob(j, listener));
         }
+        List<RunResult> results = new ArrayList<>();
+        for (RunResult r : JobPool.runAll(tasks, threads, "conaim-job")) {
+            if (r != null) {
+                results.add(r);
+            }
+        }
+        return results;
     }
 
     /** A complete run counts as this job's only if it was made with these parameters. */

@@ -26,10 +26,6 @@ import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import java.util.stream.Stream;
 
 /**
@@ -382,36 +378,16 @@ public final class Sweep {
         }
         io.github.conaim.core.io.MemoryBudget.require("the sweep's largest Q table (field 'tau') × " + parallel
                 + " jobs in parallel (--jobs)", io.github.conaim.core.io.MemoryBudget.times(most, parallel));
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())), r -> {
-            Thread t = new Thread(r, "conaim-sweep");
-            t.setDaemon(true);
-            return t;
-        });
-        try {
-            List<Future<?>> futures = new ArrayList<>();
-            for (TrainingJob j : jobs) {
-                futures.add(pool.submit(() -> {
-                    long t0 = System.nanoTime();
-                    int ran = run(j);
-                    listener.finished(j, ran, (System.nanoTime() - t0) / 1e9);
-                    return null;
-                }));
-            }
-            for (Future<?> f : futures) {
-                try {
-                    f.get();
-                } catch (ExecutionException e) {
-                    pool.shutdownNow();
-                    Throwable c = e.getCause();
-                    if (c instanceof RuntimeException re) {
-                        throw re;
-                    }
-                    throw new IllegalStateException(c);
-                }
-            }
-        } finally {
-            pool.shutdownNow();
+        List<java.util.concurrent.Callable<Object>> tasks = new ArrayList<>();
+        for (TrainingJob j : jobs) {
+            tasks.add(() -> {
+                long t0 = System.nanoTime();
+                int ran = run(j);
+                listener.finished(j, ran, (System.nanoTime() - t0) / 1e9);
+                return null;
+            });
         }
+        JobPool.runAll(tasks, threads, "conaim-sweep");
     }
 
     private synchronized Scene scene(Configuration c) {

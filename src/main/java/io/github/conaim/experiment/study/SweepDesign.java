@@ -245,13 +245,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         Experiments all = catalogue;
         for (JsonNode e : es) {
             requireText(e, source, "experiments");
-            Path file = folder == null ? Path.of(e.asText()) : folder.resolve(e.asText());
-            io.github.conaim.experiment.Experiment own = io.github.conaim.experiment.ExperimentJson.read(file);
-            try {
-                all = all.with(own);
-            } catch (IllegalArgumentException x) {
-                throw new IllegalArgumentException(source + ": field 'experiments': " + file + ": " + x.getMessage());
-            }
+            all = all.withDefinition(folder == null ? Path.of(e.asText()) : folder.resolve(e.asText()));
         }
         return all;
     }
