@@ -125,7 +125,7 @@ final class ReportCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         long t0 = System.nanoTime();
         ProfilesReport.Written w = ProfilesReport.write(sets, ReproduceCommand.command("report", args), out,
-                TrajectoryRenderer.discover(), progress("report", !noProgress, err, t0));
+                TrajectoryRenderer.discover(), progress("report", !noProgress, err, t0), ReproduceCommand.tasks(sets));
         PrintWriter o = spec.commandLine().getOut();
         for (ReproductionReport.Written d : w.details()) {
             o.printf("wrote %s and %s in %s (from %s of %s, %d incomplete)%n", d.markdown(),

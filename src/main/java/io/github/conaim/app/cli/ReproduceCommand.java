@@ -202,8 +202,28 @@ final class ReproduceCommand implements Callable<Integer> {
                     ResultsStore.scan(List.of(dir))));
         }
         ProfilesReport.Written w = ProfilesReport.write(sets, commandLine(), md, TrajectoryRenderer.discover(),
-                ReportCommand.progress("reproduce", !options.noProgress, spec.commandLine().getErr(), System.nanoTime()));
+                ReportCommand.progress("reproduce", !options.noProgress, spec.commandLine().getErr(), System.nanoTime()),
+                tasks(sets));
         printWritten(stdout, w);
+    }
+
+    /**
+     * The task score of every set's runs: each run against its untrained twin and the reflex
+     * explorer, made here on every processor (a test phase each, no training).
+     */
+    static java.util.Map<String, io.github.conaim.experiment.study.TaskTable> tasks(List<ProfileComparison.RunSet> sets) {
+        java.util.Map<String, io.github.conaim.experiment.study.TaskTable> out = new java.util.LinkedHashMap<>();
+        io.github.conaim.experiment.study.TaskReferences references = new io.github.conaim.experiment.study.TaskReferences();
+        for (ProfileComparison.RunSet s : sets) {
+            try {
+                out.put(s.label(), io.github.conaim.experiment.study.TaskTable.of(s.scan(), references,
+                        Runtime.getRuntime().availableProcessors()));
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("interrupted while scoring the task of " + s.label(), e);
+            }
+        }
+        return out;
     }
 
     /** Prints what a report wrote: each detailed report with its plots, then a summary of several. */

@@ -5,6 +5,9 @@ import io.github.conaim.app.report.ConfirmatoryReport;
 import io.github.conaim.app.report.SensitivityReport;
 import io.github.conaim.experiment.study.ConfirmatoryAnalysis;
 import io.github.conaim.experiment.study.StudyAnalysis;
+import io.github.conaim.experiment.study.TaskAnalysis;
+import io.github.conaim.experiment.study.TaskReferences;
+import io.github.conaim.app.report.TaskReport;
 import io.github.conaim.experiment.study.Sweep;
 import io.github.conaim.experiment.study.SweepDesign;
 import java.io.PrintWriter;
@@ -66,14 +69,17 @@ final class SweepCommand implements Callable<Integer> {
         /** The first learning study's (docs/study-protocol.md): claims C1–C5, its four configurations. */
         LEARNING_STUDY,
         /** The confirmatory study's (docs/study-2-protocol.md): the gate, exploration, any configurations. */
-        CONFIRMATORY
+        CONFIRMATORY,
+        /** The task analysis (docs/studies/4-task/protocol.md): the task score against the twin and the reflex explorer. */
+        TASK
     }
 
     @Option(names = "--analysis", paramLabel = "MODE", defaultValue = "LEARNING_STUDY",
             converter = AnalysisConverter.class,
             description = "The analysis --report writes: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the first"
-                    + " learning study's (docs/study-protocol.md, with plots) or the confirmatory study's"
-                    + " (docs/study-2-protocol.md, text only) (default ${DEFAULT-VALUE}).")
+                    + " learning study's (docs/study-protocol.md, with plots), the confirmatory study's"
+                    + " (docs/study-2-protocol.md, text only) or the task score's (docs/studies/4-task/protocol.md,"
+                    + " text only) (default ${DEFAULT-VALUE}).")
     Analysis analysis;
 
     /** Reads {@code learning-study} or {@code confirmatory}, any case. */
@@ -86,7 +92,7 @@ final class SweepCommand implements Callable<Integer> {
                     return a;
                 }
             }
-            throw new picocli.CommandLine.TypeConversionException("expected learning-study or confirmatory, got '"
+            throw new picocli.CommandLine.TypeConversionException("expected learning-study, confirmatory or task, got '"
                     + value + "'");
         }
     }
@@ -201,6 +207,19 @@ final class SweepCommand implements Callable<Integer> {
     }
 
     private int writeReport(Sweep sweep, PrintWriter stdout) {
+        if (analysis == Analysis.TASK) {
+            String command = "scripts/conaim sweep " + designFile + " --out " + out + " --analysis task --report " + report;
+            java.util.Map<TaskAnalysis.Group, TaskAnalysis.Cell> picks = TaskReport.write(
+                    new TaskAnalysis(sweep, new TaskReferences()), report, "Study " + sweep.design().name()
+                    + ": the task score against the untrained twin and the reflex explorer", command, null);
+            picks.forEach((g, c) -> stdout.println("pick for " + g.name().toLowerCase(Locale.ROOT).replace('_', ' ')
+                    + ": " + c.configuration().slug() + " in " + c.id() + " " + c.training().levels() + " "
+                    + c.test().levels() + "; task score median " + String.format(Locale.ROOT, "%.2f", c.summary().median())
+                    + " (higher is better)"));
+            stdout.println("wrote " + report);
+            stdout.flush();
+            return ConaimCli.EXIT_OK;
+        }
         if (analysis == Analysis.CONFIRMATORY) {
             List<ConfirmatoryAnalysis.SettingResult> picks = ConfirmatoryReport.write(new ConfirmatoryAnalysis(sweep),
                     report, "Study " + sweep.design().name() + ": trained agents against their untrained twins", "scripts/conaim sweep "

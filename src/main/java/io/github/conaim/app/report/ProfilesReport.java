@@ -5,6 +5,7 @@ import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.study.ProfileComparison;
 import io.github.conaim.experiment.study.ProfileComparison.RunSet;
 import io.github.conaim.experiment.study.ProfileComparison.Scored;
+import io.github.conaim.experiment.study.TaskTable;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;
@@ -75,6 +76,20 @@ public final class ProfilesReport {
      */
     public static Written write(List<RunSet> sets, String command, Path summary, TrajectoryRenderer renderer,
             ReportProgress progress) {
+        return write(sets, command, summary, renderer, progress, Map.of());
+    }
+
+    /**
+     * {@link #write(List, String, Path, TrajectoryRenderer, ReportProgress)} with the task scores of
+     * the sets (from {@link TaskTable#of}): the headline names the agents that do the task best, and
+     * the reports lead with the task table.
+     *
+     * @param tasks the task table of each set, by label; a set without one has no task scores
+     * @return what was written
+     */
+    public static Written write(List<RunSet> sets, String command, Path summary, TrajectoryRenderer renderer,
+            ReportProgress progress, Map<String, TaskTable> tasks) {
+        Objects.requireNonNull(tasks, "tasks");
         Plotting.require();
         Objects.requireNonNull(renderer, "renderer");
         if (sets.isEmpty()) {
@@ -93,8 +108,8 @@ public final class ProfilesReport {
         if (sets.size() == 1) {
             Scored only = scored.get(0);
             ReproductionReport.Written w = ReproductionReport.write(only.set().scan(), only.set().sources(), summary,
-                    renderer, new ReportMarkdown.Header(ReportMarkdown.TITLE, command, SummaryMarkdown.verdict(scored),
-                            SummaryMarkdown.oneSet(only)), progress);
+                    renderer, new ReportMarkdown.Header(ReportMarkdown.TITLE, command, SummaryMarkdown.headline(scored, tasks),
+                            SummaryMarkdown.oneSet(only, tasks)), progress);
             return new Written(summary, List.of(w));
         }
         Map<String, String> links = new LinkedHashMap<>();
@@ -102,16 +117,16 @@ public final class ProfilesReport {
         String summaryName = summary.getFileName().toString();
         for (Scored s : scored) {
             Path detail = detailPath(summary, s.set().label());
-            String back = SummaryMarkdown.verdict(List.of(s)) + "\n\nPart of [" + summaryName + "](" + summaryName
+            String back = SummaryMarkdown.headline(List.of(s), tasks) + "\n\nPart of [" + summaryName + "](" + summaryName
                     + "), which compares the profiles " + String.join(", ", sets.stream().map(RunSet::label).toList())
                     + "; here the runs of **" + s.set().label() + "** alone.";
             details.add(ReproductionReport.write(s.set().scan(), s.set().sources(), detail, renderer,
                     new ReportMarkdown.Header(ReportMarkdown.TITLE + ": " + s.set().label(), command, back,
-                            SummaryMarkdown.oneSet(s)), progress));
+                            SummaryMarkdown.oneSet(s, tasks)), progress));
             links.put(s.set().label(), detail.getFileName().toString());
         }
         ReproductionReport.removeStalePlots(ReproductionReport.plotDir(summary), Set.of());
-        AtomicFiles.writeString(summary, SummaryMarkdown.render(scored, command, links)
+        AtomicFiles.writeString(summary, SummaryMarkdown.render(scored, command, links, tasks)
                 + ReproductionReport.beyondTheThesis(summary));
         return new Written(summary, details);
     }

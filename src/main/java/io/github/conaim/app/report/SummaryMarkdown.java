@@ -9,6 +9,8 @@ import io.github.conaim.experiment.study.ProfileComparison.Scored;
 import io.github.conaim.experiment.study.ProfileComparison.Survival;
 import io.github.conaim.experiment.study.ProfileComparison.Verdict;
 import io.github.conaim.experiment.stats.Statistics;
+import io.github.conaim.experiment.study.TaskScore;
+import io.github.conaim.experiment.study.TaskTable;
 import io.github.conaim.experiment.thesis.ThesisMeasure;
 import io.github.conaim.experiment.thesis.ThesisReference;
 import java.util.ArrayList;
@@ -34,7 +36,81 @@ final class SummaryMarkdown {
      * ({@link ProfileComparison#closest}), then every set's scores; with one, its scores.
      */
     static String verdict(List<Scored> scored) {
-        return thesisVerdict(scored) + beyond(scored);
+        return thesisVerdict(scored) + beyond(scored, Map.of());
+    }
+
+    /** Pairs in order (of 24) at or above which, with C2 and C3 holding, a profile reproduces the thesis's table. */
+    static final int REPRODUCED_PAIRS = 18;
+
+    /**
+     * The headline: in words, whether the thesis's table is reproduced; then which agent does the task
+     * best by the task score, with the rule that ranks; then {@link #verdict(List)}'s scores.
+     *
+     * @param tasks the task scores of each set, by label (sets without one are left out of the task sentence)
+     */
+    static String headline(List<Scored> scored, Map<String, TaskTable> tasks) {
+        StringBuilder sb = new StringBuilder();
+        List<String> reproducing = new ArrayList<>();
+        for (Scored s : scored) {
+            Verdict v = s.verdict();
+            if (v.pairsInOrder() >= REPRODUCED_PAIRS && v.c2().orElse(false) && v.c3().orElse(false)) {
+                reproducing.add(s.set().label());
+            }
+        }
+        String rule = "(a profile reproduces it when claims C2 and C3 hold and at least " + REPRODUCED_PAIRS + " of the "
+                + ProfileComparison.PAIRS + " pairs are in the thesis's order)";
+        if (reproducing.isEmpty()) {
+            sb.append("**The thesis's table is not reproduced** under ").append(scored.size() == 1 ? "this profile"
+                    : "any of these profiles").append(' ').append(rule).append(". ");
+        } else {
+            sb.append("**The thesis's table is reproduced** under ").append(String.join(" and ", reproducing)).append(' ')
+                    .append(rule).append(". ");
+        }
+        sb.append(taskSentence(scored, tasks));
+        return sb.append("\n\n").append(thesisVerdict(scored)).append(beyond(scored, tasks)).toString();
+    }
+
+    /** Which agents do the task best, by the task score, with the rule that ranks written in the sentence. */
+    private static String taskSentence(List<Scored> scored, Map<String, TaskTable> tasks) {
+        List<String> parts = new ArrayList<>();
+        for (boolean attentive : new boolean[] {true, false}) {
+            String bestLabel = null;
+            TaskTable.Row best = null;
+            for (Scored s : scored) {
+                TaskTable t = tasks.get(s.set().label());
+                Optional<TaskTable.Row> r = t == null ? Optional.empty() : t.best(attentive);
+                if (r.isPresent() && (best == null || better(r.get(), best))) {
+                    best = r.get();
+                    bestLabel = s.set().label();
+                }
+            }
+            if (best != null) {
+                TaskScore.Summary m = best.summary();
+                parts.add(String.format(java.util.Locale.ROOT, "the best %s agent is **%s** under **%s**: task score"
+                        + " median %.2f (IQR %.2f–%.2f), %.0f%% of seeds ≥ 0.5, forward share %.2f, collision rate %.2f",
+                        attentive ? "attentive" : "non-attentive", best.configuration().slug(), bestLabel, m.median(),
+                        m.q25(), m.q75(), 100 * m.shareAtLeast(TaskScore.GOOD), m.forwardShare(), m.collisionRate()));
+            }
+        }
+        if (parts.isEmpty()) {
+            return "";
+        }
+        return "On the task (explore without crashing; the task score of a seed is 0 for the untrained twin and 1 for"
+                + " the reflex explorer, higher is better), ranked by the median task score over seeds (higher first),"
+                + " then the collision rate (lower first), then the forward share (higher first), "
+                + String.join("; ", parts) + ".";
+    }
+
+    private static boolean better(TaskTable.Row a, TaskTable.Row b) {
+        double ma = a.summary().median();
+        double mb = b.summary().median();
+        if (ma != mb) {
+            return ma > mb;
+        }
+        if (a.summary().collisionRate() != b.summary().collisionRate()) {
+            return a.summary().collisionRate() < b.summary().collisionRate();
+        }
+        return a.summary().forwardShare() > b.summary().forwardShare();
     }
 
     /**
@@ -42,15 +118,19 @@ final class SummaryMarkdown {
      * each such configuration (an encoder beyond the thesis, or an experiment of one's own), the
      * median test actions and the collision rate; empty when there are none.
      */
-    private static String beyond(List<Scored> scored) {
+    private static String beyond(List<Scored> scored, Map<String, TaskTable> tasks) {
         List<String> parts = new ArrayList<>();
         boolean ownExperiments = false;
         for (Scored s : scored) {
             for (ProfileComparison.Survival v : s.survival()) {
                 if (!v.configuration().thesis()) {
                     ownExperiments |= !v.configuration().experiment().isThesis();
-                    parts.add(String.format(java.util.Locale.ROOT, "%s %s median %.0f actions, collision rate %.2f",
-                            s.set().label(), v.configuration().slug(), v.medianActions(), v.collisionRate()));
+                    TaskTable t = tasks.get(s.set().label());
+                    Optional<TaskTable.Row> r = t == null ? Optional.empty() : t.row(v.configuration());
+                    parts.add(String.format(java.util.Locale.ROOT, "%s %s median %.0f actions, collision rate %.2f%s",
+                            s.set().label(), v.configuration().slug(), v.medianActions(), v.collisionRate(),
+                            r.map(x -> String.format(java.util.Locale.ROOT, ", forward share %.2f, task score median %.2f",
+                                    x.summary().forwardShare(), x.summary().median())).orElse("")));
                 }
             }
         }
@@ -105,25 +185,54 @@ final class SummaryMarkdown {
     // ------------------------------------------------------------------ documents
 
     /** The summary of several sets, linking each set's detailed report ({@code links}: label → file). */
-    static String render(List<Scored> scored, String command, Map<String, String> links) {
+    static String render(List<Scored> scored, String command, Map<String, String> links, Map<String, TaskTable> tasks) {
         StringBuilder md = new StringBuilder();
         md.append("# ").append(ReportMarkdown.TITLE).append(": profiles ")
                 .append(scored.stream().map(s -> s.set().label()).collect(Collectors.joining(", "))).append("\n\n");
-        md.append(verdict(scored)).append("\n\n");
+        md.append(headline(scored, tasks)).append("\n\n");
+        md.append(taskTable(scored, tasks));
         md.append("Generated by `").append(command).append("` from the runs listed below. Do not edit by hand: run the"
                 + " command again.\n\n");
         md.append(provenance(scored, links));
         md.append(definition());
         md.append(scoreTable(scored));
         md.append(cellTable(scored));
-        md.append(survivalTable(scored));
+        md.append(survivalTable(scored, tasks));
         return md.toString();
     }
 
     /** What a one-set report carries before its own sections. */
-    static String oneSet(Scored s) {
+    static String oneSet(Scored s, Map<String, TaskTable> tasks) {
         List<Scored> one = List.of(s);
-        return provenance(one, Map.of()) + definition() + scoreTable(one) + cellTable(one) + survivalTable(one);
+        return taskTable(one, tasks) + provenance(one, Map.of()) + definition() + scoreTable(one) + cellTable(one)
+                + survivalTable(one, tasks);
+    }
+
+    /** The task scores per profile and configuration, the first table of a report. */
+    static String taskTable(List<Scored> scored, Map<String, TaskTable> tasks) {
+        StringBuilder md = new StringBuilder("## The task: exploring without crashing\n\n");
+        md.append("Per profile and configuration, each seed's test runs scored against the untrained twin (0) and the"
+                + " reflex explorer (1) on the same start poses: the task score (area covered up to the first collision,"
+                + " averaged per seed; higher is better) as the median over seeds with its interquartile range, the"
+                + " share of seeds scoring ≥ 0.5, the forward share pooled over each seed's test actions (mean over"
+                + " seeds) and the collision rate (collided test runs, mean over seeds; lower is better).\n\n");
+        md.append("| profile | configuration | task score median (IQR) | seeds ≥ 0.5 | forward share | collision rate"
+                + " |\n|---|---|---|---:|---:|---:|\n");
+        int n = 0;
+        for (Scored s : scored) {
+            TaskTable t = tasks.get(s.set().label());
+            if (t == null) {
+                continue;
+            }
+            for (TaskTable.Row r : t.rows()) {
+                TaskScore.Summary m = r.summary();
+                md.append(String.format(java.util.Locale.ROOT, "| %s | %s | %s (%s–%s) | %.2f | %.2f | %.2f |%n",
+                        s.set().label(), r.configuration().slug(), ReportFormat.f2(m.median()), ReportFormat.f2(m.q25()),
+                        ReportFormat.f2(m.q75()), m.shareAtLeast(TaskScore.GOOD), m.forwardShare(), m.collisionRate()));
+                n++;
+            }
+        }
+        return n == 0 ? "" : md.append('\n').toString();
     }
 
     // ------------------------------------------------------------------ sections
@@ -253,13 +362,15 @@ final class SummaryMarkdown {
         return md.toString();
     }
 
-    private static String survivalTable(List<Scored> scored) {
+    private static String survivalTable(List<Scored> scored, Map<String, TaskTable> tasks) {
         StringBuilder md = new StringBuilder("## Test survival, collisions and reward\n\n");
         md.append("Per profile and configuration, over the test runs of every seed: the median actions per test run"
                 + " (the values are two-peaked: a run lasts to its limit or ends at an early collision) with how many"
                 + " runs reached the limit without colliding, the share of test runs that collided with its "
                 + Intervals.WILSON + ", and the test reward (which a collision penalty can make negative): the mean"
-                + " across seeds of each seed's mean reward per test run, with its 95% Student-t interval.\n\n");
+                + " across seeds of each seed's mean reward per test run, with its 95% Student-t interval"
+                + (tasks.isEmpty() ? "" : "; beside them the task score (median over seeds) and the pooled forward share"
+                + " of the task table, since survival and reward alone count standing still and spinning") + ".\n\n");
         StringBuilder head = new StringBuilder("| configuration |");
         StringBuilder rule = new StringBuilder("|---|");
         for (Scored s : scored) {
@@ -267,6 +378,10 @@ final class SummaryMarkdown {
             head.append(' ').append(l).append(": median actions (full length) | ").append(l).append(": collided | ")
                     .append(l).append(": test reward, mean [95% CI] |");
             rule.append("---|---|---|");
+            if (!tasks.isEmpty()) {
+                head.append(' ').append(l).append(": task score | ").append(l).append(": forward share |");
+                rule.append("---|---|");
+            }
         }
         md.append(head).append('\n').append(rule).append('\n');
         for (Configuration c : ProfilesReport.survivalRows(scored)) {
@@ -274,7 +389,7 @@ final class SummaryMarkdown {
             for (Scored s : scored) {
                 Optional<Survival> v = s.survival(c);
                 if (v.isEmpty()) {
-                    md.append(" not run | | |");
+                    md.append(tasks.isEmpty() ? " not run | | |" : " not run | | | | |");
                     continue;
                 }
                 Survival x = v.get();
@@ -282,6 +397,13 @@ final class SummaryMarkdown {
                         .append(" of ").append(x.testRuns()).append(") | ").append(ci(Intervals.wilson(
                                 (int) Math.round(x.collisionRate() * x.testRuns()), x.testRuns())))
                         .append(" | ").append(x.reward().n() == 0 ? "none (no test run)" : ci(x.reward())).append(" |");
+                if (tasks.isEmpty()) {
+                    continue;
+                }
+                TaskTable t = tasks.get(s.set().label());
+                Optional<TaskTable.Row> r = t == null ? Optional.empty() : t.row(c);
+                md.append(' ').append(r.map(y -> ReportFormat.f2(y.summary().median())).orElse("–")).append(" | ")
+                        .append(r.map(y -> ReportFormat.f2(y.summary().forwardShare())).orElse("–")).append(" |");
             }
             md.append('\n');
         }

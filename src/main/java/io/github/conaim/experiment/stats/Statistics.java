@@ -4,8 +4,8 @@ import java.util.Arrays;
 
 /**
  * The statistics the reports use: means with Student-t 95% intervals, Welch intervals of a
- * difference, the one-sided Mann–Whitney U test, medians, and a seeded bootstrap interval of a
- * ratio of means. Pure functions over arrays; NaN values are refused, not skipped.
+ * difference, the one-sided Mann–Whitney U test, the one-sided Wilcoxon signed-rank test of paired
+ * samples, medians and quantiles, and seeded bootstrap intervals of a median and of a ratio of means. Pure functions over arrays; NaN values are refused, not skipped.
  */
 public final class Statistics {
 
@@ -208,6 +208,131 @@ public final class Statistics {
         Arrays.sort(rs);
         return new Estimate(ratio, rs[(int) Math.floor(0.025 * (rounds - 1))], rs[(int) Math.ceil(0.975 * (rounds - 1))],
                 a.length + b.length);
+    }
+
+    /**
+     * The p-quantile by linear interpolation between order statistics (type 7, as R's default):
+     * position (n − 1)·p of the sorted values.
+     *
+     * @param p in [0, 1]
+     * @return the quantile; NaN for no values
+     */
+    public static double quantile(double[] x, double p) {
+        check(x);
+        if (!(p >= 0 && p <= 1)) {
+            throw new IllegalArgumentException("a quantile's p must be in [0, 1], got " + p);
+        }
+        if (x.length == 0) {
+            return Double.NaN;
+        }
+        double[] s = x.clone();
+        Arrays.sort(s);
+        double h = (s.length - 1) * p;
+        int lo = (int) Math.floor(h);
+        int hi = Math.min(lo + 1, s.length - 1);
+        return s[lo] + (h - lo) * (s[hi] - s[lo]);
+    }
+
+    /**
+     * The median with a 95% percentile bootstrap interval (the values resampled with replacement),
+     * seeded: over units such as seeds.
+     *
+     * @param rounds bootstrap rounds, positive
+     * @param seed   the resampling seed
+     */
+    public static Estimate medianCi(double[] x, int rounds, long seed) {
+        double m = median(x);
+        if (rounds <= 0) {
+            throw new IllegalArgumentException("bootstrap rounds must be positive, got " + rounds);
+        }
+        if (x.length < 2) {
+            return new Estimate(m, Double.NaN, Double.NaN, x.length);
+        }
+        java.util.SplittableRandom r = new java.util.SplittableRandom(seed);
+        double[] ms = new double[rounds];
+        double[] b = new double[x.length];
+        for (int k = 0; k < rounds; k++) {
+            for (int i = 0; i < x.length; i++) {
+                b[i] = x[r.nextInt(x.length)];
+            }
+            ms[k] = median(b);
+        }
+        Arrays.sort(ms);
+        return new Estimate(m, ms[(int) Math.floor(0.025 * (rounds - 1))], ms[(int) Math.ceil(0.975 * (rounds - 1))],
+                x.length);
+    }
+
+    /**
+     * The one-sided Wilcoxon signed-rank test of paired samples, {@code a} above {@code b}: the
+     * differences a_i − b_i, zeros dropped, ranked by absolute value (ties share the mean rank);
+     * W+ is the sum of the ranks of the positive differences, and the p value is
+     * P(W+ ≥ observed) under the null that each rank's sign is a fair coin, computed exactly
+     * by counting the 2^n sign patterns (with the ties' mean ranks). 1 when no difference is
+     * non-zero.
+     *
+     * @param a the first of each pair
+     * @param b the second, as long as {@code a}
+     * @return the exact one-sided p value
+     */
+    public static double wilcoxonSignedRankGreater(double[] a, double[] b) {
+        check(a);
+        check(b);
+        if (a.length != b.length) {
+            throw new IllegalArgumentException("paired samples of different lengths: " + a.length + " and " + b.length);
+        }
+        double[] d = new double[a.length];
+        int n = 0;
+        for (int i = 0; i < a.length; i++) {
+            double v = a[i] - b[i];
+            if (v != 0) {
+                d[n++] = v;
+            }
+        }
+        if (n == 0) {
+            return 1.0;
+        }
+        Integer[] order = new Integer[n];
+        for (int i = 0; i < n; i++) {
+            order[i] = i;
+        }
+        double[] dd = Arrays.copyOf(d, n);
+        Arrays.sort(order, (i, j) -> Double.compare(Math.abs(dd[i]), Math.abs(dd[j])));
+        int[] twiceRank = new int[n];
+        for (int i = 0; i < n;) {
+            int j = i;
+            while (j + 1 < n && Math.abs(dd[order[j + 1]]) == Math.abs(dd[order[i]])) {
+                j++;
+            }
+            int twice = (i + 1) + (j + 1); // twice the mean of ranks i+1 .. j+1
+            for (int k = i; k <= j; k++) {
+                twiceRank[order[k]] = twice;
+            }
+            i = j + 1;
+        }
+        int observed = 0;
+        int total = 0;
+        for (int i = 0; i < n; i++) {
+            total += twiceRank[i];
+            if (dd[i] > 0) {
+                observed += twiceRank[i];
+            }
+        }
+        double[] ways = new double[total + 1];
+        ways[0] = 1;
+        for (int i = 0; i < n; i++) {
+            for (int s = total; s >= twiceRank[i]; s--) {
+                ways[s] += ways[s - twiceRank[i]];
+            }
+        }
+        double above = 0;
+        double all = 0;
+        for (int s = 0; s <= total; s++) {
+            all += ways[s];
+            if (s >= observed) {
+                above += ways[s];
+            }
+        }
+        return above / all;
     }
 
     private static void check(double[] x) {
