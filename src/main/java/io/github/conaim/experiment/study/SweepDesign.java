@@ -177,7 +177,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
             throw new IllegalArgumentException(source + ": expected a JSON object (a design)");
         }
         Set<String> known = Set.of("name", "profile", "base", "experiments", "configurations", "seeds", "factors",
-                "design", "testFactors", "untrainedTwins");
+                "design", "testFactors", "untrainedTwins", "replication");
         for (Iterator<String> it = root.fieldNames(); it.hasNext();) {
             String f = it.next();
             if (!known.contains(f)) {
@@ -200,6 +200,11 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         }
         List<Configuration> configurations = configurations(root, source, definitions(root, source, catalogue, folder));
         List<Long> seeds = seeds(root, source);
+        if (root.has("replication") && !root.get("replication").isBoolean()) {
+            throw new IllegalArgumentException(source + ": field 'replication' must be true or false, got "
+                    + root.get("replication"));
+        }
+        HeldOutSeeds.committed().check(source, name, seeds, root.path("replication").asBoolean(false));
         List<Factor> factors = factors(root.path("factors"), source, "factors", false);
         List<Factor> testFactors = root.has("testFactors") ? factors(root.get("testFactors"), source, "testFactors", true)
                 : List.of();
