@@ -518,6 +518,7 @@ public final class Environment implements AutoCloseable {
         InhibitionOfReturn ior = b.ior();
         boolean extraMaps = w.senses().installed().values().stream().anyMatch(i -> i.featureMap() != null);
         if (spec.attention().topDown().enabled() || extraMaps
+                || !spec.attention().features().directionScore().unitInterval()
                 || !(ior == null || ior instanceof ExponentialInhibitionOfReturn)) {
             return none;
         }

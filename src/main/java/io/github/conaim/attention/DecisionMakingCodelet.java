@@ -13,7 +13,8 @@ import java.util.Objects;
  * mind-clock time t, after the {@link SalienceMapCodelet} has written L(t) = C(t) ⊙ M(t−1):
  * <ol>
  *   <li>winner-takes-all: ξ = argmax L(t), lowest index on ties ({@link #selectWinner}); ξ = −1
- *       when max L(t) ≤ 0. ξ is written into the winner memory;</li>
+ *       when max L(t) ≤ 0; or, with {@link WinnerScope#BUFFER}, the argmax over the last maps
+ *       ({@link #setWinnerScope}). ξ is written into the winner memory;</li>
  *   <li>a winner (ξ, t, EXOGENOUS) is recorded, appended to the active list, when ξ ≥ 0 and ξ
  *       differs from the index of the most recent winner of the active list as the previous cycle
  *       left it (with an empty list any ξ ≥ 0 is recorded);</li>
@@ -34,6 +35,10 @@ public class DecisionMakingCodelet extends BoundCodelet {
     private final List<Winner> active = new ArrayList<>();
     private final double[] scratch;
     private long recorded;
+    private WinnerScope scope = WinnerScope.CURRENT_MAP;
+    private double[][] window; // WinnerScope.BUFFER: the last maps, a ring
+    private int windowStart;
+    private int windowSize;
 
     /**
      * @param salience    the memory holding L, a {@link TimedMap}
@@ -77,7 +82,7 @@ public class DecisionMakingCodelet extends BoundCodelet {
                     + ", the attentional map " + scratch.length);
         }
         long now = getMindClock().millis();
-        int xi = selectWinner(l);
+        int xi = scope == WinnerScope.BUFFER ? selectOverWindow(l) : selectWinner(l);
         winner.setI(xi);
         if (xi >= 0 && (active.isEmpty() || active.get(active.size() - 1).index() != xi)) {
             active.add(new Winner(xi, now, originOf(xi, l)));
@@ -99,6 +104,61 @@ public class DecisionMakingCodelet extends BoundCodelet {
     protected int selectWinner(TimedMap salience) {
         int xi = salience.argmax();
         return xi >= 0 && salience.get(xi) > 0 ? xi : -1;
+    }
+
+    /**
+     * Chooses which maps the winner-takes-all looks at.
+     *
+     * @param s      the scope
+     * @param length with {@link WinnerScope#BUFFER}, how many maps, the current one included (the
+     *               sensor buffers' size); at least 1
+     * @return this codelet
+     */
+    public DecisionMakingCodelet setWinnerScope(WinnerScope s, int length) {
+        if (length < 1) {
+            throw new IllegalArgumentException("the winner's window must hold at least 1 map, got " + length);
+        }
+        this.scope = Objects.requireNonNull(s, "scope");
+        this.window = s == WinnerScope.BUFFER ? new double[length][scratch.length] : null;
+        this.windowStart = 0;
+        this.windowSize = 0;
+        return this;
+    }
+
+    /** @return the winner-takes-all's scope */
+    public WinnerScope getWinnerScope() {
+        return scope;
+    }
+
+    /**
+     * {@link WinnerScope#BUFFER}: keeps L(t) in the window (the oldest map leaves a full one) and
+     * returns the index of the first greatest positive value over the window, oldest map first.
+     */
+    private int selectOverWindow(TimedMap l) {
+        int slot;
+        if (windowSize < window.length) {
+            slot = (windowStart + windowSize) % window.length;
+            windowSize++;
+        } else {
+            slot = windowStart;
+            windowStart = (windowStart + 1) % window.length;
+        }
+        double[] m = window[slot];
+        for (int i = 0; i < m.length; i++) {
+            m[i] = l.get(i);
+        }
+        double max = 0.0;
+        int xi = -1;
+        for (int k = 0; k < windowSize; k++) {
+            double[] map = window[(windowStart + k) % window.length];
+            for (int i = 0; i < map.length; i++) {
+                if (map[i] > max) {
+                    max = map[i];
+                    xi = i;
+                }
+            }
+        }
+        return xi;
     }
 
     /**
@@ -125,12 +185,15 @@ public class DecisionMakingCodelet extends BoundCodelet {
     }
 
     /**
-     * Forgets every winner and puts M back to all ones, as before the first cycle (e.g. when an
+     * Forgets every winner (and, with {@link WinnerScope#BUFFER}, the window of maps) and puts M back
+     * to all ones, as before the first cycle (e.g. when an
      * episode restarts).
      */
     public void reset() {
         active.clear();
         recorded = 0;
+        windowStart = 0;
+        windowSize = 0;
         attentional.setI(TimedMap.filled(scratch.length, AttentionalMap.BASELINE, getMindClock().millis()));
         winners.setI(List.of());
         winner.setI(-1);

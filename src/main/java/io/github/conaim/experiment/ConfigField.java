@@ -8,6 +8,8 @@ import static io.github.conaim.experiment.ExperimentConfigChecks.unit;
 import static io.github.conaim.experiment.ExperimentConfigChecks.wheels;
 
 import io.github.conaim.agent.AgentSpec;
+import io.github.conaim.attention.IorParameters;
+import io.github.conaim.attention.WinnerScope;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.core.io.Range;
@@ -15,6 +17,7 @@ import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.sensory.pioneer.DirectionScore;
+import io.github.conaim.sensory.pioneer.ReadingConvention;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -46,6 +49,12 @@ public final class ConfigField<T> {
     private static final List<ConfigField<?>> DECLARED = new ArrayList<>();
 
     private static final String UNIT = "[0, 1]";
+
+    /** τS and τM of the attentional course, ms. */
+    private static final Range IOR_TIME = new Range(0, 1e6, true, "ms");
+
+    /** σ of the attentional course's spread, map indices. */
+    private static final Range IOR_SPREAD = new Range(0, 1e4, true, "");
 
     /** Training episodes. */
     public static final ConfigField<Integer> EPISODES = protocol("episodes", c -> c.protocol().episodes(),
@@ -195,6 +204,43 @@ public final class ConfigField<T> {
             "[0, " + Range.format(ExperimentConfig.MAX_TOP_DOWN_WEIGHT) + "]", "**beyond the thesis**: the weight of"
                     + " a top-down map towards the most free space in the combined map; 0 is none"
                     + " ([attention.md](attention.md))", Flag.LATER);
+
+    // ---- the group's code as factors (docs/resolutions.md, "What the thesis's code did")
+
+    /** τS of the inhibition of return's kernel. */
+    public static final ConfigField<Double> IOR_TAU_S_MS = number("iorTauSMs", c -> c.attention().ior().tauSMs(),
+            (f, v) -> range(f, v, IOR_TIME), IOR_TIME.describe() + ", below `iorTauMMs`", "τS, the fast time constant"
+                    + " of the attentional course's kernel e^(−x/τM) − e^(−x/τS), ms (SPEC §5: 100; the group's code: 1)",
+            Flag.LATER);
+    /** τM of the inhibition of return's kernel. */
+    public static final ConfigField<Double> IOR_TAU_M_MS = number("iorTauMMs", c -> c.attention().ior().tauMMs(),
+            (f, v) -> range(f, v, IOR_TIME), IOR_TIME.describe() + ", above `iorTauSMs`", "τM, the slow time constant"
+                    + " of the kernel, ms (SPEC §5: 1000; the group's code: 20)", Flag.LATER);
+    /** σ of the inhibition of return's spread. */
+    public static final ConfigField<Double> IOR_SIGMA = number("iorSigma", c -> c.attention().ior().sigma(),
+            (f, v) -> range(f, v, IOR_SPREAD), IOR_SPREAD.describe(), "σ of the Gaussian spread of a winner's course"
+                    + " to the other directions, in map indices (SPEC §5: 0.5; the 2021 CST jar: 500, the same δ"
+                    + " everywhere)", Flag.LATER);
+    /** Which salience maps the winner-takes-all looks at. */
+    public static final ConfigField<WinnerScope> WINNER_SCOPE = constant("winnerScope", WinnerScope.class,
+            WinnerScope.values(), c -> c.attention().winnerScope(), "which salience maps the winner-takes-all looks"
+                    + " at: `CURRENT_MAP` (SPEC §5) or `BUFFER`, the last 50 (the group's code)", Flag.LATER);
+    /** What F1 makes of a sonar with nothing in range. */
+    public static final ConfigField<ReadingConvention.SonarNoDetection> SONAR_NO_DETECTION = constant(
+            "sonarNoDetection", ReadingConvention.SonarNoDetection.class, ReadingConvention.SonarNoDetection.values(),
+            c -> c.attention().features().readings().sonar(), "what F1 makes of a sonar with nothing in range:"
+                    + " `RANGE`, its 1 m reading (SPEC §3), or `ZERO`, 0, and a change counts only between two"
+                    + " detections (the group's code)", Flag.LATER);
+    /** Whether the laser's readings are rounded before the feature maps. */
+    public static final ConfigField<ReadingConvention.LaserRounding> LASER_ROUNDING = constant("laserRounding",
+            ReadingConvention.LaserRounding.class, ReadingConvention.LaserRounding.values(),
+            c -> c.attention().features().readings().laserRounding(), "the laser's readings before the feature maps:"
+                    + " `NONE` (SPEC §3) or `CENTIMETRE`, rounded to 0.01 m (the group's code)", Flag.LATER);
+    /** The order of the laser's readings in the feature maps. */
+    public static final ConfigField<ReadingConvention.LaserOrder> LASER_ORDER = constant("laserOrder",
+            ReadingConvention.LaserOrder.class, ReadingConvention.LaserOrder.values(),
+            c -> c.attention().features().readings().laserOrder(), "the order of the laser's readings in the feature"
+                    + " maps: `AS_SCANNED`, leftmost first like the sonars (SPEC §4), or `REVERSED`", Flag.LATER);
 
     /** Every field, in the order {@link ExperimentConfig#toJson()} writes them. */
     public static final List<ConfigField<?>> ALL = List.copyOf(DECLARED);
@@ -372,8 +418,20 @@ public final class ConfigField<T> {
                 wheel(values, TURN_RIGHT_WHEELS));
         AgentSpec.Rotation rotation = new AgentSpec.Rotation(get(values, ROTATE_MAX_ANGULAR_SPEED),
                 get(values, ROTATE_LATCH));
+        double tauS = get(values, IOR_TAU_S_MS);
+        double tauM = get(values, IOR_TAU_M_MS);
+        if (!(tauS < tauM)) {
+            throw new IllegalArgumentException(source + ": " + bad(IOR_TAU_S_MS.name, tauS, "must be below field '"
+                    + IOR_TAU_M_MS.name + "' (" + tauM + "), so that the kernel excites"));
+        }
+        IorParameters d = IorParameters.DEFAULTS;
+        IorParameters ior = new IorParameters(d.preMs(), d.excitationMs(), d.inhibitionMs(), tauS, tauM,
+                get(values, IOR_SIGMA));
+        ReadingConvention readings = new ReadingConvention(get(values, SONAR_NO_DETECTION), get(values, LASER_ROUNDING),
+                get(values, LASER_ORDER));
         return new ExperimentConfig(protocol, learner, rewards, wheels, rotation,
-                ExperimentConfig.attention(get(values, DIRECTION_SCORE), get(values, TOP_DOWN_WEIGHT)));
+                ExperimentConfig.attention(get(values, DIRECTION_SCORE), get(values, TOP_DOWN_WEIGHT), ior,
+                        get(values, WINNER_SCOPE), readings));
     }
 
     /**

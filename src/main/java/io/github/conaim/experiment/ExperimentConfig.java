@@ -5,6 +5,8 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.conaim.agent.AgentSpec;
+import io.github.conaim.attention.IorParameters;
+import io.github.conaim.attention.WinnerScope;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TopDownParameters;
 import io.github.conaim.behavior.TargetLatch;
@@ -16,6 +18,7 @@ import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sensory.pioneer.DirectionScore;
+import io.github.conaim.sensory.pioneer.ReadingConvention;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -103,10 +106,13 @@ public final class ExperimentConfig {
      */
     public static ExperimentConfig of(Protocol protocol, AgentSpec.Learner learner, AgentSpec.Rewards rewards,
             AgentSpec.Wheels wheels, AgentSpec.Rotation rotation, AttentionParameters attention) {
-        AttentionParameters kept = attention(attention.features().directionScore(), topDownWeight(attention));
+        AttentionParameters kept = attention(attention.features().directionScore(), topDownWeight(attention),
+                attention.ior(), attention.winnerScope(), attention.features().readings());
         if (!kept.equals(attention)) {
             throw new IllegalArgumentException("a run's parameters hold only the attention pathway's direction score and"
-                    + " top-down map (fields 'directionScore', 'topDownWeight'); the rest is SPEC §5's, got " + attention);
+                    + " top-down map (fields 'directionScore', 'topDownWeight') and the group's code's settings (fields"
+                    + " 'iorTauSMs', 'iorTauMMs', 'iorSigma', 'winnerScope', 'sonarNoDetection', 'laserRounding',"
+                    + " 'laserOrder'); the rest is SPEC §5's, got " + attention);
         }
         ExperimentConfig parts = new ExperimentConfig(java.util.Objects.requireNonNull(protocol, "protocol"),
                 java.util.Objects.requireNonNull(learner, "learner"), java.util.Objects.requireNonNull(rewards, "rewards"),
@@ -186,6 +192,18 @@ public final class ExperimentConfig {
     static AttentionParameters attention(DirectionScore score, double topDownWeight) {
         return AttentionParameters.DEFAULTS.withDirectionScore(score).withTopDown(topDownWeight > 0
                 ? TopDownParameters.towardsFreeSpace(topDownWeight) : TopDownParameters.OFF);
+    }
+
+    /**
+     * @return the default attention with this direction score, top-down map (0: none), course of a
+     *         winner (its times SPEC §5's, only τS, τM and σ taken), winner scope and reading convention
+     */
+    static AttentionParameters attention(DirectionScore score, double topDownWeight, IorParameters ior,
+            WinnerScope scope, ReadingConvention readings) {
+        IorParameters d = IorParameters.DEFAULTS;
+        return attention(score, topDownWeight).withReadings(readings).withWinnerScope(scope)
+                .withIor(new IorParameters(d.preMs(), d.excitationMs(), d.inhibitionMs(), ior.tauSMs(), ior.tauMMs(),
+                        ior.sigma()));
     }
 
     /**
@@ -554,6 +572,41 @@ public final class ExperimentConfig {
         /** @see ConfigField#TOP_DOWN_WEIGHT */
         public Builder topDownWeight(double v) {
             return set(ConfigField.TOP_DOWN_WEIGHT, v);
+        }
+
+        /** @see ConfigField#IOR_TAU_S_MS */
+        public Builder iorTauSMs(double v) {
+            return set(ConfigField.IOR_TAU_S_MS, v);
+        }
+
+        /** @see ConfigField#IOR_TAU_M_MS */
+        public Builder iorTauMMs(double v) {
+            return set(ConfigField.IOR_TAU_M_MS, v);
+        }
+
+        /** @see ConfigField#IOR_SIGMA */
+        public Builder iorSigma(double v) {
+            return set(ConfigField.IOR_SIGMA, v);
+        }
+
+        /** @see ConfigField#WINNER_SCOPE */
+        public Builder winnerScope(WinnerScope v) {
+            return set(ConfigField.WINNER_SCOPE, v);
+        }
+
+        /** @see ConfigField#SONAR_NO_DETECTION */
+        public Builder sonarNoDetection(ReadingConvention.SonarNoDetection v) {
+            return set(ConfigField.SONAR_NO_DETECTION, v);
+        }
+
+        /** @see ConfigField#LASER_ROUNDING */
+        public Builder laserRounding(ReadingConvention.LaserRounding v) {
+            return set(ConfigField.LASER_ROUNDING, v);
+        }
+
+        /** @see ConfigField#LASER_ORDER */
+        public Builder laserOrder(ReadingConvention.LaserOrder v) {
+            return set(ConfigField.LASER_ORDER, v);
         }
 
         /**

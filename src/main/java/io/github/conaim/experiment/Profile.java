@@ -70,7 +70,16 @@ public enum Profile {
             "testEpsilon", 0.05,
             "testLearning", true),
             "profile 'calibrated' is deprecated: use 'thesis' (the confirmatory study's pick); 'calibrated' keeps"
-                    + " the first study's pick so that its runs reproduce, and tests with ε 0.05 on a learning table");
+                    + " the first study's pick so that its runs reproduce, and tests with ε 0.05 on a learning table"),
+    /**
+     * {@link #THESIS} with every difference of the group's public code set as that code has it
+     * (docs/resolutions.md, "What the thesis's code did"): F1 as the rarity N/count in integer
+     * division, a sonar with nothing in range read as 0 and ignored by F1, the laser rounded to
+     * 0.01 m, the winner over the whole 50-map buffer, τS 1 ms, τM 20 ms, σ 500; CST's
+     * {@code QLearning} with its own defaults ({@code e} 0.1 for the greedy action, never set, in
+     * training and in the tests; γ 0.1; b 0.95), every pair recorded at 0 from the start.
+     */
+    THESIS_CODE(plus(thesisPick(), thesisCode()), null);
 
     /** The profile every command that trains or drives uses when none is given. */
     public static final Profile DEFAULT = ATTENTIVE;
@@ -84,6 +93,27 @@ public enum Profile {
                 "turnLeftWheels", new double[] {-4, 4},
                 "turnRightWheels", new double[] {4, -4},
                 "rotateMaxAngularSpeed", 7.07);
+    }
+
+    /**
+     * The group's code's settings, each a field of its own, so that a study can set them one at a time
+     * ({@link #thesisCode()}'s keys, in this order).
+     */
+    public static Map<String, Object> thesisCode() {
+        Map<String, Object> m = new java.util.LinkedHashMap<>();
+        m.put("directionScore", "CODE_RARITY");
+        m.put("sonarNoDetection", "ZERO");
+        m.put("laserRounding", "CENTIMETRE");
+        m.put("winnerScope", "BUFFER");
+        m.put("iorTauSMs", 1.0);
+        m.put("iorTauMMs", 20.0);
+        m.put("iorSigma", 500.0);
+        m.put("gamma", 0.1);
+        m.put("epsilonStart", 0.9);
+        m.put("epsilonEnd", 0.9);
+        m.put("testEpsilon", 0.9);
+        m.put("cstPrefill", true);
+        return java.util.Collections.unmodifiableMap(m);
     }
 
     /** Setting t7: t4's values, γ 0.99, forward-only rewards, collision −50 and the novelty term. */
@@ -207,7 +237,7 @@ public enum Profile {
                 return p;
             }
         }
-        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, thesis, attentive, attentive-top-down (and the"
+        throw new IllegalArgumentException("unknown profile '" + text + "'; known: spec, thesis, attentive, attentive-top-down, thesis-code (and the"
                 + " deprecated cst-thesis, calibrated)");
     }
 }

@@ -111,7 +111,7 @@ class ExperimentConfigTest {
         assertEquals("p.json: field 'tau' must be at least 2, got 1", error("{\"tau\": 1}"));
         assertEquals("p.json: field 'lambda' must be a positive number, got 0.0", error("{\"lambda\": 0.0}"));
         assertEquals("p.json: field 'checkpointEvery' must be positive, got 0", error("{\"checkpointEvery\": 0}"));
-        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got \"AGREMENT\"",
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT, RARITY or CODE_RARITY, got \"AGREMENT\"",
                 error("{\"directionScore\": \"AGREMENT\"}"));
         assertTrue(error("{\"minStartClearance\": 0.3}").startsWith("p.json: field 'minStartClearance' must be 0.5"));
     }
@@ -125,7 +125,7 @@ class ExperimentConfigTest {
         assertEquals("p.json: field 'episodes': expected an integer, got null", error("{\"episodes\": null}"));
         assertEquals("p.json: field 'episodes': expected an integer, got true", error("{\"episodes\": true}"));
         // enums are names, not indices; booleans are JSON booleans
-        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got 3",
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT, RARITY or CODE_RARITY, got 3",
                 error("{\"directionScore\": 3}"));
         assertEquals("p.json: field 'learner' must be STANDARD or CST, got 1", error("{\"learner\": 1}"));
         assertEquals("p.json: field 'learner' must be STANDARD or CST, got \"cst\"", error("{\"learner\": \"cst\"}"));
@@ -270,7 +270,7 @@ class ExperimentConfigTest {
                 error("{\"cyclePeriodMs\": 2000000000}"));
         assertEquals("p.json: field 'tau' must be in [2, 20], got 21", error("{\"tau\": 21}"));
         assertEquals("p.json: field 'episodes' must be in [0, 10000000], got 10000001", error("{\"episodes\": 10000001}"));
-        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got null",
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT, RARITY or CODE_RARITY, got null",
                 error("{\"directionScore\": null}"));
         assertEquals("p.json: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
                 + " got null", error("{\"rotateLatch\": null}"));
@@ -408,11 +408,11 @@ class ExperimentConfigTest {
         ExperimentConfig later = ExperimentConfig.parse(STORED_LATER, "config.json");
         List<String> names = ConfigField.ALL.stream().map(ConfigField::name).toList();
         List<String> written = new java.util.ArrayList<>();
-        later.with(Map.of("cstTieOrder", "NAME_HASH"), "o").toJson().lines().filter(l -> l.startsWith("  \""))
+        later.with(ThesisCodeConfigTest.NON_DEFAULT, "o").with(Map.of("cstTieOrder", "NAME_HASH"), "o").toJson().lines().filter(l -> l.startsWith("  \""))
                 .forEach(l -> written.add(l.substring(3, l.indexOf('"', 3))));
         written.add(names.indexOf("cstTieOrder"), "cstTieOrder");
         assertEquals(names, written);
-        assertEquals(35, names.size());
+        assertEquals(35 + ThesisCodeConfigTest.NON_DEFAULT.size(), names.size());
         assertEquals(List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning"), ExperimentConfig.TEST_FIELDS);
         assertEquals(300, ConfigField.EPISODES.get(later));
         assertEquals(0.25, ConfigField.ALPHA.get(later));

@@ -60,6 +60,11 @@ final class ProbeStateCommand implements Callable<Integer> {
                     + " '-' for '_'; default ${DEFAULT-VALUE}).")
     Profile profile;
 
+    @Option(names = "--config", paramLabel = "FILE",
+            description = "JSON parameters over the profile's (the fields of config.json; see docs/reproduction-howto.md),"
+                    + " e.g. the attention settings of the group's code.")
+    Path config;
+
     @Option(names = "--seeds", paramLabel = "N", defaultValue = "3", description = "How many seeds (default ${DEFAULT-VALUE}).")
     int seeds;
 
@@ -111,7 +116,15 @@ final class ProbeStateCommand implements Callable<Integer> {
             Plotting.require();
             new PathGuard().outputFile(updateDocs ? "--update-docs" : "--report", md);
         }
-        ExperimentConfig params = profile.config();
+        if (config != null) {
+            new PathGuard().inputFile("--config", config);
+        }
+        ExperimentConfig params;
+        try {
+            params = config == null ? profile.config() : ExperimentConfig.load(config, profile.config());
+        } catch (IllegalArgumentException x) {
+            throw new InputException(x.getMessage());
+        }
         Configuration c = new Configuration(e, StateMode.SALIENCE);
         StateProbe probe = new StateProbe(c, params, e.loadScene(), policy, horizon);
         List<Long> s = new ArrayList<>();
@@ -128,9 +141,10 @@ final class ProbeStateCommand implements Callable<Integer> {
                     mean(row, x -> x.distinctStates()), mean(row, StateInformation.Result::unseenShare)));
         }
         if (md != null) {
-            String setting = String.format(Locale.ROOT, "%s's agent and actions in the %s scene, profile `%s`, policy %s,"
+            String setting = String.format(Locale.ROOT, "%s's agent and actions in the %s scene, profile `%s`%s, policy %s,"
                     + " %d training and %d held-out episodes per seed, seeds %d–%d, event: a collision within %d actions.",
-                    e, e.scene(), profile.label(), policy, episodes, heldOut, firstSeed, firstSeed + seeds - 1, horizon);
+                    e, e.scene(), profile.label(), config == null ? "" : " with `" + config.getFileName() + "`", policy,
+                    episodes, heldOut, firstSeed, firstSeed + seeds - 1, horizon);
             List<Path> written = StateInformationReport.write(r, md, setting, command(md));
             for (Path p : written) {
                 out.println("wrote " + p);
@@ -146,7 +160,8 @@ final class ProbeStateCommand implements Callable<Integer> {
 
     private String command(Path md) {
         return "scripts/conaim probe-state --experiment " + experiment.toUpperCase(Locale.ROOT) + " --policy " + policy
-                + " --profile " + profile.label() + " --seeds " + seeds + " --first-seed " + firstSeed + " --episodes "
+                + " --profile " + profile.label() + (config == null ? "" : " --config " + Shell.quote(config.toString()))
+                + " --seeds " + seeds + " --first-seed " + firstSeed + " --episodes "
                 + episodes + " --held-out " + heldOut + " --horizon " + horizon
                 + (updateDocs ? " --update-docs" : " --report " + md);
     }

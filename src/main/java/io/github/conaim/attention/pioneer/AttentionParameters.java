@@ -1,6 +1,7 @@
 package io.github.conaim.attention.pioneer;
 
 import io.github.conaim.attention.IorParameters;
+import io.github.conaim.attention.WinnerScope;
 import io.github.conaim.sensory.SensorBufferCodelet;
 import io.github.conaim.sensory.WeightedCombinedFeatureMapCodelet;
 import io.github.conaim.sensory.pioneer.DirectionScore;
@@ -20,9 +21,11 @@ import java.util.Objects;
  * @param ior            the attentional course of a winner
  * @param topDown        the top-down map, beyond the thesis ({@link TopDownParameters#OFF} by
  *                       default: the thesis pathway)
+ * @param winnerScope    which salience maps the winner-takes-all looks at ({@link WinnerScope#CURRENT_MAP}
+ *                       by default; {@link WinnerScope#BUFFER} looks at the last {@code bufferSize})
  */
 public record AttentionParameters(int bufferSize, PioneerFeatureParameters features, double[] featureWeights,
-        IorParameters ior, TopDownParameters topDown) {
+        IorParameters ior, TopDownParameters topDown, WinnerScope winnerScope) {
 
     /** Feature maps of the Pioneer pathway: direction and distance. */
     public static final int FEATURE_MAP_COUNT = 2;
@@ -30,7 +33,7 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
     /** Every parameter at its SPEC default. */
     public static final AttentionParameters DEFAULTS = new AttentionParameters(SensorBufferCodelet.DEFAULT_CAPACITY,
             PioneerFeatureParameters.DEFAULTS, WeightedCombinedFeatureMapCodelet.defaultWeights(FEATURE_MAP_COUNT),
-            IorParameters.DEFAULTS, TopDownParameters.OFF);
+            IorParameters.DEFAULTS, TopDownParameters.OFF, WinnerScope.CURRENT_MAP);
 
     /** @throws IllegalArgumentException naming the parameter that is out of range */
     public AttentionParameters {
@@ -41,6 +44,7 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
         Objects.requireNonNull(features, "features");
         Objects.requireNonNull(ior, "ior");
         Objects.requireNonNull(topDown, "topDown");
+        Objects.requireNonNull(winnerScope, "winnerScope");
         featureWeights = Objects.requireNonNull(featureWeights, "featureWeights").clone();
         if (featureWeights.length != FEATURE_MAP_COUNT) {
             throw new IllegalArgumentException("featureWeights needs " + FEATURE_MAP_COUNT
@@ -54,6 +58,20 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
     }
 
     /**
+     * The parameters with the winner-takes-all over the current map.
+     *
+     * @param bufferSize     snapshots kept by each sensor buffer
+     * @param features       the feature maps' parameters
+     * @param featureWeights the initial weights of F1 and F2
+     * @param ior            the attentional course of a winner
+     * @param topDown        the top-down map
+     */
+    public AttentionParameters(int bufferSize, PioneerFeatureParameters features, double[] featureWeights,
+            IorParameters ior, TopDownParameters topDown) {
+        this(bufferSize, features, featureWeights, ior, topDown, WinnerScope.CURRENT_MAP);
+    }
+
+    /**
      * The thesis pathway's parameters, with no top-down map.
      *
      * @param bufferSize     snapshots kept by each sensor buffer
@@ -63,7 +81,7 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
      */
     public AttentionParameters(int bufferSize, PioneerFeatureParameters features, double[] featureWeights,
             IorParameters ior) {
-        this(bufferSize, features, featureWeights, ior, TopDownParameters.OFF);
+        this(bufferSize, features, featureWeights, ior, TopDownParameters.OFF, WinnerScope.CURRENT_MAP);
     }
 
     /** @return a copy of the weights of F1 and F2 */
@@ -74,12 +92,12 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
 
     /** @return these parameters with another buffer size */
     public AttentionParameters withBufferSize(int size) {
-        return new AttentionParameters(size, features, featureWeights, ior, topDown);
+        return new AttentionParameters(size, features, featureWeights, ior, topDown, winnerScope);
     }
 
     /** @return these parameters with other feature parameters */
     public AttentionParameters withFeatures(PioneerFeatureParameters f) {
-        return new AttentionParameters(bufferSize, f, featureWeights, ior, topDown);
+        return new AttentionParameters(bufferSize, f, featureWeights, ior, topDown, winnerScope);
     }
 
     /** @return these parameters with another direction score */
@@ -89,12 +107,13 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
 
     /** @return these parameters with other initial weights of F1 and F2 */
     public AttentionParameters withFeatureWeights(double direction, double distance) {
-        return new AttentionParameters(bufferSize, features, new double[] {direction, distance}, ior, topDown);
+        return new AttentionParameters(bufferSize, features, new double[] {direction, distance}, ior, topDown,
+                winnerScope);
     }
 
     /** @return these parameters with another attentional course */
     public AttentionParameters withIor(IorParameters i) {
-        return new AttentionParameters(bufferSize, features, featureWeights, i, topDown);
+        return new AttentionParameters(bufferSize, features, featureWeights, i, topDown, winnerScope);
     }
 
     /**
@@ -102,7 +121,17 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
      * @return these parameters with that top-down map
      */
     public AttentionParameters withTopDown(TopDownParameters t) {
-        return new AttentionParameters(bufferSize, features, featureWeights, ior, t);
+        return new AttentionParameters(bufferSize, features, featureWeights, ior, t, winnerScope);
+    }
+
+    /** @return these parameters with another winner-takes-all scope */
+    public AttentionParameters withWinnerScope(WinnerScope scope) {
+        return new AttentionParameters(bufferSize, features, featureWeights, ior, topDown, scope);
+    }
+
+    /** @return these parameters with another reading convention of the feature maps */
+    public AttentionParameters withReadings(io.github.conaim.sensory.pioneer.ReadingConvention r) {
+        return withFeatures(features.withReadings(r));
     }
 
     @Override
@@ -115,19 +144,21 @@ public record AttentionParameters(int bufferSize, PioneerFeatureParameters featu
         }
         AttentionParameters p = (AttentionParameters) o;
         return bufferSize == p.bufferSize && features.equals(p.features) && Arrays.equals(featureWeights, p.featureWeights)
-                && ior.equals(p.ior) && topDown.equals(p.topDown);
+                && ior.equals(p.ior) && topDown.equals(p.topDown) && winnerScope == p.winnerScope;
     }
 
     @Override
     public int hashCode() {
         int h = Objects.hash(bufferSize, features, Arrays.hashCode(featureWeights), ior);
-        return topDown.equals(TopDownParameters.OFF) ? h : 31 * h + topDown.hashCode();
+        h = topDown.equals(TopDownParameters.OFF) ? h : 31 * h + topDown.hashCode();
+        return winnerScope == WinnerScope.CURRENT_MAP ? h : 31 * h + winnerScope.hashCode();
     }
 
     @Override
     public String toString() {
         return "AttentionParameters[bufferSize=" + bufferSize + ", features=" + features + ", featureWeights="
                 + Arrays.toString(featureWeights) + ", ior=" + ior
-                + (topDown.equals(TopDownParameters.OFF) ? "" : ", topDown=" + topDown) + "]";
+                + (topDown.equals(TopDownParameters.OFF) ? "" : ", topDown=" + topDown)
+                + (winnerScope == WinnerScope.CURRENT_MAP ? "" : ", winnerScope=" + winnerScope) + "]";
     }
 }

@@ -157,6 +157,7 @@ public final class AttentionPathway {
                 ? new TopDownDecisionMakingCodelet(salience, attentional, winners, winner, ior, n, topDown, weights,
                         w.length - 1)
                 : new DecisionMakingCodelet(salience, attentional, winners, winner, ior, n);
+        decisionMaking.setWinnerScope(p.winnerScope(), p.bufferSize());
         mind.insertCodelet(decisionMaking, CyclePhase.ATTENTION);
     }
 

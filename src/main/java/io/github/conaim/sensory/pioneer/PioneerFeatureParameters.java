@@ -18,9 +18,10 @@ import java.util.Objects;
  * @param laserCount       the number of laser rays (SPEC: 180)
  * @param laserSliceStarts the 0-based first ray of each slice, one per sonar
  * @param directionScore   how F1 scores a direction
+ * @param readings         how the maps read the sonar and the laser ({@link ReadingConvention#SPEC} by default)
  */
 public record PioneerFeatureParameters(double sonarRangeM, double laserRangeM, int sonarCount, int laserCount,
-        int[] laserSliceStarts, DirectionScore directionScore) {
+        int[] laserSliceStarts, DirectionScore directionScore, ReadingConvention readings) {
 
     /** SPEC §3: sonar range, m. */
     public static final double DEFAULT_SONAR_RANGE_M = 1.0;
@@ -36,11 +37,12 @@ public record PioneerFeatureParameters(double sonarRangeM, double laserRangeM, i
     /** Every parameter at its SPEC default, direction scored by {@link DirectionScore#AGREEMENT}. */
     public static final PioneerFeatureParameters DEFAULTS = new PioneerFeatureParameters(DEFAULT_SONAR_RANGE_M,
             DEFAULT_LASER_RANGE_M, DEFAULT_SONAR_COUNT, DEFAULT_LASER_COUNT, DEFAULT_SLICE_STARTS,
-            DirectionScore.AGREEMENT);
+            DirectionScore.AGREEMENT, ReadingConvention.SPEC);
 
     /** @throws IllegalArgumentException naming the parameter that is out of range */
     public PioneerFeatureParameters {
         Objects.requireNonNull(directionScore, "directionScore");
+        Objects.requireNonNull(readings, "readings");
         Objects.requireNonNull(laserSliceStarts, "laserSliceStarts");
         if (!(sonarRangeM > 0) || !Double.isFinite(sonarRangeM)) {
             throw new IllegalArgumentException("sonarRangeM must be positive and finite, got " + sonarRangeM);
@@ -71,6 +73,12 @@ public record PioneerFeatureParameters(double sonarRangeM, double laserRangeM, i
         }
     }
 
+    /** The parameters with the SPEC's reading convention ({@link ReadingConvention#SPEC}). */
+    public PioneerFeatureParameters(double sonarRangeM, double laserRangeM, int sonarCount, int laserCount,
+            int[] laserSliceStarts, DirectionScore directionScore) {
+        this(sonarRangeM, laserRangeM, sonarCount, laserCount, laserSliceStarts, directionScore, ReadingConvention.SPEC);
+    }
+
     /** @return a copy of the 0-based first ray of each slice */
     @Override
     public int[] laserSliceStarts() {
@@ -98,7 +106,17 @@ public record PioneerFeatureParameters(double sonarRangeM, double laserRangeM, i
      * @return these parameters with that score
      */
     public PioneerFeatureParameters withDirectionScore(DirectionScore score) {
-        return new PioneerFeatureParameters(sonarRangeM, laserRangeM, sonarCount, laserCount, laserSliceStarts, score);
+        return new PioneerFeatureParameters(sonarRangeM, laserRangeM, sonarCount, laserCount, laserSliceStarts, score,
+                readings);
+    }
+
+    /**
+     * @param r how the maps read the sonar and the laser
+     * @return these parameters with that convention
+     */
+    public PioneerFeatureParameters withReadings(ReadingConvention r) {
+        return new PioneerFeatureParameters(sonarRangeM, laserRangeM, sonarCount, laserCount, laserSliceStarts,
+                directionScore, r);
     }
 
     @Override
@@ -112,19 +130,22 @@ public record PioneerFeatureParameters(double sonarRangeM, double laserRangeM, i
         PioneerFeatureParameters p = (PioneerFeatureParameters) o;
         return Double.compare(sonarRangeM, p.sonarRangeM) == 0 && Double.compare(laserRangeM, p.laserRangeM) == 0
                 && sonarCount == p.sonarCount && laserCount == p.laserCount
-                && Arrays.equals(laserSliceStarts, p.laserSliceStarts) && directionScore == p.directionScore;
+                && Arrays.equals(laserSliceStarts, p.laserSliceStarts) && directionScore == p.directionScore
+                && readings.equals(p.readings);
     }
 
     @Override
     public int hashCode() {
-        return Objects.hash(sonarRangeM, laserRangeM, sonarCount, laserCount, Arrays.hashCode(laserSliceStarts),
+        int h = Objects.hash(sonarRangeM, laserRangeM, sonarCount, laserCount, Arrays.hashCode(laserSliceStarts),
                 directionScore);
+        return readings.equals(ReadingConvention.SPEC) ? h : 31 * h + readings.hashCode();
     }
 
     @Override
     public String toString() {
         return "PioneerFeatureParameters[sonarRangeM=" + sonarRangeM + ", laserRangeM=" + laserRangeM
                 + ", sonarCount=" + sonarCount + ", laserCount=" + laserCount + ", laserSliceStarts="
-                + Arrays.toString(laserSliceStarts) + ", directionScore=" + directionScore + "]";
+                + Arrays.toString(laserSliceStarts) + ", directionScore=" + directionScore
+                + (readings.equals(ReadingConvention.SPEC) ? "" : ", readings=" + readings) + "]";
     }
 }

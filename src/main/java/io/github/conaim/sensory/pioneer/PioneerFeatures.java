@@ -30,6 +30,11 @@ import java.util.Objects;
  * which would squeeze F2 into [0, 0.1] and make it negligible beside F1 ∈ [0, 1] in the combined
  * map. So f2 ∈ [0, 1). The 180 values are reduced to one per sonar by the max over each laser
  * slice (SPEC §4 [resolution]).
+ *
+ * <h2>Reading conventions</h2>
+ * With a {@link ReadingConvention} other than {@link ReadingConvention#SPEC} the laser's readings
+ * are rounded and/or reversed before both maps, and under {@link ReadingConvention.SonarNoDetection#ZERO}
+ * a sonar's sign in F1 is 0 unless both its readings detect something (are below the sonar's range).
  */
 public final class PioneerFeatures {
 
@@ -41,6 +46,9 @@ public final class PioneerFeatures {
     /** Normalised readings at t and t−1, reused from call to call (the largest sensor's length). */
     private final double[] nowScratch;
     private final double[] prevScratch;
+    /** The laser's readings at t and t−1 under a convention other than the SPEC's (null under the SPEC's). */
+    private final double[] laserNowScratch;
+    private final double[] laserPrevScratch;
 
     /** @param parameters the feature parameters */
     public PioneerFeatures(PioneerFeatureParameters parameters) {
@@ -50,6 +58,9 @@ public final class PioneerFeatures {
         int n = Math.max(p.sonarCount(), p.laserCount());
         this.nowScratch = new double[n];
         this.prevScratch = new double[n];
+        boolean asMeasured = p.readings().laserAsMeasured();
+        this.laserNowScratch = asMeasured ? null : new double[p.laserCount()];
+        this.laserPrevScratch = asMeasured ? null : new double[p.laserCount()];
     }
 
     /**
@@ -88,7 +99,8 @@ public final class PioneerFeatures {
         DirectionScore score = p.directionScore();
         if (sonarPrev != null) {
             checkLength("previous sonar", sonarPrev, p.sonarCount());
-            signs(sonarPrev, sonarNow, p.sonarRangeM(), sonarSigns);
+            signs(sonarPrev, sonarNow, p.sonarRangeM(), sonarSigns,
+                    p.readings().sonar() == ReadingConvention.SonarNoDetection.ZERO);
             int n = sonarSigns.length;
             for (int k = 0; k < out.length; k++) {
                 out[k] = score.score(counts[sonarSigns[k] + 1], n);
@@ -96,11 +108,15 @@ public final class PioneerFeatures {
         }
         if (laserPrev != null) {
             checkLength("previous laser", laserPrev, p.laserCount());
-            signs(laserPrev, laserNow, p.laserRangeM(), laserSigns);
+            if (laserNowScratch != null) {
+                laserNow = p.readings().laser(laserNow, laserNowScratch);
+                laserPrev = p.readings().laser(laserPrev, laserPrevScratch);
+            }
+            signs(laserPrev, laserNow, p.laserRangeM(), laserSigns, false);
             int n = laserSigns.length;
             // every ray of one sign scores the same, so a slice's max is the best score among the signs present
             for (int s = 0; s < 3; s++) {
-                bySign[s] = score.score(counts[s], n);
+                bySign[s] = counts[s] > 0 ? score.score(counts[s], n) : 0.0; // a sign no ray has is never read
             }
             for (int k = 0; k < out.length; k++) {
                 double m = out[k];
@@ -115,15 +131,18 @@ public final class PioneerFeatures {
         }
     }
 
-    /** Fills {@code signs} with eq. 6.1 over normalised readings and {@link #counts} with the tallies. */
-    private void signs(double[] prev, double[] now, double range, int[] signs) {
+    /**
+     * Fills {@code signs} with eq. 6.1 over normalised readings and {@link #counts} with the tallies;
+     * with {@code bothDetect} a sensor whose reading at t or t−1 is at or beyond the range is 0.
+     */
+    private void signs(double[] prev, double[] now, double range, int[] signs, boolean bothDetect) {
         int n = signs.length;
         double[] a = normaliseAll(now, range, n, nowScratch);
         double[] b = normaliseAll(prev, range, n, prevScratch);
         int down = 0;
         int up = 0;
         for (int i = 0; i < n; i++) {
-            int s = sign(a[i] - b[i]);
+            int s = bothDetect && !(now[i] < range && prev[i] < range) ? 0 : sign(a[i] - b[i]);
             signs[i] = s;
             down += s < 0 ? 1 : 0;
             up += s > 0 ? 1 : 0;
@@ -151,6 +170,9 @@ public final class PioneerFeatures {
     public void distance(double[] laserNow, double[] out) {
         checkLength("laser", laserNow, p.laserCount());
         checkLength("F2", out, p.sonarCount());
+        if (laserNowScratch != null) {
+            laserNow = p.readings().laser(laserNow, laserNowScratch);
+        }
         double range = p.laserRangeM();
         double[] norm = normaliseAll(laserNow, range, laserNow.length, nowScratch);
         double sum = 0.0;
