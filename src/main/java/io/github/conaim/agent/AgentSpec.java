@@ -12,6 +12,7 @@ import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.EpsilonSchedule;
 import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.LinearEpsilonSchedule;
+import io.github.conaim.learning.StandardOptions;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateEncoder;
 import io.github.conaim.learning.StateMode;
@@ -194,20 +195,29 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      * The rewards of eq. 7.3 and §7.5 by kind of action ({@link ActionRewards}, the reward function
      * itself: the step that collides earns its collision reward instead), and {@code novelty},
      * beyond the thesis, added for each step that enters a cell not yet visited in the episode
-     * ({@link NoveltyReward}); 0 leaves it out.
+     * ({@link NoveltyReward}); 0 leaves it out. {@code progress}, beyond the thesis too, is added for
+     * each step that does not collide, per metre the body moved forward along its heading in it
+     * ({@link ProgressReward}); 0 leaves it out.
      *
-     * @param actions eq. 7.3's four values
-     * @param novelty the novelty term per new cell
+     * @param actions  eq. 7.3's four values
+     * @param novelty  the novelty term per new cell
+     * @param progress the progress term per metre moved forward
      */
-    public record Rewards(ActionRewards actions, double novelty) {
+    public record Rewards(ActionRewards actions, double novelty, double progress) {
 
-        /** SPEC §6: forward 1, any turn or rotation 0.5, do nothing 0, collision 0, no novelty term. */
+        /** SPEC §6: forward 1, any turn or rotation 0.5, do nothing 0, collision 0, no novelty or progress term. */
         public static final Rewards THESIS = new Rewards(ActionRewards.thesis(), 0.0);
 
-        /** @throws IllegalArgumentException if the novelty term is not finite (eq. 7.3's values check themselves) */
+        /** @throws IllegalArgumentException if a term is not finite (eq. 7.3's values check themselves) */
         public Rewards {
             java.util.Objects.requireNonNull(actions, "actions");
             finite(novelty, "novelty reward");
+            finite(progress, "progress reward");
+        }
+
+        /** Eq. 7.3's rewards and a novelty term, no progress term. */
+        public Rewards(ActionRewards actions, double novelty) {
+            this(actions, novelty, 0.0);
         }
 
         /** Eq. 7.3's rewards and a novelty term; each value is checked by {@link ActionRewards}. */
@@ -242,15 +252,20 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
 
         /** @return a copy with another collision reward */
         public Rewards withCollision(double c) {
-            return new Rewards(actions.collisionOf(c), novelty);
+            return new Rewards(actions.collisionOf(c), novelty, progress);
         }
 
         /** @return a copy with another novelty term (beyond the thesis) */
         public Rewards withNovelty(double n) {
-            return new Rewards(actions, n);
+            return new Rewards(actions, n, progress);
         }
 
-        /** @return the reward of eq. 7.3 these values define, without the novelty term */
+        /** @return a copy with another progress term, per metre moved forward (beyond the thesis) */
+        public Rewards withProgress(double p) {
+            return new Rewards(actions, novelty, p);
+        }
+
+        /** @return the reward of eq. 7.3 these values define, without the novelty and progress terms */
         public ActionRewards function() {
             return actions;
         }
@@ -319,9 +334,13 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
      * @param salienceScaling how salience values become levels: eq. 7.1's min–max (the thesis), or
      *                        absolute levels (beyond the thesis: keeps distance information)
      * @param exploration     ε in training and in testing ({@link Exploration#THESIS}: SPEC §6's)
+     * @param standard        the standard learner's options beyond the thesis: initial value,
+     *                        exploration bonus, double Q ({@link StandardOptions#DEFAULTS}: none; the
+     *                        CST learner takes only the defaults)
      */
     public record Learner(LearnerSemantics semantics, CstOptions cst, double alpha, double gamma, int tau,
-            double lambda, StateDiscretiser.SalienceScaling salienceScaling, Exploration exploration) {
+            double lambda, StateDiscretiser.SalienceScaling salienceScaling, Exploration exploration,
+            StandardOptions standard) {
 
         /**
          * SPEC §6: the standard learner, α = 0.5, γ = 0.9, τ = 5, λ = 0.2, min–max salience levels,
@@ -335,6 +354,11 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
             Objects.requireNonNull(cst, "cst");
             Objects.requireNonNull(salienceScaling, "salienceScaling");
             Objects.requireNonNull(exploration, "exploration");
+            Objects.requireNonNull(standard, "standard");
+            if (semantics == LearnerSemantics.CST && !standard.isDefault()) {
+                throw new IllegalArgumentException("the CST learner has no initial value, exploration bonus or"
+                        + " double Q (those are the standard learner's), got " + standard);
+            }
             unit(alpha, "alpha");
             unit(gamma, "gamma");
             if (tau < 2) {
@@ -345,6 +369,12 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
             }
         }
 
+        /** The learner with the thesis's standard-learner options ({@link StandardOptions#DEFAULTS}). */
+        public Learner(LearnerSemantics semantics, CstOptions cst, double alpha, double gamma, int tau, double lambda,
+                StateDiscretiser.SalienceScaling salienceScaling, Exploration exploration) {
+            this(semantics, cst, alpha, gamma, tau, lambda, salienceScaling, exploration, StandardOptions.DEFAULTS);
+        }
+
         /** The learner with SPEC §6's exploration ({@link Exploration#THESIS}). */
         public Learner(LearnerSemantics semantics, CstOptions cst, double alpha, double gamma, int tau, double lambda,
                 StateDiscretiser.SalienceScaling salienceScaling) {
@@ -353,12 +383,17 @@ public record AgentSpec(boolean attentive, StateEncoder.Factory encoder, ActionS
 
         /** @return a copy with other semantics and CST options */
         public Learner withSemantics(LearnerSemantics s, CstOptions options) {
-            return new Learner(s, options, alpha, gamma, tau, lambda, salienceScaling, exploration);
+            return new Learner(s, options, alpha, gamma, tau, lambda, salienceScaling, exploration, standard);
         }
 
         /** @return a copy with another exploration */
         public Learner withExploration(Exploration e) {
-            return new Learner(semantics, cst, alpha, gamma, tau, lambda, salienceScaling, e);
+            return new Learner(semantics, cst, alpha, gamma, tau, lambda, salienceScaling, e, standard);
+        }
+
+        /** @return a copy with other standard-learner options (beyond the thesis) */
+        public Learner withStandard(StandardOptions o) {
+            return new Learner(semantics, cst, alpha, gamma, tau, lambda, salienceScaling, exploration, o);
         }
     }
 

@@ -82,7 +82,8 @@ final class MindWiring {
 
         // SENSING, PERCEPTION, ATTENTION
         double novelty = spec.rewards().novelty();
-        boolean needsPose = novelty != 0 || spec.actions().asList().stream().anyMatch(Action::needsWinner);
+        double progress = spec.rewards().progress();
+        boolean needsPose = novelty != 0 || progress != 0 || spec.actions().asList().stream().anyMatch(Action::needsWinner);
         Installed installed = installSenses(mind, b, true, needsPose);
         Senses senses = installed.senses();
         RewardFunction rewards = b.rewards() != null ? b.rewards() : spec.rewards().function();
@@ -91,6 +92,11 @@ final class MindWiring {
             NoveltyReward n = new NoveltyReward(rewards, novelty, senses.groundTruth());
             listeners.add(n);
             rewards = n;
+        }
+        if (progress != 0) {
+            ProgressReward p = new ProgressReward(rewards, progress, senses.groundTruth());
+            mind.insertCodelet(p.tracker(), CyclePhase.LEARNING);
+            rewards = p;
         }
 
         // LEARNING: the state (eq. 7.1, or the spec's encoder), then the learner
@@ -104,7 +110,8 @@ final class MindWiring {
         LearnerCodelet learner = null;
         if (learn) {
             TableSize.require(ls.tau(), encoder.stateCount(), spec.actions().size(), ls.semantics());
-            q = TabularLearner.create(ls.semantics(), ls.cst(), encoder.stateCount(), spec.actions(), b.seed());
+            q = TabularLearner.create(ls.semantics(), ls.cst(), ls.standard(), encoder.stateCount(), spec.actions(),
+                    b.seed());
             q.setAlpha(ls.alpha());
             q.setGamma(ls.gamma());
             learner = new LearnerCodelet(q, spec.actions(), rewards);
@@ -211,7 +218,7 @@ final class MindWiring {
             mind.insertCodelet(getPose, CyclePhase.SENSING);
             groundTruth = m;
         } else if (needsPose) {
-            throw missing(body, "a pose (PoseSensor)", "rotations towards or away from the winner and a novelty reward");
+            throw missing(body, "a pose (PoseSensor)", "rotations towards or away from the winner and a novelty or progress reward");
         }
         SonarArray ranges = require(body, SonarArray.class, "range sensors (SonarArray)", "the learner's state");
         double[] bearings = ranges.getSonarBearings();

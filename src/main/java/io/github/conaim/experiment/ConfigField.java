@@ -13,6 +13,7 @@ import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.core.io.Range;
 import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StandardOptions;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import java.util.ArrayList;
@@ -196,6 +197,30 @@ public final class ConfigField<T> {
                     + " a top-down map towards the most free space in the combined map; 0 is none"
                     + " ([attention.md](attention.md))", Flag.LATER);
 
+    // ---------------------------------------------------------------- the learner's factors beyond the thesis
+
+    /** The progress reward, per metre moved forward. */
+    public static final ConfigField<Double> REWARD_PROGRESS = reward("rewardProgress", c -> c.rewards().progress(),
+            "**beyond the thesis**: added for each step that does not collide, per metre the robot moved forward"
+                    + " along its heading in it ([learning.md](learning.md))", Flag.LATER);
+    /** The standard learner's initial Q value. */
+    public static final ConfigField<Double> Q_INIT = number("qInit", c -> c.learner().standard().initialValue(),
+            ExperimentConfigChecks::reward, Range.REWARD.describe(), "**beyond the thesis**: the value every"
+                    + " Q(s, a) of the `STANDARD` learner starts at (optimistic initial values when positive; the"
+                    + " thesis's 0)", Flag.LATER);
+    /** β of the count-based exploration bonus. */
+    public static final ConfigField<Double> EXPLORATION_BONUS = number("explorationBonus",
+            c -> c.learner().standard().explorationBonus(), (f, v) -> !(v >= 0) || !(v <= Range.REWARD.max())
+                    ? bad(f, v, "must be in [0, " + Range.format(Range.REWARD.max()) + "] (0: no bonus)") : null,
+            "[0, " + Range.format(Range.REWARD.max()) + "]", "**beyond the thesis**: β of a count-based exploration"
+                    + " bonus of the `STANDARD` learner: a training update of (s, a) learns from r + β/√n(s, a), n the"
+                    + " pair's training updates so far; never in the test runs; 0 is none", Flag.LATER);
+    /** Double Q-learning. */
+    public static final ConfigField<Boolean> DOUBLE_Q = new ConfigField<>("doubleQ", Boolean.class, null,
+            c -> c.learner().standard().doubleQ(), null, "true or false", "**beyond the thesis**: double"
+                    + " Q-learning for the `STANDARD` learner: two tables, each update changes one drawn with the"
+                    + " learner's generator, the agent acts on their mean", Flag.LATER);
+
     /** Every field, in the order {@link ExperimentConfig#toJson()} writes them. */
     public static final List<ConfigField<?>> ALL = List.copyOf(DECLARED);
 
@@ -360,14 +385,25 @@ public final class ConfigField<T> {
                 throw new IllegalArgumentException(source + ": " + p);
             }
         }
+        if (get(values, LEARNER) == LearnerSemantics.CST) {
+            for (ConfigField<?> f : List.of(Q_INIT, EXPLORATION_BONUS, DOUBLE_Q)) {
+                if (!ExperimentConfigJson.node(values[f.index]).equals(ExperimentConfigJson.node(f.defaultValue()))) {
+                    throw new IllegalArgumentException(source + ": " + bad(f.name, values[f.index],
+                            "is the STANDARD learner's and must keep its default under learner CST (set 'learner' to"
+                            + " STANDARD with it)"));
+                }
+            }
+        }
         CstOptions cst = new CstOptions(get(values, CST_E_MEANING), get(values, CST_REWARD_ALIGNMENT),
                 get(values, CST_PREFILL), get(values, CST_TIE_ORDER), get(values, CST_STICKINESS));
         AgentSpec.Exploration exploration = new AgentSpec.Exploration(get(values, EPSILON_START),
                 get(values, EPSILON_END), get(values, TEST_EPSILON));
         AgentSpec.Learner learner = new AgentSpec.Learner(get(values, LEARNER), cst, get(values, ALPHA),
-                get(values, GAMMA), get(values, TAU), get(values, LAMBDA), get(values, SALIENCE_SCALING), exploration);
+                get(values, GAMMA), get(values, TAU), get(values, LAMBDA), get(values, SALIENCE_SCALING), exploration,
+                new StandardOptions(get(values, Q_INIT), get(values, EXPLORATION_BONUS), get(values, DOUBLE_Q)));
         AgentSpec.Rewards rewards = new AgentSpec.Rewards(get(values, REWARD_FORWARD), get(values, REWARD_TURN),
-                get(values, REWARD_DO_NOTHING), get(values, REWARD_COLLISION), get(values, REWARD_NOVELTY));
+                get(values, REWARD_DO_NOTHING), get(values, REWARD_COLLISION), get(values, REWARD_NOVELTY))
+                .withProgress(get(values, REWARD_PROGRESS));
         AgentSpec.Wheels wheels = new AgentSpec.Wheels(wheel(values, FORWARD_WHEELS), wheel(values, TURN_LEFT_WHEELS),
                 wheel(values, TURN_RIGHT_WHEELS));
         AgentSpec.Rotation rotation = new AgentSpec.Rotation(get(values, ROTATE_MAX_ANGULAR_SPEED),

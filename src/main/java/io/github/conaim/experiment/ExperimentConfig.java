@@ -282,7 +282,7 @@ public final class ExperimentConfig {
         AgentSpec.Learner l = learner;
         if (configuration.mode() != StateMode.SALIENCE && configuration.mode() != StateMode.SALIENCE_SONAR) {
             l = new AgentSpec.Learner(l.semantics(), l.cst(), l.alpha(), l.gamma(), l.tau(), l.lambda(),
-                    d.learner.salienceScaling(), l.exploration());
+                    d.learner.salienceScaling(), l.exploration(), l.standard());
         }
         if (l.semantics() == LearnerSemantics.STANDARD) {
             l = l.withSemantics(l.semantics(), d.learner.cst());
@@ -554,6 +554,28 @@ public final class ExperimentConfig {
         /** @see ConfigField#TOP_DOWN_WEIGHT */
         public Builder topDownWeight(double v) {
             return set(ConfigField.TOP_DOWN_WEIGHT, v);
+        }
+
+        // ------------------------------------------------------------ the learner's factors beyond the thesis
+
+        /** @see ConfigField#REWARD_PROGRESS */
+        public Builder rewardProgress(double v) {
+            return set(ConfigField.REWARD_PROGRESS, v);
+        }
+
+        /** @see ConfigField#Q_INIT */
+        public Builder qInit(double v) {
+            return set(ConfigField.Q_INIT, v);
+        }
+
+        /** @see ConfigField#EXPLORATION_BONUS */
+        public Builder explorationBonus(double v) {
+            return set(ConfigField.EXPLORATION_BONUS, v);
+        }
+
+        /** @see ConfigField#DOUBLE_Q */
+        public Builder doubleQ(boolean v) {
+            return set(ConfigField.DOUBLE_Q, v);
         }
 
         /**

@@ -136,21 +136,29 @@ public class LearnerCodelet extends Codelet {
 
     /**
      * @param schedule sets ε, the probability of a random action, at each {@link #beginEpisode(int)},
-     *                 under every learner and option (a test's ε); null leaves ε alone
+     *                 under every learner and option (a test's ε); null leaves ε alone. Updates from
+     *                 now on get no exploration bonus ({@link StandardOptions#explorationBonus()})
      */
     public synchronized void setEpsilonSchedule(EpsilonSchedule schedule) {
         this.schedule = schedule;
         this.training = false;
+        if (standard != null) {
+            standard.setExplorationBonusActive(training);
+        }
     }
 
     /**
      * @param schedule the training schedule: at each {@link #beginEpisode(int)} its value goes to
      *                 {@link TabularLearner#setTrainingEpsilon(double)}, which the CST learner maps
-     *                 by {@link CstOptions#eMeaning()}; null leaves ε alone
+     *                 by {@link CstOptions#eMeaning()}; null leaves ε alone. Updates from now on
+     *                 get the exploration bonus, if the learner has one
      */
     public synchronized void setTrainingSchedule(EpsilonSchedule schedule) {
         this.schedule = schedule;
         this.training = true;
+        if (standard != null) {
+            standard.setExplorationBonusActive(training);
+        }
     }
 
     /** @param learning false freezes the table (testing); selection and rewards go on */

@@ -28,6 +28,11 @@ import java.util.Arrays;
  * a checkpoint needs. Each {@link #getAction(int)} draws exactly one double, plus one integer when
  * it explores or breaks a tie.
  *
+ * <p>Beyond the thesis, {@link StandardOptions} (all off by default) start the table at another
+ * value, add a count-based exploration bonus to training updates, or keep two tables (double
+ * Q-learning). With any of the latter two, {@link #storeQ(Path)} writes a {@link QTableSetFile}
+ * (the tables and the counts); otherwise the {@link QTableFile} of the thesis's learner.
+ *
  * <p>This is the {@link LearnerSemantics#STANDARD} learner. CST's class itself behaves differently
  * (sticky exploration, first-maximum ties, unrecorded pairs, a late update without terminal case);
  * that behaviour is {@link CstQLearning}.
@@ -50,6 +55,12 @@ public final class QLearning implements TabularLearner {
     private final int actionCount;
     private final double[] q;
     private final SplitMix64 random;
+    private final StandardOptions options;
+    /** Table B of double Q-learning, null with one table. */
+    private final double[] q2;
+    /** n(s, a), training updates per pair, for the exploration bonus; null without one. */
+    private final double[] counts;
+    private boolean bonusActive = true;
     private double alpha = DEFAULT_ALPHA;
     private double gamma = DEFAULT_GAMMA;
     private double epsilon = DEFAULT_EPSILON;
@@ -63,6 +74,22 @@ public final class QLearning implements TabularLearner {
      * @throws IllegalArgumentException if a count is not positive or the table would not fit in an array
      */
     public QLearning(int stateCount, int actionCount, long seed) {
+        this(stateCount, actionCount, seed, StandardOptions.DEFAULTS);
+    }
+
+    /**
+     * A learner with options beyond the thesis: every Q value at {@code options.initialValue()},
+     * α = 0.5, γ = 0.9, ε = 0.95.
+     *
+     * @param stateCount  number of states, positive
+     * @param actionCount number of actions, positive
+     * @param seed        seed of the selection generator (which also draws the table a double-Q
+     *                    update changes)
+     * @param options     initial value, exploration bonus, double Q
+     * @throws IllegalArgumentException if a count is not positive or the table would not fit in an array
+     */
+    public QLearning(int stateCount, int actionCount, long seed, StandardOptions options) {
+        this.options = java.util.Objects.requireNonNull(options, "options");
         if (stateCount <= 0) {
             throw new IllegalArgumentException("stateCount must be positive, got " + stateCount);
         }
@@ -78,6 +105,37 @@ public final class QLearning implements TabularLearner {
         this.actionCount = actionCount;
         this.q = new double[(int) cells];
         this.random = new SplitMix64(seed);
+        this.q2 = options.doubleQ() ? new double[(int) cells] : null;
+        this.counts = options.explorationBonus() > 0 ? new double[(int) cells] : null;
+        fillInitial();
+    }
+
+    private void fillInitial() {
+        if (options.initialValue() != 0.0 || Double.doubleToRawLongBits(options.initialValue()) != 0L) {
+            Arrays.fill(q, options.initialValue());
+            if (q2 != null) {
+                Arrays.fill(q2, options.initialValue());
+            }
+        }
+    }
+
+    /** @return the options beyond the thesis */
+    public StandardOptions options() {
+        return options;
+    }
+
+    /**
+     * @param active whether updates get the exploration bonus (training) or not (test runs); the
+     *               learner starts active; no effect without a bonus
+     */
+    public void setExplorationBonusActive(boolean active) {
+        this.bonusActive = active;
+    }
+
+    /** @return n(s, a): the training updates of the pair so far, counted only with an exploration bonus */
+    public long getVisitCount(int state, int action) {
+        int c = cell(state, action);
+        return counts == null ? 0L : (long) counts[c];
     }
 
     /** @return {@link LearnerSemantics#STANDARD} */
@@ -90,7 +148,12 @@ public final class QLearning implements TabularLearner {
 
     /** @return Q(state, action) */
     public double getQ(int state, int action) {
-        return q[cell(state, action)];
+        return value(cell(state, action));
+    }
+
+    /** @return Q(c), with double Q the mean of the two tables */
+    private double value(int c) {
+        return q2 == null ? q[c] : (q[c] + q2[c]) / 2.0;
     }
 
     /**
@@ -100,12 +163,19 @@ public final class QLearning implements TabularLearner {
      */
     public void setQ(double value, int state, int action) {
         requireFinite(value, "Q value");
-        q[cell(state, action)] = value;
+        int c = cell(state, action);
+        q[c] = value;
+        if (q2 != null) {
+            q2[c] = value;
+        }
     }
 
     /** @return max over actions of Q(state, ·), CST's name */
     public double maxQsl(int state) {
         int base = row(state);
+        if (q2 != null) {
+            return max(q, base, q2, base);
+        }
         double best = q[base];
         for (int a = 1; a < actionCount; a++) {
             double v = q[base + a];
@@ -116,14 +186,37 @@ public final class QLearning implements TabularLearner {
         return best;
     }
 
-    /** Puts every Q value back to 0. */
+    /** @return max over a of (x[xb + a] + y[yb + a]) / 2 */
+    private double max(double[] x, int xb, double[] y, int yb) {
+        double best = (x[xb] + y[yb]) / 2.0;
+        for (int a = 1; a < actionCount; a++) {
+            best = Math.max(best, (x[xb + a] + y[yb + a]) / 2.0);
+        }
+        return best;
+    }
+
+    /** Puts every Q value back to its initial value (0 in the thesis), and every visit count to 0. */
     public void clearQ() {
         Arrays.fill(q, 0.0);
+        if (q2 != null) {
+            Arrays.fill(q2, 0.0);
+        }
+        if (counts != null) {
+            Arrays.fill(counts, 0.0);
+        }
+        fillInitial();
     }
 
     /** @return a copy of Q(state, ·) */
     public double[] getActionValues(int state) {
         int base = row(state);
+        if (q2 != null) {
+            double[] v = new double[actionCount];
+            for (int a = 0; a < actionCount; a++) {
+                v[a] = value(base + a);
+            }
+            return v;
+        }
         return Arrays.copyOfRange(q, base, base + actionCount);
     }
 
@@ -141,8 +234,38 @@ public final class QLearning implements TabularLearner {
     public void update(int state, int action, double reward, int nextState) {
         requireFinite(reward, "reward");
         int c = cell(state, action);
-        double target = reward + gamma * maxQsl(nextState);
+        double r = counts == null ? reward : reward + bonus(c);
+        if (q2 != null) {
+            int next = row(nextState);
+            boolean updateA = random.nextDouble() < 0.5;
+            double[] self = updateA ? q : q2;
+            double[] other = updateA ? q2 : q;
+            double target = r + gamma * other[next + firstArgmax(self, next)];
+            self[c] += alpha * (target - self[c]);
+            return;
+        }
+        double target = r + gamma * maxQsl(nextState);
         q[c] += alpha * (target - q[c]);
+    }
+
+    /** @return the exploration bonus of an update of cell c, counting it: β/√n, 0 without a bonus or at test */
+    private double bonus(int c) {
+        if (counts == null || !bonusActive) {
+            return 0.0;
+        }
+        counts[c] += 1.0;
+        return options.explorationBonus() / Math.sqrt(counts[c]);
+    }
+
+    /** @return the first action with the largest value in the row at {@code base} of {@code t} */
+    private int firstArgmax(double[] t, int base) {
+        int best = 0;
+        for (int a = 1; a < actionCount; a++) {
+            if (t[base + a] > t[base + best]) {
+                best = a;
+            }
+        }
+        return best;
     }
 
     /**
@@ -156,7 +279,9 @@ public final class QLearning implements TabularLearner {
     public void updateTerminal(int state, int action, double reward) {
         requireFinite(reward, "reward");
         int c = cell(state, action);
-        q[c] += alpha * (reward - q[c]);
+        double r = counts == null ? reward : reward + bonus(c);
+        double[] self = q2 != null && random.nextDouble() >= 0.5 ? q2 : q;
+        self[c] += alpha * (r - self[c]);
     }
 
     /**
@@ -183,11 +308,11 @@ public final class QLearning implements TabularLearner {
     }
 
     private int greedy(int base) {
-        double best = q[base];
+        double best = value(base);
         int bestAction = 0;
         int ties = 1;
         for (int a = 1; a < actionCount; a++) {
-            double v = q[base + a];
+            double v = value(base + a);
             if (v > best) {
                 best = v;
                 bestAction = a;
@@ -201,7 +326,7 @@ public final class QLearning implements TabularLearner {
         }
         int pick = random.nextInt(ties);
         for (int a = bestAction; a < actionCount; a++) {
-            if (q[base + a] == best && pick-- == 0) {
+            if (value(base + a) == best && pick-- == 0) {
                 return a;
             }
         }
@@ -288,7 +413,30 @@ public final class QLearning implements TabularLearner {
      * @throws IOException naming the file when it cannot be written
      */
     public void storeQ(Path file) throws IOException {
-        QTableFile.write(file, stateCount, actionCount, q);
+        if (q2 == null && counts == null) {
+            QTableFile.write(file, stateCount, actionCount, q);
+            return;
+        }
+        double[][] t = tables();
+        double[] defaults = new double[t.length];
+        Arrays.fill(defaults, options.initialValue());
+        if (counts != null) {
+            defaults[t.length - 1] = 0.0;
+        }
+        QTableSetFile.write(file, stateCount, actionCount, t, defaults);
+    }
+
+    /** @return the tables a {@link QTableSetFile} holds: A, then B with double Q, then the counts with a bonus */
+    private double[][] tables() {
+        java.util.List<double[]> t = new java.util.ArrayList<>();
+        t.add(q);
+        if (q2 != null) {
+            t.add(q2);
+        }
+        if (counts != null) {
+            t.add(counts);
+        }
+        return t.toArray(new double[0][]);
     }
 
     /**
@@ -300,6 +448,14 @@ public final class QLearning implements TabularLearner {
      * @throws IOException         when the file cannot be read
      */
     public void recoverQ(Path file) throws IOException {
+        if (q2 != null || counts != null) {
+            double[][] mine = tables();
+            double[][] read = QTableSetFile.read(file, stateCount, actionCount, mine.length);
+            for (int i = 0; i < mine.length; i++) {
+                System.arraycopy(read[i], 0, mine[i], 0, mine[i].length);
+            }
+            return;
+        }
         QTableFile.Table t = QTableFile.read(file);
         if (t.stateCount() != stateCount || t.actionCount() != actionCount) {
             throw new QTableFileException(file, "holds " + t.stateCount() + " states × " + t.actionCount()

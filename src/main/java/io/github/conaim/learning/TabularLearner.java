@@ -30,13 +30,31 @@ public sealed interface TabularLearner permits QLearning, CstQLearning {
      */
     static TabularLearner create(LearnerSemantics semantics, CstOptions options, int stateCount, int actionCount,
             long seed, List<String> actionNames) {
+        return create(semantics, options, StandardOptions.DEFAULTS, stateCount, actionCount, seed, actionNames);
+    }
+
+    /**
+     * {@link #create(LearnerSemantics, CstOptions, int, int, long, List)} with the standard learner's
+     * options beyond the thesis.
+     *
+     * @param standard the standard learner's options ({@link StandardOptions#DEFAULTS}: the thesis's);
+     *                 the CST learner takes only the defaults
+     * @throws IllegalArgumentException also if a CST learner is given options other than the defaults
+     */
+    static TabularLearner create(LearnerSemantics semantics, CstOptions options, StandardOptions standard,
+            int stateCount, int actionCount, long seed, List<String> actionNames) {
         Objects.requireNonNull(semantics, "semantics");
+        Objects.requireNonNull(standard, "standard");
+        if (semantics == LearnerSemantics.CST && !standard.isDefault()) {
+            throw new IllegalArgumentException("the CST learner has no initial value, exploration bonus or double Q"
+                    + " (those are the standard learner's), got " + standard);
+        }
         if (actionNames != null && actionNames.size() != actionCount) {
             throw new IllegalArgumentException(actionNames.size() + " action names for " + actionCount + " actions");
         }
         switch (semantics) {
             case STANDARD:
-                return new QLearning(stateCount, actionCount, seed);
+                return new QLearning(stateCount, actionCount, seed, standard);
             case CST:
                 Objects.requireNonNull(actionNames, "CST semantics need the action names");
                 return new CstQLearning(stateCount, actionCount, seed, options == null ? CstOptions.DEFAULTS : options,
@@ -52,11 +70,20 @@ public sealed interface TabularLearner permits QLearning, CstQLearning {
      */
     static TabularLearner create(LearnerSemantics semantics, CstOptions options, int stateCount, ActionSet actions,
             long seed) {
+        return create(semantics, options, StandardOptions.DEFAULTS, stateCount, actions, seed);
+    }
+
+    /**
+     * {@link #create(LearnerSemantics, CstOptions, StandardOptions, int, int, long, List)} for an action
+     * set, named by {@link Action#name()}.
+     */
+    static TabularLearner create(LearnerSemantics semantics, CstOptions options, StandardOptions standard,
+            int stateCount, ActionSet actions, long seed) {
         List<String> names = new ArrayList<>(actions.size());
         for (Action a : actions.asList()) {
             names.add(a.name());
         }
-        return create(semantics, options, stateCount, actions.size(), seed, names);
+        return create(semantics, options, standard, stateCount, actions.size(), seed, names);
     }
 
     /** @return which semantics this learner implements */

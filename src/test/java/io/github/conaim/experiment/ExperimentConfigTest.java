@@ -97,7 +97,8 @@ class ExperimentConfigTest {
     void anUnknownFieldIsNamedWithTheKnownOnes() {
         String m = error("{\"episdes\": 7}");
         assertTrue(m.startsWith("p.json: unknown field 'episdes'; known fields: alpha, checkpointEvery, cstEMeaning,"
-                + " cstPrefill, cstRewardAlignment, cstStickiness, cstTieOrder, cyclePeriodMs, directionScore, episodes,"), m);
+                + " cstPrefill, cstRewardAlignment, cstStickiness, cstTieOrder, cyclePeriodMs, directionScore, doubleQ,"
+                + " episodes,"), m);
     }
 
     @Test
@@ -411,8 +412,11 @@ class ExperimentConfigTest {
         later.with(Map.of("cstTieOrder", "NAME_HASH"), "o").toJson().lines().filter(l -> l.startsWith("  \""))
                 .forEach(l -> written.add(l.substring(3, l.indexOf('"', 3))));
         written.add(names.indexOf("cstTieOrder"), "cstTieOrder");
-        assertEquals(names, written);
-        assertEquals(35, names.size());
+        // the learner's factors beyond the thesis keep their defaults under the CST learner: not written
+        List<String> standardOnly = List.of("rewardProgress", "qInit", "explorationBonus", "doubleQ");
+        assertEquals(names.stream().filter(n -> !standardOnly.contains(n)).toList(), written);
+        assertEquals(names.subList(names.size() - 4, names.size()), standardOnly);
+        assertEquals(39, names.size());
         assertEquals(List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning"), ExperimentConfig.TEST_FIELDS);
         assertEquals(300, ConfigField.EPISODES.get(later));
         assertEquals(0.25, ConfigField.ALPHA.get(later));

@@ -244,7 +244,8 @@ public final class ConfirmatoryAnalysis {
 
     /**
      * @return the fields of {@code p} beyond the thesis: a γ other than 0.9, a novelty term,
-     *         absolute salience levels, a top-down map
+     *         absolute salience levels, a top-down map, the learner's factors of
+     *         {@link #learnerBeyondThesis}
      */
     public static List<String> beyondThesis(ExperimentConfig p) {
         List<String> out = new ArrayList<>();
@@ -259,6 +260,28 @@ public final class ConfirmatoryAnalysis {
         }
         if (ConfigField.TOP_DOWN_WEIGHT.get(p) != 0) {
             out.add("topDownWeight " + ConfigField.TOP_DOWN_WEIGHT.get(p));
+        }
+        out.addAll(learnerBeyondThesis(p));
+        return out;
+    }
+
+    /**
+     * @return the learner's factors beyond the thesis that {@code p} sets: a progress reward, an
+     *         initial Q value other than 0, an exploration bonus, double Q-learning
+     */
+    public static List<String> learnerBeyondThesis(ExperimentConfig p) {
+        List<String> out = new ArrayList<>();
+        if (p.rewards().progress() != 0) {
+            out.add("rewardProgress " + p.rewards().progress());
+        }
+        if (p.learner().standard().initialValue() != 0) {
+            out.add("qInit " + p.learner().standard().initialValue());
+        }
+        if (p.learner().standard().explorationBonus() != 0) {
+            out.add("explorationBonus " + p.learner().standard().explorationBonus());
+        }
+        if (p.learner().standard().doubleQ()) {
+            out.add("doubleQ true");
         }
         return out;
     }

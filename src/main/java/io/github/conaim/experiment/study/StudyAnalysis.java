@@ -61,7 +61,8 @@ public final class StudyAnalysis {
      * @param c5        pairs of the thesis's EXP02 row in order, 0..6
      * @param rms       RMS of ln((ours + 1)/(thesis + 1)) over the EXP02 row's 4 cells
      * @param taskCheck whether the analytic check finds avoiding optimal for both action sets
-     * @param beyond    whether a beyond-thesis level is used (absolute salience levels)
+     * @param beyond    whether a beyond-thesis level is used (absolute salience levels, or a learner's
+     *                  factor of {@link ConfirmatoryAnalysis#learnerBeyondThesis})
      * @param medianSurvival the median test survival over every test run of the four configurations
      */
     public record SettingResult(String id, SweepDesign.Setting training, SweepDesign.Setting test,
@@ -147,7 +148,8 @@ public final class StudyAnalysis {
         ExperimentConfig p = sweep.design().params(s, t);
         boolean task = TaskValue.of(p.effectiveFor(EXP01), ActionSet.NON_ATTENTIVE).taskIsOptimal()
                 && TaskValue.of(p.effectiveFor(SALIENCE), ActionSet.GO_TO_SALIENCE).taskIsOptimal();
-        boolean beyond = p.learner().salienceScaling() != io.github.conaim.learning.StateDiscretiser.SalienceScaling.MIN_MAX;
+        boolean beyond = p.learner().salienceScaling() != io.github.conaim.learning.StateDiscretiser.SalienceScaling.MIN_MAX
+                || !ConfirmatoryAnalysis.learnerBeyondThesis(p).isEmpty();
         List<Double> all = new ArrayList<>();
         for (Scores sc : trained.values()) {
             for (double v : sc.survival()) {
