@@ -108,8 +108,8 @@ public record Configuration(Experiment experiment, NamedEncoder mode) {
             }
         }
         throw new IllegalArgumentException("unknown mode '" + text + "'; known: salience, sonar, salience-sonar"
-                + " (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest"
-                + " (beyond the thesis)");
+                + " (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest,"
+                + " salient-clearance (beyond the thesis)");
     }
 
     /**

@@ -6,7 +6,7 @@ import java.util.Set;
 /**
  * The built-in state encoders: the thesis's three modes (§7.5, SPEC §6) and attentional encoders
  * beyond the thesis, each a {@link StateEncoder.Factory}. {@link #beyondThesis()} tells them apart.
- * With the Pioneer's 8 sonars and τ = 5 the state counts are 5^8, 5^8, 5^9, 45, 225, 225, 125 and 41.
+ * With the Pioneer's 8 sonars and τ = 5 the state counts are 5^8, 5^8, 5^9, 45, 225, 225, 125, 41 and 100.
  */
 public enum StateMode implements NamedEncoder {
     /** The 8 salience values, min–max normalised (eq. 7.1): 5^8 states. */
@@ -35,7 +35,13 @@ public enum StateMode implements NamedEncoder {
      * in range ({@link CompactSonarEncoder.Layout#NEAREST}), the sonar's counterpart of {@link #FOCUS}:
      * 8 × 5 + 1 = 41 states.
      */
-    SONAR_NEAREST(true, EnumSet.of(StateEncoder.Input.SONAR));
+    SONAR_NEAREST(true, EnumSet.of(StateEncoder.Input.SONAR)),
+    /**
+     * Beyond the thesis: the sector (left, ahead, right, or none on a flat map) of the most salient
+     * direction, that direction's clearance level and the clearance level ahead
+     * ({@link SalientClearanceEncoder}): 4τ² = 100 states.
+     */
+    SALIENT_CLEARANCE(true, EnumSet.of(StateEncoder.Input.SALIENCE, StateEncoder.Input.SONAR));
 
     private final boolean beyondThesis;
     private final Set<StateEncoder.Input> inputs;
@@ -81,6 +87,8 @@ public enum StateMode implements NamedEncoder {
                 return CompactSonarEncoder.stateCount(CompactSonarEncoder.Layout.SECTORS, sonarCount, tau);
             case SONAR_NEAREST:
                 return CompactSonarEncoder.stateCount(CompactSonarEncoder.Layout.NEAREST, sonarCount, tau);
+            case SALIENT_CLEARANCE:
+                return SalientClearanceEncoder.stateCount(tau);
             default:
                 return StateDiscretiser.stateCount(this, tau, sonarCount);
         }
@@ -99,6 +107,8 @@ public enum StateMode implements NamedEncoder {
                 return new CompactSonarEncoder(CompactSonarEncoder.Layout.SECTORS, shape);
             case SONAR_NEAREST:
                 return new CompactSonarEncoder(CompactSonarEncoder.Layout.NEAREST, shape);
+            case SALIENT_CLEARANCE:
+                return new SalientClearanceEncoder(shape);
             default:
                 int n = shape.sonarCount();
                 StateDiscretiser d = n == StateDiscretiser.DEFAULT_DIMENSION

@@ -43,7 +43,7 @@ class ConfigurationTest {
         assertEquals(StateMode.SALIENCE_SONAR, Configuration.parseMode("SALIENCE_SONAR"));
         assertEquals(StateMode.SALIENCE_SONAR, Configuration.parseMode("Salience+Sonar"));
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> Configuration.parseMode("sal"));
-        assertEquals("unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest (beyond the thesis)", e.getMessage());
+        assertEquals("unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest, salient-clearance (beyond the thesis)", e.getMessage());
     }
 
     @Test

@@ -72,6 +72,7 @@ public record ThesisMeasure(Configuration configuration, String column, List<Act
             case FOCUS_SALIENCE -> "Focus × winner salience (beyond the thesis)";
             case SONAR_SECTORS -> "Sonar sectors (beyond the thesis)";
             case SONAR_NEAREST -> "Nearest sonar (beyond the thesis)";
+            case SALIENT_CLEARANCE -> "Most salient direction × clearance (beyond the thesis)";
         };
     }
 

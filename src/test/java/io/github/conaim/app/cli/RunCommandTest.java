@@ -77,7 +77,7 @@ class RunCommandTest {
         Path bad = dir.resolve("bad.json");
         Files.writeString(bad, "{\"alpha\": 0}");
         String[][] cases = {
-            {"conaim: unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest (beyond the thesis)", "run", "EXP02", "--mode", "sal"},
+            {"conaim: unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest, salient-clearance (beyond the thesis)", "run", "EXP02", "--mode", "sal"},
             {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", "run", "EXP01", "--mode", "salience"},
             {"conaim: unknown experiment 'EXP7'; known: EXP01, EXP02, EXP03, EXP04, EXP05, EXP06", "run", "EXP7"},
             {"conaim: --episodes must be positive, got 0", "run", "EXP01", "--episodes", "0"},
