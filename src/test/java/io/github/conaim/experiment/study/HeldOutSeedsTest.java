@@ -16,7 +16,7 @@ class HeldOutSeedsTest {
 
     private static String design(String name, String seeds, String extra) {
         return "{\"name\": \"" + name + "\", \"configurations\": [\"EXP01-sonar\"], \"seeds\": " + seeds
-                + ", \"factors\": [], \"design\": {\"type\": \"full\"}" + extra + "}";
+                + ", \"factors\": [{\"name\": \"g\", \"levels\": {\"a\": {\"gamma\": 0.9}, \"b\": {\"gamma\": 0.99}}}], \"design\": {\"type\": \"full\"}" + extra + "}";
     }
 
     @Test
