@@ -50,6 +50,9 @@ import java.util.Set;
  * …}, …]}, every factor named in each). Test factors may set only test-phase fields
  * ({@link ExperimentConfig#TEST_FIELDS}).
  *
+ * <p>A design that names a seed which a committed held-out design holds out ({@link HeldOutSeeds})
+ * is refused, naming the seed and that design, unless it declares {@code "replication": true}.
+ *
  * @param name           the design's name
  * @param base           the parameters every setting starts from
  * @param configurations the configurations run in every setting
