@@ -52,8 +52,8 @@ class LearnerFactorsConfigTest {
         assertEquals(List.of("rewardProgress 2.5", "qInit 1.5", "explorationBonus 0.3", "doubleQ true"),
                 ConfirmatoryAnalysis.learnerBeyondThesis(c));
         assertTrue(ConfirmatoryAnalysis.beyondThesis(c).containsAll(ConfirmatoryAnalysis.learnerBeyondThesis(c)));
-        ExperimentConfig built = ExperimentConfig.builder().rewardProgress(2.5).qInit(1.5).explorationBonus(0.3)
-                .doubleQ(true).build();
+        ExperimentConfig built = ExperimentConfig.builder().set(ConfigField.REWARD_PROGRESS, 2.5).set(ConfigField.Q_INIT, 1.5)
+                .set(ConfigField.EXPLORATION_BONUS, 0.3).set(ConfigField.DOUBLE_Q, true).build();
         assertEquals(c, built);
     }
 

@@ -232,6 +232,16 @@ final class SummaryMarkdown {
                 n++;
             }
         }
+        for (Scored s : scored) {
+            TaskTable t = tasks.get(s.set().label());
+            if (t != null) {
+                for (Map.Entry<Configuration, String> u : t.unscored().entrySet()) {
+                    md.append(n == 0 ? "" : "\n").append("Not scored: ").append(s.set().label()).append(' ')
+                            .append(u.getKey().slug()).append(" (").append(u.getValue()).append(").\n");
+                    n++;
+                }
+            }
+        }
         return n == 0 ? "" : md.append('\n').toString();
     }
 

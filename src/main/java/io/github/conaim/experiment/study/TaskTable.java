@@ -18,9 +18,11 @@ import java.util.concurrent.ConcurrentHashMap;
  * by {@link TaskScore} against its untrained twin and the reflex explorer, which are made here
  * from the run's own parameters ({@link TaskReferences}). A configuration's seeds are its runs.
  *
- * @param rows one per configuration, in the scan's order
+ * @param rows     one per configuration scored, in the scan's order
+ * @param unscored the configurations whose references cannot be made here, each with the reason
+ *                 (an encoder of one's own that a stored definition only names)
  */
-public record TaskTable(List<Row> rows) {
+public record TaskTable(List<Row> rows, Map<Configuration, String> unscored) {
 
     /**
      * One configuration's scores.
@@ -34,6 +36,7 @@ public record TaskTable(List<Row> rows) {
     /** Copies the rows. */
     public TaskTable {
         rows = List.copyOf(rows);
+        unscored = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(unscored));
     }
 
     /**
@@ -48,6 +51,7 @@ public record TaskTable(List<Row> rows) {
     public static TaskTable of(ResultsScan scan, TaskReferences references, int threads) throws InterruptedException {
         Map<String, Scene> scenes = new ConcurrentHashMap<>();
         List<Row> rows = new ArrayList<>();
+        Map<Configuration, String> unscored = new java.util.LinkedHashMap<>();
         for (Map.Entry<Configuration, List<StoredRun>> e : scan.byConfiguration().entrySet()) {
             Configuration c = e.getKey();
             List<StoredRun> runs = new ArrayList<>(e.getValue());
@@ -59,11 +63,16 @@ public record TaskTable(List<Row> rows) {
                         scenes.computeIfAbsent(c.experiment().scene(), k -> c.experiment().loadScene()), x.seed(),
                         x.test()));
             }
-            if (!tasks.isEmpty()) {
+            if (tasks.isEmpty()) {
+                continue;
+            }
+            try {
                 rows.add(new Row(c, new TaskScore.Summary(JobPool.runAll(tasks, threads, "conaim-task"))));
+            } catch (UnsupportedOperationException unbuildable) {
+                unscored.put(c, unbuildable.getMessage()); // the twin's encoder cannot be built from a name
             }
         }
-        return new TaskTable(rows);
+        return new TaskTable(rows, unscored);
     }
 
     /** @return the row of a configuration */

@@ -125,7 +125,7 @@ class DemoCommandTest {
                 + " there; make one with: scripts/conaim run EXP02 --mode salience --seed 1 --out " + empty,
                 "--results", empty.toString(), "--frames", "1", "--png", png},
             {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", "EXP01", "--mode", "salience"},
-            {"conaim: unknown mode 'x'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest (beyond the thesis)", "--mode", "x"},
+            {"conaim: unknown mode 'x'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest, salient-clearance (beyond the thesis)", "--mode", "x"},
         };
         for (String[] c : cases) {
             String[] args = new String[c.length];

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
+import io.github.conaim.experiment.ConfigField;
 import io.github.conaim.experiment.ExperimentConfig;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -19,8 +20,8 @@ class LearnerFactorsRunTest {
     Path dir;
 
     private static ExperimentConfig all() {
-        return ExperimentRunTest.small().toBuilder().rewardProgress(5.0).qInit(1.0).explorationBonus(0.5)
-                .doubleQ(true).build();
+        return ExperimentRunTest.small().toBuilder().set(ConfigField.REWARD_PROGRESS, 5.0).set(ConfigField.Q_INIT, 1.0)
+                .set(ConfigField.EXPLORATION_BONUS, 0.5).set(ConfigField.DOUBLE_Q, true).build();
     }
 
     @Test
