@@ -50,7 +50,8 @@ import javax.imageio.ImageIO;
  *       after it.</li>
  * </ul>
  * Each cycle is one {@link Mind} cycle split in two ({@link Mind#stepUntil}, {@link Mind#finishStep}):
- * exactly the codelets and order of a learning agent's cycle, with the decision between them.
+ * exactly the codelets and order of a learning agent's cycle, with the decision between them, run
+ * by a {@link CycleDriver} with the decision from outside (the same end rule as an {@link Episode}).
  * Deterministic: the same spec, body, seeds and actions give the same observations. Not
  * thread-safe: one thread at a time (a {@link VectorEnvironment} steps several, each on its own body).
  *
@@ -170,12 +171,12 @@ public final class Environment implements AutoCloseable {
     private final SimulatedBody body;
     private final MindWiring.Wiring w;
     private final int maxActions;
+    private final CycleDriver driver;
     private final ObservationSpace observationSpace;
     private final ActionSpace actionSpace;
     private SplittableRandom seeds = new SplittableRandom(DEFAULT_SEED);
     private long seed;
     private int episode = -1;
-    private int actions;
     private int state;
     private boolean open;
     private boolean closed;
@@ -191,6 +192,7 @@ public final class Environment implements AutoCloseable {
         this.body = sb;
         this.maxActions = maxActions;
         this.w = MindWiring.wire(b, false);
+        this.driver = CycleDriver.outside(w.mind(), sb, w.action(), maxActions);
         this.spec = b.spec();
         this.observationSpace = observationSpace(b, w);
         this.actionSpace = actionSpace(spec.actions());
@@ -231,22 +233,18 @@ public final class Environment implements AutoCloseable {
     }
 
     private Reset start(long episodeSeed) {
-        Mind mind = w.mind();
-        if (mind.isCycleOpen()) {
-            w.action().setI(null);
-            mind.finishStep();
-        }
+        driver.abandon();
         body.resetRandom(episodeSeed);
         seed = episodeSeed;
         if (w.senses().attention() != null) {
             w.senses().attention().reset();
         }
         episode++;
-        actions = 0;
+        driver.begin(episode);
         for (EpisodeListener l : w.behaviourListeners()) {
             l.episodeStarted(episode);
         }
-        mind.stepUntil(CyclePhase.BEHAVIOR);
+        driver.toDecision();
         open = true;
         Observation o = observe();
         state = o.state();
@@ -272,20 +270,16 @@ public final class Environment implements AutoCloseable {
         if (spec.actions().indexOf(action) < 0) {
             throw new IllegalArgumentException("action " + action.name() + " is not one of " + spec.actions());
         }
-        Mind mind = w.mind();
-        w.action().setI(action);
-        mind.finishStep();
-        body.step();
-        actions++;
-        boolean collided = body.isCollided();
-        mind.stepUntil(CyclePhase.BEHAVIOR);
+        CycleDriver.End end = driver.complete(action, CycleDriver.Hooks.NONE);
+        boolean collided = end == CycleDriver.End.TERMINATED;
+        driver.toDecision();
         Observation o = observe();
         double r = w.rewards().reward(new RewardFunction.Step(action, state, o.state(), collided));
         if (!Double.isFinite(r)) {
             throw new IllegalStateException("the reward function returned " + r);
         }
         state = o.state();
-        boolean truncated = !collided && actions == maxActions;
+        boolean truncated = end == CycleDriver.End.TRUNCATED;
         open = !collided && !truncated;
         return new StepResult(o, r, collided, truncated, info());
     }
@@ -554,6 +548,6 @@ public final class Environment implements AutoCloseable {
 
     private Info info() {
         Pose pose = body instanceof PoseSensor p ? p.getGroundTruth().getData() : null;
-        return new Info(episode, seed, actions, body.getTimeMs(), pose, body.isCollided());
+        return new Info(episode, seed, driver.actions(), body.getTimeMs(), pose, body.isCollided());
     }
 }

@@ -7,7 +7,7 @@ import java.util.Objects;
 /**
  * One episode of an {@link EpisodicAgent} (a {@link LearningAgent}, or any mind with a
  * {@link LearnerCodelet}) on a {@link SimulatedBody}: the protocol every runner
- * uses (training, greedy tests, the demo, the Piagetian runs). Per cycle:
+ * uses (training, greedy tests, the demo, the Piagetian runs). Per cycle, as {@link CycleDriver} runs it:
  * <ol>
  *   <li>the mind steps: perception, state, the learner (which rewards and updates the previous
  *       action and chooses the next), behaviours, motor;</li>
@@ -74,10 +74,9 @@ public final class Episode {
     private final SimulatedBody body;
     private final LearnerCodelet learner;
     private final int index;
-    private final int maxActions;
     private final Observer observer;
-    private int t;
-    private long cycles;
+    private final CycleDriver driver;
+    private final CycleDriver.Hooks hooks;
     private boolean over;
     private boolean collided;
 
@@ -90,7 +89,18 @@ public final class Episode {
         }
         this.learner = agent.learner();
         this.index = index;
-        this.maxActions = maxActions;
+        this.driver = CycleDriver.learning(agent.mind(), body, learner, maxActions);
+        this.hooks = new CycleDriver.Hooks() {
+            @Override
+            public void afterMind(int t) {
+                Episode.this.observer.afterMind(Episode.this.agent, t);
+            }
+
+            @Override
+            public void afterBody(int t) {
+                Episode.this.observer.afterBody(Episode.this.body, t);
+            }
+        };
     }
 
     /**
@@ -103,9 +113,7 @@ public final class Episode {
             Observer observer) {
         Episode e = new Episode(agent, body, index, maxActions, observer);
         agent.resetPerception();
-        if (e.learner != null) {
-            e.learner.beginEpisode(index);
-        }
+        e.driver.begin(index);
         return e;
     }
 
@@ -124,8 +132,8 @@ public final class Episode {
     }
 
     /**
-     * Runs one cycle: the mind chooses, the body acts, and the episode ends on a collision or at
-     * the action limit.
+     * Runs one cycle ({@link CycleDriver#cycle}): the mind chooses, the body acts, and the episode
+     * ends on a collision or at the action limit.
      *
      * @return whether the episode is still open
      * @throws IllegalStateException if it is over
@@ -134,24 +142,9 @@ public final class Episode {
         if (over) {
             throw new IllegalStateException("episode " + index + " is over");
         }
-        agent.mind().step();
-        cycles++;
-        observer.afterMind(agent, t);
-        body.step();
-        observer.afterBody(body, t);
-        if (body.isCollided()) {
-            if (learner != null) {
-                learner.endEpisodeTerminal();
-            }
-            collided = true;
-            finish();
-        } else if (t + 1 == maxActions) {
-            if (learner != null) {
-                learner.endEpisodeTruncated();
-            }
-            finish();
-        }
-        t++;
+        CycleDriver.End end = driver.cycle(hooks);
+        collided = end == CycleDriver.End.TERMINATED;
+        over = end.over();
         return !over;
     }
 
@@ -161,19 +154,9 @@ public final class Episode {
      */
     public void abort() {
         if (!over) {
-            if (learner != null) {
-                learner.endEpisodeTerminal();
-            }
-            finish();
+            driver.endNow();
+            over = true;
         }
-    }
-
-    private void finish() {
-        if (learner != null && learner.isFinalCycleDue()) {
-            agent.mind().step();
-            cycles++;
-        }
-        over = true;
     }
 
     /** @return whether the episode is over */
@@ -183,12 +166,12 @@ public final class Episode {
 
     /** @return the mind's cycles run so far, a final cycle included */
     public long cycles() {
-        return cycles;
+        return driver.cycles();
     }
 
     /** @return the actions executed so far */
     public int actionsExecuted() {
-        return t;
+        return driver.actions();
     }
 
     /**
@@ -200,9 +183,9 @@ public final class Episode {
             throw new IllegalStateException("episode " + index + " is still open");
         }
         if (learner == null) {
-            return new Outcome(index, 0.0, t, collided, new int[0], cycles);
+            return new Outcome(index, 0.0, driver.actions(), collided, new int[0], driver.cycles());
         }
         return new Outcome(index, learner.getEpisodeReward(), learner.getEpisodeSteps(), collided,
-                learner.getActionCounts(), cycles);
+                learner.getActionCounts(), driver.cycles());
     }
 }

@@ -2,6 +2,7 @@ package io.github.conaim.app.report;
 
 import io.github.conaim.attention.Winner;
 import io.github.conaim.attention.pioneer.AttentionParameters;
+import io.github.conaim.experiment.validation.TopDownValidation;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;

@@ -1,6 +1,7 @@
 package io.github.conaim.app.report;
 
 import io.github.conaim.attention.Winner;
+import io.github.conaim.experiment.validation.TopDownValidation;
 import io.github.conaim.robot.SonarHeadings;
 import java.awt.BasicStroke;
 import java.awt.Color;

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.IorParameters;
+import io.github.conaim.experiment.validation.TopDownValidation;
 import io.github.conaim.robot.SonarHeadings;
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.experiment.validation.ValidationExperiment;

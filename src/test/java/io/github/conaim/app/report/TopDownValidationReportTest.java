@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.conaim.attention.Winner;
+import io.github.conaim.experiment.validation.TopDownValidation;
 import io.github.conaim.sensory.pioneer.DirectionScore;
 import io.github.conaim.sim.scene.Scene;
 import io.github.conaim.sim.scene.SceneLoader;

@@ -1,5 +1,6 @@
-package io.github.conaim.app.report;
+package io.github.conaim.experiment.validation;
 
+import io.github.conaim.agent.CycleDriver;
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.InhibitionOfReturn;
 import io.github.conaim.attention.NoInhibitionOfReturn;
@@ -42,6 +43,9 @@ import java.util.Objects;
  *       bottom-up rarely picks there), IOR on, for each weight of {@link #sceneWeights()}.
  * </ul>
  *
+ * Every run steps its mind (and, in the scene, its world) through a {@link CycleDriver}: the mind
+ * first, then the world, as every run; a collision does not stop a run. The report
+ * ({@code app.report.TopDownMarkdown}, {@code TopDownPlots}) only reads these numbers.
  * Deterministic: the same scene, duration and seed give the same numbers.
  */
 public final class TopDownValidation {
@@ -246,6 +250,7 @@ public final class TopDownValidation {
     /** A pathway over fixed readings: sonar 1 m, laser 10 m, optionally one ray of {@link #STIMULUS} at 0 m. */
     private static final class Rig {
         final Mind mind = Mind.stepped(PERIOD_MS);
+        final CycleDriver driver = CycleDriver.learning(mind, null, null, Integer.MAX_VALUE);
         final AttentionPathway pathway;
         private long seen;
 
@@ -262,7 +267,7 @@ public final class TopDownValidation {
 
         /** Steps once; the origin of the winner it recorded, or null. */
         Winner.Origin step() {
-            mind.step();
+            driver.cycle(CycleDriver.Hooks.NONE);
             return recordedOrigin(pathway, this);
         }
     }
@@ -325,14 +330,15 @@ public final class TopDownValidation {
                 AttentionParameters.DEFAULTS.withTopDown(TopDownParameters.on(weight)), ior(true));
         pathway.setGoal(TopDownFeatureMapCodelet.towards(SCENE_GOAL, N));
         int cycles = (int) Math.round(seconds * 1000.0 / period);
+        CycleDriver driver = CycleDriver.learning(mind, body, null, Math.max(1, cycles));
+        driver.begin(0);
         long seen = 0;
         int atGoal = 0;
         int recorded = 0;
         int endogenous = 0;
         Winner.Origin first = null;
         for (int k = 0; k < cycles; k++) {
-            mind.step(); // the mind first, then the world, as every run
-            body.step();
+            driver.cycle(CycleDriver.Hooks.NONE); // the mind, then the world; a collision does not stop the run
             atGoal += pathway.winner() == SCENE_GOAL ? 1 : 0;
             if (pathway.recordedWinners() != seen) {
                 seen = pathway.recordedWinners();
