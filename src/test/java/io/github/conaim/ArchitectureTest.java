@@ -82,7 +82,8 @@ class ArchitectureTest {
             Map.entry("experiment.results", Set.of("experiment", "experiment.run", "experiment.thesis")),
             Map.entry("experiment.study", Set.of("experiment", "experiment.run", "experiment.results",
                     "experiment.thesis", "experiment.stats")),
-            Map.entry("experiment.piaget", Set.of("experiment")));
+            Map.entry("experiment.piaget", Set.of("experiment")),
+            Map.entry("experiment.gym", Set.of("experiment")));
 
     @Test
     void everyExperimentPackageUsesOnlyTheOnesItIsAllowed() throws IOException {

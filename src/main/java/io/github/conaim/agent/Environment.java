@@ -172,6 +172,7 @@ public final class Environment implements AutoCloseable {
     private final MindWiring.Wiring w;
     private final int maxActions;
     private final CycleDriver driver;
+    private final EnvSpec envSpec;
     private final ObservationSpace observationSpace;
     private final ActionSpace actionSpace;
     private SplittableRandom seeds = new SplittableRandom(DEFAULT_SEED);
@@ -181,10 +182,9 @@ public final class Environment implements AutoCloseable {
     private boolean open;
     private boolean closed;
 
-    Environment(MindWiring.Assembly b, int maxActions) {
-        if (maxActions <= 0) {
-            throw new IllegalArgumentException("maxActions must be positive, got " + maxActions);
-        }
+    Environment(MindWiring.Assembly b, EnvSpec envSpec) {
+        this.envSpec = envSpec;
+        int maxActions = envSpec.maxEpisodeSteps();
         if (!(b.body() instanceof SimulatedBody sb)) {
             throw new IllegalArgumentException("the body " + b.body().getClass().getName()
                     + " is not a SimulatedBody (reset, step, collision), which an environment needs");
@@ -430,6 +430,11 @@ public final class Environment implements AutoCloseable {
     /** @return the action limit: the step that reaches it is truncated */
     public int maxActions() {
         return maxActions;
+    }
+
+    /** @return what the environment was made as: the registry's id, profile and metadata, or {@link EnvSpec#custom} */
+    public EnvSpec envSpec() {
+        return envSpec;
     }
 
     /** @return the spec the environment's mind was built from */

@@ -165,7 +165,19 @@ public final class LearningAgent implements EpisodicAgent {
          *                                  lacks a capability, or {@code maxActions} is not positive
          */
         public Environment buildEnvironment(int maxActions) {
-            return new Environment(assembly(), maxActions);
+            return new Environment(assembly(), EnvSpec.custom(maxActions));
+        }
+
+        /**
+         * Builds a Gym-style environment as {@link #buildEnvironment(int)} does, described by
+         * {@code spec}: its {@link EnvSpec#maxEpisodeSteps()} is the action limit.
+         *
+         * @param spec what the environment is made as (the registry's id, profile and metadata)
+         * @return the environment
+         * @throws IllegalArgumentException as {@link #buildEnvironment(int)}
+         */
+        public Environment buildEnvironment(EnvSpec spec) {
+            return new Environment(assembly(), java.util.Objects.requireNonNull(spec, "spec"));
         }
 
         private MindWiring.Assembly assembly() {
