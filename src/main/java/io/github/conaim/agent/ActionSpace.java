@@ -31,4 +31,12 @@ public record ActionSpace(Space.Discrete index, List<String> names) {
     public boolean contains(int action) {
         return index.contains(action);
     }
+
+    /**
+     * @param random the generator, e.g. {@link Environment#random()}
+     * @return an action index, each as likely (Gymnasium's {@code Discrete.sample})
+     */
+    public int sample(java.util.random.RandomGenerator random) {
+        return index.sample(random);
+    }
 }

@@ -22,7 +22,10 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.SplittableRandom;
 import javax.imageio.ImageIO;
@@ -66,62 +69,221 @@ import javax.imageio.ImageIO;
 public final class Environment implements AutoCloseable {
 
     /**
-     * What the agent perceives after a cycle's sensing, as copies.
-     *
-     * @param sonar    the range readings in metres
-     * @param laser    the laser readings in metres, or null for a non-attentive spec
-     * @param salience the salience map, or null for a non-attentive spec (or before it has one)
-     * @param winner   the attentional winner's index, or −1 when there is none
-     * @param state    the discretised state of eq. 7.1, the index a tabular learner uses
+     * What the agent perceives after a cycle's sensing, as copies: a dictionary-style observation
+     * (Gymnasium's {@code Dict}), field name to value, in {@link #observationSpace()}'s order. A
+     * box field's value is a {@code double[]}, a discrete field's an {@link Integer}; an absent field
+     * (a non-attentive agent's laser and salience) is not in it. The thesis's fields have accessors
+     * of their own ({@link #sonar()}, {@link #laser()}, {@link #salience()}, {@link #winner()},
+     * {@link #state()}); every sense that declares an observation space adds its reading under its
+     * name ({@link #get}, {@link #box}). Immutable: arrays are copied in and out.
      */
-    public record Observation(double[] sonar, double[] laser, double[] salience, int winner, int state) {
+    public static final class Observation {
 
-        /** Copies the arrays. */
-        public Observation {
-            sonar = copy(sonar);
-            laser = copy(laser);
-            salience = copy(salience);
+        private final Map<String, Object> fields;
+
+        private Observation(Map<String, Object> fields, boolean copied) {
+            this.fields = fields;
         }
 
-        @Override
+        /**
+         * The thesis's five fields.
+         *
+         * @param sonar    the range readings in metres
+         * @param laser    the laser readings in metres, or null for a non-attentive spec
+         * @param salience the salience map, or null for a non-attentive spec (or before it has one)
+         * @param winner   the attentional winner's index, or −1 when there is none
+         * @param state    the discretised state of eq. 7.1, the index a tabular learner uses
+         */
+        public Observation(double[] sonar, double[] laser, double[] salience, int winner, int state) {
+            this(thesisFields(sonar, laser, salience, winner, state), true);
+        }
+
+        private static Map<String, Object> thesisFields(double[] sonar, double[] laser, double[] salience, int winner,
+                int state) {
+            Map<String, Object> m = new LinkedHashMap<>();
+            putCopy(m, "sonar", sonar);
+            putCopy(m, "laser", laser);
+            putCopy(m, "salience", salience);
+            m.put("winner", winner);
+            m.put("state", state);
+            return Collections.unmodifiableMap(m);
+        }
+
+        private static void putCopy(Map<String, Object> m, String name, double[] v) {
+            if (v != null) {
+                m.put(name, v.clone());
+            }
+        }
+
+        /**
+         * @param fields field name to value, in order: {@code double[]} (copied) or {@link Integer};
+         *               a null value leaves the field out
+         * @return the observation
+         * @throws IllegalArgumentException on a value of another type
+         */
+        public static Observation of(Map<String, ?> fields) {
+            Map<String, Object> m = new LinkedHashMap<>();
+            fields.forEach((k, v) -> {
+                Objects.requireNonNull(k, "field name");
+                if (v instanceof double[] d) {
+                    m.put(k, d.clone());
+                } else if (v instanceof Integer i) {
+                    m.put(k, i);
+                } else if (v != null) {
+                    throw new IllegalArgumentException("observation field " + k + " holds a " + v.getClass().getName()
+                            + ", not a double[] or an Integer");
+                }
+            });
+            return new Observation(Collections.unmodifiableMap(m), true);
+        }
+
+        /** @return the range readings in metres (a copy) */
         public double[] sonar() {
-            return copy(sonar);
+            return box("sonar");
         }
 
-        @Override
+        /** @return the laser readings in metres (a copy), or null for a non-attentive spec */
         public double[] laser() {
-            return copy(laser);
+            return box("laser");
         }
 
-        @Override
+        /** @return the salience map (a copy), or null for a non-attentive spec */
         public double[] salience() {
-            return copy(salience);
+            return box("salience");
         }
 
-        private static double[] copy(double[] a) {
-            return a == null ? null : a.clone();
+        /** @return the attentional winner's index, or −1 when there is none */
+        public int winner() {
+            Integer w = discrete("winner");
+            return w == null ? -1 : w;
         }
 
-        /** @return whether {@code o} is an observation with equal arrays (element by element), winner and state */
+        /** @return the discretised state */
+        public int state() {
+            Integer v = discrete("state");
+            return v == null ? -1 : v;
+        }
+
+        /** @return the names of the fields it holds, in order */
+        public List<String> names() {
+            return List.copyOf(fields.keySet());
+        }
+
+        /** @return whether it holds field {@code name} */
+        public boolean has(String name) {
+            return fields.containsKey(name);
+        }
+
+        /**
+         * @param name a field's name
+         * @return its value ({@code double[]}, a copy, or {@link Integer}), or null when it holds none
+         */
+        public Object get(String name) {
+            Object v = fields.get(name);
+            return v instanceof double[] d ? d.clone() : v;
+        }
+
+        /** @return box field {@code name}'s values (a copy), or null when it holds none or it is not a box */
+        public double[] box(String name) {
+            return fields.get(name) instanceof double[] d ? d.clone() : null;
+        }
+
+        /** @return discrete field {@code name}'s value, or null when it holds none or it is not discrete */
+        public Integer discrete(String name) {
+            return fields.get(name) instanceof Integer i ? i : null;
+        }
+
+        /** Copies box field {@code name} into {@code out} when it holds one of length {@code n}. */
+        boolean copyInto(String name, double[] out, int offset, int n) {
+            if (fields.get(name) instanceof double[] d) {
+                if (d.length != n) {
+                    throw new IllegalArgumentException("observation field " + name + " has " + d.length
+                            + " values, its space " + n);
+                }
+                System.arraycopy(d, 0, out, offset, n);
+                return true;
+            }
+            return false;
+        }
+
+        /** @return field name to value, in order (arrays copied) */
+        public Map<String, Object> asMap() {
+            Map<String, Object> m = new LinkedHashMap<>();
+            for (String k : fields.keySet()) {
+                m.put(k, get(k));
+            }
+            return m;
+        }
+
+        /**
+         * @return every field in order in one array: a box's values, a discrete field's value as one
+         *         real; the layout of {@link ObservationSpace#flat()} for an observation of that
+         *         space ({@link ObservationSpace#flatten} writes into an array of one's own)
+         */
+        public double[] flatten() {
+            int n = 0;
+            for (Object v : fields.values()) {
+                n += v instanceof double[] d ? d.length : 1;
+            }
+            double[] out = new double[n];
+            int k = 0;
+            for (Object v : fields.values()) {
+                if (v instanceof double[] d) {
+                    System.arraycopy(d, 0, out, k, d.length);
+                    k += d.length;
+                } else {
+                    out[k++] = (Integer) v;
+                }
+            }
+            return out;
+        }
+
+        /** @return whether {@code o} holds the same fields, in the same order, with equal values (arrays element by element) */
         @Override
         public boolean equals(Object o) {
-            return o instanceof Observation b && Arrays.equals(sonar, b.sonar) && Arrays.equals(laser, b.laser)
-                    && Arrays.equals(salience, b.salience) && winner == b.winner && state == b.state;
+            if (!(o instanceof Observation b) || !fields.keySet().equals(b.fields.keySet())
+                    || !names().equals(b.names())) {
+                return false;
+            }
+            for (Map.Entry<String, Object> e : fields.entrySet()) {
+                Object x = e.getValue();
+                Object y = b.fields.get(e.getKey());
+                if (x instanceof double[] dx ? !(y instanceof double[] dy && Arrays.equals(dx, dy)) : !x.equals(y)) {
+                    return false;
+                }
+            }
+            return true;
         }
 
         @Override
         public int hashCode() {
-            return Objects.hash(Arrays.hashCode(sonar), Arrays.hashCode(laser), Arrays.hashCode(salience), winner,
-                    state);
+            int h = 1;
+            for (Map.Entry<String, Object> e : fields.entrySet()) {
+                Object v = e.getValue();
+                h = 31 * h + e.getKey().hashCode() ^ (v instanceof double[] d ? Arrays.hashCode(d) : v.hashCode());
+            }
+            return h;
         }
 
         @Override
         public String toString() {
-            return "Observation[sonar=" + Arrays.toString(sonar) + ", laser=" + (laser == null ? "null"
-                    : laser.length + " rays") + ", salience=" + Arrays.toString(salience) + ", winner=" + winner
-                    + ", state=" + state + "]";
+            double[] laser = box("laser");
+            StringBuilder b = new StringBuilder("Observation[sonar=").append(Arrays.toString(box("sonar")))
+                    .append(", laser=").append(laser == null ? "null" : laser.length + " rays")
+                    .append(", salience=").append(Arrays.toString(box("salience")))
+                    .append(", winner=").append(winner()).append(", state=").append(state());
+            for (Map.Entry<String, Object> e : fields.entrySet()) {
+                if (!THESIS_FIELDS.contains(e.getKey())) {
+                    Object v = e.getValue();
+                    b.append(", ").append(e.getKey()).append('=')
+                            .append(v instanceof double[] d ? Arrays.toString(d) : String.valueOf(v));
+                }
+            }
+            return b.append(']').toString();
         }
     }
+
+    private static final List<String> THESIS_FIELDS = List.of("sonar", "laser", "salience", "winner", "state");
 
     /**
      * What came with an observation.
@@ -133,8 +295,38 @@ public final class Environment implements AutoCloseable {
      * @param timeMs   the body's simulated time
      * @param pose     the body's pose, or null when it has no {@link PoseSensor}
      * @param collided whether the body has collided
+     * @param extra    what wrappers add, by key (e.g. {@code episode} from
+     *                 {@link RecordEpisodeStatistics}), in insertion order; empty from the environment
      */
-    public record Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided) {
+    public record Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided,
+            Map<String, Object> extra) {
+
+        /** Copies the extra entries. */
+        public Info {
+            extra = Collections.unmodifiableMap(new LinkedHashMap<>(extra));
+        }
+
+        /** An environment's own information, with no extra entry. */
+        public Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided) {
+            this(episode, seed, actions, timeMs, pose, collided, Map.of());
+        }
+
+        /**
+         * @param key   the entry's key
+         * @param value its value, not null
+         * @return this information with the entry added (or replaced)
+         */
+        public Info with(String key, Object value) {
+            Map<String, Object> m = new LinkedHashMap<>(extra);
+            m.put(Objects.requireNonNull(key, "key"), Objects.requireNonNull(value, "value"));
+            return new Info(episode, seed, actions, timeMs, pose, collided, m);
+        }
+
+        @Override
+        public String toString() {
+            return "Info[episode=" + episode + ", seed=" + seed + ", actions=" + actions + ", timeMs=" + timeMs
+                    + ", pose=" + pose + ", collided=" + collided + (extra.isEmpty() ? "" : ", extra=" + extra) + "]";
+        }
     }
 
     /**
@@ -173,9 +365,14 @@ public final class Environment implements AutoCloseable {
     private final int maxActions;
     private final CycleDriver driver;
     private final EnvSpec envSpec;
+    private final List<Sense.Installed> observedSenses;
     private final ObservationSpace observationSpace;
     private final ActionSpace actionSpace;
+    /** What {@link #random()}'s seed differs from the reset's seed by, so that the two generators differ. */
+    public static final long RANDOM_SALT = 0x9E3779B97F4A7C15L;
+
     private SplittableRandom seeds = new SplittableRandom(DEFAULT_SEED);
+    private SplittableRandom random = new SplittableRandom(DEFAULT_SEED ^ RANDOM_SALT);
     private long seed;
     private int episode = -1;
     private int state;
@@ -195,6 +392,11 @@ public final class Environment implements AutoCloseable {
         this.driver = CycleDriver.outside(w.mind(), sb, w.action(), maxActions);
         this.spec = b.spec();
         this.observationSpace = observationSpace(b, w);
+        List<Sense.Installed> observed = new ArrayList<>();
+        for (String name : senseSpaces(b, w).keySet()) {
+            observed.add(w.senses().of(name));
+        }
+        this.observedSenses = List.copyOf(observed);
         this.actionSpace = actionSpace(spec.actions());
     }
 
@@ -211,6 +413,7 @@ public final class Environment implements AutoCloseable {
     public Reset reset(long seed) {
         requireNotClosed("reset");
         seeds = new SplittableRandom(seed);
+        random = new SplittableRandom(seed ^ RANDOM_SALT);
         return start(seed);
     }
 
@@ -432,6 +635,19 @@ public final class Environment implements AutoCloseable {
         return maxActions;
     }
 
+    /**
+     * The environment's own seeded generator, Gymnasium's {@code np_random}: for a caller's random
+     * choices, e.g. {@code env.actionSpace().sample(env.random())}. {@link #reset(long) reset(seed)}
+     * reseeds it, {@code new SplittableRandom(seed ^ }{@link #RANDOM_SALT}{@code )} (before any,
+     * with {@link #DEFAULT_SEED}); the environment itself never draws from it, so using it changes
+     * no observation.
+     *
+     * @return the generator
+     */
+    public SplittableRandom random() {
+        return random;
+    }
+
     /** @return what the environment was made as: the registry's id, profile and metadata, or {@link EnvSpec#custom} */
     public EnvSpec envSpec() {
         return envSpec;
@@ -490,7 +706,7 @@ public final class Environment implements AutoCloseable {
         AttentionPathway a = w.senses().attention();
         if (a == null) {
             String why = "a non-attentive agent has no ";
-            return new ObservationSpace(sonar, new Space.Absent("laser", why + "laser sense: null"),
+            return fields(sonar, new Space.Absent("laser", why + "laser sense: null"), b, w,
                     new Space.Absent("salience", why + "salience map: null"),
                     new Space.Discrete("winner", -1, 1, why + "attention: always -1"), state);
         }
@@ -507,7 +723,37 @@ public final class Environment implements AutoCloseable {
         Space.Discrete winner = new Space.Discrete("winner", -1, n + 1,
                 "the index of the range sensor whose direction attention chose (argmax of L), -1 when no value"
                         + " of L is positive");
-        return new ObservationSpace(sonar, laser, salience, winner, state);
+        return fields(sonar, laser, b, w, salience, winner, state);
+    }
+
+    /** The fields in order: sonar, laser, every further sense that declares a space, salience, winner, state. */
+    private static ObservationSpace fields(Space.Box sonar, Space laser, MindWiring.Assembly b, MindWiring.Wiring w,
+            Space salience, Space.Discrete winner, Space.Discrete state) {
+        List<Space> fields = new ArrayList<>(List.of(sonar, laser));
+        fields.addAll(senseSpaces(b, w).values());
+        fields.addAll(List.of(salience, winner, state));
+        return new ObservationSpace(fields);
+    }
+
+    /** The spaces the senses beyond sonar and laser declare, by sense name, in the spec's order. */
+    private static Map<String, Space> senseSpaces(MindWiring.Assembly b, MindWiring.Wiring w) {
+        Map<String, Space> out = new LinkedHashMap<>();
+        for (Sense.Installed i : w.senses().installed().values()) {
+            String name = i.sense().name();
+            if (THESIS_FIELDS.contains(name)) {
+                continue;
+            }
+            Space space = i.sense().observationSpace(b.body());
+            if (space == null) {
+                continue;
+            }
+            if (!space.name().equals(name) || space instanceof Space.Absent) {
+                throw new IllegalArgumentException("the sense " + name + " declares the observation space " + space
+                        + ": it must be a box or discrete space named " + name);
+            }
+            out.put(name, space);
+        }
+        return out;
     }
 
     /** {low, high} of L for the thesis's pathway, or (−∞, ∞) when it is not derivable. */
@@ -547,8 +793,20 @@ public final class Environment implements AutoCloseable {
         double[] sonar = (double[]) w.senses().sonar().getI();
         double[] laser = a == null ? null : (double[]) a.getLaserMemory().getI();
         TimedMap salience = a == null ? null : a.salience();
-        return new Observation(sonar, laser, salience == null ? null : salience.toArray(),
-                a == null ? -1 : a.winner(), (Integer) w.state().getI());
+        if (observedSenses.isEmpty()) {
+            return new Observation(sonar, laser, salience == null ? null : salience.toArray(),
+                    a == null ? -1 : a.winner(), (Integer) w.state().getI());
+        }
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("sonar", sonar);
+        m.put("laser", laser);
+        for (Sense.Installed i : observedSenses) {
+            m.put(i.sense().name(), i.sense().observe(i.reading().getI()));
+        }
+        m.put("salience", salience == null ? null : salience.toArray());
+        m.put("winner", a == null ? -1 : a.winner());
+        m.put("state", (Integer) w.state().getI());
+        return Observation.of(m);
     }
 
     private Info info() {

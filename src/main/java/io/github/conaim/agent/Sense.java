@@ -60,6 +60,36 @@ public interface Sense {
     Installed install(Mind mind, Object body);
 
     /**
+     * The space of this sense's reading in an {@link Environment}'s observation, under the sense's
+     * name: a {@link Space.Box} or {@link Space.Discrete} named {@link #name()}. By default none: the
+     * sense is not observed. The built-in touch and hearing declare theirs; sonar and laser are the
+     * observation's own fields.
+     *
+     * @param body the body, an instance of {@link #capability()}
+     * @return the space, or null when the sense is not observed
+     */
+    default Space observationSpace(Object body) {
+        return null;
+    }
+
+    /**
+     * The reading as the observation holds it, for a sense that declares an
+     * {@link #observationSpace}: a {@code double[]} for a box (by default the reading itself, when
+     * it is one), an {@link Integer} for a discrete space.
+     *
+     * @param reading the value of the sense's reading memory, null before the first sensing
+     * @return the observed value, or null when there is none yet
+     * @throws IllegalStateException by default, for a reading that is not a {@code double[]}
+     */
+    default Object observe(Object reading) {
+        if (reading == null || reading instanceof double[]) {
+            return reading;
+        }
+        throw new IllegalStateException("the sense " + name() + " reads a " + reading.getClass().getName()
+                + ": it must say how its reading is observed (Sense.observe)");
+    }
+
+    /**
      * What a sense installed.
      *
      * @param sense      the sense
@@ -195,6 +225,25 @@ public interface Sense {
             mind.insertCodelet(new TouchFeatureMapCodelet(bumper, map, bearings, features), CyclePhase.PERCEPTION);
             return new Installed(this, bumper, map, weight);
         }
+
+        /** @return a box of the ring's segments, 1 where a segment was in contact during the last cycle, else 0 */
+        @Override
+        public Space observationSpace(Object body) {
+            return new Space.Box(name(), List.of(((Bumpers) body).getBumperSegments()), 0.0, 1.0,
+                    "per bumper segment, 1 when it was in contact during the last cycle, else 0");
+        }
+
+        @Override
+        public Object observe(Object reading) {
+            if (!(reading instanceof BumperReading r)) {
+                return null;
+            }
+            double[] out = new double[r.segments()];
+            for (int k = 0; k < out.length; k++) {
+                out[k] = r.inContact(k) ? 1.0 : 0.0;
+            }
+            return out;
+        }
     }
 
     /**
@@ -243,6 +292,13 @@ public interface Sense {
             MemoryObject map = mind.createMemoryObject(TouchHearingAttention.HEARING_FEATURE_MAP);
             mind.insertCodelet(new HearingFeatureMapCodelet(mics, map, features), CyclePhase.PERCEPTION);
             return new Installed(this, mics, map, weight);
+        }
+
+        /** @return a box of the two microphones' intensities {left, right}, 0 in silence, unbounded above */
+        @Override
+        public Space observationSpace(Object body) {
+            return new Space.Box(name(), List.of(2), 0.0, Double.POSITIVE_INFINITY,
+                    "the microphones' intensities {left, right}, 0 in silence (1 = a level-1 source at 1 m)");
         }
     }
 }
