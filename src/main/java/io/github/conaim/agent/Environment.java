@@ -66,7 +66,7 @@ import javax.imageio.ImageIO;
  * Environment.StepResult r = env.step(Action.MOVE_FORWARD);
  * }</pre>
  */
-public final class Environment implements AutoCloseable {
+public final class Environment implements Env {
 
     /**
      * What the agent perceives after a cycle's sensing, as copies: a dictionary-style observation
@@ -410,6 +410,7 @@ public final class Environment implements AutoCloseable {
      * @return the first observation and its information
      * @throws IllegalStateException after {@link #close()}
      */
+    @Override
     public Reset reset(long seed) {
         requireNotClosed("reset");
         seeds = new SplittableRandom(seed);
@@ -430,6 +431,7 @@ public final class Environment implements AutoCloseable {
      * @return the first observation and its information
      * @throws IllegalStateException after {@link #close()}
      */
+    @Override
     public Reset reset() {
         requireNotClosed("reset");
         return start(seeds.nextLong());
@@ -493,6 +495,7 @@ public final class Environment implements AutoCloseable {
      * @throws IllegalArgumentException if the index is not in {@link #actionSpace()}
      * @throws IllegalStateException    as {@link #step(Action)}
      */
+    @Override
     public StepResult step(int index) {
         if (!actionSpace.contains(index)) {
             requireNotClosed("step");
@@ -518,6 +521,7 @@ public final class Environment implements AutoCloseable {
      *
      * @return the action space
      */
+    @Override
     public ActionSpace actionSpace() {
         return actionSpace;
     }
@@ -550,6 +554,7 @@ public final class Environment implements AutoCloseable {
      *
      * @return the observation space
      */
+    @Override
     public ObservationSpace observationSpace() {
         return observationSpace;
     }
@@ -626,6 +631,7 @@ public final class Environment implements AutoCloseable {
     }
 
     /** @return whether {@link #close()} has been called */
+    @Override
     public boolean isClosed() {
         return closed;
     }
@@ -644,11 +650,19 @@ public final class Environment implements AutoCloseable {
      *
      * @return the generator
      */
+    @Override
     public SplittableRandom random() {
         return random;
     }
 
+    /** @return this environment */
+    @Override
+    public Environment unwrapped() {
+        return this;
+    }
+
     /** @return what the environment was made as: the registry's id, profile and metadata, or {@link EnvSpec#custom} */
+    @Override
     public EnvSpec envSpec() {
         return envSpec;
     }

@@ -12,7 +12,9 @@ import java.util.Set;
  * Beyond the thesis: a coverage term added to another reward. A step that does not collide and
  * ends in a square cell of side {@value #CELL_SIZE} m (the cells of the area metric) not yet
  * visited in this episode earns {@code bonus} more. The pose is read from the ground-truth memory
- * when the step is rewarded; the visited cells are forgotten when an episode starts.
+ * when the step is rewarded; the visited cells are forgotten when an episode starts. A learning
+ * agent's learner is given it as its reward function (the spec's {@code novelty}); for an
+ * {@link Env} the same term is the wrapper {@link NoveltyBonus}.
  */
 public final class NoveltyReward implements RewardFunction, EpisodeListener {
 
@@ -44,9 +46,17 @@ public final class NoveltyReward implements RewardFunction, EpisodeListener {
         if (step.collided() || !(pose.getI() instanceof Pose p)) {
             return r;
         }
+        return visited.add(cell(p)) ? r + bonus : r;
+    }
+
+    /**
+     * @param p a pose
+     * @return the key of the {@value #CELL_SIZE} m cell it is in
+     */
+    static long cell(Pose p) {
         long cx = (long) Math.floor(p.x() / CELL_SIZE);
         long cy = (long) Math.floor(p.y() / CELL_SIZE);
-        return visited.add((cx << 32) ^ (cy & 0xffffffffL)) ? r + bonus : r;
+        return (cx << 32) ^ (cy & 0xffffffffL);
     }
 
     @Override

@@ -41,10 +41,10 @@ public final class ObservationSpace {
     }
 
     /**
-     * @param fields the fields in order; they must include a box {@code sonar}, discrete
-     *               {@code winner} and {@code state}, and {@code laser} and {@code salience} as a
-     *               box or absent
-     * @throws IllegalArgumentException on two fields of one name or a missing or mistyped field
+     * @param fields the fields in order, at least one; {@code laser} and {@code salience}, when
+     *               there, are a box or absent (a wrapper's space may hold other fields only, e.g.
+     *               one flat box)
+     * @throws IllegalArgumentException on no field, two fields of one name or a mistyped field
      */
     public ObservationSpace(List<? extends Space> fields) {
         Map<String, Space> m = new LinkedHashMap<>();
@@ -53,18 +53,15 @@ public final class ObservationSpace {
                 throw new IllegalArgumentException("two observation fields are named " + s.name());
             }
         }
-        this.fields = Collections.unmodifiableMap(m);
-        if (!(m.get("sonar") instanceof Space.Box)) {
-            throw new IllegalArgumentException("an observation space needs a box 'sonar', got " + m.get("sonar"));
+        if (m.isEmpty()) {
+            throw new IllegalArgumentException("an observation space needs at least one field");
         }
-        for (String name : List.of("winner", "state")) {
-            if (!(m.get(name) instanceof Space.Discrete)) {
-                throw new IllegalArgumentException("an observation space needs a discrete '" + name + "', got "
-                        + m.get(name));
+        this.fields = Collections.unmodifiableMap(m);
+        for (String name : List.of("laser", "salience")) {
+            if (m.containsKey(name)) {
+                requireBoxOrAbsent(m.get(name), name);
             }
         }
-        requireBoxOrAbsent(m.get("laser"), "laser");
-        requireBoxOrAbsent(m.get("salience"), "salience");
         this.flat = flatSpace(m.values());
     }
 
@@ -104,29 +101,29 @@ public final class ObservationSpace {
                 "every present field of the observation in order: a box's elements, a discrete field's value");
     }
 
-    /** @return the range readings' space */
+    /** @return the range readings' space, or null for a space without that box */
     public Space.Box sonar() {
-        return (Space.Box) fields.get("sonar");
+        return fields.get("sonar") instanceof Space.Box b ? b : null;
     }
 
-    /** @return the laser's space, or {@link Space.Absent} */
+    /** @return the laser's space, {@link Space.Absent}, or null for a space without that field */
     public Space laser() {
         return fields.get("laser");
     }
 
-    /** @return the salience map's space, or {@link Space.Absent} */
+    /** @return the salience map's space, {@link Space.Absent}, or null for a space without that field */
     public Space salience() {
         return fields.get("salience");
     }
 
-    /** @return the winner's space */
+    /** @return the winner's space, or null for a space without that discrete field */
     public Space.Discrete winner() {
-        return (Space.Discrete) fields.get("winner");
+        return fields.get("winner") instanceof Space.Discrete d ? d : null;
     }
 
-    /** @return the state's space */
+    /** @return the state's space, or null for a space without that discrete field */
     public Space.Discrete state() {
-        return (Space.Discrete) fields.get("state");
+        return fields.get("state") instanceof Space.Discrete d ? d : null;
     }
 
     /** @return the fields in the observation's order (absent ones included) */
