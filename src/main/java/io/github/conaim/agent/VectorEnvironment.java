@@ -35,14 +35,30 @@ import java.util.function.IntFunction;
  *       {@code seeds(seed, N)[i]}: the i-th {@code nextLong()} of {@code new SplittableRandom(seed)}
  *       ({@link #seeds}). {@link #reset()} calls every environment's seedless
  *       {@link Environment#reset()}, which continues that environment's own generator.</li>
- *   <li><b>Auto-reset, same step</b> (Gymnasium's {@code AutoresetMode.SAME_STEP}): when a step
- *       ends environment i's episode (terminated or truncated), the same {@code step} call resets
- *       it with its seedless {@link Environment#reset()} (the next seed of its generator). Then
- *       {@code observations().get(i)} and {@code infos().get(i)} are the new episode's first
- *       observation and information, the reward, terminated and truncated are those of the step
- *       that ended the episode, and that step's own observation and information are
- *       {@code finalObservations().get(i)} and {@code finalInfos().get(i)} (null for an environment
- *       whose episode goes on). Every environment is ready to step after every call.</li>
+ *   <li><b>Auto-reset</b> ({@link AutoReset}, Gymnasium's {@code AutoresetMode}, declared in
+ *       {@link #metadata()} under {@code autoreset_mode}): what a step does to environment i when
+ *       the step before it, or this one, ended i's episode (terminated or truncated).
+ *       <ul>
+ *         <li>{@link AutoReset#SAME_STEP} (the default of {@link #of(int, int, IntFunction)}): the
+ *             same {@code step} call resets it with its seedless {@link Env#reset()} (the next seed
+ *             of its generator). Then {@code observations().get(i)} and {@code infos().get(i)} are the
+ *             new episode's first observation and information, the reward, terminated and truncated
+ *             are those of the step that ended the episode, and that step's own observation and
+ *             information are {@code finalObservations().get(i)} and {@code finalInfos().get(i)}
+ *             (null for an environment whose episode goes on).</li>
+ *         <li>{@link AutoReset#NEXT_STEP} (Gymnasium 1.x's default): the step that ends the episode
+ *             returns its own observation, reward, terminated or truncated and information; the
+ *             next {@code step} call ignores i's action, resets i with its seedless reset and
+ *             returns the first observation and information, reward 0, terminated and truncated
+ *             false. No final observations.</li>
+ *         <li>{@link AutoReset#DISABLED}: nothing is reset; stepping an environment whose episode
+ *             ended throws until it is reset, e.g. by {@link #reset(boolean[])} with a mask of
+ *             the ended ones (Gymnasium's {@code reset_mask}).</li>
+ *       </ul></li>
+ *   <li><b>Batched arrays.</b> {@link #stepInto(int[], Batch)} and {@link #resetInto} write every
+ *       environment's flattened observation ({@link ObservationSpace#flat()}'s layout), reward,
+ *       terminated and truncated into the arrays of a {@link Batch} the caller keeps and reuses:
+ *       no result objects per step.</li>
  *   <li><b>Determinism.</b> Each environment is stepped by exactly one thread at a time and
  *       touches only its own mind and body, so the results are bit-identical whatever the number
  *       of threads: the same factory, seeds and actions give the same observations, rewards and
@@ -53,7 +69,9 @@ import java.util.function.IntFunction;
  *       ({@link IllegalStateException}). An exception thrown by an environment is rethrown, the
  *       lowest index's first.</li>
  * </ul>
- * {@link #close()} shuts the pool down and closes the environments. The pool's threads are daemon
+ * {@link #close()} shuts the pool down and closes the environments; a factory that throws, or
+ * environments refused by the checks of {@link #of(int, int, AutoReset, IntFunction)}, close the
+ * environments already built. The pool's threads are daemon
  * threads, so a vector environment left open does not keep the JVM alive. Its methods may be
  * called from any one thread at a time (they are synchronised).
  */
@@ -152,18 +170,105 @@ public final class VectorEnvironment implements AutoCloseable {
         }
     }
 
-    private final List<Environment> environments;
+    /**
+     * What a step does to an environment whose episode ended (Gymnasium's {@code AutoresetMode}).
+     */
+    public enum AutoReset {
+        /** Reset at the next step, whose action is ignored: reward 0, not terminated or truncated. */
+        NEXT_STEP,
+        /** Reset in the step that ended the episode; its own observation is the final one. */
+        SAME_STEP,
+        /** No reset: the caller resets ({@link #reset(boolean[])}). */
+        DISABLED;
+
+        /** The mode of {@link #of(int, int, IntFunction)} and {@link #of(int, IntFunction)}. */
+        public static final AutoReset DEFAULT = SAME_STEP;
+        /** Gymnasium 1.x's default. */
+        public static final AutoReset GYMNASIUM_DEFAULT = NEXT_STEP;
+    }
+
+    /**
+     * Arrays a caller keeps and {@link #stepInto}/{@link #resetInto} overwrite: row i for
+     * environment i. The accessors return the arrays themselves (no copies), so that a learner reads
+     * them in place.
+     */
+    public static final class Batch {
+        private final double[][] observations;
+        private final double[][] finalObservations;
+        private final double[] rewards;
+        private final boolean[] terminated;
+        private final boolean[] truncated;
+        private final boolean[] hasFinal;
+
+        /**
+         * @param size    how many environments
+         * @param obsSize the length of a flattened observation
+         */
+        public Batch(int size, int obsSize) {
+            observations = new double[size][obsSize];
+            finalObservations = new double[size][obsSize];
+            rewards = new double[size];
+            terminated = new boolean[size];
+            truncated = new boolean[size];
+            hasFinal = new boolean[size];
+        }
+
+        /** @return each environment's flattened observation (after a same-step reset, the next episode's first) */
+        public double[][] observations() {
+            return observations;
+        }
+
+        /** @return same-step mode: row i the ending step's flattened observation where {@link #hasFinal()} */
+        public double[][] finalObservations() {
+            return finalObservations;
+        }
+
+        /** @return the step's rewards */
+        public double[] rewards() {
+            return rewards;
+        }
+
+        /** @return whether the step ended the episode in a collision */
+        public boolean[] terminated() {
+            return terminated;
+        }
+
+        /** @return whether the step reached the action limit */
+        public boolean[] truncated() {
+            return truncated;
+        }
+
+        /** @return whether row i of {@link #finalObservations()} was written by the last step */
+        public boolean[] hasFinal() {
+            return hasFinal;
+        }
+
+        /** @return how many environments */
+        public int size() {
+            return rewards.length;
+        }
+    }
+
+    private final List<Env> environments;
     private final int threads;
+    private final AutoReset autoReset;
+    private final boolean[] ended;
+    private final Environment.Observation[] lastObs;
+    private final Environment.Info[] lastInfo;
     private final ExecutorService pool;
     private final int[][] chunks;
     private boolean ready;
     private boolean failed;
     private boolean closed;
 
-    private VectorEnvironment(List<Environment> environments, int threads) {
+    private VectorEnvironment(List<Env> environments, int threads, AutoReset autoReset) {
         this.environments = environments;
         this.threads = threads;
+        this.autoReset = autoReset;
         int n = environments.size();
+        this.ended = new boolean[n];
+        this.lastObs = new Environment.Observation[n];
+        this.lastInfo = new Environment.Info[n];
         int tasks = Math.min(threads, n);
         this.chunks = new int[tasks][];
         for (int t = 0; t < tasks; t++) {
@@ -186,62 +291,100 @@ public final class VectorEnvironment implements AutoCloseable {
      * @return a vector environment on {@link #defaultThreads(int) defaultThreads(count)} threads
      * @throws IllegalArgumentException as {@link #of(int, int, IntFunction)}
      */
-    public static VectorEnvironment of(int count, IntFunction<Environment> factory) {
+    public static VectorEnvironment of(int count, IntFunction<? extends Env> factory) {
         return of(count, defaultThreads(count), factory);
     }
 
     /**
-     * Builds the environments, {@code factory.apply(0)} first, on the calling thread, then the pool.
+     * {@code of(count, threads, AutoReset.DEFAULT, factory)}: same-step auto-reset.
      *
-     * @param count   how many environments, at least 1
-     * @param threads the pool's size, at least 1 (more than {@code count} leaves threads idle)
-     * @param factory environment i for i = 0 … count − 1, each with its own body
+     * @return the vector environment, to {@link #reset} before stepping
+     * @throws IllegalArgumentException as {@link #of(int, int, AutoReset, IntFunction)}
+     */
+    public static VectorEnvironment of(int count, int threads, IntFunction<? extends Env> factory) {
+        return of(count, threads, AutoReset.DEFAULT, factory);
+    }
+
+    /**
+     * Builds the environments, {@code factory.apply(0)} first, on the calling thread, then the pool.
+     * When the factory throws or an environment is refused, the environments already built (and the
+     * refused one) are closed before the exception leaves.
+     *
+     * @param count     how many environments, at least 1
+     * @param threads   the pool's size, at least 1 (more than {@code count} leaves threads idle)
+     * @param autoReset what a step does to an environment whose episode ended
+     * @param factory   environment i for i = 0 … count − 1, each with its own body (an
+     *                  {@link Environment} or a wrapper around one)
      * @return the vector environment, to {@link #reset} before stepping
      * @throws IllegalArgumentException if count or threads is below 1, the factory returns null, an
      *                                  environment twice, two environments on one body, a closed
      *                                  environment, or environments whose spaces differ
      */
-    public static VectorEnvironment of(int count, int threads, IntFunction<Environment> factory) {
+    public static VectorEnvironment of(int count, int threads, AutoReset autoReset,
+            IntFunction<? extends Env> factory) {
         if (count < 1) {
             throw new IllegalArgumentException("a vector environment needs at least one environment, got " + count);
         }
         if (threads < 1) {
             throw new IllegalArgumentException("a vector environment needs at least one thread, got " + threads);
         }
+        Objects.requireNonNull(autoReset, "autoReset");
         Objects.requireNonNull(factory, "factory");
-        List<Environment> envs = new ArrayList<>(count);
+        List<Env> envs = new ArrayList<>(count);
         Map<Object, Integer> seen = new IdentityHashMap<>();
-        for (int i = 0; i < count; i++) {
-            Environment e = factory.apply(i);
-            if (e == null) {
-                throw new IllegalArgumentException("the factory returned null for environment " + i);
-            }
-            if (e.isClosed()) {
-                throw new IllegalArgumentException("the factory returned a closed environment for environment " + i);
-            }
-            Integer same = seen.put(e, i);
-            if (same != null) {
-                throw new IllegalArgumentException("the factory returned one environment for " + same + " and " + i);
-            }
-            Integer shared = seen.put(e.body(), i);
-            if (shared != null) {
-                throw new IllegalArgumentException("environments " + shared + " and " + i + " share one body: each"
-                        + " environment needs its own");
-            }
-            if (i > 0) {
-                Environment first = envs.get(0);
-                if (!e.actionSpace().equals(first.actionSpace())) {
-                    throw new IllegalArgumentException("environment " + i + "'s actions " + e.actionSpace().names()
-                            + " differ from environment 0's " + first.actionSpace().names());
+        Env current = null;
+        try {
+            for (int i = 0; i < count; i++) {
+                current = null;
+                Env e = factory.apply(i);
+                if (e == null) {
+                    throw new IllegalArgumentException("the factory returned null for environment " + i);
                 }
-                if (!e.observationSpace().equals(first.observationSpace())) {
-                    throw new IllegalArgumentException("environment " + i + "'s observation space "
-                            + e.observationSpace() + " differs from environment 0's " + first.observationSpace());
+                if (e.isClosed()) {
+                    throw new IllegalArgumentException("the factory returned a closed environment for environment " + i);
                 }
+                Integer same = seen.put(e, i);
+                if (same != null) {
+                    throw new IllegalArgumentException("the factory returned one environment for " + same + " and " + i);
+                }
+                current = e;
+                Integer shared = seen.put(e.unwrapped().body(), i);
+                if (shared != null) {
+                    throw new IllegalArgumentException("environments " + shared + " and " + i + " share one body: each"
+                            + " environment needs its own");
+                }
+                if (i > 0) {
+                    Env first = envs.get(0);
+                    if (!e.actionSpace().equals(first.actionSpace())) {
+                        throw new IllegalArgumentException("environment " + i + "'s actions " + e.actionSpace().names()
+                                + " differ from environment 0's " + first.actionSpace().names());
+                    }
+                    if (!e.observationSpace().equals(first.observationSpace())) {
+                        throw new IllegalArgumentException("environment " + i + "'s observation space "
+                                + e.observationSpace() + " differs from environment 0's " + first.observationSpace());
+                    }
+                }
+                envs.add(e);
+                current = null;
             }
-            envs.add(e);
+        } catch (RuntimeException | Error failure) {
+            if (current != null) {
+                closeQuietly(current, failure);
+            }
+            for (Env e : envs) {
+                closeQuietly(e, failure);
+            }
+            throw failure;
         }
-        return new VectorEnvironment(List.copyOf(envs), threads);
+        return new VectorEnvironment(List.copyOf(envs), threads, autoReset);
+    }
+
+    private static void closeQuietly(Env e, Throwable failure) {
+        try {
+            e.close();
+        } catch (RuntimeException closing) {
+            failure.addSuppressed(closing);
+        }
     }
 
     /** @return {@code min(count, availableProcessors)}, the default pool size */
@@ -275,6 +418,26 @@ public final class VectorEnvironment implements AutoCloseable {
         return threads;
     }
 
+    /** @return what a step does to an environment whose episode ended */
+    public AutoReset autoReset() {
+        return autoReset;
+    }
+
+    /**
+     * @return environment 0's {@link Env#metadata()} and {@code autoreset_mode}, the
+     *         {@link AutoReset}'s name (Gymnasium's vector metadata)
+     */
+    public Map<String, Object> metadata() {
+        Map<String, Object> m = new java.util.LinkedHashMap<>(environments.get(0).metadata());
+        m.put("autoreset_mode", autoReset.name());
+        return Collections.unmodifiableMap(m);
+    }
+
+    /** @return a new {@link Batch} of this vector's size and flattened observation length */
+    public Batch newBatch() {
+        return new Batch(size(), observationSpace().flat().size());
+    }
+
     /** @return every environment's action space (they are equal) */
     public ActionSpace actionSpace() {
         return environments.get(0).actionSpace();
@@ -295,11 +458,11 @@ public final class VectorEnvironment implements AutoCloseable {
     public synchronized Reset reset(long seed) {
         requireNotClosed("reset");
         long[] s = seeds(seed, size());
-        return reset(i -> environments.get(i).reset(s[i]));
+        return reset(all(), i -> environments.get(i).reset(s[i]));
     }
 
     /**
-     * Resets every environment with its seedless {@link Environment#reset()}: the next seed of its
+     * Resets every environment with its seedless {@link Env#reset()}: the next seed of its
      * own generator (seeded by the last {@link #reset(long)}, or {@link Environment#DEFAULT_SEED}).
      *
      * @return every environment's first observation
@@ -307,36 +470,178 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized Reset reset() {
         requireNotClosed("reset");
-        return reset(i -> environments.get(i).reset());
+        return reset(all(), i -> environments.get(i).reset());
     }
 
-    private Reset reset(IntFunction<Environment.Reset> how) {
-        int n = size();
-        Environment.Observation[] obs = new Environment.Observation[n];
-        Environment.Info[] infos = new Environment.Info[n];
-        ready = false;
+    /**
+     * Resets the environments {@code mask} selects with their seedless reset, Gymnasium's
+     * {@code reset(options={"reset_mask": mask})}; the others keep their episode. Before the
+     * first whole reset, every environment must be selected.
+     *
+     * @param mask one flag per environment
+     * @return the first observation of each reset environment, the last observation of the others
+     * @throws IllegalArgumentException if the mask's length is not {@link #size()}
+     * @throws IllegalStateException    after {@link #close()}, or when an environment never reset is
+     *                                  left out
+     */
+    public synchronized Reset reset(boolean[] mask) {
+        requireNotClosed("reset");
+        return reset(checked(mask), i -> environments.get(i).reset());
+    }
+
+    /**
+     * Resets the environments {@code mask} selects, environment i with {@code seeds(seed, size())[i]};
+     * the others keep their episode.
+     *
+     * @param seed the vector environment's seed
+     * @param mask one flag per environment
+     * @return as {@link #reset(boolean[])}
+     * @throws IllegalArgumentException as {@link #reset(boolean[])}
+     * @throws IllegalStateException    as {@link #reset(boolean[])}
+     */
+    public synchronized Reset reset(long seed, boolean[] mask) {
+        requireNotClosed("reset");
+        long[] s = seeds(seed, size());
+        return reset(checked(mask), i -> environments.get(i).reset(s[i]));
+    }
+
+    private boolean[] all() {
+        boolean[] m = new boolean[size()];
+        Arrays.fill(m, true);
+        return m;
+    }
+
+    private boolean[] checked(boolean[] mask) {
+        Objects.requireNonNull(mask, "mask");
+        if (mask.length != size()) {
+            throw new IllegalArgumentException("the reset mask needs one flag per environment: " + size() + ", got "
+                    + mask.length);
+        }
+        for (int i = 0; i < mask.length; i++) {
+            if (!mask[i] && (!ready || failed)) {
+                throw new IllegalStateException("environment " + i + " has not been reset since "
+                        + (failed ? "a step failed" : "it was built or a reset failed") + ": the mask must select it");
+            }
+        }
+        return mask.clone();
+    }
+
+    private Reset reset(boolean[] mask, IntFunction<Environment.Reset> how) {
         failed = false;
+        ready = false;
         run(i -> {
-            Environment.Reset r = how.apply(i);
-            obs[i] = r.observation();
-            infos[i] = r.info();
+            if (mask[i]) {
+                Environment.Reset r = how.apply(i);
+                lastObs[i] = r.observation();
+                lastInfo[i] = r.info();
+                ended[i] = false;
+            }
         });
         ready = true;
-        return new Reset(Arrays.asList(obs), Arrays.asList(infos));
+        return new Reset(Arrays.asList(lastObs.clone()), Arrays.asList(lastInfo.clone()));
+    }
+
+    /**
+     * Resets every environment as {@link #reset(long)} does and writes each flattened first
+     * observation into row i of {@code batch}'s observations (rewards 0, nothing terminated,
+     * truncated or final).
+     *
+     * @param seed  the vector environment's seed
+     * @param batch the arrays to write, of this vector's size
+     * @throws IllegalArgumentException if the batch's size or observation length differ
+     * @throws IllegalStateException    after {@link #close()}
+     */
+    public synchronized void resetInto(long seed, Batch batch) {
+        requireBatch(batch);
+        reset(seed);
+        ObservationSpace space = observationSpace();
+        for (int i = 0; i < size(); i++) {
+            space.flatten(lastObs[i], batch.observations[i], 0);
+            batch.rewards[i] = 0;
+            batch.terminated[i] = false;
+            batch.truncated[i] = false;
+            batch.hasFinal[i] = false;
+        }
+    }
+
+    private void requireBatch(Batch batch) {
+        Objects.requireNonNull(batch, "batch");
+        int flat = observationSpace().flat().size();
+        if (batch.size() != size() || batch.observations[0].length != flat) {
+            throw new IllegalArgumentException("the batch holds " + batch.size() + " observations of "
+                    + batch.observations[0].length + " values; this vector has " + size() + " of " + flat);
+        }
     }
 
     /**
      * Steps environment i with action index {@code actions[i]}, every environment on the pool, and
-     * resets those whose episode ended (same-step auto-reset, see the class comment).
+     * resets those whose episode ended as the {@link AutoReset} mode says (see the class comment).
      *
      * @param actions one action index per environment, each in {@link #actionSpace()}
      * @return every environment's outcome
      * @throws IllegalArgumentException if the array's length is not {@link #size()} or an index is
      *                                  outside the action space (nothing is stepped)
      * @throws IllegalStateException    before the first reset, after a failed step until the next
-     *                                  reset, or after {@link #close()}
+     *                                  reset, after {@link #close()}, or, with auto-reset
+     *                                  {@link AutoReset#DISABLED}, for an environment whose episode
+     *                                  ended and was not reset (nothing is stepped)
      */
     public synchronized StepResult step(int[] actions) {
+        int[] a = checkStep(actions);
+        int n = size();
+        Environment.Observation[] finalObs = new Environment.Observation[n];
+        Environment.Info[] finalInfos = new Environment.Info[n];
+        double[] rewards = new double[n];
+        boolean[] terminated = new boolean[n];
+        boolean[] truncated = new boolean[n];
+        failed = true;
+        run(i -> {
+            Environment.StepResult r = stepOne(i, a[i]);
+            rewards[i] = r.reward();
+            terminated[i] = r.terminated();
+            truncated[i] = r.truncated();
+            if (r.done() && autoReset == AutoReset.SAME_STEP) {
+                finalObs[i] = r.observation();
+                finalInfos[i] = r.info();
+            }
+        });
+        failed = false;
+        return new StepResult(Arrays.asList(lastObs.clone()), rewards, terminated, truncated,
+                Arrays.asList(lastInfo.clone()), Arrays.asList(finalObs), Arrays.asList(finalInfos));
+    }
+
+    /**
+     * Steps as {@link #step(int[])} does and writes the outcome into {@code batch}'s arrays, row i
+     * for environment i: the flattened observation, reward, terminated, truncated and, in
+     * {@link AutoReset#SAME_STEP} mode, the ending step's flattened observation where
+     * {@link Batch#hasFinal()}. The same calls give the same numbers as {@link #step(int[])}.
+     *
+     * @param actions one action index per environment
+     * @param batch   the arrays to overwrite, of this vector's size
+     * @throws IllegalArgumentException as {@link #step(int[])}, or if the batch does not fit
+     * @throws IllegalStateException    as {@link #step(int[])}
+     */
+    public synchronized void stepInto(int[] actions, Batch batch) {
+        requireBatch(batch);
+        int[] a = checkStep(actions);
+        ObservationSpace space = observationSpace();
+        failed = true;
+        run(i -> {
+            Environment.StepResult r = stepOne(i, a[i]);
+            batch.rewards[i] = r.reward();
+            batch.terminated[i] = r.terminated();
+            batch.truncated[i] = r.truncated();
+            boolean fin = r.done() && autoReset == AutoReset.SAME_STEP;
+            batch.hasFinal[i] = fin;
+            if (fin) {
+                space.flatten(r.observation(), batch.finalObservations[i], 0);
+            }
+            space.flatten(lastObs[i], batch.observations[i], 0);
+        });
+        failed = false;
+    }
+
+    private int[] checkStep(int[] actions) {
         requireNotClosed("step");
         Objects.requireNonNull(actions, "actions");
         int n = size();
@@ -358,35 +663,43 @@ public final class VectorEnvironment implements AutoCloseable {
         if (!ready) {
             throw new IllegalStateException("call reset(seed) or reset() before step");
         }
-        Environment.Observation[] obs = new Environment.Observation[n];
-        Environment.Info[] infos = new Environment.Info[n];
-        Environment.Observation[] finalObs = new Environment.Observation[n];
-        Environment.Info[] finalInfos = new Environment.Info[n];
-        double[] rewards = new double[n];
-        boolean[] terminated = new boolean[n];
-        boolean[] truncated = new boolean[n];
-        int[] a = actions.clone();
-        failed = true;
-        run(i -> {
-            Environment e = environments.get(i);
-            Environment.StepResult r = e.step(a[i]);
-            rewards[i] = r.reward();
-            terminated[i] = r.terminated();
-            truncated[i] = r.truncated();
-            if (r.done()) {
-                finalObs[i] = r.observation();
-                finalInfos[i] = r.info();
-                Environment.Reset next = e.reset();
-                obs[i] = next.observation();
-                infos[i] = next.info();
-            } else {
-                obs[i] = r.observation();
-                infos[i] = r.info();
+        if (autoReset == AutoReset.DISABLED) {
+            for (int i = 0; i < n; i++) {
+                if (ended[i]) {
+                    throw new IllegalStateException("environment " + i + "'s episode is over and auto-reset is"
+                            + " disabled: reset it first, e.g. reset(mask)");
+                }
             }
-        });
-        failed = false;
-        return new StepResult(Arrays.asList(obs), rewards, terminated, truncated, Arrays.asList(infos),
-                Arrays.asList(finalObs), Arrays.asList(finalInfos));
+        }
+        return actions.clone();
+    }
+
+    /**
+     * One environment's part of a step, on a pool thread: its step, or its next-step reset, and its
+     * same-step reset; updates its last observation and information.
+     *
+     * @return the step's own result (a next-step reset's: reward 0, nothing ended)
+     */
+    private Environment.StepResult stepOne(int i, int action) {
+        Env e = environments.get(i);
+        if (ended[i] && autoReset == AutoReset.NEXT_STEP) {
+            Environment.Reset next = e.reset();
+            lastObs[i] = next.observation();
+            lastInfo[i] = next.info();
+            ended[i] = false;
+            return new Environment.StepResult(next.observation(), 0.0, false, false, next.info());
+        }
+        Environment.StepResult r = e.step(action);
+        if (r.done() && autoReset == AutoReset.SAME_STEP) {
+            Environment.Reset next = e.reset();
+            lastObs[i] = next.observation();
+            lastInfo[i] = next.info();
+        } else {
+            lastObs[i] = r.observation();
+            lastInfo[i] = r.info();
+            ended[i] = r.done();
+        }
+        return r;
     }
 
     /**
@@ -395,7 +708,7 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized BufferedImage render(int i) {
         requireNotClosed("render");
-        return environments.get(i).render();
+        return environments.get(i).unwrapped().render();
     }
 
     /**
@@ -405,7 +718,7 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized Path render(int i, Path file) {
         requireNotClosed("render");
-        return environments.get(i).render(file);
+        return environments.get(i).unwrapped().render(file);
     }
 
     /**
@@ -419,7 +732,7 @@ public final class VectorEnvironment implements AutoCloseable {
         }
         closed = true;
         pool.shutdownNow();
-        for (Environment e : environments) {
+        for (Env e : environments) {
             e.close();
         }
         try { // no task runs between calls: the idle threads end at once
