@@ -58,7 +58,7 @@ class ReadmeExamplesTest {
             Files.writeString(file, code);
             args.add(file.toString());
         }
-        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer", "OwnLearner", "VectorLearner"),
+        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer", "OwnLearner", "VectorLearner", "MakeByName"),
                 List.copyOf(EXAMPLES.keySet()));
         JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
         ByteArrayOutputStream err = new ByteArrayOutputStream();
@@ -134,6 +134,21 @@ class ReadmeExamplesTest {
         int last = Integer.parseInt(m.group(3));
         assertTrue(last > 2 * first, "the learner survives longer after training: " + out);
         assertEquals(out, run("VectorLearner"), "the vector environment is deterministic");
+        assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
+                "the README quotes what the example prints: " + out);
+    }
+
+    @Test
+    void anEnvironmentMadeByNameRunsWrappedRandomEpisodes() throws Exception {
+        String code = EXAMPLES.get("MakeByName");
+        assertTrue(code.contains("Environments.make(\"EXP02-focus\")"), "the example makes the environment by name");
+        String out = run("MakeByName");
+        Matcher m = Pattern.compile("EXP02-focus: 5 random episodes, mean return -?\\d+\\.\\d, mean length (\\d+\\.\\d)"
+                + " \\(of 200\\)").matcher(out);
+        assertTrue(m.matches(), out);
+        double length = Double.parseDouble(m.group(1));
+        assertTrue(length >= 1 && length <= 200, out);
+        assertEquals(out, run("MakeByName"), "the same seeds give the same episodes");
         assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
                 "the README quotes what the example prints: " + out);
     }

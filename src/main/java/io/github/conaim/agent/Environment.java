@@ -1,9 +1,7 @@
 package io.github.conaim.agent;
 
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
-import io.github.conaim.attention.InhibitionOfReturn;
 import io.github.conaim.attention.pioneer.AttentionPathway;
-import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.Mind;
 import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.learning.Action;
@@ -20,8 +18,6 @@ import io.github.conaim.sensory.TimedMap;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -79,9 +75,9 @@ public final class Environment implements Env {
      */
     public static final class Observation {
 
-        private final Map<String, Object> fields;
+        private final ObservationMap fields;
 
-        private Observation(Map<String, Object> fields, boolean copied) {
+        private Observation(ObservationMap fields) {
             this.fields = fields;
         }
 
@@ -95,24 +91,7 @@ public final class Environment implements Env {
          * @param state    the discretised state of eq. 7.1, the index a tabular learner uses
          */
         public Observation(double[] sonar, double[] laser, double[] salience, int winner, int state) {
-            this(thesisFields(sonar, laser, salience, winner, state), true);
-        }
-
-        private static Map<String, Object> thesisFields(double[] sonar, double[] laser, double[] salience, int winner,
-                int state) {
-            Map<String, Object> m = new LinkedHashMap<>();
-            putCopy(m, "sonar", sonar);
-            putCopy(m, "laser", laser);
-            putCopy(m, "salience", salience);
-            m.put("winner", winner);
-            m.put("state", state);
-            return Collections.unmodifiableMap(m);
-        }
-
-        private static void putCopy(Map<String, Object> m, String name, double[] v) {
-            if (v != null) {
-                m.put(name, v.clone());
-            }
+            this(ObservationMap.thesis(sonar, laser, salience, winner, state));
         }
 
         /**
@@ -122,97 +101,69 @@ public final class Environment implements Env {
          * @throws IllegalArgumentException on a value of another type
          */
         public static Observation of(Map<String, ?> fields) {
-            Map<String, Object> m = new LinkedHashMap<>();
-            fields.forEach((k, v) -> {
-                Objects.requireNonNull(k, "field name");
-                if (v instanceof double[] d) {
-                    m.put(k, d.clone());
-                } else if (v instanceof Integer i) {
-                    m.put(k, i);
-                } else if (v != null) {
-                    throw new IllegalArgumentException("observation field " + k + " holds a " + v.getClass().getName()
-                            + ", not a double[] or an Integer");
-                }
-            });
-            return new Observation(Collections.unmodifiableMap(m), true);
+            return new Observation(ObservationMap.of(fields));
         }
 
         /** @return the range readings in metres (a copy) */
         public double[] sonar() {
-            return box("sonar");
+            return fields.box("sonar");
         }
 
         /** @return the laser readings in metres (a copy), or null for a non-attentive spec */
         public double[] laser() {
-            return box("laser");
+            return fields.box("laser");
         }
 
         /** @return the salience map (a copy), or null for a non-attentive spec */
         public double[] salience() {
-            return box("salience");
+            return fields.box("salience");
         }
 
         /** @return the attentional winner's index, or −1 when there is none */
         public int winner() {
-            Integer w = discrete("winner");
+            Integer w = fields.discrete("winner");
             return w == null ? -1 : w;
         }
 
-        /** @return the discretised state */
+        /** @return the discretised state, or −1 for an observation without one */
         public int state() {
-            Integer v = discrete("state");
+            Integer v = fields.discrete("state");
             return v == null ? -1 : v;
         }
 
         /** @return the names of the fields it holds, in order */
         public List<String> names() {
-            return List.copyOf(fields.keySet());
+            return fields.names();
         }
 
         /** @return whether it holds field {@code name} */
         public boolean has(String name) {
-            return fields.containsKey(name);
+            return fields.has(name);
         }
 
-        /**
-         * @param name a field's name
-         * @return its value ({@code double[]}, a copy, or {@link Integer}), or null when it holds none
-         */
+        /** @return field {@code name}'s value ({@code double[]}, a copy, or {@link Integer}), or null when it holds none */
         public Object get(String name) {
-            Object v = fields.get(name);
-            return v instanceof double[] d ? d.clone() : v;
+            return fields.get(name);
         }
 
         /** @return box field {@code name}'s values (a copy), or null when it holds none or it is not a box */
         public double[] box(String name) {
-            return fields.get(name) instanceof double[] d ? d.clone() : null;
+            return fields.box(name);
         }
 
         /** @return discrete field {@code name}'s value, or null when it holds none or it is not discrete */
         public Integer discrete(String name) {
-            return fields.get(name) instanceof Integer i ? i : null;
+            return fields.discrete(name);
         }
 
-        /** Copies box field {@code name} into {@code out} when it holds one of length {@code n}. */
+        /** Copies box field {@code name} into {@code out} when it holds one (of length {@code n}). */
         boolean copyInto(String name, double[] out, int offset, int n) {
-            if (fields.get(name) instanceof double[] d) {
-                if (d.length != n) {
-                    throw new IllegalArgumentException("observation field " + name + " has " + d.length
-                            + " values, its space " + n);
-                }
-                System.arraycopy(d, 0, out, offset, n);
-                return true;
-            }
-            return false;
+            return fields.copyInto(name, out, offset, n);
         }
 
         /** @return field name to value, in order (arrays copied) */
         public Map<String, Object> asMap() {
-            Map<String, Object> m = new LinkedHashMap<>();
-            for (String k : fields.keySet()) {
-                m.put(k, get(k));
-            }
-            return m;
+            return fields.asMap();
         }
 
         /**
@@ -221,69 +172,27 @@ public final class Environment implements Env {
          *         space ({@link ObservationSpace#flatten} writes into an array of one's own)
          */
         public double[] flatten() {
-            int n = 0;
-            for (Object v : fields.values()) {
-                n += v instanceof double[] d ? d.length : 1;
-            }
-            double[] out = new double[n];
-            int k = 0;
-            for (Object v : fields.values()) {
-                if (v instanceof double[] d) {
-                    System.arraycopy(d, 0, out, k, d.length);
-                    k += d.length;
-                } else {
-                    out[k++] = (Integer) v;
-                }
-            }
-            return out;
+            return fields.flatten();
         }
 
         /** @return whether {@code o} holds the same fields, in the same order, with equal values (arrays element by element) */
         @Override
         public boolean equals(Object o) {
-            if (!(o instanceof Observation b) || !fields.keySet().equals(b.fields.keySet())
-                    || !names().equals(b.names())) {
-                return false;
-            }
-            for (Map.Entry<String, Object> e : fields.entrySet()) {
-                Object x = e.getValue();
-                Object y = b.fields.get(e.getKey());
-                if (x instanceof double[] dx ? !(y instanceof double[] dy && Arrays.equals(dx, dy)) : !x.equals(y)) {
-                    return false;
-                }
-            }
-            return true;
+            return o instanceof Observation b && fields.equals(b.fields);
         }
 
         @Override
         public int hashCode() {
-            int h = 1;
-            for (Map.Entry<String, Object> e : fields.entrySet()) {
-                Object v = e.getValue();
-                h = 31 * h + e.getKey().hashCode() ^ (v instanceof double[] d ? Arrays.hashCode(d) : v.hashCode());
-            }
-            return h;
+            return fields.hashCode();
         }
 
         @Override
         public String toString() {
-            double[] laser = box("laser");
-            StringBuilder b = new StringBuilder("Observation[sonar=").append(Arrays.toString(box("sonar")))
-                    .append(", laser=").append(laser == null ? "null" : laser.length + " rays")
-                    .append(", salience=").append(Arrays.toString(box("salience")))
-                    .append(", winner=").append(winner()).append(", state=").append(state());
-            for (Map.Entry<String, Object> e : fields.entrySet()) {
-                if (!THESIS_FIELDS.contains(e.getKey())) {
-                    Object v = e.getValue();
-                    b.append(", ").append(e.getKey()).append('=')
-                            .append(v instanceof double[] d ? Arrays.toString(d) : String.valueOf(v));
-                }
-            }
-            return b.append(']').toString();
+            return fields.toString();
         }
     }
 
-    private static final List<String> THESIS_FIELDS = List.of("sonar", "laser", "salience", "winner", "state");
+    static final List<String> THESIS_FIELDS = List.of("sonar", "laser", "salience", "winner", "state");
 
     /**
      * What came with an observation.
@@ -391,13 +300,9 @@ public final class Environment implements Env {
         this.w = MindWiring.wire(b, false);
         this.driver = CycleDriver.outside(w.mind(), sb, w.action(), maxActions);
         this.spec = b.spec();
-        this.observationSpace = observationSpace(b, w);
-        List<Sense.Installed> observed = new ArrayList<>();
-        for (String name : senseSpaces(b, w).keySet()) {
-            observed.add(w.senses().of(name));
-        }
-        this.observedSenses = List.copyOf(observed);
-        this.actionSpace = actionSpace(spec.actions());
+        this.observationSpace = EnvironmentSpaces.observationSpace(b, w);
+        this.observedSenses = EnvironmentSpaces.observedSenses(b, w);
+        this.actionSpace = EnvironmentSpaces.actionSpace(spec.actions());
     }
 
     /**
@@ -528,29 +433,12 @@ public final class Environment implements Env {
 
     /**
      * What each field of an {@link Observation} is, its shape and range, for this spec and body:
-     * <ul>
-     *   <li>{@code sonar}: a box of the body's range sensor count (the Pioneer: 8), in metres,
-     *       {@code [0, R]} with R the body's {@link SonarArray#getSonarRange()} (the Pioneer: 1 m;
-     *       the simulated world clamps its noisy readings to that range; a body of one's own is
-     *       trusted to);</li>
-     *   <li>{@code laser}: attentive, a box of the attention parameters' laser ray count (180), in
-     *       metres, {@code [0, R]} with R the body's {@link LaserScanner#getLaserRange()} (10 m);
-     *       non-attentive, {@link Space.Absent} (the observation holds null);</li>
-     *   <li>{@code salience}: attentive, a box of the range sensor count, {@code L = C ⊙ M}. Its
-     *       bounds are derived for the thesis's pathway (the feature maps F1, F2 ∈ [0, 1] only, no
-     *       top-down map, SPEC §5's {@link ExponentialInhibitionOfReturn}): C lies in
-     *       {@code [Σ min(0, w), Σ max(0, w)]} over the spec's feature weights, and M in
-     *       {@code [1 + Σ min(0, δ(kP)), 1 + Σ max(0, δ(kP))]}, δ the course's amplitude at k
-     *       cycles of P ms after a firing (at most one winner fires per cycle); the box is the
-     *       products' hull (SPEC defaults, weights 1 and 1: about [−15.5, 17.3]; the values seen lie far inside it).
-     *       Any other pathway (a sense's own feature map, a top-down map, another inhibition of
-     *       return) is unbounded, {@code (−∞, ∞)}. Weights rewritten in the memory
-     *       {@value AttentionPathway#FEATURE_WEIGHTS} while the mind runs are not covered.
-     *       Non-attentive: absent;</li>
-     *   <li>{@code winner}: attentive, {@code −1 … n − 1} (n the range sensor count; −1 when no
-     *       value of L is positive); non-attentive, the one value −1;</li>
-     *   <li>{@code state}: {@code 0 … stateCount() − 1}.</li>
-     * </ul>
+     * sonar {@code [0, R]} m (R the body's {@link SonarArray#getSonarRange()}), laser
+     * {@code [0, R]} m ({@link LaserScanner#getLaserRange()}; absent without attention), each
+     * further sense's declared space, the salience map (bounded for the thesis's pathway by the
+     * feature weights and SPEC §5's {@link ExponentialInhibitionOfReturn}, unbounded beyond it;
+     * absent without attention), the winner {@code −1 … n − 1}, the state
+     * {@code 0 … stateCount() − 1}. The derivation of each bound is in {@code EnvironmentSpaces}.
      *
      * @return the observation space
      */
@@ -696,131 +584,9 @@ public final class Environment implements Env {
         return v;
     }
 
-    private static ActionSpace actionSpace(ActionSet set) {
-        List<String> names = new ArrayList<>();
-        StringBuilder meaning = new StringBuilder("the index of the action to carry out:");
-        for (int i = 0; i < set.size(); i++) {
-            Action a = set.get(i);
-            names.add(a.name());
-            meaning.append(i == 0 ? " " : ", ").append(i).append(' ').append(a.name())
-                    .append(" (").append(a.motion()).append(')');
-        }
-        return new ActionSpace(new Space.Discrete("action", 0, set.size(), meaning.toString()), names);
-    }
-
-    private static ObservationSpace observationSpace(MindWiring.Assembly b, MindWiring.Wiring w) {
-        AgentSpec spec = b.spec();
-        int n = w.senses().sonarBearings().length;
-        double sonarRange = ((SonarArray) b.body()).getSonarRange();
-        Space.Box sonar = new Space.Box("sonar", List.of(n), 0.0, sonarRange,
-                "the range readings in metres, index 0 the first bearing (the Pioneer: +90°, leftmost), up to the"
-                        + " range " + sonarRange + " m");
-        Space.Discrete state = new Space.Discrete("state", 0, w.encoder().stateCount(),
-                "the discretised state of the spec's encoder, the row a tabular learner uses");
-        AttentionPathway a = w.senses().attention();
-        if (a == null) {
-            String why = "a non-attentive agent has no ";
-            return fields(sonar, new Space.Absent("laser", why + "laser sense: null"), b, w,
-                    new Space.Absent("salience", why + "salience map: null"),
-                    new Space.Discrete("winner", -1, 1, why + "attention: always -1"), state);
-        }
-        int rays = spec.attention().features().laserCount();
-        double laserRange = ((LaserScanner) b.body()).getLaserRange();
-        Space.Box laser = new Space.Box("laser", List.of(rays), 0.0, laserRange,
-                "the laser readings in metres, index 0 leftmost, up to the range " + laserRange + " m");
-        double[] bounds = salienceBounds(b, w);
-        Space.Box salience = new Space.Box("salience", List.of(n), bounds[0], bounds[1],
-                "the salience map L = C ⊙ M, one value per range sensor"
-                        + (Double.isFinite(bounds[0]) ? ": the thesis's pathway, bounded by the feature weights and the"
-                                + " inhibition of return" : ": unbounded, the pathway has maps or an inhibition of"
-                                        + " return beyond the thesis's"));
-        Space.Discrete winner = new Space.Discrete("winner", -1, n + 1,
-                "the index of the range sensor whose direction attention chose (argmax of L), -1 when no value"
-                        + " of L is positive");
-        return fields(sonar, laser, b, w, salience, winner, state);
-    }
-
-    /** The fields in order: sonar, laser, every further sense that declares a space, salience, winner, state. */
-    private static ObservationSpace fields(Space.Box sonar, Space laser, MindWiring.Assembly b, MindWiring.Wiring w,
-            Space salience, Space.Discrete winner, Space.Discrete state) {
-        List<Space> fields = new ArrayList<>(List.of(sonar, laser));
-        fields.addAll(senseSpaces(b, w).values());
-        fields.addAll(List.of(salience, winner, state));
-        return new ObservationSpace(fields);
-    }
-
-    /** The spaces the senses beyond sonar and laser declare, by sense name, in the spec's order. */
-    private static Map<String, Space> senseSpaces(MindWiring.Assembly b, MindWiring.Wiring w) {
-        Map<String, Space> out = new LinkedHashMap<>();
-        for (Sense.Installed i : w.senses().installed().values()) {
-            String name = i.sense().name();
-            if (THESIS_FIELDS.contains(name)) {
-                continue;
-            }
-            Space space = i.sense().observationSpace(b.body());
-            if (space == null) {
-                continue;
-            }
-            if (!space.name().equals(name) || space instanceof Space.Absent) {
-                throw new IllegalArgumentException("the sense " + name + " declares the observation space " + space
-                        + ": it must be a box or discrete space named " + name);
-            }
-            out.put(name, space);
-        }
-        return out;
-    }
-
-    /** {low, high} of L for the thesis's pathway, or (−∞, ∞) when it is not derivable. */
-    static double[] salienceBounds(MindWiring.Assembly b, MindWiring.Wiring w) {
-        double[] none = {Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY};
-        AgentSpec spec = b.spec();
-        InhibitionOfReturn ior = b.ior();
-        boolean extraMaps = w.senses().installed().values().stream().anyMatch(i -> i.featureMap() != null);
-        if (spec.attention().topDown().enabled() || extraMaps
-                || !(ior == null || ior instanceof ExponentialInhibitionOfReturn)) {
-            return none;
-        }
-        ExponentialInhibitionOfReturn course = ior == null
-                ? new ExponentialInhibitionOfReturn(spec.attention().ior()) : (ExponentialInhibitionOfReturn) ior;
-        double cLow = 0;
-        double cHigh = 0;
-        for (double weight : spec.attention().featureWeights()) {
-            cLow += Math.min(0, weight);
-            cHigh += Math.max(0, weight);
-        }
-        long period = MindWiring.cyclePeriodMs(b.body()); // the mind steps the body's period
-        double mLow = 1;
-        double mHigh = 1;
-        for (long elapsed = 0; elapsed <= course.getParameters().courseMs(); elapsed += period) {
-            double d = course.amplitude(elapsed);
-            mLow += Math.min(0, d);
-            mHigh += Math.max(0, d);
-        }
-        double[] p = {cLow * mLow, cLow * mHigh, cHigh * mLow, cHigh * mHigh};
-        double low = Math.min(Math.min(p[0], p[1]), Math.min(p[2], p[3]));
-        double high = Math.max(Math.max(p[0], p[1]), Math.max(p[2], p[3]));
-        return new double[] {low, high};
-    }
 
     private Observation observe() {
-        AttentionPathway a = w.senses().attention();
-        double[] sonar = (double[]) w.senses().sonar().getI();
-        double[] laser = a == null ? null : (double[]) a.getLaserMemory().getI();
-        TimedMap salience = a == null ? null : a.salience();
-        if (observedSenses.isEmpty()) {
-            return new Observation(sonar, laser, salience == null ? null : salience.toArray(),
-                    a == null ? -1 : a.winner(), (Integer) w.state().getI());
-        }
-        Map<String, Object> m = new LinkedHashMap<>();
-        m.put("sonar", sonar);
-        m.put("laser", laser);
-        for (Sense.Installed i : observedSenses) {
-            m.put(i.sense().name(), i.sense().observe(i.reading().getI()));
-        }
-        m.put("salience", salience == null ? null : salience.toArray());
-        m.put("winner", a == null ? -1 : a.winner());
-        m.put("state", (Integer) w.state().getI());
-        return Observation.of(m);
+        return EnvironmentSpaces.observe(w, observedSenses);
     }
 
     private Info info() {

@@ -5,19 +5,10 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
-import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.SplittableRandom;
-import java.util.concurrent.Callable;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
-import java.util.concurrent.ThreadFactory;
-import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntFunction;
 
 /**
@@ -36,28 +27,13 @@ import java.util.function.IntFunction;
  *       ({@link #seeds}). {@link #reset()} calls every environment's seedless
  *       {@link Environment#reset()}, which continues that environment's own generator.</li>
  *   <li><b>Auto-reset</b> ({@link AutoReset}, Gymnasium's {@code AutoresetMode}, declared in
- *       {@link #metadata()} under {@code autoreset_mode}): what a step does to environment i when
- *       the step before it, or this one, ended i's episode (terminated or truncated).
- *       <ul>
- *         <li>{@link AutoReset#SAME_STEP} (the default of {@link #of(int, int, IntFunction)}): the
- *             same {@code step} call resets it with its seedless {@link Env#reset()} (the next seed
- *             of its generator). Then {@code observations().get(i)} and {@code infos().get(i)} are the
- *             new episode's first observation and information, the reward, terminated and truncated
- *             are those of the step that ended the episode, and that step's own observation and
- *             information are {@code finalObservations().get(i)} and {@code finalInfos().get(i)}
- *             (null for an environment whose episode goes on).</li>
- *         <li>{@link AutoReset#NEXT_STEP} (Gymnasium 1.x's default): the step that ends the episode
- *             returns its own observation, reward, terminated or truncated and information; the
- *             next {@code step} call ignores i's action, resets i with its seedless reset and
- *             returns the first observation and information, reward 0, terminated and truncated
- *             false. No final observations.</li>
- *         <li>{@link AutoReset#DISABLED}: nothing is reset; stepping an environment whose episode
- *             ended throws until it is reset, e.g. by {@link #reset(boolean[])} with a mask of
- *             the ended ones (Gymnasium's {@code reset_mask}).</li>
- *       </ul></li>
- *   <li><b>Batched arrays.</b> {@link #stepInto(int[], Batch)} and {@link #resetInto} write every
+ *       {@link #metadata()} under {@code autoreset_mode}): what a step does to an environment
+ *       whose episode ended: {@link AutoReset#SAME_STEP} (the default), {@link AutoReset#NEXT_STEP}
+ *       (Gymnasium 1.x's default) or {@link AutoReset#DISABLED} ({@link #reset(boolean[])} with a
+ *       mask then resets the ended ones); the enum says what each returns.</li>
+ *   <li><b>Batched arrays.</b> {@link #stepInto(int[], VectorBatch)} and {@link #resetInto} write every
  *       environment's flattened observation ({@link ObservationSpace#flat()}'s layout), reward,
- *       terminated and truncated into the arrays of a {@link Batch} the caller keeps and reuses:
+ *       terminated and truncated into the arrays of a {@link VectorBatch} the caller keeps and reuses:
  *       no result objects per step.</li>
  *   <li><b>Determinism.</b> Each environment is stepped by exactly one thread at a time and
  *       touches only its own mind and body, so the results are bit-identical whatever the number
@@ -170,93 +146,13 @@ public final class VectorEnvironment implements AutoCloseable {
         }
     }
 
-    /**
-     * What a step does to an environment whose episode ended (Gymnasium's {@code AutoresetMode}).
-     */
-    public enum AutoReset {
-        /** Reset at the next step, whose action is ignored: reward 0, not terminated or truncated. */
-        NEXT_STEP,
-        /** Reset in the step that ended the episode; its own observation is the final one. */
-        SAME_STEP,
-        /** No reset: the caller resets ({@link #reset(boolean[])}). */
-        DISABLED;
-
-        /** The mode of {@link #of(int, int, IntFunction)} and {@link #of(int, IntFunction)}. */
-        public static final AutoReset DEFAULT = SAME_STEP;
-        /** Gymnasium 1.x's default. */
-        public static final AutoReset GYMNASIUM_DEFAULT = NEXT_STEP;
-    }
-
-    /**
-     * Arrays a caller keeps and {@link #stepInto}/{@link #resetInto} overwrite: row i for
-     * environment i. The accessors return the arrays themselves (no copies), so that a learner reads
-     * them in place.
-     */
-    public static final class Batch {
-        private final double[][] observations;
-        private final double[][] finalObservations;
-        private final double[] rewards;
-        private final boolean[] terminated;
-        private final boolean[] truncated;
-        private final boolean[] hasFinal;
-
-        /**
-         * @param size    how many environments
-         * @param obsSize the length of a flattened observation
-         */
-        public Batch(int size, int obsSize) {
-            observations = new double[size][obsSize];
-            finalObservations = new double[size][obsSize];
-            rewards = new double[size];
-            terminated = new boolean[size];
-            truncated = new boolean[size];
-            hasFinal = new boolean[size];
-        }
-
-        /** @return each environment's flattened observation (after a same-step reset, the next episode's first) */
-        public double[][] observations() {
-            return observations;
-        }
-
-        /** @return same-step mode: row i the ending step's flattened observation where {@link #hasFinal()} */
-        public double[][] finalObservations() {
-            return finalObservations;
-        }
-
-        /** @return the step's rewards */
-        public double[] rewards() {
-            return rewards;
-        }
-
-        /** @return whether the step ended the episode in a collision */
-        public boolean[] terminated() {
-            return terminated;
-        }
-
-        /** @return whether the step reached the action limit */
-        public boolean[] truncated() {
-            return truncated;
-        }
-
-        /** @return whether row i of {@link #finalObservations()} was written by the last step */
-        public boolean[] hasFinal() {
-            return hasFinal;
-        }
-
-        /** @return how many environments */
-        public int size() {
-            return rewards.length;
-        }
-    }
-
     private final List<Env> environments;
     private final int threads;
     private final AutoReset autoReset;
     private final boolean[] ended;
     private final Environment.Observation[] lastObs;
     private final Environment.Info[] lastInfo;
-    private final ExecutorService pool;
-    private final int[][] chunks;
+    private final ChunkPool pool;
     private boolean ready;
     private boolean failed;
     private boolean closed;
@@ -269,20 +165,7 @@ public final class VectorEnvironment implements AutoCloseable {
         this.ended = new boolean[n];
         this.lastObs = new Environment.Observation[n];
         this.lastInfo = new Environment.Info[n];
-        int tasks = Math.min(threads, n);
-        this.chunks = new int[tasks][];
-        for (int t = 0; t < tasks; t++) {
-            int from = t * n / tasks;
-            int to = (t + 1) * n / tasks;
-            chunks[t] = new int[] {from, to};
-        }
-        AtomicInteger count = new AtomicInteger();
-        ThreadFactory daemons = r -> {
-            Thread th = new Thread(r, "conaim-vector-env-" + count.getAndIncrement());
-            th.setDaemon(true);
-            return th;
-        };
-        this.pool = Executors.newFixedThreadPool(threads, daemons);
+        this.pool = new ChunkPool(threads, n);
     }
 
     /**
@@ -330,61 +213,8 @@ public final class VectorEnvironment implements AutoCloseable {
         }
         Objects.requireNonNull(autoReset, "autoReset");
         Objects.requireNonNull(factory, "factory");
-        List<Env> envs = new ArrayList<>(count);
-        Map<Object, Integer> seen = new IdentityHashMap<>();
-        Env current = null;
-        try {
-            for (int i = 0; i < count; i++) {
-                current = null;
-                Env e = factory.apply(i);
-                if (e == null) {
-                    throw new IllegalArgumentException("the factory returned null for environment " + i);
-                }
-                if (e.isClosed()) {
-                    throw new IllegalArgumentException("the factory returned a closed environment for environment " + i);
-                }
-                Integer same = seen.put(e, i);
-                if (same != null) {
-                    throw new IllegalArgumentException("the factory returned one environment for " + same + " and " + i);
-                }
-                current = e;
-                Integer shared = seen.put(e.unwrapped().body(), i);
-                if (shared != null) {
-                    throw new IllegalArgumentException("environments " + shared + " and " + i + " share one body: each"
-                            + " environment needs its own");
-                }
-                if (i > 0) {
-                    Env first = envs.get(0);
-                    if (!e.actionSpace().equals(first.actionSpace())) {
-                        throw new IllegalArgumentException("environment " + i + "'s actions " + e.actionSpace().names()
-                                + " differ from environment 0's " + first.actionSpace().names());
-                    }
-                    if (!e.observationSpace().equals(first.observationSpace())) {
-                        throw new IllegalArgumentException("environment " + i + "'s observation space "
-                                + e.observationSpace() + " differs from environment 0's " + first.observationSpace());
-                    }
-                }
-                envs.add(e);
-                current = null;
-            }
-        } catch (RuntimeException | Error failure) {
-            if (current != null) {
-                closeQuietly(current, failure);
-            }
-            for (Env e : envs) {
-                closeQuietly(e, failure);
-            }
-            throw failure;
-        }
+        List<Env> envs = VectorBuild.build(count, factory);
         return new VectorEnvironment(List.copyOf(envs), threads, autoReset);
-    }
-
-    private static void closeQuietly(Env e, Throwable failure) {
-        try {
-            e.close();
-        } catch (RuntimeException closing) {
-            failure.addSuppressed(closing);
-        }
     }
 
     /** @return {@code min(count, availableProcessors)}, the default pool size */
@@ -433,9 +263,9 @@ public final class VectorEnvironment implements AutoCloseable {
         return Collections.unmodifiableMap(m);
     }
 
-    /** @return a new {@link Batch} of this vector's size and flattened observation length */
-    public Batch newBatch() {
-        return new Batch(size(), observationSpace().flat().size());
+    /** @return a new {@link VectorBatch} of this vector's size and flattened observation length */
+    public VectorBatch newBatch() {
+        return new VectorBatch(size(), observationSpace().flat().size());
     }
 
     /** @return every environment's action space (they are equal) */
@@ -529,7 +359,7 @@ public final class VectorEnvironment implements AutoCloseable {
     private Reset reset(boolean[] mask, IntFunction<Environment.Reset> how) {
         failed = false;
         ready = false;
-        run(i -> {
+        pool.run(i -> {
             if (mask[i]) {
                 Environment.Reset r = how.apply(i);
                 lastObs[i] = r.observation();
@@ -551,7 +381,7 @@ public final class VectorEnvironment implements AutoCloseable {
      * @throws IllegalArgumentException if the batch's size or observation length differ
      * @throws IllegalStateException    after {@link #close()}
      */
-    public synchronized void resetInto(long seed, Batch batch) {
+    public synchronized void resetInto(long seed, VectorBatch batch) {
         requireBatch(batch);
         reset(seed);
         ObservationSpace space = observationSpace();
@@ -564,7 +394,7 @@ public final class VectorEnvironment implements AutoCloseable {
         }
     }
 
-    private void requireBatch(Batch batch) {
+    private void requireBatch(VectorBatch batch) {
         Objects.requireNonNull(batch, "batch");
         int flat = observationSpace().flat().size();
         if (batch.size() != size() || batch.observations[0].length != flat) {
@@ -595,7 +425,7 @@ public final class VectorEnvironment implements AutoCloseable {
         boolean[] terminated = new boolean[n];
         boolean[] truncated = new boolean[n];
         failed = true;
-        run(i -> {
+        pool.run(i -> {
             Environment.StepResult r = stepOne(i, a[i]);
             rewards[i] = r.reward();
             terminated[i] = r.terminated();
@@ -614,19 +444,19 @@ public final class VectorEnvironment implements AutoCloseable {
      * Steps as {@link #step(int[])} does and writes the outcome into {@code batch}'s arrays, row i
      * for environment i: the flattened observation, reward, terminated, truncated and, in
      * {@link AutoReset#SAME_STEP} mode, the ending step's flattened observation where
-     * {@link Batch#hasFinal()}. The same calls give the same numbers as {@link #step(int[])}.
+     * {@link VectorBatch#hasFinal()}. The same calls give the same numbers as {@link #step(int[])}.
      *
      * @param actions one action index per environment
      * @param batch   the arrays to overwrite, of this vector's size
      * @throws IllegalArgumentException as {@link #step(int[])}, or if the batch does not fit
      * @throws IllegalStateException    as {@link #step(int[])}
      */
-    public synchronized void stepInto(int[] actions, Batch batch) {
+    public synchronized void stepInto(int[] actions, VectorBatch batch) {
         requireBatch(batch);
         int[] a = checkStep(actions);
         ObservationSpace space = observationSpace();
         failed = true;
-        run(i -> {
+        pool.run(i -> {
             Environment.StepResult r = stepOne(i, a[i]);
             batch.rewards[i] = r.reward();
             batch.terminated[i] = r.terminated();
@@ -735,11 +565,7 @@ public final class VectorEnvironment implements AutoCloseable {
         for (Env e : environments) {
             e.close();
         }
-        try { // no task runs between calls: the idle threads end at once
-            pool.awaitTermination(1, TimeUnit.SECONDS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
+        pool.awaitTermination();
     }
 
     /** @return whether the pool's threads have all ended (after {@link #close()}) */
@@ -752,51 +578,9 @@ public final class VectorEnvironment implements AutoCloseable {
         return closed;
     }
 
-    /** Runs {@code work} for every index, chunk by chunk on the pool, and rethrows the lowest index's failure. */
-    private void run(IndexWork work) {
-        List<Callable<Void>> tasks = new ArrayList<>(chunks.length);
-        for (int[] c : chunks) {
-            tasks.add(() -> {
-                for (int i = c[0]; i < c[1]; i++) {
-                    work.run(i);
-                }
-                return null;
-            });
-        }
-        List<Future<Void>> done;
-        try {
-            done = pool.invokeAll(tasks);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted while the environments stepped", e);
-        }
-        for (Future<Void> f : done) {
-            try {
-                f.get();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new IllegalStateException("interrupted while the environments stepped", e);
-            } catch (ExecutionException e) {
-                Throwable cause = e.getCause();
-                if (cause instanceof RuntimeException r) {
-                    throw r;
-                }
-                if (cause instanceof Error err) {
-                    throw err;
-                }
-                throw new IllegalStateException("an environment failed", cause);
-            }
-        }
-    }
-
     private void requireNotClosed(String what) {
         if (closed) {
             throw new IllegalStateException("cannot " + what + ": the vector environment is closed");
         }
-    }
-
-    @FunctionalInterface
-    private interface IndexWork {
-        void run(int i);
     }
 }

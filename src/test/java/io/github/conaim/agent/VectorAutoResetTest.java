@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.conaim.agent.VectorEnvironment.AutoReset;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sim.SimOutsideCommunication;
@@ -135,7 +134,7 @@ class VectorAutoResetTest {
     private static List<String> run(AutoReset mode, int threads, boolean batched) {
         List<String> out = new ArrayList<>();
         try (VectorEnvironment v = VectorEnvironment.of(4, threads, mode, i -> exp02(12))) {
-            VectorEnvironment.Batch b = v.newBatch();
+            VectorBatch b = v.newBatch();
             if (batched) {
                 v.resetInto(11, b);
             } else {
@@ -231,8 +230,8 @@ class VectorAutoResetTest {
     @Test
     void theBatchRefusesAnotherShape() {
         try (VectorEnvironment v = twoStanding(AutoReset.SAME_STEP)) {
-            assertThrows(IllegalArgumentException.class, () -> v.resetInto(1, new VectorEnvironment.Batch(3, 5)));
-            VectorEnvironment.Batch b = v.newBatch();
+            assertThrows(IllegalArgumentException.class, () -> v.resetInto(1, new VectorBatch(3, 5)));
+            VectorBatch b = v.newBatch();
             v.resetInto(1, b);
             assertArrayEquals(v.observationSpace().flatten(exp02(2).reset(VectorEnvironment.seeds(1, 2)[0])
                     .observation()), b.observations()[0]);

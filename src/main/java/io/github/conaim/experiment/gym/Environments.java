@@ -1,5 +1,6 @@
 package io.github.conaim.experiment.gym;
 
+import io.github.conaim.agent.AutoReset;
 import io.github.conaim.agent.EnvSpec;
 import io.github.conaim.agent.Environment;
 import io.github.conaim.agent.LearningAgent;
@@ -205,10 +206,26 @@ public final class Environments {
      * @throws IllegalArgumentException listing the known ids if {@code id} is not one
      */
     public VectorEnvironment vector(String id, Profile profile, int n, int threads) {
+        return vector(id, profile, n, threads, AutoReset.DEFAULT);
+    }
+
+    /**
+     * As {@link #vector(String, Profile, int, int)}, with an auto-reset mode.
+     *
+     * @param id        a configuration's id
+     * @param profile   the parameter profile
+     * @param n         how many, at least 1
+     * @param threads   the pool's size, at least 1
+     * @param autoReset what a step does to an environment whose episode ended
+     * @return the vector environment, to reset before stepping
+     * @throws IllegalArgumentException listing the known ids if {@code id} is not one
+     */
+    public VectorEnvironment vector(String id, Profile profile, int n, int threads,
+            AutoReset autoReset) {
         Configuration c = configuration(id);
         ExperimentConfig params = Objects.requireNonNull(profile, "profile").config();
         Scene scene = params.protocol().runScene(c.experiment().loadScene());
         EnvSpec spec = spec(c, profile, params, scene);
-        return VectorEnvironment.of(n, threads, i -> build(c, params, scene, spec));
+        return VectorEnvironment.of(n, threads, autoReset, i -> build(c, params, scene, spec));
     }
 }
