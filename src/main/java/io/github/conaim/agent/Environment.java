@@ -3,7 +3,6 @@ package io.github.conaim.agent;
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
 import io.github.conaim.attention.pioneer.AttentionPathway;
 import io.github.conaim.core.Mind;
-import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.EpisodeListener;
@@ -16,7 +15,6 @@ import io.github.conaim.robot.SonarArray;
 import io.github.conaim.robot.WorldView;
 import io.github.conaim.sensory.TimedMap;
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Collections;
 import java.util.LinkedHashMap;
@@ -24,7 +22,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.SplittableRandom;
-import javax.imageio.ImageIO;
 
 /**
  * A Gym-style environment for a learner of one's own: the agent's mind (senses, attention
@@ -136,11 +133,6 @@ public final class Environment implements Env {
             return fields.names();
         }
 
-        /** @return whether it holds field {@code name} */
-        public boolean has(String name) {
-            return fields.has(name);
-        }
-
         /** @return field {@code name}'s value ({@code double[]}, a copy, or {@link Integer}), or null when it holds none */
         public Object get(String name) {
             return fields.get(name);
@@ -154,16 +146,6 @@ public final class Environment implements Env {
         /** @return discrete field {@code name}'s value, or null when it holds none or it is not discrete */
         public Integer discrete(String name) {
             return fields.discrete(name);
-        }
-
-        /** Copies box field {@code name} into {@code out} when it holds one (of length {@code n}). */
-        boolean copyInto(String name, double[] out, int offset, int n) {
-            return fields.copyInto(name, out, offset, n);
-        }
-
-        /** @return field name to value, in order (arrays copied) */
-        public Map<String, Object> asMap() {
-            return fields.asMap();
         }
 
         /**
@@ -275,6 +257,7 @@ public final class Environment implements Env {
     private final CycleDriver driver;
     private final EnvSpec envSpec;
     private final List<Sense.Installed> observedSenses;
+    private CycleDriver.End lastEnd = CycleDriver.End.NONE;
     private final ObservationSpace observationSpace;
     private final ActionSpace actionSpace;
     /** What {@link #random()}'s seed differs from the reset's seed by, so that the two generators differ. */
@@ -325,13 +308,10 @@ public final class Environment implements Env {
 
     /**
      * Starts an episode as {@link #reset(long)} does, with the next seed of the environment's
-     * generator: {@code seeds.nextLong()}, where {@code seeds} is the {@code SplittableRandom}
-     * the last {@code reset(s)} created, {@code new SplittableRandom(s)} (or
-     * {@code new SplittableRandom(}{@value #DEFAULT_SEED}{@code )} before any). So
-     * {@code reset(7); reset(); reset()} start with the seeds 7, {@code r.nextLong()} and then
-     * {@code r.nextLong()} again, where {@code r = new SplittableRandom(7)}: the same calls give
-     * the same episodes. {@link Info#seed()} tells the seed drawn; {@code reset(thatSeed)} replays
-     * the episode's start.
+     * generator: {@code seeds.nextLong()}, {@code seeds} the {@code new SplittableRandom(s)} of
+     * the last {@code reset(s)} (before any, of {@value #DEFAULT_SEED}). So {@code reset(7); reset()}
+     * start with the seeds 7 and {@code new SplittableRandom(7).nextLong()}: the same calls give the
+     * same episodes; {@link Info#seed()} tells the seed drawn, and {@code reset(thatSeed)} replays it.
      *
      * @return the first observation and its information
      * @throws IllegalStateException after {@link #close()}
@@ -371,6 +351,12 @@ public final class Environment implements Env {
      * @throws IllegalArgumentException if the action is not in the spec's set
      */
     public StepResult step(Action action) {
+        double r = advance(check(action));
+        return new StepResult(observe(), r, lastEnd == CycleDriver.End.TERMINATED,
+                lastEnd == CycleDriver.End.TRUNCATED, info());
+    }
+
+    private Action check(Action action) {
         Objects.requireNonNull(action, "action");
         requireNotClosed("step");
         if (!open) {
@@ -380,18 +366,37 @@ public final class Environment implements Env {
         if (spec.actions().indexOf(action) < 0) {
             throw new IllegalArgumentException("action " + action.name() + " is not one of " + spec.actions());
         }
+        return action;
+    }
+
+    /** The rest of the cycle and the next one's first part; the reward of the step. */
+    private double advance(Action action) {
         CycleDriver.End end = driver.complete(action, CycleDriver.Hooks.NONE);
-        boolean collided = end == CycleDriver.End.TERMINATED;
         driver.toDecision();
-        Observation o = observe();
-        double r = w.rewards().reward(new RewardFunction.Step(action, state, o.state(), collided));
+        int next = (Integer) w.state().getI();
+        double r = w.rewards().reward(new RewardFunction.Step(action, state, next, end == CycleDriver.End.TERMINATED));
         if (!Double.isFinite(r)) {
             throw new IllegalStateException("the reward function returned " + r);
         }
-        state = o.state();
-        boolean truncated = end == CycleDriver.End.TRUNCATED;
-        open = !collided && !truncated;
-        return new StepResult(o, r, collided, truncated, info());
+        state = next;
+        lastEnd = end;
+        open = !end.over();
+        return r;
+    }
+
+    /** {@link #step(int)} into {@code out} (flattened), no result objects; the reward, the end in {@link #lastEnd()}. */
+    double stepFlat(int index, double[] out) {
+        double r = advance(check(spec.actions().get(index)));
+        EnvironmentSpaces.flatten(w, observedSenses, observationSpace, out);
+        return r;
+    }
+
+    CycleDriver.End lastEnd() {
+        return lastEnd;
+    }
+
+    Reset current() { // the observation and information the mind and body hold now
+        return new Reset(observe(), info());
     }
 
     /**
@@ -497,14 +502,7 @@ public final class Environment implements Env {
      * @throws IllegalStateException         after {@link #close()}
      */
     public Path render(Path file) {
-        Objects.requireNonNull(file, "file");
-        BufferedImage image = render();
-        AtomicFiles.write(file, out -> {
-            if (!ImageIO.write(image, "png", out)) {
-                throw new IOException("no PNG writer available");
-            }
-        });
-        return file;
+        return EnvironmentSpaces.writePng(render(), Objects.requireNonNull(file, "file"));
     }
 
     /**

@@ -181,4 +181,56 @@ final class EnvironmentSpaces {
         m.put("state", (Integer) w.state().getI());
         return Environment.Observation.of(m);
     }
+
+    /**
+     * Writes the observation the mind's memories hold now into {@code out}, flattened as
+     * {@link ObservationSpace#flatten} would flatten {@link #observe}'s: sonar, laser, the observed
+     * senses, salience, winner, state (absent fields left out, a missing value as NaN).
+     */
+    static void flatten(MindWiring.Wiring w, List<Sense.Installed> observedSenses, ObservationSpace space, double[] out) {
+        AttentionPathway a = w.senses().attention();
+        int k = copy((double[]) w.senses().sonar().getI(), space.sonar().size(), out, 0);
+        if (a != null) {
+            k = copy((double[]) a.getLaserMemory().getI(), ((Space.Box) space.laser()).size(), out, k);
+        }
+        for (Sense.Installed i : observedSenses) {
+            Object v = i.sense().observe(i.reading().getI());
+            k = copy(v instanceof double[] d ? d : null, space.field(i.sense().name()).flatSize(), out, k);
+            if (v instanceof Integer n) {
+                out[k - 1] = n;
+            }
+        }
+        if (a != null) {
+            TimedMap salience = a.salience();
+            int n = ((Space.Box) space.salience()).size();
+            for (int j = 0; j < n; j++) {
+                out[k + j] = salience == null ? Double.NaN : salience.get(j);
+            }
+            k += n;
+        }
+        out[k++] = a == null ? -1 : a.winner();
+        out[k] = (Integer) w.state().getI();
+    }
+
+    private static int copy(double[] v, int n, double[] out, int k) {
+        if (v == null) {
+            java.util.Arrays.fill(out, k, k + n, Double.NaN);
+        } else {
+            if (v.length != n) {
+                throw new IllegalArgumentException("a reading has " + v.length + " values, its space " + n);
+            }
+            System.arraycopy(v, 0, out, k, n);
+        }
+        return k + n;
+    }
+
+    /** Writes {@code image} to {@code file} as PNG, atomically (a temporary file, then a rename). */
+    static java.nio.file.Path writePng(java.awt.image.BufferedImage image, java.nio.file.Path file) {
+        io.github.conaim.core.io.AtomicFiles.write(file, out -> {
+            if (!javax.imageio.ImageIO.write(image, "png", out)) {
+                throw new java.io.IOException("no PNG writer available");
+            }
+        });
+        return file;
+    }
 }

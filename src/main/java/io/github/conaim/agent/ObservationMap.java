@@ -52,10 +52,6 @@ final class ObservationMap {
         return List.copyOf(fields.keySet());
     }
 
-    boolean has(String name) {
-        return fields.containsKey(name);
-    }
-
     Object get(String name) {
         Object v = fields.get(name);
         return v instanceof double[] d ? d.clone() : v;
@@ -67,26 +63,6 @@ final class ObservationMap {
 
     Integer discrete(String name) {
         return fields.get(name) instanceof Integer i ? i : null;
-    }
-
-    boolean copyInto(String name, double[] out, int offset, int n) {
-        if (fields.get(name) instanceof double[] d) {
-            if (d.length != n) {
-                throw new IllegalArgumentException("observation field " + name + " has " + d.length
-                        + " values, its space " + n);
-            }
-            System.arraycopy(d, 0, out, offset, n);
-            return true;
-        }
-        return false;
-    }
-
-    Map<String, Object> asMap() {
-        Map<String, Object> m = new LinkedHashMap<>();
-        for (String k : fields.keySet()) {
-            m.put(k, get(k));
-        }
-        return m;
     }
 
     double[] flatten() {

@@ -176,8 +176,14 @@ public final class ObservationSpace {
                 out[k++] = v == null ? Double.NaN : v;
             } else if (!(s instanceof Space.Absent)) {
                 int n = s.flatSize();
-                if (!o.copyInto(s.name(), out, k, n)) {
+                double[] v = o.box(s.name());
+                if (v == null) {
                     Arrays.fill(out, k, k + n, Double.NaN);
+                } else if (v.length != n) {
+                    throw new IllegalArgumentException("observation field " + s.name() + " has " + v.length
+                            + " values, its space " + n);
+                } else {
+                    System.arraycopy(v, 0, out, k, n);
                 }
                 k += n;
             }

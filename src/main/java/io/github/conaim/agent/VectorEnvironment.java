@@ -149,9 +149,7 @@ public final class VectorEnvironment implements AutoCloseable {
     private final List<Env> environments;
     private final int threads;
     private final AutoReset autoReset;
-    private final boolean[] ended;
-    private final Environment.Observation[] lastObs;
-    private final Environment.Info[] lastInfo;
+    private final VectorSlots slots;
     private final ChunkPool pool;
     private boolean ready;
     private boolean failed;
@@ -162,9 +160,7 @@ public final class VectorEnvironment implements AutoCloseable {
         this.threads = threads;
         this.autoReset = autoReset;
         int n = environments.size();
-        this.ended = new boolean[n];
-        this.lastObs = new Environment.Observation[n];
-        this.lastInfo = new Environment.Info[n];
+        this.slots = new VectorSlots(environments, autoReset);
         this.pool = new ChunkPool(threads, n);
     }
 
@@ -361,14 +357,11 @@ public final class VectorEnvironment implements AutoCloseable {
         ready = false;
         pool.run(i -> {
             if (mask[i]) {
-                Environment.Reset r = how.apply(i);
-                lastObs[i] = r.observation();
-                lastInfo[i] = r.info();
-                ended[i] = false;
+                slots.started(i, how.apply(i));
             }
         });
         ready = true;
-        return new Reset(Arrays.asList(lastObs.clone()), Arrays.asList(lastInfo.clone()));
+        return new Reset(slots.observations(), slots.infos());
     }
 
     /**
@@ -385,8 +378,9 @@ public final class VectorEnvironment implements AutoCloseable {
         requireBatch(batch);
         reset(seed);
         ObservationSpace space = observationSpace();
+        List<Environment.Observation> first = slots.observations();
         for (int i = 0; i < size(); i++) {
-            space.flatten(lastObs[i], batch.observations[i], 0);
+            space.flatten(first.get(i), batch.observations[i], 0);
             batch.rewards[i] = 0;
             batch.terminated[i] = false;
             batch.truncated[i] = false;
@@ -426,7 +420,7 @@ public final class VectorEnvironment implements AutoCloseable {
         boolean[] truncated = new boolean[n];
         failed = true;
         pool.run(i -> {
-            Environment.StepResult r = stepOne(i, a[i]);
+            Environment.StepResult r = slots.step(i, a[i]);
             rewards[i] = r.reward();
             terminated[i] = r.terminated();
             truncated[i] = r.truncated();
@@ -436,8 +430,8 @@ public final class VectorEnvironment implements AutoCloseable {
             }
         });
         failed = false;
-        return new StepResult(Arrays.asList(lastObs.clone()), rewards, terminated, truncated,
-                Arrays.asList(lastInfo.clone()), Arrays.asList(finalObs), Arrays.asList(finalInfos));
+        return new StepResult(slots.observations(), rewards, terminated, truncated, slots.infos(),
+                Arrays.asList(finalObs), Arrays.asList(finalInfos));
     }
 
     /**
@@ -456,18 +450,7 @@ public final class VectorEnvironment implements AutoCloseable {
         int[] a = checkStep(actions);
         ObservationSpace space = observationSpace();
         failed = true;
-        pool.run(i -> {
-            Environment.StepResult r = stepOne(i, a[i]);
-            batch.rewards[i] = r.reward();
-            batch.terminated[i] = r.terminated();
-            batch.truncated[i] = r.truncated();
-            boolean fin = r.done() && autoReset == AutoReset.SAME_STEP;
-            batch.hasFinal[i] = fin;
-            if (fin) {
-                space.flatten(r.observation(), batch.finalObservations[i], 0);
-            }
-            space.flatten(lastObs[i], batch.observations[i], 0);
-        });
+        pool.run(i -> slots.stepInto(i, a[i], space, batch));
         failed = false;
     }
 
@@ -495,41 +478,13 @@ public final class VectorEnvironment implements AutoCloseable {
         }
         if (autoReset == AutoReset.DISABLED) {
             for (int i = 0; i < n; i++) {
-                if (ended[i]) {
+                if (slots.ended(i)) {
                     throw new IllegalStateException("environment " + i + "'s episode is over and auto-reset is"
                             + " disabled: reset it first, e.g. reset(mask)");
                 }
             }
         }
         return actions.clone();
-    }
-
-    /**
-     * One environment's part of a step, on a pool thread: its step, or its next-step reset, and its
-     * same-step reset; updates its last observation and information.
-     *
-     * @return the step's own result (a next-step reset's: reward 0, nothing ended)
-     */
-    private Environment.StepResult stepOne(int i, int action) {
-        Env e = environments.get(i);
-        if (ended[i] && autoReset == AutoReset.NEXT_STEP) {
-            Environment.Reset next = e.reset();
-            lastObs[i] = next.observation();
-            lastInfo[i] = next.info();
-            ended[i] = false;
-            return new Environment.StepResult(next.observation(), 0.0, false, false, next.info());
-        }
-        Environment.StepResult r = e.step(action);
-        if (r.done() && autoReset == AutoReset.SAME_STEP) {
-            Environment.Reset next = e.reset();
-            lastObs[i] = next.observation();
-            lastInfo[i] = next.info();
-        } else {
-            lastObs[i] = r.observation();
-            lastInfo[i] = r.info();
-            ended[i] = r.done();
-        }
-        return r;
     }
 
     /**

@@ -132,8 +132,13 @@ class VectorAutoResetTest {
 
     /** 50 random steps of 4 environments with truncations (and collisions), as numbers, in one mode. */
     private static List<String> run(AutoReset mode, int threads, boolean batched) {
+        return run(mode, threads, batched, false);
+    }
+
+    private static List<String> run(AutoReset mode, int threads, boolean batched, boolean wrapped) {
         List<String> out = new ArrayList<>();
-        try (VectorEnvironment v = VectorEnvironment.of(4, threads, mode, i -> exp02(12))) {
+        try (VectorEnvironment v = VectorEnvironment.of(4, threads, mode,
+                i -> wrapped ? new TimeLimit(exp02(12), 1000) : exp02(12))) {
             VectorBatch b = v.newBatch();
             if (batched) {
                 v.resetInto(11, b);
@@ -194,8 +199,9 @@ class VectorAutoResetTest {
             assertTrue(all.contains("true"), mode + ": some episodes ended");
             assertEquals(one, run(mode, 2, false), mode + " on 2 threads");
             assertEquals(one, run(mode, 4, false), mode + " on 4 threads");
-            if (mode != AutoReset.DISABLED) {
-                assertEquals(one, run(mode, 2, true), mode + ": stepInto writes what step returns");
+            assertEquals(one, run(mode, 2, true), mode + ": stepInto writes what step returns");
+            if (mode != AutoReset.SAME_STEP) {
+                assertEquals(one, run(mode, 1, true, true), mode + ": stepInto through a wrapper, too");
             }
         }
     }
