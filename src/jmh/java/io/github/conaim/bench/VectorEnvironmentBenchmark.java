@@ -49,6 +49,7 @@ public class VectorEnvironmentBenchmark {
     public int threads;
 
     private VectorEnvironment vector;
+    private io.github.conaim.agent.VectorBatch batch;
     private SplittableRandom random;
     private int[] actions;
 
@@ -59,6 +60,7 @@ public class VectorEnvironmentBenchmark {
         vector = VectorEnvironment.of(ENVIRONMENTS, threads,
                 i -> LearningAgent.builder(spec, SimOutsideCommunication.of(scene)).buildEnvironment(700));
         vector.reset(1);
+        batch = vector.newBatch();
         random = new SplittableRandom(1);
         actions = new int[ENVIRONMENTS];
     }
@@ -75,5 +77,16 @@ public class VectorEnvironmentBenchmark {
             actions[i] = random.nextInt(3);
         }
         return vector.step(actions).reward(0);
+    }
+
+    /** The same steps written into a batch the caller keeps ({@code VectorEnvironment.stepInto}). */
+    @Benchmark
+    @OperationsPerInvocation(ENVIRONMENTS)
+    public double stepInto() {
+        for (int i = 0; i < ENVIRONMENTS; i++) {
+            actions[i] = random.nextInt(3);
+        }
+        vector.stepInto(actions, batch);
+        return batch.rewards()[0];
     }
 }

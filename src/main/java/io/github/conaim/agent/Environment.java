@@ -194,7 +194,7 @@ public final class Environment implements Env {
 
         /** Copies the extra entries. */
         public Info {
-            extra = Collections.unmodifiableMap(new LinkedHashMap<>(extra));
+            extra = extra.isEmpty() ? Map.of() : Collections.unmodifiableMap(new LinkedHashMap<>(extra));
         }
 
         /** An environment's own information, with no extra entry. */

@@ -1,78 +1,100 @@
 package io.github.conaim.agent;
 
 import java.util.Arrays;
-import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 
-/** The fields of an {@link Environment.Observation}: name to {@code double[]} or {@link Integer}, in order, immutable. */
+/**
+ * The fields of an {@link Environment.Observation}: names and values ({@code double[]} or
+ * {@link Integer}) in order, immutable. Two arrays rather than a map: an observation has a handful
+ * of fields, and one is made per step.
+ */
 final class ObservationMap {
 
-    private final Map<String, Object> fields;
+    private static final String[] THESIS = {"sonar", "laser", "salience", "winner", "state"};
+    private static final String[] NON_ATTENTIVE = {"sonar", "winner", "state"};
 
-    private ObservationMap(Map<String, Object> fields) {
-        this.fields = Collections.unmodifiableMap(fields);
+    private final String[] names;
+    private final Object[] values;
+
+    private ObservationMap(String[] names, Object[] values) {
+        this.names = names;
+        this.values = values;
     }
 
     static ObservationMap thesis(double[] sonar, double[] laser, double[] salience, int winner, int state) {
+        if (sonar != null && laser != null && salience != null) {
+            return new ObservationMap(THESIS, new Object[] {sonar.clone(), laser.clone(), salience.clone(), winner, state});
+        }
+        if (sonar != null && laser == null && salience == null) {
+            return new ObservationMap(NON_ATTENTIVE, new Object[] {sonar.clone(), winner, state});
+        }
         Map<String, Object> m = new LinkedHashMap<>();
-        putCopy(m, "sonar", sonar);
-        putCopy(m, "laser", laser);
-        putCopy(m, "salience", salience);
+        m.put("sonar", sonar);
+        m.put("laser", laser);
+        m.put("salience", salience);
         m.put("winner", winner);
         m.put("state", state);
-        return new ObservationMap(m);
-    }
-
-    private static void putCopy(Map<String, Object> m, String name, double[] v) {
-        if (v != null) {
-            m.put(name, v.clone());
-        }
+        return of(m);
     }
 
     static ObservationMap of(Map<String, ?> fields) {
-        Map<String, Object> m = new LinkedHashMap<>();
-        fields.forEach((k, v) -> {
-            Objects.requireNonNull(k, "field name");
-            if (v instanceof double[] d) {
-                m.put(k, d.clone());
-            } else if (v instanceof Integer i) {
-                m.put(k, i);
-            } else if (v != null) {
-                throw new IllegalArgumentException("observation field " + k + " holds a " + v.getClass().getName()
-                        + ", not a double[] or an Integer");
+        String[] n = new String[fields.size()];
+        Object[] v = new Object[fields.size()];
+        int k = 0;
+        for (Map.Entry<String, ?> e : fields.entrySet()) {
+            String name = Objects.requireNonNull(e.getKey(), "field name");
+            Object value = e.getValue();
+            if (value instanceof double[] d) {
+                value = d.clone();
+            } else if (value != null && !(value instanceof Integer)) {
+                throw new IllegalArgumentException("observation field " + name + " holds a "
+                        + value.getClass().getName() + ", not a double[] or an Integer");
             }
-        });
-        return new ObservationMap(m);
+            if (value != null) {
+                n[k] = name;
+                v[k++] = value;
+            }
+        }
+        return new ObservationMap(Arrays.copyOf(n, k), Arrays.copyOf(v, k));
+    }
+
+    private Object raw(String name) {
+        for (int i = 0; i < names.length; i++) {
+            if (names[i].equals(name)) {
+                return values[i];
+            }
+        }
+        return null;
     }
 
     List<String> names() {
-        return List.copyOf(fields.keySet());
+        return List.of(names);
     }
 
     Object get(String name) {
-        Object v = fields.get(name);
+        Object v = raw(name);
         return v instanceof double[] d ? d.clone() : v;
     }
 
     double[] box(String name) {
-        return fields.get(name) instanceof double[] d ? d.clone() : null;
+        return raw(name) instanceof double[] d ? d.clone() : null;
     }
 
     Integer discrete(String name) {
-        return fields.get(name) instanceof Integer i ? i : null;
+        return raw(name) instanceof Integer i ? i : null;
     }
 
     double[] flatten() {
         int n = 0;
-        for (Object v : fields.values()) {
+        for (Object v : values) {
             n += v instanceof double[] d ? d.length : 1;
         }
         double[] out = new double[n];
         int k = 0;
-        for (Object v : fields.values()) {
+        for (Object v : values) {
             if (v instanceof double[] d) {
                 System.arraycopy(d, 0, out, k, d.length);
                 k += d.length;
@@ -85,12 +107,12 @@ final class ObservationMap {
 
     @Override
     public boolean equals(Object o) {
-        if (!(o instanceof ObservationMap b) || !names().equals(b.names())) {
+        if (!(o instanceof ObservationMap b) || !Arrays.equals(names, b.names)) {
             return false;
         }
-        for (Map.Entry<String, Object> e : fields.entrySet()) {
-            Object x = e.getValue();
-            Object y = b.fields.get(e.getKey());
+        for (int i = 0; i < values.length; i++) {
+            Object x = values[i];
+            Object y = b.values[i];
             if (x instanceof double[] dx ? !(y instanceof double[] dy && Arrays.equals(dx, dy)) : !x.equals(y)) {
                 return false;
             }
@@ -101,9 +123,9 @@ final class ObservationMap {
     @Override
     public int hashCode() {
         int h = 1;
-        for (Map.Entry<String, Object> e : fields.entrySet()) {
-            Object v = e.getValue();
-            h = 31 * h + (e.getKey().hashCode() ^ (v instanceof double[] d ? Arrays.hashCode(d) : v.hashCode()));
+        for (int i = 0; i < values.length; i++) {
+            Object v = values[i];
+            h = 31 * h + (names[i].hashCode() ^ (v instanceof double[] d ? Arrays.hashCode(d) : v.hashCode()));
         }
         return h;
     }
@@ -119,10 +141,10 @@ final class ObservationMap {
                 .append(", salience=").append(Arrays.toString(box("salience")))
                 .append(", winner=").append(winner == null ? -1 : winner)
                 .append(", state=").append(state == null ? -1 : state);
-        for (Map.Entry<String, Object> e : fields.entrySet()) {
-            if (!Environment.THESIS_FIELDS.contains(e.getKey())) {
-                Object v = e.getValue();
-                b.append(", ").append(e.getKey()).append('=')
+        for (int i = 0; i < names.length; i++) {
+            if (!Environment.THESIS_FIELDS.contains(names[i])) {
+                Object v = values[i];
+                b.append(", ").append(names[i]).append('=')
                         .append(v instanceof double[] d ? Arrays.toString(d) : String.valueOf(v));
             }
         }
