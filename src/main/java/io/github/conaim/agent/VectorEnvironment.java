@@ -5,19 +5,10 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
-import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.SplittableRandom;
-import java.util.concurrent.Callable;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
-import java.util.concurrent.ThreadFactory;
-import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntFunction;
 
 /**
@@ -35,14 +26,15 @@ import java.util.function.IntFunction;
  *       {@code seeds(seed, N)[i]}: the i-th {@code nextLong()} of {@code new SplittableRandom(seed)}
  *       ({@link #seeds}). {@link #reset()} calls every environment's seedless
  *       {@link Environment#reset()}, which continues that environment's own generator.</li>
- *   <li><b>Auto-reset, same step</b> (Gymnasium's {@code AutoresetMode.SAME_STEP}): when a step
- *       ends environment i's episode (terminated or truncated), the same {@code step} call resets
- *       it with its seedless {@link Environment#reset()} (the next seed of its generator). Then
- *       {@code observations().get(i)} and {@code infos().get(i)} are the new episode's first
- *       observation and information, the reward, terminated and truncated are those of the step
- *       that ended the episode, and that step's own observation and information are
- *       {@code finalObservations().get(i)} and {@code finalInfos().get(i)} (null for an environment
- *       whose episode goes on). Every environment is ready to step after every call.</li>
+ *   <li><b>Auto-reset</b> ({@link AutoReset}, Gymnasium's {@code AutoresetMode}, declared in
+ *       {@link #metadata()} under {@code autoreset_mode}): what a step does to an environment
+ *       whose episode ended: {@link AutoReset#SAME_STEP} (the default), {@link AutoReset#NEXT_STEP}
+ *       (Gymnasium 1.x's default) or {@link AutoReset#DISABLED} ({@link #reset(boolean[])} with a
+ *       mask then resets the ended ones); the enum says what each returns.</li>
+ *   <li><b>Batched arrays.</b> {@link #stepInto(int[], VectorBatch)} and {@link #resetInto} write every
+ *       environment's flattened observation ({@link ObservationSpace#flat()}'s layout), reward,
+ *       terminated and truncated into the arrays of a {@link VectorBatch} the caller keeps and reuses:
+ *       no result objects per step.</li>
  *   <li><b>Determinism.</b> Each environment is stepped by exactly one thread at a time and
  *       touches only its own mind and body, so the results are bit-identical whatever the number
  *       of threads: the same factory, seeds and actions give the same observations, rewards and
@@ -53,7 +45,9 @@ import java.util.function.IntFunction;
  *       ({@link IllegalStateException}). An exception thrown by an environment is rethrown, the
  *       lowest index's first.</li>
  * </ul>
- * {@link #close()} shuts the pool down and closes the environments. The pool's threads are daemon
+ * {@link #close()} shuts the pool down and closes the environments; a factory that throws, or
+ * environments refused by the checks of {@link #of(int, int, AutoReset, IntFunction)}, close the
+ * environments already built. The pool's threads are daemon
  * threads, so a vector environment left open does not keep the JVM alive. Its methods may be
  * called from any one thread at a time (they are synchronised).
  */
@@ -152,32 +146,22 @@ public final class VectorEnvironment implements AutoCloseable {
         }
     }
 
-    private final List<Environment> environments;
+    private final List<Env> environments;
     private final int threads;
-    private final ExecutorService pool;
-    private final int[][] chunks;
+    private final AutoReset autoReset;
+    private final VectorSlots slots;
+    private final ChunkPool pool;
     private boolean ready;
     private boolean failed;
     private boolean closed;
 
-    private VectorEnvironment(List<Environment> environments, int threads) {
+    private VectorEnvironment(List<Env> environments, int threads, AutoReset autoReset) {
         this.environments = environments;
         this.threads = threads;
+        this.autoReset = autoReset;
         int n = environments.size();
-        int tasks = Math.min(threads, n);
-        this.chunks = new int[tasks][];
-        for (int t = 0; t < tasks; t++) {
-            int from = t * n / tasks;
-            int to = (t + 1) * n / tasks;
-            chunks[t] = new int[] {from, to};
-        }
-        AtomicInteger count = new AtomicInteger();
-        ThreadFactory daemons = r -> {
-            Thread th = new Thread(r, "conaim-vector-env-" + count.getAndIncrement());
-            th.setDaemon(true);
-            return th;
-        };
-        this.pool = Executors.newFixedThreadPool(threads, daemons);
+        this.slots = new VectorSlots(environments, autoReset);
+        this.pool = new ChunkPool(threads, n);
     }
 
     /**
@@ -186,62 +170,47 @@ public final class VectorEnvironment implements AutoCloseable {
      * @return a vector environment on {@link #defaultThreads(int) defaultThreads(count)} threads
      * @throws IllegalArgumentException as {@link #of(int, int, IntFunction)}
      */
-    public static VectorEnvironment of(int count, IntFunction<Environment> factory) {
+    public static VectorEnvironment of(int count, IntFunction<? extends Env> factory) {
         return of(count, defaultThreads(count), factory);
     }
 
     /**
-     * Builds the environments, {@code factory.apply(0)} first, on the calling thread, then the pool.
+     * {@code of(count, threads, AutoReset.DEFAULT, factory)}: same-step auto-reset.
      *
-     * @param count   how many environments, at least 1
-     * @param threads the pool's size, at least 1 (more than {@code count} leaves threads idle)
-     * @param factory environment i for i = 0 … count − 1, each with its own body
+     * @return the vector environment, to {@link #reset} before stepping
+     * @throws IllegalArgumentException as {@link #of(int, int, AutoReset, IntFunction)}
+     */
+    public static VectorEnvironment of(int count, int threads, IntFunction<? extends Env> factory) {
+        return of(count, threads, AutoReset.DEFAULT, factory);
+    }
+
+    /**
+     * Builds the environments, {@code factory.apply(0)} first, on the calling thread, then the pool.
+     * When the factory throws or an environment is refused, the environments already built (and the
+     * refused one) are closed before the exception leaves.
+     *
+     * @param count     how many environments, at least 1
+     * @param threads   the pool's size, at least 1 (more than {@code count} leaves threads idle)
+     * @param autoReset what a step does to an environment whose episode ended
+     * @param factory   environment i for i = 0 … count − 1, each with its own body (an
+     *                  {@link Environment} or a wrapper around one)
      * @return the vector environment, to {@link #reset} before stepping
      * @throws IllegalArgumentException if count or threads is below 1, the factory returns null, an
      *                                  environment twice, two environments on one body, a closed
      *                                  environment, or environments whose spaces differ
      */
-    public static VectorEnvironment of(int count, int threads, IntFunction<Environment> factory) {
+    public static VectorEnvironment of(int count, int threads, AutoReset autoReset,
+            IntFunction<? extends Env> factory) {
         if (count < 1) {
             throw new IllegalArgumentException("a vector environment needs at least one environment, got " + count);
         }
         if (threads < 1) {
             throw new IllegalArgumentException("a vector environment needs at least one thread, got " + threads);
         }
+        Objects.requireNonNull(autoReset, "autoReset");
         Objects.requireNonNull(factory, "factory");
-        List<Environment> envs = new ArrayList<>(count);
-        Map<Object, Integer> seen = new IdentityHashMap<>();
-        for (int i = 0; i < count; i++) {
-            Environment e = factory.apply(i);
-            if (e == null) {
-                throw new IllegalArgumentException("the factory returned null for environment " + i);
-            }
-            if (e.isClosed()) {
-                throw new IllegalArgumentException("the factory returned a closed environment for environment " + i);
-            }
-            Integer same = seen.put(e, i);
-            if (same != null) {
-                throw new IllegalArgumentException("the factory returned one environment for " + same + " and " + i);
-            }
-            Integer shared = seen.put(e.body(), i);
-            if (shared != null) {
-                throw new IllegalArgumentException("environments " + shared + " and " + i + " share one body: each"
-                        + " environment needs its own");
-            }
-            if (i > 0) {
-                Environment first = envs.get(0);
-                if (!e.actionSpace().equals(first.actionSpace())) {
-                    throw new IllegalArgumentException("environment " + i + "'s actions " + e.actionSpace().names()
-                            + " differ from environment 0's " + first.actionSpace().names());
-                }
-                if (!e.observationSpace().equals(first.observationSpace())) {
-                    throw new IllegalArgumentException("environment " + i + "'s observation space "
-                            + e.observationSpace() + " differs from environment 0's " + first.observationSpace());
-                }
-            }
-            envs.add(e);
-        }
-        return new VectorEnvironment(List.copyOf(envs), threads);
+        List<Env> envs = VectorBuild.build(count, factory);
+        return new VectorEnvironment(List.copyOf(envs), threads, autoReset);
     }
 
     /** @return {@code min(count, availableProcessors)}, the default pool size */
@@ -275,6 +244,26 @@ public final class VectorEnvironment implements AutoCloseable {
         return threads;
     }
 
+    /** @return what a step does to an environment whose episode ended */
+    public AutoReset autoReset() {
+        return autoReset;
+    }
+
+    /**
+     * @return environment 0's {@link Env#metadata()} and {@code autoreset_mode}, the
+     *         {@link AutoReset}'s name (Gymnasium's vector metadata)
+     */
+    public Map<String, Object> metadata() {
+        Map<String, Object> m = new java.util.LinkedHashMap<>(environments.get(0).metadata());
+        m.put("autoreset_mode", autoReset.name());
+        return Collections.unmodifiableMap(m);
+    }
+
+    /** @return a new {@link VectorBatch} of this vector's size and flattened observation length */
+    public VectorBatch newBatch() {
+        return new VectorBatch(size(), observationSpace().flat().size());
+    }
+
     /** @return every environment's action space (they are equal) */
     public ActionSpace actionSpace() {
         return environments.get(0).actionSpace();
@@ -295,11 +284,11 @@ public final class VectorEnvironment implements AutoCloseable {
     public synchronized Reset reset(long seed) {
         requireNotClosed("reset");
         long[] s = seeds(seed, size());
-        return reset(i -> environments.get(i).reset(s[i]));
+        return reset(all(), i -> environments.get(i).reset(s[i]));
     }
 
     /**
-     * Resets every environment with its seedless {@link Environment#reset()}: the next seed of its
+     * Resets every environment with its seedless {@link Env#reset()}: the next seed of its
      * own generator (seeded by the last {@link #reset(long)}, or {@link Environment#DEFAULT_SEED}).
      *
      * @return every environment's first observation
@@ -307,36 +296,165 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized Reset reset() {
         requireNotClosed("reset");
-        return reset(i -> environments.get(i).reset());
+        return reset(all(), i -> environments.get(i).reset());
     }
 
-    private Reset reset(IntFunction<Environment.Reset> how) {
-        int n = size();
-        Environment.Observation[] obs = new Environment.Observation[n];
-        Environment.Info[] infos = new Environment.Info[n];
-        ready = false;
+    /**
+     * Resets the environments {@code mask} selects with their seedless reset, Gymnasium's
+     * {@code reset(options={"reset_mask": mask})}; the others keep their episode. Before the
+     * first whole reset, every environment must be selected.
+     *
+     * @param mask one flag per environment
+     * @return the first observation of each reset environment, the last observation of the others
+     * @throws IllegalArgumentException if the mask's length is not {@link #size()}
+     * @throws IllegalStateException    after {@link #close()}, or when an environment never reset is
+     *                                  left out
+     */
+    public synchronized Reset reset(boolean[] mask) {
+        requireNotClosed("reset");
+        return reset(checked(mask), i -> environments.get(i).reset());
+    }
+
+    /**
+     * Resets the environments {@code mask} selects, environment i with {@code seeds(seed, size())[i]};
+     * the others keep their episode.
+     *
+     * @param seed the vector environment's seed
+     * @param mask one flag per environment
+     * @return as {@link #reset(boolean[])}
+     * @throws IllegalArgumentException as {@link #reset(boolean[])}
+     * @throws IllegalStateException    as {@link #reset(boolean[])}
+     */
+    public synchronized Reset reset(long seed, boolean[] mask) {
+        requireNotClosed("reset");
+        long[] s = seeds(seed, size());
+        return reset(checked(mask), i -> environments.get(i).reset(s[i]));
+    }
+
+    private boolean[] all() {
+        boolean[] m = new boolean[size()];
+        Arrays.fill(m, true);
+        return m;
+    }
+
+    private boolean[] checked(boolean[] mask) {
+        Objects.requireNonNull(mask, "mask");
+        if (mask.length != size()) {
+            throw new IllegalArgumentException("the reset mask needs one flag per environment: " + size() + ", got "
+                    + mask.length);
+        }
+        for (int i = 0; i < mask.length; i++) {
+            if (!mask[i] && (!ready || failed)) {
+                throw new IllegalStateException("environment " + i + " has not been reset since "
+                        + (failed ? "a step failed" : "it was built or a reset failed") + ": the mask must select it");
+            }
+        }
+        return mask.clone();
+    }
+
+    private Reset reset(boolean[] mask, IntFunction<Environment.Reset> how) {
         failed = false;
-        run(i -> {
-            Environment.Reset r = how.apply(i);
-            obs[i] = r.observation();
-            infos[i] = r.info();
+        ready = false;
+        pool.run(i -> {
+            if (mask[i]) {
+                slots.started(i, how.apply(i));
+            }
         });
         ready = true;
-        return new Reset(Arrays.asList(obs), Arrays.asList(infos));
+        return new Reset(slots.observations(), slots.infos());
+    }
+
+    /**
+     * Resets every environment as {@link #reset(long)} does and writes each flattened first
+     * observation into row i of {@code batch}'s observations (rewards 0, nothing terminated,
+     * truncated or final).
+     *
+     * @param seed  the vector environment's seed
+     * @param batch the arrays to write, of this vector's size
+     * @throws IllegalArgumentException if the batch's size or observation length differ
+     * @throws IllegalStateException    after {@link #close()}
+     */
+    public synchronized void resetInto(long seed, VectorBatch batch) {
+        requireBatch(batch);
+        reset(seed);
+        ObservationSpace space = observationSpace();
+        List<Environment.Observation> first = slots.observations();
+        for (int i = 0; i < size(); i++) {
+            space.flatten(first.get(i), batch.observations[i], 0);
+            batch.rewards[i] = 0;
+            batch.terminated[i] = false;
+            batch.truncated[i] = false;
+            batch.hasFinal[i] = false;
+        }
+    }
+
+    private void requireBatch(VectorBatch batch) {
+        Objects.requireNonNull(batch, "batch");
+        int flat = observationSpace().flat().size();
+        if (batch.size() != size() || batch.observations[0].length != flat) {
+            throw new IllegalArgumentException("the batch holds " + batch.size() + " observations of "
+                    + batch.observations[0].length + " values; this vector has " + size() + " of " + flat);
+        }
     }
 
     /**
      * Steps environment i with action index {@code actions[i]}, every environment on the pool, and
-     * resets those whose episode ended (same-step auto-reset, see the class comment).
+     * resets those whose episode ended as the {@link AutoReset} mode says (see the class comment).
      *
      * @param actions one action index per environment, each in {@link #actionSpace()}
      * @return every environment's outcome
      * @throws IllegalArgumentException if the array's length is not {@link #size()} or an index is
      *                                  outside the action space (nothing is stepped)
      * @throws IllegalStateException    before the first reset, after a failed step until the next
-     *                                  reset, or after {@link #close()}
+     *                                  reset, after {@link #close()}, or, with auto-reset
+     *                                  {@link AutoReset#DISABLED}, for an environment whose episode
+     *                                  ended and was not reset (nothing is stepped)
      */
     public synchronized StepResult step(int[] actions) {
+        int[] a = checkStep(actions);
+        int n = size();
+        Environment.Observation[] finalObs = new Environment.Observation[n];
+        Environment.Info[] finalInfos = new Environment.Info[n];
+        double[] rewards = new double[n];
+        boolean[] terminated = new boolean[n];
+        boolean[] truncated = new boolean[n];
+        failed = true;
+        pool.run(i -> {
+            Environment.StepResult r = slots.step(i, a[i]);
+            rewards[i] = r.reward();
+            terminated[i] = r.terminated();
+            truncated[i] = r.truncated();
+            if (r.done() && autoReset == AutoReset.SAME_STEP) {
+                finalObs[i] = r.observation();
+                finalInfos[i] = r.info();
+            }
+        });
+        failed = false;
+        return new StepResult(slots.observations(), rewards, terminated, truncated, slots.infos(),
+                Arrays.asList(finalObs), Arrays.asList(finalInfos));
+    }
+
+    /**
+     * Steps as {@link #step(int[])} does and writes the outcome into {@code batch}'s arrays, row i
+     * for environment i: the flattened observation, reward, terminated, truncated and, in
+     * {@link AutoReset#SAME_STEP} mode, the ending step's flattened observation where
+     * {@link VectorBatch#hasFinal()}. The same calls give the same numbers as {@link #step(int[])}.
+     *
+     * @param actions one action index per environment
+     * @param batch   the arrays to overwrite, of this vector's size
+     * @throws IllegalArgumentException as {@link #step(int[])}, or if the batch does not fit
+     * @throws IllegalStateException    as {@link #step(int[])}
+     */
+    public synchronized void stepInto(int[] actions, VectorBatch batch) {
+        requireBatch(batch);
+        int[] a = checkStep(actions);
+        ObservationSpace space = observationSpace();
+        failed = true;
+        pool.run(i -> slots.stepInto(i, a[i], space, batch));
+        failed = false;
+    }
+
+    private int[] checkStep(int[] actions) {
         requireNotClosed("step");
         Objects.requireNonNull(actions, "actions");
         int n = size();
@@ -358,35 +476,15 @@ public final class VectorEnvironment implements AutoCloseable {
         if (!ready) {
             throw new IllegalStateException("call reset(seed) or reset() before step");
         }
-        Environment.Observation[] obs = new Environment.Observation[n];
-        Environment.Info[] infos = new Environment.Info[n];
-        Environment.Observation[] finalObs = new Environment.Observation[n];
-        Environment.Info[] finalInfos = new Environment.Info[n];
-        double[] rewards = new double[n];
-        boolean[] terminated = new boolean[n];
-        boolean[] truncated = new boolean[n];
-        int[] a = actions.clone();
-        failed = true;
-        run(i -> {
-            Environment e = environments.get(i);
-            Environment.StepResult r = e.step(a[i]);
-            rewards[i] = r.reward();
-            terminated[i] = r.terminated();
-            truncated[i] = r.truncated();
-            if (r.done()) {
-                finalObs[i] = r.observation();
-                finalInfos[i] = r.info();
-                Environment.Reset next = e.reset();
-                obs[i] = next.observation();
-                infos[i] = next.info();
-            } else {
-                obs[i] = r.observation();
-                infos[i] = r.info();
+        if (autoReset == AutoReset.DISABLED) {
+            for (int i = 0; i < n; i++) {
+                if (slots.ended(i)) {
+                    throw new IllegalStateException("environment " + i + "'s episode is over and auto-reset is"
+                            + " disabled: reset it first, e.g. reset(mask)");
+                }
             }
-        });
-        failed = false;
-        return new StepResult(Arrays.asList(obs), rewards, terminated, truncated, Arrays.asList(infos),
-                Arrays.asList(finalObs), Arrays.asList(finalInfos));
+        }
+        return actions.clone();
     }
 
     /**
@@ -395,7 +493,7 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized BufferedImage render(int i) {
         requireNotClosed("render");
-        return environments.get(i).render();
+        return environments.get(i).unwrapped().render();
     }
 
     /**
@@ -405,7 +503,7 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized Path render(int i, Path file) {
         requireNotClosed("render");
-        return environments.get(i).render(file);
+        return environments.get(i).unwrapped().render(file);
     }
 
     /**
@@ -419,14 +517,10 @@ public final class VectorEnvironment implements AutoCloseable {
         }
         closed = true;
         pool.shutdownNow();
-        for (Environment e : environments) {
+        for (Env e : environments) {
             e.close();
         }
-        try { // no task runs between calls: the idle threads end at once
-            pool.awaitTermination(1, TimeUnit.SECONDS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
+        pool.awaitTermination();
     }
 
     /** @return whether the pool's threads have all ended (after {@link #close()}) */
@@ -439,51 +533,9 @@ public final class VectorEnvironment implements AutoCloseable {
         return closed;
     }
 
-    /** Runs {@code work} for every index, chunk by chunk on the pool, and rethrows the lowest index's failure. */
-    private void run(IndexWork work) {
-        List<Callable<Void>> tasks = new ArrayList<>(chunks.length);
-        for (int[] c : chunks) {
-            tasks.add(() -> {
-                for (int i = c[0]; i < c[1]; i++) {
-                    work.run(i);
-                }
-                return null;
-            });
-        }
-        List<Future<Void>> done;
-        try {
-            done = pool.invokeAll(tasks);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted while the environments stepped", e);
-        }
-        for (Future<Void> f : done) {
-            try {
-                f.get();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new IllegalStateException("interrupted while the environments stepped", e);
-            } catch (ExecutionException e) {
-                Throwable cause = e.getCause();
-                if (cause instanceof RuntimeException r) {
-                    throw r;
-                }
-                if (cause instanceof Error err) {
-                    throw err;
-                }
-                throw new IllegalStateException("an environment failed", cause);
-            }
-        }
-    }
-
     private void requireNotClosed(String what) {
         if (closed) {
             throw new IllegalStateException("cannot " + what + ": the vector environment is closed");
         }
-    }
-
-    @FunctionalInterface
-    private interface IndexWork {
-        void run(int i);
     }
 }
