@@ -21,12 +21,15 @@ import java.util.Optional;
  *       forward, collision −50;</li>
  *   <li>{@link #ATTENTIVE_TOP_DOWN}: {@link #ATTENTIVE} with a top-down map towards the most free
  *       space (beyond the thesis, an exploratory follow-up);</li>
+ *   <li>{@link #THESIS_CODE}: {@link #THESIS} with the group's public code's settings (docs/resolutions.md,
+ *       "What the thesis's code did");</li>
  *   <li>{@link #CST_THESIS} and {@link #CALIBRATED}: the profiles of the first learning study,
  *       deprecated in favour of {@link #THESIS}; they keep their values so that their runs
  *       reproduce ({@link #deprecation()}).</li>
  * </ul>
  * Every profile tests the learned policy: greedy ({@code testEpsilon} 0) on a frozen table, except
- * the deprecated {@link #CALIBRATED}, which tests with ε 0.05 on a learning table.
+ * the deprecated {@link #CALIBRATED}, which tests with ε 0.05 on a learning table, and
+ * {@link #THESIS_CODE}, which tests as the group's code did, with CST's {@code e} 0.1 (ε 0.9).
  */
 public enum Profile {
 
@@ -84,8 +87,11 @@ public enum Profile {
     /** The profile every command that trains or drives uses when none is given. */
     public static final Profile DEFAULT = ATTENTIVE;
 
-    /** The profiles a plain {@code reproduce} runs, side by side: the default, the thesis's, the SPEC's. */
-    public static final List<Profile> MAIN_JOB = List.of(ATTENTIVE, THESIS, SPEC);
+    /**
+     * The profiles a plain {@code reproduce} runs, side by side: the default, the thesis's, the SPEC's
+     * and the group's code's.
+     */
+    public static final List<Profile> MAIN_JOB = List.of(ATTENTIVE, THESIS, SPEC, THESIS_CODE);
 
     /** Setting t4 of the confirmatory study: the CST learner, turns in place, the wheels' rotation limit. */
     private static Map<String, Object> thesisPick() {

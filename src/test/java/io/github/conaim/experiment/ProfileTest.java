@@ -45,7 +45,7 @@ class ProfileTest {
         assertEquals(List.of(), Profile.ATTENTIVE_TOP_DOWN.config().differences(h.params(h.settings().get(0),
                 h.tests().get(0))));
         assertEquals(Profile.ATTENTIVE, Profile.DEFAULT);
-        assertEquals(List.of(Profile.ATTENTIVE, Profile.THESIS, Profile.SPEC), Profile.MAIN_JOB);
+        assertEquals(List.of(Profile.ATTENTIVE, Profile.THESIS, Profile.SPEC, Profile.THESIS_CODE), Profile.MAIN_JOB);
     }
 
     @Test

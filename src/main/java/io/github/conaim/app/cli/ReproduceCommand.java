@@ -216,7 +216,7 @@ final class ReproduceCommand implements Callable<Integer> {
         }
     }
 
-    /** @return the profiles to run: --profiles, else --profile, else the main job's (attentive, thesis, spec) */
+    /** @return the profiles to run: --profiles, else --profile, else the main job's (attentive, thesis, spec, thesis-code) */
     private List<Profile> profiles() {
         if (profiles != null && options.profile != null) {
             throw new InputException("--profile " + options.profile.label() + " and --profiles: give one of them");

@@ -45,13 +45,13 @@ class ReproduceCommandTest {
         for (Profile p : Profile.MAIN_JOB) {
             runs += 5 * p.configurations(Configuration.all()).size(); // attentive adds EXP02/03/05/06 over FOCUS
         }
-        assertEquals(14 * 5 * 3 + 4 * 5, runs);
+        assertEquals(14 * 5 * 4 + 4 * 5, runs);
         assertEquals(runs, lines.size());
         Set<String> jobs = new HashSet<>();
         for (String line : lines) {
             List<String> w = CliRun.words(line);
             assertEquals(List.of("scripts/conaim", "run"), w.subList(0, 2), line);
-            // plain reproduce runs the main job's profiles (attentive, thesis, spec), each into OUT/<profile>
+            // plain reproduce runs the main job's profiles (attentive, thesis, spec, thesis-code), each into OUT/<profile>
             String profile = w.get(w.indexOf("--profile") + 1);
             assertEquals(out.resolve(profile).toString(), w.get(w.indexOf("--out") + 1), line);
             assertEquals(cfg.toString(), w.get(w.indexOf("--config") + 1), line);
