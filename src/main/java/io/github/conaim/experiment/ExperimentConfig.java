@@ -378,8 +378,11 @@ public final class ExperimentConfig {
             }
         }
 
-        /** Sets one field; the JSON readers fill the builder through it. */
-        <T> Builder set(ConfigField<T> f, T v) {
+        /**
+         * Sets one field, e.g. {@code set(ConfigField.IOR_SIGMA, 500.0)}: the fields of the group's code's
+         * settings ({@link ConfigField#IOR_TAU_S_MS} to {@link ConfigField#LASER_ORDER}) have no setter of their own.
+         */
+        public <T> Builder set(ConfigField<T> f, T v) {
             values[f.index()] = v;
             return this;
         }
@@ -572,41 +575,6 @@ public final class ExperimentConfig {
         /** @see ConfigField#TOP_DOWN_WEIGHT */
         public Builder topDownWeight(double v) {
             return set(ConfigField.TOP_DOWN_WEIGHT, v);
-        }
-
-        /** @see ConfigField#IOR_TAU_S_MS */
-        public Builder iorTauSMs(double v) {
-            return set(ConfigField.IOR_TAU_S_MS, v);
-        }
-
-        /** @see ConfigField#IOR_TAU_M_MS */
-        public Builder iorTauMMs(double v) {
-            return set(ConfigField.IOR_TAU_M_MS, v);
-        }
-
-        /** @see ConfigField#IOR_SIGMA */
-        public Builder iorSigma(double v) {
-            return set(ConfigField.IOR_SIGMA, v);
-        }
-
-        /** @see ConfigField#WINNER_SCOPE */
-        public Builder winnerScope(WinnerScope v) {
-            return set(ConfigField.WINNER_SCOPE, v);
-        }
-
-        /** @see ConfigField#SONAR_NO_DETECTION */
-        public Builder sonarNoDetection(ReadingConvention.SonarNoDetection v) {
-            return set(ConfigField.SONAR_NO_DETECTION, v);
-        }
-
-        /** @see ConfigField#LASER_ROUNDING */
-        public Builder laserRounding(ReadingConvention.LaserRounding v) {
-            return set(ConfigField.LASER_ROUNDING, v);
-        }
-
-        /** @see ConfigField#LASER_ORDER */
-        public Builder laserOrder(ReadingConvention.LaserOrder v) {
-            return set(ConfigField.LASER_ORDER, v);
         }
 
         /**

@@ -110,6 +110,18 @@ class ThesisCodeConfigTest {
     }
 
     @Test
+    void theBuilderSetsThemByField() {
+        ExperimentConfig c = ExperimentConfig.builder().set(ConfigField.IOR_SIGMA, 500.0)
+                .set(ConfigField.WINNER_SCOPE, WinnerScope.BUFFER).build();
+        assertEquals(500.0, c.attention().ior().sigma());
+        assertEquals(WinnerScope.BUFFER, c.attention().winnerScope());
+        assertEquals(List.of("iorSigma: 500.0 vs 0.5", "winnerScope: \"BUFFER\" vs \"CURRENT_MAP\""),
+                c.differences(ExperimentConfig.defaults()));
+        assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.builder().set(ConfigField.IOR_SIGMA, 0.0)
+                .build());
+    }
+
+    @Test
     void ofKeepsTheNewAttentionSettings() {
         ExperimentConfig c = Profile.THESIS_CODE.config();
         ExperimentConfig again = ExperimentConfig.of(c.protocol(), c.learner(), c.rewards(), c.wheels(), c.rotation(),

@@ -199,7 +199,7 @@ class CliGrammarTest {
                     .findOption(command.equals("validate") ? "--direction-scores" : "--direction-score");
             List<String> values = new ArrayList<>();
             o.completionCandidates().forEach(values::add);
-            assertEquals(List.of("AGREEMENT", "RARITY"), values, command);
+            assertEquals(List.of("AGREEMENT", "RARITY", "CODE_RARITY"), values, command);
         }
     }
 }

@@ -81,7 +81,7 @@ class ValidateCommandTest {
         assertTrue(seconds.err().contains("--seconds: must be a positive number, got -3.0"), seconds.err());
         CliRun score = run("validate", "--direction-scores", "SOMETIMES", "--out", dir.toString());
         assertEquals(2, score.exit());
-        assertEquals("conaim: --direction-scores: expected one of [AGREEMENT, RARITY] (case-insensitive) but was"
+        assertEquals("conaim: --direction-scores: expected one of [AGREEMENT, RARITY, CODE_RARITY] (case-insensitive) but was"
                 + " 'SOMETIMES'", score.err().trim());
         CliRun report = run("validate", "--seconds", "1", "--out", dir.toString(), "--report", dir.resolve("r.txt").toString());
         assertEquals(2, report.exit());
