@@ -2,8 +2,10 @@ package io.github.conaim.attention;
 
 /**
  * The parameters of the default attentional course, {@link ExponentialInhibitionOfReturn}
- * (SPEC §5 [resolution]: the values of the WTA/IOR code by the thesis's author, 2021; the thesis
- * gives no numbers). Times are mind-clock milliseconds, σ is in map indices.
+ * (SPEC §5 [resolution]; the thesis gives no numbers). The durations are the group's code's;
+ * τS 100 ms and τM 1000 ms are in neither public code, which has 1 ms and 20 ms, and σ 0.5 is the
+ * 2018 code's (500 in the 2021 jar): docs/resolutions.md, "What the thesis's code did". Times are
+ * mind-clock milliseconds, σ is in map indices.
  *
  * @param preMs        delay after firing before the excitation begins
  * @param excitationMs length of the excitation

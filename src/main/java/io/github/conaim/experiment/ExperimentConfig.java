@@ -31,7 +31,7 @@ import java.util.Objects;
  * {@link AgentSpec.Learner learner} with its {@link AgentSpec.Exploration exploration}, its
  * {@link AgentSpec.Rewards rewards}, {@link AgentSpec.Wheels wheels} and
  * {@link AgentSpec.Rotation rotation}, and its {@link AttentionParameters attention}'s direction
- * score and top-down weight). {@link #agentSpec} joins them with a configuration's experiment.
+ * score, top-down weight and the group's code's settings). {@link #agentSpec} joins them with an experiment.
  *
  * <p>JSON is its edge, the flat {@code config.json} whose fields {@link ConfigField#ALL} lists:
  * {@link #parse}, {@link #load} and {@link #with(Map, String)} read it (missing fields keep their
