@@ -30,6 +30,7 @@ import io.github.conaim.robot.DifferentialDrive;
 import io.github.conaim.robot.PoseSensor;
 import io.github.conaim.robot.SimulatedBody;
 import io.github.conaim.robot.SonarArray;
+import io.github.conaim.sensory.pioneer.ReadingConvention;
 import io.github.conaim.robot.codelets.GroundTruthCodelet;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -162,6 +163,12 @@ final class MindWiring {
         }
         StateDiscretiserCodelet stateCodelet = new StateDiscretiserCodelet(encoder,
                 ((SonarArray) b.body()).getSonarRange());
+        ReadingConvention readings = b.spec().attention().features().readings();
+        if (readings.sonar() == ReadingConvention.SonarNoDetection.ZERO) { // the group's code: nothing in range reads 0
+            double range = ((SonarArray) b.body()).getSonarRange();
+            stateCodelet.setSonarReader(o -> o instanceof double[] d ? readings.sonar(d, range, new double[d.length])
+                    : null);
+        }
         stateCodelet.setSalienceMemoryName(AttentionPathway.SALIENCE_MAP);
         stateCodelet.setWinnerMemoryName(AttentionPathway.WINNER);
         MemoryObject state = mind.createMemoryObject(LearnerCodelet.STATE_MEMORY);

@@ -228,9 +228,9 @@ public final class ConfigField<T> {
     /** What F1 makes of a sonar with nothing in range. */
     public static final ConfigField<ReadingConvention.SonarNoDetection> SONAR_NO_DETECTION = constant(
             "sonarNoDetection", ReadingConvention.SonarNoDetection.class, ReadingConvention.SonarNoDetection.values(),
-            c -> c.attention().features().readings().sonar(), "what F1 makes of a sonar with nothing in range:"
-                    + " `RANGE`, its 1 m reading (SPEC §3), or `ZERO`, 0, and a change counts only between two"
-                    + " detections (the group's code)", Flag.LATER);
+            c -> c.attention().features().readings().sonar(), "a sonar with nothing in range: `RANGE`, its 1 m"
+                    + " reading (SPEC §3), or `ZERO`, 0 in the learner's sonar state and, in F1, a change that counts"
+                    + " only between two detections (the group's code); every agent, attentive or not", Flag.LATER);
     /** Whether the laser's readings are rounded before the feature maps. */
     public static final ConfigField<ReadingConvention.LaserRounding> LASER_ROUNDING = constant("laserRounding",
             ReadingConvention.LaserRounding.class, ReadingConvention.LaserRounding.values(),

@@ -283,9 +283,9 @@ public final class ExperimentConfig {
 
     /**
      * These parameters as {@code configuration} uses them: the parts its agent never reads are put
-     * back to their defaults (a non-attentive agent's rotate controller and attention, an attentive
-     * agent's turn wheels, the salience scaling of the sonar mode, the CST options of the standard
-     * learner), so that two parameter sets that make the same agent compare equal.
+     * back to their defaults (a non-attentive agent's rotate controller and attention but its sonar
+     * rule, an attentive agent's turn wheels, the salience scaling of the sonar mode, the CST options
+     * of the standard learner), so that two parameter sets that make the same agent compare equal.
      *
      * @return the normalised parameters
      */
@@ -306,7 +306,8 @@ public final class ExperimentConfig {
             l = l.withSemantics(l.semantics(), d.learner.cst());
         }
         return new ExperimentConfig(protocol, l, rewards, w, rotates ? rotation : d.rotation,
-                configuration.experiment().attentive() ? attention : d.attention);
+                configuration.experiment().attentive() ? attention : d.attention.withReadings(
+                        ReadingConvention.SPEC.withSonar(attention.features().readings().sonar())));
     }
 
     /**
@@ -378,10 +379,7 @@ public final class ExperimentConfig {
             }
         }
 
-        /**
-         * Sets one field, e.g. {@code set(ConfigField.IOR_SIGMA, 500.0)}: the fields of the group's code's
-         * settings ({@link ConfigField#IOR_TAU_S_MS} to {@link ConfigField#LASER_ORDER}) have no setter of their own.
-         */
+        /** Sets one field, e.g. {@code set(ConfigField.IOR_SIGMA, 500.0)} (the group's code's fields have no setter). */
         public <T> Builder set(ConfigField<T> f, T v) {
             values[f.index()] = v;
             return this;

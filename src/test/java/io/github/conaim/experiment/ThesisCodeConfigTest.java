@@ -122,6 +122,22 @@ class ThesisCodeConfigTest {
     }
 
     @Test
+    void aNonAttentiveAgentKeepsOnlyTheSonarRule() {
+        ExperimentConfig c = Profile.THESIS_CODE.config();
+        Configuration exp01 = new Configuration(Experiment.EXP01, io.github.conaim.learning.StateMode.SONAR);
+        ExperimentConfig used = c.effectiveFor(exp01);
+        assertEquals(ReadingConvention.SPEC.withSonar(ReadingConvention.SonarNoDetection.ZERO),
+                used.attention().features().readings());
+        assertEquals(DirectionScore.AGREEMENT, used.attention().features().directionScore());
+        assertEquals(WinnerScope.CURRENT_MAP, used.attention().winnerScope());
+        assertEquals(List.of("sonarNoDetection: \"ZERO\" vs \"RANGE\""), Profile.THESIS.differences(
+                Profile.THESIS.config().toBuilder().set(ConfigField.SONAR_NO_DETECTION,
+                        ReadingConvention.SonarNoDetection.ZERO).build(), exp01));
+        assertEquals(List.of(), Profile.THESIS.differences(Profile.THESIS.config().toBuilder()
+                .set(ConfigField.WINNER_SCOPE, WinnerScope.BUFFER).build(), exp01));
+    }
+
+    @Test
     void ofKeepsTheNewAttentionSettings() {
         ExperimentConfig c = Profile.THESIS_CODE.config();
         ExperimentConfig again = ExperimentConfig.of(c.protocol(), c.learner(), c.rewards(), c.wheels(), c.rotation(),

@@ -28,9 +28,25 @@ public record ReadingConvention(SonarNoDetection sonar, LaserRounding laserRound
         /**
          * The reading is 0, and a sonar's change of direction counts only when both readings detect
          * something: otherwise it is "unchanged". The group's code (its sonar reader writes 0 when
-         * nothing is detected; its F1 tests both detection flags).
+         * nothing is detected; its F1 tests both detection flags). The learner's sonar state reads
+         * the 0 too ({@link ReadingConvention#sonar}), so "nothing in range" reads like "touching".
          */
         ZERO
+    }
+
+    /**
+     * The sonar's readings as a state reads them.
+     *
+     * @param readings the readings, m; nothing in range reads {@code range} or more
+     * @param range    the sonar's range, m
+     * @param out      receives them: under {@link SonarNoDetection#ZERO} 0 where nothing is in range
+     * @return {@code out}
+     */
+    public double[] sonar(double[] readings, double range, double[] out) {
+        for (int i = 0; i < readings.length; i++) {
+            out[i] = sonar == SonarNoDetection.ZERO && !(readings[i] < range) ? 0.0 : readings[i];
+        }
+        return out;
     }
 
     /** Whether the laser's readings are rounded. */
