@@ -1,8 +1,8 @@
 from analyse import *
-base, th = cells("h4/spec")
+base, th = cells("h4m/spec")
 import glob, os
 def root(n):
-    for d in [f"h4/{n}/spec", f"h4/{n}"]:
+    for d in [f"h4m/{n}/spec", f"h4m/{n}"]:
         if os.path.isdir(d + "/EXP02-salience"):
             return d
     return None
