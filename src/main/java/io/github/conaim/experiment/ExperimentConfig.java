@@ -31,7 +31,7 @@ import java.util.Objects;
  * {@link AgentSpec.Learner learner} with its {@link AgentSpec.Exploration exploration}, its
  * {@link AgentSpec.Rewards rewards}, {@link AgentSpec.Wheels wheels} and
  * {@link AgentSpec.Rotation rotation}, and its {@link AttentionParameters attention}'s direction
- * score and top-down weight). {@link #agentSpec} joins them with a configuration's experiment.
+ * score, top-down weight and the group's code's settings). {@link #agentSpec} joins them with an experiment.
  *
  * <p>JSON is its edge, the flat {@code config.json} whose fields {@link ConfigField#ALL} lists:
  * {@link #parse}, {@link #load} and {@link #with(Map, String)} read it (missing fields keep their
@@ -283,9 +283,9 @@ public final class ExperimentConfig {
 
     /**
      * These parameters as {@code configuration} uses them: the parts its agent never reads are put
-     * back to their defaults (a non-attentive agent's rotate controller and attention, an attentive
-     * agent's turn wheels, the salience scaling of the sonar mode, the CST options of the standard
-     * learner), so that two parameter sets that make the same agent compare equal.
+     * back to their defaults (a non-attentive agent's rotate controller and attention but its sonar
+     * rule, an attentive agent's turn wheels, the salience scaling of the sonar mode, the CST options
+     * of the standard learner), so that two parameter sets that make the same agent compare equal.
      *
      * @return the normalised parameters
      */
@@ -306,7 +306,8 @@ public final class ExperimentConfig {
             l = l.withSemantics(l.semantics(), d.learner.cst());
         }
         return new ExperimentConfig(protocol, l, rewards, w, rotates ? rotation : d.rotation,
-                configuration.experiment().attentive() ? attention : d.attention);
+                configuration.experiment().attentive() ? attention : d.attention.withReadings(
+                        ReadingConvention.SPEC.withSonar(attention.features().readings().sonar())));
     }
 
     /**

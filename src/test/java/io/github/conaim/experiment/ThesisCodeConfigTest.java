@@ -110,6 +110,34 @@ class ThesisCodeConfigTest {
     }
 
     @Test
+    void theBuilderSetsThemByField() {
+        ExperimentConfig c = ExperimentConfig.builder().set(ConfigField.IOR_SIGMA, 500.0)
+                .set(ConfigField.WINNER_SCOPE, WinnerScope.BUFFER).build();
+        assertEquals(500.0, c.attention().ior().sigma());
+        assertEquals(WinnerScope.BUFFER, c.attention().winnerScope());
+        assertEquals(List.of("iorSigma: 500.0 vs 0.5", "winnerScope: \"BUFFER\" vs \"CURRENT_MAP\""),
+                c.differences(ExperimentConfig.defaults()));
+        assertThrows(IllegalArgumentException.class, () -> ExperimentConfig.builder().set(ConfigField.IOR_SIGMA, 0.0)
+                .build());
+    }
+
+    @Test
+    void aNonAttentiveAgentKeepsOnlyTheSonarRule() {
+        ExperimentConfig c = Profile.THESIS_CODE.config();
+        Configuration exp01 = new Configuration(Experiment.EXP01, io.github.conaim.learning.StateMode.SONAR);
+        ExperimentConfig used = c.effectiveFor(exp01);
+        assertEquals(ReadingConvention.SPEC.withSonar(ReadingConvention.SonarNoDetection.ZERO),
+                used.attention().features().readings());
+        assertEquals(DirectionScore.AGREEMENT, used.attention().features().directionScore());
+        assertEquals(WinnerScope.CURRENT_MAP, used.attention().winnerScope());
+        assertEquals(List.of("sonarNoDetection: \"ZERO\" vs \"RANGE\""), Profile.THESIS.differences(
+                Profile.THESIS.config().toBuilder().set(ConfigField.SONAR_NO_DETECTION,
+                        ReadingConvention.SonarNoDetection.ZERO).build(), exp01));
+        assertEquals(List.of(), Profile.THESIS.differences(Profile.THESIS.config().toBuilder()
+                .set(ConfigField.WINNER_SCOPE, WinnerScope.BUFFER).build(), exp01));
+    }
+
+    @Test
     void ofKeepsTheNewAttentionSettings() {
         ExperimentConfig c = Profile.THESIS_CODE.config();
         ExperimentConfig again = ExperimentConfig.of(c.protocol(), c.learner(), c.rewards(), c.wheels(), c.rotation(),
