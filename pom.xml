@@ -56,6 +56,7 @@
     <!-- ELK asks for guava [15.0,): pinned, so that the build does not change when a new one appears -->
     <guava.version>33.8.0-jre</guava.version>
     <jmh.version>1.37</jmh.version>
+    <jeromq.version>0.6.0</jeromq.version>
     <!-- The JPMS name of the library jar (an automatic module: no module-info, because the
          optional CLI and plotting dependencies are not all modules). -->
     <module.name>io.github.conaim.cst</module.name>
@@ -115,6 +116,19 @@
       <version>${elk.version}</version>
       <optional>true</optional>
     </dependency>
+    <!-- The CoppeliaSim body (package coppelia): its ZeroMQ remote API speaks CBOR over a REQ socket. -->
+    <dependency>
+      <groupId>org.zeromq</groupId>
+      <artifactId>jeromq</artifactId>
+      <version>${jeromq.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <dependency>
+      <groupId>com.fasterxml.jackson.dataformat</groupId>
+      <artifactId>jackson-dataformat-cbor</artifactId>
+      <version>${jackson.version}</version>
+      <optional>true</optional>
+    </dependency>
     <!-- The binding the CLI chooses; the library itself only speaks the SLF4J API. -->
     <dependency>
       <groupId>org.slf4j</groupId>
@@ -142,6 +156,7 @@
         <targetPath>scenes</targetPath>
         <includes>
           <include>*.json</include>
+          <include>coppelia/*.lua</include>
         </includes>
       </resource>
     </resources>

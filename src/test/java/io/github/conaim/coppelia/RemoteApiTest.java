@@ -1,0 +1,121 @@
+package io.github.conaim.coppelia;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertInstanceOf;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.net.ServerSocket;
+import java.time.Duration;
+import java.util.List;
+import java.util.Map;
+import java.util.UUID;
+import org.junit.jupiter.api.Test;
+
+/** The client's requests and replies against the protocol document (PROTOCOL.md of zmqRemoteApi), through the fake server. */
+class RemoteApiTest {
+
+    static final RemoteApi.Timeouts FAST = new RemoteApi.Timeouts(Duration.ofMillis(500), Duration.ofSeconds(1));
+
+    @Test
+    void aRequestHasTheProtocolsFieldsAndTypes() {
+        try (FakeCoppeliaSim fake = new FakeCoppeliaSim(); RemoteApi api = RemoteApi.connect(fake.endpoint(), FAST)) {
+            List<Object> ret = api.call("sim.getInt32Param", 1);
+            assertEquals(List.of(40600), ret);
+            api.call("sim.setShapeColor", api.call("sim.createDummy", 0.01).get(0), null, 0, List.of(0.5, 0.25, 1.0));
+            List<Map<String, Object>> reqs = fake.requests;
+            assertEquals(3, reqs.size());
+            Map<String, Object> first = reqs.get(0);
+            assertEquals(List.of("func", "args", "uuid", "ver", "lang", "argsL"), List.copyOf(first.keySet()));
+            assertEquals("sim.getInt32Param", first.get("func"));
+            assertEquals(List.of(1), first.get("args"));
+            assertEquals(2, first.get("ver"));
+            assertEquals("java", first.get("lang"));
+            assertEquals(1, first.get("argsL"));
+            String uuid = (String) first.get("uuid");
+            assertEquals(uuid, UUID.fromString(uuid).toString(), "uuid is a UUID");
+            Map<String, Object> color = reqs.get(2);
+            assertEquals(uuid, color.get("uuid"), "one uuid per client");
+            // argsL counts a null argument, which Lua would otherwise drop
+            assertEquals(4, color.get("argsL"));
+            List<?> args = (List<?>) color.get("args");
+            assertEquals(null, args.get(1));
+            assertEquals(List.of(0.5, 0.25, 1.0), args.get(3));
+            assertEquals(3, api.roundTrips());
+        }
+    }
+
+    @Test
+    void aWaitIsAnsweredExecutedAndARepeatResendsTheRequest() {
+        try (FakeCoppeliaSim fake = new FakeCoppeliaSim(); RemoteApi api = RemoteApi.connect(fake.endpoint(), FAST)) {
+            fake.waitEvery = 1;
+            fake.repeatOnce = "sim.startSimulation";
+            api.call("sim.setStepping", true);
+            api.call("sim.startSimulation");
+            assertEquals(List.of(), api.call("sim.step"));
+            assertEquals(1, fake.steps());
+            List<String> funcs = fake.requests.stream().map(r -> (String) r.get("func")).toList();
+            assertEquals(List.of("sim.setStepping", "sim.startSimulation", "sim.startSimulation", "sim.step",
+                    "_*executed*_"), funcs);
+            Map<String, Object> executed = fake.requests.get(4);
+            assertEquals(List.of(), executed.get("args"));
+            assertEquals(0, executed.get("argsL"));
+            assertEquals(fake.requests.get(1), fake.requests.get(2), "a repeat sends the same request");
+            assertEquals(5, api.roundTrips(), "wait and repeat exchanges are round trips");
+            assertEquals(List.of(), fake.faults);
+        }
+    }
+
+    @Test
+    void anErrorReplyNamesTheCallAndCoppeliaSimsMessage() {
+        try (FakeCoppeliaSim fake = new FakeCoppeliaSim(); RemoteApi api = RemoteApi.connect(fake.endpoint(), FAST)) {
+            CoppeliaException.Refused e = assertThrows(CoppeliaException.Refused.class,
+                    () -> api.call("sim.getObject", "/Nothing"));
+            assertEquals("sim.getObject", e.call());
+            assertEquals("object does not exist (in function 'sim.getObject')", e.remoteMessage());
+            assertEquals("CoppeliaSim refused sim.getObject: object does not exist (in function 'sim.getObject')",
+                    e.getMessage());
+            assertEquals(List.of(40600), api.call("sim.getInt32Param", 1), "the connection still works after an error");
+        }
+    }
+
+    @Test
+    void withNothingListeningTheFirstCallFailsInOneLineWithinTheConnectTimeout() throws Exception {
+        int port;
+        try (ServerSocket s = new ServerSocket(0)) {
+            port = s.getLocalPort(); // free once closed: nothing listens there
+        }
+        String endpoint = "tcp://127.0.0.1:" + port;
+        try (RemoteApi api = RemoteApi.connect(endpoint, FAST)) {
+            CoppeliaException e = assertThrows(CoppeliaException.class, () -> api.call("sim.getInt32Param", 1));
+            assertEquals("no CoppeliaSim at " + endpoint + " (start CoppeliaSim 4.6+ with its ZMQ remote API listening"
+                    + " there; its default is tcp://localhost:23000)", e.getMessage());
+            CoppeliaException again = assertThrows(CoppeliaException.class, () -> api.call("sim.getInt32Param", 1));
+            assertTrue(again.getMessage().contains("is closed"), again.getMessage());
+        }
+        assertEquals("no CoppeliaSim at tcp://localhost:23000 (start CoppeliaSim 4.6+; its ZMQ remote API listens"
+                + " there by default)", ZmqRemoteApi.noCoppeliaSim(RemoteApi.DEFAULT_ENDPOINT));
+    }
+
+    @Test
+    void aServerThatStopsAnsweringIsALostConnection() {
+        try (FakeCoppeliaSim fake = new FakeCoppeliaSim(); RemoteApi api = RemoteApi.connect(fake.endpoint(), FAST)) {
+            api.call("sim.getInt32Param", 1);
+            fake.dieAtStep = 1;
+            CoppeliaException e = assertThrows(CoppeliaException.class, () -> api.call("sim.step"));
+            assertEquals("CoppeliaSim at " + fake.endpoint() + " did not answer sim.step within 1 s; the connection is"
+                    + " lost (is CoppeliaSim still running?)", e.getMessage());
+        }
+    }
+
+    @Test
+    void endpointsAreTcpHostPort() {
+        assertEquals("tcp://localhost:23000", RemoteApi.requireEndpoint("tcp://localhost:23000"));
+        assertEquals("tcp://[::1]:23000", RemoteApi.requireEndpoint("tcp://[::1]:23000"));
+        for (String bad : new String[] {"localhost:23000", "tcp://localhost", "tcp://h:0", "tcp://h:70000", "ipc://x"}) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> RemoteApi.requireEndpoint(bad));
+            assertTrue(e.getMessage().endsWith("got '" + bad + "'"), e.getMessage());
+        }
+        assertInstanceOf(CoppeliaException.class, new CoppeliaException.Refused("f", "m"));
+    }
+}
