@@ -19,19 +19,20 @@ import org.zeromq.ZMQ;
  * a {@code _*wait*_} before every {@link #waitEvery}-th step. Behind it, a small kinematic world:
  * the shapes the calls create (cuboids, cylinders, prism meshes), a differential-drive Pioneer of
  * {@link PioneerModel#P3DX}'s wheels that stops when its body (a circle) would touch a shape, and
- * the script functions of {@code conaim-pioneer.lua} computed here (one ray per sonar from the
- * robot's centre, range 1 m; 180 laser rays, range 10 m) in place of the Lua that CoppeliaSim runs.
+ * the script functions of {@code conaim-pioneer.lua} computed here (one ray per sonar from its
+ * mount, range 1 m; 180 laser rays, range 10 m) in place of the Lua that CoppeliaSim runs.
  */
 final class FakeCoppeliaSim implements AutoCloseable {
 
-    static final double BODY_RADIUS = 0.2;
+    static final double BODY_RADIUS = 0.23;
 
     private static final ObjectMapper CBOR = new CBORMapper();
     private final PioneerModel model = PioneerModel.P3DX;
 
     private final ZContext context = new ZContext(1);
-    private final ZMQ.Socket socket;
-    private final String endpoint;
+    private ZMQ.Socket socket;
+    private volatile String endpoint;
+    private final java.util.concurrent.CountDownLatch bound = new java.util.concurrent.CountDownLatch(1);
     private final Thread thread;
     private volatile boolean running = true;
 
@@ -84,14 +85,15 @@ final class FakeCoppeliaSim implements AutoCloseable {
     }
 
     FakeCoppeliaSim() {
-        socket = context.createSocket(SocketType.REP);
-        socket.setLinger(0);
-        socket.setReceiveTimeOut(100);
-        int port = socket.bindToRandomPort("tcp://127.0.0.1");
-        endpoint = "tcp://127.0.0.1:" + port;
         thread = new Thread(this::serve, "fake-coppeliasim");
         thread.setDaemon(true);
         thread.start();
+        try {
+            bound.await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException(e);
+        }
     }
 
     String endpoint() {
@@ -103,6 +105,13 @@ final class FakeCoppeliaSim implements AutoCloseable {
     }
 
     private void serve() {
+        // the socket lives in this thread only
+        socket = context.createSocket(SocketType.REP);
+        socket.setLinger(0);
+        socket.setReceiveTimeOut(100);
+        socket.bind("tcp://127.0.0.1:*"); // a port the system chooses, free
+        endpoint = socket.getLastEndpoint();
+        bound.countDown();
         try {
             while (running) {
                 byte[] raw = socket.recv(0);
@@ -532,7 +541,11 @@ final class FakeCoppeliaSim implements AutoCloseable {
         Obj r = robot();
         List<Double> sonar = new ArrayList<>();
         for (int i = 0; i < 8; i++) {
-            sonar.add(cast(r.x, r.y, r.yaw + SonarHeadings.radians(i), model.sonarRange()));
+            double c = Math.cos(r.yaw);
+            double s = Math.sin(r.yaw);
+            double mx = r.x + c * model.sonarX()[i] - s * model.sonarY()[i];
+            double my = r.y + s * model.sonarX()[i] + c * model.sonarY()[i];
+            sonar.add(cast(mx, my, r.yaw + SonarHeadings.radians(i), model.sonarRange()));
         }
         List<Double> laser = new ArrayList<>();
         for (int i = 0; i < 180; i++) {

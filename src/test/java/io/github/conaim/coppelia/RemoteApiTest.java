@@ -15,7 +15,9 @@ import org.junit.jupiter.api.Test;
 /** The client's requests and replies against the protocol document (PROTOCOL.md of zmqRemoteApi), through the fake server. */
 class RemoteApiTest {
 
-    static final RemoteApi.Timeouts FAST = new RemoteApi.Timeouts(Duration.ofMillis(500), Duration.ofSeconds(1));
+    static final RemoteApi.Timeouts FAST = new RemoteApi.Timeouts(Duration.ofSeconds(5), Duration.ofSeconds(1));
+    /** A connect timeout short enough for a test of nothing listening. */
+    static final RemoteApi.Timeouts NOTHING = new RemoteApi.Timeouts(Duration.ofMillis(300), Duration.ofSeconds(1));
 
     @Test
     void aRequestHasTheProtocolsFieldsAndTypes() {
@@ -86,7 +88,7 @@ class RemoteApiTest {
             port = s.getLocalPort(); // free once closed: nothing listens there
         }
         String endpoint = "tcp://127.0.0.1:" + port;
-        try (RemoteApi api = RemoteApi.connect(endpoint, FAST)) {
+        try (RemoteApi api = RemoteApi.connect(endpoint, NOTHING)) {
             CoppeliaException e = assertThrows(CoppeliaException.class, () -> api.call("sim.getInt32Param", 1));
             assertEquals("no CoppeliaSim at " + endpoint + " (start CoppeliaSim 4.6+ with its ZMQ remote API listening"
                     + " there; its default is tcp://localhost:23000)", e.getMessage());
