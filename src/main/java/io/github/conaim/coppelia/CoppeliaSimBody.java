@@ -88,7 +88,7 @@ public final class CoppeliaSimBody implements OutsideCommunication, SimulatedBod
         this.sonar = Sensors.of("sonar", () -> sonarData.clone());
         this.laser = Sensors.of("laser", () -> laserData.clone());
         this.pose = Sensors.of("groundTruth", () -> poseData);
-        this.version = number(api.call("sim.getInt32Param", SimConstants.INTPARAM_PROGRAM_VERSION), "sim.getInt32Param");
+        this.version = api.version();
         if (version < SimConstants.FIRST_VERSION) {
             throw new CoppeliaException("CoppeliaSim " + SimConstants.version(version) + " at " + api.endpoint()
                     + " is older than 4.6.0, the first to speak the remote API's protocol 2");

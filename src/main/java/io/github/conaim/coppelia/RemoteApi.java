@@ -14,9 +14,9 @@ import java.util.regex.Pattern;
  * callback the server asks for is answered {@code _*executed*_} with no return values (this client
  * registers none).
  *
- * <p>Every reply is awaited at most {@link Timeouts#call()}; the first one at most
- * {@link Timeouts#connect()}, so that with nothing listening the failure is one line within a few
- * seconds. A connection that timed out is closed: its REQ socket cannot send again.
+ * <p>{@link #connect} waits at most {@link Timeouts#connect()} for CoppeliaSim to answer, so that
+ * with nothing listening the failure is one line within a few seconds; every later reply is
+ * awaited at most {@link Timeouts#call()}. A connection that timed out is closed: its REQ socket cannot send again.
  * Not thread-safe.
  */
 public interface RemoteApi extends AutoCloseable {
@@ -60,6 +60,9 @@ public interface RemoteApi extends AutoCloseable {
      */
     List<Object> call(String func, Object... args);
 
+    /** @return CoppeliaSim's version number as {@code sim.intparam_program_version} gives it, e.g. 40600 for 4.6.0 */
+    long version();
+
     /** @return the endpoint, e.g. {@code tcp://localhost:23000} */
     String endpoint();
 
@@ -71,12 +74,14 @@ public interface RemoteApi extends AutoCloseable {
     void close();
 
     /**
-     * Connects to CoppeliaSim's remote API. The socket connects lazily: nothing is sent until the
-     * first call.
+     * Connects to CoppeliaSim's remote API and asks its version
+     * ({@code sim.getInt32Param(sim.intparam_program_version)}), until it answers or
+     * {@link Timeouts#connect()} has passed.
      *
      * @param endpoint {@code tcp://HOST:PORT}
      * @throws IllegalArgumentException when the endpoint is not {@code tcp://HOST:PORT}
      * @throws CoppeliaLibraries.UnavailableException when JeroMQ or Jackson's CBOR format is missing
+     * @throws CoppeliaException in one line when nothing answers in time
      */
     static RemoteApi connect(String endpoint, Timeouts timeouts) {
         requireEndpoint(endpoint);

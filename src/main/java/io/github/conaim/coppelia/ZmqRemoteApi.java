@@ -28,24 +28,85 @@ final class ZmqRemoteApi implements RemoteApi {
     private static final ObjectMapper CBOR = new CBORMapper();
     /** How many wait or repeat answers one call may get before it is given up (a server in a loop). */
     private static final int MAX_EXCHANGES = 1_000_000;
+    /** The question {@link #probe()} asks: {@code sim.getInt32Param(sim.intparam_program_version)}. */
+    static final String PROBE = "sim.getInt32Param";
+    private static final long PROBE_SLICE_MS = 1000;
 
     private final String endpoint;
     private final Timeouts timeouts;
     private final String uuid = UUID.randomUUID().toString();
-    private final ZContext context;
+    /** One context for every connection of the process; a connection's socket is its own. */
+    private static ZContext shared;
     private ZMQ.Socket socket;
+    private final long version;
     private boolean answered;
     private long roundTrips;
 
     ZmqRemoteApi(String endpoint, Timeouts timeouts) {
         this.endpoint = endpoint;
         this.timeouts = timeouts;
-        this.context = new ZContext(1);
-        this.socket = context.createSocket(SocketType.REQ);
-        socket.setLinger(0);
-        socket.setSendTimeOut(millis(timeouts.connect().toMillis()));
-        socket.setReceiveTimeOut(millis(timeouts.connect().toMillis()));
-        socket.connect(endpoint);
+        this.version = probe();
+    }
+
+    /**
+     * Asks CoppeliaSim's version until it answers or the connect timeout has passed, each try on a
+     * new socket (a REQ socket that got no answer cannot send again; and a socket's first connection
+     * on a busy machine has been seen to hang where a second one goes through). The question is
+     * idempotent, so asking it twice is harmless.
+     */
+    private long probe() {
+        long deadline = System.nanoTime() + timeouts.connect().toNanos();
+        int slice = millis(Math.min(PROBE_SLICE_MS, timeouts.connect().toMillis()));
+        while (true) {
+            socket = context().createSocket(SocketType.REQ);
+            socket.setLinger(0);
+            socket.setSendTimeOut(slice);
+            socket.setReceiveTimeOut(slice);
+            socket.connect(endpoint);
+            Map<String, Object> req = request(PROBE, List.of(SimConstants.INTPARAM_PROGRAM_VERSION));
+            try {
+                byte[] bytes = CBOR.writeValueAsBytes(req);
+                if (socket.send(bytes, 0)) {
+                    byte[] raw = socket.recv(0);
+                    if (raw != null) {
+                        roundTrips++;
+                        answered = true;
+                        socket.setReceiveTimeOut(millis(timeouts.call().toMillis()));
+                        socket.setSendTimeOut(millis(timeouts.call().toMillis()));
+                        return versionIn(decode(PROBE, raw));
+                    }
+                }
+            } catch (IOException e) {
+                throw new IllegalStateException("cannot encode " + PROBE, e);
+            }
+            closeSocket();
+            if (System.nanoTime() >= deadline) {
+                throw new CoppeliaException(noCoppeliaSim(endpoint));
+            }
+        }
+    }
+
+    private long versionIn(Map<String, Object> reply) {
+        Object ret = reply.get("ret");
+        if (ret instanceof List<?> l && !l.isEmpty() && l.get(0) instanceof Number n) {
+            return n.longValue();
+        }
+        if (reply.containsKey("err")) {
+            throw new CoppeliaException.Refused(PROBE, String.valueOf(reply.get("err")));
+        }
+        throw fail(PROBE, "CoppeliaSim at " + endpoint + " answered " + PROBE + " with " + reply + ", not a version");
+    }
+
+    @Override
+    public long version() {
+        return version;
+    }
+
+    private static synchronized ZContext context() {
+        if (shared == null) {
+            shared = new ZContext(1);
+        }
+        return shared;
     }
 
     private static int millis(long ms) {
@@ -122,11 +183,10 @@ final class ZmqRemoteApi implements RemoteApi {
             throw lost(call);
         }
         roundTrips++;
-        if (!answered) {
-            answered = true;
-            socket.setReceiveTimeOut(millis(timeouts.call().toMillis()));
-            socket.setSendTimeOut(millis(timeouts.call().toMillis()));
-        }
+        return decode(call, raw);
+    }
+
+    private Map<String, Object> decode(String call, byte[] raw) {
         Object decoded;
         try {
             decoded = CBOR.readValue(raw, Object.class);
@@ -167,7 +227,7 @@ final class ZmqRemoteApi implements RemoteApi {
 
     private void closeSocket() {
         if (socket != null) {
-            context.destroySocket(socket);
+            context().destroySocket(socket);
             socket = null;
         }
     }
@@ -183,6 +243,5 @@ final class ZmqRemoteApi implements RemoteApi {
             }
         }
         closeSocket();
-        context.close();
     }
 }

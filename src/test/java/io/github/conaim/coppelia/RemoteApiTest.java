@@ -22,12 +22,14 @@ class RemoteApiTest {
     @Test
     void aRequestHasTheProtocolsFieldsAndTypes() {
         try (FakeCoppeliaSim fake = new FakeCoppeliaSim(); RemoteApi api = RemoteApi.connect(fake.endpoint(), FAST)) {
+            assertEquals(40600, api.version(), "connecting asks the version");
             List<Object> ret = api.call("sim.getInt32Param", 1);
             assertEquals(List.of(40600), ret);
             api.call("sim.setShapeColor", api.call("sim.createDummy", 0.01).get(0), null, 0, List.of(0.5, 0.25, 1.0));
             List<Map<String, Object>> reqs = fake.requests;
-            assertEquals(3, reqs.size());
-            Map<String, Object> first = reqs.get(0);
+            assertEquals(4, reqs.size());
+            assertEquals(reqs.get(0), reqs.get(1), "the probe is the version question");
+            Map<String, Object> first = reqs.get(1);
             assertEquals(List.of("func", "args", "uuid", "ver", "lang", "argsL"), List.copyOf(first.keySet()));
             assertEquals("sim.getInt32Param", first.get("func"));
             assertEquals(List.of(1), first.get("args"));
@@ -36,14 +38,14 @@ class RemoteApiTest {
             assertEquals(1, first.get("argsL"));
             String uuid = (String) first.get("uuid");
             assertEquals(uuid, UUID.fromString(uuid).toString(), "uuid is a UUID");
-            Map<String, Object> color = reqs.get(2);
+            Map<String, Object> color = reqs.get(3);
             assertEquals(uuid, color.get("uuid"), "one uuid per client");
             // argsL counts a null argument, which Lua would otherwise drop
             assertEquals(4, color.get("argsL"));
             List<?> args = (List<?>) color.get("args");
             assertEquals(null, args.get(1));
             assertEquals(List.of(0.5, 0.25, 1.0), args.get(3));
-            assertEquals(3, api.roundTrips());
+            assertEquals(4, api.roundTrips());
         }
     }
 
@@ -57,13 +59,13 @@ class RemoteApiTest {
             assertEquals(List.of(), api.call("sim.step"));
             assertEquals(1, fake.steps());
             List<String> funcs = fake.requests.stream().map(r -> (String) r.get("func")).toList();
-            assertEquals(List.of("sim.setStepping", "sim.startSimulation", "sim.startSimulation", "sim.step",
+            assertEquals(List.of("sim.getInt32Param", "sim.setStepping", "sim.startSimulation", "sim.startSimulation", "sim.step",
                     "_*executed*_"), funcs);
-            Map<String, Object> executed = fake.requests.get(4);
+            Map<String, Object> executed = fake.requests.get(5);
             assertEquals(List.of(), executed.get("args"));
             assertEquals(0, executed.get("argsL"));
-            assertEquals(fake.requests.get(1), fake.requests.get(2), "a repeat sends the same request");
-            assertEquals(5, api.roundTrips(), "wait and repeat exchanges are round trips");
+            assertEquals(fake.requests.get(2), fake.requests.get(3), "a repeat sends the same request");
+            assertEquals(6, api.roundTrips(), "wait and repeat exchanges are round trips");
             assertEquals(List.of(), fake.faults);
         }
     }
@@ -88,13 +90,9 @@ class RemoteApiTest {
             port = s.getLocalPort(); // free once closed: nothing listens there
         }
         String endpoint = "tcp://127.0.0.1:" + port;
-        try (RemoteApi api = RemoteApi.connect(endpoint, NOTHING)) {
-            CoppeliaException e = assertThrows(CoppeliaException.class, () -> api.call("sim.getInt32Param", 1));
-            assertEquals("no CoppeliaSim at " + endpoint + " (start CoppeliaSim 4.6+ with its ZMQ remote API listening"
-                    + " there; its default is tcp://localhost:23000)", e.getMessage());
-            CoppeliaException again = assertThrows(CoppeliaException.class, () -> api.call("sim.getInt32Param", 1));
-            assertTrue(again.getMessage().contains("is closed"), again.getMessage());
-        }
+        CoppeliaException e = assertThrows(CoppeliaException.class, () -> RemoteApi.connect(endpoint, NOTHING));
+        assertEquals("no CoppeliaSim at " + endpoint + " (start CoppeliaSim 4.6+ with its ZMQ remote API listening"
+                + " there; its default is tcp://localhost:23000)", e.getMessage());
         assertEquals("no CoppeliaSim at tcp://localhost:23000 (start CoppeliaSim 4.6+; its ZMQ remote API listens"
                 + " there by default)", ZmqRemoteApi.noCoppeliaSim(RemoteApi.DEFAULT_ENDPOINT));
     }
@@ -102,7 +100,6 @@ class RemoteApiTest {
     @Test
     void aServerThatStopsAnsweringIsALostConnection() {
         try (FakeCoppeliaSim fake = new FakeCoppeliaSim(); RemoteApi api = RemoteApi.connect(fake.endpoint(), FAST)) {
-            api.call("sim.getInt32Param", 1);
             fake.dieAtStep = 1;
             CoppeliaException e = assertThrows(CoppeliaException.class, () -> api.call("sim.step"));
             assertEquals("CoppeliaSim at " + fake.endpoint() + " did not answer sim.step within 1 s; the connection is"
