@@ -21,6 +21,16 @@ public class CoppeliaException extends IllegalStateException {
         super(message, cause);
     }
 
+    /** A connection that worked and stopped answering: CoppeliaSim quit or hangs. */
+    public static final class Lost extends CoppeliaException {
+
+        private static final long serialVersionUID = 1L;
+
+        Lost(String message) {
+            super(message);
+        }
+    }
+
     /** A call CoppeliaSim answered with an error ({@code {"err": ...}}). */
     public static final class Refused extends CoppeliaException {
 

@@ -208,7 +208,7 @@ final class ZmqRemoteApi implements RemoteApi {
         if (!answered) {
             return new CoppeliaException(noCoppeliaSim(endpoint));
         }
-        return new CoppeliaException("CoppeliaSim at " + endpoint + " did not answer " + call + " within "
+        return new CoppeliaException.Lost("CoppeliaSim at " + endpoint + " did not answer " + call + " within "
                 + timeouts.call().toSeconds() + " s; the connection is lost (is CoppeliaSim still running?)");
     }
 

@@ -25,7 +25,7 @@ import picocli.CommandLine.ParseResult;
  * {@link IllegalArgumentException} (scene, configuration, results and replay errors among them),
  * a file that is not text, a path the file system refuses (missing, not a folder, read-only,
  * already there), and a report asked for without XChart on the class path
- * ({@link Plotting.UnavailableException}); the rest is a failure (1). The message is cleaned of Jackson's source noise and
+ * ({@link Plotting.UnavailableException}) or the CoppeliaSim body without JeroMQ; the rest is a failure (1). The message is cleaned of Jackson's source noise and
  * kept to one line. The stack trace is logged at debug level only, so users never see one.
  */
 final class CliExceptionHandler implements IExecutionExceptionHandler {
@@ -51,6 +51,7 @@ final class CliExceptionHandler implements IExecutionExceptionHandler {
         Throwable t = ex instanceof UncheckedIOException u && u.getCause() != null ? u.getCause() : ex;
         boolean badInput = ex instanceof InputException || ex instanceof IllegalArgumentException
                 || ex instanceof Plotting.UnavailableException
+                || ex instanceof io.github.conaim.coppelia.CoppeliaLibraries.UnavailableException
                 || t instanceof CharacterCodingException || t instanceof NoSuchFileException
                 || t instanceof NotDirectoryException || t instanceof AccessDeniedException
                 || t instanceof FileAlreadyExistsException || t instanceof DirectoryNotEmptyException

@@ -41,6 +41,7 @@ import picocli.CommandLine.Model.CommandSpec;
             ValidateCommand.class,
             PiagetCommand.class,
             ProbeStateCommand.class,
+            CoppeliaCommand.class,
         })
 public final class ConaimCli implements Callable<Integer> {
 

@@ -101,6 +101,9 @@ final class ReproduceCommand implements Callable<Integer> {
     @Mixin
     RunOptions options;
 
+    @Mixin
+    BodyOptions body;
+
     @Spec
     CommandSpec spec;
 
@@ -130,7 +133,11 @@ final class ReproduceCommand implements Callable<Integer> {
             listJobs(stdout, root, chosen, params, perProfile);
             return ConaimCli.EXIT_OK;
         }
-        int threads = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
+        boolean coppelia = body.coppelia();
+        if (coppelia && jobs != null && jobs != 1) {
+            throw new InputException("--jobs: one CoppeliaSim runs one job at a time, got " + jobs + " with --body coppelia");
+        }
+        int threads = jobs != null ? jobs : coppelia ? 1 : Runtime.getRuntime().availableProcessors();
         if (threads <= 0) {
             throw new IllegalArgumentException("--jobs must be positive, got " + threads);
         }
@@ -141,8 +148,10 @@ final class ReproduceCommand implements Callable<Integer> {
             guard.outputFile(option, md).plotFolder(option + " (its plots)", ReproductionReport.plotDir(md));
         }
         List<Reproduction> reproductions = new ArrayList<>();
+        List<BodyOptions.Opened> bodies = new ArrayList<>();
         for (int i = 0; i < chosen.size(); i++) {
             Reproduction r = new Reproduction(params.get(i), profileDir(root, chosen.get(i)), options.resume);
+            bodies.add(body.apply(r));
             r.checkStored(perProfile.get(i)); // refuse a conflicting folder before any profile runs
             reproductions.add(r);
         }
@@ -154,8 +163,10 @@ final class ReproduceCommand implements Callable<Integer> {
             List<RunResult> results;
             String task = chosen.size() == 1 ? "reproduce" : "reproduce " + chosen.get(i).label();
             try (ProgressReporter bar = new ProgressReporter(task, all, p.episodes(), p.testRuns(), !options.noProgress,
-                    System.err)) {
+                    System.err); BodyOptions.Opened opened = bodies.get(i)) {
                 results = reproductions.get(i).runAll(all, threads, bar);
+            } catch (io.github.conaim.coppelia.CoppeliaException.Lost e) {
+                throw BodyOptions.lost(e);
             }
             double wall = (System.nanoTime() - t0) / 1e9;
             long cycles = 0;

@@ -55,6 +55,9 @@ final class RunCommand implements Callable<Integer> {
     @Mixin
     RunOptions options;
 
+    @Mixin
+    BodyOptions body;
+
     @Spec
     CommandSpec spec;
 
@@ -69,6 +72,7 @@ final class RunCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--seed must be at most " + Job.MAX_SEED
                     + " (18 digits, as result folders are named), got " + seed);
         }
+        body.check();
         ExperimentConfig p = options.parameters(null);
         options.guard().outputFolder("--out", out);
         Job job = new Job(c, seed);
@@ -76,7 +80,12 @@ final class RunCommand implements Callable<Integer> {
         RunResult r;
         try (ProgressReporter bar = new ProgressReporter(job.toString(), List.of(job), p.episodes(), p.testRuns(),
                 !options.noProgress, System.err)) {
-            r = new Reproduction(p, out, options.resume).runJob(job, bar);
+            Reproduction reproduction = new Reproduction(p, out, options.resume);
+            try (BodyOptions.Opened opened = body.apply(reproduction)) {
+                r = reproduction.runJob(job, bar);
+            } catch (io.github.conaim.coppelia.CoppeliaException.Lost e) {
+                throw BodyOptions.lost(e);
+            }
         }
         if (r == null) {
             stdout.println(job + ": already complete in " + job.dir(out));

@@ -52,8 +52,14 @@ final class SenseCommand implements Callable<Integer> {
             description = "Width of the --png image in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
+    @picocli.CommandLine.Mixin
+    BodyOptions body;
+
     @Override
     public Integer call() throws Exception {
+        if (body.coppelia()) {
+            return senseInCoppelia();
+        }
         if (width < 200) {
             throw new InputException("--width: must be at least 200 pixels, got " + width);
         }
@@ -99,6 +105,35 @@ final class SenseCommand implements Callable<Integer> {
             spec.commandLine().getErr().println("wrote " + png + " and " + Figures.svgOf(png));
             spec.commandLine().getErr().flush();
         }
+        return ConaimCli.EXIT_OK;
+    }
+
+    /** The same JSON object, read from the Pioneer in CoppeliaSim with the scene built there. */
+    private int senseInCoppelia() throws Exception {
+        if (png != null || reference) {
+            throw new InputException((png != null ? "--png" : "--reference") + ": not with --body coppelia (CoppeliaSim"
+                    + " draws its own scene)");
+        }
+        Scene s = new SceneLoader().resolve(scene);
+        requireInsideWalls(s, pose);
+        ObjectMapper mapper = new ObjectMapper();
+        ObjectNode out = mapper.createObjectNode();
+        try (io.github.conaim.coppelia.CoppeliaSimBody b = body.open(s)) {
+            b.reset(pose, seed);
+            ArrayNode sonar = out.putArray("sonar");
+            for (double v : b.getSonar().getData()) {
+                sonar.add(v);
+            }
+            ArrayNode laser = out.putArray("laser");
+            for (double v : b.getLaser().getData()) {
+                laser.add(v);
+            }
+            Pose actual = b.getGroundTruth().getData();
+            out.putArray("pose").add(actual.x()).add(actual.y()).add(actual.yaw());
+            out.put("collision", b.isCollided());
+        }
+        spec.commandLine().getOut().println(mapper.writeValueAsString(out));
+        spec.commandLine().getOut().flush();
         return ConaimCli.EXIT_OK;
     }
 

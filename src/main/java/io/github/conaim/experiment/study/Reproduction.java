@@ -49,6 +49,8 @@ public final class Reproduction {
     private final Path out;
     private final boolean resume;
     private final Map<String, Scene> scenes = new HashMap<>();
+    private String body;
+    private java.util.function.Function<? super Scene, ? extends io.github.conaim.robot.SimulatedBody> bodies;
 
     /**
      * @param params the parameters of every job
@@ -59,6 +61,26 @@ public final class Reproduction {
         this.params = Objects.requireNonNull(params, "params");
         this.out = out;
         this.resume = resume;
+    }
+
+    /**
+     * Runs every job on another body than our own world (e.g. CoppeliaSim). A run records its body:
+     * its scene is named {@code <scene>@<body>}, so its identity ({@code identity.json}, the
+     * checkpoints' digests) differs from a run of the same job in our world, and neither is taken
+     * for the other. Runs in our world are stored as before.
+     *
+     * @param name    the body's name, e.g. {@code coppelia}: letters, digits and '-'
+     * @param factory makes the body of a run from its scene (renamed as above)
+     * @return this reproduction
+     */
+    public Reproduction withBody(String name, java.util.function.Function<? super Scene,
+            ? extends io.github.conaim.robot.SimulatedBody> factory) {
+        if (name == null || !name.matches("[A-Za-z0-9-]+")) {
+            throw new IllegalArgumentException("a body's name is letters, digits and '-', got '" + name + "'");
+        }
+        this.body = name;
+        this.bodies = Objects.requireNonNull(factory, "factory");
+        return this;
     }
 
     /**
@@ -94,9 +116,9 @@ public final class Reproduction {
             }
             io.github.conaim.experiment.results.StoredDefinition.writeDefinition(dir, job.configuration().experiment());
             long t0 = System.nanoTime();
-            ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
-                    .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean))
-                    .run();
+            ExperimentRun run = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
+                    .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean));
+            ExperimentRun.Output o = (bodies == null ? run : run.withBody(bodies)).run();
             wall = (System.nanoTime() - t0) / 1e9;
             r = RunResult.of(o, wall);
             ResultsStore.write(out, r, RunIdentity.of(job.configuration(), job.seed(), scene(job)));
@@ -177,7 +199,10 @@ public final class Reproduction {
     }
 
     private synchronized Scene scene(Job job) {
-        return scenes.computeIfAbsent(job.configuration().experiment().scene(),
-                name -> job.configuration().experiment().loadScene());
+        return scenes.computeIfAbsent(job.configuration().experiment().scene(), name -> {
+            Scene s = job.configuration().experiment().loadScene();
+            return body == null ? s : new Scene(s.name() + "@" + body, s.description(), s.source(), s.world(), s.walls(),
+                    s.obstacles(), s.robots(), s.startRegions(), s.stimuli());
+        });
     }
 }
