@@ -30,7 +30,7 @@ final class ZmqRemoteApi implements RemoteApi {
     private static final int MAX_EXCHANGES = 1_000_000;
     /** The question {@link #probe()} asks: {@code sim.getInt32Param(sim.intparam_program_version)}. */
     static final String PROBE = "sim.getInt32Param";
-    private static final long PROBE_SLICE_MS = 1000;
+    private static final long PROBE_SLICE_MS = 250;
 
     private final String endpoint;
     private final Timeouts timeouts;

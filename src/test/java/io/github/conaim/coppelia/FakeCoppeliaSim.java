@@ -22,7 +22,7 @@ import org.zeromq.ZMQ;
  * the script functions of {@code conaim-pioneer.lua} computed here (one ray per sonar from its
  * mount, range 1 m; 180 laser rays, range 10 m) in place of the Lua that CoppeliaSim runs.
  */
-final class FakeCoppeliaSim implements AutoCloseable {
+public final class FakeCoppeliaSim implements AutoCloseable {
 
     static final double BODY_RADIUS = 0.23;
 
@@ -37,7 +37,7 @@ final class FakeCoppeliaSim implements AutoCloseable {
     private volatile boolean running = true;
 
     /** Every request received, decoded. */
-    final List<Map<String, Object>> requests = new CopyOnWriteArrayList<>();
+    public final List<Map<String, Object>> requests = new CopyOnWriteArrayList<>();
     /** Protocol faults seen (e.g. a request other than _*executed*_ after a wait). */
     final List<String> faults = new CopyOnWriteArrayList<>();
 
@@ -46,7 +46,7 @@ final class FakeCoppeliaSim implements AutoCloseable {
     volatile String robotAlias = "PioneerP3DX";
     volatile long version = 40600;
     /** Stop answering (as a crashed CoppeliaSim) once this many steps were asked for; 0 never. */
-    volatile long dieAtStep = 0;
+    public volatile long dieAtStep = 0;
     /** The first request of this function is answered _*repeat*_. */
     volatile String repeatOnce = null;
 
@@ -84,7 +84,8 @@ final class FakeCoppeliaSim implements AutoCloseable {
         }
     }
 
-    FakeCoppeliaSim() {
+    /** Starts serving on a free loopback port. */
+    public FakeCoppeliaSim() {
         thread = new Thread(this::serve, "fake-coppeliasim");
         thread.setDaemon(true);
         thread.start();
@@ -96,11 +97,13 @@ final class FakeCoppeliaSim implements AutoCloseable {
         }
     }
 
-    String endpoint() {
+    /** @return the endpoint it serves */
+    public String endpoint() {
         return endpoint;
     }
 
-    synchronized long steps() {
+    /** @return the simulation steps done */
+    public synchronized long steps() {
         return steps;
     }
 
@@ -566,7 +569,7 @@ final class FakeCoppeliaSim implements AutoCloseable {
     }
 
     /** @return the requests whose func is {@code func} */
-    List<Map<String, Object>> requests(String func) {
+    public List<Map<String, Object>> requests(String func) {
         List<Map<String, Object>> out = new ArrayList<>();
         for (Map<String, Object> r : requests) {
             if (func.equals(r.get("func"))) {

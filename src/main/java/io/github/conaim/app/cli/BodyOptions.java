@@ -45,8 +45,8 @@ final class BodyOptions {
     Integer steps;
 
     @Option(names = "--coppelia-timeout", paramLabel = "SECONDS",
-            description = "How long a remote call may take before the connection counts as lost (default 30); with"
-                    + " --body coppelia.")
+            description = "How long a remote call may take before the connection counts as lost (default 30;"
+                    + " connecting waits 3 s, or this when shorter); with --body coppelia.")
     Double timeout;
 
     /** @return whether the body is CoppeliaSim's Pioneer */
@@ -91,8 +91,9 @@ final class BodyOptions {
             if (!(timeout > 0) || timeout > 3600) {
                 throw new InputException("--coppelia-timeout: must be in (0, 3600] seconds, got " + timeout);
             }
-            s = s.withTimeouts(new RemoteApi.Timeouts(RemoteApi.Timeouts.DEFAULT.connect(),
-                    Duration.ofMillis(Math.max(1, Math.round(timeout * 1000)))));
+            Duration call = Duration.ofMillis(Math.max(1, Math.round(timeout * 1000)));
+            Duration connect = RemoteApi.Timeouts.DEFAULT.connect();
+            s = s.withTimeouts(new RemoteApi.Timeouts(call.compareTo(connect) < 0 ? call : connect, call));
         }
         return s.withUserScene(scene);
     }
