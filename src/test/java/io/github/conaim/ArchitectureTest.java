@@ -34,6 +34,7 @@ class ArchitectureTest {
             Map.entry("core", Set.of()),
             Map.entry("robot", Set.of("core")),
             Map.entry("sim", Set.of("core", "robot")),
+            Map.entry("coppelia", Set.of("core", "robot", "sim")),
             Map.entry("sensory", Set.of("core", "robot")),
             Map.entry("attention", Set.of("core", "robot", "sensory")),
             Map.entry("cst", Set.of("core", "sensory", "attention")),
@@ -44,7 +45,7 @@ class ArchitectureTest {
             Map.entry("experiment", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
                     "agent", "piaget")),
             Map.entry("app", Set.of("core", "robot", "sim", "sensory", "attention", "learning", "behavior",
-                    "agent", "piaget", "experiment")));
+                    "agent", "piaget", "experiment", "coppelia")));
 
     /**
      * The finer rules, between subpackages: a package (with its subpackages) → packages it must
@@ -381,6 +382,15 @@ class ArchitectureTest {
         assertTrue(allowed("attention", "sensory") && allowed("sim", "robot") && allowed("app", "sim"));
         assertTrue(allowed("somenewpackage", "app"), "unmapped packages are free");
         assertTrue(!allowed("core", "somenewpackage"), "but mapped ones may not use them");
+    }
+
+    @Test
+    void theCoppeliaSimBodyIsALibraryPackageBesideTheWorld() {
+        assertTrue(allowed("coppelia", "robot") && allowed("coppelia", "sim") && allowed("app", "coppelia"));
+        assertTrue(!allowed("coppelia", "app") && !allowed("coppelia", "experiment") && !allowed("coppelia", "agent"),
+                "a body knows neither the application nor the minds and runs that drive it");
+        assertTrue(!allowed("experiment", "coppelia") && !allowed("agent", "coppelia") && !allowed("sim", "coppelia"),
+                "runs get the body through robot.SimulatedBody, from the command line");
     }
 
     @Test

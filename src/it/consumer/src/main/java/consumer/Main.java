@@ -12,7 +12,8 @@ import java.util.List;
 
 /**
  * A library user's first program: the attention pathway on the simulated Pioneer; then a report,
- * which needs the optional XChart this project does not depend on, and says so.
+ * which needs the optional XChart this project does not depend on, and says so; and the CoppeliaSim
+ * body, which needs the optional JeroMQ and Jackson CBOR, and says so.
  */
 public final class Main {
 
@@ -38,6 +39,14 @@ public final class Main {
             System.exit(1);
         } catch (IllegalStateException e) {
             System.out.println("consumer: report: " + e.getMessage());
+        }
+        try {
+            io.github.conaim.coppelia.RemoteApi.connect(io.github.conaim.coppelia.RemoteApi.DEFAULT_ENDPOINT,
+                    io.github.conaim.coppelia.RemoteApi.Timeouts.DEFAULT).close();
+            System.out.println("consumer: connected to CoppeliaSim without JeroMQ");
+            System.exit(1);
+        } catch (IllegalStateException e) {
+            System.out.println("consumer: coppelia: " + e.getMessage());
         }
     }
 }
