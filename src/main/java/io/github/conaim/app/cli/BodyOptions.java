@@ -29,8 +29,8 @@ final class BodyOptions {
             description = "CoppeliaSim's ZMQ remote API (default " + RemoteApi.DEFAULT_ENDPOINT + "); with --body coppelia.")
     String endpoint;
 
-    @Option(names = "--coppelia-scene", paramLabel = "FILE.ttt",
-            description = "Load this scene file (a path on CoppeliaSim's machine) instead of building the experiment's"
+    @Option(names = "--coppelia-scene", paramLabel = "FILE",
+            description = "Load this .ttt scene file (a path on CoppeliaSim's machine) instead of building the experiment's"
                     + " scene from remote calls; with --body coppelia.")
     String scene;
 
@@ -44,7 +44,7 @@ final class BodyOptions {
                     + " coppelia.")
     Integer steps;
 
-    @Option(names = "--coppelia-timeout", paramLabel = "SECONDS",
+    @Option(names = "--coppelia-timeout", paramLabel = "S",
             description = "How long a remote call may take before the connection counts as lost (default 30;"
                     + " connecting waits 3 s, or this when shorter); with --body coppelia.")
     Double timeout;

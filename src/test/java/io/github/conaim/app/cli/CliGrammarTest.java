@@ -61,7 +61,8 @@ class CliGrammarTest {
         labels.putAll(Map.of("--direction-scores", "SCORE", "--first-seed", "N", "--test-runs", "N", "--jobs", "N",
                 "--update-docs", "FILE"));
         Set<String> placeholders = Set.of("N", "DIR", "FILE", "PX", "S", "X", "SCENE", "SCORE", "MODE", "FORMAT",
-                "ABILITY", "SENSOR", "DRIVE", "EXP", "X,Y,YAW", "EXPERIMENT", "ID", "RESULTS_DIR", "COMMAND", "PROFILE", "DESIGN", "K", "KIND", "POLICY");
+                "ABILITY", "SENSOR", "DRIVE", "EXP", "X,Y,YAW", "EXPERIMENT", "ID", "RESULTS_DIR", "COMMAND", "PROFILE", "DESIGN", "K", "KIND", "POLICY",
+                "BODY", "tcp://HOST:PORT", "PATH");
         for (CommandLine cl : allCommands()) {
             String name = cl.getCommandSpec().qualifiedName();
             for (OptionSpec o : cl.getCommandSpec().options()) {
