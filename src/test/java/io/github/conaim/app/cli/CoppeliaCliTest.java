@@ -25,12 +25,12 @@ class CoppeliaCliTest {
 
     private Path config() throws IOException {
         Path f = dir.resolve("tiny.json");
-        Files.writeString(f, "{\"maxActions\": 25, \"testMaxActions\": 20, \"checkpointEvery\": 1}");
+        Files.writeString(f, "{\"maxActions\": 20, \"testMaxActions\": 10, \"checkpointEvery\": 1}");
         return f;
     }
 
     private String[] run(FakeCoppeliaSim fake, Path out, String... more) throws IOException {
-        String[] base = {"run", "EXP01", "--episodes", "3", "--test-runs", "1", "--out", out.toString(), "--no-progress",
+        String[] base = {"run", "EXP01", "--episodes", "2", "--test-runs", "1", "--out", out.toString(), "--no-progress",
             "--config", config().toString(), "--body", "coppelia", "--coppelia", fake.endpoint(), "--coppelia-timeout", "1"};
         String[] all = new String[base.length + more.length];
         System.arraycopy(base, 0, all, 0, base.length);
@@ -46,20 +46,20 @@ class CoppeliaCliTest {
             CliRun r = CliRun.of(run(fake, straight));
             assertEquals(0, r.exit(), r.err());
             assertTrue(r.out().startsWith("EXP01-sonar seed 1: "), r.out());
-            assertTrue(fake.steps() > 20, "the mind drove the robot: " + fake.steps() + " steps");
+            assertTrue(fake.steps() > 10, "the mind drove the robot: " + fake.steps() + " steps");
         }
         Path run = straight.resolve("EXP01-sonar").resolve("seed-1");
         RunIdentity id = RunIdentity.read(run).orElseThrow();
         assertEquals("static@coppelia", id.scene(), "the run records its body");
 
         // the same job in our own world is not taken for it
-        CliRun world = CliRun.of("run", "EXP01", "--episodes", "3", "--test-runs", "1", "--out", straight.toString(),
+        CliRun world = CliRun.of("run", "EXP01", "--episodes", "2", "--test-runs", "1", "--out", straight.toString(),
                 "--no-progress", "--config", config().toString());
         assertEquals(2, world.exit(), world.err());
         assertTrue(world.err().contains("made on another scene"), world.err());
 
         try (FakeCoppeliaSim fake = new FakeCoppeliaSim()) {
-            fake.dieAtStep = 40; // in the second episode
+            fake.dieAtStep = 25; // in the second episode: the first takes at most 21 steps
             CliRun r = CliRun.of(run(fake, resumed));
             assertEquals(1, r.exit(), r.err());
             assertEquals("conaim: error: CoppeliaSim at " + fake.endpoint() + " did not answer sim.step within 1 s; the"
@@ -68,7 +68,8 @@ class CoppeliaCliTest {
         }
         Path halfway = resumed.resolve("EXP01-sonar").resolve("seed-1");
         assertFalse(Files.exists(halfway.resolve("summary.json")));
-        assertTrue(Files.exists(halfway.resolve("checkpoint").resolve("checkpoint.json")));
+        String checkpoint = Files.readString(halfway.resolve("checkpoint").resolve("checkpoint.json"));
+        assertTrue(checkpoint.contains("\"nextEpisode\" : 1,"), "it failed in the second episode: " + checkpoint);
         try (FakeCoppeliaSim fake = new FakeCoppeliaSim()) {
             CliRun r = CliRun.of(run(fake, resumed, "--resume"));
             assertEquals(0, r.exit(), r.err());
