@@ -105,7 +105,6 @@ public final class CoppeliaSimBody implements OutsideCommunication, SimulatedBod
         installScript();
         api.call("sim.setFloatParam", SimConstants.FLOATPARAM_SIMULATION_TIME_STEP,
                 scene.world().cyclePeriodMs() / 1000.0 / settings.stepsPerCycle());
-        api.call("sim.setStepping", true);
     }
 
     /**
@@ -186,6 +185,7 @@ public final class CoppeliaSimBody implements OutsideCommunication, SimulatedBod
         stop();
         api.call("sim.setObjectPosition", robot, List.of(start.x(), start.y(), robotZ), SimConstants.HANDLE_WORLD);
         api.call("sim.setObjectOrientation", robot, List.of(0.0, 0.0, start.yaw()), SimConstants.HANDLE_WORLD);
+        // the server counts stepping levels and clears them when the simulation stops: one per episode
         api.call("sim.setStepping", true);
         api.call("sim.startSimulation");
         started = true;

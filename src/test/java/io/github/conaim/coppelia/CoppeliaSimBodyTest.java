@@ -149,7 +149,9 @@ class CoppeliaSimBodyTest {
             Pose there = body.resetRandom(42);
             assertArrayEquals(ours.toArray(), there.toArray(), 1e-12);
             assertArrayEquals(ours.toArray(), fake.robotPose(), 1e-12);
+            assertEquals(1, fake.steppingLevel());
             body.resetRandom(43);
+            assertEquals(1, fake.steppingLevel(), "stopping clears the level, each episode sets it once");
             assertEquals(2, fake.requests("sim.startSimulation").size());
             assertEquals(1, fake.requests("sim.stopSimulation").size(), "the second reset stops the first episode");
         }

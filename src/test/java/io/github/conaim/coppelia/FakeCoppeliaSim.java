@@ -54,7 +54,8 @@ public final class FakeCoppeliaSim implements AutoCloseable {
     private final Map<Long, Obj> objects = new LinkedHashMap<>();
     private long nextHandle = 10;
     private int state = 0; // 0 stopped, 1 running
-    private boolean stepping;
+    /** The server counts stepping levels per client and clears them when the simulation stops. */
+    private int steppingLevel;
     private double dt = 0.05;
     private double time;
     private long steps;
@@ -170,7 +171,7 @@ public final class FakeCoppeliaSim implements AutoCloseable {
                 if (dieAtStep > 0 && stepRequests >= dieAtStep) {
                     return null;
                 }
-                if (!stepping || state != 1) {
+                if (steppingLevel == 0 || state != 1) {
                     return err("simulation not running in stepping mode (in function 'sim.step')");
                 }
                 if (waitEvery > 0 && stepRequests % waitEvery == 0) {
@@ -228,6 +229,7 @@ public final class FakeCoppeliaSim implements AutoCloseable {
                 return ret(state);
             case "sim.stopSimulation":
                 state = 0;
+                steppingLevel = 0;
                 setup = false;
                 cache = null;
                 left = 0;
@@ -237,9 +239,11 @@ public final class FakeCoppeliaSim implements AutoCloseable {
                 state = 1;
                 time = 0;
                 return ret();
-            case "sim.setStepping":
-                stepping = Boolean.TRUE.equals(a.get(0));
-                return ret(0);
+            case "sim.setStepping": {
+                int before = steppingLevel;
+                steppingLevel = Boolean.TRUE.equals(a.get(0)) ? steppingLevel + 1 : Math.max(0, steppingLevel - 1);
+                return ret(before);
+            }
             case "sim.setFloatParam":
                 if (handle(a.get(0)) == 1) {
                     if (state != 0) {
@@ -561,6 +565,11 @@ public final class FakeCoppeliaSim implements AutoCloseable {
     synchronized double[] robotPose() {
         Obj r = robot();
         return new double[] {r.x, r.y, r.yaw};
+    }
+
+    /** @return the client's stepping level */
+    synchronized int steppingLevel() {
+        return steppingLevel;
     }
 
     /** @return how many objects of a type the world holds */
