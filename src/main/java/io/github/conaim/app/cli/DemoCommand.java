@@ -109,8 +109,14 @@ final class DemoCommand implements Callable<Integer> {
             description = "No progress on stderr while training (a bar on a terminal, plain lines otherwise).")
     boolean noProgress;
 
+    @picocli.CommandLine.Mixin
+    BodyOptions body;
+
     @Spec
     CommandSpec spec;
+
+    /** The cycles a demo drives in CoppeliaSim without --frames: ten test episodes' worth at most. */
+    static final int COPPELIA_FRAMES = 10_000;
 
     @Override
     public Integer call() throws Exception {
@@ -118,6 +124,9 @@ final class DemoCommand implements Callable<Integer> {
         Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(id, mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();
+        if (body.coppelia()) {
+            return demoInCoppelia(c, out);
+        }
         if (frames == null && GraphicsEnvironment.isHeadless()) {
             spec.commandLine().getErr().println("conaim demo: error: no display (headless); use --frames N --png FILE"
                     + " to render offscreen");
@@ -166,7 +175,10 @@ final class DemoCommand implements Callable<Integer> {
         if (width < 200) {
             throw new InputException("--width must be at least 200 pixels, got " + width);
         }
-        if ((frames == null) != (png == null)) {
+        if (body.coppelia() && png != null) {
+            throw new InputException("--png: not with --body coppelia (CoppeliaSim's own window shows the robot)");
+        }
+        if (!body.coppelia() && (frames == null) != (png == null)) {
             throw new InputException("--frames and --png go together: --frames N --png FILE");
         }
         if (frames != null && frames <= 0) {
@@ -179,8 +191,46 @@ final class DemoCommand implements Callable<Integer> {
         }
     }
 
-    /** The final checkpoint of a stored run (or the last one of an interrupted run). */
+    /**
+     * Trains in our own world (or takes a stored run's table) and drives the Pioneer in CoppeliaSim
+     * with it, {@code --frames} cycles (default {@value #COPPELIA_FRAMES}) paced at {@code --speed},
+     * while CoppeliaSim's window shows it.
+     */
+    private int demoInCoppelia(Configuration c, PrintWriter out) throws Exception {
+        Scene scene = c.experiment().loadScene();
+        BodyOptions.Opened opened = new BodyOptions.Opened();
+        io.github.conaim.coppelia.CoppeliaSettings settings = body.settings();
+        try (opened) {
+            java.util.function.Function<Scene, io.github.conaim.robot.SimulatedBody> bodies = s -> opened.open(s, settings);
+            GreedyDrive drive = results != null ? stored(c, scene, out, bodies) : trained(c, scene, out, bodies);
+            int n = frames != null ? frames : COPPELIA_FRAMES;
+            long periodNs = Math.round(scene.world().cyclePeriodMs() * 1e6 / speed);
+            long next = System.nanoTime();
+            for (int f = 0; f < n; f++) {
+                drive.cycle();
+                next += periodNs;
+                long wait = next - System.nanoTime();
+                if (wait > 0) {
+                    java.util.concurrent.TimeUnit.NANOSECONDS.sleep(wait);
+                }
+            }
+            out.println(summary(drive) + " (in CoppeliaSim)");
+            out.flush();
+        }
+        return ConaimCli.EXIT_OK;
+    }
+
     private GreedyDrive stored(Configuration c, Scene scene, PrintWriter out) {
+        return stored(c, scene, out, io.github.conaim.sim.SimOutsideCommunication::of);
+    }
+
+    private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out) throws IOException {
+        return trained(c, scene, out, io.github.conaim.sim.SimOutsideCommunication::of);
+    }
+
+    /** The final checkpoint of a stored run (or the last one of an interrupted run). */
+    private GreedyDrive stored(Configuration c, Scene scene, PrintWriter out,
+            java.util.function.Function<? super Scene, ? extends io.github.conaim.robot.SimulatedBody> bodies) {
         if (!Files.isDirectory(results)) {
             throw new InputException("--results " + results + ": no such directory");
         }
@@ -196,11 +246,13 @@ final class DemoCommand implements Callable<Integer> {
         out.println("demo: the table of " + run + " after episode " + k.nextEpisode() + " of " + p.episodes() + " ("
                 + state + " run)");
         out.flush();
-        return GreedyDrive.fromCheckpoint(c, p, scene, seed, cp);
+        return GreedyDrive.fromCheckpoint(c, p, scene, seed, cp, bodies);
     }
 
-    /** Trains in process, into a temporary checkpoint folder, and drives with the final table. */
-    private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out) throws IOException {
+    /** Trains in process, in our own world, into a temporary checkpoint folder, and drives with the final table. */
+    private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out,
+            java.util.function.Function<? super Scene, ? extends io.github.conaim.robot.SimulatedBody> bodies)
+            throws IOException {
         ExperimentConfig base = (profile == null ? Profile.DEFAULT : profile).config();
         ExperimentConfig p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder()
                 .episodes(episodes)
@@ -220,7 +272,7 @@ final class DemoCommand implements Callable<Integer> {
             out.printf(Locale.ROOT, "demo: trained %s seed %d for %d episodes in %.1f s%n", c.slug(), seed,
                     p.episodes(), (System.nanoTime() - t0) / 1e9);
             out.flush();
-            return GreedyDrive.fromCheckpoint(c, p, scene, seed, tmp);
+            return GreedyDrive.fromCheckpoint(c, p, scene, seed, tmp, bodies);
         } finally {
             deleteTree(tmp);
         }

@@ -36,7 +36,7 @@ public final class GreedyDrive {
     private final Configuration configuration;
     private final ExperimentConfig params;
     private final long seed;
-    private final SimOutsideCommunication body;
+    private final SimulatedBody body;
     private final LearningAgent agent;
     private final LearnerCodelet learner;
     private final List<Pose> trajectory = new ArrayList<>();
@@ -48,11 +48,15 @@ public final class GreedyDrive {
     private int collisions;
     private long cyclesDone;
 
-    private GreedyDrive(Configuration configuration, ExperimentConfig params, Scene scene, long seed) {
+    private GreedyDrive(Configuration configuration, ExperimentConfig params, Scene scene, long seed,
+            java.util.function.Function<? super Scene, ? extends SimulatedBody> bodies) {
         this.configuration = configuration;
         this.params = Objects.requireNonNull(params, "params");
         this.seed = seed;
-        this.body = SimOutsideCommunication.of(this.params.protocol().runScene(scene));
+        this.body = Objects.requireNonNull(bodies.apply(this.params.protocol().runScene(scene)), "body");
+        if (!(body instanceof io.github.conaim.robot.PoseSensor)) {
+            throw new IllegalArgumentException("the body " + body.getClass().getName() + " has no pose (PoseSensor)");
+        }
         this.agent = LearningAgent.build(this.params.agentSpec(configuration), body, Seeds.derive(seed, "learner", 0));
         this.learner = agent.learner();
         this.actionCounts = new int[configuration.experiment().actions().size()];
@@ -66,12 +70,24 @@ public final class GreedyDrive {
      */
     public static GreedyDrive fromCheckpoint(Configuration configuration, ExperimentConfig params, Scene scene,
             long seed, Path checkpointDir) {
+        return fromCheckpoint(configuration, params, scene, seed, checkpointDir, SimOutsideCommunication::of);
+    }
+
+    /**
+     * The agent on the table of the checkpoint in {@code checkpointDir}, driving another body than
+     * the dyn4j Pioneer of the scene (e.g. the Pioneer in CoppeliaSim); the checkpoint is still the
+     * run's of {@code scene}.
+     *
+     * @param bodies makes the body from the run's scene
+     */
+    public static GreedyDrive fromCheckpoint(Configuration configuration, ExperimentConfig params, Scene scene,
+            long seed, Path checkpointDir, java.util.function.Function<? super Scene, ? extends SimulatedBody> bodies) {
         Checkpoint c = Checkpoint.read(checkpointDir, Checkpoint.Identity.of(seed, configuration,
                 params.protocol().runScene(scene))); // only the run's own table
         if (c == null) {
             throw new IllegalArgumentException(checkpointDir + ": no checkpoint (" + Checkpoint.MARKER + ") there");
         }
-        GreedyDrive d = new GreedyDrive(configuration, params, scene, seed);
+        GreedyDrive d = new GreedyDrive(configuration, params, scene, seed, bodies);
         try {
             d.agent.q().recoverQ(checkpointDir.resolve(c.qFile()));
         } catch (IOException e) {
@@ -114,7 +130,7 @@ public final class GreedyDrive {
 
             @Override
             public void afterBody(SimulatedBody b, int t) {
-                trajectory.add(body.getGroundTruth().getData());
+                trajectory.add(((io.github.conaim.robot.PoseSensor) body).getGroundTruth().getData());
             }
         });
     }
@@ -127,9 +143,15 @@ public final class GreedyDrive {
         }
     }
 
-    /** @return the world, for drawing */
+    /**
+     * @return the world, for drawing
+     * @throws IllegalStateException when the body is not the dyn4j world's
+     */
     public PioneerWorld world() {
-        return body.world();
+        if (!(body instanceof SimOutsideCommunication s)) {
+            throw new IllegalStateException("the body " + body.getClass().getSimpleName() + " has no world to draw");
+        }
+        return s.world();
     }
 
     /** @return the configuration */

@@ -133,4 +133,21 @@ class CoppeliaCliTest {
         assertEquals(2, bad.exit());
         assertEquals("conaim: --coppelia: only with --body coppelia", bad.err().strip());
     }
+
+    @Test
+    void demoTrainsInOurWorldAndDrivesInCoppeliaSim() {
+        try (FakeCoppeliaSim fake = new FakeCoppeliaSim()) {
+            CliRun r = CliRun.of("demo", "EXP01", "--episodes", "2", "--frames", "30", "--speed", "1000", "--no-progress",
+                    "--body", "coppelia", "--coppelia", fake.endpoint());
+            assertEquals(0, r.exit(), r.err());
+            assertTrue(r.out().strip().endsWith("(in CoppeliaSim)"), r.out());
+            assertTrue(r.out().contains("demo: trained EXP01-sonar seed 1 for 2 episodes"), r.out());
+            assertTrue(fake.steps() > 0 && fake.steps() <= 30, fake.steps() + " steps for 30 cycles");
+        }
+        CliRun png = CliRun.of("demo", "EXP01", "--frames", "3", "--png", dir.resolve("x.png").toString(), "--body",
+                "coppelia");
+        assertEquals(2, png.exit());
+        assertEquals("conaim: --png: not with --body coppelia (CoppeliaSim's own window shows the robot)",
+                png.err().strip());
+    }
 }
