@@ -1,6 +1,7 @@
 package io.github.conaim.experiment;
 
 import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.NamedEncoder;
 import io.github.conaim.learning.StateMode;
 import java.util.List;
 import java.util.Locale;
@@ -11,6 +12,10 @@ import java.util.Optional;
  * Named sets of the parameters the thesis leaves open (docs/resolutions.md says which value each
  * profile takes and why).
  * <ul>
+ *   <li>{@link #TASK}: study 4's pick for the attentive agent (docs/studies/4-task/), the default:
+ *       {@link #ATTENTIVE}'s values with the textbook learner and a progress reward; its default
+ *       modes are the study's picks, focus for an attentive experiment and sonar-nearest for a
+ *       non-attentive one ({@link #defaultMode});</li>
  *   <li>{@link #SPEC}: the SPEC's resolutions, kept reproducible: the standard learner, turns at
  *       (0, 2) rad/s, |ω| ≤ 2 rad/s, collision reward 0;</li>
  *   <li>{@link #THESIS}: the confirmatory study's pick among the settings without a factor beyond
@@ -82,16 +87,24 @@ public enum Profile {
      * {@code QLearning} with its own defaults ({@code e} 0.1 for the greedy action, never set, in
      * training and in the tests; γ 0.1; b 0.95), every pair recorded at 0 from the start.
      */
-    THESIS_CODE(plus(thesisPick(), thesisCode()), null);
+    THESIS_CODE(plus(thesisPick(), thesisCode()), null),
+    /**
+     * Study 4's pick for the attentive agent, selected on seeds 1–10 by the task score and confirmed
+     * on 20 held-out seeds (docs/studies/4-task/): {@link #ATTENTIVE}'s values with the textbook
+     * learner (ε 0.95 → 0 over training) and a reward of 20 per metre moved forward (beyond the
+     * thesis). The study's non-attentive pick keeps CST's learner
+     * (docs/studies/4-task/non-attentive-pick.json).
+     */
+    TASK(plus(attentivePick(), Map.of("learner", LearnerSemantics.STANDARD.name(), "rewardProgress", 20.0)), null);
 
     /** The profile every command that trains or drives uses when none is given. */
-    public static final Profile DEFAULT = ATTENTIVE;
+    public static final Profile DEFAULT = TASK;
 
     /**
      * The profiles a plain {@code reproduce} runs, side by side: the default, the thesis's, the SPEC's
      * and the group's code's.
      */
-    public static final List<Profile> MAIN_JOB = List.of(ATTENTIVE, THESIS, SPEC, THESIS_CODE);
+    public static final List<Profile> MAIN_JOB = List.of(TASK, THESIS, SPEC, THESIS_CODE);
 
     /** Setting t4 of the confirmatory study: the CST learner, turns in place, the wheels' rotation limit. */
     private static Map<String, Object> thesisPick() {
@@ -151,7 +164,24 @@ public enum Profile {
      *         attentive profiles, none for the others
      */
     public List<StateMode> encodersBeyondThesis() {
-        return this == ATTENTIVE || this == ATTENTIVE_TOP_DOWN ? List.of(StateMode.FOCUS) : List.of();
+        return this == ATTENTIVE || this == ATTENTIVE_TOP_DOWN ? List.of(StateMode.FOCUS)
+                : this == TASK ? List.of(StateMode.FOCUS, StateMode.SONAR_NEAREST) : List.of();
+    }
+
+    /**
+     * @param e an experiment
+     * @return the mode a command runs when none is given: under {@link #TASK}, study 4's picks
+     *         (focus for an attentive experiment, sonar-nearest for a non-attentive one) when the
+     *         experiment can run them; otherwise the experiment's first mode
+     */
+    public NamedEncoder defaultMode(Experiment e) {
+        if (this == TASK) {
+            StateMode pick = e.attentive() ? StateMode.FOCUS : StateMode.SONAR_NEAREST;
+            if (e.modes().contains(pick) || (e.isThesis() && Configuration.beyondThesisFor(e, pick))) {
+                return pick;
+            }
+        }
+        return e.modes().get(0);
     }
 
     /**
@@ -163,7 +193,7 @@ public enum Profile {
         List<Configuration> out = new java.util.ArrayList<>(base);
         for (StateMode m : encodersBeyondThesis()) {
             for (Experiment e : base.stream().map(Configuration::experiment).distinct().toList()) {
-                if (Configuration.beyondThesisFor(e, m)) {
+                if (Configuration.beyondThesisFor(e, m) && (this != TASK || defaultMode(e) == m)) {
                     out.add(new Configuration(e, m));
                 }
             }

@@ -31,7 +31,8 @@ class LearnerFactorsConfigTest {
         }
         assertEquals(List.of(), ConfirmatoryAnalysis.learnerBeyondThesis(d));
         for (Profile p : Profile.values()) {
-            assertEquals(List.of(), ConfirmatoryAnalysis.learnerBeyondThesis(p.config()), p.name());
+            assertEquals(p == Profile.TASK ? List.of("rewardProgress 20.0") : List.of(),
+                    ConfirmatoryAnalysis.learnerBeyondThesis(p.config()), p.name());
         }
     }
 

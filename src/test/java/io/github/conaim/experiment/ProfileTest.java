@@ -44,8 +44,26 @@ class ProfileTest {
         SweepDesign h = SweepDesign.load(Path.of("docs", "study-topdown", "heldout-attentive.json"));
         assertEquals(List.of(), Profile.ATTENTIVE_TOP_DOWN.config().differences(h.params(h.settings().get(0),
                 h.tests().get(0))));
-        assertEquals(Profile.ATTENTIVE, Profile.DEFAULT);
-        assertEquals(List.of(Profile.ATTENTIVE, Profile.THESIS, Profile.SPEC, Profile.THESIS_CODE), Profile.MAIN_JOB);
+        assertEquals(List.of(Profile.TASK, Profile.THESIS, Profile.SPEC, Profile.THESIS_CODE), Profile.MAIN_JOB);
+    }
+
+    /** Study 4's attentive pick (docs/studies/4-task/selection.md): setting t3, the default profile. */
+    @Test
+    void taskIsStudyFoursAttentivePickAndTheDefaultWithThePickedModes() {
+        SweepDesign d = SweepDesign.load(Path.of("docs", "studies", "4-task", "design.json"));
+        assertEquals(java.util.Map.of("progress", "20", "learner", "STANDARD", "attention", "spec"),
+                d.settings().get(3).levels());
+        assertEquals(List.of(), Profile.TASK.config().differences(d.params(d.settings().get(3), d.tests().get(0))));
+        assertEquals(Profile.TASK, Profile.DEFAULT);
+        assertEquals(io.github.conaim.learning.StateMode.FOCUS, Profile.TASK.defaultMode(Experiment.EXP02));
+        assertEquals(io.github.conaim.learning.StateMode.FOCUS, Profile.TASK.defaultMode(Experiment.EXP06));
+        assertEquals(io.github.conaim.learning.StateMode.SONAR_NEAREST, Profile.TASK.defaultMode(Experiment.EXP04));
+        assertEquals(io.github.conaim.learning.StateMode.SALIENCE, Profile.SPEC.defaultMode(Experiment.EXP02));
+        assertEquals(io.github.conaim.learning.StateMode.SONAR, Profile.THESIS.defaultMode(Experiment.EXP01));
+        // the non-attentive pick (t1) is the task profile with CST's learner, the file the docs name
+        ExperimentConfig t1 = d.params(d.settings().get(1), d.tests().get(0));
+        assertEquals(List.of(), ExperimentConfig.load(Path.of("docs", "studies", "4-task", "non-attentive-pick.json"),
+                Profile.TASK.config()).differences(t1));
     }
 
     @Test

@@ -65,8 +65,9 @@ final class DemoCommand implements Callable<Integer> {
     ConaimCli parent;
 
     @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
-            description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
-                    + " EXP04, salience for the others).")
+            description = "State mode: ${COMPLETION-CANDIDATES} (default the profile's: under the default profile"
+                    + " task, focus for an attentive experiment and sonar-nearest for EXP01 and EXP04, study 4's picks;"
+                    + " under the others the experiment's first, sonar for EXP01 and EXP04, salience for the others).")
     String mode;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "Seed (default ${DEFAULT-VALUE}).")
@@ -118,10 +119,16 @@ final class DemoCommand implements Callable<Integer> {
     /** The cycles a demo drives in CoppeliaSim without --frames: ten test episodes' worth at most. */
     static final int COPPELIA_FRAMES = 10_000;
 
+    /** @return the profile the demo's parameters start from: --profile, else the default */
+    private Profile defaultProfile() {
+        return profile != null ? profile : Profile.DEFAULT;
+    }
+
     @Override
     public Integer call() throws Exception {
         Experiment id = RunCommand.experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(id, mode));
+        Configuration c = new Configuration(id, mode == null ? defaultProfile().defaultMode(id)
+                : Configuration.parseMode(id, mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();
         if (body.coppelia()) {

@@ -41,8 +41,9 @@ final class RunCommand implements Callable<Integer> {
     ConaimCli parent;
 
     @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
-            description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
-                    + " EXP04, salience for the others).")
+            description = "State mode: ${COMPLETION-CANDIDATES} (default the profile's: under the default profile"
+                    + " task, focus for an attentive experiment and sonar-nearest for EXP01 and EXP04, study 4's picks;"
+                    + " under the others the experiment's first, sonar for EXP01 and EXP04, salience for the others).")
     String mode;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "Seed (default ${DEFAULT-VALUE}).")
@@ -61,10 +62,16 @@ final class RunCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    /** @return the profile the run's parameters start from: --profile, else the default */
+    private io.github.conaim.experiment.Profile defaultProfile() {
+        return options.profile != null ? options.profile : io.github.conaim.experiment.Profile.DEFAULT;
+    }
+
     @Override
     public Integer call() {
         Experiment id = experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(id, mode));
+        Configuration c = new Configuration(id, mode == null ? defaultProfile().defaultMode(id)
+                : Configuration.parseMode(id, mode));
         if (seed < 0) {
             throw new IllegalArgumentException("--seed must not be negative, got " + seed);
         }

@@ -45,10 +45,10 @@ class CoppeliaCliTest {
         try (FakeCoppeliaSim fake = new FakeCoppeliaSim()) {
             CliRun r = CliRun.of(run(fake, straight));
             assertEquals(0, r.exit(), r.err());
-            assertTrue(r.out().startsWith("EXP01-sonar seed 1: "), r.out());
+            assertTrue(r.out().startsWith("EXP01-sonar-nearest seed 1: "), r.out());
             assertTrue(fake.steps() > 10, "the mind drove the robot: " + fake.steps() + " steps");
         }
-        Path run = straight.resolve("EXP01-sonar").resolve("seed-1");
+        Path run = straight.resolve("EXP01-sonar-nearest").resolve("seed-1");
         RunIdentity id = RunIdentity.read(run).orElseThrow();
         assertEquals("static@coppelia", id.scene(), "the run records its body");
 
@@ -66,7 +66,7 @@ class CoppeliaCliTest {
                     + " connection is lost (is CoppeliaSim still running?); the run's last checkpoint is kept: run the"
                     + " same command with --resume to continue from it", r.err().strip());
         }
-        Path halfway = resumed.resolve("EXP01-sonar").resolve("seed-1");
+        Path halfway = resumed.resolve("EXP01-sonar-nearest").resolve("seed-1");
         assertFalse(Files.exists(halfway.resolve("summary.json")));
         String checkpoint = Files.readString(halfway.resolve("checkpoint").resolve("checkpoint.json"));
         assertTrue(checkpoint.contains("\"nextEpisode\" : 1,"), "it failed in the second episode: " + checkpoint);
@@ -141,7 +141,7 @@ class CoppeliaCliTest {
                     "--body", "coppelia", "--coppelia", fake.endpoint());
             assertEquals(0, r.exit(), r.err());
             assertTrue(r.out().strip().endsWith("(in CoppeliaSim)"), r.out());
-            assertTrue(r.out().contains("demo: trained EXP01-sonar seed 1 for 2 episodes"), r.out());
+            assertTrue(r.out().contains("demo: trained EXP01-sonar-nearest seed 1 for 2 episodes"), r.out());
             assertTrue(fake.steps() > 0 && fake.steps() <= 30, fake.steps() + " steps for 30 cycles");
         }
         CliRun png = CliRun.of("demo", "EXP01", "--frames", "3", "--png", dir.resolve("x.png").toString(), "--body",

@@ -91,7 +91,7 @@ class DemoCommandTest {
         CliRun run = CliRun.of("run", "EXP02", "--episodes", "3", "--test-runs", "1", "--out", results.toString(),
                 "--no-progress", "--config", RunCommandTest.smallConfig(dir).toString());
         assertEquals(0, run.exit(), run.err());
-        Path runDir = results.resolve("EXP02-salience").resolve("seed-1");
+        Path runDir = results.resolve("EXP02-focus").resolve("seed-1");
         RunResult stored = ResultsStore.read(runDir);
         EpisodeMetrics test0 = stored.test().get(0);
 
@@ -104,7 +104,7 @@ class DemoCommandTest {
         String counts = Arrays.stream(new String[] {"MOVE_FORWARD", "ROTATE_TOWARDS_WINNER", "DO_NOTHING"})
                 .map(a -> a + "=" + test0.actionCount(stored.actionNames().indexOf(a)))
                 .collect(Collectors.joining(" "));
-        assertEquals("EXP02-salience: " + (test0.steps() + (test0.collided() ? 0 : 1)) + " cycles, episode 0, 1 ended ("
+        assertEquals("EXP02-focus: " + (test0.steps() + (test0.collided() ? 0 : 1)) + " cycles, episode 0, 1 ended ("
                 + (test0.collided() ? 1 : 0) + " collisions); actions " + counts, lines[1]);
         assertEquals("wrote " + dir.resolve("d.png") + " and " + dir.resolve("d.svg"), lines[2]);
     }
@@ -121,8 +121,8 @@ class DemoCommandTest {
                 "--results", empty.toString(), "--episodes", "5", "--frames", "1", "--png", png},
             {"conaim: --results " + dir.resolve("none") + ": no such directory", "--results",
                 dir.resolve("none").toString(), "--frames", "1", "--png", png},
-            {"conaim: " + empty.resolve("EXP02-salience").resolve("seed-1").resolve("checkpoint") + ": no trained table"
-                + " there; make one with: scripts/conaim run EXP02 --mode salience --seed 1 --out " + empty,
+            {"conaim: " + empty.resolve("EXP02-focus").resolve("seed-1").resolve("checkpoint") + ": no trained table"
+                + " there; make one with: scripts/conaim run EXP02 --mode focus --seed 1 --out " + empty,
                 "--results", empty.toString(), "--frames", "1", "--png", png},
             {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", "EXP01", "--mode", "salience"},
             {"conaim: unknown mode 'x'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest, salient-clearance (beyond the thesis)", "--mode", "x"},

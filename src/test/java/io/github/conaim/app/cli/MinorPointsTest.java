@@ -75,7 +75,7 @@ class MinorPointsTest {
 
     @Test
     void temporaryFilesAnInterruptedRunLeftAreCleanedAtTheNextStart() throws IOException {
-        Path run = dir.resolve("o/EXP01-sonar/seed-1");
+        Path run = dir.resolve("o/EXP01-sonar-nearest/seed-1");
         Files.createDirectories(run.resolve("checkpoint"));
         Path t1 = Files.writeString(run.resolve(".train.csv8123.tmp"), "half");
         Path t2 = Files.writeString(run.resolve("checkpoint/.qtable-000001.bin77.tmp"), "half");
@@ -137,7 +137,7 @@ class MinorPointsTest {
                 small().toString(), "--out", out.toString(), "--no-progress")
                 .redirectErrorStream(false).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
         try {
-            Path marker = out.resolve("EXP01-sonar/seed-1/checkpoint/checkpoint.json");
+            Path marker = out.resolve("EXP01-sonar-nearest/seed-1/checkpoint/checkpoint.json");
             for (int i = 0; i < 1200 && !Files.exists(marker) && p.isAlive(); i++) {
                 Thread.sleep(100); // a bounded wait for the run to be under way, not a measure of time
             }

@@ -197,7 +197,7 @@ class ProvenanceTest {
         CliRun r = CliRun.of("run", "EXP01", "--episodes", "1", "--test-runs", "1", "--config", small().toString(),
                 "--out", out.toString(), "--no-progress");
         assertEquals(0, r.exit(), r.err());
-        Path train = out.resolve("EXP01-sonar/seed-1/train.csv");
+        Path train = out.resolve("EXP01-sonar-nearest/seed-1/train.csv");
         Files.delete(train);
         Files.move(sparse("train.csv", 3L << 30), train);
         assertOneLine(CliRun.of("report", out.toString(), "--report", dir.resolve("rep.md").toString()),
@@ -212,9 +212,9 @@ class ProvenanceTest {
         assertEquals(0, r.exit(), r.err());
         Path input = dir.resolve("mine.json");
         Files.writeString(input, "{\"maxActions\": 20, \"testMaxActions\": 15, \"episodes\": 2}");
-        Path inside = out.resolve("EXP02-salience/seed-9/train.csv");
+        Path inside = out.resolve("EXP02-focus/seed-9/train.csv");
         Files.copy(input, inside, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-        Files.delete(out.resolve("EXP02-salience/seed-9/summary.json"));
+        Files.delete(out.resolve("EXP02-focus/seed-9/summary.json"));
         byte[] before = Files.readAllBytes(inside);
         assertOneLine(CliRun.of("run", "EXP02", "--seed", "9", "--config", inside.toString(), "--out", out.toString(),
                 "--no-progress"), "--out " + out, "lies inside it, where this command writes");

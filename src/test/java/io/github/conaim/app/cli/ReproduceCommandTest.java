@@ -43,15 +43,15 @@ class ReproduceCommandTest {
         List<String> lines = lines(r.out());
         int runs = 0;
         for (Profile p : Profile.MAIN_JOB) {
-            runs += 5 * p.configurations(Configuration.all()).size(); // attentive adds EXP02/03/05/06 over FOCUS
+            runs += 5 * p.configurations(Configuration.all()).size(); // task adds focus and sonar-nearest
         }
-        assertEquals(14 * 5 * 4 + 4 * 5, runs);
+        assertEquals(14 * 5 * 4 + 6 * 5, runs, "task: EXP02/03/05/06 over focus, EXP01/04 over sonar-nearest");
         assertEquals(runs, lines.size());
         Set<String> jobs = new HashSet<>();
         for (String line : lines) {
             List<String> w = CliRun.words(line);
             assertEquals(List.of("scripts/conaim", "run"), w.subList(0, 2), line);
-            // plain reproduce runs the main job's profiles (attentive, thesis, spec, thesis-code), each into OUT/<profile>
+            // plain reproduce runs the main job's profiles (task, thesis, spec, thesis-code), each into OUT/<profile>
             String profile = w.get(w.indexOf("--profile") + 1);
             assertEquals(out.resolve(profile).toString(), w.get(w.indexOf("--out") + 1), line);
             assertEquals(cfg.toString(), w.get(w.indexOf("--config") + 1), line);
@@ -70,15 +70,15 @@ class ReproduceCommandTest {
         assertEquals(expected, jobs);
 
         // a printed line runs as it is
-        String line = lines.stream().filter(l -> l.contains("run EXP02 --mode salience-sonar --seed 2 --profile attentive"))
+        String line = lines.stream().filter(l -> l.contains("run EXP02 --mode salience-sonar --seed 2 --profile task"))
                 .findFirst().orElseThrow();
         List<String> w = CliRun.words(line);
         CliRun job = CliRun.of(w.subList(1, w.size()).toArray(new String[0]));
         assertEquals(0, job.exit(), line + ": " + job.err());
-        Path run = out.resolve("attentive").resolve("EXP02-salience-sonar").resolve("seed-2");
+        Path run = out.resolve("task").resolve("EXP02-salience-sonar").resolve("seed-2");
         assertTrue(ResultsStore.isComplete(run));
         assertEquals(2, ResultsStore.read(run).train().size());
-        assertEquals(List.of(), Profile.ATTENTIVE.differences(ResultsStore.read(run).config(),
+        assertEquals(List.of(), Profile.TASK.differences(ResultsStore.read(run).config(),
                 ResultsStore.read(run).configuration()).stream().filter(d -> !d.startsWith("maxActions")
                         && !d.startsWith("testMaxActions")).toList(), "the job ran with the profile's parameters");
     }

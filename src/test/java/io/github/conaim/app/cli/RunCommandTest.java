@@ -33,10 +33,10 @@ class RunCommandTest {
             "--config", smallConfig(dir).toString()};
         CliRun r = CliRun.of(args);
         assertEquals(0, r.exit(), r.err());
-        assertTrue(r.out().startsWith("EXP01-sonar seed 1: "), r.out());
+        assertTrue(r.out().startsWith("EXP01-sonar-nearest seed 1: "), r.out());
         assertTrue(r.out().contains("test action counts (mean of 1 test run): MOVE_FORWARD="), r.out());
 
-        Path run = out.resolve("EXP01-sonar").resolve("seed-1");
+        Path run = out.resolve("EXP01-sonar-nearest").resolve("seed-1");
         for (String f : new String[] {"summary.json", "config.json", "train.csv", "test.csv", "test-trajectory-0.csv"}) {
             assertTrue(Files.isRegularFile(run.resolve(f)), f);
         }
@@ -53,7 +53,7 @@ class RunCommandTest {
 
         CliRun again = CliRun.of(args);
         assertEquals(0, again.exit(), again.err());
-        assertEquals("EXP01-sonar/seed-1: already complete in " + run, again.out().trim());
+        assertEquals("EXP01-sonar-nearest/seed-1: already complete in " + run, again.out().trim());
 
         args[3] = "4";
         CliRun other = CliRun.of(args);
@@ -63,12 +63,16 @@ class RunCommandTest {
     }
 
     @Test
-    void theModeDefaultsToTheExperimentsFirst() throws IOException {
+    void theModeDefaultsToTheProfilesPickAndElseToTheExperimentsFirst() throws IOException {
         Path out = dir.resolve("r");
         CliRun r = CliRun.of("run", "exp2", "--seed", "3", "--episodes", "1", "--test-runs", "0", "--out",
                 out.toString(), "--no-progress", "--config", smallConfig(dir).toString());
         assertEquals(0, r.exit(), r.err());
-        assertTrue(ResultsStore.isComplete(out.resolve("EXP02-salience").resolve("seed-3")));
+        assertTrue(ResultsStore.isComplete(out.resolve("EXP02-focus").resolve("seed-3")), "the task profile's pick");
+        CliRun spec = CliRun.of("run", "exp2", "--seed", "3", "--episodes", "1", "--test-runs", "0", "--out",
+                out.toString(), "--no-progress", "--config", smallConfig(dir).toString(), "--profile", "spec");
+        assertEquals(0, spec.exit(), spec.err());
+        assertTrue(ResultsStore.isComplete(out.resolve("EXP02-salience").resolve("seed-3")), "the experiment's first");
     }
 
     @Test

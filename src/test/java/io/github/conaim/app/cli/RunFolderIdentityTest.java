@@ -47,7 +47,7 @@ class RunFolderIdentityTest {
             "--no-progress", "--config", RunCommandTest.smallConfig(dir).toString()};
         CliRun r = CliRun.of(args);
         assertEquals(0, r.exit(), r.err());
-        run = out.resolve("EXP01-sonar").resolve("seed-1");
+        run = out.resolve("EXP01-sonar-nearest").resolve("seed-1");
     }
 
     private Map<Path, byte[]> files() throws IOException {
@@ -76,7 +76,7 @@ class RunFolderIdentityTest {
     void aRunFolderRecordsTheSceneBesideItsUnchangedFiles() throws IOException {
         RunIdentity id = RunIdentity.read(run).orElseThrow();
         String scene = Experiment.EXP01.scene();
-        assertEquals(new RunIdentity("EXP01-sonar", 1, scene, SceneDigest.of(new SceneLoader().loadStandard(scene))),
+        assertEquals(new RunIdentity("EXP01-sonar-nearest", 1, scene, SceneDigest.of(new SceneLoader().loadStandard(scene))),
                 id);
         assertEquals(id.toJson(), Files.readString(run.resolve(RunIdentity.FILE)));
         for (String f : List.of(ResultsStore.SUMMARY, ResultsStore.CONFIG)) {
@@ -84,7 +84,7 @@ class RunFolderIdentityTest {
         }
         CliRun again = CliRun.of(args);
         assertEquals(0, again.exit(), again.err());
-        assertEquals("EXP01-sonar/seed-1: already complete in " + run, again.out().trim());
+        assertEquals("EXP01-sonar-nearest/seed-1: already complete in " + run, again.out().trim());
     }
 
     @Test
@@ -150,11 +150,11 @@ class RunFolderIdentityTest {
         assertEquals(2, rep.exit(), rep.err());
         assertEquals("conaim: " + file + ": field 'seed' is 7, but summary.json field 'seed' says 1: the files are of"
                 + " different runs", rep.err().trim());
-        Files.writeString(file, text.replace("\"EXP01-sonar\"", "\"EXP02-sonar\""));
+        Files.writeString(file, text.replace("\"EXP01-sonar-nearest\"", "\"EXP02-sonar\""));
         rep = report();
         assertEquals(2, rep.exit(), rep.err());
         assertEquals("conaim: " + file + ": field 'slug' is \"EXP02-sonar\", but summary.json field 'slug' says"
-                + " \"EXP01-sonar\": the files are of different runs", rep.err().trim());
+                + " \"EXP01-sonar-nearest\": the files are of different runs", rep.err().trim());
         Files.writeString(file, text.replace("\"sceneDigest\" : \"", "\"sceneDigest\" : \"x"));
         ResultsFormatException e = org.junit.jupiter.api.Assertions.assertThrows(ResultsFormatException.class,
                 () -> ResultsStore.read(run));
