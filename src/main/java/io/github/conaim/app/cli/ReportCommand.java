@@ -115,7 +115,14 @@ final class ReportCommand implements Callable<Integer> {
             runs += s.scan().runs().size();
             incomplete += s.scan().incomplete().size();
         }
-        requireTodaysScenes(sets);
+        List<String> legacy = requireTodaysScenes(sets);
+        if (!legacy.isEmpty()) {
+            e.println("conaim report: note: " + Words.count(legacy.size(), "run folder") + " made before run folders"
+                    + " recorded their identity (no " + io.github.conaim.experiment.results.RunIdentity.FILE
+                    + ", so their scenes are not checked): " + String.join(", ", legacy.stream().limit(3).map(
+                            l -> l.substring(0, l.indexOf(": "))).toList()) + (legacy.size() > 3 ? " and "
+                            + (legacy.size() - 3) + " more" : ""));
+        }
         if (runs == 0 && incomplete == 0) {
             throw new InputException("no run folders (<slug>/seed-<n>, e.g. EXP02-salience/seed-1) under "
                     + String.join(", ", resultDirs.stream().map(Path::toString).toList()));
@@ -147,27 +154,34 @@ final class ReportCommand implements Callable<Integer> {
     }
 
     /**
-     * A run whose folder records another scene than the one its configuration simulates now is
-     * refused: the report draws today's scene under its trajectories. A folder without
-     * {@code identity.json} (an earlier version's) has no scene to compare.
+     * Every complete run passes the one identity check ({@link io.github.conaim.experiment.results.RunCheck}):
+     * its definition, identity and checkpoint agree with its summary, and it was made on the scene its
+     * configuration simulates today (the report draws today's scene under its trajectories).
      *
-     * @throws InputException in one line naming the file, the field and both digests
+     * @return the folders made before run folders recorded their identity, each with a line saying so
+     * @throws InputException in one line naming the file and the field
      */
-    static void requireTodaysScenes(List<ProfileComparison.RunSet> sets) {
-        Map<String, String> digests = new LinkedHashMap<>();
+    static List<String> requireTodaysScenes(List<ProfileComparison.RunSet> sets) {
+        Map<String, io.github.conaim.sim.scene.Scene> scenes = new LinkedHashMap<>();
+        List<String> legacy = new ArrayList<>();
         for (ProfileComparison.RunSet s : sets) {
             for (io.github.conaim.experiment.results.StoredRun r : s.scan().runs()) {
                 io.github.conaim.experiment.Experiment e = r.result().configuration().experiment();
-                String scene = e.scene();
-                String digest = digests.computeIfAbsent(scene, n -> io.github.conaim.experiment.run.SceneDigest.of(
-                        e.loadScene()));
-                Optional<String> m = io.github.conaim.experiment.results.RunIdentity.sceneMismatch(r.dir(), scene, digest);
-                if (m.isPresent()) {
-                    throw new InputException(m.get() + "; the report draws today's scene, so report this run with"
-                            + " the version that made it");
+                io.github.conaim.sim.scene.Scene scene = scenes.computeIfAbsent(e.scene(), n -> e.loadScene());
+                io.github.conaim.experiment.results.RunCheck.Outcome o;
+                try {
+                    o = io.github.conaim.experiment.results.RunCheck.requireComplete(r.dir(),
+                            io.github.conaim.experiment.results.RunCheck.Expected.of(r.result().configuration(),
+                                    r.result().seed(), null, scene));
+                } catch (IllegalArgumentException x) {
+                    String m = x.getMessage().replace("; use another output folder, or remove this one to run again", "");
+                    throw new InputException(m + (m.contains("field 'scene") || m.contains("another scene") ? "; the report draws today's scene, so report"
+                            + " this run with the version that made it" : ""));
                 }
+                o.legacy().ifPresent(legacy::add);
             }
         }
+        return legacy;
     }
 
     /**

@@ -79,7 +79,10 @@ final class RunCommand implements Callable<Integer> {
             r = new Reproduction(p, out, options.resume).runJob(job, bar);
         }
         if (r == null) {
-            stdout.println(job + ": already complete in " + job.dir(out));
+            java.util.Optional<String> legacy = io.github.conaim.experiment.results.StoredIdentity.requireSame(
+                    job.dir(out), c, seed, p, null).legacy();
+            stdout.println(job + ": already complete in " + job.dir(out) + legacy.map(l -> " (" + l.substring(
+                    l.indexOf(": ") + 2) + ")").orElse(""));
         } else {
             stdout.println(summary(r));
             stdout.println("wrote " + job.dir(out));

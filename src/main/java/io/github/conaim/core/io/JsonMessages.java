@@ -12,6 +12,12 @@ public final class JsonMessages {
     private static final Pattern START_MARKER = Pattern.compile("\\s*\\(start marker at \\[Source:[^\\]]*\\]\\)");
     private static final Pattern SOURCE = Pattern.compile("\\s*at \\[Source:[^\\]]*\\]");
     private static final Pattern REFERENCE_CHAIN = Pattern.compile("\\s*\\(through reference chain:[^)]*\\)");
+    private static final Pattern NON_NUMERIC = Pattern.compile("Non-standard token '([^']*)': enable `[^`]*` to allow");
+    private static final Pattern DEPTH = Pattern.compile(
+            "Document nesting depth \\((\\d+)\\) exceeds the maximum allowed \\((\\d+), from `[^`]*`\\)");
+    private static final Pattern TRAILING = Pattern.compile("Trailing token \\(of type [A-Z_]+\\) found after value"
+            + " \\(bound as `[^`]*`\\): not allowed as per `[^`]*`");
+    private static final Pattern UNRECOGNISED = Pattern.compile("Unrecognized token '[^']*': was expecting \\(JSON String.*?'true' or 'false'\\)");
 
     private JsonMessages() {
     }
@@ -39,6 +45,14 @@ public final class JsonMessages {
             return "field '" + path + "': " + what;
         }
         return TYPE.matcher(clean(e.getOriginalMessage())).replaceAll("a value of another type");
+    }
+
+    /**
+     * @return {@code not valid JSON at line L, column C: what}: the one style of every JSON reader's
+     *         syntax errors ({@link StrictJson#message})
+     */
+    public static String syntax(com.fasterxml.jackson.core.JsonProcessingException e) {
+        return StrictJson.message(e);
     }
 
     private static final Pattern TYPE = Pattern.compile("`[^`]*`");
@@ -71,6 +85,12 @@ public final class JsonMessages {
         String m = START_MARKER.matcher(message).replaceAll("");
         m = SOURCE.matcher(m).replaceAll("");
         m = REFERENCE_CHAIN.matcher(m).replaceAll("");
+        m = NON_NUMERIC.matcher(m).replaceAll("'$1' is not a JSON number (JSON has no NaN or infinity)");
+        m = DEPTH.matcher(m).replaceAll("nesting depth over $2 levels");
+        m = TRAILING.matcher(m).replaceAll("more content after the JSON value");
+        // the token is not echoed: the file may not be JSON at all (or not one's own)
+        m = UNRECOGNISED.matcher(m).replaceAll("a word that is not JSON (expected a string, a number, an array, an"
+                + " object, true, false or null)");
         return m.replaceAll("\\s*[\\r\\n]+\\s*", " ").strip();
     }
 }

@@ -473,8 +473,12 @@ public final class ResultsStore {
                     continue;
                 }
                 Matcher seed = SEED_DIR.matcher(abs.getFileName().toString());
+                if (!seed.matches()) {
+                    continue;
+                }
                 Optional<Configuration> c = parseSlug(abs.getParent().getFileName().toString(), abs);
-                if (!seed.matches() || c.isEmpty()) {
+                if (c.isEmpty()) {
+                    requireNoLostDefinition(abs);
                     continue;
                 }
                 String key = c.get().slug() + "/seed-" + Long.parseLong(seed.group(1));
@@ -516,6 +520,35 @@ public final class ResultsStore {
         incomplete.sort(Comparator.comparing(IncompleteRun::configuration, order)
                 .thenComparingLong(IncompleteRun::seed));
         return new ResultsScan(runs, incomplete);
+    }
+
+    /**
+     * A run folder whose slug names no experiment the scan knows, but which holds a run (a summary or
+     * an identity) of an experiment that is not the thesis's, has lost its definition: refused
+     * rather than passed over.
+     *
+     * @throws ResultsFormatException naming {@value #EXPERIMENT}
+     */
+    private static void requireNoLostDefinition(Path dir) {
+        Matcher m = SLUG.matcher(dir.getParent().getFileName().toString());
+        if (!m.matches() || io.github.conaim.experiment.Experiments.thesis().find(m.group(1)).isPresent()) {
+            return;
+        }
+        java.nio.file.LinkOption nofollow = java.nio.file.LinkOption.NOFOLLOW_LINKS;
+        if (!Files.exists(dir.resolve(SUMMARY), nofollow) && !Files.exists(dir.resolve(RunIdentity.FILE), nofollow)) {
+            return;
+        }
+        Path def = dir.resolve(EXPERIMENT);
+        if (!Files.exists(def, nofollow)) {
+            throw new ResultsFormatException(def, "missing: the run names the experiment " + m.group(1) + ", which is"
+                    + " not the thesis's, and a run of one's own experiment stores its definition there");
+        }
+        String kind = RunCheck.kind(def);
+        if (kind != null) {
+            throw new ResultsFormatException(def, kind + ", expected the run's stored definition");
+        }
+        throw new ResultsFormatException(def, "does not define the experiment " + m.group(1) + " with the mode the"
+                + " folder " + dir.getParent().getFileName() + " names");
     }
 
     private static String describeIncomplete(List<Path> dirs) {

@@ -31,14 +31,19 @@ import java.util.regex.Pattern;
  * @param seed        the seed, as {@code summary.json}'s field {@code seed}
  * @param scene       the scene's name
  * @param sceneDigest the SHA-256 of the scene's content, lower-case hex
+ * @param definition  for an experiment of one's own, the SHA-256 of its definition as
+ *                    {@link io.github.conaim.experiment.ExperimentJson#toJson} writes it (so of the
+ *                    parsed definition, whatever its layout), lower-case hex; null for the thesis's
+ *                    experiments and for runs made before identities recorded it
  */
-public record RunIdentity(String slug, long seed, String scene, String sceneDigest) {
+public record RunIdentity(String slug, long seed, String scene, String sceneDigest, String definition) {
 
     /** The file's name in a run folder. */
     public static final String FILE = "identity.json";
 
     private static final Pattern DIGEST = Pattern.compile("[0-9a-f]{64}");
     private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+    private static final ObjectMapper READ = io.github.conaim.core.io.StrictJson.reader();
 
     /** @throws IllegalArgumentException when the digest is not 64 lower-case hex digits */
     public RunIdentity {
@@ -48,11 +53,27 @@ public record RunIdentity(String slug, long seed, String scene, String sceneDige
         if (!DIGEST.matcher(sceneDigest).matches()) {
             throw new IllegalArgumentException("a scene digest is 64 lower-case hex digits, got \"" + sceneDigest + "\"");
         }
+        if (definition != null && !DIGEST.matcher(definition).matches()) {
+            throw new IllegalArgumentException("a definition digest is 64 lower-case hex digits, got \"" + definition
+                    + "\"");
+        }
+    }
+
+    /** An identity that records no definition (a run of the thesis's experiments). */
+    public RunIdentity(String slug, long seed, String scene, String sceneDigest) {
+        this(slug, seed, scene, sceneDigest, null);
+    }
+
+    /** @return the digest {@link #definition} records for {@code experiment}; null for the thesis's */
+    public static String definitionDigest(io.github.conaim.experiment.Experiment experiment) {
+        return experiment.isThesis() ? null
+                : io.github.conaim.core.io.Digests.sha256(io.github.conaim.experiment.ExperimentJson.toJson(experiment));
     }
 
     /** @return the identity of a run of {@code configuration} with {@code seed} on {@code scene} */
     public static RunIdentity of(Configuration configuration, long seed, Scene scene) {
-        return new RunIdentity(configuration.slug(), seed, scene.name(), SceneDigest.of(scene));
+        return new RunIdentity(configuration.slug(), seed, scene.name(), SceneDigest.of(scene),
+                definitionDigest(configuration.experiment()));
     }
 
     /** @return the file's JSON text */
@@ -62,6 +83,9 @@ public record RunIdentity(String slug, long seed, String scene, String sceneDige
         o.put("seed", seed);
         o.put("scene", scene);
         o.put("sceneDigest", sceneDigest);
+        if (definition != null) {
+            o.put("definition", definition);
+        }
         try {
             return JSON.writeValueAsString(o) + "\n";
         } catch (JsonProcessingException e) {
@@ -82,15 +106,14 @@ public record RunIdentity(String slug, long seed, String scene, String sceneDige
      */
     public static Optional<RunIdentity> read(Path dir) {
         Path file = dir.resolve(FILE);
-        if (!Files.exists(file)) {
+        if (!Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
             return Optional.empty();
         }
         JsonNode root;
         try {
-            root = JSON.readTree(InputFiles.read(file, InputFiles.Kind.RESULTS));
+            root = READ.readTree(InputFiles.read(file, InputFiles.Kind.RESULTS));
         } catch (JsonProcessingException e) {
-            throw new ResultsFormatException(file, "not valid JSON" + (e.getLocation() == null ? ""
-                    : " at line " + e.getLocation().getLineNr()) + ": " + JsonMessages.clean(e.getOriginalMessage()), e);
+            throw new ResultsFormatException(file, io.github.conaim.core.io.StrictJson.message(e), e);
         } catch (TextFiles.NotTextException | InputFiles.RefusedException e) {
             throw new ResultsFormatException(file, e.getMessage(), e);
         } catch (IOException e) {
@@ -111,7 +134,15 @@ public record RunIdentity(String slug, long seed, String scene, String sceneDige
             throw new ResultsFormatException(file, "field 'sceneDigest' must be 64 lower-case hex digits, got \""
                     + digest + "\"");
         }
-        return Optional.of(new RunIdentity(slug, seed.asLong(), scene, digest));
+        String definition = null;
+        if (root.has("definition")) {
+            definition = text(file, root, "definition");
+            if (!DIGEST.matcher(definition).matches()) {
+                throw new ResultsFormatException(file, "field 'definition' must be 64 lower-case hex digits, got \""
+                        + definition + "\"");
+            }
+        }
+        return Optional.of(new RunIdentity(slug, seed.asLong(), scene, digest, definition));
     }
 
     private static String text(Path file, JsonNode root, String field) {

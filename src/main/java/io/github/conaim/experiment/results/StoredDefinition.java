@@ -8,7 +8,6 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.Optional;
 
 /**
@@ -44,35 +43,16 @@ public final class StoredDefinition {
     }
 
     /**
-     * Checks that the definition stored in {@code dir}, if any, is {@code experiment}'s as
-     * {@link ExperimentJson#toJson} writes it (its name, scene, senses, actions, modes and baseline;
-     * behaviours are code, which the file does not hold).
+     * Checks that the definition stored in {@code dir}, if any, is {@code experiment}'s, compared as
+     * parsed JSON ({@link RunCheck#requireDefinition}: its name, scene, senses, actions, modes and
+     * baseline; behaviours are code, which the file does not hold); a definition in the folder of
+     * a run of the thesis's experiments is another run's.
      *
-     * @throws IllegalArgumentException in one line naming the file and the first line that differs
+     * @throws IllegalArgumentException in one line naming the file and the first field that differs
      */
     public static void requireSameDefinition(Path dir, Experiment experiment) {
-        Path file = dir.resolve(ResultsStore.EXPERIMENT);
-        if (experiment.isThesis() || !Files.isRegularFile(file)) {
-            return;
-        }
-        String stored;
-        try {
-            stored = Files.readString(file, java.nio.charset.StandardCharsets.UTF_8);
-        } catch (IOException e) {
-            throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());
-        }
-        String now = ExperimentJson.toJson(experiment);
-        if (!stored.equals(now)) {
-            List<String> a = stored.lines().toList();
-            List<String> b = now.lines().toList();
-            int k = 0;
-            while (k < a.size() && k < b.size() && a.get(k).equals(b.get(k))) {
-                k++;
-            }
-            throw new IllegalArgumentException(file + ": holds a run of another definition of " + experiment.name()
-                    + " (stored vs now, line " + (k + 1) + ": " + (k < a.size() ? a.get(k).strip() : "(end)") + " vs "
-                    + (k < b.size() ? b.get(k).strip() : "(end)") + "); use another output folder, or remove this one"
-                    + " to run again");
+        if (Files.exists(dir.resolve(ResultsStore.EXPERIMENT), java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            RunCheck.requireDefinition(dir, experiment);
         }
     }
 

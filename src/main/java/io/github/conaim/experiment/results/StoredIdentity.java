@@ -1,24 +1,16 @@
 package io.github.conaim.experiment.results;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import io.github.conaim.core.io.InputFiles;
-import io.github.conaim.core.io.JsonMessages;
 import io.github.conaim.experiment.Configuration;
 import io.github.conaim.experiment.ExperimentConfig;
-import io.github.conaim.experiment.run.SceneDigest;
-import java.io.IOException;
 import java.nio.file.Path;
-import java.util.List;
 
 /**
- * What made a stored run: the configuration and seed its {@code summary.json} names, and the
- * parameters of its {@code config.json}. A complete run counts as a job's only when all three are
- * the job's: "complete" means complete with these parameters.
+ * What made a stored run: the configuration and seed its {@code summary.json} names, the
+ * parameters of its {@code config.json}, its definition and its identity, all checked by
+ * {@link RunCheck}. A complete run counts as a job's only when all are the job's: "complete" means
+ * complete with these parameters.
  */
 public final class StoredIdentity {
-
-    private static final ObjectMapper JSON = new ObjectMapper();
 
     private StoredIdentity() {
     }
@@ -44,14 +36,14 @@ public final class StoredIdentity {
      * @throws IllegalArgumentException in one line naming the folder and the first field that differs
      */
     public static void requireSame(Path dir, Configuration configuration, long seed, ExperimentConfig params) {
-        requireSame(dir, configuration, seed, params, null);
+        requireSame(dir, configuration, seed, params, (io.github.conaim.sim.scene.Scene) null);
     }
 
     /**
      * {@link #isCompleteWith(Path, Configuration, long, ExperimentConfig)}, and made on {@code scene}
      * when the folder records its scene ({@link RunIdentity}; one of an earlier version does not).
      *
-     * @param scene the scene the job simulates, or null not to compare scenes
+     * @param scene the scene the job simulates, or null for the one its configuration names
      * @throws IllegalArgumentException in one line naming the file and the first field that differs
      */
     public static boolean isCompleteWith(Path dir, Configuration configuration, long seed, ExperimentConfig params,
@@ -67,42 +59,35 @@ public final class StoredIdentity {
      * {@link #requireSame(Path, Configuration, long, ExperimentConfig)}, and made on {@code scene}
      * when the folder records its scene ({@link RunIdentity}).
      *
-     * @param scene the scene the job simulates, or null not to compare scenes
+     * @param scene the scene the job simulates, or null for the one its configuration names
      * @throws IllegalArgumentException in one line naming the file and the first field that differs
      */
-    public static void requireSame(Path dir, Configuration configuration, long seed, ExperimentConfig params,
-            io.github.conaim.sim.scene.Scene scene) {
-        Path summary = dir.resolve(ResultsStore.SUMMARY);
-        JsonNode s;
-        try {
-            s = JSON.readTree(InputFiles.read(summary, InputFiles.Kind.RESULTS));
-        } catch (IOException e) {
-            throw new IllegalArgumentException(summary + ": cannot read: " + JsonMessages.clean(e.getMessage()));
+    public static RunCheck.Outcome requireSame(Path dir, Configuration configuration, long seed,
+            ExperimentConfig params, io.github.conaim.sim.scene.Scene scene) {
+        return requireSame(dir, configuration, seed, params, scene, null);
+    }
+
+    /**
+     * {@link #requireSame(Path, Configuration, long, ExperimentConfig, io.github.conaim.sim.scene.Scene)}
+     * for a run tested from a training whose checkpoints are in {@code trainedFrom}
+     * ({@link RunCheck#requireComplete(Path, RunCheck.Expected, Path)}).
+     */
+    public static RunCheck.Outcome requireSame(Path dir, Configuration configuration, long seed,
+            ExperimentConfig params, io.github.conaim.sim.scene.Scene scene, Path trainedFrom) {
+        io.github.conaim.sim.scene.Scene sc = scene != null ? scene : configuration.experiment().loadScene();
+        return RunCheck.requireComplete(dir, RunCheck.Expected.of(configuration, seed, params, sc), trainedFrom);
+    }
+
+    /**
+     * {@link #isCompleteWith(Path, Configuration, long, ExperimentConfig, io.github.conaim.sim.scene.Scene)}
+     * for a run tested from a training whose checkpoints are in {@code trainedFrom}.
+     */
+    public static boolean isCompleteWith(Path dir, Configuration configuration, long seed, ExperimentConfig params,
+            io.github.conaim.sim.scene.Scene scene, Path trainedFrom) {
+        if (!ResultsStore.isComplete(dir)) {
+            return false;
         }
-        if (s == null || !s.isObject()) {
-            throw new IllegalArgumentException(summary + ": expected a JSON object");
-        }
-        JsonNode slug = s.get("slug");
-        if (slug == null || !slug.asText().equals(configuration.slug())) {
-            throw new IllegalArgumentException(dir + ": holds a complete run of another configuration (field 'slug' of "
-                    + ResultsStore.SUMMARY + ": stored " + slug + ", now \"" + configuration.slug() + "\"); use another"
-                    + " output folder, or remove this one to run again");
-        }
-        JsonNode storedSeed = s.get("seed");
-        if (storedSeed == null || !storedSeed.isIntegralNumber() || storedSeed.asLong() != seed) {
-            throw new IllegalArgumentException(dir + ": holds a complete run of another seed (field 'seed' of "
-                    + ResultsStore.SUMMARY + ": stored " + storedSeed + ", now " + seed + "); use another output"
-                    + " folder, or remove this one to run again");
-        }
-        StoredDefinition.requireSameDefinition(dir, configuration.experiment());
-        ExperimentConfig there = ExperimentConfig.load(dir.resolve(ResultsStore.CONFIG));
-        List<String> diff = there.differences(params);
-        if (!diff.isEmpty()) {
-            throw new IllegalArgumentException(dir + ": holds a complete run made with other parameters (stored vs now: "
-                    + String.join("; ", diff) + "); use another output folder, or remove this one to run again");
-        }
-        if (scene != null) {
-            RunIdentity.requireScene(dir, scene.name(), SceneDigest.of(scene));
-        }
+        requireSame(dir, configuration, seed, params, scene, trainedFrom);
+        return true;
     }
 }

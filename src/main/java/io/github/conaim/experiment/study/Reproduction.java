@@ -92,6 +92,7 @@ public final class Reproduction {
             if (!resume && Files.exists(checkpoints.resolve(Checkpoint.MARKER))) {
                 throw interrupted(dir, false);
             }
+            io.github.conaim.experiment.results.RunCheck.requireInterrupted(dir, job.configuration().experiment());
             io.github.conaim.experiment.results.StoredDefinition.writeDefinition(dir, job.configuration().experiment());
             long t0 = System.nanoTime();
             ExperimentRun.Output o = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
@@ -117,7 +118,9 @@ public final class Reproduction {
             Path dir = job.dir(out);
             if (ResultsStore.isComplete(dir)) {
                 requireSameParameters(job, dir);
-            } else if (!resume && Files.exists(dir.resolve(CHECKPOINT_DIR).resolve(Checkpoint.MARKER))) {
+            } else if (resume) {
+                io.github.conaim.experiment.results.RunCheck.requireInterrupted(dir, job.configuration().experiment());
+            } else if (Files.exists(dir.resolve(CHECKPOINT_DIR).resolve(Checkpoint.MARKER))) {
                 IllegalArgumentException e = interrupted(dir, true);
                 if (ResultsStore.isComplete(dir)) {
                     requireSameParameters(job, dir); // a live run finished between the two looks

@@ -187,7 +187,8 @@ public final class Sweep {
     }
 
     private boolean done(Path dir, TrainingJob j, ExperimentConfig params) {
-        return StoredIdentity.isCompleteWith(dir, j.configuration(), j.seed(), params, scene(j.configuration()));
+        return StoredIdentity.isCompleteWith(dir, j.configuration(), j.seed(), params, scene(j.configuration()),
+                trainDir(j).resolve(Reproduction.CHECKPOINT_DIR));
     }
 
     private static ExperimentConfig untrained(ExperimentConfig params) {
@@ -262,6 +263,7 @@ public final class Sweep {
         Scene scene = scene(j.configuration());
         Path trainCheckpoints = trainDir(j).resolve(Reproduction.CHECKPOINT_DIR);
         io.github.conaim.core.io.AtomicFiles.removeLeftovers(trainCheckpoints);
+        io.github.conaim.experiment.results.RunCheck.requireInterrupted(trainDir(j), j.configuration().experiment());
         io.github.conaim.experiment.results.StoredDefinition.writeDefinition(trainDir(j), j.configuration().experiment());
         Checkpoint c = Checkpoint.read(trainCheckpoints, Checkpoint.Identity.of(j.seed(), j.configuration(),
                 j.training().protocol().runScene(scene)));

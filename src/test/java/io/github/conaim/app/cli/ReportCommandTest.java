@@ -30,6 +30,12 @@ class ReportCommandTest {
         return CliRun.of(args);
     }
 
+    /** Stores a run as {@code run} does, with its identity. */
+    private static void store(Path out, RunResult r) {
+        ResultsStore.write(out, r, io.github.conaim.experiment.results.RunIdentity.of(r.configuration(), r.seed(),
+                r.configuration().experiment().loadScene()));
+    }
+
     /** A small EXP01 run: 12 training episodes, one test run that turned 7 times. */
     private static RunResult exp01(long seed) {
         List<EpisodeMetrics> train = new ArrayList<>();
@@ -47,8 +53,8 @@ class ReportCommandTest {
 
     @Test
     void writesTheReportOfMergedFolders() throws IOException {
-        ResultsStore.write(dir.resolve("a"), exp01(1));
-        ResultsStore.write(dir.resolve("b"), exp01(2));
+        store(dir.resolve("a"), exp01(1));
+        store(dir.resolve("b"), exp01(2));
         Path md = dir.resolve("docs").resolve("reproduction.md");
         CliRun r = run("report", "--report", md.toString(), dir.resolve("a").toString(), dir.resolve("b").toString());
         assertEquals(0, r.exit(), r.err());
@@ -83,7 +89,7 @@ class ReportCommandTest {
 
     @Test
     void aCorruptSummaryExitsWith2NamingTheFile() throws IOException {
-        Path run = ResultsStore.write(dir.resolve("a"), exp01(1));
+        Path run = store(dir.resolve("a"), exp01(1));
         Files.writeString(run.resolve("summary.json"), "{\"formatVersion\": 1, ");
         CliRun r = run("report", "--report", dir.resolve("r.md").toString(), dir.resolve("a").toString());
         assertEquals(2, r.exit());
@@ -93,7 +99,7 @@ class ReportCommandTest {
 
     @Test
     void theDeprecatedOutStillNamesTheReportAndUpdateDocsExcludesReport() throws IOException {
-        ResultsStore.write(dir.resolve("a"), exp01(1));
+        store(dir.resolve("a"), exp01(1));
         Path md = dir.resolve("old.md");
         CliRun r = run("report", "--out", md.toString(), dir.resolve("a").toString(), "--no-progress");
         assertEquals(0, r.exit(), r.err());
@@ -107,8 +113,8 @@ class ReportCommandTest {
     @Test
     void foldersOfSeveralProfilesGiveASummaryAndAReportEach() throws IOException {
         // named after profiles; and one of no profile's parameters, named after its folder
-        ResultsStore.write(dir.resolve("spec"), exp01(1));
-        ResultsStore.write(dir.resolve("calibrated"), exp01(1));
+        store(dir.resolve("spec"), exp01(1));
+        store(dir.resolve("calibrated"), exp01(1));
         RunResult r = exp01(1);
         ExperimentConfig other = r.config().toBuilder().gamma(0.5).build();
         ResultsStore.write(dir.resolve("custom"), new RunResult(EXP01, 1, other, r.actionNames(), r.train(), r.test(),

@@ -111,14 +111,22 @@ class RunFolderIdentityTest {
 
     @Test
     void aFolderOfAnEarlierVersionWithoutIdentityStillLoads() throws IOException {
+        // a folder of before identities: no identity.json, and no checkpoint that records its run
         Files.delete(run.resolve(RunIdentity.FILE));
+        try (java.util.stream.Stream<Path> s = Files.walk(run.resolve("checkpoint"))) {
+            for (Path p : s.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.delete(p);
+            }
+        }
         assertTrue(RunIdentity.read(run).isEmpty());
         assertEquals(2, ResultsStore.read(run).train().size());
         CliRun again = CliRun.of(args);
         assertEquals(0, again.exit(), again.err());
-        assertTrue(again.out().contains("already complete"), again.out());
+        assertTrue(again.out().contains("already complete") && again.out().contains("made before run folders recorded"
+                + " their identity"), again.out());
         CliRun rep = report();
         assertEquals(0, rep.exit(), rep.err());
+        assertTrue(rep.err().contains("note: 1 run folder made before run folders recorded their identity"), rep.err());
     }
 
     @Test
