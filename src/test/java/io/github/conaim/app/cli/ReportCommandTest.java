@@ -31,8 +31,8 @@ class ReportCommandTest {
     }
 
     /** Stores a run as {@code run} does, with its identity. */
-    private static void store(Path out, RunResult r) {
-        ResultsStore.write(out, r, io.github.conaim.experiment.results.RunIdentity.of(r.configuration(), r.seed(),
+    private static Path store(Path out, RunResult r) {
+        return ResultsStore.write(out, r, io.github.conaim.experiment.results.RunIdentity.of(r.configuration(), r.seed(),
                 r.configuration().experiment().loadScene()));
     }
 
