@@ -59,22 +59,27 @@ public final class RunCheck {
      * @param configuration the configuration
      * @param seed          the seed
      * @param params        the parameters, or null not to compare them (a report, which takes them from the folder)
-     * @param scene         the scene's name
-     * @param sceneDigest   the scene's {@link SceneDigest}
+     * @param sceneObject   the scene its configuration simulates
+     * @param sceneDigest   that scene's {@link SceneDigest}
      */
-    public record Expected(Configuration configuration, long seed, ExperimentConfig params, String scene,
+    public record Expected(Configuration configuration, long seed, ExperimentConfig params, Scene sceneObject,
             String sceneDigest) {
 
         /** Checks the configuration and the scene are there. */
         public Expected {
             Objects.requireNonNull(configuration, "configuration");
-            Objects.requireNonNull(scene, "scene");
+            Objects.requireNonNull(sceneObject, "scene");
             Objects.requireNonNull(sceneDigest, "sceneDigest");
         }
 
         /** @return what a run of {@code configuration} with {@code seed} and {@code params} on {@code scene} holds */
         public static Expected of(Configuration configuration, long seed, ExperimentConfig params, Scene scene) {
-            return new Expected(configuration, seed, params, scene.name(), SceneDigest.of(scene));
+            return new Expected(configuration, seed, params, scene, SceneDigest.of(scene));
+        }
+
+        /** @return the scene's name */
+        public String scene() {
+            return sceneObject.name();
         }
     }
 
@@ -312,9 +317,10 @@ public final class RunCheck {
         if (!hasCheckpoint(cp)) {
             return;
         }
-        Checkpoint k = Checkpoint.read(cp, new Checkpoint.Identity(expected.seed(), expected.configuration().slug(),
-                expected.sceneDigest()));
         ExperimentConfig config = ExperimentConfig.load(dir.resolve(ResultsStore.CONFIG));
+        // a checkpoint records the scene its run simulated: the configuration's, in the parameters' cycle
+        Checkpoint k = Checkpoint.read(cp, Checkpoint.Identity.of(expected.seed(), expected.configuration(),
+                config.protocol().runScene(expected.sceneObject())));
         if (k.nextEpisode() != config.episodes()) {
             return; // a checkpoint of another length (kept by a build that trained past it): not this run's end
         }

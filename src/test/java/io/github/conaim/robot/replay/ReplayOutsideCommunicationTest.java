@@ -155,6 +155,6 @@ class ReplayOutsideCommunicationTest {
                 () -> replay(line(0, 1, 10).replace("{\"t\":0,", "{\"t\":0,\"t\":5,")).step());
         assertTrue(e.getProblem().contains("Duplicate field 't'"), e.getProblem());
         e = assertThrows(ReplayFormatException.class, () -> replay("[".repeat(5000) + "]".repeat(5000)).step());
-        assertTrue(e.getProblem().startsWith("not valid JSON: Document nesting depth"), e.getProblem());
+        assertTrue(e.getProblem().startsWith("not valid JSON: nesting depth over"), e.getProblem());
     }
 }
