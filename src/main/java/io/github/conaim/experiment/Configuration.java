@@ -21,14 +21,19 @@ public record Configuration(Experiment experiment, NamedEncoder mode) {
     /** @throws IllegalArgumentException if the experiment is not run with that mode */
     public Configuration {
         if (!experiment.modes().contains(mode) && !beyondThesisFor(experiment, mode)) {
-            List<StateMode> beyond = new ArrayList<>();
+            List<String> own = new ArrayList<>();
+            for (NamedEncoder m : experiment.modes()) {
+                own.add(m.slug());
+            }
+            List<String> beyond = new ArrayList<>();
             for (StateMode m : StateMode.values()) {
-                if (beyondThesisFor(experiment, m)) {
-                    beyond.add(m);
+                if (beyondThesisFor(experiment, m) && !own.contains(m.slug())) {
+                    beyond.add(m.slug());
                 }
             }
-            throw new IllegalArgumentException(experiment + " is not run with mode " + mode
-                    + "; its modes are " + experiment.modes() + " and, beyond the thesis, " + beyond);
+            throw new IllegalArgumentException(experiment.name() + " is not run with mode " + mode.slug()
+                    + "; its modes: " + String.join(", ", own) + (beyond.isEmpty() ? ""
+                    : "; the encoders beyond the thesis it can run: " + String.join(", ", beyond)));
         }
     }
 

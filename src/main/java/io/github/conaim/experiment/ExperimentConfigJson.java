@@ -41,7 +41,8 @@ final class ExperimentConfigJson {
     private ExperimentConfigJson() {
     }
 
-    static final ObjectMapper JSON = strict(new ObjectMapper()
+    static final ObjectMapper JSON = strict(io.github.conaim.core.io.StrictJson.configure(new ObjectMapper(
+            io.github.conaim.core.io.StrictJson.factory()))
             .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
             .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
@@ -102,10 +103,7 @@ final class ExperimentConfigJson {
         try {
             tree = JSON.readTree(text);
         } catch (JsonProcessingException e) {
-            String where = e.getLocation() == null ? "" : " at line " + e.getLocation().getLineNr()
-                    + ", column " + e.getLocation().getColumnNr();
-            throw new IllegalArgumentException(source + ": not valid JSON" + where + ": "
-                    + JsonMessages.clean(e.getOriginalMessage()));
+            throw new IllegalArgumentException(source + ": " + io.github.conaim.core.io.StrictJson.message(e));
         }
         if (tree == null || tree.isMissingNode() || tree.isNull()) {
             throw new IllegalArgumentException(source + ": empty configuration");
@@ -114,6 +112,7 @@ final class ExperimentConfigJson {
             throw new IllegalArgumentException(source + ": expected a JSON object of parameters, e.g. "
                     + "{\"episodes\": 100}, got " + tree.getNodeType().name().toLowerCase(Locale.ROOT));
         }
+        io.github.conaim.core.io.StrictJson.requireNoNull(tree, source);
         ExperimentConfig.Builder b = ExperimentConfig.builder();
         for (Iterator<Map.Entry<String, JsonNode>> it = tree.fields(); it.hasNext();) {
             Map.Entry<String, JsonNode> e = it.next();

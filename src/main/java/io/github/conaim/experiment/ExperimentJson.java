@@ -102,11 +102,12 @@ public final class ExperimentJson {
         try {
             root = ExperimentConfigJson.JSON.readTree(text);
         } catch (JsonProcessingException e) {
-            throw new IllegalArgumentException(source + ": not valid JSON: " + JsonMessages.describe(e));
+            throw new IllegalArgumentException(source + ": " + io.github.conaim.core.io.StrictJson.message(e));
         }
         if (root == null || !root.isObject()) {
             throw new IllegalArgumentException(source + ": expected a JSON object defining an experiment");
         }
+        io.github.conaim.core.io.StrictJson.requireNoNull(root, source);
         for (Iterator<String> it = root.fieldNames(); it.hasNext();) {
             String f = it.next();
             if (!FIELDS.contains(f)) {
@@ -115,14 +116,15 @@ public final class ExperimentJson {
             }
         }
         Experiment.Builder b;
+        String name = text(root, "name", null, source);
         try {
-            b = Experiment.builder(text(root, "name", null, source));
+            b = Experiment.builder(name);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(source + ": field 'name': " + e.getMessage());
         }
         String scene = text(root, "scene", "static", source);
-        if (folder != null && (scene.endsWith(".json") || scene.contains("/"))) {
-            scene = folder.resolve(scene).normalize().toString();
+        if (folder != null && (scene.endsWith(".json") || scene.contains("/") || scene.contains("\\"))) {
+            scene = insideFolder(folder, scene, source);
         }
         boolean attentive = bool(root, "attentive", source);
         b.scene(scene).attentive(attentive);
@@ -151,7 +153,7 @@ public final class ExperimentJson {
             }
             b.senses(senses);
         }
-        if (root.has("baseline") && !root.get("baseline").isNull()) {
+        if (root.has("baseline")) {
             String base = text(root, "baseline", null, source);
             try {
                 b.baseline(Experiment.parse(base));
@@ -164,6 +166,34 @@ public final class ExperimentJson {
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(source + ": " + e.getMessage());
         }
+    }
+
+    /**
+     * A definition's scene file is in the definition's folder (or below it), never elsewhere: a path
+     * that leaves the folder, by {@code ..}, as an absolute path or through a link, is refused
+     * before anything is read.
+     */
+    private static String insideFolder(Path folder, String scene, String source) {
+        Path base = folder.toAbsolutePath().normalize();
+        Path p;
+        try {
+            p = base.resolve(scene).normalize();
+        } catch (java.nio.file.InvalidPathException e) {
+            throw new IllegalArgumentException(source + ": field 'scene': not a path: \"" + scene + "\"");
+        }
+        boolean inside = p.startsWith(base);
+        if (inside && java.nio.file.Files.exists(p)) {
+            try {
+                inside = p.toRealPath().startsWith(base.toRealPath());
+            } catch (java.io.IOException e) {
+                inside = false;
+            }
+        }
+        if (!inside) {
+            throw new IllegalArgumentException(source + ": field 'scene': \"" + scene + "\" leaves the definition's"
+                    + " folder " + base + "; a scene is a standard scene's name or a file in that folder");
+        }
+        return p.toString();
     }
 
     private static ActionSet actions(JsonNode root, String source, boolean stored) {

@@ -27,8 +27,8 @@ final class CatalogReader {
     private static final Set<String> ROW_FIELDS =
             Set.of("table", "ability", "substage", "activity", "expectedResult", "comments", "sensors");
 
-    private static final ObjectMapper MAPPER = new ObjectMapper()
-            .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION);
+    private static final ObjectMapper MAPPER = io.github.conaim.core.io.StrictJson.configure(new ObjectMapper(
+            io.github.conaim.core.io.StrictJson.factory()));
 
     private final String source;
 

@@ -32,7 +32,7 @@ class ConfigurationTest {
     void aModeTheExperimentDoesNotUseIsRefused() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> new Configuration(Experiment.EXP01, StateMode.SALIENCE));
-        assertEquals("EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", e.getMessage());
+        assertEquals("EXP01 is not run with mode salience; its modes: sonar; the encoders beyond the thesis it can run: sonar-sectors, sonar-nearest", e.getMessage());
     }
 
     @Test

@@ -122,7 +122,7 @@ class ExperimentConfigTest {
         // Jackson would read these as 0.9 and 2 episodes
         assertEquals("p.json: field 'gamma': expected a number, got \"0.9\"", error("{\"gamma\": \"0.9\"}"));
         assertEquals("p.json: field 'episodes': expected an integer, got 2.5", error("{\"episodes\": 2.5}"));
-        assertEquals("p.json: field 'episodes': expected an integer, got null", error("{\"episodes\": null}"));
+        assertEquals("p.json: field 'episodes' is null: give it a value or leave it out", error("{\"episodes\": null}"));
         assertEquals("p.json: field 'episodes': expected an integer, got true", error("{\"episodes\": true}"));
         // enums are names, not indices; booleans are JSON booleans
         assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got 3",
@@ -270,10 +270,11 @@ class ExperimentConfigTest {
                 error("{\"cyclePeriodMs\": 2000000000}"));
         assertEquals("p.json: field 'tau' must be in [2, 20], got 21", error("{\"tau\": 21}"));
         assertEquals("p.json: field 'episodes' must be in [0, 10000000], got 10000001", error("{\"episodes\": 10000001}"));
-        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got null",
+        // null is never a value in a file: one message for every field
+        assertEquals("p.json: field 'directionScore' is null: give it a value or leave it out",
                 error("{\"directionScore\": null}"));
-        assertEquals("p.json: field 'rotateLatch' must be ON_SELECTION, ON_SELECTION_OR_NEW_WINNER or EVERY_CYCLE,"
-                + " got null", error("{\"rotateLatch\": null}"));
+        assertEquals("p.json: field 'rotateLatch' is null: give it a value or leave it out",
+                error("{\"rotateLatch\": null}"));
     }
 
     @Test

@@ -22,8 +22,7 @@ public final class StrictJson {
     /** The deepest nesting an input file may have. */
     public static final int MAX_DEPTH = 64;
 
-    private static final ObjectMapper READER = configure(new ObjectMapper(JsonFactory.builder()
-            .streamReadConstraints(StreamReadConstraints.builder().maxNestingDepth(MAX_DEPTH).build()).build()));
+    private static final ObjectMapper READER = configure(new ObjectMapper(factory()));
 
     private StrictJson() {
     }
@@ -37,6 +36,12 @@ public final class StrictJson {
     public static ObjectMapper configure(ObjectMapper m) {
         return m.enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
                 .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
+    }
+
+    /** @return a JSON factory whose parsers refuse nesting deeper than {@value #MAX_DEPTH} levels */
+    public static JsonFactory factory() {
+        return JsonFactory.builder()
+                .streamReadConstraints(StreamReadConstraints.builder().maxNestingDepth(MAX_DEPTH).build()).build();
     }
 
     /** @return a reader of the strict kind, for callers that map onto types themselves */

@@ -96,12 +96,10 @@ final class SummaryJson {
     static Summary read(Path file) {
         JsonNode root;
         try {
-            root = JSON.readTree(io.github.conaim.core.io.InputFiles.read(file,
+            root = io.github.conaim.core.io.StrictJson.reader().readTree(io.github.conaim.core.io.InputFiles.read(file,
                     io.github.conaim.core.io.InputFiles.Kind.RESULTS));
         } catch (JsonProcessingException e) {
-            throw new ResultsFormatException(file, "not valid JSON" + (e.getLocation() == null ? ""
-                    : " at line " + e.getLocation().getLineNr()) + ": "
-                    + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()), e);
+            throw new ResultsFormatException(file, io.github.conaim.core.io.StrictJson.message(e), e);
         } catch (io.github.conaim.core.io.TextFiles.NotTextException
                 | io.github.conaim.core.io.InputFiles.RefusedException e) {
             throw new ResultsFormatException(file, e.getMessage(), e);

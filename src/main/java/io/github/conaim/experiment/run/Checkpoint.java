@@ -171,7 +171,8 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
             throw new IllegalArgumentException(marker + ": is not a regular file");
         }
         try {
-            JsonNode n = JSON.readTree(InputFiles.read(marker, InputFiles.Kind.CHECKPOINT));
+            JsonNode n = io.github.conaim.core.io.StrictJson.reader().readTree(InputFiles.read(marker,
+                    InputFiles.Kind.CHECKPOINT));
             if (n == null || !n.isObject()) {
                 throw new IllegalArgumentException(marker + ": expected a JSON object");
             }
@@ -239,7 +240,7 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
         }
         JsonNode d;
         try {
-            d = JSON.readTree(InputFiles.read(digests, InputFiles.Kind.CHECKPOINT));
+            d = io.github.conaim.core.io.StrictJson.reader().readTree(InputFiles.read(digests, InputFiles.Kind.CHECKPOINT));
         } catch (IOException e) {
             throw new IllegalArgumentException(digests + ": unreadable digest file: " + JsonMessages.clean(e.getMessage()));
         }

@@ -64,8 +64,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         List<Factor> factors, List<Factor> testFactors, List<Setting> settings, List<Setting> tests,
         boolean untrainedTwins) {
 
-    private static final ObjectMapper JSON = new ObjectMapper()
-            .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION);
+    private static final ObjectMapper JSON = io.github.conaim.core.io.StrictJson.reader();
 
     /**
      * A factor: named levels, each a set of parameter values.
@@ -168,14 +167,12 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         try {
             root = JSON.readTree(text);
         } catch (JsonProcessingException e) {
-            String where = e.getLocation() == null ? "" : " at line " + e.getLocation().getLineNr() + ", column "
-                    + e.getLocation().getColumnNr();
-            throw new IllegalArgumentException(source + ": not valid JSON" + where + ": "
-                    + io.github.conaim.core.io.JsonMessages.clean(e.getOriginalMessage()));
+            throw new IllegalArgumentException(source + ": " + io.github.conaim.core.io.StrictJson.message(e));
         }
         if (root == null || !root.isObject()) {
             throw new IllegalArgumentException(source + ": expected a JSON object (a design)");
         }
+        io.github.conaim.core.io.StrictJson.requireNoNull(root, source);
         Set<String> known = Set.of("name", "profile", "base", "experiments", "configurations", "seeds", "factors",
                 "design", "testFactors", "untrainedTwins");
         for (Iterator<String> it = root.fieldNames(); it.hasNext();) {

@@ -124,7 +124,7 @@ class DemoCommandTest {
             {"conaim: " + empty.resolve("EXP02-salience").resolve("seed-1").resolve("checkpoint") + ": no trained table"
                 + " there; make one with: scripts/conaim run EXP02 --mode salience --seed 1 --out " + empty,
                 "--results", empty.toString(), "--frames", "1", "--png", png},
-            {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", "EXP01", "--mode", "salience"},
+            {"conaim: EXP01 is not run with mode salience; its modes: sonar; the encoders beyond the thesis it can run: sonar-sectors, sonar-nearest", "EXP01", "--mode", "salience"},
             {"conaim: unknown mode 'x'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest (beyond the thesis)", "--mode", "x"},
         };
         for (String[] c : cases) {

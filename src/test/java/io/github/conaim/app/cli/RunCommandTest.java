@@ -78,7 +78,7 @@ class RunCommandTest {
         Files.writeString(bad, "{\"alpha\": 0}");
         String[][] cases = {
             {"conaim: unknown mode 'sal'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest (beyond the thesis)", "run", "EXP02", "--mode", "sal"},
-            {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", "run", "EXP01", "--mode", "salience"},
+            {"conaim: EXP01 is not run with mode salience; its modes: sonar; the encoders beyond the thesis it can run: sonar-sectors, sonar-nearest", "run", "EXP01", "--mode", "salience"},
             {"conaim: unknown experiment 'EXP7'; known: EXP01, EXP02, EXP03, EXP04, EXP05, EXP06", "run", "EXP7"},
             {"conaim: --episodes must be positive, got 0", "run", "EXP01", "--episodes", "0"},
             {"conaim: --test-runs must not be negative, got -1", "run", "EXP01", "--test-runs", "-1"},
