@@ -73,7 +73,7 @@ final class ExperimentConfigJson {
             return TextFiles.readUtf8(file);
         } catch (NoSuchFileException e) {
             throw new IllegalArgumentException(file + ": no such file");
-        } catch (TextFiles.NotTextException e) {
+        } catch (TextFiles.NotTextException | io.github.conaim.core.io.InputFiles.RefusedException e) {
             throw new IllegalArgumentException(file + ": " + e.getMessage());
         } catch (IOException e) {
             throw new IllegalArgumentException(file + ": cannot read: " + e.getMessage());

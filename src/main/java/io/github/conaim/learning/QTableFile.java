@@ -10,6 +10,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.util.Arrays;
 import java.util.zip.CRC32;
 
 /**
@@ -207,6 +208,72 @@ public final class QTableFile {
         } catch (NoSuchFileException e) {
             throw new QTableFileException(file, "does not exist", e);
         }
+    }
+
+    /**
+     * Checks, from its header alone, that a stored table (of either learner: {@link QTableFile} or
+     * {@link CstQTableFile}) has the size its declared shape gives, before anything reads, hashes or
+     * decodes the rest: a file larger or smaller than its header says is refused at once, whatever
+     * its size.
+     *
+     * @return the file's size in bytes
+     * @throws QTableFileException naming the file, its size and the declared shape
+     * @throws IOException         when it cannot be read
+     */
+    public static long requireDeclaredSize(Path file) throws IOException {
+        long size;
+        try {
+            size = io.github.conaim.core.io.InputFiles.check(file, io.github.conaim.core.io.InputFiles.Kind.QTABLE);
+        } catch (io.github.conaim.core.io.InputFiles.RefusedException e) {
+            throw new QTableFileException(file, e.getMessage(), e);
+        } catch (NoSuchFileException e) {
+            throw new QTableFileException(file, "does not exist", e);
+        }
+        ByteBuffer h = ByteBuffer.allocate(CstQTableFile.HEADER_BYTES).order(ByteOrder.BIG_ENDIAN);
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+            while (h.hasRemaining() && ch.read(h) >= 0) {
+                // fill
+            }
+        }
+        h.flip();
+        byte[] magic = new byte[MAGIC.length];
+        if (h.remaining() < MAGIC.length) {
+            return size; // too short for any header: the readers say so
+        }
+        h.get(magic);
+        long expected;
+        String shape;
+        if (Arrays.equals(magic, MAGIC) && h.limit() >= HEADER_BYTES) {
+            int states = h.getInt(12);
+            int actions = h.getInt(16);
+            int rows = h.getInt(24);
+            if (states <= 0 || actions <= 0 || rows < 0 || rows > states) {
+                throw new QTableFileException(file, "header is corrupt: " + states + " states × " + actions
+                        + " actions, " + rows + " rows");
+            }
+            int encoding = h.getInt(20);
+            expected = HEADER_BYTES + expectedPayload(file, encoding, states, actions, rows);
+            shape = states + " states × " + actions + " actions, " + rows + " rows";
+        } else if (Arrays.equals(magic, CstQTableFile.MAGIC) && h.limit() >= CstQTableFile.HEADER_BYTES) {
+            int states = h.getInt(12);
+            int actions = h.getInt(16);
+            int rows = h.getInt(40);
+            if (states <= 0 || actions <= 0 || actions > 64 || rows < 0 || rows > states) {
+                throw new QTableFileException(file, "header is corrupt: " + states + " states × " + actions
+                        + " actions, " + rows + " rows");
+            }
+            expected = CstQTableFile.HEADER_BYTES + (long) rows * (Integer.BYTES + Long.BYTES
+                    + (long) actions * Double.BYTES);
+            shape = states + " states × " + actions + " actions, " + rows + " rows";
+        } else {
+            // too short for its header, or not a table at all: the readers say which
+            return size;
+        }
+        if (size != expected) {
+            throw new QTableFileException(file, size + " bytes, but its header declares a table of " + expected
+                    + " bytes (" + shape + ")");
+        }
+        return size;
     }
 
     /** @return the payload's length the header's dimensions need; @throws QTableFileException if they disagree */

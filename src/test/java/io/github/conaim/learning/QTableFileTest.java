@@ -49,6 +49,29 @@ class QTableFileTest {
     }
 
     @Test
+    void aTableOfAnotherSizeThanItsHeaderDeclaresIsRefusedBeforeItIsRead() throws IOException {
+        QLearning q = new QLearning(390_625, 4, 1);
+        q.setQ(1.5, 1000, 3);
+        Path f = dir.resolve("q.bin");
+        q.storeQ(f);
+        long size = QTableFile.HEADER_BYTES + (4 + 4 * 8);
+        assertEquals(size, QTableFile.requireDeclaredSize(f));
+        // grown by a megabyte of zeros: refused from its header alone, naming both sizes
+        Files.write(f, new byte[1 << 20], java.nio.file.StandardOpenOption.APPEND);
+        QTableFileException e = assertThrows(QTableFileException.class, () -> QTableFile.requireDeclaredSize(f));
+        assertContains(e.getMessage(), (size + (1 << 20)) + " bytes, but its header declares a table of " + size
+                + " bytes (390625 states × 4 actions, 1 rows)");
+        // the CST learner's format too: 3 states, 2 actions, one recorded row of 4 + 8 + 2 × 8 bytes
+        CstQLearning c = new CstQLearning(3, 2, 1L, CstOptions.DEFAULTS, java.util.List.of("A", "B"));
+        Path g = dir.resolve("c.bin");
+        c.storeQ(g);
+        long cs = Files.size(g);
+        assertEquals(cs, QTableFile.requireDeclaredSize(g));
+        Files.write(g, new byte[8], java.nio.file.StandardOpenOption.APPEND);
+        assertThrows(QTableFileException.class, () -> QTableFile.requireDeclaredSize(g));
+    }
+
+    @Test
     void denseRoundTripWhenEveryRowIsUsed() throws IOException {
         QLearning q = new QLearning(3, 2, 1);
         double[] v = {1, -2, 3.25, 4, 5e-10, -6};

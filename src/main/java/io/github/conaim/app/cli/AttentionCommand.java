@@ -109,8 +109,13 @@ final class AttentionCommand implements Callable<Integer> {
         if (Files.isDirectory(input)) {
             throw new InputException("FILE " + input + ": is a folder, expected a sensor log (JSON Lines)");
         }
+        if (!Files.exists(input)) {
+            throw new InputException("FILE " + input + (Files.isSymbolicLink(input) ? ": a link to nothing"
+                    : ": no such file"));
+        }
         if (!Files.isRegularFile(input)) {
-            throw new InputException("FILE " + input + ": no such file");
+            throw new InputException("FILE " + input + ": is not a regular file (a device, FIFO or socket), expected a"
+                    + " sensor log (JSON Lines)");
         }
         Path output = outputFile(input);
         PathGuard guard = new PathGuard().inputFile("FILE", input);

@@ -223,6 +223,8 @@ public record Checkpoint(int nextEpisode, long learnerState, long clockMs, long 
             Checkpoint c = new Checkpoint(next, n.get("learnerState").asLong(),
                     n.get("clockMs").asLong(), n.get("totalCycles").asLong(), n.get("config").toString(),
                     n.get("qFile").asText(), n.get("metricsFile").asText(), identity);
+            // a table of another size than its header declares is refused before it is hashed
+            io.github.conaim.learning.QTableFile.requireDeclaredSize(dir.resolve(c.qFile()));
             verify(dir, c, digests);
             return c;
         } catch (IOException e) {

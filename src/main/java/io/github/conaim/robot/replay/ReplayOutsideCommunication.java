@@ -155,9 +155,51 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
         return true;
     }
 
+    /** The longest line a sensor log may have, in characters: one cycle's readings take a few thousand. */
+    public static final int MAX_LINE_CHARS = 1 << 20;
+
+    private final char[] buffer = new char[8192];
+    private int position;
+    private int limit;
+
+    /** @return the next line without its terminator, or null at the end; a line may not exceed {@link #MAX_LINE_CHARS} */
+    private String boundedLine() throws IOException {
+        StringBuilder line = null;
+        while (true) {
+            if (position >= limit) {
+                limit = reader.read(buffer, 0, buffer.length);
+                position = 0;
+                if (limit <= 0) {
+                    limit = 0;
+                    return line == null ? null : line.toString();
+                }
+            }
+            if (line == null) {
+                line = new StringBuilder();
+            }
+            int start = position;
+            while (position < limit && buffer[position] != '\n') {
+                position++;
+            }
+            line.append(buffer, start, position - start);
+            if (line.length() > MAX_LINE_CHARS + 1) {
+                throw bad(lineNumber + 1, "longer than " + MAX_LINE_CHARS + " characters (a line holds one cycle's"
+                        + " readings): not a sensor log, or lines without their ends");
+            }
+            if (position < limit) {
+                position++; // the '\n'
+                int n = line.length();
+                if (n > 0 && line.charAt(n - 1) == '\r') {
+                    line.setLength(n - 1);
+                }
+                return line.toString();
+            }
+        }
+    }
+
     private String readLine() {
         try {
-            return reader.readLine();
+            return boundedLine();
         } catch (java.nio.charset.CharacterCodingException e) {
             String at = "";
             if (file != null) {

@@ -150,6 +150,20 @@ class ReplayOutsideCommunicationTest {
     }
 
     @Test
+    void aLineLongerThanTheLimitIsRefusedWithoutReadingItWhole() {
+        String huge = "a".repeat(ReplayOutsideCommunication.MAX_LINE_CHARS + 10);
+        ReplayFormatException e = assertThrows(ReplayFormatException.class,
+                () -> {
+                    ReplayOutsideCommunication r = replay(line(0, 1, 10), huge);
+                    r.step();
+                    r.step();
+                });
+        assertEquals(2, e.getLineNumber());
+        assertTrue(e.getProblem().startsWith("longer than " + ReplayOutsideCommunication.MAX_LINE_CHARS
+                + " characters"), e.getProblem());
+    }
+
+    @Test
     void aDuplicateKeyAndDeepNestingAreMalformedLines() {
         ReplayFormatException e = assertThrows(ReplayFormatException.class,
                 () -> replay(line(0, 1, 10).replace("{\"t\":0,", "{\"t\":0,\"t\":5,")).step());
