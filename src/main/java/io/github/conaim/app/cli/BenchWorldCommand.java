@@ -41,7 +41,7 @@ final class BenchWorldCommand implements Callable<Integer> {
                     + " (default ${DEFAULT-VALUE}).")
     String scene;
 
-    @Option(names = "--rounds", defaultValue = "5", paramLabel = "N", description = "Alternating rounds per path (default ${DEFAULT-VALUE}).")
+    @Option(names = "--rounds", converter = Counts.Rounds.class, defaultValue = "5", paramLabel = "N", description = "Alternating rounds per path (default ${DEFAULT-VALUE}).")
     int rounds;
 
     @Option(names = "--seed", defaultValue = ConaimCli.DEFAULT_SEED, paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")

@@ -72,7 +72,7 @@ final class DemoCommand implements Callable<Integer> {
     @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "Seed (default ${DEFAULT-VALUE}).")
     long seed;
 
-    @Option(names = "--episodes", paramLabel = "N", defaultValue = "300",
+    @Option(names = "--episodes", converter = Counts.Episodes.class, paramLabel = "N", defaultValue = "300",
             description = "Training episodes before driving (default ${DEFAULT-VALUE}); not with --results.")
     int episodes;
 
@@ -94,11 +94,11 @@ final class DemoCommand implements Callable<Integer> {
             description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
     double speed;
 
-    @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
+    @Option(names = "--width", converter = Counts.Width.class, paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
             description = "Window or image width in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
-    @Option(names = "--frames", paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
+    @Option(names = "--frames", converter = Counts.Frames.class, paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
     Integer frames;
 
     @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles (a PNG, and an SVG"

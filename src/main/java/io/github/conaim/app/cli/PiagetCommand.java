@@ -74,7 +74,7 @@ final class PiagetCommand implements Callable<Integer> {
                 description = "${COMPLETION-CANDIDATES}.")
         String experiment;
 
-        @Option(names = "--seeds", paramLabel = "N", defaultValue = "3",
+        @Option(names = "--seeds", converter = Counts.Seeds.class, paramLabel = "N", defaultValue = "3",
                 description = "Seeds per condition (default ${DEFAULT-VALUE}), from --first-seed on.")
         int seeds;
 
@@ -99,7 +99,7 @@ final class PiagetCommand implements Callable<Integer> {
                 description = "Results folder (default " + DEFAULT_OUT + "; with --quick " + QUICK_OUT + ").")
         Path out;
 
-        @Option(names = "--jobs", paramLabel = "N", description = "Runs in parallel (default: the number of cores).")
+        @Option(names = "--jobs", converter = Counts.Jobs.class, paramLabel = "N", description = "Runs in parallel (default: the number of cores).")
         Integer jobs;
 
         @Option(names = "--no-progress", description = "No progress lines on stderr.")

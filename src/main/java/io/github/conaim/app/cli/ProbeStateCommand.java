@@ -60,21 +60,21 @@ final class ProbeStateCommand implements Callable<Integer> {
                     + " '-' for '_'; default ${DEFAULT-VALUE}).")
     Profile profile;
 
-    @Option(names = "--seeds", paramLabel = "N", defaultValue = "3", description = "How many seeds (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seeds", converter = Counts.Seeds.class, paramLabel = "N", defaultValue = "3", description = "How many seeds (default ${DEFAULT-VALUE}).")
     int seeds;
 
     @Option(names = "--first-seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "The first seed (default ${DEFAULT-VALUE}).")
     long firstSeed;
 
-    @Option(names = "--episodes", paramLabel = "N", defaultValue = "300",
+    @Option(names = "--episodes", converter = Counts.Episodes.class, paramLabel = "N", defaultValue = "300",
             description = "Training episodes per seed, which fit the model (default ${DEFAULT-VALUE}).")
     int episodes;
 
-    @Option(names = "--held-out", paramLabel = "N", defaultValue = "100",
+    @Option(names = "--held-out", converter = Counts.Probe.class, paramLabel = "N", defaultValue = "100",
             description = "Held-out episodes per seed, which score it (default ${DEFAULT-VALUE}).")
     int heldOut;
 
-    @Option(names = "--horizon", paramLabel = "K", defaultValue = "5",
+    @Option(names = "--horizon", converter = Counts.Probe.class, paramLabel = "K", defaultValue = "5",
             description = "The event: a collision within K actions (default ${DEFAULT-VALUE}).")
     int horizon;
 

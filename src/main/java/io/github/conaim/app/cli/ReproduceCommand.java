@@ -57,14 +57,14 @@ final class ReproduceCommand implements Callable<Integer> {
     @Option(names = "--quick", description = "Reduced run: 1 seed, " + QUICK_EPISODES + " episodes, results/quick.")
     boolean quick;
 
-    @Option(names = "--seeds", paramLabel = "N", description = "Seeds per configuration (default 5; 1 with --quick).")
+    @Option(names = "--seeds", converter = Counts.Seeds.class, paramLabel = "N", description = "Seeds per configuration (default 5; 1 with --quick).")
     Integer seeds;
 
     @Option(names = "--first-seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED,
             description = "First seed (default ${DEFAULT-VALUE}); seeds are consecutive.")
     long firstSeed;
 
-    @Option(names = "--jobs", paramLabel = "N", description = "Runs in parallel (default: the number of cores).")
+    @Option(names = "--jobs", converter = Counts.Jobs.class, paramLabel = "N", description = "Runs in parallel (default: the number of cores).")
     Integer jobs;
 
     @Option(names = "--out", paramLabel = "DIR",

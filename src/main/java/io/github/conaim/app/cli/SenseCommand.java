@@ -48,7 +48,7 @@ final class SenseCommand implements Callable<Integer> {
             + " of it beside it.")
     Path png;
 
-    @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
+    @Option(names = "--width", converter = Counts.Width.class, paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
             description = "Width of the --png image in pixels (default ${DEFAULT-VALUE}).")
     int width;
 

@@ -39,7 +39,7 @@ final class SweepCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", required = true, description = "Results folder of the sweep.")
     Path out;
 
-    @Option(names = "--jobs", paramLabel = "N", description = "Jobs in parallel (default: the number of cores).")
+    @Option(names = "--jobs", converter = Counts.Jobs.class, paramLabel = "N", description = "Jobs in parallel (default: the number of cores).")
     Integer jobs;
 
     @Option(names = "--job", paramLabel = "K", split = ",", description = "Run only these jobs (numbers from --list-jobs).")
@@ -48,7 +48,7 @@ final class SweepCommand implements Callable<Integer> {
     @Option(names = "--list-jobs", description = "Print one command per job that is not complete, and exit.")
     boolean listJobs;
 
-    @Option(names = "--batch", paramLabel = "N", defaultValue = "1",
+    @Option(names = "--batch", converter = Counts.Batch.class, paramLabel = "N", defaultValue = "1",
             description = "With --list-jobs: N jobs per printed command (default ${DEFAULT-VALUE}), so that one process runs"
                     + " several jobs and starts its JVM once.")
     int batch;

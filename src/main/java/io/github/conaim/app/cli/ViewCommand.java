@@ -34,7 +34,7 @@ final class ViewCommand implements Callable<Integer> {
     @Option(names = "--speed", defaultValue = "1", paramLabel = "X", description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
     double speed;
 
-    @Option(names = "--width", defaultValue = ConaimCli.DEFAULT_WIDTH, paramLabel = "PX", description = "Window width in pixels (default ${DEFAULT-VALUE}).")
+    @Option(names = "--width", converter = Counts.Width.class, defaultValue = ConaimCli.DEFAULT_WIDTH, paramLabel = "PX", description = "Window width in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
     @Option(names = "--seed", defaultValue = ConaimCli.DEFAULT_SEED, paramLabel = "N", description = "Seed of the start pose (default ${DEFAULT-VALUE}).")

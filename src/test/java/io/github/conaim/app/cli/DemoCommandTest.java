@@ -115,7 +115,8 @@ class DemoCommandTest {
         String png = dir.resolve("x.png").toString();
         String[][] cases = {
             {"conaim: --frames and --png go together: --frames N --png FILE", "--frames", "3"},
-            {"conaim: --frames must be positive, got 0", "--frames", "0", "--png", png},
+            {"conaim: --frames: must be in [1, 1000000], got 0", "--frames", "0", "--png", png},
+            {"conaim: --frames: must be in [1, 1000000], got 2147483647", "--frames", "2147483647", "--png", png},
             {"conaim: --episodes must be positive, got 0", "--episodes", "0", "--frames", "1", "--png", png},
             {"conaim: --results drives with the stored run's table and parameters: drop --episodes, --profile and --config",
                 "--results", empty.toString(), "--episodes", "5", "--frames", "1", "--png", png},

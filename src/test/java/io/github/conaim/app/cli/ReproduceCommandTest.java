@@ -219,10 +219,11 @@ class ReproduceCommandTest {
         Path bad = dir.resolve("bad.json");
         Files.writeString(bad, "{\"episodes\": \"many\"}");
         String[][] cases = {
-            {"conaim: --seeds must be positive, got -1", "--seeds", "-1"},
+            {"conaim: --seeds: must be in [1, 1000], got -1", "--seeds", "-1"},
+            {"conaim: --seeds: must be in [1, 1000], got 2147483647", "--seeds", "2147483647"},
             {"conaim: unknown experiment 'EXP9'; known: EXP01..EXP06", "--only", "EXP01,EXP9"},
             {"conaim: --episodes must be positive, got 0", "--episodes", "0"},
-            {"conaim: --jobs must be positive, got 0", "--jobs", "0"},
+            {"conaim: --jobs: must be in [1, 256], got 0", "--jobs", "0"},
             {"conaim: --first-seed must not be negative, got -2", "--first-seed", "-2"},
             {"conaim: " + bad + ": field 'episodes': expected an integer, got \"many\"", "--config", bad.toString()},
         };
