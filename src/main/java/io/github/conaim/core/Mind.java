@@ -429,8 +429,19 @@ public class Mind {
 
     // ---------------------------------------------------------------- threaded mode
 
-    /** Starts every codelet on its own thread (CST's threaded mode). */
+    /**
+     * Starts every codelet on its own thread (CST's threaded mode).
+     *
+     * @throws IllegalStateException while a codelet's thread of an earlier start is still in its run
+     *                               ({@link #shutDown()} returned false): its {@code proc()} would
+     *                               run twice at once
+     */
     public synchronized void start() {
+        Codelet lingering = lingering();
+        if (lingering != null) {
+            throw new IllegalStateException("codelet '" + lingering.getName() + "' of the threaded mode is still running"
+                    + " after shutDown(); wait for it to end (isRunning() is false then) before starting again");
+        }
         threadedRunning = true;
         everStarted = true;
         codeRack.start();

@@ -97,6 +97,10 @@ public final class Pioneer {
 
     /** Commands the wheels; each speed is clamped to ±{@link PioneerModel#maxWheelSpeed()}. */
     public void setWheels(double leftSpeed, double rightSpeed) {
+        if (Double.isNaN(leftSpeed) || Double.isNaN(rightSpeed)) {
+            throw new IllegalArgumentException("a wheel speed is a number of rad/s, got NaN (" + (Double.isNaN(leftSpeed)
+                    ? "left" : "right") + " wheel)");
+        }
         this.left = model.clampWheel(leftSpeed);
         this.right = model.clampWheel(rightSpeed);
     }

@@ -113,6 +113,10 @@ class LibraryGuardsTest {
         assertTrue(mind.isRunning(), "a codelet still runs");
         String m = assertThrows(IllegalStateException.class, mind::step).getMessage();
         assertTrue(m.startsWith("codelet 'stuck' of the threaded mode is still running after shutDown()"), m);
+        // start() is refused as step() is: the stuck proc() would otherwise run twice at once
+        m = assertThrows(IllegalStateException.class, mind::start).getMessage();
+        assertTrue(m.startsWith("codelet 'stuck' of the threaded mode is still running after shutDown()")
+                && m.endsWith("before starting again"), m);
         release.countDown();
         assertTrue(stuck.join(60_000));
         assertFalse(mind.isRunning());

@@ -19,7 +19,7 @@ final class RunOptions {
             } catch (IllegalArgumentException e) {
                 throw new CommandLine.TypeConversionException(e.getMessage());
             }
-            p.deprecation().ifPresent(line -> System.err.println("conaim: " + line));
+            p.deprecation().ifPresent(line -> System.err.println("conaim: warning: " + line));
             return p;
         }
     }

@@ -31,6 +31,7 @@ public class BottomUpFM extends FeatMapCodelet {
 
     private static final Logger LOG = LoggerFactory.getLogger(BottomUpFM.class);
     private static final AtomicBoolean PACE_WARNED = new AtomicBoolean();
+    private static final AtomicBoolean SHORT_WARNED = new AtomicBoolean();
     /** CST's pause at the start of a threaded run, ms. */
     static final long CST_SLEEP_MS = 50;
 
@@ -70,6 +71,8 @@ public class BottomUpFM extends FeatMapCodelet {
         requirePositive("resolution", resolution, me);
         requirePositive("convolution_ratio", convolution_ratio, me);
         requirePositive("qdn", qdn, me);
+        requireSaturation(saturation, me);
+        requireImageSize(resolution, qdn, me);
         if (qd < 0 || qd >= qdn) {
             throw new IllegalArgumentException(me + ": channel qd = " + qd + " outside [0, qdn = " + qdn + ")");
         }
@@ -115,6 +118,9 @@ public class BottomUpFM extends FeatMapCodelet {
      * @throws IllegalArgumentException if {@code data_Array} does not hold {@code resolution²} values
      */
     public CopyOnWriteArrayList<Float> getFM(CopyOnWriteArrayList<Float> data_Array) {
+        if (data_Array == null) {
+            throw new IllegalArgumentException(getName() + ": getFM needs an image (data_Array), got null");
+        }
         int n = original_resolution * original_resolution;
         if (data_Array.size() != n) {
             throw new IllegalArgumentException(getName() + ": getFM needs resolution² = " + n + " values, got "
@@ -164,6 +170,9 @@ public class BottomUpFM extends FeatMapCodelet {
         if (pixels > n) {
             throw new IllegalStateException(getName() + ": input memory '" + input.getName() + "' holds "
                     + values.length + " values, more than resolution² × qdn = " + n * qdn);
+        }
+        if (pixels < n) {
+            shortImage(values.length, n * qdn, input, SHORT_WARNED);
         }
         float[] data = new float[n];
         for (int p = 0; p < pixels; p++) {

@@ -62,6 +62,14 @@ public class CFM extends CombFeatMapCodelet {
         if (featmapsnames == null || featmapsnames.isEmpty()) {
             throw new IllegalArgumentException("CFM: needs at least one feature map name");
         }
+        if (featmapsnames.contains(null)) {
+            throw new IllegalArgumentException("CFM: featmapsnames holds null at index " + featmapsnames.indexOf(null)
+                    + "; each is a feature map memory's name");
+        }
+        if (timeWin <= 0) {
+            throw new IllegalArgumentException("CFM: timeWin, the number of rows the time window holds, must be"
+                    + " positive, got " + timeWin);
+        }
         this.time_graph = 0;
         this.print_to_file = print_to_file;
         this.steps = 0;
@@ -143,10 +151,19 @@ public class CFM extends CombFeatMapCodelet {
             if (maps[i] == null) {
                 return; // CST: a feature map holds nothing yet, C stays zero
             }
+            if (maps[i].length > CFMdimension && isStrict()) {
+                throw new IllegalStateException(getName() + ": feature map memory '" + m.getName() + "' has a row of "
+                        + maps[i].length + " values, longer than the combined map's " + CFMdimension + " (CST reads"
+                        + " its first ones; strict refuses it)");
+            }
             if (maps[i].length < CFMdimension) {
                 throw new IllegalStateException(getName() + ": feature map memory '" + m.getName() + "' has a row of "
                         + maps[i].length + " values, the combined map " + CFMdimension);
             }
+        }
+        if (w.length > k && isStrict()) {
+            throw new IllegalStateException(getName() + ": weights memory '" + weights.getName() + "' has " + w.length
+                    + " weights for " + k + " feature maps (CST reads the first ones; strict refuses the others)");
         }
         if (w.length < k) {
             throw new IllegalStateException(getName() + ": weights memory '" + weights.getName() + "' has " + w.length

@@ -26,7 +26,9 @@ public final class CstMaps {
      * @throws IllegalStateException naming the memory when it holds anything else
      */
     public static TimedMap toTimedMap(Object cstMap, Memory memory, long timestamp) {
-        Objects.requireNonNull(memory, "memory");
+        if (memory == null) {
+            throw new IllegalArgumentException("CstMaps.toTimedMap: the memory it was read from is null");
+        }
         float[] row = CstSupport.newestRow(cstMap, memory, "CstMaps");
         if (row == null) {
             return null;
@@ -43,6 +45,9 @@ public final class CstMaps {
      * @return its values as CST's row, a list of floats (each value rounded to float)
      */
     public static CopyOnWriteArrayList<Float> toRow(TimedMap map) {
+        if (map == null) {
+            throw new IllegalArgumentException("CstMaps.toRow: the map is null");
+        }
         float[] f = new float[map.size()];
         for (int i = 0; i < f.length; i++) {
             f[i] = (float) map.get(i);

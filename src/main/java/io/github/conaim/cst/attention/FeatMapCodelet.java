@@ -40,6 +40,14 @@ public abstract class FeatMapCodelet extends Codelet {
      * @param mapDim      the dimension of a row
      */
     protected FeatMapCodelet(String featmapname, int timeWin, int mapDim) {
+        if (featmapname == null) {
+            throw new IllegalArgumentException(getClass().getSimpleName() + ": featmapname, the output memory's name,"
+                    + " is null");
+        }
+        if (timeWin <= 0) {
+            throw new IllegalArgumentException(getClass().getSimpleName() + " '" + featmapname + "': timeWin, the"
+                    + " number of rows the time window holds, must be positive, got " + timeWin);
+        }
         feat_map_name = featmapname;
         timeWindow = timeWin;
         mapDimension = mapDim;
@@ -82,6 +90,42 @@ public abstract class FeatMapCodelet extends Codelet {
     }
 
     /** @throws IllegalArgumentException unless every argument is positive */
+    /**
+     * CST's saturation is the input's greatest value, which divides every difference: a positive
+     * finite number.
+     */
+    static void requireSaturation(float saturation, String codelet) {
+        if (!(saturation > 0) || Float.isInfinite(saturation)) {
+            throw new IllegalArgumentException(codelet + ": saturation, the input's greatest value, must be a positive"
+                    + " finite number, got " + saturation);
+        }
+    }
+
+    /** An image of {@code resolution² × qdn} values must fit a Java array. */
+    static void requireImageSize(int resolution, int qdn, String codelet) {
+        long values = (long) resolution * resolution * qdn;
+        if (values > Integer.MAX_VALUE - 8) {
+            throw new IllegalArgumentException(codelet + ": resolution² × qdn = " + values + " values, more than an"
+                    + " image can hold (" + (Integer.MAX_VALUE - 8) + ")");
+        }
+    }
+
+    /**
+     * A short image: CST pads it with zeros (a hazard kept unless strict, logged once); a strict
+     * codelet refuses it.
+     */
+    void shortImage(int values, int expected, Memory input, java.util.concurrent.atomic.AtomicBoolean warned) {
+        String m = getName() + ": input memory '" + input.getName() + "' holds " + values + " values, fewer than"
+                + " resolution² × qdn = " + expected;
+        if (isStrict()) {
+            throw new IllegalStateException(m);
+        }
+        if (warned.compareAndSet(false, true)) {
+            org.slf4j.LoggerFactory.getLogger(getClass()).warn("{}; the rest is read as zeros, as CST does"
+                    + " (setStrict(true) refuses it)", m);
+        }
+    }
+
     static void requirePositive(String what, int value, String codelet) {
         if (value <= 0) {
             throw new IllegalArgumentException(codelet + ": " + what + " must be positive, got " + value);

@@ -30,6 +30,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 public class TopDownFM extends FeatMapCodelet {
 
     private static final AtomicBoolean PACE_WARNED = new AtomicBoolean();
+    private static final AtomicBoolean SHORT_WARNED = new AtomicBoolean();
     /** CST's pause at the start of a threaded run, ms. */
     static final long CST_SLEEP_MS = 300;
 
@@ -69,6 +70,8 @@ public class TopDownFM extends FeatMapCodelet {
         requirePositive("resolution", resolution, me);
         requirePositive("convolution_ratio", convolution_ratio, me);
         requirePositive("qdn", qdn, me);
+        requireSaturation(saturation, me);
+        requireImageSize(resolution, qdn, me);
         if (resolution < convolution_ratio) {
             throw new IllegalArgumentException(me + ": resolution " + resolution + " is smaller than convolution_ratio "
                     + convolution_ratio);
@@ -99,9 +102,12 @@ public class TopDownFM extends FeatMapCodelet {
         winners = w instanceof MemoryObject ? (MemoryObject) w : null;
     }
 
-    /** @return the goal, the list itself (as CST) */
+    /**
+     * @return the goal: the list itself, as CST (a change to it is checked when the map is next
+     *         made); a copy when strict
+     */
     public CopyOnWriteArrayList<Float> getGoal() {
-        return goal;
+        return isStrict() ? new CopyOnWriteArrayList<>(goal) : goal;
     }
 
     /**
@@ -109,7 +115,10 @@ public class TopDownFM extends FeatMapCodelet {
      * @throws IllegalArgumentException if it does not hold {@code qdn} values
      */
     public void setGoal(CopyOnWriteArrayList<Float> new_goal) {
-        Objects.requireNonNull(new_goal, "goal");
+        if (new_goal == null) {
+            throw new IllegalArgumentException(getName() + ": the goal is null; give one value per channel (qdn = "
+                    + qdn + ")");
+        }
         checkGoal(new_goal);
         this.goal = new_goal;
     }
@@ -126,6 +135,10 @@ public class TopDownFM extends FeatMapCodelet {
                 throw new IllegalArgumentException(getName() + ": goal value " + i + " is not a number: " + values[i]);
             }
             f[i] = ((Number) values[i]).floatValue();
+            if (!Float.isFinite(f[i])) {
+                throw new IllegalArgumentException(getName() + ": goal value " + i + " must be a finite pixel value, got "
+                        + f[i]);
+            }
         }
         return f;
     }
@@ -215,6 +228,9 @@ public class TopDownFM extends FeatMapCodelet {
                 ch[i][count] = values[j + i];
             }
             count++;
+        }
+        if (values.length < capacity * qdn) {
+            shortImage(values.length, capacity * qdn, input, SHORT_WARNED);
         }
     }
 

@@ -56,6 +56,10 @@ public class SensorBufferCodelet extends Codelet {
      */
     public SensorBufferCodelet(String sensorName, String bufferName, int maxcpcty) {
         super();
+        if (sensorName == null || bufferName == null) {
+            throw new IllegalArgumentException("SensorBufferCodelet: " + (sensorName == null ? "sensorName, the sensor"
+                    + " memory's name," : "bufferName, the buffer memory's name,") + " is null");
+        }
         if (maxcpcty <= 0) {
             throw new IllegalArgumentException("SensorBufferCodelet '" + bufferName
                     + "': the buffer's capacity must be positive, got " + maxcpcty);

@@ -374,6 +374,9 @@ public final class ReplayOutsideCommunication implements OutsideCommunication, S
 
         @Override
         public void setSpeed(double s) {
+            if (Double.isNaN(s)) {
+                throw new IllegalArgumentException("the " + name + " speed is a number of rad/s, got NaN");
+            }
             speed = s;
         }
 
