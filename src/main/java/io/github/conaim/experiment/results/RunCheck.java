@@ -332,7 +332,11 @@ public final class RunCheck {
         }
         Path train = dir.resolve(ResultsStore.TRAIN);
         try {
-            if (Files.isRegularFile(train) && Files.mismatch(train, cp.resolve(k.metricsFile())) != -1) {
+            if (!Files.isRegularFile(train)) {
+                throw new IllegalArgumentException(train + ": " + (Files.exists(train) ? kind(train) : "missing")
+                        + ", expected the run's training metrics");
+            }
+            if (Files.mismatch(train, cp.resolve(k.metricsFile())) != -1) {
                 throw new IllegalArgumentException(train + ": not the training metrics of the run's final checkpoint ("
                         + cp.resolve(k.metricsFile()).getFileName() + " holds them)");
             }
