@@ -125,6 +125,15 @@ public final class RunCheck {
                     + ResultsStore.SUMMARY + ": stored " + seed + ", now " + expected.seed() + ")" + ADVICE);
         }
         requireDefinition(dir, c.experiment());
+        SummaryJson.Summary read = SummaryJson.read(summary); // every field of the summary, by type and range
+        ExperimentConfig stored = ExperimentConfig.load(dir.resolve(ResultsStore.CONFIG));
+        if (stored.episodes() != read.episodes() || stored.testRuns() != read.testRuns()) {
+            String f = stored.episodes() != read.episodes() ? "episodes" : "testRuns";
+            throw new ResultsFormatException(dir.resolve(ResultsStore.CONFIG), "field '" + f + "' is "
+                    + (f.equals("episodes") ? stored.episodes() : stored.testRuns()) + ", but " + ResultsStore.SUMMARY
+                    + " field '" + f + "' says " + (f.equals("episodes") ? read.episodes() : read.testRuns())
+                    + ": the files are of different runs");
+        }
         if (expected.params() != null) {
             ExperimentConfig there = ExperimentConfig.load(dir.resolve(ResultsStore.CONFIG));
             List<String> diff = there.differences(expected.params());

@@ -126,6 +126,133 @@ class FuzzTest {
     }
 
     /**
+     * A complete run's stored identity and parameters, mutated ({@code identity.json},
+     * {@code config.json}, {@code summary.json}), then the same {@code run} again: it reports the run
+     * complete only when the mutation left the same JSON, and else refuses in one line naming the
+     * file or the folder; nothing is changed.
+     */
+    @Test
+    void generatedEditsOfAStoredIdentityAreRefusedOrTheSameJson() throws IOException {
+        long seed = Long.getLong("conaim.fuzz.seed", 20200L);
+        List<String> names = List.of("identity.json", "config.json", "summary.json");
+        Map<String, Integer> outcomes = new TreeMap<>();
+        for (int i = 0; i < 30; i++) {
+            SplittableRandom rnd = new SplittableRandom(seed * 7919L + i);
+            Path dir = tmp.resolve("identity-" + i);
+            copyTree(baseRun, dir);
+            Path run = dir.resolve("EXP02-salience/seed-3");
+            String name = names.get(rnd.nextInt(names.size()));
+            Path victim = run.resolve(name);
+            byte[] was = Files.readAllBytes(victim);
+            byte[] now = mutateJson(rnd, was);
+            Files.write(victim, now);
+            boolean same;
+            try {
+                same = JSON.readTree(was).equals(JSON.readTree(now))
+                        && !new String(now, StandardCharsets.UTF_8).matches("(?s).*\\S\\s*[\\]}]\\s*\\S.*");
+            } catch (IOException e) {
+                same = false;
+            }
+            Map<Path, String> before = hashes(dir);
+            CliRun r = cli("run", "EXP02", "--mode", "salience", "--seed", "3", "--episodes", "2", "--test-runs", "1",
+                    "--config", smallConfig.toString(), "--out", dir.toString(), "--no-progress");
+            assertUnchanged(before, dir, r);
+            String outcome = r.exit() == 0 ? "exit 0" : exit2(r, name, "EXP02-salience/seed-3");
+            if (r.exit() == 0) {
+                assertTrue(r.out().contains("already complete"), r.out());
+                // the summary's figures are for people (readers recompute them): only its identity and counts
+                // must be the run's
+                JsonNode a = JSON.readTree(was);
+                JsonNode b = JSON.readTree(now);
+                boolean identity = name.equals("summary.json") && List.of("slug", "seed", "episodes", "testRuns")
+                        .stream().allMatch(f -> a.get(f).equals(b.get(f)));
+                // a parameter left out is its default: the same parameters
+                boolean params = name.equals("config.json") && io.github.conaim.experiment.ExperimentConfig.parse(
+                        a.toString(), "was").differences(io.github.conaim.experiment.ExperimentConfig.parse(b.toString(),
+                        "now")).isEmpty();
+                assertTrue(same || identity || params || a.equals(b), "accepted only the same parameters: "
+                        + new String(now, StandardCharsets.UTF_8));
+            }
+            outcomes.merge(name + " " + outcome, 1, Integer::sum);
+            deleteTree(dir);
+        }
+        System.out.println("fuzz identities: " + outcomes);
+    }
+
+    /**
+     * The CST-style classes built with generated arguments: each either builds or throws one
+     * IllegalArgumentException naming the class; built ones, stepped on a generated image, publish
+     * or fail the step with a message naming the codelet, never a JDK exception's text.
+     */
+    @Test
+    void theCstStyleClassesCheckGeneratedArguments() {
+        long seed = Long.getLong("conaim.fuzz.seed", 20200L);
+        int[] ints = {-1, 0, 1, 2, 3, 4, 16, 46341, Integer.MAX_VALUE};
+        float[] floats = {0f, -1f, 1f, 255f, Float.NaN, Float.POSITIVE_INFINITY};
+        Map<String, Integer> outcomes = new TreeMap<>();
+        for (int i = 0; i < 300; i++) {
+            SplittableRandom rnd = new SplittableRandom(seed * 104729L + i);
+            int which = rnd.nextInt(4);
+            // each argument valid most of the time, so that whole codelets are built and stepped too
+            boolean bad = rnd.nextInt(3) == 0;
+            String name = bad && rnd.nextInt(4) == 0 ? null : "FM";
+            int timeWin = bad && rnd.nextBoolean() ? ints[rnd.nextInt(ints.length)] : 5;
+            int mapDim = bad && rnd.nextBoolean() ? ints[rnd.nextInt(5) + 1] : 16;
+            float sat = bad && rnd.nextBoolean() ? floats[rnd.nextInt(floats.length)] : 255f;
+            int res = bad && rnd.nextBoolean() ? ints[rnd.nextInt(ints.length)] : 4 << rnd.nextInt(3);
+            int ratio = bad && rnd.nextBoolean() ? ints[rnd.nextInt(6)] : 1 << rnd.nextInt(3);
+            int qdn = bad && rnd.nextBoolean() ? ints[rnd.nextInt(5)] : 1 + rnd.nextInt(3);
+            int qd = bad && rnd.nextBoolean() ? ints[rnd.nextInt(5)] : 0;
+            io.github.conaim.core.Codelet c;
+            try {
+                c = switch (which) {
+                    case 0 -> new io.github.conaim.cst.attention.BottomUpFM(0, name, timeWin, mapDim, sat, res, ratio,
+                            qdn, qd, false, false);
+                    case 1 -> new io.github.conaim.cst.attention.TopDownFM(0, name, timeWin, mapDim,
+                            new java.util.concurrent.CopyOnWriteArrayList<>(java.util.Collections.nCopies(
+                                    Math.max(0, Math.min(qdn, 4)), rnd.nextBoolean() ? 1f : Float.NaN)),
+                            sat, res, ratio, qdn, false);
+                    case 2 -> new io.github.conaim.cst.attention.CFM(new java.util.concurrent.CopyOnWriteArrayList<>(
+                            java.util.Arrays.asList(name, "B")), timeWin, mapDim, false, false);
+                    default -> new io.github.conaim.cst.sensory.SensorBufferCodelet(name, rnd.nextBoolean() ? "BUF" : null,
+                            timeWin);
+                };
+            } catch (IllegalArgumentException e) {
+                String m = e.getMessage();
+                assertTrue(m != null && !m.contains("\n") && !TRACE.matcher(m).find()
+                        && m.matches("(BottomUpFM|TopDownFM|CFM|SensorBufferCodelet).*"), "case " + i + ": " + m);
+                outcomes.merge(which + " refused", 1, Integer::sum);
+                continue;
+            } catch (RuntimeException e) {
+                throw new AssertionError("case " + i + ": " + e, e);
+            }
+            if (c instanceof io.github.conaim.cst.attention.BottomUpFM b && res <= 64) {
+                io.github.conaim.core.Mind mind = io.github.conaim.core.Mind.stepped(100);
+                int n = rnd.nextInt(res * res * qdn * 2 + 2);
+                java.util.concurrent.CopyOnWriteArrayList<Float> image = new java.util.concurrent.CopyOnWriteArrayList<>();
+                for (int k = 0; k < n; k++) {
+                    image.add((float) rnd.nextInt(256));
+                }
+                b.addInput(mind.createMemoryObject("SOURCE", image));
+                b.addOutput(mind.createMemoryObject("FM"));
+                b.setStrict(rnd.nextBoolean());
+                mind.insertCodelet(b);
+                try {
+                    mind.step();
+                    outcomes.merge(which + " stepped", 1, Integer::sum);
+                } catch (RuntimeException e) {
+                    String m = String.valueOf(e.getMessage());
+                    assertTrue(m.contains("BottomUpFM[FM]") && !m.contains("Index"), "case " + i + ": " + m);
+                    outcomes.merge(which + " step refused", 1, Integer::sum);
+                }
+            } else {
+                outcomes.merge(which + " built", 1, Integer::sum);
+            }
+        }
+        System.out.println("fuzz CST classes: " + outcomes);
+    }
+
+    /**
      * Runs the command line in process: on this thread's one command line ({@link CliRun#reusing}),
      * or with {@code -Dconaim.fuzz.fresh=true} on a new one per case, as a user's process would
      * (the same seed gives the same outcomes either way).
