@@ -1,11 +1,8 @@
 package io.github.conaim.agent;
 
 import io.github.conaim.attention.ExponentialInhibitionOfReturn;
-import io.github.conaim.attention.InhibitionOfReturn;
 import io.github.conaim.attention.pioneer.AttentionPathway;
-import io.github.conaim.core.CyclePhase;
 import io.github.conaim.core.Mind;
-import io.github.conaim.core.io.AtomicFiles;
 import io.github.conaim.learning.Action;
 import io.github.conaim.learning.ActionSet;
 import io.github.conaim.learning.EpisodeListener;
@@ -18,14 +15,13 @@ import io.github.conaim.robot.SonarArray;
 import io.github.conaim.robot.WorldView;
 import io.github.conaim.sensory.TimedMap;
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.SplittableRandom;
-import javax.imageio.ImageIO;
 
 /**
  * A Gym-style environment for a learner of one's own: the agent's mind (senses, attention
@@ -50,7 +46,8 @@ import javax.imageio.ImageIO;
  *       after it.</li>
  * </ul>
  * Each cycle is one {@link Mind} cycle split in two ({@link Mind#stepUntil}, {@link Mind#finishStep}):
- * exactly the codelets and order of a learning agent's cycle, with the decision between them.
+ * exactly the codelets and order of a learning agent's cycle, with the decision between them, run
+ * by a {@link CycleDriver} with the decision from outside (the same end rule as an {@link Episode}).
  * Deterministic: the same spec, body, seeds and actions give the same observations. Not
  * thread-safe: one thread at a time (a {@link VectorEnvironment} steps several, each on its own body).
  *
@@ -62,65 +59,122 @@ import javax.imageio.ImageIO;
  * Environment.StepResult r = env.step(Action.MOVE_FORWARD);
  * }</pre>
  */
-public final class Environment implements AutoCloseable {
+public final class Environment implements Env {
 
     /**
-     * What the agent perceives after a cycle's sensing, as copies.
-     *
-     * @param sonar    the range readings in metres
-     * @param laser    the laser readings in metres, or null for a non-attentive spec
-     * @param salience the salience map, or null for a non-attentive spec (or before it has one)
-     * @param winner   the attentional winner's index, or −1 when there is none
-     * @param state    the discretised state of eq. 7.1, the index a tabular learner uses
+     * What the agent perceives after a cycle's sensing, as copies: a dictionary-style observation
+     * (Gymnasium's {@code Dict}), field name to value, in {@link #observationSpace()}'s order. A
+     * box field's value is a {@code double[]}, a discrete field's an {@link Integer}; an absent field
+     * (a non-attentive agent's laser and salience) is not in it. The thesis's fields have accessors
+     * of their own ({@link #sonar()}, {@link #laser()}, {@link #salience()}, {@link #winner()},
+     * {@link #state()}); every sense that declares an observation space adds its reading under its
+     * name ({@link #get}, {@link #box}). Immutable: arrays are copied in and out.
      */
-    public record Observation(double[] sonar, double[] laser, double[] salience, int winner, int state) {
+    public static final class Observation {
 
-        /** Copies the arrays. */
-        public Observation {
-            sonar = copy(sonar);
-            laser = copy(laser);
-            salience = copy(salience);
+        private final ObservationMap fields;
+
+        private Observation(ObservationMap fields) {
+            this.fields = fields;
         }
 
-        @Override
+        /**
+         * The thesis's five fields.
+         *
+         * @param sonar    the range readings in metres
+         * @param laser    the laser readings in metres, or null for a non-attentive spec
+         * @param salience the salience map, or null for a non-attentive spec (or before it has one)
+         * @param winner   the attentional winner's index, or −1 when there is none
+         * @param state    the discretised state of eq. 7.1, the index a tabular learner uses
+         */
+        public Observation(double[] sonar, double[] laser, double[] salience, int winner, int state) {
+            this(ObservationMap.thesis(sonar, laser, salience, winner, state));
+        }
+
+        /**
+         * @param fields field name to value, in order: {@code double[]} (copied) or {@link Integer};
+         *               a null value leaves the field out
+         * @return the observation
+         * @throws IllegalArgumentException on a value of another type
+         */
+        public static Observation of(Map<String, ?> fields) {
+            return new Observation(ObservationMap.of(fields));
+        }
+
+        /** @return the range readings in metres (a copy) */
         public double[] sonar() {
-            return copy(sonar);
+            return fields.box("sonar");
         }
 
-        @Override
+        /** @return the laser readings in metres (a copy), or null for a non-attentive spec */
         public double[] laser() {
-            return copy(laser);
+            return fields.box("laser");
         }
 
-        @Override
+        /** @return the salience map (a copy), or null for a non-attentive spec */
         public double[] salience() {
-            return copy(salience);
+            return fields.box("salience");
         }
 
-        private static double[] copy(double[] a) {
-            return a == null ? null : a.clone();
+        /** @return the attentional winner's index, or −1 when there is none */
+        public int winner() {
+            Integer w = fields.discrete("winner");
+            return w == null ? -1 : w;
         }
 
-        /** @return whether {@code o} is an observation with equal arrays (element by element), winner and state */
+        /** @return the discretised state, or −1 for an observation without one */
+        public int state() {
+            Integer v = fields.discrete("state");
+            return v == null ? -1 : v;
+        }
+
+        /** @return the names of the fields it holds, in order */
+        public List<String> names() {
+            return fields.names();
+        }
+
+        /** @return field {@code name}'s value ({@code double[]}, a copy, or {@link Integer}), or null when it holds none */
+        public Object get(String name) {
+            return fields.get(name);
+        }
+
+        /** @return box field {@code name}'s values (a copy), or null when it holds none or it is not a box */
+        public double[] box(String name) {
+            return fields.box(name);
+        }
+
+        /** @return discrete field {@code name}'s value, or null when it holds none or it is not discrete */
+        public Integer discrete(String name) {
+            return fields.discrete(name);
+        }
+
+        /**
+         * @return every field in order in one array: a box's values, a discrete field's value as one
+         *         real; the layout of {@link ObservationSpace#flat()} for an observation of that
+         *         space ({@link ObservationSpace#flatten} writes into an array of one's own)
+         */
+        public double[] flatten() {
+            return fields.flatten();
+        }
+
+        /** @return whether {@code o} holds the same fields, in the same order, with equal values (arrays element by element) */
         @Override
         public boolean equals(Object o) {
-            return o instanceof Observation b && Arrays.equals(sonar, b.sonar) && Arrays.equals(laser, b.laser)
-                    && Arrays.equals(salience, b.salience) && winner == b.winner && state == b.state;
+            return o instanceof Observation b && fields.equals(b.fields);
         }
 
         @Override
         public int hashCode() {
-            return Objects.hash(Arrays.hashCode(sonar), Arrays.hashCode(laser), Arrays.hashCode(salience), winner,
-                    state);
+            return fields.hashCode();
         }
 
         @Override
         public String toString() {
-            return "Observation[sonar=" + Arrays.toString(sonar) + ", laser=" + (laser == null ? "null"
-                    : laser.length + " rays") + ", salience=" + Arrays.toString(salience) + ", winner=" + winner
-                    + ", state=" + state + "]";
+            return fields.toString();
         }
     }
+
+    static final List<String> THESIS_FIELDS = List.of("sonar", "laser", "salience", "winner", "state");
 
     /**
      * What came with an observation.
@@ -132,8 +186,38 @@ public final class Environment implements AutoCloseable {
      * @param timeMs   the body's simulated time
      * @param pose     the body's pose, or null when it has no {@link PoseSensor}
      * @param collided whether the body has collided
+     * @param extra    what wrappers add, by key (e.g. {@code episode} from
+     *                 {@link RecordEpisodeStatistics}), in insertion order; empty from the environment
      */
-    public record Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided) {
+    public record Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided,
+            Map<String, Object> extra) {
+
+        /** Copies the extra entries. */
+        public Info {
+            extra = extra.isEmpty() ? Map.of() : Collections.unmodifiableMap(new LinkedHashMap<>(extra));
+        }
+
+        /** An environment's own information, with no extra entry. */
+        public Info(int episode, long seed, int actions, long timeMs, Pose pose, boolean collided) {
+            this(episode, seed, actions, timeMs, pose, collided, Map.of());
+        }
+
+        /**
+         * @param key   the entry's key
+         * @param value its value, not null
+         * @return this information with the entry added (or replaced)
+         */
+        public Info with(String key, Object value) {
+            Map<String, Object> m = new LinkedHashMap<>(extra);
+            m.put(Objects.requireNonNull(key, "key"), Objects.requireNonNull(value, "value"));
+            return new Info(episode, seed, actions, timeMs, pose, collided, m);
+        }
+
+        @Override
+        public String toString() {
+            return "Info[episode=" + episode + ", seed=" + seed + ", actions=" + actions + ", timeMs=" + timeMs
+                    + ", pose=" + pose + ", collided=" + collided + (extra.isEmpty() ? "" : ", extra=" + extra) + "]";
+        }
     }
 
     /**
@@ -170,20 +254,26 @@ public final class Environment implements AutoCloseable {
     private final SimulatedBody body;
     private final MindWiring.Wiring w;
     private final int maxActions;
+    private final CycleDriver driver;
+    private final EnvSpec envSpec;
+    private final List<Sense.Installed> observedSenses;
+    private CycleDriver.End lastEnd = CycleDriver.End.NONE;
     private final ObservationSpace observationSpace;
     private final ActionSpace actionSpace;
+    /** What {@link #random()}'s seed differs from the reset's seed by, so that the two generators differ. */
+    public static final long RANDOM_SALT = 0x9E3779B97F4A7C15L;
+
     private SplittableRandom seeds = new SplittableRandom(DEFAULT_SEED);
+    private SplittableRandom random = new SplittableRandom(DEFAULT_SEED ^ RANDOM_SALT);
     private long seed;
     private int episode = -1;
-    private int actions;
     private int state;
     private boolean open;
     private boolean closed;
 
-    Environment(MindWiring.Assembly b, int maxActions) {
-        if (maxActions <= 0) {
-            throw new IllegalArgumentException("maxActions must be positive, got " + maxActions);
-        }
+    Environment(MindWiring.Assembly b, EnvSpec envSpec) {
+        this.envSpec = envSpec;
+        int maxActions = envSpec.maxEpisodeSteps();
         if (!(b.body() instanceof SimulatedBody sb)) {
             throw new IllegalArgumentException("the body " + b.body().getClass().getName()
                     + " is not a SimulatedBody (reset, step, collision), which an environment needs");
@@ -191,9 +281,11 @@ public final class Environment implements AutoCloseable {
         this.body = sb;
         this.maxActions = maxActions;
         this.w = MindWiring.wire(b, false);
+        this.driver = CycleDriver.outside(w.mind(), sb, w.action(), maxActions);
         this.spec = b.spec();
-        this.observationSpace = observationSpace(b, w);
-        this.actionSpace = actionSpace(spec.actions());
+        this.observationSpace = EnvironmentSpaces.observationSpace(b, w);
+        this.observedSenses = EnvironmentSpaces.observedSenses(b, w);
+        this.actionSpace = EnvironmentSpaces.actionSpace(spec.actions());
     }
 
     /**
@@ -206,47 +298,43 @@ public final class Environment implements AutoCloseable {
      * @return the first observation and its information
      * @throws IllegalStateException after {@link #close()}
      */
+    @Override
     public Reset reset(long seed) {
         requireNotClosed("reset");
         seeds = new SplittableRandom(seed);
+        random = new SplittableRandom(seed ^ RANDOM_SALT);
         return start(seed);
     }
 
     /**
      * Starts an episode as {@link #reset(long)} does, with the next seed of the environment's
-     * generator: {@code seeds.nextLong()}, where {@code seeds} is the {@code SplittableRandom}
-     * the last {@code reset(s)} created, {@code new SplittableRandom(s)} (or
-     * {@code new SplittableRandom(}{@value #DEFAULT_SEED}{@code )} before any). So
-     * {@code reset(7); reset(); reset()} start with the seeds 7, {@code r.nextLong()} and then
-     * {@code r.nextLong()} again, where {@code r = new SplittableRandom(7)}: the same calls give
-     * the same episodes. {@link Info#seed()} tells the seed drawn; {@code reset(thatSeed)} replays
-     * the episode's start.
+     * generator: {@code seeds.nextLong()}, {@code seeds} the {@code new SplittableRandom(s)} of
+     * the last {@code reset(s)} (before any, of {@value #DEFAULT_SEED}). So {@code reset(7); reset()}
+     * start with the seeds 7 and {@code new SplittableRandom(7).nextLong()}: the same calls give the
+     * same episodes; {@link Info#seed()} tells the seed drawn, and {@code reset(thatSeed)} replays it.
      *
      * @return the first observation and its information
      * @throws IllegalStateException after {@link #close()}
      */
+    @Override
     public Reset reset() {
         requireNotClosed("reset");
         return start(seeds.nextLong());
     }
 
     private Reset start(long episodeSeed) {
-        Mind mind = w.mind();
-        if (mind.isCycleOpen()) {
-            w.action().setI(null);
-            mind.finishStep();
-        }
+        driver.abandon();
         body.resetRandom(episodeSeed);
         seed = episodeSeed;
         if (w.senses().attention() != null) {
             w.senses().attention().reset();
         }
         episode++;
-        actions = 0;
+        driver.begin(episode);
         for (EpisodeListener l : w.behaviourListeners()) {
             l.episodeStarted(episode);
         }
-        mind.stepUntil(CyclePhase.BEHAVIOR);
+        driver.toDecision();
         open = true;
         Observation o = observe();
         state = o.state();
@@ -263,6 +351,12 @@ public final class Environment implements AutoCloseable {
      * @throws IllegalArgumentException if the action is not in the spec's set
      */
     public StepResult step(Action action) {
+        double r = advance(check(action));
+        return new StepResult(observe(), r, lastEnd == CycleDriver.End.TERMINATED,
+                lastEnd == CycleDriver.End.TRUNCATED, info());
+    }
+
+    private Action check(Action action) {
         Objects.requireNonNull(action, "action");
         requireNotClosed("step");
         if (!open) {
@@ -272,22 +366,37 @@ public final class Environment implements AutoCloseable {
         if (spec.actions().indexOf(action) < 0) {
             throw new IllegalArgumentException("action " + action.name() + " is not one of " + spec.actions());
         }
-        Mind mind = w.mind();
-        w.action().setI(action);
-        mind.finishStep();
-        body.step();
-        actions++;
-        boolean collided = body.isCollided();
-        mind.stepUntil(CyclePhase.BEHAVIOR);
-        Observation o = observe();
-        double r = w.rewards().reward(new RewardFunction.Step(action, state, o.state(), collided));
+        return action;
+    }
+
+    /** The rest of the cycle and the next one's first part; the reward of the step. */
+    private double advance(Action action) {
+        CycleDriver.End end = driver.complete(action, CycleDriver.Hooks.NONE);
+        driver.toDecision();
+        int next = (Integer) w.state().getI();
+        double r = w.rewards().reward(new RewardFunction.Step(action, state, next, end == CycleDriver.End.TERMINATED));
         if (!Double.isFinite(r)) {
             throw new IllegalStateException("the reward function returned " + r);
         }
-        state = o.state();
-        boolean truncated = !collided && actions == maxActions;
-        open = !collided && !truncated;
-        return new StepResult(o, r, collided, truncated, info());
+        state = next;
+        lastEnd = end;
+        open = !end.over();
+        return r;
+    }
+
+    /** {@link #step(int)} into {@code out} (flattened), no result objects; the reward, the end in {@link #lastEnd()}. */
+    double stepFlat(int index, double[] out) {
+        double r = advance(check(spec.actions().get(index)));
+        EnvironmentSpaces.flatten(w, observedSenses, observationSpace, out);
+        return r;
+    }
+
+    CycleDriver.End lastEnd() {
+        return lastEnd;
+    }
+
+    Reset current() { // the observation and information the mind and body hold now
+        return new Reset(observe(), info());
     }
 
     /**
@@ -296,6 +405,7 @@ public final class Environment implements AutoCloseable {
      * @throws IllegalArgumentException if the index is not in {@link #actionSpace()}
      * @throws IllegalStateException    as {@link #step(Action)}
      */
+    @Override
     public StepResult step(int index) {
         if (!actionSpace.contains(index)) {
             requireNotClosed("step");
@@ -321,38 +431,23 @@ public final class Environment implements AutoCloseable {
      *
      * @return the action space
      */
+    @Override
     public ActionSpace actionSpace() {
         return actionSpace;
     }
 
     /**
      * What each field of an {@link Observation} is, its shape and range, for this spec and body:
-     * <ul>
-     *   <li>{@code sonar}: a box of the body's range sensor count (the Pioneer: 8), in metres,
-     *       {@code [0, R]} with R the body's {@link SonarArray#getSonarRange()} (the Pioneer: 1 m;
-     *       the simulated world clamps its noisy readings to that range; a body of one's own is
-     *       trusted to);</li>
-     *   <li>{@code laser}: attentive, a box of the attention parameters' laser ray count (180), in
-     *       metres, {@code [0, R]} with R the body's {@link LaserScanner#getLaserRange()} (10 m);
-     *       non-attentive, {@link Space.Absent} (the observation holds null);</li>
-     *   <li>{@code salience}: attentive, a box of the range sensor count, {@code L = C ⊙ M}. Its
-     *       bounds are derived for the thesis's pathway (the feature maps F1, F2 ∈ [0, 1] only, no
-     *       top-down map, SPEC §5's {@link ExponentialInhibitionOfReturn}): C lies in
-     *       {@code [Σ min(0, w), Σ max(0, w)]} over the spec's feature weights, and M in
-     *       {@code [1 + Σ min(0, δ(kP)), 1 + Σ max(0, δ(kP))]}, δ the course's amplitude at k
-     *       cycles of P ms after a firing (at most one winner fires per cycle); the box is the
-     *       products' hull (SPEC defaults, weights 1 and 1: about [−15.5, 17.3]; the values seen lie far inside it).
-     *       Any other pathway (a sense's own feature map, a top-down map, another inhibition of
-     *       return) is unbounded, {@code (−∞, ∞)}. Weights rewritten in the memory
-     *       {@value AttentionPathway#FEATURE_WEIGHTS} while the mind runs are not covered.
-     *       Non-attentive: absent;</li>
-     *   <li>{@code winner}: attentive, {@code −1 … n − 1} (n the range sensor count; −1 when no
-     *       value of L is positive); non-attentive, the one value −1;</li>
-     *   <li>{@code state}: {@code 0 … stateCount() − 1}.</li>
-     * </ul>
+     * sonar {@code [0, R]} m (R the body's {@link SonarArray#getSonarRange()}), laser
+     * {@code [0, R]} m ({@link LaserScanner#getLaserRange()}; absent without attention), each
+     * further sense's declared space, the salience map (bounded for the thesis's pathway by the
+     * feature weights and SPEC §5's {@link ExponentialInhibitionOfReturn}, unbounded beyond it;
+     * absent without attention), the winner {@code −1 … n − 1}, the state
+     * {@code 0 … stateCount() − 1}. The derivation of each bound is in {@code EnvironmentSpaces}.
      *
      * @return the observation space
      */
+    @Override
     public ObservationSpace observationSpace() {
         return observationSpace;
     }
@@ -407,14 +502,7 @@ public final class Environment implements AutoCloseable {
      * @throws IllegalStateException         after {@link #close()}
      */
     public Path render(Path file) {
-        Objects.requireNonNull(file, "file");
-        BufferedImage image = render();
-        AtomicFiles.write(file, out -> {
-            if (!ImageIO.write(image, "png", out)) {
-                throw new IOException("no PNG writer available");
-            }
-        });
-        return file;
+        return EnvironmentSpaces.writePng(render(), Objects.requireNonNull(file, "file"));
     }
 
     /**
@@ -429,6 +517,7 @@ public final class Environment implements AutoCloseable {
     }
 
     /** @return whether {@link #close()} has been called */
+    @Override
     public boolean isClosed() {
         return closed;
     }
@@ -436,6 +525,32 @@ public final class Environment implements AutoCloseable {
     /** @return the action limit: the step that reaches it is truncated */
     public int maxActions() {
         return maxActions;
+    }
+
+    /**
+     * The environment's own seeded generator, Gymnasium's {@code np_random}: for a caller's random
+     * choices, e.g. {@code env.actionSpace().sample(env.random())}. {@link #reset(long) reset(seed)}
+     * reseeds it, {@code new SplittableRandom(seed ^ }{@link #RANDOM_SALT}{@code )} (before any,
+     * with {@link #DEFAULT_SEED}); the environment itself never draws from it, so using it changes
+     * no observation.
+     *
+     * @return the generator
+     */
+    @Override
+    public SplittableRandom random() {
+        return random;
+    }
+
+    /** @return this environment */
+    @Override
+    public Environment unwrapped() {
+        return this;
+    }
+
+    /** @return what the environment was made as: the registry's id, profile and metadata, or {@link EnvSpec#custom} */
+    @Override
+    public EnvSpec envSpec() {
+        return envSpec;
     }
 
     /** @return the spec the environment's mind was built from */
@@ -467,93 +582,13 @@ public final class Environment implements AutoCloseable {
         return v;
     }
 
-    private static ActionSpace actionSpace(ActionSet set) {
-        List<String> names = new ArrayList<>();
-        StringBuilder meaning = new StringBuilder("the index of the action to carry out:");
-        for (int i = 0; i < set.size(); i++) {
-            Action a = set.get(i);
-            names.add(a.name());
-            meaning.append(i == 0 ? " " : ", ").append(i).append(' ').append(a.name())
-                    .append(" (").append(a.motion()).append(')');
-        }
-        return new ActionSpace(new Space.Discrete("action", 0, set.size(), meaning.toString()), names);
-    }
-
-    private static ObservationSpace observationSpace(MindWiring.Assembly b, MindWiring.Wiring w) {
-        AgentSpec spec = b.spec();
-        int n = w.senses().sonarBearings().length;
-        double sonarRange = ((SonarArray) b.body()).getSonarRange();
-        Space.Box sonar = new Space.Box("sonar", List.of(n), 0.0, sonarRange,
-                "the range readings in metres, index 0 the first bearing (the Pioneer: +90°, leftmost), up to the"
-                        + " range " + sonarRange + " m");
-        Space.Discrete state = new Space.Discrete("state", 0, w.encoder().stateCount(),
-                "the discretised state of the spec's encoder, the row a tabular learner uses");
-        AttentionPathway a = w.senses().attention();
-        if (a == null) {
-            String why = "a non-attentive agent has no ";
-            return new ObservationSpace(sonar, new Space.Absent("laser", why + "laser sense: null"),
-                    new Space.Absent("salience", why + "salience map: null"),
-                    new Space.Discrete("winner", -1, 1, why + "attention: always -1"), state);
-        }
-        int rays = spec.attention().features().laserCount();
-        double laserRange = ((LaserScanner) b.body()).getLaserRange();
-        Space.Box laser = new Space.Box("laser", List.of(rays), 0.0, laserRange,
-                "the laser readings in metres, index 0 leftmost, up to the range " + laserRange + " m");
-        double[] bounds = salienceBounds(b, w);
-        Space.Box salience = new Space.Box("salience", List.of(n), bounds[0], bounds[1],
-                "the salience map L = C ⊙ M, one value per range sensor"
-                        + (Double.isFinite(bounds[0]) ? ": the thesis's pathway, bounded by the feature weights and the"
-                                + " inhibition of return" : ": unbounded, the pathway has maps or an inhibition of"
-                                        + " return beyond the thesis's"));
-        Space.Discrete winner = new Space.Discrete("winner", -1, n + 1,
-                "the index of the range sensor whose direction attention chose (argmax of L), -1 when no value"
-                        + " of L is positive");
-        return new ObservationSpace(sonar, laser, salience, winner, state);
-    }
-
-    /** {low, high} of L for the thesis's pathway, or (−∞, ∞) when it is not derivable. */
-    static double[] salienceBounds(MindWiring.Assembly b, MindWiring.Wiring w) {
-        double[] none = {Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY};
-        AgentSpec spec = b.spec();
-        InhibitionOfReturn ior = b.ior();
-        boolean extraMaps = w.senses().installed().values().stream().anyMatch(i -> i.featureMap() != null);
-        if (spec.attention().topDown().enabled() || extraMaps
-                || !(ior == null || ior instanceof ExponentialInhibitionOfReturn)) {
-            return none;
-        }
-        ExponentialInhibitionOfReturn course = ior == null
-                ? new ExponentialInhibitionOfReturn(spec.attention().ior()) : (ExponentialInhibitionOfReturn) ior;
-        double cLow = 0;
-        double cHigh = 0;
-        for (double weight : spec.attention().featureWeights()) {
-            cLow += Math.min(0, weight);
-            cHigh += Math.max(0, weight);
-        }
-        long period = MindWiring.cyclePeriodMs(b.body()); // the mind steps the body's period
-        double mLow = 1;
-        double mHigh = 1;
-        for (long elapsed = 0; elapsed <= course.getParameters().courseMs(); elapsed += period) {
-            double d = course.amplitude(elapsed);
-            mLow += Math.min(0, d);
-            mHigh += Math.max(0, d);
-        }
-        double[] p = {cLow * mLow, cLow * mHigh, cHigh * mLow, cHigh * mHigh};
-        double low = Math.min(Math.min(p[0], p[1]), Math.min(p[2], p[3]));
-        double high = Math.max(Math.max(p[0], p[1]), Math.max(p[2], p[3]));
-        return new double[] {low, high};
-    }
 
     private Observation observe() {
-        AttentionPathway a = w.senses().attention();
-        double[] sonar = (double[]) w.senses().sonar().getI();
-        double[] laser = a == null ? null : (double[]) a.getLaserMemory().getI();
-        TimedMap salience = a == null ? null : a.salience();
-        return new Observation(sonar, laser, salience == null ? null : salience.toArray(),
-                a == null ? -1 : a.winner(), (Integer) w.state().getI());
+        return EnvironmentSpaces.observe(w, observedSenses);
     }
 
     private Info info() {
         Pose pose = body instanceof PoseSensor p ? p.getGroundTruth().getData() : null;
-        return new Info(episode, seed, actions, body.getTimeMs(), pose, body.isCollided());
+        return new Info(episode, seed, driver.actions(), body.getTimeMs(), pose, body.isCollided());
     }
 }

@@ -8,13 +8,17 @@ import static io.github.conaim.experiment.ExperimentConfigChecks.unit;
 import static io.github.conaim.experiment.ExperimentConfigChecks.wheels;
 
 import io.github.conaim.agent.AgentSpec;
+import io.github.conaim.attention.IorParameters;
+import io.github.conaim.attention.WinnerScope;
 import io.github.conaim.behavior.TargetLatch;
 import io.github.conaim.behavior.WheelCommand;
 import io.github.conaim.core.io.Range;
 import io.github.conaim.learning.CstOptions;
 import io.github.conaim.learning.LearnerSemantics;
+import io.github.conaim.learning.StandardOptions;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.sensory.pioneer.DirectionScore;
+import io.github.conaim.sensory.pioneer.ReadingConvention;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -46,6 +50,12 @@ public final class ConfigField<T> {
     private static final List<ConfigField<?>> DECLARED = new ArrayList<>();
 
     private static final String UNIT = "[0, 1]";
+
+    /** τS and τM of the attentional course, ms. */
+    private static final Range IOR_TIME = new Range(0, 1e6, true, "ms");
+
+    /** σ of the attentional course's spread, map indices. */
+    private static final Range IOR_SPREAD = new Range(0, 1e4, true, "");
 
     /** Training episodes. */
     public static final ConfigField<Integer> EPISODES = protocol("episodes", c -> c.protocol().episodes(),
@@ -195,6 +205,67 @@ public final class ConfigField<T> {
             "[0, " + Range.format(ExperimentConfig.MAX_TOP_DOWN_WEIGHT) + "]", "**beyond the thesis**: the weight of"
                     + " a top-down map towards the most free space in the combined map; 0 is none"
                     + " ([attention.md](attention.md))", Flag.LATER);
+
+    // ---- the group's code as factors (docs/resolutions.md, "What the thesis's code did")
+
+    /** τS of the inhibition of return's kernel. */
+    public static final ConfigField<Double> IOR_TAU_S_MS = number("iorTauSMs", c -> c.attention().ior().tauSMs(),
+            (f, v) -> range(f, v, IOR_TIME), IOR_TIME.describe() + ", below `iorTauMMs`", "τS, the fast time constant"
+                    + " of the attentional course's kernel e^(−x/τM) − e^(−x/τS), ms (SPEC §5: 100; the group's code: 1)",
+            Flag.LATER);
+    /** τM of the inhibition of return's kernel. */
+    public static final ConfigField<Double> IOR_TAU_M_MS = number("iorTauMMs", c -> c.attention().ior().tauMMs(),
+            (f, v) -> range(f, v, IOR_TIME), IOR_TIME.describe() + ", above `iorTauSMs`", "τM, the slow time constant"
+                    + " of the kernel, ms (SPEC §5: 1000; the group's code: 20)", Flag.LATER);
+    /** σ of the inhibition of return's spread. */
+    public static final ConfigField<Double> IOR_SIGMA = number("iorSigma", c -> c.attention().ior().sigma(),
+            (f, v) -> range(f, v, IOR_SPREAD), IOR_SPREAD.describe(), "σ of the Gaussian spread of a winner's course"
+                    + " to the other directions, in map indices (SPEC §5: 0.5; the 2021 CST jar: 500, the same δ"
+                    + " everywhere)", Flag.LATER);
+    /** Which salience maps the winner-takes-all looks at. */
+    public static final ConfigField<WinnerScope> WINNER_SCOPE = constant("winnerScope", WinnerScope.class,
+            WinnerScope.values(), c -> c.attention().winnerScope(), "which salience maps the winner-takes-all looks"
+                    + " at: `CURRENT_MAP` (SPEC §5) or `BUFFER`, the last 50 (the group's code)", Flag.LATER);
+    /** What F1 makes of a sonar with nothing in range. */
+    public static final ConfigField<ReadingConvention.SonarNoDetection> SONAR_NO_DETECTION = constant(
+            "sonarNoDetection", ReadingConvention.SonarNoDetection.class, ReadingConvention.SonarNoDetection.values(),
+            c -> c.attention().features().readings().sonar(), "a sonar with nothing in range: `RANGE`, its 1 m"
+                    + " reading (SPEC §3), or `ZERO`, 0 in the learner's sonar state and, in F1, a change that counts"
+                    + " only between two detections (the group's code); every agent, attentive or not", Flag.LATER);
+    /** Whether the laser's readings are rounded before the feature maps. */
+    public static final ConfigField<ReadingConvention.LaserRounding> LASER_ROUNDING = constant("laserRounding",
+            ReadingConvention.LaserRounding.class, ReadingConvention.LaserRounding.values(),
+            c -> c.attention().features().readings().laserRounding(), "the laser's readings before the feature maps:"
+                    + " `NONE` (SPEC §3) or `CENTIMETRE`, rounded to 0.01 m (the group's code)", Flag.LATER);
+    /** The order of the laser's readings in the feature maps. */
+    public static final ConfigField<ReadingConvention.LaserOrder> LASER_ORDER = constant("laserOrder",
+            ReadingConvention.LaserOrder.class, ReadingConvention.LaserOrder.values(),
+            c -> c.attention().features().readings().laserOrder(), "the order of the laser's readings in the feature"
+                    + " maps: `AS_SCANNED`, leftmost first like the sonars (SPEC §4), or `REVERSED`", Flag.LATER);
+
+    // ---------------------------------------------------------------- the learner's factors beyond the thesis
+
+    /** The progress reward, per metre moved forward. */
+    public static final ConfigField<Double> REWARD_PROGRESS = reward("rewardProgress", c -> c.rewards().progress(),
+            "**beyond the thesis**: added for each step that does not collide, per metre the robot moved forward"
+                    + " along its heading in it ([learning.md](learning.md))", Flag.LATER);
+    /** The standard learner's initial Q value. */
+    public static final ConfigField<Double> Q_INIT = number("qInit", c -> c.learner().standard().initialValue(),
+            ExperimentConfigChecks::reward, Range.REWARD.describe(), "**beyond the thesis**: the value every"
+                    + " Q(s, a) of the `STANDARD` learner starts at (optimistic initial values when positive; the"
+                    + " thesis's 0)", Flag.LATER);
+    /** β of the count-based exploration bonus. */
+    public static final ConfigField<Double> EXPLORATION_BONUS = number("explorationBonus",
+            c -> c.learner().standard().explorationBonus(), (f, v) -> !(v >= 0) || !(v <= Range.REWARD.max())
+                    ? bad(f, v, "must be in [0, " + Range.format(Range.REWARD.max()) + "] (0: no bonus)") : null,
+            "[0, " + Range.format(Range.REWARD.max()) + "]", "**beyond the thesis**: β of a count-based exploration"
+                    + " bonus of the `STANDARD` learner: a training update of (s, a) learns from r + β/√n(s, a), n the"
+                    + " pair's training updates so far; never in the test runs; 0 is none", Flag.LATER);
+    /** Double Q-learning. */
+    public static final ConfigField<Boolean> DOUBLE_Q = new ConfigField<>("doubleQ", Boolean.class, null,
+            c -> c.learner().standard().doubleQ(), null, "true or false", "**beyond the thesis**: double"
+                    + " Q-learning for the `STANDARD` learner: two tables, each update changes one drawn with the"
+                    + " learner's generator, the agent acts on their mean", Flag.LATER);
 
     /** Every field, in the order {@link ExperimentConfig#toJson()} writes them. */
     public static final List<ConfigField<?>> ALL = List.copyOf(DECLARED);
@@ -360,20 +431,43 @@ public final class ConfigField<T> {
                 throw new IllegalArgumentException(source + ": " + p);
             }
         }
+        if (get(values, LEARNER) == LearnerSemantics.CST) {
+            for (ConfigField<?> f : List.of(Q_INIT, EXPLORATION_BONUS, DOUBLE_Q)) {
+                if (!ExperimentConfigJson.node(values[f.index]).equals(ExperimentConfigJson.node(f.defaultValue()))) {
+                    throw new IllegalArgumentException(source + ": " + bad(f.name, values[f.index],
+                            "is the STANDARD learner's and must keep its default under learner CST (set 'learner' to"
+                            + " STANDARD with it)"));
+                }
+            }
+        }
         CstOptions cst = new CstOptions(get(values, CST_E_MEANING), get(values, CST_REWARD_ALIGNMENT),
                 get(values, CST_PREFILL), get(values, CST_TIE_ORDER), get(values, CST_STICKINESS));
         AgentSpec.Exploration exploration = new AgentSpec.Exploration(get(values, EPSILON_START),
                 get(values, EPSILON_END), get(values, TEST_EPSILON));
         AgentSpec.Learner learner = new AgentSpec.Learner(get(values, LEARNER), cst, get(values, ALPHA),
-                get(values, GAMMA), get(values, TAU), get(values, LAMBDA), get(values, SALIENCE_SCALING), exploration);
+                get(values, GAMMA), get(values, TAU), get(values, LAMBDA), get(values, SALIENCE_SCALING), exploration,
+                new StandardOptions(get(values, Q_INIT), get(values, EXPLORATION_BONUS), get(values, DOUBLE_Q)));
         AgentSpec.Rewards rewards = new AgentSpec.Rewards(get(values, REWARD_FORWARD), get(values, REWARD_TURN),
-                get(values, REWARD_DO_NOTHING), get(values, REWARD_COLLISION), get(values, REWARD_NOVELTY));
+                get(values, REWARD_DO_NOTHING), get(values, REWARD_COLLISION), get(values, REWARD_NOVELTY))
+                .withProgress(get(values, REWARD_PROGRESS));
         AgentSpec.Wheels wheels = new AgentSpec.Wheels(wheel(values, FORWARD_WHEELS), wheel(values, TURN_LEFT_WHEELS),
                 wheel(values, TURN_RIGHT_WHEELS));
         AgentSpec.Rotation rotation = new AgentSpec.Rotation(get(values, ROTATE_MAX_ANGULAR_SPEED),
                 get(values, ROTATE_LATCH));
+        double tauS = get(values, IOR_TAU_S_MS);
+        double tauM = get(values, IOR_TAU_M_MS);
+        if (!(tauS < tauM)) {
+            throw new IllegalArgumentException(source + ": " + bad(IOR_TAU_S_MS.name, tauS, "must be below field '"
+                    + IOR_TAU_M_MS.name + "' (" + tauM + "), so that the kernel excites"));
+        }
+        IorParameters d = IorParameters.DEFAULTS;
+        IorParameters ior = new IorParameters(d.preMs(), d.excitationMs(), d.inhibitionMs(), tauS, tauM,
+                get(values, IOR_SIGMA));
+        ReadingConvention readings = new ReadingConvention(get(values, SONAR_NO_DETECTION), get(values, LASER_ROUNDING),
+                get(values, LASER_ORDER));
         return new ExperimentConfig(protocol, learner, rewards, wheels, rotation,
-                ExperimentConfig.attention(get(values, DIRECTION_SCORE), get(values, TOP_DOWN_WEIGHT)));
+                ExperimentConfig.attention(get(values, DIRECTION_SCORE), get(values, TOP_DOWN_WEIGHT), ior,
+                        get(values, WINNER_SCOPE), readings));
     }
 
     /**

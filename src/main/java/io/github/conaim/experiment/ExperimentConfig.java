@@ -5,6 +5,8 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.github.conaim.agent.AgentSpec;
+import io.github.conaim.attention.IorParameters;
+import io.github.conaim.attention.WinnerScope;
 import io.github.conaim.attention.pioneer.AttentionParameters;
 import io.github.conaim.attention.pioneer.TopDownParameters;
 import io.github.conaim.behavior.TargetLatch;
@@ -16,6 +18,7 @@ import io.github.conaim.learning.LearnerSemantics;
 import io.github.conaim.learning.StateDiscretiser;
 import io.github.conaim.learning.StateMode;
 import io.github.conaim.sensory.pioneer.DirectionScore;
+import io.github.conaim.sensory.pioneer.ReadingConvention;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -28,7 +31,7 @@ import java.util.Objects;
  * {@link AgentSpec.Learner learner} with its {@link AgentSpec.Exploration exploration}, its
  * {@link AgentSpec.Rewards rewards}, {@link AgentSpec.Wheels wheels} and
  * {@link AgentSpec.Rotation rotation}, and its {@link AttentionParameters attention}'s direction
- * score and top-down weight). {@link #agentSpec} joins them with a configuration's experiment.
+ * score, top-down weight and the group's code's settings). {@link #agentSpec} joins them with an experiment.
  *
  * <p>JSON is its edge, the flat {@code config.json} whose fields {@link ConfigField#ALL} lists:
  * {@link #parse}, {@link #load} and {@link #with(Map, String)} read it (missing fields keep their
@@ -103,10 +106,13 @@ public final class ExperimentConfig {
      */
     public static ExperimentConfig of(Protocol protocol, AgentSpec.Learner learner, AgentSpec.Rewards rewards,
             AgentSpec.Wheels wheels, AgentSpec.Rotation rotation, AttentionParameters attention) {
-        AttentionParameters kept = attention(attention.features().directionScore(), topDownWeight(attention));
+        AttentionParameters kept = attention(attention.features().directionScore(), topDownWeight(attention),
+                attention.ior(), attention.winnerScope(), attention.features().readings());
         if (!kept.equals(attention)) {
             throw new IllegalArgumentException("a run's parameters hold only the attention pathway's direction score and"
-                    + " top-down map (fields 'directionScore', 'topDownWeight'); the rest is SPEC §5's, got " + attention);
+                    + " top-down map (fields 'directionScore', 'topDownWeight') and the group's code's settings (fields"
+                    + " 'iorTauSMs', 'iorTauMMs', 'iorSigma', 'winnerScope', 'sonarNoDetection', 'laserRounding',"
+                    + " 'laserOrder'); the rest is SPEC §5's, got " + attention);
         }
         ExperimentConfig parts = new ExperimentConfig(java.util.Objects.requireNonNull(protocol, "protocol"),
                 java.util.Objects.requireNonNull(learner, "learner"), java.util.Objects.requireNonNull(rewards, "rewards"),
@@ -189,6 +195,18 @@ public final class ExperimentConfig {
     }
 
     /**
+     * @return the default attention with this direction score, top-down map (0: none), course of a
+     *         winner (its times SPEC §5's, only τS, τM and σ taken), winner scope and reading convention
+     */
+    static AttentionParameters attention(DirectionScore score, double topDownWeight, IorParameters ior,
+            WinnerScope scope, ReadingConvention readings) {
+        IorParameters d = IorParameters.DEFAULTS;
+        return attention(score, topDownWeight).withReadings(readings).withWinnerScope(scope)
+                .withIor(new IorParameters(d.preMs(), d.excitationMs(), d.inhibitionMs(), ior.tauSMs(), ior.tauMMs(),
+                        ior.sigma()));
+    }
+
+    /**
      * Reads a configuration file.
      *
      * @throws IllegalArgumentException naming the file, the field and the value
@@ -265,9 +283,9 @@ public final class ExperimentConfig {
 
     /**
      * These parameters as {@code configuration} uses them: the parts its agent never reads are put
-     * back to their defaults (a non-attentive agent's rotate controller and attention, an attentive
-     * agent's turn wheels, the salience scaling of the sonar mode, the CST options of the standard
-     * learner), so that two parameter sets that make the same agent compare equal.
+     * back to their defaults (a non-attentive agent's rotate controller and attention but its sonar
+     * rule, an attentive agent's turn wheels, the salience scaling of the sonar mode, the CST options
+     * of the standard learner), so that two parameter sets that make the same agent compare equal.
      *
      * @return the normalised parameters
      */
@@ -282,13 +300,14 @@ public final class ExperimentConfig {
         AgentSpec.Learner l = learner;
         if (configuration.mode() != StateMode.SALIENCE && configuration.mode() != StateMode.SALIENCE_SONAR) {
             l = new AgentSpec.Learner(l.semantics(), l.cst(), l.alpha(), l.gamma(), l.tau(), l.lambda(),
-                    d.learner.salienceScaling(), l.exploration());
+                    d.learner.salienceScaling(), l.exploration(), l.standard());
         }
         if (l.semantics() == LearnerSemantics.STANDARD) {
             l = l.withSemantics(l.semantics(), d.learner.cst());
         }
         return new ExperimentConfig(protocol, l, rewards, w, rotates ? rotation : d.rotation,
-                configuration.experiment().attentive() ? attention : d.attention);
+                configuration.experiment().attentive() ? attention : d.attention.withReadings(
+                        ReadingConvention.SPEC.withSonar(attention.features().readings().sonar())));
     }
 
     /**
@@ -360,8 +379,8 @@ public final class ExperimentConfig {
             }
         }
 
-        /** Sets one field; the JSON readers fill the builder through it. */
-        <T> Builder set(ConfigField<T> f, T v) {
+        /** Sets a field, checked when built (the JSON readers use it): {@code set(ConfigField.Q_INIT, 100.0)}. */
+        public <T> Builder set(ConfigField<T> f, T v) {
             values[f.index()] = v;
             return this;
         }

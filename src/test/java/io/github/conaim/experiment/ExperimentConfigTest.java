@@ -97,7 +97,8 @@ class ExperimentConfigTest {
     void anUnknownFieldIsNamedWithTheKnownOnes() {
         String m = error("{\"episdes\": 7}");
         assertTrue(m.startsWith("p.json: unknown field 'episdes'; known fields: alpha, checkpointEvery, cstEMeaning,"
-                + " cstPrefill, cstRewardAlignment, cstStickiness, cstTieOrder, cyclePeriodMs, directionScore, episodes,"), m);
+                + " cstPrefill, cstRewardAlignment, cstStickiness, cstTieOrder, cyclePeriodMs, directionScore, doubleQ,"
+                + " episodes,"), m);
     }
 
     @Test
@@ -111,7 +112,7 @@ class ExperimentConfigTest {
         assertEquals("p.json: field 'tau' must be at least 2, got 1", error("{\"tau\": 1}"));
         assertEquals("p.json: field 'lambda' must be a positive number, got 0.0", error("{\"lambda\": 0.0}"));
         assertEquals("p.json: field 'checkpointEvery' must be positive, got 0", error("{\"checkpointEvery\": 0}"));
-        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got \"AGREMENT\"",
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT, RARITY or CODE_RARITY, got \"AGREMENT\"",
                 error("{\"directionScore\": \"AGREMENT\"}"));
         assertTrue(error("{\"minStartClearance\": 0.3}").startsWith("p.json: field 'minStartClearance' must be 0.5"));
     }
@@ -125,7 +126,7 @@ class ExperimentConfigTest {
         assertEquals("p.json: field 'episodes' is null: give it a value or leave it out", error("{\"episodes\": null}"));
         assertEquals("p.json: field 'episodes': expected an integer, got true", error("{\"episodes\": true}"));
         // enums are names, not indices; booleans are JSON booleans
-        assertEquals("p.json: field 'directionScore' must be AGREEMENT or RARITY, got 3",
+        assertEquals("p.json: field 'directionScore' must be AGREEMENT, RARITY or CODE_RARITY, got 3",
                 error("{\"directionScore\": 3}"));
         assertEquals("p.json: field 'learner' must be STANDARD or CST, got 1", error("{\"learner\": 1}"));
         assertEquals("p.json: field 'learner' must be STANDARD or CST, got \"cst\"", error("{\"learner\": \"cst\"}"));
@@ -409,11 +410,14 @@ class ExperimentConfigTest {
         ExperimentConfig later = ExperimentConfig.parse(STORED_LATER, "config.json");
         List<String> names = ConfigField.ALL.stream().map(ConfigField::name).toList();
         List<String> written = new java.util.ArrayList<>();
-        later.with(Map.of("cstTieOrder", "NAME_HASH"), "o").toJson().lines().filter(l -> l.startsWith("  \""))
+        later.with(ThesisCodeConfigTest.NON_DEFAULT, "o").with(Map.of("cstTieOrder", "NAME_HASH"), "o").toJson().lines().filter(l -> l.startsWith("  \""))
                 .forEach(l -> written.add(l.substring(3, l.indexOf('"', 3))));
         written.add(names.indexOf("cstTieOrder"), "cstTieOrder");
-        assertEquals(names, written);
-        assertEquals(35, names.size());
+        // the learner's factors beyond the thesis keep their defaults under the CST learner: not written
+        List<String> standardOnly = List.of("rewardProgress", "qInit", "explorationBonus", "doubleQ");
+        assertEquals(names.stream().filter(n -> !standardOnly.contains(n)).toList(), written);
+        assertEquals(names.subList(names.size() - 4, names.size()), standardOnly);
+        assertEquals(39 + ThesisCodeConfigTest.NON_DEFAULT.size(), names.size());
         assertEquals(List.of("testRuns", "testMaxActions", "testEpsilon", "testLearning"), ExperimentConfig.TEST_FIELDS);
         assertEquals(300, ConfigField.EPISODES.get(later));
         assertEquals(0.25, ConfigField.ALPHA.get(later));

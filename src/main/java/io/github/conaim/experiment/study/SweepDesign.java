@@ -50,6 +50,9 @@ import java.util.Set;
  * …}, …]}, every factor named in each). Test factors may set only test-phase fields
  * ({@link ExperimentConfig#TEST_FIELDS}).
  *
+ * <p>A design that names a seed which a committed held-out design holds out ({@link HeldOutSeeds})
+ * is refused, naming the seed and that design, unless it declares {@code "replication": true}.
+ *
  * @param name           the design's name
  * @param base           the parameters every setting starts from
  * @param configurations the configurations run in every setting
@@ -174,7 +177,7 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         }
         io.github.conaim.core.io.StrictJson.requireNoNull(root, source);
         Set<String> known = Set.of("name", "profile", "base", "experiments", "configurations", "seeds", "factors",
-                "design", "testFactors", "untrainedTwins");
+                "design", "testFactors", "untrainedTwins", "replication");
         for (Iterator<String> it = root.fieldNames(); it.hasNext();) {
             String f = it.next();
             if (!known.contains(f)) {
@@ -197,6 +200,11 @@ public record SweepDesign(String name, ExperimentConfig base, List<Configuration
         }
         List<Configuration> configurations = configurations(root, source, definitions(root, source, catalogue, folder));
         List<Long> seeds = seeds(root, source);
+        if (root.has("replication") && !root.get("replication").isBoolean()) {
+            throw new IllegalArgumentException(source + ": field 'replication' must be true or false, got "
+                    + root.get("replication"));
+        }
+        HeldOutSeeds.committed().check(source, name, seeds, root.path("replication").asBoolean(false));
         List<Factor> factors = factors(root.path("factors"), source, "factors", false);
         List<Factor> testFactors = root.has("testFactors") ? factors(root.get("testFactors"), source, "testFactors", true)
                 : List.of();

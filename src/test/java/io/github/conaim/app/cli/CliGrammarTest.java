@@ -61,7 +61,8 @@ class CliGrammarTest {
         labels.putAll(Map.of("--direction-scores", "SCORE", "--first-seed", "N", "--test-runs", "N", "--jobs", "N",
                 "--update-docs", "FILE"));
         Set<String> placeholders = Set.of("N", "DIR", "FILE", "PX", "S", "X", "SCENE", "SCORE", "MODE", "FORMAT",
-                "ABILITY", "SENSOR", "DRIVE", "EXP", "X,Y,YAW", "EXPERIMENT", "ID", "RESULTS_DIR", "COMMAND", "PROFILE", "DESIGN", "K", "KIND", "POLICY");
+                "ABILITY", "SENSOR", "DRIVE", "EXP", "X,Y,YAW", "EXPERIMENT", "ID", "RESULTS_DIR", "COMMAND", "PROFILE", "DESIGN", "K", "KIND", "POLICY",
+                "BODY", "tcp://HOST:PORT", "PATH");
         for (CommandLine cl : allCommands()) {
             String name = cl.getCommandSpec().qualifiedName();
             for (OptionSpec o : cl.getCommandSpec().options()) {
@@ -199,7 +200,7 @@ class CliGrammarTest {
                     .findOption(command.equals("validate") ? "--direction-scores" : "--direction-score");
             List<String> values = new ArrayList<>();
             o.completionCandidates().forEach(values::add);
-            assertEquals(List.of("AGREEMENT", "RARITY"), values, command);
+            assertEquals(List.of("AGREEMENT", "RARITY", "CODE_RARITY"), values, command);
         }
     }
 }
