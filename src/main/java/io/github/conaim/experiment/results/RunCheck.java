@@ -268,13 +268,13 @@ public final class RunCheck {
             field = "seed";
             stored = Long.toString(id.seed());
             now = Long.toString(expected.seed());
-        } else if (!id.scene().equals(expected.scene())) {
-            field = "scene";
-            stored = "\"" + id.scene() + "\"";
-            now = "\"" + expected.scene() + "\"";
         } else if (!id.sceneDigest().equals(expected.sceneDigest())) {
             throw new IllegalArgumentException(RunIdentity.sceneMismatch(dir, expected.scene(), expected.sceneDigest())
                     .orElseThrow() + ADVICE);
+        } else if (!id.scene().equals(expected.scene())) {
+            field = "scene"; // renamed with its digest kept
+            stored = "\"" + id.scene() + "\"";
+            now = "\"" + expected.scene() + "\"";
         }
         if (field != null) {
             throw new IllegalArgumentException(file + ": the identity of another run (field '" + field + "': stored "
