@@ -115,7 +115,8 @@ class DemoCommandTest {
         String png = dir.resolve("x.png").toString();
         String[][] cases = {
             {"conaim: --frames and --png go together: --frames N --png FILE", "--frames", "3"},
-            {"conaim: --frames must be positive, got 0", "--frames", "0", "--png", png},
+            {"conaim: --frames: must be in [1, 1000000], got 0", "--frames", "0", "--png", png},
+            {"conaim: --frames: must be in [1, 1000000], got 2147483647", "--frames", "2147483647", "--png", png},
             {"conaim: --episodes must be positive, got 0", "--episodes", "0", "--frames", "1", "--png", png},
             {"conaim: --results drives with the stored run's table and parameters: drop --episodes, --profile and --config",
                 "--results", empty.toString(), "--episodes", "5", "--frames", "1", "--png", png},
@@ -124,7 +125,7 @@ class DemoCommandTest {
             {"conaim: " + empty.resolve("EXP02-focus").resolve("seed-1").resolve("checkpoint") + ": no trained table"
                 + " there; make one with: scripts/conaim run EXP02 --mode focus --seed 1 --out " + empty,
                 "--results", empty.toString(), "--frames", "1", "--png", png},
-            {"conaim: EXP01 is not run with mode SALIENCE; its modes are [SONAR] and, beyond the thesis, [SONAR_SECTORS, SONAR_NEAREST]", "EXP01", "--mode", "salience"},
+            {"conaim: EXP01 is not run with mode salience; its modes: sonar; the encoders beyond the thesis it can run: sonar-sectors, sonar-nearest", "EXP01", "--mode", "salience"},
             {"conaim: unknown mode 'x'; known: salience, sonar, salience-sonar (the thesis's), focus, focus-winner-clearance, focus-salience, sonar-sectors, sonar-nearest, salient-clearance (beyond the thesis)", "--mode", "x"},
         };
         for (String[] c : cases) {
