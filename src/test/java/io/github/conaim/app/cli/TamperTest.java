@@ -58,9 +58,9 @@ class TamperTest {
         Files.writeString(params, PARAMS);
         Path otherParams = fixture.resolve("other.json");
         Files.writeString(otherParams, PARAMS.replace("\"episodes\": 2", "\"episodes\": 3"));
-        ok(CliRun.of("run", "EXP01", "--seed", "1", "--config", params.toString(), "--out",
+        ok(CliRun.of("run", "EXP01", "--mode", "sonar", "--seed", "1", "--config", params.toString(), "--out",
                 fixture.resolve("a").toString(), "--no-progress"));
-        ok(CliRun.of("run", "EXP01", "--seed", "2", "--config", otherParams.toString(), "--out",
+        ok(CliRun.of("run", "EXP01", "--mode", "sonar", "--seed", "2", "--config", otherParams.toString(), "--out",
                 fixture.resolve("b").toString(), "--no-progress"));
         complete = fixture.resolve("a/EXP01-sonar/seed-1");
         other = fixture.resolve("b/EXP01-sonar/seed-2");
@@ -107,7 +107,7 @@ class TamperTest {
                 Path dir = out.resolve("EXP01-sonar/seed-1");
                 copy(complete, dir);
                 edit(dir, f, e, other);
-                CliRun run = CliRun.of("run", "EXP01", "--seed", "1", "--config", params.toString(), "--out",
+                CliRun run = CliRun.of("run", "EXP01", "--mode", "sonar", "--seed", "1", "--config", params.toString(), "--out",
                         out.toString(), "--no-progress");
                 check(failures, "run", f, e, run.exit() == 2, run.err(), expectRun(f, e));
                 Optional<String> why = reportRefusal(out);
@@ -165,7 +165,7 @@ class TamperTest {
                 Path dir = out.resolve("EXP01-sonar/seed-1");
                 copy(base, dir);
                 edit(dir.resolve("checkpoint"), f, e, otherBase.resolve("checkpoint"));
-                CliRun run = CliRun.of("run", "EXP01", "--seed", "1", "--config", params.toString(), "--out",
+                CliRun run = CliRun.of("run", "EXP01", "--mode", "sonar", "--seed", "1", "--config", params.toString(), "--out",
                         out.toString(), "--resume", "--no-progress");
                 Expect want = f.equals("checkpoint.json") && e == Edit.DELETED
                         ? Expect.accepted("without checkpoint.json there is no checkpoint: the run trains from the start")
@@ -190,7 +190,7 @@ class TamperTest {
         Path oneEpisode = fixture.resolve("one-" + from.getFileName() + ".json");
         Files.writeString(oneEpisode, PARAMS.replace("\"episodes\": 2", "\"episodes\": 1"));
         long seed = from == complete ? 1 : 2;
-        ok(CliRun.of("run", "EXP01", "--seed", Long.toString(seed), "--config", oneEpisode.toString(), "--out",
+        ok(CliRun.of("run", "EXP01", "--mode", "sonar", "--seed", Long.toString(seed), "--config", oneEpisode.toString(), "--out",
                 tmp.toString(), "--no-progress"));
         Path src = tmp.resolve("EXP01-sonar/seed-" + seed + "/checkpoint");
         try (Stream<Path> s = Files.list(src)) {
