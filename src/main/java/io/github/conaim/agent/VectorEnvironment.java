@@ -224,14 +224,25 @@ public final class VectorEnvironment implements AutoCloseable {
      * @param seed  the vector environment's seed
      * @param count how many environments
      * @return seed i is the i-th {@code nextLong()} of {@code new SplittableRandom(seed)}
+     * @throws IllegalArgumentException if {@code count} is negative
      */
     public static long[] seeds(long seed, int count) {
+        if (count < 0) {
+            throw new IllegalArgumentException("count must not be negative, got " + count);
+        }
         SplittableRandom r = new SplittableRandom(seed);
         long[] out = new long[count];
         for (int i = 0; i < count; i++) {
             out[i] = r.nextLong();
         }
         return out;
+    }
+
+    private void requireIndex(int i) {
+        if (i < 0 || i >= environments.size()) {
+            throw new IllegalArgumentException("environment " + i + " does not exist: the indices are 0 to "
+                    + (environments.size() - 1));
+        }
     }
 
     /** @return how many environments there are */
@@ -493,6 +504,7 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized BufferedImage render(int i) {
         requireNotClosed("render");
+        requireIndex(i);
         return environments.get(i).unwrapped().render();
     }
 
@@ -503,6 +515,7 @@ public final class VectorEnvironment implements AutoCloseable {
      */
     public synchronized Path render(int i, Path file) {
         requireNotClosed("render");
+        requireIndex(i);
         return environments.get(i).unwrapped().render(file);
     }
 

@@ -220,4 +220,18 @@ class VectorEnvironmentTest {
         assertTrue(after.getMessage().contains("a previous step failed"), after.getMessage());
         v.close();
     }
+
+    @Test
+    void aBadIndexOrCountIsNamedInOurOwnWords() {
+        assertEquals("count must not be negative, got -1", org.junit.jupiter.api.Assertions.assertThrows(
+                IllegalArgumentException.class, () -> VectorEnvironment.seeds(1, -1)).getMessage());
+        assertEquals(0, VectorEnvironment.seeds(1, 0).length);
+        try (VectorEnvironment v = VectorEnvironment.of(1, 1, i -> exp02(5))) {
+            assertEquals("environment -1 does not exist: the indices are 0 to 0", org.junit.jupiter.api.Assertions
+                    .assertThrows(IllegalArgumentException.class, () -> v.render(-1)).getMessage());
+            assertEquals("environment 1 does not exist: the indices are 0 to 0", org.junit.jupiter.api.Assertions
+                    .assertThrows(IllegalArgumentException.class, () -> v.render(1, java.nio.file.Path.of("x.png")))
+                    .getMessage());
+        }
+    }
 }
