@@ -53,7 +53,8 @@ class CommittedReproductionDocsTest {
             assertEquals(1, lines.stream().filter(l -> GENERATED.matcher(l).matches()).count(),
                     md + ": one line names the command and the result folders");
             if (lines.contains("## How the verdict is scored")) {
-                assertTrue(lines.get(2).startsWith("**Verdict:** "), md + ": the verdict is right under the title");
+                assertTrue(lines.get(2).startsWith("**The thesis's table is "), md + ": the headline is right under the title");
+                assertTrue(lines.get(4).startsWith("**Verdict:** "), md + ": the verdict follows the headline");
             }
             boolean summary = lines.stream().anyMatch(l -> l.equals("## Runs compared"))
                     && lines.stream().noneMatch(l -> l.equals("## Runs"));
