@@ -2,6 +2,7 @@ package io.github.conaim;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
 
 import io.github.conaim.core.Mind;
 import java.io.ByteArrayOutputStream;
@@ -28,8 +29,10 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
- * The README's Java code, extracted verbatim from its {@code ```java} blocks, compiles against the
- * library alone and, run, prints what the README says it does.
+ * The Java code of the README and of the tutorial ({@code docs/guide/tutorial.md}), extracted
+ * verbatim from their {@code ```java} blocks, compiles against the library alone and, run, prints
+ * what the document says it does. The README stays short: its length and where its two commands
+ * stand are checked here too.
  */
 class ReadmeExamplesTest {
 
@@ -39,31 +42,39 @@ class ReadmeExamplesTest {
     @TempDir
     static Path classes;
 
-    /** The README's Java blocks by class name, in order. */
+    static final Path README = Path.of("README.md");
+    static final Path TUTORIAL = Path.of("docs", "guide", "tutorial.md");
+
+    /** The Java blocks of the README, then of the tutorial, by class name, in order. */
     private static final Map<String, String> EXAMPLES = new LinkedHashMap<>();
+
+    /** The document each example is in. */
+    private static final Map<String, Path> SOURCE = new LinkedHashMap<>();
 
     @BeforeAll
     static void compileTheReadmesJavaBlocks() throws IOException, URISyntaxException {
-        String readme = Files.readString(Path.of("README.md"));
-        Matcher m = JAVA_BLOCK.matcher(readme);
         Path sources = Files.createDirectories(classes.resolve("src"));
         List<String> args = new ArrayList<>(List.of("-d", classes.toString(), "-classpath", libraryClasspath(),
                 "-Xlint:all", "-Werror", "--release", "17"));
-        while (m.find()) {
-            String code = m.group(1);
-            Matcher c = CLASS_NAME.matcher(code);
-            assertTrue(c.find(), "every java block of the README is a whole class with its imports:\n" + code);
-            EXAMPLES.put(c.group(1), code);
-            Path file = sources.resolve(c.group(1) + ".java");
-            Files.writeString(file, code);
-            args.add(file.toString());
+        for (Path doc : List.of(README, TUTORIAL)) {
+            Matcher m = JAVA_BLOCK.matcher(Files.readString(doc));
+            while (m.find()) {
+                String code = m.group(1);
+                Matcher c = CLASS_NAME.matcher(code);
+                assertTrue(c.find(), "every java block of " + doc + " is a whole class with its imports:\n" + code);
+                assertEquals(null, EXAMPLES.put(c.group(1), code), "two examples named " + c.group(1));
+                SOURCE.put(c.group(1), doc);
+                Path file = sources.resolve(c.group(1) + ".java");
+                Files.writeString(file, code);
+                args.add(file.toString());
+            }
         }
-        assertEquals(List.of("TwoCodelets", "AttentionOnThePioneer", "OwnLearner", "VectorLearner", "MakeByName"),
+        assertEquals(List.of("MakeByName", "TwoCodelets", "AttentionOnThePioneer", "OwnLearner", "VectorLearner"),
                 List.copyOf(EXAMPLES.keySet()));
         JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         int rc = javac.run(null, null, err, args.toArray(new String[0]));
-        assertEquals(0, rc, "the README's java blocks do not compile:\n" + err.toString(StandardCharsets.UTF_8));
+        assertEquals(0, rc, "the README's and the tutorial's java blocks do not compile:\n" + err.toString(StandardCharsets.UTF_8));
     }
 
     /** Only the library's classes and its required dependencies: what a user who depends on it has. */
@@ -117,8 +128,7 @@ class ReadmeExamplesTest {
         int last = Integer.parseInt(m.group(2));
         assertTrue(last > 2 * first, "the learner survives longer after training: " + out);
         assertEquals(out, run("OwnLearner"), "the environment is deterministic");
-        assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
-                "the README quotes what the example prints: " + out);
+        assertQuoted("OwnLearner", out);
     }
 
     @Test
@@ -134,8 +144,7 @@ class ReadmeExamplesTest {
         int last = Integer.parseInt(m.group(3));
         assertTrue(last > 2 * first, "the learner survives longer after training: " + out);
         assertEquals(out, run("VectorLearner"), "the vector environment is deterministic");
-        assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
-                "the README quotes what the example prints: " + out);
+        assertQuoted("VectorLearner", out);
     }
 
     @Test
@@ -149,13 +158,19 @@ class ReadmeExamplesTest {
         double length = Double.parseDouble(m.group(1));
         assertTrue(length >= 1 && length <= 200, out);
         assertEquals(out, run("MakeByName"), "the same seeds give the same episodes");
-        assertTrue(Files.readString(Path.of("README.md")).contains("It prints `" + out + "`"),
-                "the README quotes what the example prints: " + out);
+        assertQuoted("MakeByName", out);
+    }
+
+    /** The document that holds the example quotes what it prints, word for word. */
+    private static void assertQuoted(String className, String out) throws IOException {
+        Path doc = SOURCE.get(className);
+        assertTrue(Files.readString(doc).contains("It prints `" + out + "`"), doc + " quotes what " + className
+                + " prints: " + out);
     }
 
     @Test
     void theDependencySnippetCarriesTheCompilerSettingsAConsumerNeeds() throws IOException {
-        String readme = Files.readString(Path.of("README.md"));
+        String readme = Files.readString(README);
         String consumer = Files.readString(Path.of("src/it/consumer/pom.xml"));
         for (String setting : List.of("<maven.compiler.release>17</maven.compiler.release>",
                 "<artifactId>maven-compiler-plugin</artifactId>\n      <version>3.13.0</version>")) {
@@ -167,10 +182,24 @@ class ReadmeExamplesTest {
 
     @Test
     void theReadmeShowsTheTwoCommands() throws IOException {
-        String readme = Files.readString(Path.of("README.md"));
-        assertTrue(readme.contains("mvn test"));
-        assertTrue(readme.contains("scripts/conaim reproduce"));
+        String readme = Files.readString(README);
         assertTrue(readme.contains("mvn -B install -DskipTests"));
         assertTrue(readme.contains("<artifactId>conaim-cst</artifactId>"));
+        List<String> lines = Files.readAllLines(README);
+        assertTrue(lines.size() <= 150, "the README is at most 150 lines, not " + lines.size());
+        String first40 = String.join("\n", lines.subList(0, Math.min(40, lines.size())));
+        for (String command : List.of("mvn test", "scripts/conaim reproduce", "mvn -B install")) {
+            assertTrue(first40.contains(command), "the README's first 40 lines show " + command);
+        }
+    }
+
+    @Test
+    void theReadmeQuotesNoMeasuredFigure() throws IOException {
+        // test counts and timings live in docs/performance.md, where each names its command
+        String readme = Files.readString(README);
+        Matcher m = Pattern.compile("\\b\\d+ tests\\b|\\b\\d+(\\.\\d+)? ?(s|ms|min|k cycles/s)\\b").matcher(readme);
+        if (m.find()) {
+            fail("the README quotes a measured figure, '" + m.group() + "': it belongs in docs/performance.md");
+        }
     }
 }
