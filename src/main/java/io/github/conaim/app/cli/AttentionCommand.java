@@ -78,10 +78,15 @@ final class AttentionCommand implements Callable<Integer> {
             description = "Output folder (default ${DEFAULT-VALUE}); the result is written atomically.")
     Path out;
 
-    @Option(names = "--direction-score", defaultValue = "AGREEMENT", paramLabel = "SCORE",
+    @Option(names = "--direction-scores", defaultValue = "AGREEMENT", paramLabel = "SCORE",
             description = "How F1 scores a direction: ${COMPLETION-CANDIDATES} (default ${DEFAULT-VALUE}):"
-                    + " AGREEMENT is count/N (eq. 6.2), RARITY is 1 - count/N.")
+                    + " AGREEMENT is count/N (eq. 6.2), RARITY is 1 - count/N. One score: a replay is one pathway"
+                    + " (validate's --direction-scores takes a list).")
     DirectionScore directionScore;
+
+    @Option(names = "--direction-score", hidden = true, paramLabel = "SCORE",
+            description = "Deprecated: --direction-scores SCORE.")
+    DirectionScore legacyDirectionScore;
 
     @Option(names = "--input", hidden = true, paramLabel = "FILE", description = "Deprecated: the log, as FILE.")
     Path legacyInput;
@@ -96,6 +101,13 @@ final class AttentionCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
+        if (legacyDirectionScore != null) {
+            CliExceptionHandler.deprecated(spec.commandLine(), "attention --direction-score", "--direction-scores");
+            if (spec.commandLine().getParseResult().hasMatchedOption("--direction-scores")) {
+                throw new InputException("give --direction-scores or the deprecated --direction-score, not both");
+            }
+            directionScore = legacyDirectionScore;
+        }
         if (legacyInput != null) {
             CliExceptionHandler.deprecated(spec.commandLine(), "--input FILE", "the positional FILE");
             if (log != null) {

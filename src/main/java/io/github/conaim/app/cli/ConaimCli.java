@@ -113,6 +113,7 @@ public final class ConaimCli implements Callable<Integer> {
     public static CommandLine commandLine(io.github.conaim.experiment.Experiments catalogue) {
         CommandLine cl = new CommandLine(new ConaimCli(java.util.Objects.requireNonNull(catalogue, "catalogue")));
         cl.setCaseInsensitiveEnumValuesAllowed(true);
+        cl.setResourceBundle(new HelpValues()); // the defaults --help quotes, read from the constants
         cl.setExecutionExceptionHandler(new CliExceptionHandler());
         cl.setParameterExceptionHandler(new CliExceptionHandler.BadArguments());
         listExitCodes(cl);

@@ -81,9 +81,14 @@ final class DemoCommand implements Callable<Integer> {
     Path config;
 
     @Option(names = "--profile", paramLabel = "PROFILE", converter = RunOptions.ProfileConverter.class,
-            description = "Parameter profile of the training: ${COMPLETION-CANDIDATES} (default attentive, as run and"
-                    + " reproduce; see docs/resolutions.md); not with --results.")
+            description = "Parameter profile of the training: ${COMPLETION-CANDIDATES} (default ${bundle:defaults.profile}, as"
+                    + " every command; see docs/resolutions.md); not with --results.")
     Profile profile;
+
+    /** @return the profile given, or {@link Profile#DEFAULT} */
+    Profile profile() {
+        return profile == null ? Profile.DEFAULT : profile;
+    }
 
     @Option(names = "--results", paramLabel = "DIR",
             description = "Drive with the table of the stored run DIR/<EXP-mode>/seed-<n>/ (its final checkpoint)"
@@ -253,7 +258,7 @@ final class DemoCommand implements Callable<Integer> {
     private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out,
             java.util.function.Function<? super Scene, ? extends io.github.conaim.robot.SimulatedBody> bodies)
             throws IOException {
-        ExperimentConfig base = (profile == null ? Profile.DEFAULT : profile).config();
+        ExperimentConfig base = profile().config();
         ExperimentConfig p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder()
                 .episodes(episodes)
                 .testRuns(0)

@@ -60,8 +60,8 @@ final class PiagetCommand implements Callable<Integer> {
     @Command(name = "run", mixinStandardHelpOptions = true,
             description = {"Run TOUCH, SOUND or TRACK (or ALL): every condition, random, reflex and learned agents, for"
                 + " each seed; results go to OUT/<EXPERIMENT>/<condition>-seed-<n>.json. A result that is already"
-                + " there is not overwritten: give --resume to keep it and run only the missing ones, or --force to"
-                + " run everything again.",
+                + " there, made with the same parameters, is kept and its run skipped (one line says so); --force"
+                + " runs everything again.",
                 "Example: conaim piaget run TOUCH --quick"})
     static final class Run implements Callable<Integer> {
 
@@ -105,7 +105,8 @@ final class PiagetCommand implements Callable<Integer> {
         @Option(names = "--no-progress", description = "No progress lines on stderr.")
         boolean noProgress;
 
-        @Option(names = "--resume", description = "Keep the results already in OUT and run only the missing ones.")
+        @Option(names = "--resume", description = "Keep the results already in OUT and run only the missing ones (the"
+                + " default, as run and reproduce do).")
         boolean resume;
 
         @Option(names = "--force", description = "Run everything again, overwriting the results already in OUT.")
@@ -132,6 +133,7 @@ final class PiagetCommand implements Callable<Integer> {
                     ? PiagetExperiment.thesis() : List.of(PiagetExperiment.parse(experiment));
             List<Task> tasks = new ArrayList<>();
             int kept = 0;
+            java.util.Map<Path, PiagetRun.Output> stored = null;
             for (PiagetExperiment e : which) {
                 PiagetParameters p = e.defaults(quick);
                 p = p.withEpisodes(episodes == null ? p.trainEpisodes() : episodes,
@@ -140,9 +142,14 @@ final class PiagetCommand implements Callable<Integer> {
                     for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
                         Path f = PiagetResults.file(dir, e, c.id(), seed);
                         if (Files.exists(f) && !force) {
-                            if (!resume) {
-                                throw new InputException(f + ": already holds a result; give --resume to keep it and"
-                                        + " run only the missing ones, or --force to overwrite it");
+                            if (stored == null) {
+                                stored = stored(dir);
+                            }
+                            PiagetRun.Output o = stored.get(f);
+                            if (o == null || !sameParameters(o.params(), p)) {
+                                throw new InputException(f + ": holds a result made with other parameters"
+                                        + (o == null ? "" : " (" + describe(o.params()) + ", not " + describe(p) + ")")
+                                        + "; give --force to overwrite it, or another --out");
                             }
                             kept++;
                             continue;
@@ -185,10 +192,38 @@ final class PiagetCommand implements Callable<Integer> {
             } finally {
                 pool.shutdownNow();
             }
-            stdout.println("wrote " + dir + " (" + Words.count(tasks.size(), "run")
-                    + (kept > 0 ? ", " + kept + " already there kept" : "") + ")");
+            if (kept > 0) {
+                stdout.println(Words.skipped(Words.count(kept, "run"), dir));
+            }
+            if (!tasks.isEmpty()) {
+                stdout.println("wrote " + dir + " (" + Words.count(tasks.size(), "run") + ")");
+            }
             stdout.flush();
             return ConaimCli.EXIT_OK;
+        }
+
+        /** @return the results stored under {@code dir}, by the file each is in */
+        private static java.util.Map<Path, PiagetRun.Output> stored(Path dir) {
+            java.util.Map<Path, PiagetRun.Output> byFile = new java.util.HashMap<>();
+            try {
+                for (PiagetRun.Output o : PiagetResults.readAll(dir)) {
+                    byFile.put(PiagetResults.file(dir, o.experiment(), o.condition(), o.seed()), o);
+                }
+            } catch (IllegalArgumentException e) {
+                throw new InputException(e.getMessage());
+            }
+            return byFile;
+        }
+
+        /** @return whether two runs' stored parameters (those a result file records) are the same */
+        private static boolean sameParameters(PiagetParameters a, PiagetParameters b) {
+            return a.trainEpisodes() == b.trainEpisodes() && a.testEpisodes() == b.testEpisodes()
+                    && a.episodeCycles() == b.episodeCycles() && a.cyclePeriodMs() == b.cyclePeriodMs();
+        }
+
+        private static String describe(PiagetParameters p) {
+            return p.trainEpisodes() + " training and " + p.testEpisodes() + " test episodes of " + p.episodeCycles()
+                    + " cycles";
         }
 
         /** Refuses options that contradict each other or are out of range (the deprecated one taken over). */

@@ -55,10 +55,16 @@ final class ProbeStateCommand implements Callable<Integer> {
                     + " random choice, runs of about 20 cycles).")
     StateProbe.Policy policy;
 
-    @Option(names = "--profile", paramLabel = "PROFILE", defaultValue = "spec", converter = RunOptions.ProfileConverter.class,
+    @Option(names = "--profile", paramLabel = "PROFILE", converter = RunOptions.ProfileConverter.class,
             description = "The parameters (wheels, rotations, levels, action limit): ${COMPLETION-CANDIDATES} (any case,"
-                    + " '-' for '_'; default ${DEFAULT-VALUE}).")
+                    + " '-' for '_'; default ${bundle:defaults.profile}, as every command; docs/state-information.md"
+                    + " is made with --profile spec).")
     Profile profile;
+
+    /** @return the profile given, or {@link Profile#DEFAULT} */
+    Profile profile() {
+        return profile != null ? profile : Profile.DEFAULT;
+    }
 
     @Option(names = "--config", paramLabel = "FILE",
             description = "JSON parameters over the profile's (the fields of config.json; see docs/reproduction-howto.md),"
@@ -121,7 +127,7 @@ final class ProbeStateCommand implements Callable<Integer> {
         }
         ExperimentConfig params;
         try {
-            params = config == null ? profile.config() : ExperimentConfig.load(config, profile.config());
+            params = config == null ? profile().config() : ExperimentConfig.load(config, profile().config());
         } catch (IllegalArgumentException x) {
             throw new InputException(x.getMessage());
         }
@@ -143,7 +149,7 @@ final class ProbeStateCommand implements Callable<Integer> {
         if (md != null) {
             String setting = String.format(Locale.ROOT, "%s's agent and actions in the %s scene, profile `%s`%s, policy %s,"
                     + " %d training and %d held-out episodes per seed, seeds %d–%d, event: a collision within %d actions.",
-                    e, e.scene(), profile.label(), config == null ? "" : " with `" + config.getFileName() + "`", policy,
+                    e, e.scene(), profile().label(), config == null ? "" : " with `" + config.getFileName() + "`", policy,
                     episodes, heldOut, firstSeed, firstSeed + seeds - 1, horizon);
             List<Path> written = StateInformationReport.write(r, md, setting, command(md));
             for (Path p : written) {
@@ -160,7 +166,7 @@ final class ProbeStateCommand implements Callable<Integer> {
 
     private String command(Path md) {
         return "scripts/conaim probe-state --experiment " + experiment.toUpperCase(Locale.ROOT) + " --policy " + policy
-                + " --profile " + profile.label() + (config == null ? "" : " --config " + Shell.quote(config.toString()))
+                + " --profile " + profile().label() + (config == null ? "" : " --config " + Shell.quote(config.toString()))
                 + " --seeds " + seeds + " --first-seed " + firstSeed + " --episodes "
                 + episodes + " --held-out " + heldOut + " --horizon " + horizon
                 + (updateDocs ? " --update-docs" : " --report " + md);

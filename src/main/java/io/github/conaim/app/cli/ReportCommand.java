@@ -45,8 +45,8 @@ import picocli.CommandLine.Spec;
                 + " committed docs/reproduction.md and its plots.",
             "A run folder is <slug>/seed-<n>/ (e.g. EXP02-salience/seed-1/) anywhere under RESULTS_DIR; it is"
                 + " complete when it has summary.json.",
-            "Each RESULTS_DIR is one parameter profile's: the profile it is named after (spec, cst-thesis,"
-                + " calibrated), else the one whose parameters all its runs have (episodes, test runs, checkpoint"
+            "Each RESULTS_DIR is one parameter profile's: the profile it is named after (one of"
+                + " ${bundle:defaults.profiles}), else the one whose parameters all its runs have (episodes, test runs, checkpoint"
                 + " interval and window aside), else a set named after the folder. A folder with profile"
                 + " sub-folders (OUT of 'reproduce --profiles') stands for them. Folders of one profile merge;"
                 + " several profiles give a summary, side by side, and REPORT-<profile>.md beside it for each."},

@@ -34,7 +34,7 @@ import picocli.CommandLine.Model.CommandSpec;
         description = {"Run EXP01-EXP06 (14 configurations) over several seeds for each parameter profile and write the"
                 + " reproduction report.",
             "Runs go in parallel into OUT/<profile>/<EXP-mode>/seed-<n>/, one folder per profile (default: the"
-                + " calibrated profile only, into OUT/calibrated). The report (OUT/reproduction.md, plots in"
+                + " main job's profiles, ${bundle:defaults.main-job}, each into OUT/<profile>). The report (OUT/reproduction.md, plots in"
                 + " OUT/reproduction/) opens with a one-line verdict and compares the runs with the thesis; with several"
                 + " profiles it is a summary, side by side, and each profile's detailed report is written beside it as"
                 + " reproduction-<profile>.md. Tracked files are rewritten only with --update-docs, which writes the"
@@ -94,8 +94,8 @@ final class ReproduceCommand implements Callable<Integer> {
     boolean listJobs;
 
     @Option(names = "--profiles", paramLabel = "PROFILE", split = ",", converter = RunOptions.ProfileConverter.class,
-            description = "Parameter profiles to run, each into OUT/<profile>/, e.g. --profiles spec,cst-thesis,calibrated"
-                    + " (${COMPLETION-CANDIDATES}; default calibrated; --profile P is one profile).")
+            description = "Parameter profiles to run, each into OUT/<profile>/, e.g. --profiles spec,thesis"
+                    + " (${COMPLETION-CANDIDATES}; default ${bundle:defaults.main-job}; --profile P is one profile).")
     List<Profile> profiles;
 
     @Mixin
@@ -177,8 +177,12 @@ final class ReproduceCommand implements Callable<Integer> {
             stdout.printf(Locale.ROOT, "%s (%d already complete) in %.1f s with %s: %d cycles, %.0f cycles/s%n",
                     Words.count(all.size(), "run"), all.size() - results.size(), wall, Words.count(threads, "job"), cycles,
                     cycles / Math.max(1e-9, wall));
-            stdout.println(results.isEmpty() ? "nothing new to write in " + dir + ": "
-                    + (all.size() == 1 ? "its 1 run was" : "all its " + all.size() + " runs were") + " already complete" : "wrote " + dir + " (" + Words.count(results.size(), "new run") + ")");
+            if (results.size() < all.size()) {
+                stdout.println(Words.skipped(Words.count(all.size() - results.size(), "run"), dir));
+            }
+            if (!results.isEmpty()) {
+                stdout.println("wrote " + dir + " (" + Words.count(results.size(), "new run") + ")");
+            }
             stdout.flush();
         }
         if (!noReport) {
@@ -248,7 +252,7 @@ final class ReproduceCommand implements Callable<Integer> {
     }
 
     /** @return the profiles to run: --profiles, else --profile, else the main job's (attentive, thesis, spec, thesis-code) */
-    private List<Profile> profiles() {
+    List<Profile> profiles() {
         if (profiles != null && options.profile != null) {
             throw new InputException("--profile " + options.profile.label() + " and --profiles: give one of them");
         }

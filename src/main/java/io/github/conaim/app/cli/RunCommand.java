@@ -88,7 +88,7 @@ final class RunCommand implements Callable<Integer> {
             }
         }
         if (r == null) {
-            stdout.println(job + ": already complete in " + job.dir(out));
+            stdout.println(Words.skipped(job.toString(), job.dir(out)));
         } else {
             stdout.println(summary(r));
             stdout.println("wrote " + job.dir(out));

@@ -25,10 +25,9 @@ final class RunOptions {
     }
 
     @Option(names = "--profile", paramLabel = "PROFILE", converter = ProfileConverter.class,
-            description = "Parameter profile: ${COMPLETION-CANDIDATES} (any case, '-' for '_'): the SPEC's resolutions,"
-                    + " the confirmatory study's pick among the thesis's settings, or its pick for the attentional"
-                    + " encoders (the default of run, demo and reproduce); cst-thesis and calibrated are deprecated;"
-                    + " see docs/resolutions.md.")
+            description = "Parameter profile: ${COMPLETION-CANDIDATES} (any case, '-' for '_'; default"
+                    + " ${bundle:defaults.profile}, but reproduce runs ${bundle:defaults.main-job} unless given one);"
+                    + " cst-thesis and calibrated are deprecated; see docs/resolutions.md.")
     Profile profile;
 
     @Option(names = "--config", paramLabel = "FILE",
@@ -51,7 +50,12 @@ final class RunOptions {
 
     /** @return the parameters: the file's (or the defaults), then the command-line overrides */
     ExperimentConfig parameters(Integer defaultEpisodes) {
-        return parameters(profile != null ? profile : Profile.DEFAULT, defaultEpisodes);
+        return parameters(profile(), defaultEpisodes);
+    }
+
+    /** @return the profile given, or {@link Profile#DEFAULT} */
+    Profile profile() {
+        return profile != null ? profile : Profile.DEFAULT;
     }
 
     /**

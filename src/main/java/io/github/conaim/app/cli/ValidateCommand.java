@@ -46,8 +46,8 @@ final class ValidateCommand implements Callable<Integer> {
 
     @Option(names = "--direction-scores", paramLabel = "SCORE", defaultValue = "AGREEMENT,RARITY", split = ",",
             description = "How F1 scores a direction, one run (and its no-IOR control) each: ${COMPLETION-CANDIDATES},"
-                    + " comma-separated (default ${DEFAULT-VALUE}; SPEC §4 reports both). The plural takes a list;"
-                    + " attention's --direction-score takes one.")
+                    + " comma-separated (default ${DEFAULT-VALUE}; SPEC §4 reports both); attention's"
+                    + " --direction-scores takes one.")
     List<DirectionScore> directionScores;
 
     @Option(names = "--direction-score", hidden = true, paramLabel = "SCORE", split = ",",

@@ -2,6 +2,7 @@ package io.github.conaim.app.cli;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -198,7 +199,7 @@ class AttentionCommandTest {
     void rarityRunWorkedByHand() throws Exception {
         Path out = dir.resolve("rarity.jsonl");
         assertEquals(0, run("attention", "--input", resource().toString(), "--output", out.toString(),
-                "--direction-score", "RARITY"), err);
+                "--direction-scores", "RARITY"), err);
         List<JsonNode> lines = read(out);
         // still scene: 1 − 8/8 = 0, so C = F2 and 3 (79/180 against 11/180) stays the winner even inhibited:
         // (79/180)(1 − 0.697) > (11/180)(1 + 0.697·e^−2)
@@ -214,6 +215,24 @@ class AttentionCommandTest {
         // L[2] = (158/180 + 0.114)(1 − k(2000)e^−2) ≈ 0.97 beats L[3] = (1/8 + 0.414)(1 − k(2000)) ≈ 0.47
         assertEquals(2, at(lines, 6100).get("winner").intValue());
         assertArrayEquals(new long[][] {{3, 0}, {2, 6100}}, winners(at(lines, 6100)));
+    }
+
+    @Test
+    void theOldSpellingDirectionScoreStillWorksWithAWarning() throws Exception {
+        Path now = dir.resolve("now");
+        Path old = dir.resolve("old");
+        assertEquals(0, run("attention", resource().toString(), "--out", now.toString(), "--direction-scores", "RARITY"), err);
+        assertFalse(err.contains("deprecated"), err);
+        assertEquals(0, run("attention", resource().toString(), "--out", old.toString(), "--direction-score", "RARITY"), err);
+        assertTrue(err.contains("conaim: warning: attention --direction-score is deprecated; use --direction-scores"), err);
+        String name = resource().getFileName().toString().replace(".jsonl", "-attention.jsonl");
+        String rarity = Files.readString(now.resolve(name));
+        assertEquals(rarity, Files.readString(old.resolve(name)), "the same score either way");
+        assertEquals(0, run("attention", resource().toString(), "--out", dir.resolve("agreement").toString()), err);
+        assertNotEquals(rarity, Files.readString(dir.resolve("agreement").resolve(name)), "the score is taken");
+        assertEquals(2, run("attention", resource().toString(), "--out", dir.toString(), "--direction-scores", "RARITY",
+                "--direction-score", "AGREEMENT"));
+        assertTrue(err.contains("not both"), err);
     }
 
     @Test
@@ -258,7 +277,7 @@ class AttentionCommandTest {
                 dir.resolve("o.jsonl").toString()));
         assertTrue(err.contains("no such file"), err);
         assertEquals(2, run("attention", "--input", resource().toString(), "--output", dir.resolve("o.jsonl").toString(),
-                "--direction-score", "BOGUS"));
+                "--direction-scores", "BOGUS"));
         assertEquals(2, run("attention", "--out", dir.toString()));
         assertTrue(err.contains("missing the sensor log FILE"), err);
         assertEquals(2, run("attention", resource().toString(), "--input", resource().toString(), "--out",

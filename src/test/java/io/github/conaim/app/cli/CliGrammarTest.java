@@ -168,7 +168,7 @@ class CliGrammarTest {
     }
 
     @Test
-    void piagetQuickRunsGoUnderResultsQuickAndNothingIsOverwrittenWithoutForceOrResume(
+    void piagetQuickRunsGoUnderResultsQuickAndAResultThatIsNotOneIsNeitherKeptNorOverwritten(
             @org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws java.io.IOException {
         assertEquals("results/quick/piaget", PiagetCommand.Run.QUICK_OUT);
         java.nio.file.Path f = io.github.conaim.experiment.piaget.PiagetResults.file(dir,
@@ -178,8 +178,7 @@ class CliGrammarTest {
         java.nio.file.Files.writeString(f, "{}");
         CliRun r = CliRun.of("piaget", "run", "TOUCH", "--quick", "--seeds", "1", "--out", dir.toString(), "--no-progress");
         assertEquals(2, r.exit(), r.out());
-        assertEquals("conaim: " + f + ": already holds a result; give --resume to keep it and run only the missing ones,"
-                + " or --force to overwrite it", r.err().trim());
+        assertEquals("conaim: " + f + ": not a Piagetian run result: field 'experiment': expected an object", r.err().trim());
         assertEquals("{}", java.nio.file.Files.readString(f), "left as it was");
         assertEquals(2, CliRun.of("piaget", "run", "TOUCH", "--resume", "--force", "--out", dir.toString()).exit());
     }

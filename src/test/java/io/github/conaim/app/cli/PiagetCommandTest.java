@@ -25,6 +25,19 @@ class PiagetCommandTest {
         assertTrue(Files.exists(results.resolve("SOUND").resolve("sound-seed-1.json")));
         Path doc = dir.resolve("doc.md");
         assertTrue(r.out().trim().endsWith("wrote " + results + " (1 run)"), r.out());
+        String stored = Files.readString(results.resolve("SOUND").resolve("sound-seed-1.json"));
+
+        // again: the complete result is kept, one line says so, exit 0; other parameters are refused
+        CliRun again = run("piaget", "run", "sound", "--seeds", "1", "--episodes", "3", "--test-runs", "1", "--out",
+                results.toString(), "--no-progress");
+        assertEquals(0, again.exit(), again.err());
+        assertEquals("1 run: already complete in " + results + ", skipped", again.out().trim());
+        assertEquals(stored, Files.readString(results.resolve("SOUND").resolve("sound-seed-1.json")));
+        CliRun other = run("piaget", "run", "sound", "--seeds", "1", "--episodes", "4", "--test-runs", "1", "--out",
+                results.toString(), "--no-progress");
+        assertEquals(2, other.exit(), other.out());
+        assertTrue(other.err().startsWith("conaim: " + results.resolve("SOUND").resolve("sound-seed-1.json")
+                + ": holds a result made with other parameters (3 training"), other.err());
         CliRun rep = run("piaget", "report", results.toString(), "--report", doc.toString());
         assertEquals(0, rep.exit(), rep.err());
         assertEquals("wrote " + doc + " (from 1 runs in " + results + ")", rep.out().trim());

@@ -185,7 +185,8 @@ class ReproduceCommandTest {
                 RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
         assertEquals(0, again.exit(), again.err());
         assertTrue(lines(again.out()).get(0).startsWith("1 run (1 already complete) in "), again.out());
-        assertTrue(again.out().contains("nothing new to write in " + out.resolve("calibrated") + ": its 1 run was already complete"), again.out());
+        assertTrue(again.out().contains("1 run: already complete in " + out.resolve("calibrated") + ", skipped"), again.out());
+        assertTrue(!again.out().contains("wrote " + out.resolve("calibrated")), again.out());
         assertEquals("", again.err(), "--no-progress: nothing on stderr");
 
         // with progress: the report step tells which configuration's figures it draws, as 'report' does

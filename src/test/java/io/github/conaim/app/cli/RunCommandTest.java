@@ -53,7 +53,7 @@ class RunCommandTest {
 
         CliRun again = CliRun.of(args);
         assertEquals(0, again.exit(), again.err());
-        assertEquals("EXP01-sonar/seed-1: already complete in " + run, again.out().trim());
+        assertEquals("EXP01-sonar/seed-1: already complete in " + run + ", skipped", again.out().trim());
 
         args[3] = "4";
         CliRun other = CliRun.of(args);

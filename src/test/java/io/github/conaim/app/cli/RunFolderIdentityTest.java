@@ -84,7 +84,7 @@ class RunFolderIdentityTest {
         }
         CliRun again = CliRun.of(args);
         assertEquals(0, again.exit(), again.err());
-        assertEquals("EXP01-sonar/seed-1: already complete in " + run, again.out().trim());
+        assertEquals("EXP01-sonar/seed-1: already complete in " + run + ", skipped", again.out().trim());
     }
 
     @Test
