@@ -180,7 +180,7 @@
           <argLine>-Xmx2g -Djava.awt.headless=true</argLine>
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
-            <org.slf4j.simpleLogger.defaultLogLevel>warn</org.slf4j.simpleLogger.defaultLogLevel>
+            <org.slf4j.simpleLogger.defaultLogLevel>error</org.slf4j.simpleLogger.defaultLogLevel>
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -309,6 +309,7 @@
             <configuration>
               <test>FuzzTest</test>
               <systemPropertyVariables>
+                <conaim.fuzz.stats>true</conaim.fuzz.stats>
                 <conaim.fuzz.cases>${conaim.fuzz.cases}</conaim.fuzz.cases>
               </systemPropertyVariables>
             </configuration>

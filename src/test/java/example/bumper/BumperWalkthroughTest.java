@@ -146,11 +146,20 @@ class BumperWalkthroughTest {
 
     @Test
     void theBumperExperimentRunsThroughConaimRunAndItsResultsReadBack(@TempDir Path dir) throws IOException {
-        // walkthrough: run
-        int exit = ConaimCli.commandLine(Experiments.thesis().with(BUMP01)).execute("run", "BUMP01",
-                "--episodes", "20", "--test-runs", "1", "--seed", "1", "--out", dir.toString(), "--no-progress");
-        // end
-        assertEquals(0, exit);
+        java.io.PrintStream console = System.out;
+        java.io.ByteArrayOutputStream printed = new java.io.ByteArrayOutputStream();
+        System.setOut(new java.io.PrintStream(printed, true, java.nio.charset.StandardCharsets.UTF_8));
+        try { // the walkthrough's command line prints to System.out, kept here out of the test log
+            // walkthrough: run
+            int exit = ConaimCli.commandLine(Experiments.thesis().with(BUMP01)).execute("run", "BUMP01",
+                    "--episodes", "20", "--test-runs", "1", "--seed", "1", "--out", dir.toString(), "--no-progress");
+            // end
+            assertEquals(0, exit);
+        } finally {
+            System.setOut(console);
+        }
+        assertTrue(printed.toString(java.nio.charset.StandardCharsets.UTF_8).contains("wrote " + dir.resolve("BUMP01-bumped-nearest")),
+                printed.toString(java.nio.charset.StandardCharsets.UTF_8));
         Path run = dir.resolve("BUMP01-bumped-nearest/seed-1");
         String summary = Files.readString(run.resolve("summary.json"));
         assertTrue(summary.contains("\"BACK_UP\""), summary);
@@ -165,11 +174,13 @@ class BumperWalkthroughTest {
         assertTrue(chosen > 0, "exploring, the learner chose BACK_UP in training");
 
         Path report = dir.resolve("report.md");
-        assertEquals(0, ConaimCli.commandLine().execute("report", dir.toString(), "--report", report.toString()),
+        picocli.CommandLine reportCommand = ConaimCli.commandLine();
+        reportCommand.setOut(new java.io.PrintWriter(new java.io.StringWriter()));
+        reportCommand.setErr(new java.io.PrintWriter(new java.io.StringWriter()));
+        assertEquals(0, reportCommand.execute("report", dir.toString(), "--report", report.toString()),
                 "the stored definition lets the plain command line report the run");
         String md = Files.readString(report);
         assertTrue(md.contains("BUMP01-bumped-nearest"), md);
-        System.out.println(md);
     }
 
     @Test

@@ -35,6 +35,7 @@ public final class FakeCoppeliaSim implements AutoCloseable {
     private final java.util.concurrent.CountDownLatch bound = new java.util.concurrent.CountDownLatch(1);
     private final Thread thread;
     private volatile boolean running = true;
+    private volatile boolean closing;
 
     /** Every request received, decoded. */
     public final List<Map<String, Object>> requests = new CopyOnWriteArrayList<>();
@@ -87,6 +88,15 @@ public final class FakeCoppeliaSim implements AutoCloseable {
 
     /** Starts serving on a free loopback port. */
     public FakeCoppeliaSim() {
+        // JeroMQ's I/O thread races its own shutdown now and then and prints the closed channel's
+        // trace; once the fake is closing that is noise, before it a failure to show
+        Thread.UncaughtExceptionHandler quietWhenClosing = (t, e) -> {
+            if (!closing) {
+                e.printStackTrace();
+            }
+        };
+        context.setUncaughtExceptionHandler(quietWhenClosing);
+        context.setNotificationExceptionHandler(quietWhenClosing);
         thread = new Thread(this::serve, "fake-coppeliasim");
         thread.setDaemon(true);
         thread.start();
@@ -595,6 +605,7 @@ public final class FakeCoppeliaSim implements AutoCloseable {
 
     @Override
     public void close() {
+        closing = true;
         running = false;
         try {
             thread.join(2000);

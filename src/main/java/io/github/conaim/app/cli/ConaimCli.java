@@ -114,10 +114,39 @@ public final class ConaimCli implements Callable<Integer> {
         CommandLine cl = new CommandLine(new ConaimCli(java.util.Objects.requireNonNull(catalogue, "catalogue")));
         cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setResourceBundle(new HelpValues()); // the defaults --help quotes, read from the constants
+        cl.setExecutionStrategy(parsed -> {
+            warnDeprecatedProfiles(parsed);
+            return new CommandLine.RunLast().execute(parsed);
+        });
         cl.setExecutionExceptionHandler(new CliExceptionHandler());
         cl.setParameterExceptionHandler(new CliExceptionHandler.BadArguments());
         listExitCodes(cl);
         return cl;
+    }
+
+    /**
+     * Prints one {@code conaim: warning:} line per deprecated profile the command line names, on the
+     * command's own error stream (where a test or a caller of {@link #commandLine} captures it).
+     */
+    static void warnDeprecatedProfiles(CommandLine.ParseResult parsed) {
+        for (CommandLine.ParseResult r = parsed; r != null; r = r.hasSubcommand() ? r.subcommand() : null) {
+            if (r.isUsageHelpRequested() || r.isVersionHelpRequested()) {
+                return;
+            }
+        }
+        java.util.Set<io.github.conaim.experiment.Profile> seen = new java.util.LinkedHashSet<>();
+        for (CommandLine.ParseResult r = parsed; r != null; r = r.hasSubcommand() ? r.subcommand() : null) {
+            for (CommandLine.Model.OptionSpec o : r.matchedOptions()) {
+                Object v = o.getValue();
+                for (Object x : v instanceof java.util.Collection<?> c ? c : java.util.List.of(v == null ? "" : v)) {
+                    if (x instanceof io.github.conaim.experiment.Profile p && seen.add(p)) {
+                        PrintWriter err = r.commandSpec().commandLine().getErr();
+                        p.deprecation().ifPresent(line -> err.println("conaim: warning: " + line));
+                        err.flush();
+                    }
+                }
+            }
+        }
     }
 
     private static void listExitCodes(CommandLine cl) {

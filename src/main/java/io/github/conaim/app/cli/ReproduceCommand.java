@@ -168,28 +168,33 @@ final class ReproduceCommand implements Callable<Integer> {
             } catch (io.github.conaim.coppelia.CoppeliaException.Lost e) {
                 throw BodyOptions.lost(e);
             }
-            double wall = (System.nanoTime() - t0) / 1e9;
-            long cycles = 0;
-            for (RunResult r : results) {
-                stdout.println(RunCommand.summary(r));
-                cycles += r.cyclesRun(); // a resumed run's earlier cycles took other processes' time
-            }
-            stdout.printf(Locale.ROOT, "%s (%d already complete) in %.1f s with %s: %d cycles, %.0f cycles/s%n",
-                    Words.count(all.size(), "run"), all.size() - results.size(), wall, Words.count(threads, "job"), cycles,
-                    cycles / Math.max(1e-9, wall));
-            if (results.size() < all.size()) {
-                stdout.println(Words.skipped(Words.count(all.size() - results.size(), "run"), dir));
-            }
-            if (!results.isEmpty()) {
-                stdout.println("wrote " + dir + " (" + Words.count(results.size(), "new run") + ")");
-            }
-            stdout.flush();
+            printTotals(stdout, dir, all, results, threads, (System.nanoTime() - t0) / 1e9);
         }
         if (!noReport) {
             writeReport(stdout, root, chosen, md);
         }
         stdout.flush();
         return ConaimCli.EXIT_OK;
+    }
+
+    /** Prints one profile's runs, its totals, the runs found complete and skipped, and what it wrote. */
+    private static void printTotals(PrintWriter stdout, Path dir, List<Job> all, List<RunResult> results, int threads,
+            double wall) {
+        long cycles = 0;
+        for (RunResult r : results) {
+            stdout.println(RunCommand.summary(r));
+            cycles += r.cyclesRun(); // a resumed run's earlier cycles took other processes' time
+        }
+        stdout.printf(Locale.ROOT, "%s (%d already complete) in %.1f s with %s: %d cycles, %.0f cycles/s%n",
+                Words.count(all.size(), "run"), all.size() - results.size(), wall, Words.count(threads, "job"), cycles,
+                cycles / Math.max(1e-9, wall));
+        if (results.size() < all.size()) {
+            stdout.println(Words.skipped(Words.count(all.size() - results.size(), "run"), dir));
+        }
+        if (!results.isEmpty()) {
+            stdout.println("wrote " + dir + " (" + Words.count(results.size(), "new run") + ")");
+        }
+        stdout.flush();
     }
 
     /** Prints one {@code run} command per job, for a batch scheduler. */

@@ -19,8 +19,7 @@ final class RunOptions {
             } catch (IllegalArgumentException e) {
                 throw new CommandLine.TypeConversionException(e.getMessage());
             }
-            p.deprecation().ifPresent(line -> System.err.println("conaim: " + line));
-            return p;
+            return p; // a deprecated one is warned of when the command runs (ConaimCli.warnDeprecatedProfiles)
         }
     }
 

@@ -123,14 +123,14 @@ class ConcurrencyTest {
         Path cfg = dir.resolve("small.json");
         Files.writeString(cfg, "{\"maxActions\": 20, \"testMaxActions\": 15}");
         String out = dir.resolve("o").toString();
-        String[] reproduce = {"reproduce", "--profile", "calibrated", "--only", "EXP01", "--seeds", "2", "--episodes", "2", "--test-runs", "1",
+        String[] reproduce = {"reproduce", "--profile", "thesis", "--only", "EXP01", "--seeds", "2", "--episodes", "2", "--test-runs", "1",
             "--config", cfg.toString(), "--out", out, "--no-report", "--jobs", "2", "--no-progress"};
         List<CliRun> rs = together(List.of(reproduce, reproduce.clone()));
         rs.forEach(ConcurrencyTest::finishedOrToldBusy);
         CliRun last = afterTheirWorkers(reproduce);
         assertEquals(0, last.exit(), last.err());
         allReadable(Path.of(out));
-        assertTrue(ResultsStore.isComplete(Path.of(out, "calibrated", "EXP01-sonar", "seed-1")));
-        assertTrue(ResultsStore.isComplete(Path.of(out, "calibrated", "EXP01-sonar", "seed-2")));
+        assertTrue(ResultsStore.isComplete(Path.of(out, "thesis", "EXP01-sonar", "seed-1")));
+        assertTrue(ResultsStore.isComplete(Path.of(out, "thesis", "EXP01-sonar", "seed-2")));
     }
 }

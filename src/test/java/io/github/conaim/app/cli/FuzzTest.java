@@ -42,7 +42,8 @@ import org.junit.jupiter.api.io.TempDir;
  *
  * <p>Seeded and deterministic. {@code -Dconaim.fuzz.cases=N} (the Maven profile {@code fuzz})
  * runs N cases instead of the default {@value #DEFAULT_CASES}; {@code -Dconaim.fuzz.seed=S} another
- * sequence.
+ * sequence; {@code -Dconaim.fuzz.stats=true} (set by the profile) prints the outcomes and the time
+ * each kind of case took, which the default suite keeps quiet.
  */
 class FuzzTest {
 
@@ -118,8 +119,10 @@ class FuzzTest {
             }
         }
         double s = (System.nanoTime() - t0) / 1e9;
-        System.out.printf("fuzz: %d cases in %.1f s: %s; seconds by kind %s%n", cases, s, outcomes,
-                nanos.entrySet().stream().map(e -> e.getKey() + "=" + Math.round(e.getValue() / 1e8) / 10.0).toList());
+        if (Boolean.getBoolean("conaim.fuzz.stats")) {
+            System.out.printf("fuzz: %d cases in %.1f s: %s; seconds by kind %s%n", cases, s, outcomes,
+                    nanos.entrySet().stream().map(e -> e.getKey() + "=" + Math.round(e.getValue() / 1e8) / 10.0).toList());
+        }
         if (!failures.isEmpty()) {
             fail(failures.size() + " failing cases:\n" + String.join("\n", failures));
         }

@@ -90,6 +90,16 @@ class HelpDefaultsTest {
     }
 
     @Test
+    void aDeprecatedProfileIsWarnedOfOnceOnTheCommandsOwnErrorStream() {
+        CliRun r = CliRun.of("reproduce", "--profiles", "calibrated,spec,calibrated", "--list-jobs", "--only", "EXP01");
+        assertEquals(0, r.exit(), r.err());
+        assertEquals(List.of("conaim: warning: " + Profile.CALIBRATED.deprecation().orElseThrow()), r.err().lines().toList());
+        CliRun help = CliRun.of("reproduce", "--profile", "calibrated", "--help");
+        assertEquals(0, help.exit());
+        assertEquals("", help.err(), "no warning with --help");
+    }
+
+    @Test
     void noHelpQuotesAnUnresolvedValue() {
         for (CommandLine cl : allCommands(ConaimCli.commandLine(), new ArrayList<>())) {
             String help = cl.getUsageMessage(CommandLine.Help.Ansi.OFF);

@@ -95,7 +95,7 @@ class ReproduceCommandTest {
         CliRun one = CliRun.of("reproduce", "--list-jobs", "--profile", "spec", "--only", "EXP01", "--seeds", "1");
         assertEquals(List.of("scripts/conaim run EXP01 --mode sonar --seed 1 --profile spec --out results/spec"
                 + " --no-progress"), lines(one.out()));
-        CliRun both = CliRun.of("reproduce", "--list-jobs", "--profile", "spec", "--profiles", "calibrated");
+        CliRun both = CliRun.of("reproduce", "--list-jobs", "--profile", "spec", "--profiles", "thesis");
         assertEquals(2, both.exit());
         assertEquals("conaim: --profile spec and --profiles: give one of them", both.err().trim());
         CliRun bad = CliRun.of("reproduce", "--list-jobs", "--profiles", "spec,best");
@@ -187,13 +187,23 @@ class ReproduceCommandTest {
         assertTrue(lines(again.out()).get(0).startsWith("1 run (1 already complete) in "), again.out());
         assertTrue(again.out().contains("1 run: already complete in " + out.resolve("calibrated") + ", skipped"), again.out());
         assertTrue(!again.out().contains("wrote " + out.resolve("calibrated")), again.out());
-        assertEquals("", again.err(), "--no-progress: nothing on stderr");
+        assertEquals(List.of("conaim: warning: " + io.github.conaim.experiment.Profile.CALIBRATED.deprecation().orElseThrow()),
+                lines(again.err()), "--no-progress: nothing on stderr but the deprecated profile's warning");
 
         // with progress: the report step tells which configuration's figures it draws, as 'report' does
-        CliRun shown = CliRun.of("reproduce", "--quick", "--only", "EXP01", "--episodes", "3", "--test-runs", "1",
-                "--out", out.toString(), "--report", md.toString(), "--profile", "calibrated", "--config",
-                RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
+        java.io.PrintStream console = System.err;
+        java.io.ByteArrayOutputStream bar = new java.io.ByteArrayOutputStream();
+        System.setErr(new java.io.PrintStream(bar, true, java.nio.charset.StandardCharsets.UTF_8)); // the runs' progress
+        CliRun shown;
+        try {
+            shown = CliRun.of("reproduce", "--quick", "--only", "EXP01", "--episodes", "3", "--test-runs", "1",
+                    "--out", out.toString(), "--report", md.toString(), "--profile", "calibrated", "--config",
+                    RunCommandTest.smallConfig(dir).toString(), "--jobs", "1");
+        } finally {
+            System.setErr(console);
+        }
         assertEquals(0, shown.exit(), shown.err());
+        assertTrue(bar.toString(java.nio.charset.StandardCharsets.UTF_8).startsWith("reproduce: "), bar.toString());
         List<String> drawing = shown.err().lines().filter(l -> l.startsWith("reproduce: "))
                 .map(l -> l.replaceAll(", \\S+ so far$", "")).toList();
         assertEquals(List.of("reproduce: r.md: figures of EXP01-sonar (1/1)",
