@@ -74,9 +74,10 @@ class HelpDefaultsTest {
                 checked.put(name + " " + option, String.join(",", stated));
             }
         }
-        assertEquals(Map.of("conaim run --profile", "attentive", "conaim reproduce --profile", "attentive",
-                "conaim reproduce --profiles", "attentive,thesis,spec,thesis-code", "conaim demo --profile", "attentive",
-                "conaim probe-state --profile", "attentive"), checked);
+        String one = Profile.DEFAULT.label();
+        assertEquals(Map.of("conaim run --profile", one, "conaim reproduce --profile", one,
+                "conaim reproduce --profiles", HelpValues.mainJob(), "conaim demo --profile", one,
+                "conaim probe-state --profile", one), checked, "one default profile everywhere, and the main job");
     }
 
     @Test
