@@ -65,14 +65,15 @@ final class DemoCommand implements Callable<Integer> {
     ConaimCli parent;
 
     @Option(names = "--mode", paramLabel = "MODE", completionCandidates = Candidates.Modes.class,
-            description = "State mode: ${COMPLETION-CANDIDATES} (default the experiment's first: sonar for EXP01 and"
-                    + " EXP04, salience for the others).")
+            description = "State mode: ${COMPLETION-CANDIDATES} (default the profile's: under the default profile"
+                    + " task, focus for an attentive experiment and sonar-nearest for EXP01 and EXP04, study 4's picks;"
+                    + " under the others the experiment's first, sonar for EXP01 and EXP04, salience for the others).")
     String mode;
 
     @Option(names = "--seed", paramLabel = "N", defaultValue = ConaimCli.DEFAULT_SEED, description = "Seed (default ${DEFAULT-VALUE}).")
     long seed;
 
-    @Option(names = "--episodes", paramLabel = "N", defaultValue = "300",
+    @Option(names = "--episodes", converter = Counts.Episodes.class, paramLabel = "N", defaultValue = "300",
             description = "Training episodes before driving (default ${DEFAULT-VALUE}); not with --results.")
     int episodes;
 
@@ -99,11 +100,11 @@ final class DemoCommand implements Callable<Integer> {
             description = "Simulated seconds per real second (default ${DEFAULT-VALUE}).")
     double speed;
 
-    @Option(names = "--width", paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
+    @Option(names = "--width", converter = Counts.Width.class, paramLabel = "PX", defaultValue = ConaimCli.DEFAULT_WIDTH,
             description = "Window or image width in pixels (default ${DEFAULT-VALUE}).")
     int width;
 
-    @Option(names = "--frames", paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
+    @Option(names = "--frames", converter = Counts.Frames.class, paramLabel = "N", description = "Render N cycles offscreen (with --png), no window.")
     Integer frames;
 
     @Option(names = "--png", paramLabel = "FILE", description = "The image of the last of the --frames cycles (a PNG, and an SVG"
@@ -123,10 +124,16 @@ final class DemoCommand implements Callable<Integer> {
     /** The cycles a demo drives in CoppeliaSim without --frames: ten test episodes' worth at most. */
     static final int COPPELIA_FRAMES = 10_000;
 
+    /** @return the profile the demo's parameters start from: --profile, else the default */
+    private Profile defaultProfile() {
+        return profile != null ? profile : Profile.DEFAULT;
+    }
+
     @Override
     public Integer call() throws Exception {
         Experiment id = RunCommand.experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? id.modes().get(0) : Configuration.parseMode(id, mode));
+        Configuration c = new Configuration(id, mode == null ? defaultProfile().defaultMode(id)
+                : Configuration.parseMode(id, mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();
         if (body.coppelia()) {

@@ -150,11 +150,25 @@ class ReplayOutsideCommunicationTest {
     }
 
     @Test
+    void aLineLongerThanTheLimitIsRefusedWithoutReadingItWhole() {
+        String huge = "a".repeat(ReplayOutsideCommunication.MAX_LINE_CHARS + 10);
+        ReplayFormatException e = assertThrows(ReplayFormatException.class,
+                () -> {
+                    ReplayOutsideCommunication r = replay(line(0, 1, 10), huge);
+                    r.step();
+                    r.step();
+                });
+        assertEquals(2, e.getLineNumber());
+        assertTrue(e.getProblem().startsWith("longer than " + ReplayOutsideCommunication.MAX_LINE_CHARS
+                + " characters"), e.getProblem());
+    }
+
+    @Test
     void aDuplicateKeyAndDeepNestingAreMalformedLines() {
         ReplayFormatException e = assertThrows(ReplayFormatException.class,
                 () -> replay(line(0, 1, 10).replace("{\"t\":0,", "{\"t\":0,\"t\":5,")).step());
         assertTrue(e.getProblem().contains("Duplicate field 't'"), e.getProblem());
         e = assertThrows(ReplayFormatException.class, () -> replay("[".repeat(5000) + "]".repeat(5000)).step());
-        assertTrue(e.getProblem().startsWith("not valid JSON: Document nesting depth"), e.getProblem());
+        assertTrue(e.getProblem().startsWith("not valid JSON: nesting depth over"), e.getProblem());
     }
 }
