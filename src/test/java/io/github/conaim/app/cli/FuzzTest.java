@@ -179,7 +179,9 @@ class FuzzTest {
             outcomes.merge(name + " " + outcome, 1, Integer::sum);
             deleteTree(dir);
         }
-        System.out.println("fuzz identities: " + outcomes);
+        if (Boolean.getBoolean("conaim.fuzz.stats")) {
+            System.out.println("fuzz identities: " + outcomes);
+        }
     }
 
     /**
@@ -252,7 +254,9 @@ class FuzzTest {
                 outcomes.merge(which + " built", 1, Integer::sum);
             }
         }
-        System.out.println("fuzz CST classes: " + outcomes);
+        if (Boolean.getBoolean("conaim.fuzz.stats")) {
+            System.out.println("fuzz CST classes: " + outcomes);
+        }
     }
 
     /**
