@@ -97,7 +97,7 @@ final class RunCommand implements Callable<Integer> {
         if (r == null) {
             java.util.Optional<String> legacy = io.github.conaim.experiment.results.StoredIdentity.requireSame(
                     job.dir(out), c, seed, p, null).legacy();
-            stdout.println(job + ": already complete in " + job.dir(out) + legacy.map(l -> " (" + l.substring(
+            stdout.println(Words.skipped(job.toString(), job.dir(out)) + legacy.map(l -> " (" + l.substring(
                     l.indexOf(": ") + 2) + ")").orElse(""));
         } else {
             stdout.println(summary(r));
