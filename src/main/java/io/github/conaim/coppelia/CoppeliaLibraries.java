@@ -2,7 +2,7 @@ package io.github.conaim.coppelia;
 
 /**
  * Whether the optional libraries of the CoppeliaSim body, JeroMQ and Jackson's CBOR format, are on
- * the class path. {@link RemoteApiClient#connect} calls {@link #require()} first, so a library user
+ * the class path. {@link RemoteApi#connect} calls {@link #require()} first, so a library user
  * without them gets one line naming what to add rather than a {@link NoClassDefFoundError}. This
  * class itself uses no type of either.
  */
