@@ -92,8 +92,8 @@ public enum Profile {
      * Study 4's pick for the attentive agent, selected on seeds 1–10 by the task score and confirmed
      * on 20 held-out seeds (docs/studies/4-task/): {@link #ATTENTIVE}'s values with the textbook
      * learner (ε 0.95 → 0 over training) and a reward of 20 per metre moved forward (beyond the
-     * thesis). The study's non-attentive pick keeps CST's learner
-     * (docs/studies/4-task/non-attentive-pick.json).
+     * thesis); a non-attentive agent keeps CST's learner, the study's non-attentive pick
+     * ({@link #config(Configuration)}).
      */
     TASK(plus(attentivePick(), Map.of("learner", LearnerSemantics.STANDARD.name(), "rewardProgress", 20.0)), null);
 
@@ -211,9 +211,26 @@ public enum Profile {
         return overrides;
     }
 
-    /** @return the parameters of this profile */
+    /** @return the parameters of this profile (for {@link #TASK}, those of its attentive agents) */
     public ExperimentConfig config() {
         return ExperimentConfig.defaults().with(overrides, "profile " + label());
+    }
+
+    /** What {@link #TASK} changes for a non-attentive agent: study 4's non-attentive pick keeps CST's learner. */
+    private static final Map<String, Object> TASK_NON_ATTENTIVE = Map.of("learner", LearnerSemantics.CST.name());
+
+    /**
+     * @param c a configuration
+     * @return the parameters this profile runs {@code c} with: {@link #config()}, except that under
+     *         {@link #TASK} a non-attentive agent keeps CST's learner, study 4's non-attentive pick
+     *         (docs/studies/4-task/); the other profiles hold one set of parameters for every
+     *         configuration
+     */
+    public ExperimentConfig config(Configuration c) {
+        if (this == TASK && !c.experiment().attentive()) {
+            return config().with(TASK_NON_ATTENTIVE, "profile " + label() + " (a non-attentive agent)");
+        }
+        return config();
     }
 
     /** @return the command-line name: {@code spec}, {@code thesis}, {@code attentive}, {@code attentive-top-down}, … */
@@ -253,7 +270,7 @@ public enum Profile {
      * @return {@code "field: stored vs profile"} per differing field; empty when the run is this profile's
      */
     public List<String> differences(ExperimentConfig stored, Configuration configuration) {
-        ExperimentConfig mine = config().toBuilder()
+        ExperimentConfig mine = config(configuration).toBuilder()
                 .episodes(stored.episodes())
                 .testRuns(stored.testRuns())
                 .checkpointEvery(stored.protocol().checkpointEvery())

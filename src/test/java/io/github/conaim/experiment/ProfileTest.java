@@ -60,8 +60,17 @@ class ProfileTest {
         assertEquals(io.github.conaim.learning.StateMode.SONAR_NEAREST, Profile.TASK.defaultMode(Experiment.EXP04));
         assertEquals(io.github.conaim.learning.StateMode.SALIENCE, Profile.SPEC.defaultMode(Experiment.EXP02));
         assertEquals(io.github.conaim.learning.StateMode.SONAR, Profile.THESIS.defaultMode(Experiment.EXP01));
-        // the non-attentive pick (t1) is the task profile with CST's learner, the file the docs name
+        // the non-attentive pick (t1) is the task profile with CST's learner: what task runs EXP01 and
+        // EXP04 with, and the file the docs name
         ExperimentConfig t1 = d.params(d.settings().get(1), d.tests().get(0));
+        io.github.conaim.experiment.Configuration exp01 = new io.github.conaim.experiment.Configuration(Experiment.EXP01,
+                io.github.conaim.learning.StateMode.SONAR_NEAREST);
+        assertEquals(List.of(), Profile.TASK.config(exp01).differences(t1));
+        assertEquals(List.of(), Profile.TASK.differences(t1, exp01));
+        io.github.conaim.experiment.Configuration exp02 = new io.github.conaim.experiment.Configuration(Experiment.EXP02,
+                io.github.conaim.learning.StateMode.FOCUS);
+        assertEquals(Profile.TASK.config(), Profile.TASK.config(exp02));
+        assertEquals(Profile.THESIS.config(), Profile.THESIS.config(exp01), "one set for every configuration");
         assertEquals(List.of(), ExperimentConfig.load(Path.of("docs", "studies", "4-task", "non-attentive-pick.json"),
                 Profile.TASK.config()).differences(t1));
     }

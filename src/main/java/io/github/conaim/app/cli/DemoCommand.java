@@ -124,15 +124,10 @@ final class DemoCommand implements Callable<Integer> {
     /** The cycles a demo drives in CoppeliaSim without --frames: ten test episodes' worth at most. */
     static final int COPPELIA_FRAMES = 10_000;
 
-    /** @return the profile the demo's parameters start from: --profile, else the default */
-    private Profile defaultProfile() {
-        return profile != null ? profile : Profile.DEFAULT;
-    }
-
     @Override
     public Integer call() throws Exception {
         Experiment id = RunCommand.experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? defaultProfile().defaultMode(id)
+        Configuration c = new Configuration(id, mode == null ? profile().defaultMode(id)
                 : Configuration.parseMode(id, mode));
         checkArguments();
         PrintWriter out = spec.commandLine().getOut();
@@ -265,7 +260,7 @@ final class DemoCommand implements Callable<Integer> {
     private GreedyDrive trained(Configuration c, Scene scene, PrintWriter out,
             java.util.function.Function<? super Scene, ? extends io.github.conaim.robot.SimulatedBody> bodies)
             throws IOException {
-        ExperimentConfig base = profile().config();
+        ExperimentConfig base = profile().config(c);
         ExperimentConfig p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder()
                 .episodes(episodes)
                 .testRuns(0)

@@ -150,7 +150,9 @@ final class ReproduceCommand implements Callable<Integer> {
         List<Reproduction> reproductions = new ArrayList<>();
         List<BodyOptions.Opened> bodies = new ArrayList<>();
         for (int i = 0; i < chosen.size(); i++) {
-            Reproduction r = new Reproduction(params.get(i), profileDir(root, chosen.get(i)), options.resume);
+            Profile pr = chosen.get(i);
+            Reproduction r = new Reproduction(params.get(i), profileDir(root, pr), options.resume)
+                    .withParameters(c -> options.parameters(pr, c, quick ? QUICK_EPISODES : null));
             bodies.add(body.apply(r));
             r.checkStored(perProfile.get(i)); // refuse a conflicting folder before any profile runs
             reproductions.add(r);

@@ -62,15 +62,10 @@ final class RunCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    /** @return the profile the run's parameters start from: --profile, else the default */
-    private io.github.conaim.experiment.Profile defaultProfile() {
-        return options.profile != null ? options.profile : io.github.conaim.experiment.Profile.DEFAULT;
-    }
-
     @Override
     public Integer call() {
         Experiment id = experiment(parent, definitions, experiment);
-        Configuration c = new Configuration(id, mode == null ? defaultProfile().defaultMode(id)
+        Configuration c = new Configuration(id, mode == null ? options.profile().defaultMode(id)
                 : Configuration.parseMode(id, mode));
         if (seed < 0) {
             throw new IllegalArgumentException("--seed must not be negative, got " + seed);
@@ -80,7 +75,7 @@ final class RunCommand implements Callable<Integer> {
                     + " (18 digits, as result folders are named), got " + seed);
         }
         body.check();
-        ExperimentConfig p = options.parameters(null);
+        ExperimentConfig p = options.parameters(c, null);
         options.guard().outputFolder("--out", out);
         Job job = new Job(c, seed);
         PrintWriter stdout = spec.commandLine().getOut();

@@ -65,6 +65,16 @@ final class RunOptions {
         return build(base == null ? ExperimentConfig.defaults() : base.config(), defaultEpisodes);
     }
 
+    /** @return {@link #parameters(Integer)} for one configuration: the profile's parameters for it */
+    ExperimentConfig parameters(io.github.conaim.experiment.Configuration c, Integer defaultEpisodes) {
+        return parameters(profile(), c, defaultEpisodes);
+    }
+
+    /** @return {@link #parameters(Profile, Integer)} with {@code base}'s parameters for {@code c} */
+    ExperimentConfig parameters(Profile base, io.github.conaim.experiment.Configuration c, Integer defaultEpisodes) {
+        return build(base == null ? ExperimentConfig.defaults() : base.config(c), defaultEpisodes);
+    }
+
     private ExperimentConfig build(ExperimentConfig base, Integer defaultEpisodes) {
         ExperimentConfig.Builder p = (config == null ? base : ExperimentConfig.load(config, base)).toBuilder();
         if (episodes != null) {

@@ -156,7 +156,7 @@ public final class Environments {
      */
     public EnvSpec spec(String id, Profile profile) {
         Configuration c = configuration(id);
-        ExperimentConfig params = Objects.requireNonNull(profile, "profile").config();
+        ExperimentConfig params = Objects.requireNonNull(profile, "profile").config(c);
         Scene scene = params.protocol().runScene(c.experiment().loadScene());
         return spec(c, profile, params, scene);
     }
@@ -185,7 +185,7 @@ public final class Environments {
      */
     public Environment environment(String id, Profile profile) {
         Configuration c = configuration(id);
-        ExperimentConfig params = Objects.requireNonNull(profile, "profile").config();
+        ExperimentConfig params = Objects.requireNonNull(profile, "profile").config(c);
         Scene scene = params.protocol().runScene(c.experiment().loadScene());
         return build(c, params, scene, spec(c, profile, params, scene));
     }
@@ -223,7 +223,7 @@ public final class Environments {
     public VectorEnvironment vector(String id, Profile profile, int n, int threads,
             AutoReset autoReset) {
         Configuration c = configuration(id);
-        ExperimentConfig params = Objects.requireNonNull(profile, "profile").config();
+        ExperimentConfig params = Objects.requireNonNull(profile, "profile").config(c);
         Scene scene = params.protocol().runScene(c.experiment().loadScene());
         EnvSpec spec = spec(c, profile, params, scene);
         return VectorEnvironment.of(n, threads, autoReset, i -> build(c, params, scene, spec));

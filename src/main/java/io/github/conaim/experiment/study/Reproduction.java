@@ -46,6 +46,7 @@ public final class Reproduction {
     }
 
     private final ExperimentConfig params;
+    private java.util.function.Function<Configuration, ExperimentConfig> perConfiguration;
     private final Path out;
     private final boolean resume;
     private final Map<String, Scene> scenes = new HashMap<>();
@@ -84,6 +85,23 @@ public final class Reproduction {
     }
 
     /**
+     * Gives each configuration parameters of its own (a profile's {@code config(Configuration)}),
+     * in place of the one set this reproduction was made with.
+     *
+     * @param f the parameters of each configuration
+     * @return this reproduction
+     */
+    public Reproduction withParameters(java.util.function.Function<Configuration, ExperimentConfig> f) {
+        this.perConfiguration = Objects.requireNonNull(f, "f");
+        return this;
+    }
+
+    /** @return the parameters a configuration's jobs run with */
+    public ExperimentConfig params(Configuration c) {
+        return perConfiguration == null ? params : Objects.requireNonNull(perConfiguration.apply(c), "parameters");
+    }
+
+    /**
      * Runs one job in the calling thread and stores its results.
      *
      * @return its results, or null when they were already complete
@@ -117,7 +135,8 @@ public final class Reproduction {
             io.github.conaim.experiment.results.RunCheck.requireInterrupted(dir, job.configuration().experiment());
             io.github.conaim.experiment.results.StoredDefinition.writeDefinition(dir, job.configuration().experiment());
             long t0 = System.nanoTime();
-            ExperimentRun run = new ExperimentRun(job.configuration(), params, scene(job), job.seed(), checkpoints)
+            ExperimentRun run = new ExperimentRun(job.configuration(), params(job.configuration()), scene(job), job.seed(),
+                    checkpoints)
                     .withProgress((phase, done, total, mean) -> listener.progress(job, phase, done, total, mean));
             ExperimentRun.Output o = (bodies == null ? run : run.withBody(bodies)).run();
             wall = (System.nanoTime() - t0) / 1e9;
@@ -165,10 +184,13 @@ public final class Reproduction {
         List<Configuration> configurations = new ArrayList<>();
         for (Job j : jobs) {
             scene(j); // load (and validate) every scene before any work starts
-            params.protocol().runScene(scene(j));
+            params(j.configuration()).protocol().runScene(scene(j));
             configurations.add(j.configuration());
         }
-        io.github.conaim.experiment.QTableBudget.require(params, configurations, Math.min(threads, Math.max(1, jobs.size())));
+        for (Configuration c : new java.util.LinkedHashSet<>(configurations)) {
+            io.github.conaim.experiment.QTableBudget.require(params(c), List.of(c), Math.min(threads,
+                    Math.max(1, jobs.size())));
+        }
         List<java.util.concurrent.Callable<RunResult>> tasks = new ArrayList<>();
         for (Job j : jobs) {
             tasks.add(() -> runJob(j, listener));
@@ -184,7 +206,7 @@ public final class Reproduction {
 
     /** A complete run counts as this job's only if it was made with these parameters. */
     private void requireSameParameters(Job job, Path dir) {
-        StoredIdentity.requireSame(dir, job.configuration(), job.seed(), params, scene(job));
+        StoredIdentity.requireSame(dir, job.configuration(), job.seed(), params(job.configuration()), scene(job));
     }
 
     /**
