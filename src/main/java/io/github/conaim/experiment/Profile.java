@@ -12,9 +12,9 @@ import java.util.Optional;
  * Named sets of the parameters the thesis leaves open (docs/resolutions.md says which value each
  * profile takes and why).
  * <ul>
- *   <li>{@link #TASK}: study 4's pick for the attentive agent (docs/studies/4-task/), the default:
- *       {@link #ATTENTIVE}'s values with the textbook learner and a progress reward; its default
- *       modes are the study's picks, focus for an attentive experiment and sonar-nearest for a
+ *   <li>{@link #TASK}: study 4's picks (docs/studies/4-task/), the default: {@link #ATTENTIVE}'s
+ *       values with a progress reward, the textbook learner for an attentive agent and CST's for a
+ *       non-attentive one ({@link #config(Configuration)}); its default modes are the study's picks, focus for an attentive experiment and sonar-nearest for a
  *       non-attentive one ({@link #defaultMode});</li>
  *   <li>{@link #SPEC}: the SPEC's resolutions, kept reproducible: the standard learner, turns at
  *       (0, 2) rad/s, |ω| ≤ 2 rad/s, collision reward 0;</li>
