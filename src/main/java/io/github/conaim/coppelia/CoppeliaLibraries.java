@@ -43,13 +43,6 @@ public final class CoppeliaLibraries {
     }
 
     static boolean present(ClassLoader loader) {
-        try {
-            for (String p : PROBES) {
-                Class.forName(p, false, loader);
-            }
-            return true;
-        } catch (ClassNotFoundException | LinkageError e) {
-            return false;
-        }
+        return io.github.conaim.core.io.OptionalLibraries.present(loader, PROBES);
     }
 }

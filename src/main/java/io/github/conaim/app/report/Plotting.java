@@ -46,11 +46,6 @@ public final class Plotting {
     }
 
     static boolean present(ClassLoader loader) {
-        try {
-            Class.forName(PROBE, false, loader);
-            return true;
-        } catch (ClassNotFoundException | LinkageError e) {
-            return false;
-        }
+        return io.github.conaim.core.io.OptionalLibraries.present(loader, PROBE);
     }
 }

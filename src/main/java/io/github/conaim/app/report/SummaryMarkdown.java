@@ -79,7 +79,7 @@ final class SummaryMarkdown {
             for (Scored s : scored) {
                 TaskTable t = tasks.get(s.set().label());
                 Optional<TaskTable.Row> r = t == null ? Optional.empty() : t.best(attentive);
-                if (r.isPresent() && (best == null || better(r.get(), best))) {
+                if (r.isPresent() && (best == null || TaskTable.RANK.compare(r.get(), best) < 0)) {
                     best = r.get();
                     bestLabel = s.set().label();
                 }
@@ -99,18 +99,6 @@ final class SummaryMarkdown {
                 + " the reflex explorer, higher is better), ranked by the median task score over seeds (higher first),"
                 + " then the collision rate (lower first), then the forward share (higher first), "
                 + String.join("; ", parts) + ".";
-    }
-
-    private static boolean better(TaskTable.Row a, TaskTable.Row b) {
-        double ma = a.summary().median();
-        double mb = b.summary().median();
-        if (ma != mb) {
-            return ma > mb;
-        }
-        if (a.summary().collisionRate() != b.summary().collisionRate()) {
-            return a.summary().collisionRate() < b.summary().collisionRate();
-        }
-        return a.summary().forwardShare() > b.summary().forwardShare();
     }
 
     /**

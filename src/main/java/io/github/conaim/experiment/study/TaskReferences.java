@@ -22,8 +22,12 @@ import java.util.concurrent.ConcurrentHashMap;
 public final class TaskReferences {
 
     private final ReflexExplorer explorer;
-    private final Map<String, List<EpisodeMetrics>> twins = new ConcurrentHashMap<>();
-    private final Map<String, List<EpisodeMetrics>> reflexes = new ConcurrentHashMap<>();
+    /** What a reference depends on: the scene (compared as a value), the seed and the parameters' JSON. */
+    private record Key(String slug, Scene scene, long seed, String params) {
+    }
+
+    private final Map<Key, List<EpisodeMetrics>> twins = new ConcurrentHashMap<>();
+    private final Map<Key, List<EpisodeMetrics>> reflexes = new ConcurrentHashMap<>();
 
     /** References with the frozen explorer. */
     public TaskReferences() {
@@ -38,13 +42,13 @@ public final class TaskReferences {
     /** @return the untrained twin's test runs of a configuration */
     public List<EpisodeMetrics> twin(Configuration c, ExperimentConfig params, Scene scene, long seed) {
         ExperimentConfig u = params.toBuilder().episodes(0).build();
-        String key = c.slug() + "|" + seed + "|" + scene.hashCode() + "|" + u.toJson();
-        return twins.computeIfAbsent(key, k -> new ExperimentRun(c, u, scene, seed, null).run().test());
+        return twins.computeIfAbsent(new Key(c.slug(), scene, seed, u.toJson()),
+                k -> new ExperimentRun(c, u, scene, seed, null).run().test());
     }
 
     /** @return the reflex explorer's test runs on the run's body, start poses and test length */
     public List<EpisodeMetrics> reflex(ExperimentConfig params, Scene scene, long seed) {
-        String key = seed + "|" + scene.hashCode() + "|" + params.protocol() + "|" + params.wheels().forward();
+        Key key = new Key("reflex", scene, seed, params.protocol() + "|" + params.wheels().forward());
         return reflexes.computeIfAbsent(key, k -> ReflexRun.test(explorer, params, scene, seed));
     }
 

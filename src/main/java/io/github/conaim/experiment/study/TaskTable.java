@@ -81,15 +81,20 @@ public record TaskTable(List<Row> rows, Map<Configuration, String> unscored) {
     }
 
     /**
+     * The order that ranks rows: the higher median task score, then the lower collision rate, then
+     * the higher forward share.
+     */
+    public static final Comparator<Row> RANK = Comparator.comparingDouble((Row r) -> -r.summary().median())
+            .thenComparingDouble(r -> r.summary().collisionRate())
+            .thenComparingDouble(r -> -r.summary().forwardShare());
+
+    /**
      * @param attentive whether to rank the attentive configurations or the others
-     * @return the best row of the kind: the higher median task score, then the lower collision
-     *         rate, then the higher forward share
+     * @return the best row of the kind by {@link #RANK}, among those with a defined median
      */
     public Optional<Row> best(boolean attentive) {
         return rows.stream().filter(r -> r.configuration().experiment().attentive() == attentive)
                 .filter(r -> !Double.isNaN(r.summary().median()))
-                .min(Comparator.comparingDouble((Row r) -> -r.summary().median())
-                        .thenComparingDouble(r -> r.summary().collisionRate())
-                        .thenComparingDouble(r -> -r.summary().forwardShare()));
+                .min(RANK);
     }
 }
